@@ -1,0 +1,42 @@
+# phototri -- every target builds on .venv, created from pinned versions (requirements.txt).
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+# The generator's output must not depend on Python's string-hash seed.
+GEN    := PYTHONHASHSEED=0 $(PY) -m phototri.templates.render
+CWARN  := -Wall -Wextra -Wpedantic -Werror
+
+.PHONY: install generate check-generated check-c test demo clean
+
+install: $(STAMP)
+
+$(STAMP): requirements.txt pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install --quiet --disable-pip-version-check -r requirements.txt
+	$(VENV)/bin/pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	touch $@
+
+generate: $(STAMP)
+	$(GEN) --out generated
+
+check-generated: $(STAMP)
+	$(GEN) --check generated
+
+# The generated C compiles clean as C99 and as C++.
+check-c:
+	@for f in generated/c/*.c; do \
+	  cc -std=c99 $(CWARN) -c $$f -o /dev/null || exit 1; \
+	  g++ -x c++ $(CWARN) -c $$f -o /dev/null || exit 1; \
+	done; echo "generated/c compiles clean (cc -std=c99, g++) with $(CWARN)"
+
+test: $(STAMP)
+	$(PY) -m pytest
+
+# Until the adjustment runtime exists, the main job is: regenerate every kernel and run
+# the embedding example on them.
+demo: generate
+	$(MAKE) --no-print-directory -C examples/embed_c run
+
+clean:
+	rm -rf $(VENV) build *.egg-info examples/embed_c/embed

@@ -1,0 +1,34 @@
+"""SymPy derivations of every function and partial derivative the adjustment needs.
+
+One module per family of kernels; each exposes ``kernels()``. :data:`FAMILIES` lists
+them in the order the documents present them.
+"""
+
+from __future__ import annotations
+
+from . import absolute_orientation, collinearity, coplanarity, model_point, rotation, strip_polynomial
+
+FAMILIES = {
+    "rotation": rotation,
+    "model_point": model_point,
+    "absolute_orientation": absolute_orientation,
+    "coplanarity": coplanarity,
+    "collinearity": collinearity,
+    "strip_polynomial": strip_polynomial,
+}
+
+
+#: Title and paper equations of each family, for the documents.
+TITLES = {
+    "rotation": ("Rotation matrices and angle systems", "eq 13 (M); READING.md 'Angles'"),
+    "model_point": ("Model point from image coordinates", "eqs 13-16"),
+    "absolute_orientation": ("Absolute (geodetic) orientation of a model", "eqs 19-20"),
+    "coplanarity": ("Coplanarity condition (relative orientation)", "not printed in the paper"),
+    "collinearity": ("Collinearity (bundle method)", "not printed in the paper"),
+    "strip_polynomial": ("Strip polynomial (partially dependent models)", "not printed in the paper"),
+}
+
+
+def all_kernels():
+    """Every kernel, grouped by family: {family: [Kernel, ...]}."""
+    return {name: module.kernels() for name, module in FAMILIES.items()}

@@ -1,0 +1,90 @@
+"""Absolute (geodetic) orientation of a model (eqs 19-20).
+
+Condition (3) of the adjustment, written as the paper writes it (eq 19): the model
+coordinates of a point are a similarity of its ground coordinates,
+
+    T = t * M0^T (P_G - P_H),
+
+with P_H = (X_H, Y_H, Z_H) the ground position of the model origin (the left
+projection centre), M0 = M(angles0) the model's rotation (object = M0 @ model, see
+rotation.py), and t the scale from ground units to model units. B_i (eq 20) is its
+3x10 Jacobian, columns in the paper's order X_H, Y_H, Z_H, the three angles, t,
+X_G, Y_G, Z_G.
+
+The ground frame here must be right-handed; a left-handed (north-east-up) geodetic
+frame is mapped to a right-handed one by the runtime before it reaches this kernel.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .ir import Arg, Jacobian, Kernel, Output
+from .rotation import SYSTEMS, AngleSystem, rotation_stages
+
+PH = sp.symbols("XH YH ZH", real=True)
+PG = sp.symbols("XG YG ZG", real=True)
+TM = sp.symbols("Xm Ym Zm", real=True)
+SCALE = sp.Symbol("t", real=True)
+
+LATEX = {PH[0]: "X_H", PH[1]: "Y_H", PH[2]: "Z_H", PG[0]: "X_G", PG[1]: "Y_G", PG[2]: "Z_G",
+         TM[0]: "X", TM[1]: "Y", TM[2]: "Z", SCALE: "t"}
+
+ORIGIN = Arg("P_H", PH, "m", "ground coordinates (X_H, Y_H, Z_H) of the model origin")
+SCALE_ARG = Arg("t", (SCALE,), "model units per m", "scale of the model")
+
+
+def _angles(system: AngleSystem) -> Arg:
+    return Arg("angles", system.symbols("_0"), "rad",
+               f"model rotation ({', '.join(system.angles)}): ground = M0 @ model")
+
+
+def forward_kernel(system: AngleSystem) -> Kernel:
+    ang = _angles(system)
+    ground = Arg("P_G", PG, "m", "ground coordinates (X_G, Y_G, Z_G) of the point", per_point=True)
+    rot, m0, latex = rotation_stages(system, ang.symbols, "_0", "0")
+    delta = sp.symbols("DX DY DZ", real=True)
+    u = sp.symbols("u1 u2 u3", real=True)
+    stages = rot + list(zip(delta, [g - h for g, h in zip(PG, PH)]))
+    stages += list(zip(u, m0.T * sp.Matrix(delta)))
+    latex.update(LATEX)
+    latex.update(system.latex_map("_0", "0"))
+    latex.update({delta[0]: r"\Delta X", delta[1]: r"\Delta Y", delta[2]: r"\Delta Z",
+                  u[0]: "u_1", u[1]: "u_2", u[2]: "u_3"})
+    return Kernel(
+        name=f"absolute_orientation_{system.key}",
+        family="absolute_orientation",
+        summary=f"Model coordinates of a ground point and B_i (eqs 19-20), {system.name} angles.",
+        doc=("T = t * M0^T (P_G - P_H), eq 19; B_i = dT/d(X_H, Y_H, Z_H, angles, t, X_G, Y_G, Z_G), "
+             f"eq 20. Angles: {system.doc}. Ground frame right-handed, metres."),
+        args=[ORIGIN, ang, SCALE_ARG, ground],
+        stages=stages,
+        outputs=[Output("T", tuple(SCALE * s for s in u), "model units", "model coordinates (X, Y, Z)")],
+        jacobians=[Jacobian("B", "T", ("P_H", "angles", "t", "P_G"),
+                            "3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G")],
+        latex=latex,
+    )
+
+
+def inverse_kernel(system: AngleSystem) -> Kernel:
+    ang = _angles(system)
+    model = Arg("T", TM, "model units", "model coordinates (X, Y, Z) of the point", per_point=True)
+    rot, m0, latex = rotation_stages(system, ang.symbols, "_0", "0")
+    g = sp.Matrix(PH) + m0 * sp.Matrix(TM) / SCALE
+    latex.update(LATEX)
+    latex.update(system.latex_map("_0", "0"))
+    return Kernel(
+        name=f"ground_from_model_{system.key}",
+        family="absolute_orientation",
+        summary=f"Ground coordinates of a model point (eq 19 solved for P_G), {system.name} angles.",
+        doc=f"P_G = P_H + M0 T / t, the inverse of absolute_orientation_{system.key}. Angles: {system.doc}.",
+        args=[ORIGIN, ang, SCALE_ARG, model],
+        stages=rot,
+        outputs=[Output("P_G", tuple(g), "m", "ground coordinates (X_G, Y_G, Z_G)")],
+        jacobians=[Jacobian("P_G_D_T", "P_G", ("T",), "3x3: dP_G/d(X, Y, Z)")],
+        latex=latex,
+    )
+
+
+def kernels() -> list[Kernel]:
+    return [k for s in SYSTEMS.values() for k in (forward_kernel(s), inverse_kernel(s))]

@@ -1,0 +1,404 @@
+"""The intermediate representation every kernel is written in, and the derivation machinery.
+
+A kernel is a straight-line program over named, ordered argument groups:
+
+    args    -> stages (named intermediate quantities, in order) -> outputs
+
+Stages are what a derivation on paper names: the rays r1, r2 of eq 15, the cross
+products of eq 14, the scale N. Jacobians are formed by the chain rule through the
+stages (forward mode), so every partial derivative is itself a named stage
+(``dN_dx`` = dN/dx) that the derivation documents can print and a student can follow,
+and the emitted code reuses each partial instead of re-expanding it.
+
+From a kernel, :func:`lower` builds a :class:`Program`: the assignments of one
+emitted function after common-subexpression elimination, topologically ordered, with
+each assignment marked *shared* when it depends only on the arguments that are
+constant over a batch (the rotation of a model, not the point), so batched code
+hoists it out of the loop.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import sympy as sp
+
+
+@dataclass(frozen=True)
+class Arg:
+    """One named input group of a kernel.
+
+    ``shape`` is (rows, cols); the group is stored row-major in C (``name[cols*i + j]``)
+    and as trailing axes in numpy (``(..., rows, cols)``, or ``(..., rows)`` for a column,
+    ``(...)`` for a scalar).
+    """
+
+    name: str
+    symbols: tuple[sp.Symbol, ...]
+    unit: str
+    doc: str
+    per_point: bool = False
+    shape: tuple[int, int] | None = None
+
+    @property
+    def size(self) -> int:
+        return len(self.symbols)
+
+    @property
+    def dims(self) -> tuple[int, ...]:
+        """numpy trailing dimensions."""
+        if self.shape is not None and self.shape[1] > 1:
+            return self.shape
+        return () if self.size == 1 else (self.size,)
+
+
+@dataclass(frozen=True)
+class Output:
+    """One named value output; ``exprs`` are in terms of args and stage symbols."""
+
+    name: str
+    exprs: tuple[sp.Expr, ...]
+    unit: str
+    doc: str
+    shape: tuple[int, int] | None = None
+
+    @property
+    def size(self) -> int:
+        return len(self.exprs)
+
+    @property
+    def dims(self) -> tuple[int, ...]:
+        if self.shape is not None and self.shape[1] > 1:
+            return self.shape
+        return () if self.size == 1 else (self.size,)
+
+
+@dataclass(frozen=True)
+class Jacobian:
+    """A Jacobian block the native API returns: d(output)/d(args...), columns concatenated."""
+
+    name: str
+    of: str
+    wrt: tuple[str, ...]
+    doc: str = ""
+
+
+@dataclass
+class Kernel:
+    name: str
+    family: str
+    summary: str
+    doc: str
+    args: list[Arg]
+    stages: list[tuple[sp.Symbol, sp.Expr]]
+    outputs: list[Output]
+    jacobians: list[Jacobian] = field(default_factory=list)
+    latex: dict[sp.Symbol, str] = field(default_factory=dict)
+
+    def arg(self, name: str) -> Arg:
+        return next(a for a in self.args if a.name == name)
+
+    def output(self, name: str) -> Output:
+        return next(o for o in self.outputs if o.name == name)
+
+    def wrt_symbols(self, names: Sequence[str]) -> list[sp.Symbol]:
+        return [s for n in names for s in self.arg(n).symbols]
+
+    def column_labels(self, names: Sequence[str]) -> list[str]:
+        return [str(s) for s in self.wrt_symbols(names)]
+
+    @property
+    def batched(self) -> bool:
+        return any(a.per_point for a in self.args)
+
+
+# ----------------------------------------------------------------------------------
+# Chain rule through the stages
+
+
+def _is_atom(e: sp.Expr) -> bool:
+    return e.is_Atom or (e.is_Mul and len(e.args) == 2 and e.args[0] == -1 and e.args[1].is_Atom)
+
+
+@dataclass
+class Derivation:
+    """Values and derivative stages of a kernel w.r.t. a list of variables.
+
+    ``stages`` interleaves each value stage with its derivative stages, in an order
+    where every right-hand side refers only to earlier stages and to arguments.
+    ``d[expr_key][v]`` gives the (atomic or stage-symbol) derivative of a stage.
+    """
+
+    stages: list[tuple[sp.Symbol, sp.Expr]]
+    d: dict[sp.Symbol, dict[sp.Symbol, sp.Expr]]
+    derivative_symbols: dict[sp.Symbol, tuple[sp.Symbol, sp.Symbol]]
+
+    def total(self, expr: sp.Expr, v: sp.Symbol) -> sp.Expr:
+        """d(expr)/dv, with the stage symbols of expr depending on v through the chain rule."""
+        out = sp.diff(expr, v)
+        for s in sorted(expr.free_symbols & self.d.keys(), key=str):
+            dv = self.d[s].get(v)
+            if dv is not None:
+                out += sp.diff(expr, s) * dv
+        return out
+
+
+def derive(kernel: Kernel, wrt: Sequence[sp.Symbol]) -> Derivation:
+    """Forward-mode chain rule through the kernel's stages, w.r.t. the symbols ``wrt``."""
+    wrt = list(wrt)
+    stage_syms = {s for s, _ in kernel.stages}
+    d: dict[sp.Symbol, dict[sp.Symbol, sp.Expr]] = {}
+    stages: list[tuple[sp.Symbol, sp.Expr]] = []
+    names: dict[sp.Symbol, tuple[sp.Symbol, sp.Symbol]] = {}
+    deriv = Derivation(stages, d, names)
+    for s, e in kernel.stages:
+        stages.append((s, e))
+        row: dict[sp.Symbol, sp.Expr] = {}
+        for v in wrt:
+            dv = deriv.total(e, v)
+            if dv == 0:
+                continue
+            # A partial of sqrt(u) is printed as 1/(2N) when N = sqrt(u) is a stage.
+            if not e.is_Atom:
+                dv = dv.subs(e, s)
+            if _is_atom(dv):
+                row[v] = dv
+            else:
+                ds = sp.Symbol(f"d{s}_d{v}")
+                names[ds] = (s, v)
+                stages.append((ds, dv))
+                row[v] = ds
+        d[s] = row
+    assert stage_syms <= d.keys()
+    return deriv
+
+
+# ----------------------------------------------------------------------------------
+# Lowering: one emitted function
+
+
+@dataclass
+class Assignment:
+    symbol: sp.Symbol
+    expr: sp.Expr
+    shared: bool  # depends only on arguments that are constant over a batch
+
+
+@dataclass
+class Block:
+    """One output array of an emitted function: entries[k] is element k, row-major."""
+
+    name: str
+    entries: tuple[sp.Expr, ...]
+    rows: int
+    cols: int
+    unit: str
+    doc: str
+    numpy_dims: tuple[int, ...]
+
+    @property
+    def size(self) -> int:
+        return self.rows * self.cols
+
+
+@dataclass
+class Program:
+    """Straight-line code for one emitted function."""
+
+    name: str
+    args: list[Arg]
+    assignments: list[Assignment]
+    blocks: list[Block]
+    ops: dict[str, int]
+
+    @property
+    def hoisted(self) -> list[Assignment]:
+        return [a for a in self.assignments if a.shared]
+
+    @property
+    def per_point(self) -> list[Assignment]:
+        return [a for a in self.assignments if not a.shared]
+
+    def ops_text(self) -> str:
+        return ops_text(self.ops)
+
+
+def value_blocks(kernel: Kernel) -> list[Block]:
+    return [
+        Block(o.name, o.exprs, o.size, 1, o.unit, o.doc, o.dims) for o in kernel.outputs
+    ]
+
+
+def jacobian_block(kernel: Kernel, deriv: Derivation, name: str, of: str, wrt: Sequence[str], doc: str) -> Block:
+    out = kernel.output(of)
+    cols = kernel.wrt_symbols(wrt)
+    entries = tuple(deriv.total(e, v) for e in out.exprs for v in cols)
+    unit = f"{out.unit} per unit of ({', '.join(wrt)})"
+    return Block(name, entries, out.size, len(cols), unit, doc, (out.size, len(cols)))
+
+
+def native_blocks(kernel: Kernel) -> tuple[list[Block], Derivation]:
+    """Values and the Jacobians the kernel declares: the native C/numpy function."""
+    wrt = []
+    for j in kernel.jacobians:
+        for s in kernel.wrt_symbols(j.wrt):
+            if s not in wrt:
+                wrt.append(s)
+    deriv = derive(kernel, wrt)
+    blocks = value_blocks(kernel)
+    for j in kernel.jacobians:
+        blocks.append(jacobian_block(kernel, deriv, j.name, j.of, j.wrt, j.doc))
+    return blocks, deriv
+
+
+def full_jacobian_blocks(kernel: Kernel) -> list[Block]:
+    """d(every output)/d(every arg), CasADi's ``jac_`` order: output-major, then arg."""
+    deriv = derive(kernel, [s for a in kernel.args for s in a.symbols])
+    return [
+        jacobian_block(kernel, deriv, f"jac_{o.name}_{a.name}", o.name, (a.name,),
+                       f"d{o.name}/d{a.name}")
+        for o in kernel.outputs
+        for a in kernel.args
+    ]
+
+
+def lower(kernel: Kernel, name: str, blocks: list[Block], stages: list[tuple[sp.Symbol, sp.Expr]]) -> Program:
+    """CSE over stages and outputs, dead-code removal, ordering, and the shared/per-point split."""
+    stage_syms = [s for s, _ in stages]
+    flat = [e for b in blocks for e in b.entries]
+    rhs = [e for _, e in stages] + flat
+    temps = sp.numbered_symbols("t", start=0)
+    # Avoid clashing with any symbol already used (args or stages).
+    used = {str(s) for a in kernel.args for s in a.symbols} | {str(s) for s in stage_syms}
+    temps = (t for t in temps if str(t) not in used)
+    replacements, reduced = sp.cse(rhs, symbols=temps, order="none")
+    defs: dict[sp.Symbol, sp.Expr] = dict(replacements)
+    for s, e in zip(stage_syms, reduced[: len(stage_syms)]):
+        defs[s] = e
+    outs = reduced[len(stage_syms):]
+    # Inline definitions that are just another symbol or a number.
+    while True:
+        alias = {s: e for s, e in defs.items() if e.is_Atom}
+        if not alias:
+            break
+        for s, e in alias.items():
+            while e in alias:
+                e = alias[e]
+            alias[s] = e
+            del defs[s]
+        defs = {s: e.xreplace(alias) for s, e in defs.items()}
+        outs = [o.xreplace(alias) for o in outs]
+
+    # Emit in stage order, each after its dependencies (depth first), dropping dead code.
+    order: list[sp.Symbol] = []
+    seen: set[sp.Symbol] = set()
+
+    def visit(sym: sp.Symbol) -> None:
+        if sym in seen or sym not in defs:
+            return
+        seen.add(sym)
+        for dep in sorted(defs[sym].free_symbols, key=lambda z: str(z)):
+            visit(dep)
+        order.append(sym)
+
+    needed: set[sp.Symbol] = set()
+    stack = [s for o in outs for s in o.free_symbols]
+    while stack:
+        s = stack.pop()
+        if s in needed or s not in defs:
+            continue
+        needed.add(s)
+        stack.extend(defs[s].free_symbols)
+    rank = {s: i for i, s in enumerate(stage_syms)}
+    for s in sorted(needed, key=lambda z: (rank.get(z, len(rank)), _temp_index(z))):
+        visit(s)
+
+    per_point_args = {s for a in kernel.args if a.per_point for s in a.symbols}
+    point_dep: set[sp.Symbol] = set()
+    assignments = []
+    for s in order:
+        shared = not (defs[s].free_symbols & (per_point_args | point_dep))
+        if not shared:
+            point_dep.add(s)
+        assignments.append(Assignment(s, defs[s], shared))
+
+    it = iter(outs)
+    new_blocks = [
+        Block(b.name, tuple(next(it) for _ in b.entries), b.rows, b.cols, b.unit, b.doc, b.numpy_dims)
+        for b in blocks
+    ]
+    ops = count_ops([a.expr for a in assignments] + list(outs))
+    return Program(name, kernel.args, assignments, new_blocks, ops)
+
+
+def _temp_index(s: sp.Symbol) -> int:
+    n = str(s)
+    return int(n[1:]) if n[:1] == "t" and n[1:].isdigit() else -1
+
+
+# ----------------------------------------------------------------------------------
+# Operation counts, in the terms the C printer emits
+
+
+OP_KINDS = ("add", "mul", "div", "sqrt", "trig", "other")
+
+
+def count_ops(exprs: Sequence[sp.Expr]) -> dict[str, int]:
+    """Floating-point operations of the emitted expressions.
+
+    Counted on the expression trees the printers emit: an n-ary sum is n-1 additions
+    (a subtraction counts as an addition), an n-ary product n-1 multiplications (a
+    factor -1 is a sign change, not counted), x**k with integer k > 1 is k-1
+    multiplications, a negative power a division, a half-integer power a square root;
+    sin, cos and the inverse functions count as ``trig``.
+    """
+    c = dict.fromkeys(OP_KINDS, 0)
+
+    def walk(e: sp.Expr) -> None:
+        if e.is_Atom:
+            return
+        if e.is_Add:
+            c["add"] += len(e.args) - 1
+        elif e.is_Mul:
+            factors = [a for a in e.args if a != -1]
+            nums = [a for a in factors if a.is_Number]
+            c["mul"] += max(len(factors) - 1, 0)
+            if any(a.is_Rational and not a.is_Integer for a in nums):
+                pass  # a rational coefficient is printed as one constant
+        elif e.is_Pow:
+            b, p = e.args
+            if p.is_Integer:
+                k = abs(int(p))
+                c["mul"] += k - 1
+                if p < 0:
+                    c["div"] += 1
+            elif p.is_Rational and p.q == 2:
+                c["sqrt"] += 1
+                k = abs(int(p.p)) // 2
+                c["mul"] += k
+                if p < 0:
+                    c["div"] += 1
+            else:
+                c["other"] += 1
+        elif isinstance(e, (sp.sin, sp.cos, sp.tan, sp.asin, sp.acos, sp.atan, sp.atan2)):
+            c["trig"] += 1
+        else:
+            c["other"] += 1
+        for a in e.args:
+            walk(a)
+
+    for e in exprs:
+        walk(e)
+    return c
+
+
+def ops_text(ops: dict[str, int]) -> str:
+    names = {"add": "add/sub", "mul": "mul", "div": "div", "sqrt": "sqrt", "trig": "sin/cos/atan",
+             "other": "other"}
+    parts = [f"{ops[k]} {names[k]}" for k in OP_KINDS if ops.get(k)]
+    return ", ".join(parts) if parts else "0"
+
+
+def total_ops(ops: dict[str, int]) -> int:
+    return sum(ops.values())

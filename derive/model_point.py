@@ -1,0 +1,157 @@
+"""Model point of a stereo pair from the four image coordinates (eqs 13-16).
+
+The model frame is right-handed with its origin at the left projection centre S_L;
+the right centre is at the base b = (X0, Y0, Z0). The rays of an image point in the
+model frame are (eq 15)
+
+    r1 = M_L (x, y, -f),      r2 = M_R (x', y', -f),
+
+with x, y, x', y' the image coordinates [mm] reduced to the principal point (the
+caller subtracts x0, y0), diapositive sign, and f the focal length [mm]. The model
+point lies on the left ray, T = N r1 (eq 13), with the paper's scale (eq 14)
+
+    N = |b x r2| / |r1 x r2|.
+
+When the rays intersect, N is the signed closest-approach scale
+
+    N_c = ((b x r2) . (r1 x r2)) / |r1 x r2|^2
+
+as well. When they do not (a y-parallax is left), write b = N_c r1 - M r2 + d n with n
+the unit normal of both rays and d their distance; then b x r2 = N_c (r1 x r2) + d (n x r2),
+whose two parts are orthogonal, so
+
+    N^2 = N_c^2 + d^2 |r2|^2 / |r1 x r2|^2,   N - |N_c| ~ d^2 |r2|^2 / (2 |N_c| |r1 x r2|^2).
+
+The paper's N is never smaller than |N_c|, has no sign (a point behind the cameras
+comes out in front) and differs from N_c in the second order of the y-parallax. The
+``closest`` kernels use N_c: the foot, on the left ray, of the shortest segment
+between the rays. Units of T are those of the base.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .ir import Arg, Jacobian, Kernel, Output
+from .rotation import SYSTEMS, AngleSystem, matrix_arg, rotation_stages
+
+X, Y, XR, YR, F = sp.symbols("x y xr yr f", real=True)
+BASE = sp.symbols("bx by bz", real=True)
+
+OBS = Arg("obs", (X, Y, XR, YR), "mm",
+          "image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the "
+          "principal point, diapositive sign", per_point=True)
+FOCAL = Arg("f", (F,), "mm", "focal length (principal distance), the same for both photos")
+BASE_ARG = Arg("base", BASE, "model units",
+               "base (X0, Y0, Z0): the right projection centre in the model frame")
+
+LATEX = {X: "x", Y: "y", XR: "x'", YR: "y'", F: "f",
+         BASE[0]: "X_0", BASE[1]: "Y_0", BASE[2]: "Z_0"}
+
+SCALES = {
+    "paper": "eq 14 as printed: N = |b x r2| / |r1 x r2| (unsigned)",
+    "closest": "signed closest approach: N = ((b x r2).(r1 x r2)) / |r1 x r2|^2",
+}
+
+
+def _point_stages(ml: sp.Matrix, mr: sp.Matrix, scale: str):
+    """Stages from the rotation elements to T; returns (stages, T exprs, latex)."""
+    r1s = sp.symbols("X1 Y1 Z1", real=True)
+    r2s = sp.symbols("X2 Y2 Z2", real=True)
+    cs = sp.symbols("c1 c2 c3", real=True)
+    ds = sp.symbols("d1 d2 d3", real=True)
+    Ns = sp.Symbol("N", real=True)
+    r1 = ml * sp.Matrix([X, Y, -F])
+    r2 = mr * sp.Matrix([XR, YR, -F])
+    R1, R2, B = sp.Matrix(r1s), sp.Matrix(r2s), sp.Matrix(BASE)
+    c = R1.cross(R2)
+    d = B.cross(R2)
+    C, D = sp.Matrix(cs), sp.Matrix(ds)
+    if scale == "paper":
+        n_expr = sp.sqrt((D.dot(D)) / (C.dot(C)))
+    else:
+        n_expr = D.dot(C) / C.dot(C)
+    stages = (list(zip(r1s, r1)) + list(zip(r2s, r2)) + list(zip(cs, c)) + list(zip(ds, d))
+              + [(Ns, n_expr)])
+    latex = {r1s[0]: "X'_1", r1s[1]: "Y'_1", r1s[2]: "Z'_1",
+             r2s[0]: "X'_2", r2s[1]: "Y'_2", r2s[2]: "Z'_2",
+             cs[0]: "c_1", cs[1]: "c_2", cs[2]: "c_3", ds[0]: "d_1", ds[1]: "d_2", ds[2]: "d_3",
+             Ns: "N"}
+    return stages, tuple(Ns * s for s in r1s), latex
+
+
+def _doc(scale: str) -> str:
+    return (f"Model point T = N r1 of eqs 13-15 with the scale of {SCALES[scale]}. "
+            "Model frame: origin at the left projection centre, right-handed, units of the base.")
+
+
+def _suffix(scale: str) -> str:
+    return "" if scale == "paper" else "_closest"
+
+
+def angles_kernel(system: AngleSystem, scale: str, full: bool) -> Kernel:
+    al = Arg("angles_left", system.symbols("_l"), "rad",
+             f"left photo's angles ({', '.join(system.angles)}) in the model frame")
+    ar = Arg("angles_right", system.symbols("_r"), "rad",
+             f"right photo's angles ({', '.join(system.angles)}) in the model frame")
+    sl, ml, lat_l = rotation_stages(system, al.symbols, "_l", "L")
+    sr, mr, lat_r = rotation_stages(system, ar.symbols, "_r", "R")
+    stages, t, latex = _point_stages(ml, mr, scale)
+    latex.update(LATEX)
+    latex.update(lat_l)
+    latex.update(lat_r)
+    latex.update(system.latex_map("_l", "L"))
+    latex.update(system.latex_map("_r", "R"))
+    if full:
+        jac = Jacobian("T_D_all", "T", ("obs", "angles_left", "angles_right", "base"),
+                       "3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0")
+        name = f"model_point_full_{system.key}"
+    else:
+        jac = Jacobian("T_D_obs", "T", ("obs",), "3x4: alpha_i of eq 16, columns x, y, x', y'")
+        name = f"model_point_{system.key}"
+    return Kernel(
+        name=name + _suffix(scale),
+        family="model_point",
+        summary=("Model point and its Jacobian w.r.t. the image coordinates and the relative "
+                 "orientation (eqs 13-16)" if full else
+                 "Model point and alpha_i = dT/d(x, y, x', y') (eqs 13-16)")
+        + f", {system.name} angles, {scale} scale.",
+        doc=_doc(scale) + f" Angles: {system.doc}.",
+        args=[OBS, FOCAL, al, ar, BASE_ARG],
+        stages=sl + sr + stages,
+        outputs=[Output("T", t, "model units", "model coordinates (X, Y, Z)")],
+        jacobians=[jac],
+        latex=latex,
+    )
+
+
+def rotation_form_kernel(scale: str) -> Kernel:
+    """The per-point form: the model's two rotation matrices come in precomputed."""
+    al, ml, lat_l = matrix_arg("M_left", "_l", "left photo's rotation matrix in the model frame,", "L")
+    ar, mr, lat_r = matrix_arg("M_right", "_r", "right photo's rotation matrix in the model frame,", "R")
+    stages, t, latex = _point_stages(ml, mr, scale)
+    latex.update(LATEX)
+    latex.update(lat_l)
+    latex.update(lat_r)
+    return Kernel(
+        name="model_point_rot" + _suffix(scale),
+        family="model_point",
+        summary=f"Model point and alpha_i (eqs 13-16) from the two rotation matrices, {scale} scale.",
+        doc=_doc(scale) + (" The rotations belong to the model: compute them once with "
+                           "rotation_aok / rotation_opk, then call this per point (no sines or cosines)."),
+        args=[OBS, FOCAL, al, ar, BASE_ARG],
+        stages=stages,
+        outputs=[Output("T", t, "model units", "model coordinates (X, Y, Z)")],
+        jacobians=[Jacobian("T_D_obs", "T", ("obs",), "3x4: alpha_i of eq 16, columns x, y, x', y'")],
+        latex=latex,
+    )
+
+
+def kernels() -> list[Kernel]:
+    out = []
+    for scale in SCALES:
+        for system in SYSTEMS.values():
+            out.append(angles_kernel(system, scale, full=False))
+            out.append(angles_kernel(system, scale, full=True))
+        out.append(rotation_form_kernel(scale))
+    return out

@@ -1,0 +1,1688 @@
+/* generated from derive/absolute_orientation.py by templates/c/family.c.jinja; do not edit; run `make generate`. */
+#include "absolute_orientation.h"
+
+#include <math.h>
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_absolute_orientation_aok: Model coordinates of a ground point and B_i (eqs 19-20), alpha-omega-kappa angles.
+ *
+ * T = t * M0^T (P_G - P_H), eq 19; B_i = dT/d(X_H, Y_H, Z_H, angles, t, X_G, Y_G, Z_G), eq
+ * 20. Angles: alpha-omega-kappa (the paper's system): M = R_y(alpha) R_x(omega)
+ * R_z(kappa), R_y(alpha) = [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]]. Ground frame right-
+ * handed, metres.
+ *
+ * Inputs (const double *, row-major):
+ *   P_H[3]         [m] ground coordinates (X_H, Y_H, Z_H) of the model origin
+ *   angles[3]      [rad] model rotation (alpha, omega, kappa): ground = M0 @ model
+ *   t[1]           [model units per m] scale of the model
+ *   P_G[3]         [m] ground coordinates (X_G, Y_G, Z_G) of the point (per point)
+ * Outputs (double *, row-major, all written):
+ *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
+ *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d B[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
+ * Operations: 26 add/sub, 71 mul, 6 sin/cos/atan
+ */
+void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
+  /* inputs */
+  const double XH = P_H[0];
+  const double YH = P_H[1];
+  const double ZH = P_H[2];
+  const double alpha_0 = angles[0];
+  const double omega_0 = angles[1];
+  const double kappa_0 = angles[2];
+  const double t_ = t[0];
+  const double XG = P_G[0];
+  const double YG = P_G[1];
+  const double ZG = P_G[2];
+  /* intermediate terms */
+  const double t12 = cos(omega_0);
+  const double t3 = sin(alpha_0);
+  const double t4 = sin(kappa_0);
+  const double t5 = t3*t4;
+  const double da1_0_domega_0 = -t12*t5;
+  const double t1 = cos(kappa_0);
+  const double t8 = t1*t3;
+  const double da2_0_domega_0 = -t12*t8;
+  const double t0 = cos(alpha_0);
+  const double t17 = t0*t12;
+  const double da3_0_dalpha_0 = -t17;
+  const double t2 = sin(omega_0);
+  const double da3_0_domega_0 = t2*t3;
+  const double db1_0_domega_0 = -t2*t4;
+  const double db2_0_domega_0 = -t1*t2;
+  const double t18 = t12*t4;
+  const double db2_0_dkappa_0 = -t18;
+  const double b3_0 = -t2;
+  const double db3_0_domega_0 = -t12;
+  const double t9 = t0*t4;
+  const double dc1_0_domega_0 = t12*t9;
+  const double t14 = t0*t1;
+  const double dc2_0_domega_0 = t12*t14;
+  const double dc3_0_domega_0 = -t0*t2;
+  const double t10 = t2*t9 + t8;
+  const double t6 = -t0*t1 + t2*t5;
+  const double t7 = -t6;
+  const double t11 = -t10;
+  const double t13 = -t2*t8 - t9;
+  const double t19 = t1*t12;
+  const double t15 = -t14*t2 + t5;
+  const double t20 = -t15;
+  const double t16 = -t12*t3;
+  const double t21 = t_*t7;
+  const double t22 = t_*t18;
+  const double t23 = t_*t10;
+  const double t24 = t_*t13;
+  const double t25 = t_*t19;
+  const double t26 = t_*t20;
+  const double t27 = t_*t16;
+  const double t28 = b3_0*t_;
+  const double t29 = t_*t17;
+  const double DX = XG - XH;
+  const double DY = YG - YH;
+  const double DZ = ZG - ZH;
+  const double u1 = DX*t7 + DY*t18 + DZ*t10;
+  const double du1_dalpha_0 = DX*t11 + DZ*t7;
+  const double du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0;
+  const double du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20;
+  const double u2 = DX*t13 + DY*t19 + DZ*t20;
+  const double du2_dalpha_0 = DX*t15 + DZ*t13;
+  const double du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0;
+  const double du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11;
+  const double u3 = DX*t16 + DY*b3_0 + DZ*t17;
+  const double du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16;
+  const double du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0;
+  /* outputs */
+  T[0] = t_*u1;
+  T[1] = t_*u2;
+  T[2] = t_*u3;
+  B[0] = -t21;
+  B[1] = -t22;
+  B[2] = -t23;
+  B[3] = du1_dalpha_0*t_;
+  B[4] = du1_domega_0*t_;
+  B[5] = du1_dkappa_0*t_;
+  B[6] = u1;
+  B[7] = t21;
+  B[8] = t22;
+  B[9] = t23;
+  B[10] = -t24;
+  B[11] = -t25;
+  B[12] = -t26;
+  B[13] = du2_dalpha_0*t_;
+  B[14] = du2_domega_0*t_;
+  B[15] = du2_dkappa_0*t_;
+  B[16] = u2;
+  B[17] = t24;
+  B[18] = t25;
+  B[19] = t26;
+  B[20] = -t27;
+  B[21] = -t28;
+  B[22] = -t29;
+  B[23] = du3_dalpha_0*t_;
+  B[24] = du3_domega_0*t_;
+  B[25] = 0;
+  B[26] = u3;
+  B[27] = t27;
+  B[28] = t28;
+  B[29] = t29;
+}
+
+void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
+  size_t i;
+  /* shared inputs, and the work that depends on them alone */
+  const double XH = P_H[0];
+  const double YH = P_H[1];
+  const double ZH = P_H[2];
+  const double alpha_0 = angles[0];
+  const double omega_0 = angles[1];
+  const double kappa_0 = angles[2];
+  const double t_ = t[0];
+  const double t12 = cos(omega_0);
+  const double t3 = sin(alpha_0);
+  const double t4 = sin(kappa_0);
+  const double t5 = t3*t4;
+  const double da1_0_domega_0 = -t12*t5;
+  const double t1 = cos(kappa_0);
+  const double t8 = t1*t3;
+  const double da2_0_domega_0 = -t12*t8;
+  const double t0 = cos(alpha_0);
+  const double t17 = t0*t12;
+  const double da3_0_dalpha_0 = -t17;
+  const double t2 = sin(omega_0);
+  const double da3_0_domega_0 = t2*t3;
+  const double db1_0_domega_0 = -t2*t4;
+  const double db2_0_domega_0 = -t1*t2;
+  const double t18 = t12*t4;
+  const double db2_0_dkappa_0 = -t18;
+  const double b3_0 = -t2;
+  const double db3_0_domega_0 = -t12;
+  const double t9 = t0*t4;
+  const double dc1_0_domega_0 = t12*t9;
+  const double t14 = t0*t1;
+  const double dc2_0_domega_0 = t12*t14;
+  const double dc3_0_domega_0 = -t0*t2;
+  const double t10 = t2*t9 + t8;
+  const double t6 = -t0*t1 + t2*t5;
+  const double t7 = -t6;
+  const double t11 = -t10;
+  const double t13 = -t2*t8 - t9;
+  const double t19 = t1*t12;
+  const double t15 = -t14*t2 + t5;
+  const double t20 = -t15;
+  const double t16 = -t12*t3;
+  const double t21 = t_*t7;
+  const double t22 = t_*t18;
+  const double t23 = t_*t10;
+  const double t24 = t_*t13;
+  const double t25 = t_*t19;
+  const double t26 = t_*t20;
+  const double t27 = t_*t16;
+  const double t28 = b3_0*t_;
+  const double t29 = t_*t17;
+  for (i = 0; i < n; ++i) {
+    const double XG = P_G[3*i + 0];
+    const double YG = P_G[3*i + 1];
+    const double ZG = P_G[3*i + 2];
+    const double DX = XG - XH;
+    const double DY = YG - YH;
+    const double DZ = ZG - ZH;
+    const double u1 = DX*t7 + DY*t18 + DZ*t10;
+    const double du1_dalpha_0 = DX*t11 + DZ*t7;
+    const double du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0;
+    const double du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20;
+    const double u2 = DX*t13 + DY*t19 + DZ*t20;
+    const double du2_dalpha_0 = DX*t15 + DZ*t13;
+    const double du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0;
+    const double du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11;
+    const double u3 = DX*t16 + DY*b3_0 + DZ*t17;
+    const double du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16;
+    const double du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0;
+    T[3*i + 0] = t_*u1;
+    T[3*i + 1] = t_*u2;
+    T[3*i + 2] = t_*u3;
+    B[30*i + 0] = -t21;
+    B[30*i + 1] = -t22;
+    B[30*i + 2] = -t23;
+    B[30*i + 3] = du1_dalpha_0*t_;
+    B[30*i + 4] = du1_domega_0*t_;
+    B[30*i + 5] = du1_dkappa_0*t_;
+    B[30*i + 6] = u1;
+    B[30*i + 7] = t21;
+    B[30*i + 8] = t22;
+    B[30*i + 9] = t23;
+    B[30*i + 10] = -t24;
+    B[30*i + 11] = -t25;
+    B[30*i + 12] = -t26;
+    B[30*i + 13] = du2_dalpha_0*t_;
+    B[30*i + 14] = du2_domega_0*t_;
+    B[30*i + 15] = du2_dkappa_0*t_;
+    B[30*i + 16] = u2;
+    B[30*i + 17] = t24;
+    B[30*i + 18] = t25;
+    B[30*i + 19] = t26;
+    B[30*i + 20] = -t27;
+    B[30*i + 21] = -t28;
+    B[30*i + 22] = -t29;
+    B[30*i + 23] = du3_dalpha_0*t_;
+    B[30*i + 24] = du3_domega_0*t_;
+    B[30*i + 25] = 0;
+    B[30*i + 26] = u3;
+    B[30*i + 27] = t27;
+    B[30*i + 28] = t28;
+    B[30*i + 29] = t29;
+  }
+}
+
+static const casadi_int phototri_absolute_orientation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_absolute_orientation_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_absolute_orientation_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const casadi_int phototri_absolute_orientation_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_absolute_orientation_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+
+int phototri_absolute_orientation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double XH = arg[0] ? arg[0][0] : 0.0;
+  const double YH = arg[0] ? arg[0][1] : 0.0;
+  const double ZH = arg[0] ? arg[0][2] : 0.0;
+  const double alpha_0 = arg[1] ? arg[1][0] : 0.0;
+  const double omega_0 = arg[1] ? arg[1][1] : 0.0;
+  const double kappa_0 = arg[1] ? arg[1][2] : 0.0;
+  const double t_ = arg[2] ? arg[2][0] : 0.0;
+  const double XG = arg[3] ? arg[3][0] : 0.0;
+  const double YG = arg[3] ? arg[3][1] : 0.0;
+  const double ZG = arg[3] ? arg[3][2] : 0.0;
+  const double t0 = cos(alpha_0);
+  const double t1 = cos(kappa_0);
+  const double t2 = sin(omega_0);
+  const double t3 = sin(alpha_0);
+  const double t4 = sin(kappa_0);
+  const double t5 = t3*t4;
+  const double a1_0 = t0*t1 - t2*t5;
+  const double t6 = t0*t4;
+  const double t7 = t1*t3;
+  const double a2_0 = -t2*t7 - t6;
+  const double t8 = cos(omega_0);
+  const double a3_0 = -t3*t8;
+  const double b1_0 = t4*t8;
+  const double b2_0 = t1*t8;
+  const double b3_0 = -t2;
+  const double c1_0 = t2*t6 + t7;
+  const double c2_0 = t0*t1*t2 - t5;
+  const double c3_0 = t0*t8;
+  const double DX = XG - XH;
+  const double DY = YG - YH;
+  const double DZ = ZG - ZH;
+  const double u1 = DX*a1_0 + DY*b1_0 + DZ*c1_0;
+  const double u2 = DX*a2_0 + DY*b2_0 + DZ*c2_0;
+  const double u3 = DX*a3_0 + DY*b3_0 + DZ*c3_0;
+  if (res[0]) {
+    res[0][0] = t_*u1;
+    res[0][1] = t_*u2;
+    res[0][2] = t_*u3;
+  }
+  return 0;
+}
+
+casadi_int phototri_absolute_orientation_aok_casadi_n_in(void) { return 4; }
+casadi_int phototri_absolute_orientation_aok_casadi_n_out(void) { return 1; }
+
+const char *phototri_absolute_orientation_aok_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_H";
+    case 1: return "angles";
+    case 2: return "t";
+    case 3: return "P_G";
+    default: return 0;
+  }
+}
+
+const char *phototri_absolute_orientation_aok_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "T";
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_absolute_orientation_aok_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_absolute_orientation_aok_casadi_sp_in0;
+    case 1: return phototri_absolute_orientation_aok_casadi_sp_in1;
+    case 2: return phototri_absolute_orientation_aok_casadi_sp_in2;
+    case 3: return phototri_absolute_orientation_aok_casadi_sp_in3;
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_absolute_orientation_aok_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_absolute_orientation_aok_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_absolute_orientation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_in4[4] = {3, 1, 0, 0};
+static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_out0[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_out1[14] = {3, 3, 0, 3, 6, 8, 0, 1, 2, 0, 1, 2, 0, 1};
+static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+
+int jac_phototri_absolute_orientation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double XH = arg[0] ? arg[0][0] : 0.0;
+  const double YH = arg[0] ? arg[0][1] : 0.0;
+  const double ZH = arg[0] ? arg[0][2] : 0.0;
+  const double alpha_0 = arg[1] ? arg[1][0] : 0.0;
+  const double omega_0 = arg[1] ? arg[1][1] : 0.0;
+  const double kappa_0 = arg[1] ? arg[1][2] : 0.0;
+  const double t_ = arg[2] ? arg[2][0] : 0.0;
+  const double XG = arg[3] ? arg[3][0] : 0.0;
+  const double YG = arg[3] ? arg[3][1] : 0.0;
+  const double ZG = arg[3] ? arg[3][2] : 0.0;
+  const double t12 = cos(omega_0);
+  const double t3 = sin(alpha_0);
+  const double t4 = sin(kappa_0);
+  const double t5 = t3*t4;
+  const double da1_0_domega_0 = -t12*t5;
+  const double t1 = cos(kappa_0);
+  const double t8 = t1*t3;
+  const double da2_0_domega_0 = -t12*t8;
+  const double t0 = cos(alpha_0);
+  const double t17 = t0*t12;
+  const double da3_0_dalpha_0 = -t17;
+  const double t2 = sin(omega_0);
+  const double da3_0_domega_0 = t2*t3;
+  const double db1_0_domega_0 = -t2*t4;
+  const double db2_0_domega_0 = -t1*t2;
+  const double t18 = t12*t4;
+  const double db2_0_dkappa_0 = -t18;
+  const double b3_0 = -t2;
+  const double db3_0_domega_0 = -t12;
+  const double t9 = t0*t4;
+  const double dc1_0_domega_0 = t12*t9;
+  const double t14 = t0*t1;
+  const double dc2_0_domega_0 = t12*t14;
+  const double dc3_0_domega_0 = -t0*t2;
+  const double t10 = t2*t9 + t8;
+  const double t6 = -t0*t1 + t2*t5;
+  const double t7 = -t6;
+  const double t11 = -t10;
+  const double t13 = -t2*t8 - t9;
+  const double t19 = t1*t12;
+  const double t15 = -t14*t2 + t5;
+  const double t20 = -t15;
+  const double t16 = -t12*t3;
+  const double t21 = t_*t7;
+  const double t22 = t_*t18;
+  const double t23 = t_*t10;
+  const double t24 = t_*t13;
+  const double t25 = t_*t19;
+  const double t26 = t_*t20;
+  const double t27 = t_*t16;
+  const double t28 = b3_0*t_;
+  const double t29 = t_*t17;
+  const double DX = XG - XH;
+  const double DY = YG - YH;
+  const double DZ = ZG - ZH;
+  const double u1 = DX*t7 + DY*t18 + DZ*t10;
+  const double du1_dalpha_0 = DX*t11 + DZ*t7;
+  const double du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0;
+  const double du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20;
+  const double u2 = DX*t13 + DY*t19 + DZ*t20;
+  const double du2_dalpha_0 = DX*t15 + DZ*t13;
+  const double du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0;
+  const double du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11;
+  const double u3 = DX*t16 + DY*b3_0 + DZ*t17;
+  const double du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16;
+  const double du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0;
+  if (res[0]) {
+    res[0][0] = -t21;
+    res[0][1] = -t24;
+    res[0][2] = -t27;
+    res[0][3] = -t22;
+    res[0][4] = -t25;
+    res[0][5] = -t28;
+    res[0][6] = -t23;
+    res[0][7] = -t26;
+    res[0][8] = -t29;
+  }
+  if (res[1]) {
+    res[1][0] = du1_dalpha_0*t_;
+    res[1][1] = du2_dalpha_0*t_;
+    res[1][2] = du3_dalpha_0*t_;
+    res[1][3] = du1_domega_0*t_;
+    res[1][4] = du2_domega_0*t_;
+    res[1][5] = du3_domega_0*t_;
+    res[1][6] = du1_dkappa_0*t_;
+    res[1][7] = du2_dkappa_0*t_;
+  }
+  if (res[2]) {
+    res[2][0] = u1;
+    res[2][1] = u2;
+    res[2][2] = u3;
+  }
+  if (res[3]) {
+    res[3][0] = t21;
+    res[3][1] = t24;
+    res[3][2] = t27;
+    res[3][3] = t22;
+    res[3][4] = t25;
+    res[3][5] = t28;
+    res[3][6] = t23;
+    res[3][7] = t26;
+    res[3][8] = t29;
+  }
+  return 0;
+}
+
+casadi_int jac_phototri_absolute_orientation_aok_casadi_n_in(void) { return 5; }
+casadi_int jac_phototri_absolute_orientation_aok_casadi_n_out(void) { return 4; }
+
+const char *jac_phototri_absolute_orientation_aok_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_H";
+    case 1: return "angles";
+    case 2: return "t";
+    case 3: return "P_G";
+    case 4: return "out_T";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_absolute_orientation_aok_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_T_P_H";
+    case 1: return "jac_T_angles";
+    case 2: return "jac_T_t";
+    case 3: return "jac_T_P_G";
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_absolute_orientation_aok_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_absolute_orientation_aok_casadi_sp_in0;
+    case 1: return jac_phototri_absolute_orientation_aok_casadi_sp_in1;
+    case 2: return jac_phototri_absolute_orientation_aok_casadi_sp_in2;
+    case 3: return jac_phototri_absolute_orientation_aok_casadi_sp_in3;
+    case 4: return jac_phototri_absolute_orientation_aok_casadi_sp_in4;
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_absolute_orientation_aok_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_absolute_orientation_aok_casadi_sp_out0;
+    case 1: return jac_phototri_absolute_orientation_aok_casadi_sp_out1;
+    case 2: return jac_phototri_absolute_orientation_aok_casadi_sp_out2;
+    case 3: return jac_phototri_absolute_orientation_aok_casadi_sp_out3;
+    default: return 0;
+  }
+}
+
+int jac_phototri_absolute_orientation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_ground_from_model_aok: Ground coordinates of a model point (eq 19 solved for P_G), alpha-omega-kappa angles.
+ *
+ * P_G = P_H + M0 T / t, the inverse of absolute_orientation_aok. Angles: alpha-omega-kappa
+ * (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha) = [[cos, 0,
+ * -sin], [0, 1, 0], [sin, 0, cos]].
+ *
+ * Inputs (const double *, row-major):
+ *   P_H[3]         [m] ground coordinates (X_H, Y_H, Z_H) of the model origin
+ *   angles[3]      [rad] model rotation (alpha, omega, kappa): ground = M0 @ model
+ *   t[1]           [model units per m] scale of the model
+ *   T[3]           [model units] model coordinates (X, Y, Z) of the point (per point)
+ * Outputs (double *, row-major, all written):
+ *   P_G[3]         3 values [m]: ground coordinates (X_G, Y_G, Z_G)
+ *   P_G_D_T[9]     3x3 Jacobian, row-major: [3*i + j] = d P_G[i] / d col j; 3x3: dP_G/d(X, Y, Z)
+ * Operations: 13 add/sub, 34 mul, 1 div, 6 sin/cos/atan
+ */
+void phototri_ground_from_model_aok(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T) {
+  /* inputs */
+  const double XH = P_H[0];
+  const double YH = P_H[1];
+  const double ZH = P_H[2];
+  const double alpha_0 = angles[0];
+  const double omega_0 = angles[1];
+  const double kappa_0 = angles[2];
+  const double t_ = t[0];
+  const double Xm = T[0];
+  const double Ym = T[1];
+  const double Zm = T[2];
+  /* intermediate terms */
+  const double t0 = cos(alpha_0);
+  const double t1 = cos(kappa_0);
+  const double t2 = sin(omega_0);
+  const double t3 = sin(alpha_0);
+  const double t4 = sin(kappa_0);
+  const double t5 = t3*t4;
+  const double a1_0 = t0*t1 - t2*t5;
+  const double t6 = t0*t4;
+  const double t7 = t1*t3;
+  const double a2_0 = -t2*t7 - t6;
+  const double t8 = cos(omega_0);
+  const double a3_0 = -t3*t8;
+  const double b1_0 = t4*t8;
+  const double b2_0 = t1*t8;
+  const double b3_0 = -t2;
+  const double c1_0 = t2*t6 + t7;
+  const double c2_0 = t0*t1*t2 - t5;
+  const double c3_0 = t0*t8;
+  const double t9 = (1.0/t_);
+  /* outputs */
+  P_G[0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0);
+  P_G[1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0);
+  P_G[2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
+  P_G_D_T[0] = a1_0*t9;
+  P_G_D_T[1] = a2_0*t9;
+  P_G_D_T[2] = a3_0*t9;
+  P_G_D_T[3] = b1_0*t9;
+  P_G_D_T[4] = b2_0*t9;
+  P_G_D_T[5] = b3_0*t9;
+  P_G_D_T[6] = c1_0*t9;
+  P_G_D_T[7] = c2_0*t9;
+  P_G_D_T[8] = c3_0*t9;
+}
+
+void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T) {
+  size_t i;
+  /* shared inputs, and the work that depends on them alone */
+  const double XH = P_H[0];
+  const double YH = P_H[1];
+  const double ZH = P_H[2];
+  const double alpha_0 = angles[0];
+  const double omega_0 = angles[1];
+  const double kappa_0 = angles[2];
+  const double t_ = t[0];
+  const double t0 = cos(alpha_0);
+  const double t1 = cos(kappa_0);
+  const double t2 = sin(omega_0);
+  const double t3 = sin(alpha_0);
+  const double t4 = sin(kappa_0);
+  const double t5 = t3*t4;
+  const double a1_0 = t0*t1 - t2*t5;
+  const double t6 = t0*t4;
+  const double t7 = t1*t3;
+  const double a2_0 = -t2*t7 - t6;
+  const double t8 = cos(omega_0);
+  const double a3_0 = -t3*t8;
+  const double b1_0 = t4*t8;
+  const double b2_0 = t1*t8;
+  const double b3_0 = -t2;
+  const double c1_0 = t2*t6 + t7;
+  const double c2_0 = t0*t1*t2 - t5;
+  const double c3_0 = t0*t8;
+  const double t9 = (1.0/t_);
+  for (i = 0; i < n; ++i) {
+    const double Xm = T[3*i + 0];
+    const double Ym = T[3*i + 1];
+    const double Zm = T[3*i + 2];
+    P_G[3*i + 0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0);
+    P_G[3*i + 1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0);
+    P_G[3*i + 2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
+    P_G_D_T[9*i + 0] = a1_0*t9;
+    P_G_D_T[9*i + 1] = a2_0*t9;
+    P_G_D_T[9*i + 2] = a3_0*t9;
+    P_G_D_T[9*i + 3] = b1_0*t9;
+    P_G_D_T[9*i + 4] = b2_0*t9;
+    P_G_D_T[9*i + 5] = b3_0*t9;
+    P_G_D_T[9*i + 6] = c1_0*t9;
+    P_G_D_T[9*i + 7] = c2_0*t9;
+    P_G_D_T[9*i + 8] = c3_0*t9;
+  }
+}
+
+static const casadi_int phototri_ground_from_model_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_ground_from_model_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_ground_from_model_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const casadi_int phototri_ground_from_model_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_ground_from_model_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+
+int phototri_ground_from_model_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double XH = arg[0] ? arg[0][0] : 0.0;
+  const double YH = arg[0] ? arg[0][1] : 0.0;
+  const double ZH = arg[0] ? arg[0][2] : 0.0;
+  const double alpha_0 = arg[1] ? arg[1][0] : 0.0;
+  const double omega_0 = arg[1] ? arg[1][1] : 0.0;
+  const double kappa_0 = arg[1] ? arg[1][2] : 0.0;
+  const double t_ = arg[2] ? arg[2][0] : 0.0;
+  const double Xm = arg[3] ? arg[3][0] : 0.0;
+  const double Ym = arg[3] ? arg[3][1] : 0.0;
+  const double Zm = arg[3] ? arg[3][2] : 0.0;
+  const double t0 = cos(alpha_0);
+  const double t1 = cos(kappa_0);
+  const double t2 = sin(omega_0);
+  const double t3 = sin(alpha_0);
+  const double t4 = sin(kappa_0);
+  const double t5 = t3*t4;
+  const double a1_0 = t0*t1 - t2*t5;
+  const double t6 = t0*t4;
+  const double t7 = t1*t3;
+  const double a2_0 = -t2*t7 - t6;
+  const double t8 = cos(omega_0);
+  const double a3_0 = -t3*t8;
+  const double b1_0 = t4*t8;
+  const double b2_0 = t1*t8;
+  const double b3_0 = -t2;
+  const double c1_0 = t2*t6 + t7;
+  const double c2_0 = t0*t1*t2 - t5;
+  const double c3_0 = t0*t8;
+  const double t9 = (1.0/t_);
+  if (res[0]) {
+    res[0][0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0);
+    res[0][1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0);
+    res[0][2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
+  }
+  return 0;
+}
+
+casadi_int phototri_ground_from_model_aok_casadi_n_in(void) { return 4; }
+casadi_int phototri_ground_from_model_aok_casadi_n_out(void) { return 1; }
+
+const char *phototri_ground_from_model_aok_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_H";
+    case 1: return "angles";
+    case 2: return "t";
+    case 3: return "T";
+    default: return 0;
+  }
+}
+
+const char *phototri_ground_from_model_aok_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "P_G";
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_ground_from_model_aok_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_ground_from_model_aok_casadi_sp_in0;
+    case 1: return phototri_ground_from_model_aok_casadi_sp_in1;
+    case 2: return phototri_ground_from_model_aok_casadi_sp_in2;
+    case 3: return phototri_ground_from_model_aok_casadi_sp_in3;
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_ground_from_model_aok_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_ground_from_model_aok_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_ground_from_model_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_in4[4] = {3, 1, 0, 0};
+static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_out0[9] = {3, 3, 0, 1, 2, 3, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_out1[14] = {3, 3, 0, 2, 5, 8, 0, 2, 0, 1, 2, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+
+int jac_phototri_ground_from_model_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double alpha_0 = arg[1] ? arg[1][0] : 0.0;
+  const double omega_0 = arg[1] ? arg[1][1] : 0.0;
+  const double kappa_0 = arg[1] ? arg[1][2] : 0.0;
+  const double t_ = arg[2] ? arg[2][0] : 0.0;
+  const double Xm = arg[3] ? arg[3][0] : 0.0;
+  const double Ym = arg[3] ? arg[3][1] : 0.0;
+  const double Zm = arg[3] ? arg[3][2] : 0.0;
+  const double t12 = cos(omega_0);
+  const double t3 = sin(alpha_0);
+  const double t4 = sin(kappa_0);
+  const double t5 = t3*t4;
+  const double da1_0_domega_0 = -t12*t5;
+  const double t1 = cos(kappa_0);
+  const double t8 = t1*t3;
+  const double da2_0_domega_0 = -t12*t8;
+  const double t0 = cos(alpha_0);
+  const double t17 = t0*t12;
+  const double da3_0_dalpha_0 = -t17;
+  const double t2 = sin(omega_0);
+  const double da3_0_domega_0 = t2*t3;
+  const double db1_0_domega_0 = -t2*t4;
+  const double db2_0_domega_0 = -t1*t2;
+  const double t18 = t12*t4;
+  const double db2_0_dkappa_0 = -t18;
+  const double b3_0 = -t2;
+  const double db3_0_domega_0 = -t12;
+  const double t9 = t0*t4;
+  const double dc1_0_domega_0 = t12*t9;
+  const double t14 = t0*t1;
+  const double dc2_0_domega_0 = t12*t14;
+  const double dc3_0_domega_0 = -t0*t2;
+  const double t6 = -t0*t1 + t2*t5;
+  const double t7 = -t6;
+  const double t10 = t2*t9 + t8;
+  const double t11 = -t10;
+  const double t13 = -t2*t8 - t9;
+  const double t15 = -t14*t2 + t5;
+  const double t16 = -t12*t3;
+  const double t19 = t1*t12;
+  const double t20 = -t15;
+  const double t21 = (1.0/t_);
+  const double t25 = (1.0/(t_*t_));
+  const double t22 = Xm*t21;
+  const double t23 = Ym*t21;
+  const double t24 = Zm*t21;
+  if (res[0]) {
+    res[0][0] = 1;
+    res[0][1] = 1;
+    res[0][2] = 1;
+  }
+  if (res[1]) {
+    res[1][0] = da3_0_dalpha_0*t24 + t11*t22 + t15*t23;
+    res[1][1] = t13*t23 + t16*t24 + t22*t7;
+    res[1][2] = da1_0_domega_0*t22 + da2_0_domega_0*t23 + da3_0_domega_0*t24;
+    res[1][3] = db1_0_domega_0*t22 + db2_0_domega_0*t23 + db3_0_domega_0*t24;
+    res[1][4] = dc1_0_domega_0*t22 + dc2_0_domega_0*t23 + dc3_0_domega_0*t24;
+    res[1][5] = t13*t22 + t23*t6;
+    res[1][6] = db2_0_dkappa_0*t23 + t19*t22;
+    res[1][7] = t11*t23 + t20*t22;
+  }
+  if (res[2]) {
+    res[2][0] = -t25*(Xm*t7 + Ym*t13 + Zm*t16);
+    res[2][1] = -t25*(Xm*t18 + Ym*t19 + Zm*b3_0);
+    res[2][2] = -t25*(Xm*t10 + Ym*t20 + Zm*t17);
+  }
+  if (res[3]) {
+    res[3][0] = t21*t7;
+    res[3][1] = t18*t21;
+    res[3][2] = t10*t21;
+    res[3][3] = t13*t21;
+    res[3][4] = t19*t21;
+    res[3][5] = t20*t21;
+    res[3][6] = t16*t21;
+    res[3][7] = b3_0*t21;
+    res[3][8] = t17*t21;
+  }
+  return 0;
+}
+
+casadi_int jac_phototri_ground_from_model_aok_casadi_n_in(void) { return 5; }
+casadi_int jac_phototri_ground_from_model_aok_casadi_n_out(void) { return 4; }
+
+const char *jac_phototri_ground_from_model_aok_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_H";
+    case 1: return "angles";
+    case 2: return "t";
+    case 3: return "T";
+    case 4: return "out_P_G";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_ground_from_model_aok_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_P_G_P_H";
+    case 1: return "jac_P_G_angles";
+    case 2: return "jac_P_G_t";
+    case 3: return "jac_P_G_T";
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_ground_from_model_aok_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_ground_from_model_aok_casadi_sp_in0;
+    case 1: return jac_phototri_ground_from_model_aok_casadi_sp_in1;
+    case 2: return jac_phototri_ground_from_model_aok_casadi_sp_in2;
+    case 3: return jac_phototri_ground_from_model_aok_casadi_sp_in3;
+    case 4: return jac_phototri_ground_from_model_aok_casadi_sp_in4;
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_ground_from_model_aok_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_ground_from_model_aok_casadi_sp_out0;
+    case 1: return jac_phototri_ground_from_model_aok_casadi_sp_out1;
+    case 2: return jac_phototri_ground_from_model_aok_casadi_sp_out2;
+    case 3: return jac_phototri_ground_from_model_aok_casadi_sp_out3;
+    default: return 0;
+  }
+}
+
+int jac_phototri_ground_from_model_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_absolute_orientation_opk: Model coordinates of a ground point and B_i (eqs 19-20), omega-phi-kappa angles.
+ *
+ * T = t * M0^T (P_G - P_H), eq 19; B_i = dT/d(X_H, Y_H, Z_H, angles, t, X_G, Y_G, Z_G), eq
+ * 20. Angles: omega-phi-kappa (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all
+ * right-handed. Ground frame right-handed, metres.
+ *
+ * Inputs (const double *, row-major):
+ *   P_H[3]         [m] ground coordinates (X_H, Y_H, Z_H) of the model origin
+ *   angles[3]      [rad] model rotation (omega, phi, kappa): ground = M0 @ model
+ *   t[1]           [model units per m] scale of the model
+ *   P_G[3]         [m] ground coordinates (X_G, Y_G, Z_G) of the point (per point)
+ * Outputs (double *, row-major, all written):
+ *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
+ *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d B[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
+ * Operations: 26 add/sub, 71 mul, 6 sin/cos/atan
+ */
+void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
+  /* inputs */
+  const double XH = P_H[0];
+  const double YH = P_H[1];
+  const double ZH = P_H[2];
+  const double omega_0 = angles[0];
+  const double phi_0 = angles[1];
+  const double kappa_0 = angles[2];
+  const double t_ = t[0];
+  const double XG = P_G[0];
+  const double YG = P_G[1];
+  const double ZG = P_G[2];
+  /* intermediate terms */
+  const double t0 = cos(kappa_0);
+  const double t3 = sin(phi_0);
+  const double t4 = t0*t3;
+  const double da1_0_dphi_0 = -t4;
+  const double t1 = cos(phi_0);
+  const double t2 = t0*t1;
+  const double da2_0_dkappa_0 = -t2;
+  const double t10 = sin(omega_0);
+  const double db1_0_dphi_0 = t10*t2;
+  const double t5 = sin(kappa_0);
+  const double t8 = t3*t5;
+  const double t9 = cos(omega_0);
+  const double t15 = t0*t10 + t8*t9;
+  const double db2_0_domega_0 = -t15;
+  const double t6 = t1*t5;
+  const double db2_0_dphi_0 = -t10*t6;
+  const double t11 = t10*t4 + t5*t9;
+  const double db2_0_dkappa_0 = -t11;
+  const double t17 = t1*t9;
+  const double db3_0_domega_0 = -t17;
+  const double db3_0_dphi_0 = t10*t3;
+  const double dc1_0_dphi_0 = -t2*t9;
+  const double dc2_0_dphi_0 = t6*t9;
+  const double dc3_0_dphi_0 = -t3*t9;
+  const double t12 = -t0*t3*t9 + t10*t5;
+  const double t13 = -t12;
+  const double t14 = t0*t9 - t10*t8;
+  const double t7 = -t6;
+  const double t16 = -t1*t10;
+  const double t18 = t_*t2;
+  const double t19 = t_*t11;
+  const double t20 = t_*t12;
+  const double t21 = t_*t7;
+  const double t22 = t_*t14;
+  const double t23 = t_*t15;
+  const double t24 = t_*t3;
+  const double t25 = t_*t16;
+  const double t26 = t_*t17;
+  const double DX = XG - XH;
+  const double DY = YG - YH;
+  const double DZ = ZG - ZH;
+  const double u1 = DX*t2 + DY*t11 + DZ*t12;
+  const double du1_domega_0 = DY*t13 + DZ*t11;
+  const double du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0;
+  const double du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15;
+  const double u2 = DX*t7 + DY*t14 + DZ*t15;
+  const double du2_domega_0 = DY*db2_0_domega_0 + DZ*t14;
+  const double du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0;
+  const double du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13;
+  const double u3 = DX*t3 + DY*t16 + DZ*t17;
+  const double du3_domega_0 = DY*db3_0_domega_0 + DZ*t16;
+  const double du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0;
+  /* outputs */
+  T[0] = t_*u1;
+  T[1] = t_*u2;
+  T[2] = t_*u3;
+  B[0] = -t18;
+  B[1] = -t19;
+  B[2] = -t20;
+  B[3] = du1_domega_0*t_;
+  B[4] = du1_dphi_0*t_;
+  B[5] = du1_dkappa_0*t_;
+  B[6] = u1;
+  B[7] = t18;
+  B[8] = t19;
+  B[9] = t20;
+  B[10] = -t21;
+  B[11] = -t22;
+  B[12] = -t23;
+  B[13] = du2_domega_0*t_;
+  B[14] = du2_dphi_0*t_;
+  B[15] = du2_dkappa_0*t_;
+  B[16] = u2;
+  B[17] = t21;
+  B[18] = t22;
+  B[19] = t23;
+  B[20] = -t24;
+  B[21] = -t25;
+  B[22] = -t26;
+  B[23] = du3_domega_0*t_;
+  B[24] = du3_dphi_0*t_;
+  B[25] = 0;
+  B[26] = u3;
+  B[27] = t24;
+  B[28] = t25;
+  B[29] = t26;
+}
+
+void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
+  size_t i;
+  /* shared inputs, and the work that depends on them alone */
+  const double XH = P_H[0];
+  const double YH = P_H[1];
+  const double ZH = P_H[2];
+  const double omega_0 = angles[0];
+  const double phi_0 = angles[1];
+  const double kappa_0 = angles[2];
+  const double t_ = t[0];
+  const double t0 = cos(kappa_0);
+  const double t3 = sin(phi_0);
+  const double t4 = t0*t3;
+  const double da1_0_dphi_0 = -t4;
+  const double t1 = cos(phi_0);
+  const double t2 = t0*t1;
+  const double da2_0_dkappa_0 = -t2;
+  const double t10 = sin(omega_0);
+  const double db1_0_dphi_0 = t10*t2;
+  const double t5 = sin(kappa_0);
+  const double t8 = t3*t5;
+  const double t9 = cos(omega_0);
+  const double t15 = t0*t10 + t8*t9;
+  const double db2_0_domega_0 = -t15;
+  const double t6 = t1*t5;
+  const double db2_0_dphi_0 = -t10*t6;
+  const double t11 = t10*t4 + t5*t9;
+  const double db2_0_dkappa_0 = -t11;
+  const double t17 = t1*t9;
+  const double db3_0_domega_0 = -t17;
+  const double db3_0_dphi_0 = t10*t3;
+  const double dc1_0_dphi_0 = -t2*t9;
+  const double dc2_0_dphi_0 = t6*t9;
+  const double dc3_0_dphi_0 = -t3*t9;
+  const double t12 = -t0*t3*t9 + t10*t5;
+  const double t13 = -t12;
+  const double t14 = t0*t9 - t10*t8;
+  const double t7 = -t6;
+  const double t16 = -t1*t10;
+  const double t18 = t_*t2;
+  const double t19 = t_*t11;
+  const double t20 = t_*t12;
+  const double t21 = t_*t7;
+  const double t22 = t_*t14;
+  const double t23 = t_*t15;
+  const double t24 = t_*t3;
+  const double t25 = t_*t16;
+  const double t26 = t_*t17;
+  for (i = 0; i < n; ++i) {
+    const double XG = P_G[3*i + 0];
+    const double YG = P_G[3*i + 1];
+    const double ZG = P_G[3*i + 2];
+    const double DX = XG - XH;
+    const double DY = YG - YH;
+    const double DZ = ZG - ZH;
+    const double u1 = DX*t2 + DY*t11 + DZ*t12;
+    const double du1_domega_0 = DY*t13 + DZ*t11;
+    const double du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0;
+    const double du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15;
+    const double u2 = DX*t7 + DY*t14 + DZ*t15;
+    const double du2_domega_0 = DY*db2_0_domega_0 + DZ*t14;
+    const double du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0;
+    const double du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13;
+    const double u3 = DX*t3 + DY*t16 + DZ*t17;
+    const double du3_domega_0 = DY*db3_0_domega_0 + DZ*t16;
+    const double du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0;
+    T[3*i + 0] = t_*u1;
+    T[3*i + 1] = t_*u2;
+    T[3*i + 2] = t_*u3;
+    B[30*i + 0] = -t18;
+    B[30*i + 1] = -t19;
+    B[30*i + 2] = -t20;
+    B[30*i + 3] = du1_domega_0*t_;
+    B[30*i + 4] = du1_dphi_0*t_;
+    B[30*i + 5] = du1_dkappa_0*t_;
+    B[30*i + 6] = u1;
+    B[30*i + 7] = t18;
+    B[30*i + 8] = t19;
+    B[30*i + 9] = t20;
+    B[30*i + 10] = -t21;
+    B[30*i + 11] = -t22;
+    B[30*i + 12] = -t23;
+    B[30*i + 13] = du2_domega_0*t_;
+    B[30*i + 14] = du2_dphi_0*t_;
+    B[30*i + 15] = du2_dkappa_0*t_;
+    B[30*i + 16] = u2;
+    B[30*i + 17] = t21;
+    B[30*i + 18] = t22;
+    B[30*i + 19] = t23;
+    B[30*i + 20] = -t24;
+    B[30*i + 21] = -t25;
+    B[30*i + 22] = -t26;
+    B[30*i + 23] = du3_domega_0*t_;
+    B[30*i + 24] = du3_dphi_0*t_;
+    B[30*i + 25] = 0;
+    B[30*i + 26] = u3;
+    B[30*i + 27] = t24;
+    B[30*i + 28] = t25;
+    B[30*i + 29] = t26;
+  }
+}
+
+static const casadi_int phototri_absolute_orientation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_absolute_orientation_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_absolute_orientation_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const casadi_int phototri_absolute_orientation_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_absolute_orientation_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+
+int phototri_absolute_orientation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double XH = arg[0] ? arg[0][0] : 0.0;
+  const double YH = arg[0] ? arg[0][1] : 0.0;
+  const double ZH = arg[0] ? arg[0][2] : 0.0;
+  const double omega_0 = arg[1] ? arg[1][0] : 0.0;
+  const double phi_0 = arg[1] ? arg[1][1] : 0.0;
+  const double kappa_0 = arg[1] ? arg[1][2] : 0.0;
+  const double t_ = arg[2] ? arg[2][0] : 0.0;
+  const double XG = arg[3] ? arg[3][0] : 0.0;
+  const double YG = arg[3] ? arg[3][1] : 0.0;
+  const double ZG = arg[3] ? arg[3][2] : 0.0;
+  const double t0 = cos(kappa_0);
+  const double t1 = cos(phi_0);
+  const double a1_0 = t0*t1;
+  const double t2 = sin(kappa_0);
+  const double a2_0 = -t1*t2;
+  const double t3 = sin(phi_0);
+  const double t4 = cos(omega_0);
+  const double t5 = t2*t4;
+  const double t6 = sin(omega_0);
+  const double t7 = t0*t6;
+  const double b1_0 = t3*t7 + t5;
+  const double t8 = t2*t6;
+  const double b2_0 = t0*t4 - t3*t8;
+  const double b3_0 = -t1*t6;
+  const double c1_0 = -t0*t3*t4 + t8;
+  const double c2_0 = t3*t5 + t7;
+  const double c3_0 = t1*t4;
+  const double DX = XG - XH;
+  const double DY = YG - YH;
+  const double DZ = ZG - ZH;
+  const double u1 = DX*a1_0 + DY*b1_0 + DZ*c1_0;
+  const double u2 = DX*a2_0 + DY*b2_0 + DZ*c2_0;
+  const double u3 = DX*t3 + DY*b3_0 + DZ*c3_0;
+  if (res[0]) {
+    res[0][0] = t_*u1;
+    res[0][1] = t_*u2;
+    res[0][2] = t_*u3;
+  }
+  return 0;
+}
+
+casadi_int phototri_absolute_orientation_opk_casadi_n_in(void) { return 4; }
+casadi_int phototri_absolute_orientation_opk_casadi_n_out(void) { return 1; }
+
+const char *phototri_absolute_orientation_opk_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_H";
+    case 1: return "angles";
+    case 2: return "t";
+    case 3: return "P_G";
+    default: return 0;
+  }
+}
+
+const char *phototri_absolute_orientation_opk_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "T";
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_absolute_orientation_opk_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_absolute_orientation_opk_casadi_sp_in0;
+    case 1: return phototri_absolute_orientation_opk_casadi_sp_in1;
+    case 2: return phototri_absolute_orientation_opk_casadi_sp_in2;
+    case 3: return phototri_absolute_orientation_opk_casadi_sp_in3;
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_absolute_orientation_opk_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_absolute_orientation_opk_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_absolute_orientation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_in4[4] = {3, 1, 0, 0};
+static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_out0[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_out1[14] = {3, 3, 0, 3, 6, 8, 0, 1, 2, 0, 1, 2, 0, 1};
+static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+
+int jac_phototri_absolute_orientation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double XH = arg[0] ? arg[0][0] : 0.0;
+  const double YH = arg[0] ? arg[0][1] : 0.0;
+  const double ZH = arg[0] ? arg[0][2] : 0.0;
+  const double omega_0 = arg[1] ? arg[1][0] : 0.0;
+  const double phi_0 = arg[1] ? arg[1][1] : 0.0;
+  const double kappa_0 = arg[1] ? arg[1][2] : 0.0;
+  const double t_ = arg[2] ? arg[2][0] : 0.0;
+  const double XG = arg[3] ? arg[3][0] : 0.0;
+  const double YG = arg[3] ? arg[3][1] : 0.0;
+  const double ZG = arg[3] ? arg[3][2] : 0.0;
+  const double t0 = cos(kappa_0);
+  const double t3 = sin(phi_0);
+  const double t4 = t0*t3;
+  const double da1_0_dphi_0 = -t4;
+  const double t1 = cos(phi_0);
+  const double t2 = t0*t1;
+  const double da2_0_dkappa_0 = -t2;
+  const double t10 = sin(omega_0);
+  const double db1_0_dphi_0 = t10*t2;
+  const double t5 = sin(kappa_0);
+  const double t8 = t3*t5;
+  const double t9 = cos(omega_0);
+  const double t15 = t0*t10 + t8*t9;
+  const double db2_0_domega_0 = -t15;
+  const double t6 = t1*t5;
+  const double db2_0_dphi_0 = -t10*t6;
+  const double t11 = t10*t4 + t5*t9;
+  const double db2_0_dkappa_0 = -t11;
+  const double t17 = t1*t9;
+  const double db3_0_domega_0 = -t17;
+  const double db3_0_dphi_0 = t10*t3;
+  const double dc1_0_dphi_0 = -t2*t9;
+  const double dc2_0_dphi_0 = t6*t9;
+  const double dc3_0_dphi_0 = -t3*t9;
+  const double t12 = -t0*t3*t9 + t10*t5;
+  const double t13 = -t12;
+  const double t14 = t0*t9 - t10*t8;
+  const double t7 = -t6;
+  const double t16 = -t1*t10;
+  const double t18 = t_*t2;
+  const double t19 = t_*t11;
+  const double t20 = t_*t12;
+  const double t21 = t_*t7;
+  const double t22 = t_*t14;
+  const double t23 = t_*t15;
+  const double t24 = t_*t3;
+  const double t25 = t_*t16;
+  const double t26 = t_*t17;
+  const double DX = XG - XH;
+  const double DY = YG - YH;
+  const double DZ = ZG - ZH;
+  const double u1 = DX*t2 + DY*t11 + DZ*t12;
+  const double du1_domega_0 = DY*t13 + DZ*t11;
+  const double du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0;
+  const double du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15;
+  const double u2 = DX*t7 + DY*t14 + DZ*t15;
+  const double du2_domega_0 = DY*db2_0_domega_0 + DZ*t14;
+  const double du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0;
+  const double du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13;
+  const double u3 = DX*t3 + DY*t16 + DZ*t17;
+  const double du3_domega_0 = DY*db3_0_domega_0 + DZ*t16;
+  const double du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0;
+  if (res[0]) {
+    res[0][0] = -t18;
+    res[0][1] = -t21;
+    res[0][2] = -t24;
+    res[0][3] = -t19;
+    res[0][4] = -t22;
+    res[0][5] = -t25;
+    res[0][6] = -t20;
+    res[0][7] = -t23;
+    res[0][8] = -t26;
+  }
+  if (res[1]) {
+    res[1][0] = du1_domega_0*t_;
+    res[1][1] = du2_domega_0*t_;
+    res[1][2] = du3_domega_0*t_;
+    res[1][3] = du1_dphi_0*t_;
+    res[1][4] = du2_dphi_0*t_;
+    res[1][5] = du3_dphi_0*t_;
+    res[1][6] = du1_dkappa_0*t_;
+    res[1][7] = du2_dkappa_0*t_;
+  }
+  if (res[2]) {
+    res[2][0] = u1;
+    res[2][1] = u2;
+    res[2][2] = u3;
+  }
+  if (res[3]) {
+    res[3][0] = t18;
+    res[3][1] = t21;
+    res[3][2] = t24;
+    res[3][3] = t19;
+    res[3][4] = t22;
+    res[3][5] = t25;
+    res[3][6] = t20;
+    res[3][7] = t23;
+    res[3][8] = t26;
+  }
+  return 0;
+}
+
+casadi_int jac_phototri_absolute_orientation_opk_casadi_n_in(void) { return 5; }
+casadi_int jac_phototri_absolute_orientation_opk_casadi_n_out(void) { return 4; }
+
+const char *jac_phototri_absolute_orientation_opk_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_H";
+    case 1: return "angles";
+    case 2: return "t";
+    case 3: return "P_G";
+    case 4: return "out_T";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_absolute_orientation_opk_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_T_P_H";
+    case 1: return "jac_T_angles";
+    case 2: return "jac_T_t";
+    case 3: return "jac_T_P_G";
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_absolute_orientation_opk_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_absolute_orientation_opk_casadi_sp_in0;
+    case 1: return jac_phototri_absolute_orientation_opk_casadi_sp_in1;
+    case 2: return jac_phototri_absolute_orientation_opk_casadi_sp_in2;
+    case 3: return jac_phototri_absolute_orientation_opk_casadi_sp_in3;
+    case 4: return jac_phototri_absolute_orientation_opk_casadi_sp_in4;
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_absolute_orientation_opk_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_absolute_orientation_opk_casadi_sp_out0;
+    case 1: return jac_phototri_absolute_orientation_opk_casadi_sp_out1;
+    case 2: return jac_phototri_absolute_orientation_opk_casadi_sp_out2;
+    case 3: return jac_phototri_absolute_orientation_opk_casadi_sp_out3;
+    default: return 0;
+  }
+}
+
+int jac_phototri_absolute_orientation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_ground_from_model_opk: Ground coordinates of a model point (eq 19 solved for P_G), omega-phi-kappa angles.
+ *
+ * P_G = P_H + M0 T / t, the inverse of absolute_orientation_opk. Angles: omega-phi-kappa
+ * (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-handed.
+ *
+ * Inputs (const double *, row-major):
+ *   P_H[3]         [m] ground coordinates (X_H, Y_H, Z_H) of the model origin
+ *   angles[3]      [rad] model rotation (omega, phi, kappa): ground = M0 @ model
+ *   t[1]           [model units per m] scale of the model
+ *   T[3]           [model units] model coordinates (X, Y, Z) of the point (per point)
+ * Outputs (double *, row-major, all written):
+ *   P_G[3]         3 values [m]: ground coordinates (X_G, Y_G, Z_G)
+ *   P_G_D_T[9]     3x3 Jacobian, row-major: [3*i + j] = d P_G[i] / d col j; 3x3: dP_G/d(X, Y, Z)
+ * Operations: 13 add/sub, 34 mul, 1 div, 6 sin/cos/atan
+ */
+void phototri_ground_from_model_opk(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T) {
+  /* inputs */
+  const double XH = P_H[0];
+  const double YH = P_H[1];
+  const double ZH = P_H[2];
+  const double omega_0 = angles[0];
+  const double phi_0 = angles[1];
+  const double kappa_0 = angles[2];
+  const double t_ = t[0];
+  const double Xm = T[0];
+  const double Ym = T[1];
+  const double Zm = T[2];
+  /* intermediate terms */
+  const double t0 = cos(kappa_0);
+  const double t1 = cos(phi_0);
+  const double a1_0 = t0*t1;
+  const double t2 = sin(kappa_0);
+  const double a2_0 = -t1*t2;
+  const double t3 = sin(phi_0);
+  const double t4 = cos(omega_0);
+  const double t5 = t2*t4;
+  const double t6 = sin(omega_0);
+  const double t7 = t0*t6;
+  const double b1_0 = t3*t7 + t5;
+  const double t8 = t2*t6;
+  const double b2_0 = t0*t4 - t3*t8;
+  const double b3_0 = -t1*t6;
+  const double c1_0 = -t0*t3*t4 + t8;
+  const double c2_0 = t3*t5 + t7;
+  const double c3_0 = t1*t4;
+  const double t9 = (1.0/t_);
+  /* outputs */
+  P_G[0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*t3);
+  P_G[1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0);
+  P_G[2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
+  P_G_D_T[0] = a1_0*t9;
+  P_G_D_T[1] = a2_0*t9;
+  P_G_D_T[2] = t3*t9;
+  P_G_D_T[3] = b1_0*t9;
+  P_G_D_T[4] = b2_0*t9;
+  P_G_D_T[5] = b3_0*t9;
+  P_G_D_T[6] = c1_0*t9;
+  P_G_D_T[7] = c2_0*t9;
+  P_G_D_T[8] = c3_0*t9;
+}
+
+void phototri_ground_from_model_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T) {
+  size_t i;
+  /* shared inputs, and the work that depends on them alone */
+  const double XH = P_H[0];
+  const double YH = P_H[1];
+  const double ZH = P_H[2];
+  const double omega_0 = angles[0];
+  const double phi_0 = angles[1];
+  const double kappa_0 = angles[2];
+  const double t_ = t[0];
+  const double t0 = cos(kappa_0);
+  const double t1 = cos(phi_0);
+  const double a1_0 = t0*t1;
+  const double t2 = sin(kappa_0);
+  const double a2_0 = -t1*t2;
+  const double t3 = sin(phi_0);
+  const double t4 = cos(omega_0);
+  const double t5 = t2*t4;
+  const double t6 = sin(omega_0);
+  const double t7 = t0*t6;
+  const double b1_0 = t3*t7 + t5;
+  const double t8 = t2*t6;
+  const double b2_0 = t0*t4 - t3*t8;
+  const double b3_0 = -t1*t6;
+  const double c1_0 = -t0*t3*t4 + t8;
+  const double c2_0 = t3*t5 + t7;
+  const double c3_0 = t1*t4;
+  const double t9 = (1.0/t_);
+  for (i = 0; i < n; ++i) {
+    const double Xm = T[3*i + 0];
+    const double Ym = T[3*i + 1];
+    const double Zm = T[3*i + 2];
+    P_G[3*i + 0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*t3);
+    P_G[3*i + 1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0);
+    P_G[3*i + 2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
+    P_G_D_T[9*i + 0] = a1_0*t9;
+    P_G_D_T[9*i + 1] = a2_0*t9;
+    P_G_D_T[9*i + 2] = t3*t9;
+    P_G_D_T[9*i + 3] = b1_0*t9;
+    P_G_D_T[9*i + 4] = b2_0*t9;
+    P_G_D_T[9*i + 5] = b3_0*t9;
+    P_G_D_T[9*i + 6] = c1_0*t9;
+    P_G_D_T[9*i + 7] = c2_0*t9;
+    P_G_D_T[9*i + 8] = c3_0*t9;
+  }
+}
+
+static const casadi_int phototri_ground_from_model_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_ground_from_model_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_ground_from_model_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const casadi_int phototri_ground_from_model_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_ground_from_model_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+
+int phototri_ground_from_model_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double XH = arg[0] ? arg[0][0] : 0.0;
+  const double YH = arg[0] ? arg[0][1] : 0.0;
+  const double ZH = arg[0] ? arg[0][2] : 0.0;
+  const double omega_0 = arg[1] ? arg[1][0] : 0.0;
+  const double phi_0 = arg[1] ? arg[1][1] : 0.0;
+  const double kappa_0 = arg[1] ? arg[1][2] : 0.0;
+  const double t_ = arg[2] ? arg[2][0] : 0.0;
+  const double Xm = arg[3] ? arg[3][0] : 0.0;
+  const double Ym = arg[3] ? arg[3][1] : 0.0;
+  const double Zm = arg[3] ? arg[3][2] : 0.0;
+  const double t0 = cos(kappa_0);
+  const double t1 = cos(phi_0);
+  const double a1_0 = t0*t1;
+  const double t2 = sin(kappa_0);
+  const double a2_0 = -t1*t2;
+  const double t3 = sin(phi_0);
+  const double t4 = cos(omega_0);
+  const double t5 = t2*t4;
+  const double t6 = sin(omega_0);
+  const double t7 = t0*t6;
+  const double b1_0 = t3*t7 + t5;
+  const double t8 = t2*t6;
+  const double b2_0 = t0*t4 - t3*t8;
+  const double b3_0 = -t1*t6;
+  const double c1_0 = -t0*t3*t4 + t8;
+  const double c2_0 = t3*t5 + t7;
+  const double c3_0 = t1*t4;
+  const double t9 = (1.0/t_);
+  if (res[0]) {
+    res[0][0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*t3);
+    res[0][1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0);
+    res[0][2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
+  }
+  return 0;
+}
+
+casadi_int phototri_ground_from_model_opk_casadi_n_in(void) { return 4; }
+casadi_int phototri_ground_from_model_opk_casadi_n_out(void) { return 1; }
+
+const char *phototri_ground_from_model_opk_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_H";
+    case 1: return "angles";
+    case 2: return "t";
+    case 3: return "T";
+    default: return 0;
+  }
+}
+
+const char *phototri_ground_from_model_opk_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "P_G";
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_ground_from_model_opk_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_ground_from_model_opk_casadi_sp_in0;
+    case 1: return phototri_ground_from_model_opk_casadi_sp_in1;
+    case 2: return phototri_ground_from_model_opk_casadi_sp_in2;
+    case 3: return phototri_ground_from_model_opk_casadi_sp_in3;
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_ground_from_model_opk_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_ground_from_model_opk_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_ground_from_model_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_in4[4] = {3, 1, 0, 0};
+static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_out0[9] = {3, 3, 0, 1, 2, 3, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_out1[14] = {3, 3, 0, 2, 5, 8, 1, 2, 0, 1, 2, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+
+int jac_phototri_ground_from_model_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double omega_0 = arg[1] ? arg[1][0] : 0.0;
+  const double phi_0 = arg[1] ? arg[1][1] : 0.0;
+  const double kappa_0 = arg[1] ? arg[1][2] : 0.0;
+  const double t_ = arg[2] ? arg[2][0] : 0.0;
+  const double Xm = arg[3] ? arg[3][0] : 0.0;
+  const double Ym = arg[3] ? arg[3][1] : 0.0;
+  const double Zm = arg[3] ? arg[3][2] : 0.0;
+  const double t0 = cos(kappa_0);
+  const double t3 = sin(phi_0);
+  const double t4 = t0*t3;
+  const double da1_0_dphi_0 = -t4;
+  const double t1 = cos(phi_0);
+  const double t2 = t0*t1;
+  const double da2_0_dkappa_0 = -t2;
+  const double t10 = sin(omega_0);
+  const double db1_0_dphi_0 = t10*t2;
+  const double t5 = sin(kappa_0);
+  const double t8 = t3*t5;
+  const double t9 = cos(omega_0);
+  const double t15 = t0*t10 + t8*t9;
+  const double db2_0_domega_0 = -t15;
+  const double t6 = t1*t5;
+  const double db2_0_dphi_0 = -t10*t6;
+  const double t11 = t10*t4 + t5*t9;
+  const double db2_0_dkappa_0 = -t11;
+  const double t17 = t1*t9;
+  const double db3_0_domega_0 = -t17;
+  const double db3_0_dphi_0 = t10*t3;
+  const double dc1_0_dphi_0 = -t2*t9;
+  const double dc2_0_dphi_0 = t6*t9;
+  const double dc3_0_dphi_0 = -t3*t9;
+  const double t7 = -t6;
+  const double t12 = -t0*t3*t9 + t10*t5;
+  const double t13 = -t12;
+  const double t14 = t0*t9 - t10*t8;
+  const double t16 = -t1*t10;
+  const double t18 = (1.0/t_);
+  const double t22 = (1.0/(t_*t_));
+  const double t19 = Xm*t18;
+  const double t20 = Ym*t18;
+  const double t21 = Zm*t18;
+  if (res[0]) {
+    res[0][0] = 1;
+    res[0][1] = 1;
+    res[0][2] = 1;
+  }
+  if (res[1]) {
+    res[1][0] = db2_0_domega_0*t20 + db3_0_domega_0*t21 + t13*t19;
+    res[1][1] = t11*t19 + t14*t20 + t16*t21;
+    res[1][2] = da1_0_dphi_0*t19 + t1*t21 + t20*t8;
+    res[1][3] = db1_0_dphi_0*t19 + db2_0_dphi_0*t20 + db3_0_dphi_0*t21;
+    res[1][4] = dc1_0_dphi_0*t19 + dc2_0_dphi_0*t20 + dc3_0_dphi_0*t21;
+    res[1][5] = da2_0_dkappa_0*t20 + t19*t7;
+    res[1][6] = db2_0_dkappa_0*t20 + t14*t19;
+    res[1][7] = t13*t20 + t15*t19;
+  }
+  if (res[2]) {
+    res[2][0] = -t22*(Xm*t2 + Ym*t7 + Zm*t3);
+    res[2][1] = -t22*(Xm*t11 + Ym*t14 + Zm*t16);
+    res[2][2] = -t22*(Xm*t12 + Ym*t15 + Zm*t17);
+  }
+  if (res[3]) {
+    res[3][0] = t18*t2;
+    res[3][1] = t11*t18;
+    res[3][2] = t12*t18;
+    res[3][3] = t18*t7;
+    res[3][4] = t14*t18;
+    res[3][5] = t15*t18;
+    res[3][6] = t18*t3;
+    res[3][7] = t16*t18;
+    res[3][8] = t17*t18;
+  }
+  return 0;
+}
+
+casadi_int jac_phototri_ground_from_model_opk_casadi_n_in(void) { return 5; }
+casadi_int jac_phototri_ground_from_model_opk_casadi_n_out(void) { return 4; }
+
+const char *jac_phototri_ground_from_model_opk_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_H";
+    case 1: return "angles";
+    case 2: return "t";
+    case 3: return "T";
+    case 4: return "out_P_G";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_ground_from_model_opk_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_P_G_P_H";
+    case 1: return "jac_P_G_angles";
+    case 2: return "jac_P_G_t";
+    case 3: return "jac_P_G_T";
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_ground_from_model_opk_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_ground_from_model_opk_casadi_sp_in0;
+    case 1: return jac_phototri_ground_from_model_opk_casadi_sp_in1;
+    case 2: return jac_phototri_ground_from_model_opk_casadi_sp_in2;
+    case 3: return jac_phototri_ground_from_model_opk_casadi_sp_in3;
+    case 4: return jac_phototri_ground_from_model_opk_casadi_sp_in4;
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_ground_from_model_opk_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_ground_from_model_opk_casadi_sp_out0;
+    case 1: return jac_phototri_ground_from_model_opk_casadi_sp_out1;
+    case 2: return jac_phototri_ground_from_model_opk_casadi_sp_out2;
+    case 3: return jac_phototri_ground_from_model_opk_casadi_sp_out3;
+    default: return 0;
+  }
+}
+
+int jac_phototri_ground_from_model_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+

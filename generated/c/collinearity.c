@@ -1,0 +1,972 @@
+/* generated from derive/collinearity.py by templates/c/family.c.jinja; do not edit; run `make generate`. */
+#include "collinearity.h"
+
+#include <math.h>
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_collinearity_aok: Image coordinates of a ground point and their partials, alpha-omega-kappa angles.
+ *
+ * x = x0 - f u/w, y = y0 - f v/w, (u, v, w) = M^T (P_G - P_S). Angles: alpha-omega-kappa
+ * (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha) = [[cos, 0,
+ * -sin], [0, 1, 0], [sin, 0, cos]].
+ *
+ * Inputs (const double *, row-major):
+ *   P_G[3]         [m] ground point (X_G, Y_G, Z_G) (per point)
+ *   P_S[3]         [m] projection centre (X_S, Y_S, Z_S)
+ *   angles[3]      [rad] photo's rotation (alpha, omega, kappa)
+ *   interior[3]    [mm] interior orientation (f, x0, y0)
+ * Outputs (double *, row-major, all written):
+ *   xy[2]          2 values [mm]: image coordinates (x, y)
+ *   xy_D_ground[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns X_G, Y_G, Z_G
+ *   xy_D_exterior[12] 2x6 Jacobian, row-major: [6*i + j] = d xy[i] / d col j; 2x6: columns X_S, Y_S, Z_S, then the three angles
+ *   xy_D_interior[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns f, x0, y0
+ * Operations: 38 add/sub, 99 mul, 2 div, 6 sin/cos/atan
+ */
+void phototri_collinearity_aok(const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior) {
+  /* inputs */
+  const double XG = P_G[0];
+  const double YG = P_G[1];
+  const double ZG = P_G[2];
+  const double XS = P_S[0];
+  const double YS = P_S[1];
+  const double ZS = P_S[2];
+  const double alpha = angles[0];
+  const double omega = angles[1];
+  const double kappa = angles[2];
+  const double f = interior[0];
+  const double x0 = interior[1];
+  const double y0_ = interior[2];
+  /* intermediate terms */
+  const double t12 = cos(omega);
+  const double t3 = sin(alpha);
+  const double t4 = sin(kappa);
+  const double t5 = t3*t4;
+  const double da1_domega = -t12*t5;
+  const double t1 = cos(kappa);
+  const double t8 = t1*t3;
+  const double da2_domega = -t12*t8;
+  const double t0 = cos(alpha);
+  const double t17 = t0*t12;
+  const double da3_dalpha = -t17;
+  const double t2 = sin(omega);
+  const double da3_domega = t2*t3;
+  const double db1_domega = -t2*t4;
+  const double db2_domega = -t1*t2;
+  const double t18 = t12*t4;
+  const double db2_dkappa = -t18;
+  const double b3 = -t2;
+  const double db3_domega = -t12;
+  const double t9 = t0*t4;
+  const double dc1_domega = t12*t9;
+  const double t14 = t0*t1;
+  const double dc2_domega = t12*t14;
+  const double dc3_domega = -t0*t2;
+  const double t10 = t2*t9 + t8;
+  const double t6 = -t0*t1 + t2*t5;
+  const double t7 = -t6;
+  const double t11 = -t10;
+  const double t13 = -t2*t8 - t9;
+  const double t19 = t1*t12;
+  const double t15 = -t14*t2 + t5;
+  const double t20 = -t15;
+  const double t16 = -t12*t3;
+  const double DX = XG - XS;
+  const double DY = YG - YS;
+  const double DZ = ZG - ZS;
+  const double u = DX*t7 + DY*t18 + DZ*t10;
+  const double du_dalpha = DX*t11 + DZ*t7;
+  const double du_domega = DX*da1_domega + DY*db1_domega + DZ*dc1_domega;
+  const double du_dkappa = DX*t13 + DY*t19 + DZ*t20;
+  const double v = DX*t13 + DY*t19 + DZ*t20;
+  const double dv_dalpha = DX*t15 + DZ*t13;
+  const double dv_domega = DX*da2_domega + DY*db2_domega + DZ*dc2_domega;
+  const double dv_dkappa = DX*t6 + DY*db2_dkappa + DZ*t11;
+  const double w_ = DX*t16 + DY*b3 + DZ*t17;
+  const double dw_dalpha = DX*da3_dalpha + DZ*t16;
+  const double dw_domega = DX*da3_domega + DY*db3_domega + DZ*dc3_domega;
+  const double t21 = (1.0/w_);
+  const double t22 = t21*u;
+  const double t23 = t21*v;
+  const double t24 = f*t21;
+  const double t25 = (1.0/(w_*w_));
+  const double t26 = -f*t16*t25*u + t24*t7;
+  const double t27 = -b3*f*t25*u + t18*t24;
+  const double t28 = -f*t17*t25*u + t10*t24;
+  const double t29 = -f*t16*t25*v + t13*t24;
+  const double t30 = -b3*f*t25*v + t19*t24;
+  const double t31 = -f*t17*t25*v + t20*t24;
+  /* outputs */
+  xy[0] = -f*t22 + x0;
+  xy[1] = -f*t23 + y0_;
+  xy_D_ground[0] = -t26;
+  xy_D_ground[1] = -t27;
+  xy_D_ground[2] = -t28;
+  xy_D_ground[3] = -t29;
+  xy_D_ground[4] = -t30;
+  xy_D_ground[5] = -t31;
+  xy_D_exterior[0] = t26;
+  xy_D_exterior[1] = t27;
+  xy_D_exterior[2] = t28;
+  xy_D_exterior[3] = -du_dalpha*t24 + dw_dalpha*f*t25*u;
+  xy_D_exterior[4] = -du_domega*t24 + dw_domega*f*t25*u;
+  xy_D_exterior[5] = -du_dkappa*t24;
+  xy_D_exterior[6] = t29;
+  xy_D_exterior[7] = t30;
+  xy_D_exterior[8] = t31;
+  xy_D_exterior[9] = -dv_dalpha*t24 + dw_dalpha*f*t25*v;
+  xy_D_exterior[10] = -dv_domega*t24 + dw_domega*f*t25*v;
+  xy_D_exterior[11] = -dv_dkappa*t24;
+  xy_D_interior[0] = -t22;
+  xy_D_interior[1] = 1;
+  xy_D_interior[2] = 0;
+  xy_D_interior[3] = -t23;
+  xy_D_interior[4] = 0;
+  xy_D_interior[5] = 1;
+}
+
+void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior) {
+  size_t i;
+  /* shared inputs, and the work that depends on them alone */
+  const double XS = P_S[0];
+  const double YS = P_S[1];
+  const double ZS = P_S[2];
+  const double alpha = angles[0];
+  const double omega = angles[1];
+  const double kappa = angles[2];
+  const double f = interior[0];
+  const double x0 = interior[1];
+  const double y0_ = interior[2];
+  const double t12 = cos(omega);
+  const double t3 = sin(alpha);
+  const double t4 = sin(kappa);
+  const double t5 = t3*t4;
+  const double da1_domega = -t12*t5;
+  const double t1 = cos(kappa);
+  const double t8 = t1*t3;
+  const double da2_domega = -t12*t8;
+  const double t0 = cos(alpha);
+  const double t17 = t0*t12;
+  const double da3_dalpha = -t17;
+  const double t2 = sin(omega);
+  const double da3_domega = t2*t3;
+  const double db1_domega = -t2*t4;
+  const double db2_domega = -t1*t2;
+  const double t18 = t12*t4;
+  const double db2_dkappa = -t18;
+  const double b3 = -t2;
+  const double db3_domega = -t12;
+  const double t9 = t0*t4;
+  const double dc1_domega = t12*t9;
+  const double t14 = t0*t1;
+  const double dc2_domega = t12*t14;
+  const double dc3_domega = -t0*t2;
+  const double t10 = t2*t9 + t8;
+  const double t6 = -t0*t1 + t2*t5;
+  const double t7 = -t6;
+  const double t11 = -t10;
+  const double t13 = -t2*t8 - t9;
+  const double t19 = t1*t12;
+  const double t15 = -t14*t2 + t5;
+  const double t20 = -t15;
+  const double t16 = -t12*t3;
+  for (i = 0; i < n; ++i) {
+    const double XG = P_G[3*i + 0];
+    const double YG = P_G[3*i + 1];
+    const double ZG = P_G[3*i + 2];
+    const double DX = XG - XS;
+    const double DY = YG - YS;
+    const double DZ = ZG - ZS;
+    const double u = DX*t7 + DY*t18 + DZ*t10;
+    const double du_dalpha = DX*t11 + DZ*t7;
+    const double du_domega = DX*da1_domega + DY*db1_domega + DZ*dc1_domega;
+    const double du_dkappa = DX*t13 + DY*t19 + DZ*t20;
+    const double v = DX*t13 + DY*t19 + DZ*t20;
+    const double dv_dalpha = DX*t15 + DZ*t13;
+    const double dv_domega = DX*da2_domega + DY*db2_domega + DZ*dc2_domega;
+    const double dv_dkappa = DX*t6 + DY*db2_dkappa + DZ*t11;
+    const double w_ = DX*t16 + DY*b3 + DZ*t17;
+    const double dw_dalpha = DX*da3_dalpha + DZ*t16;
+    const double dw_domega = DX*da3_domega + DY*db3_domega + DZ*dc3_domega;
+    const double t21 = (1.0/w_);
+    const double t22 = t21*u;
+    const double t23 = t21*v;
+    const double t24 = f*t21;
+    const double t25 = (1.0/(w_*w_));
+    const double t26 = -f*t16*t25*u + t24*t7;
+    const double t27 = -b3*f*t25*u + t18*t24;
+    const double t28 = -f*t17*t25*u + t10*t24;
+    const double t29 = -f*t16*t25*v + t13*t24;
+    const double t30 = -b3*f*t25*v + t19*t24;
+    const double t31 = -f*t17*t25*v + t20*t24;
+    xy[2*i + 0] = -f*t22 + x0;
+    xy[2*i + 1] = -f*t23 + y0_;
+    xy_D_ground[6*i + 0] = -t26;
+    xy_D_ground[6*i + 1] = -t27;
+    xy_D_ground[6*i + 2] = -t28;
+    xy_D_ground[6*i + 3] = -t29;
+    xy_D_ground[6*i + 4] = -t30;
+    xy_D_ground[6*i + 5] = -t31;
+    xy_D_exterior[12*i + 0] = t26;
+    xy_D_exterior[12*i + 1] = t27;
+    xy_D_exterior[12*i + 2] = t28;
+    xy_D_exterior[12*i + 3] = -du_dalpha*t24 + dw_dalpha*f*t25*u;
+    xy_D_exterior[12*i + 4] = -du_domega*t24 + dw_domega*f*t25*u;
+    xy_D_exterior[12*i + 5] = -du_dkappa*t24;
+    xy_D_exterior[12*i + 6] = t29;
+    xy_D_exterior[12*i + 7] = t30;
+    xy_D_exterior[12*i + 8] = t31;
+    xy_D_exterior[12*i + 9] = -dv_dalpha*t24 + dw_dalpha*f*t25*v;
+    xy_D_exterior[12*i + 10] = -dv_domega*t24 + dw_domega*f*t25*v;
+    xy_D_exterior[12*i + 11] = -dv_dkappa*t24;
+    xy_D_interior[6*i + 0] = -t22;
+    xy_D_interior[6*i + 1] = 1;
+    xy_D_interior[6*i + 2] = 0;
+    xy_D_interior[6*i + 3] = -t23;
+    xy_D_interior[6*i + 4] = 0;
+    xy_D_interior[6*i + 5] = 1;
+  }
+}
+
+static const casadi_int phototri_collinearity_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_collinearity_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_collinearity_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_collinearity_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_collinearity_aok_casadi_sp_out0[6] = {2, 1, 0, 2, 0, 1};
+
+int phototri_collinearity_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double XG = arg[0] ? arg[0][0] : 0.0;
+  const double YG = arg[0] ? arg[0][1] : 0.0;
+  const double ZG = arg[0] ? arg[0][2] : 0.0;
+  const double XS = arg[1] ? arg[1][0] : 0.0;
+  const double YS = arg[1] ? arg[1][1] : 0.0;
+  const double ZS = arg[1] ? arg[1][2] : 0.0;
+  const double alpha = arg[2] ? arg[2][0] : 0.0;
+  const double omega = arg[2] ? arg[2][1] : 0.0;
+  const double kappa = arg[2] ? arg[2][2] : 0.0;
+  const double f = arg[3] ? arg[3][0] : 0.0;
+  const double x0 = arg[3] ? arg[3][1] : 0.0;
+  const double y0_ = arg[3] ? arg[3][2] : 0.0;
+  const double t0 = cos(alpha);
+  const double t1 = cos(kappa);
+  const double t2 = sin(omega);
+  const double t3 = sin(alpha);
+  const double t4 = sin(kappa);
+  const double t5 = t3*t4;
+  const double a1 = t0*t1 - t2*t5;
+  const double t6 = t0*t4;
+  const double t7 = t1*t3;
+  const double a2 = -t2*t7 - t6;
+  const double t8 = cos(omega);
+  const double a3 = -t3*t8;
+  const double b1 = t4*t8;
+  const double b2 = t1*t8;
+  const double b3 = -t2;
+  const double c1 = t2*t6 + t7;
+  const double c2 = t0*t1*t2 - t5;
+  const double c3 = t0*t8;
+  const double DX = XG - XS;
+  const double DY = YG - YS;
+  const double DZ = ZG - ZS;
+  const double u = DX*a1 + DY*b1 + DZ*c1;
+  const double v = DX*a2 + DY*b2 + DZ*c2;
+  const double w_ = DX*a3 + DY*b3 + DZ*c3;
+  const double t9 = f/w_;
+  if (res[0]) {
+    res[0][0] = -t9*u + x0;
+    res[0][1] = -t9*v + y0_;
+  }
+  return 0;
+}
+
+casadi_int phototri_collinearity_aok_casadi_n_in(void) { return 4; }
+casadi_int phototri_collinearity_aok_casadi_n_out(void) { return 1; }
+
+const char *phototri_collinearity_aok_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_G";
+    case 1: return "P_S";
+    case 2: return "angles";
+    case 3: return "interior";
+    default: return 0;
+  }
+}
+
+const char *phototri_collinearity_aok_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "xy";
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_collinearity_aok_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_collinearity_aok_casadi_sp_in0;
+    case 1: return phototri_collinearity_aok_casadi_sp_in1;
+    case 2: return phototri_collinearity_aok_casadi_sp_in2;
+    case 3: return phototri_collinearity_aok_casadi_sp_in3;
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_collinearity_aok_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_collinearity_aok_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_collinearity_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const casadi_int jac_phototri_collinearity_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_collinearity_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_collinearity_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_collinearity_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_collinearity_aok_casadi_sp_in4[4] = {2, 1, 0, 0};
+static const casadi_int jac_phototri_collinearity_aok_casadi_sp_out0[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const casadi_int jac_phototri_collinearity_aok_casadi_sp_out1[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const casadi_int jac_phototri_collinearity_aok_casadi_sp_out2[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const casadi_int jac_phototri_collinearity_aok_casadi_sp_out3[10] = {2, 3, 0, 2, 3, 4, 0, 1, 0, 1};
+
+int jac_phototri_collinearity_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double XG = arg[0] ? arg[0][0] : 0.0;
+  const double YG = arg[0] ? arg[0][1] : 0.0;
+  const double ZG = arg[0] ? arg[0][2] : 0.0;
+  const double XS = arg[1] ? arg[1][0] : 0.0;
+  const double YS = arg[1] ? arg[1][1] : 0.0;
+  const double ZS = arg[1] ? arg[1][2] : 0.0;
+  const double alpha = arg[2] ? arg[2][0] : 0.0;
+  const double omega = arg[2] ? arg[2][1] : 0.0;
+  const double kappa = arg[2] ? arg[2][2] : 0.0;
+  const double f = arg[3] ? arg[3][0] : 0.0;
+  const double t12 = cos(omega);
+  const double t3 = sin(alpha);
+  const double t4 = sin(kappa);
+  const double t5 = t3*t4;
+  const double da1_domega = -t12*t5;
+  const double t1 = cos(kappa);
+  const double t8 = t1*t3;
+  const double da2_domega = -t12*t8;
+  const double t0 = cos(alpha);
+  const double t17 = t0*t12;
+  const double da3_dalpha = -t17;
+  const double t2 = sin(omega);
+  const double da3_domega = t2*t3;
+  const double db1_domega = -t2*t4;
+  const double db2_domega = -t1*t2;
+  const double t18 = t12*t4;
+  const double db2_dkappa = -t18;
+  const double b3 = -t2;
+  const double db3_domega = -t12;
+  const double t9 = t0*t4;
+  const double dc1_domega = t12*t9;
+  const double t14 = t0*t1;
+  const double dc2_domega = t12*t14;
+  const double dc3_domega = -t0*t2;
+  const double t10 = t2*t9 + t8;
+  const double t6 = -t0*t1 + t2*t5;
+  const double t7 = -t6;
+  const double t11 = -t10;
+  const double t13 = -t2*t8 - t9;
+  const double t19 = t1*t12;
+  const double t15 = -t14*t2 + t5;
+  const double t20 = -t15;
+  const double t16 = -t12*t3;
+  const double DX = XG - XS;
+  const double DY = YG - YS;
+  const double DZ = ZG - ZS;
+  const double u = DX*t7 + DY*t18 + DZ*t10;
+  const double du_dalpha = DX*t11 + DZ*t7;
+  const double du_domega = DX*da1_domega + DY*db1_domega + DZ*dc1_domega;
+  const double du_dkappa = DX*t13 + DY*t19 + DZ*t20;
+  const double v = DX*t13 + DY*t19 + DZ*t20;
+  const double dv_dalpha = DX*t15 + DZ*t13;
+  const double dv_domega = DX*da2_domega + DY*db2_domega + DZ*dc2_domega;
+  const double dv_dkappa = DX*t6 + DY*db2_dkappa + DZ*t11;
+  const double w_ = DX*t16 + DY*b3 + DZ*t17;
+  const double dw_dalpha = DX*da3_dalpha + DZ*t16;
+  const double dw_domega = DX*da3_domega + DY*db3_domega + DZ*dc3_domega;
+  const double t21 = (1.0/w_);
+  const double t22 = f*t21;
+  const double t23 = (1.0/(w_*w_));
+  const double t24 = -f*t16*t23*u + t22*t7;
+  const double t25 = -b3*f*t23*u + t18*t22;
+  const double t26 = -f*t17*t23*u + t10*t22;
+  const double t27 = -f*t16*t23*v + t13*t22;
+  const double t28 = -b3*f*t23*v + t19*t22;
+  const double t29 = -f*t17*t23*v + t20*t22;
+  if (res[0]) {
+    res[0][0] = -t24;
+    res[0][1] = -t27;
+    res[0][2] = -t25;
+    res[0][3] = -t28;
+    res[0][4] = -t26;
+    res[0][5] = -t29;
+  }
+  if (res[1]) {
+    res[1][0] = t24;
+    res[1][1] = t27;
+    res[1][2] = t25;
+    res[1][3] = t28;
+    res[1][4] = t26;
+    res[1][5] = t29;
+  }
+  if (res[2]) {
+    res[2][0] = -du_dalpha*t22 + dw_dalpha*f*t23*u;
+    res[2][1] = -dv_dalpha*t22 + dw_dalpha*f*t23*v;
+    res[2][2] = -du_domega*t22 + dw_domega*f*t23*u;
+    res[2][3] = -dv_domega*t22 + dw_domega*f*t23*v;
+    res[2][4] = -du_dkappa*t22;
+    res[2][5] = -dv_dkappa*t22;
+  }
+  if (res[3]) {
+    res[3][0] = -t21*u;
+    res[3][1] = -t21*v;
+    res[3][2] = 1;
+    res[3][3] = 1;
+  }
+  return 0;
+}
+
+casadi_int jac_phototri_collinearity_aok_casadi_n_in(void) { return 5; }
+casadi_int jac_phototri_collinearity_aok_casadi_n_out(void) { return 4; }
+
+const char *jac_phototri_collinearity_aok_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_G";
+    case 1: return "P_S";
+    case 2: return "angles";
+    case 3: return "interior";
+    case 4: return "out_xy";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_collinearity_aok_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_xy_P_G";
+    case 1: return "jac_xy_P_S";
+    case 2: return "jac_xy_angles";
+    case 3: return "jac_xy_interior";
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_collinearity_aok_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_collinearity_aok_casadi_sp_in0;
+    case 1: return jac_phototri_collinearity_aok_casadi_sp_in1;
+    case 2: return jac_phototri_collinearity_aok_casadi_sp_in2;
+    case 3: return jac_phototri_collinearity_aok_casadi_sp_in3;
+    case 4: return jac_phototri_collinearity_aok_casadi_sp_in4;
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_collinearity_aok_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_collinearity_aok_casadi_sp_out0;
+    case 1: return jac_phototri_collinearity_aok_casadi_sp_out1;
+    case 2: return jac_phototri_collinearity_aok_casadi_sp_out2;
+    case 3: return jac_phototri_collinearity_aok_casadi_sp_out3;
+    default: return 0;
+  }
+}
+
+int jac_phototri_collinearity_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_collinearity_opk: Image coordinates of a ground point and their partials, omega-phi-kappa angles.
+ *
+ * x = x0 - f u/w, y = y0 - f v/w, (u, v, w) = M^T (P_G - P_S). Angles: omega-phi-kappa
+ * (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-handed.
+ *
+ * Inputs (const double *, row-major):
+ *   P_G[3]         [m] ground point (X_G, Y_G, Z_G) (per point)
+ *   P_S[3]         [m] projection centre (X_S, Y_S, Z_S)
+ *   angles[3]      [rad] photo's rotation (omega, phi, kappa)
+ *   interior[3]    [mm] interior orientation (f, x0, y0)
+ * Outputs (double *, row-major, all written):
+ *   xy[2]          2 values [mm]: image coordinates (x, y)
+ *   xy_D_ground[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns X_G, Y_G, Z_G
+ *   xy_D_exterior[12] 2x6 Jacobian, row-major: [6*i + j] = d xy[i] / d col j; 2x6: columns X_S, Y_S, Z_S, then the three angles
+ *   xy_D_interior[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns f, x0, y0
+ * Operations: 38 add/sub, 99 mul, 2 div, 6 sin/cos/atan
+ */
+void phototri_collinearity_opk(const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior) {
+  /* inputs */
+  const double XG = P_G[0];
+  const double YG = P_G[1];
+  const double ZG = P_G[2];
+  const double XS = P_S[0];
+  const double YS = P_S[1];
+  const double ZS = P_S[2];
+  const double omega = angles[0];
+  const double phi = angles[1];
+  const double kappa = angles[2];
+  const double f = interior[0];
+  const double x0 = interior[1];
+  const double y0_ = interior[2];
+  /* intermediate terms */
+  const double t0 = cos(kappa);
+  const double t3 = sin(phi);
+  const double t4 = t0*t3;
+  const double da1_dphi = -t4;
+  const double t1 = cos(phi);
+  const double t2 = t0*t1;
+  const double da2_dkappa = -t2;
+  const double t10 = sin(omega);
+  const double db1_dphi = t10*t2;
+  const double t5 = sin(kappa);
+  const double t8 = t3*t5;
+  const double t9 = cos(omega);
+  const double t15 = t0*t10 + t8*t9;
+  const double db2_domega = -t15;
+  const double t6 = t1*t5;
+  const double db2_dphi = -t10*t6;
+  const double t11 = t10*t4 + t5*t9;
+  const double db2_dkappa = -t11;
+  const double t17 = t1*t9;
+  const double db3_domega = -t17;
+  const double db3_dphi = t10*t3;
+  const double dc1_dphi = -t2*t9;
+  const double dc2_dphi = t6*t9;
+  const double dc3_dphi = -t3*t9;
+  const double t12 = -t0*t3*t9 + t10*t5;
+  const double t13 = -t12;
+  const double t14 = t0*t9 - t10*t8;
+  const double t7 = -t6;
+  const double t16 = -t1*t10;
+  const double DX = XG - XS;
+  const double DY = YG - YS;
+  const double DZ = ZG - ZS;
+  const double u = DX*t2 + DY*t11 + DZ*t12;
+  const double du_domega = DY*t13 + DZ*t11;
+  const double du_dphi = DX*da1_dphi + DY*db1_dphi + DZ*dc1_dphi;
+  const double du_dkappa = DX*t7 + DY*t14 + DZ*t15;
+  const double v = DX*t7 + DY*t14 + DZ*t15;
+  const double dv_domega = DY*db2_domega + DZ*t14;
+  const double dv_dphi = DX*t8 + DY*db2_dphi + DZ*dc2_dphi;
+  const double dv_dkappa = DX*da2_dkappa + DY*db2_dkappa + DZ*t13;
+  const double w_ = DX*t3 + DY*t16 + DZ*t17;
+  const double dw_domega = DY*db3_domega + DZ*t16;
+  const double dw_dphi = DX*t1 + DY*db3_dphi + DZ*dc3_dphi;
+  const double t18 = (1.0/w_);
+  const double t19 = t18*u;
+  const double t20 = t18*v;
+  const double t21 = f*t18;
+  const double t22 = (1.0/(w_*w_));
+  const double t23 = -f*t22*t3*u + t2*t21;
+  const double t24 = -f*t16*t22*u + t11*t21;
+  const double t25 = -f*t17*t22*u + t12*t21;
+  const double t26 = -f*t22*t3*v + t21*t7;
+  const double t27 = -f*t16*t22*v + t14*t21;
+  const double t28 = -f*t17*t22*v + t15*t21;
+  /* outputs */
+  xy[0] = -f*t19 + x0;
+  xy[1] = -f*t20 + y0_;
+  xy_D_ground[0] = -t23;
+  xy_D_ground[1] = -t24;
+  xy_D_ground[2] = -t25;
+  xy_D_ground[3] = -t26;
+  xy_D_ground[4] = -t27;
+  xy_D_ground[5] = -t28;
+  xy_D_exterior[0] = t23;
+  xy_D_exterior[1] = t24;
+  xy_D_exterior[2] = t25;
+  xy_D_exterior[3] = -du_domega*t21 + dw_domega*f*t22*u;
+  xy_D_exterior[4] = -du_dphi*t21 + dw_dphi*f*t22*u;
+  xy_D_exterior[5] = -du_dkappa*t21;
+  xy_D_exterior[6] = t26;
+  xy_D_exterior[7] = t27;
+  xy_D_exterior[8] = t28;
+  xy_D_exterior[9] = -dv_domega*t21 + dw_domega*f*t22*v;
+  xy_D_exterior[10] = -dv_dphi*t21 + dw_dphi*f*t22*v;
+  xy_D_exterior[11] = -dv_dkappa*t21;
+  xy_D_interior[0] = -t19;
+  xy_D_interior[1] = 1;
+  xy_D_interior[2] = 0;
+  xy_D_interior[3] = -t20;
+  xy_D_interior[4] = 0;
+  xy_D_interior[5] = 1;
+}
+
+void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior) {
+  size_t i;
+  /* shared inputs, and the work that depends on them alone */
+  const double XS = P_S[0];
+  const double YS = P_S[1];
+  const double ZS = P_S[2];
+  const double omega = angles[0];
+  const double phi = angles[1];
+  const double kappa = angles[2];
+  const double f = interior[0];
+  const double x0 = interior[1];
+  const double y0_ = interior[2];
+  const double t0 = cos(kappa);
+  const double t3 = sin(phi);
+  const double t4 = t0*t3;
+  const double da1_dphi = -t4;
+  const double t1 = cos(phi);
+  const double t2 = t0*t1;
+  const double da2_dkappa = -t2;
+  const double t10 = sin(omega);
+  const double db1_dphi = t10*t2;
+  const double t5 = sin(kappa);
+  const double t8 = t3*t5;
+  const double t9 = cos(omega);
+  const double t15 = t0*t10 + t8*t9;
+  const double db2_domega = -t15;
+  const double t6 = t1*t5;
+  const double db2_dphi = -t10*t6;
+  const double t11 = t10*t4 + t5*t9;
+  const double db2_dkappa = -t11;
+  const double t17 = t1*t9;
+  const double db3_domega = -t17;
+  const double db3_dphi = t10*t3;
+  const double dc1_dphi = -t2*t9;
+  const double dc2_dphi = t6*t9;
+  const double dc3_dphi = -t3*t9;
+  const double t12 = -t0*t3*t9 + t10*t5;
+  const double t13 = -t12;
+  const double t14 = t0*t9 - t10*t8;
+  const double t7 = -t6;
+  const double t16 = -t1*t10;
+  for (i = 0; i < n; ++i) {
+    const double XG = P_G[3*i + 0];
+    const double YG = P_G[3*i + 1];
+    const double ZG = P_G[3*i + 2];
+    const double DX = XG - XS;
+    const double DY = YG - YS;
+    const double DZ = ZG - ZS;
+    const double u = DX*t2 + DY*t11 + DZ*t12;
+    const double du_domega = DY*t13 + DZ*t11;
+    const double du_dphi = DX*da1_dphi + DY*db1_dphi + DZ*dc1_dphi;
+    const double du_dkappa = DX*t7 + DY*t14 + DZ*t15;
+    const double v = DX*t7 + DY*t14 + DZ*t15;
+    const double dv_domega = DY*db2_domega + DZ*t14;
+    const double dv_dphi = DX*t8 + DY*db2_dphi + DZ*dc2_dphi;
+    const double dv_dkappa = DX*da2_dkappa + DY*db2_dkappa + DZ*t13;
+    const double w_ = DX*t3 + DY*t16 + DZ*t17;
+    const double dw_domega = DY*db3_domega + DZ*t16;
+    const double dw_dphi = DX*t1 + DY*db3_dphi + DZ*dc3_dphi;
+    const double t18 = (1.0/w_);
+    const double t19 = t18*u;
+    const double t20 = t18*v;
+    const double t21 = f*t18;
+    const double t22 = (1.0/(w_*w_));
+    const double t23 = -f*t22*t3*u + t2*t21;
+    const double t24 = -f*t16*t22*u + t11*t21;
+    const double t25 = -f*t17*t22*u + t12*t21;
+    const double t26 = -f*t22*t3*v + t21*t7;
+    const double t27 = -f*t16*t22*v + t14*t21;
+    const double t28 = -f*t17*t22*v + t15*t21;
+    xy[2*i + 0] = -f*t19 + x0;
+    xy[2*i + 1] = -f*t20 + y0_;
+    xy_D_ground[6*i + 0] = -t23;
+    xy_D_ground[6*i + 1] = -t24;
+    xy_D_ground[6*i + 2] = -t25;
+    xy_D_ground[6*i + 3] = -t26;
+    xy_D_ground[6*i + 4] = -t27;
+    xy_D_ground[6*i + 5] = -t28;
+    xy_D_exterior[12*i + 0] = t23;
+    xy_D_exterior[12*i + 1] = t24;
+    xy_D_exterior[12*i + 2] = t25;
+    xy_D_exterior[12*i + 3] = -du_domega*t21 + dw_domega*f*t22*u;
+    xy_D_exterior[12*i + 4] = -du_dphi*t21 + dw_dphi*f*t22*u;
+    xy_D_exterior[12*i + 5] = -du_dkappa*t21;
+    xy_D_exterior[12*i + 6] = t26;
+    xy_D_exterior[12*i + 7] = t27;
+    xy_D_exterior[12*i + 8] = t28;
+    xy_D_exterior[12*i + 9] = -dv_domega*t21 + dw_domega*f*t22*v;
+    xy_D_exterior[12*i + 10] = -dv_dphi*t21 + dw_dphi*f*t22*v;
+    xy_D_exterior[12*i + 11] = -dv_dkappa*t21;
+    xy_D_interior[6*i + 0] = -t19;
+    xy_D_interior[6*i + 1] = 1;
+    xy_D_interior[6*i + 2] = 0;
+    xy_D_interior[6*i + 3] = -t20;
+    xy_D_interior[6*i + 4] = 0;
+    xy_D_interior[6*i + 5] = 1;
+  }
+}
+
+static const casadi_int phototri_collinearity_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_collinearity_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_collinearity_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_collinearity_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_collinearity_opk_casadi_sp_out0[6] = {2, 1, 0, 2, 0, 1};
+
+int phototri_collinearity_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double XG = arg[0] ? arg[0][0] : 0.0;
+  const double YG = arg[0] ? arg[0][1] : 0.0;
+  const double ZG = arg[0] ? arg[0][2] : 0.0;
+  const double XS = arg[1] ? arg[1][0] : 0.0;
+  const double YS = arg[1] ? arg[1][1] : 0.0;
+  const double ZS = arg[1] ? arg[1][2] : 0.0;
+  const double omega = arg[2] ? arg[2][0] : 0.0;
+  const double phi = arg[2] ? arg[2][1] : 0.0;
+  const double kappa = arg[2] ? arg[2][2] : 0.0;
+  const double f = arg[3] ? arg[3][0] : 0.0;
+  const double x0 = arg[3] ? arg[3][1] : 0.0;
+  const double y0_ = arg[3] ? arg[3][2] : 0.0;
+  const double t0 = cos(kappa);
+  const double t1 = cos(phi);
+  const double a1 = t0*t1;
+  const double t2 = sin(kappa);
+  const double a2 = -t1*t2;
+  const double t3 = sin(phi);
+  const double t4 = cos(omega);
+  const double t5 = t2*t4;
+  const double t6 = sin(omega);
+  const double t7 = t0*t6;
+  const double b1 = t3*t7 + t5;
+  const double t8 = t2*t6;
+  const double b2 = t0*t4 - t3*t8;
+  const double b3 = -t1*t6;
+  const double c1 = -t0*t3*t4 + t8;
+  const double c2 = t3*t5 + t7;
+  const double c3 = t1*t4;
+  const double DX = XG - XS;
+  const double DY = YG - YS;
+  const double DZ = ZG - ZS;
+  const double u = DX*a1 + DY*b1 + DZ*c1;
+  const double v = DX*a2 + DY*b2 + DZ*c2;
+  const double w_ = DX*t3 + DY*b3 + DZ*c3;
+  const double t9 = f/w_;
+  if (res[0]) {
+    res[0][0] = -t9*u + x0;
+    res[0][1] = -t9*v + y0_;
+  }
+  return 0;
+}
+
+casadi_int phototri_collinearity_opk_casadi_n_in(void) { return 4; }
+casadi_int phototri_collinearity_opk_casadi_n_out(void) { return 1; }
+
+const char *phototri_collinearity_opk_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_G";
+    case 1: return "P_S";
+    case 2: return "angles";
+    case 3: return "interior";
+    default: return 0;
+  }
+}
+
+const char *phototri_collinearity_opk_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "xy";
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_collinearity_opk_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_collinearity_opk_casadi_sp_in0;
+    case 1: return phototri_collinearity_opk_casadi_sp_in1;
+    case 2: return phototri_collinearity_opk_casadi_sp_in2;
+    case 3: return phototri_collinearity_opk_casadi_sp_in3;
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_collinearity_opk_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_collinearity_opk_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_collinearity_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const casadi_int jac_phototri_collinearity_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_collinearity_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_collinearity_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_collinearity_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_collinearity_opk_casadi_sp_in4[4] = {2, 1, 0, 0};
+static const casadi_int jac_phototri_collinearity_opk_casadi_sp_out0[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const casadi_int jac_phototri_collinearity_opk_casadi_sp_out1[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const casadi_int jac_phototri_collinearity_opk_casadi_sp_out2[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const casadi_int jac_phototri_collinearity_opk_casadi_sp_out3[10] = {2, 3, 0, 2, 3, 4, 0, 1, 0, 1};
+
+int jac_phototri_collinearity_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double XG = arg[0] ? arg[0][0] : 0.0;
+  const double YG = arg[0] ? arg[0][1] : 0.0;
+  const double ZG = arg[0] ? arg[0][2] : 0.0;
+  const double XS = arg[1] ? arg[1][0] : 0.0;
+  const double YS = arg[1] ? arg[1][1] : 0.0;
+  const double ZS = arg[1] ? arg[1][2] : 0.0;
+  const double omega = arg[2] ? arg[2][0] : 0.0;
+  const double phi = arg[2] ? arg[2][1] : 0.0;
+  const double kappa = arg[2] ? arg[2][2] : 0.0;
+  const double f = arg[3] ? arg[3][0] : 0.0;
+  const double t0 = cos(kappa);
+  const double t3 = sin(phi);
+  const double t4 = t0*t3;
+  const double da1_dphi = -t4;
+  const double t1 = cos(phi);
+  const double t2 = t0*t1;
+  const double da2_dkappa = -t2;
+  const double t10 = sin(omega);
+  const double db1_dphi = t10*t2;
+  const double t5 = sin(kappa);
+  const double t8 = t3*t5;
+  const double t9 = cos(omega);
+  const double t15 = t0*t10 + t8*t9;
+  const double db2_domega = -t15;
+  const double t6 = t1*t5;
+  const double db2_dphi = -t10*t6;
+  const double t11 = t10*t4 + t5*t9;
+  const double db2_dkappa = -t11;
+  const double t17 = t1*t9;
+  const double db3_domega = -t17;
+  const double db3_dphi = t10*t3;
+  const double dc1_dphi = -t2*t9;
+  const double dc2_dphi = t6*t9;
+  const double dc3_dphi = -t3*t9;
+  const double t12 = -t0*t3*t9 + t10*t5;
+  const double t13 = -t12;
+  const double t14 = t0*t9 - t10*t8;
+  const double t7 = -t6;
+  const double t16 = -t1*t10;
+  const double DX = XG - XS;
+  const double DY = YG - YS;
+  const double DZ = ZG - ZS;
+  const double u = DX*t2 + DY*t11 + DZ*t12;
+  const double du_domega = DY*t13 + DZ*t11;
+  const double du_dphi = DX*da1_dphi + DY*db1_dphi + DZ*dc1_dphi;
+  const double du_dkappa = DX*t7 + DY*t14 + DZ*t15;
+  const double v = DX*t7 + DY*t14 + DZ*t15;
+  const double dv_domega = DY*db2_domega + DZ*t14;
+  const double dv_dphi = DX*t8 + DY*db2_dphi + DZ*dc2_dphi;
+  const double dv_dkappa = DX*da2_dkappa + DY*db2_dkappa + DZ*t13;
+  const double w_ = DX*t3 + DY*t16 + DZ*t17;
+  const double dw_domega = DY*db3_domega + DZ*t16;
+  const double dw_dphi = DX*t1 + DY*db3_dphi + DZ*dc3_dphi;
+  const double t18 = (1.0/w_);
+  const double t19 = f*t18;
+  const double t20 = (1.0/(w_*w_));
+  const double t21 = -f*t20*t3*u + t19*t2;
+  const double t22 = -f*t16*t20*u + t11*t19;
+  const double t23 = -f*t17*t20*u + t12*t19;
+  const double t24 = -f*t20*t3*v + t19*t7;
+  const double t25 = -f*t16*t20*v + t14*t19;
+  const double t26 = -f*t17*t20*v + t15*t19;
+  if (res[0]) {
+    res[0][0] = -t21;
+    res[0][1] = -t24;
+    res[0][2] = -t22;
+    res[0][3] = -t25;
+    res[0][4] = -t23;
+    res[0][5] = -t26;
+  }
+  if (res[1]) {
+    res[1][0] = t21;
+    res[1][1] = t24;
+    res[1][2] = t22;
+    res[1][3] = t25;
+    res[1][4] = t23;
+    res[1][5] = t26;
+  }
+  if (res[2]) {
+    res[2][0] = -du_domega*t19 + dw_domega*f*t20*u;
+    res[2][1] = -dv_domega*t19 + dw_domega*f*t20*v;
+    res[2][2] = -du_dphi*t19 + dw_dphi*f*t20*u;
+    res[2][3] = -dv_dphi*t19 + dw_dphi*f*t20*v;
+    res[2][4] = -du_dkappa*t19;
+    res[2][5] = -dv_dkappa*t19;
+  }
+  if (res[3]) {
+    res[3][0] = -t18*u;
+    res[3][1] = -t18*v;
+    res[3][2] = 1;
+    res[3][3] = 1;
+  }
+  return 0;
+}
+
+casadi_int jac_phototri_collinearity_opk_casadi_n_in(void) { return 5; }
+casadi_int jac_phototri_collinearity_opk_casadi_n_out(void) { return 4; }
+
+const char *jac_phototri_collinearity_opk_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "P_G";
+    case 1: return "P_S";
+    case 2: return "angles";
+    case 3: return "interior";
+    case 4: return "out_xy";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_collinearity_opk_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_xy_P_G";
+    case 1: return "jac_xy_P_S";
+    case 2: return "jac_xy_angles";
+    case 3: return "jac_xy_interior";
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_collinearity_opk_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_collinearity_opk_casadi_sp_in0;
+    case 1: return jac_phototri_collinearity_opk_casadi_sp_in1;
+    case 2: return jac_phototri_collinearity_opk_casadi_sp_in2;
+    case 3: return jac_phototri_collinearity_opk_casadi_sp_in3;
+    case 4: return jac_phototri_collinearity_opk_casadi_sp_in4;
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_collinearity_opk_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_collinearity_opk_casadi_sp_out0;
+    case 1: return jac_phototri_collinearity_opk_casadi_sp_out1;
+    case 2: return jac_phototri_collinearity_opk_casadi_sp_out2;
+    case 3: return jac_phototri_collinearity_opk_casadi_sp_out3;
+    default: return 0;
+  }
+}
+
+int jac_phototri_collinearity_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 4;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+

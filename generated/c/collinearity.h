@@ -1,0 +1,122 @@
+/* generated from derive/collinearity.py by templates/c/family.h.jinja; do not edit; run `make generate`. */
+#ifndef PHOTOTRI_COLLINEARITY_H
+#define PHOTOTRI_COLLINEARITY_H
+
+#include <stddef.h>
+
+#ifndef PHOTOTRI_RESTRICT
+#ifdef __cplusplus
+#define PHOTOTRI_RESTRICT __restrict__
+#else
+#define PHOTOTRI_RESTRICT restrict
+#endif
+#endif
+
+/* CasADi's external-function ABI: casadi_int must be long long int (casadi issue 2616). */
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/**
+ * phototri_collinearity_aok: Image coordinates of a ground point and their partials, alpha-omega-kappa angles.
+ *
+ * x = x0 - f u/w, y = y0 - f v/w, (u, v, w) = M^T (P_G - P_S). Angles: alpha-omega-kappa
+ * (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha) = [[cos, 0,
+ * -sin], [0, 1, 0], [sin, 0, cos]].
+ *
+ * Inputs (const double *, row-major):
+ *   P_G[3]         [m] ground point (X_G, Y_G, Z_G) (per point)
+ *   P_S[3]         [m] projection centre (X_S, Y_S, Z_S)
+ *   angles[3]      [rad] photo's rotation (alpha, omega, kappa)
+ *   interior[3]    [mm] interior orientation (f, x0, y0)
+ * Outputs (double *, row-major, all written):
+ *   xy[2]          2 values [mm]: image coordinates (x, y)
+ *   xy_D_ground[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns X_G, Y_G, Z_G
+ *   xy_D_exterior[12] 2x6 Jacobian, row-major: [6*i + j] = d xy[i] / d col j; 2x6: columns X_S, Y_S, Z_S, then the three angles
+ *   xy_D_interior[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns f, x0, y0
+ * Operations: 38 add/sub, 99 mul, 2 div, 6 sin/cos/atan
+ */
+void phototri_collinearity_aok(const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
+
+/* phototri_collinearity_aok over n points: per-point inputs (P_G) and all outputs are
+ * arrays of n consecutive records of the sizes above (point-major); the other inputs are
+ * shared by all n points and their work is done once. Operations per point: 34 add/sub, 78 mul, 2 div. */
+void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
+
+/* CasADi external phototri_collinearity_aok_casadi: inputs P_G, P_S, angles, interior (column vectors), outputs
+ * xy (the values); jac_phototri_collinearity_aok_casadi returns the generated Jacobian
+ * blocks with their sparsity. Load with casadi.external("phototri_collinearity_aok_casadi", path). */
+int phototri_collinearity_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int phototri_collinearity_aok_casadi_n_in(void);
+casadi_int phototri_collinearity_aok_casadi_n_out(void);
+const char *phototri_collinearity_aok_casadi_name_in(casadi_int i);
+const char *phototri_collinearity_aok_casadi_name_out(casadi_int i);
+const casadi_int *phototri_collinearity_aok_casadi_sparsity_in(casadi_int i);
+const casadi_int *phototri_collinearity_aok_casadi_sparsity_out(casadi_int i);
+int phototri_collinearity_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int jac_phototri_collinearity_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int jac_phototri_collinearity_aok_casadi_n_in(void);
+casadi_int jac_phototri_collinearity_aok_casadi_n_out(void);
+const char *jac_phototri_collinearity_aok_casadi_name_in(casadi_int i);
+const char *jac_phototri_collinearity_aok_casadi_name_out(casadi_int i);
+const casadi_int *jac_phototri_collinearity_aok_casadi_sparsity_in(casadi_int i);
+const casadi_int *jac_phototri_collinearity_aok_casadi_sparsity_out(casadi_int i);
+int jac_phototri_collinearity_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/**
+ * phototri_collinearity_opk: Image coordinates of a ground point and their partials, omega-phi-kappa angles.
+ *
+ * x = x0 - f u/w, y = y0 - f v/w, (u, v, w) = M^T (P_G - P_S). Angles: omega-phi-kappa
+ * (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-handed.
+ *
+ * Inputs (const double *, row-major):
+ *   P_G[3]         [m] ground point (X_G, Y_G, Z_G) (per point)
+ *   P_S[3]         [m] projection centre (X_S, Y_S, Z_S)
+ *   angles[3]      [rad] photo's rotation (omega, phi, kappa)
+ *   interior[3]    [mm] interior orientation (f, x0, y0)
+ * Outputs (double *, row-major, all written):
+ *   xy[2]          2 values [mm]: image coordinates (x, y)
+ *   xy_D_ground[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns X_G, Y_G, Z_G
+ *   xy_D_exterior[12] 2x6 Jacobian, row-major: [6*i + j] = d xy[i] / d col j; 2x6: columns X_S, Y_S, Z_S, then the three angles
+ *   xy_D_interior[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns f, x0, y0
+ * Operations: 38 add/sub, 99 mul, 2 div, 6 sin/cos/atan
+ */
+void phototri_collinearity_opk(const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
+
+/* phototri_collinearity_opk over n points: per-point inputs (P_G) and all outputs are
+ * arrays of n consecutive records of the sizes above (point-major); the other inputs are
+ * shared by all n points and their work is done once. Operations per point: 34 add/sub, 78 mul, 2 div. */
+void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
+
+/* CasADi external phototri_collinearity_opk_casadi: inputs P_G, P_S, angles, interior (column vectors), outputs
+ * xy (the values); jac_phototri_collinearity_opk_casadi returns the generated Jacobian
+ * blocks with their sparsity. Load with casadi.external("phototri_collinearity_opk_casadi", path). */
+int phototri_collinearity_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int phototri_collinearity_opk_casadi_n_in(void);
+casadi_int phototri_collinearity_opk_casadi_n_out(void);
+const char *phototri_collinearity_opk_casadi_name_in(casadi_int i);
+const char *phototri_collinearity_opk_casadi_name_out(casadi_int i);
+const casadi_int *phototri_collinearity_opk_casadi_sparsity_in(casadi_int i);
+const casadi_int *phototri_collinearity_opk_casadi_sparsity_out(casadi_int i);
+int phototri_collinearity_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int jac_phototri_collinearity_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int jac_phototri_collinearity_opk_casadi_n_in(void);
+casadi_int jac_phototri_collinearity_opk_casadi_n_out(void);
+const char *jac_phototri_collinearity_opk_casadi_name_in(casadi_int i);
+const char *jac_phototri_collinearity_opk_casadi_name_out(casadi_int i);
+const casadi_int *jac_phototri_collinearity_opk_casadi_sparsity_in(casadi_int i);
+const casadi_int *jac_phototri_collinearity_opk_casadi_sparsity_out(casadi_int i);
+int jac_phototri_collinearity_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* PHOTOTRI_COLLINEARITY_H */

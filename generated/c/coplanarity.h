@@ -1,0 +1,213 @@
+/* generated from derive/coplanarity.py by templates/c/family.h.jinja; do not edit; run `make generate`. */
+#ifndef PHOTOTRI_COPLANARITY_H
+#define PHOTOTRI_COPLANARITY_H
+
+#include <stddef.h>
+
+#ifndef PHOTOTRI_RESTRICT
+#ifdef __cplusplus
+#define PHOTOTRI_RESTRICT __restrict__
+#else
+#define PHOTOTRI_RESTRICT restrict
+#endif
+#endif
+
+/* CasADi's external-function ABI: casadi_int must be long long int (casadi issue 2616). */
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/**
+ * phototri_coplanarity_independent_aok: Coplanarity condition, independent pair (base along X, angles of both photos), alpha-omega-kappa.
+ *
+ * F = bx (Y1' Z2' - Z1' Y2'). Angles: alpha-omega-kappa (the paper's system): M =
+ * R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha) = [[cos, 0, -sin], [0, 1, 0], [sin, 0,
+ * cos]].
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   angles_left[3] [rad] left photo's angles (alpha, omega, kappa)
+ *   angles_right[3] [rad] right photo's angles (alpha, omega, kappa)
+ *   bx[1]          [model units] base component along the model X axis (sets the scale)
+ * Outputs (double *, row-major, all written):
+ *   F[1]           1 values [model units * mm^2]: coplanarity misclosure b . (r1 x r2)
+ *   F_D_angles[6]  1x6 Jacobian, row-major: [6*i + j] = d F[i] / d col j; 1x6: columns the left angles, then the right angles
+ *   F_D_obs[4]     1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
+ * Operations: 41 add/sub, 102 mul, 12 sin/cos/atan
+ */
+void phototri_coplanarity_independent_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
+
+/* phototri_coplanarity_independent_aok over n points: per-point inputs (obs) and all outputs are
+ * arrays of n consecutive records of the sizes above (point-major); the other inputs are
+ * shared by all n points and their work is done once. Operations per point: 33 add/sub, 66 mul. */
+void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
+
+/* CasADi external phototri_coplanarity_independent_aok_casadi: inputs obs, f, angles_left, angles_right, bx (column vectors), outputs
+ * F (the values); jac_phototri_coplanarity_independent_aok_casadi returns the generated Jacobian
+ * blocks with their sparsity. Load with casadi.external("phototri_coplanarity_independent_aok_casadi", path). */
+int phototri_coplanarity_independent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int phototri_coplanarity_independent_aok_casadi_n_in(void);
+casadi_int phototri_coplanarity_independent_aok_casadi_n_out(void);
+const char *phototri_coplanarity_independent_aok_casadi_name_in(casadi_int i);
+const char *phototri_coplanarity_independent_aok_casadi_name_out(casadi_int i);
+const casadi_int *phototri_coplanarity_independent_aok_casadi_sparsity_in(casadi_int i);
+const casadi_int *phototri_coplanarity_independent_aok_casadi_sparsity_out(casadi_int i);
+int phototri_coplanarity_independent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int jac_phototri_coplanarity_independent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int jac_phototri_coplanarity_independent_aok_casadi_n_in(void);
+casadi_int jac_phototri_coplanarity_independent_aok_casadi_n_out(void);
+const char *jac_phototri_coplanarity_independent_aok_casadi_name_in(casadi_int i);
+const char *jac_phototri_coplanarity_independent_aok_casadi_name_out(casadi_int i);
+const casadi_int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_in(casadi_int i);
+const casadi_int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_out(casadi_int i);
+int jac_phototri_coplanarity_independent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/**
+ * phototri_coplanarity_dependent_aok: Coplanarity condition, dependent pair (left photo fixed; by, bz, right angles), alpha-omega-kappa.
+ *
+ * F = b . (r1 x r2) with r1 = (x, y, -f). Angles: alpha-omega-kappa (the paper's system):
+ * M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha) = [[cos, 0, -sin], [0, 1, 0], [sin, 0,
+ * cos]].
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   angles_right[3] [rad] right photo's angles (alpha, omega, kappa)
+ *   bx[1]          [model units] base component along X (fixed: sets the scale)
+ *   byz[2]         [model units] base components (by, bz)
+ * Outputs (double *, row-major, all written):
+ *   F[1]           1 values [model units * mm^2]: coplanarity misclosure b . (r1 x r2)
+ *   F_D_orientation[5] 1x5 Jacobian, row-major: [5*i + j] = d F[i] / d col j; 1x5: columns by, bz, then the right angles
+ *   F_D_obs[4]     1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
+ * Operations: 42 add/sub, 84 mul, 6 sin/cos/atan
+ */
+void phototri_coplanarity_dependent_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
+
+/* phototri_coplanarity_dependent_aok over n points: per-point inputs (obs) and all outputs are
+ * arrays of n consecutive records of the sizes above (point-major); the other inputs are
+ * shared by all n points and their work is done once. Operations per point: 38 add/sub, 63 mul. */
+void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
+
+/* CasADi external phototri_coplanarity_dependent_aok_casadi: inputs obs, f, angles_right, bx, byz (column vectors), outputs
+ * F (the values); jac_phototri_coplanarity_dependent_aok_casadi returns the generated Jacobian
+ * blocks with their sparsity. Load with casadi.external("phototri_coplanarity_dependent_aok_casadi", path). */
+int phototri_coplanarity_dependent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int phototri_coplanarity_dependent_aok_casadi_n_in(void);
+casadi_int phototri_coplanarity_dependent_aok_casadi_n_out(void);
+const char *phototri_coplanarity_dependent_aok_casadi_name_in(casadi_int i);
+const char *phototri_coplanarity_dependent_aok_casadi_name_out(casadi_int i);
+const casadi_int *phototri_coplanarity_dependent_aok_casadi_sparsity_in(casadi_int i);
+const casadi_int *phototri_coplanarity_dependent_aok_casadi_sparsity_out(casadi_int i);
+int phototri_coplanarity_dependent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int jac_phototri_coplanarity_dependent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int jac_phototri_coplanarity_dependent_aok_casadi_n_in(void);
+casadi_int jac_phototri_coplanarity_dependent_aok_casadi_n_out(void);
+const char *jac_phototri_coplanarity_dependent_aok_casadi_name_in(casadi_int i);
+const char *jac_phototri_coplanarity_dependent_aok_casadi_name_out(casadi_int i);
+const casadi_int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_in(casadi_int i);
+const casadi_int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_out(casadi_int i);
+int jac_phototri_coplanarity_dependent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/**
+ * phototri_coplanarity_independent_opk: Coplanarity condition, independent pair (base along X, angles of both photos), omega-phi-kappa.
+ *
+ * F = bx (Y1' Z2' - Z1' Y2'). Angles: omega-phi-kappa (Western practice): M = R_x(omega)
+ * R_y(phi) R_z(kappa), all right-handed.
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   angles_left[3] [rad] left photo's angles (omega, phi, kappa)
+ *   angles_right[3] [rad] right photo's angles (omega, phi, kappa)
+ *   bx[1]          [model units] base component along the model X axis (sets the scale)
+ * Outputs (double *, row-major, all written):
+ *   F[1]           1 values [model units * mm^2]: coplanarity misclosure b . (r1 x r2)
+ *   F_D_angles[6]  1x6 Jacobian, row-major: [6*i + j] = d F[i] / d col j; 1x6: columns the left angles, then the right angles
+ *   F_D_obs[4]     1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
+ * Operations: 47 add/sub, 117 mul, 12 sin/cos/atan
+ */
+void phototri_coplanarity_independent_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
+
+/* phototri_coplanarity_independent_opk over n points: per-point inputs (obs) and all outputs are
+ * arrays of n consecutive records of the sizes above (point-major); the other inputs are
+ * shared by all n points and their work is done once. Operations per point: 39 add/sub, 75 mul. */
+void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
+
+/* CasADi external phototri_coplanarity_independent_opk_casadi: inputs obs, f, angles_left, angles_right, bx (column vectors), outputs
+ * F (the values); jac_phototri_coplanarity_independent_opk_casadi returns the generated Jacobian
+ * blocks with their sparsity. Load with casadi.external("phototri_coplanarity_independent_opk_casadi", path). */
+int phototri_coplanarity_independent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int phototri_coplanarity_independent_opk_casadi_n_in(void);
+casadi_int phototri_coplanarity_independent_opk_casadi_n_out(void);
+const char *phototri_coplanarity_independent_opk_casadi_name_in(casadi_int i);
+const char *phototri_coplanarity_independent_opk_casadi_name_out(casadi_int i);
+const casadi_int *phototri_coplanarity_independent_opk_casadi_sparsity_in(casadi_int i);
+const casadi_int *phototri_coplanarity_independent_opk_casadi_sparsity_out(casadi_int i);
+int phototri_coplanarity_independent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int jac_phototri_coplanarity_independent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int jac_phototri_coplanarity_independent_opk_casadi_n_in(void);
+casadi_int jac_phototri_coplanarity_independent_opk_casadi_n_out(void);
+const char *jac_phototri_coplanarity_independent_opk_casadi_name_in(casadi_int i);
+const char *jac_phototri_coplanarity_independent_opk_casadi_name_out(casadi_int i);
+const casadi_int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_in(casadi_int i);
+const casadi_int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_out(casadi_int i);
+int jac_phototri_coplanarity_independent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/**
+ * phototri_coplanarity_dependent_opk: Coplanarity condition, dependent pair (left photo fixed; by, bz, right angles), omega-phi-kappa.
+ *
+ * F = b . (r1 x r2) with r1 = (x, y, -f). Angles: omega-phi-kappa (Western practice): M =
+ * R_x(omega) R_y(phi) R_z(kappa), all right-handed.
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   angles_right[3] [rad] right photo's angles (omega, phi, kappa)
+ *   bx[1]          [model units] base component along X (fixed: sets the scale)
+ *   byz[2]         [model units] base components (by, bz)
+ * Outputs (double *, row-major, all written):
+ *   F[1]           1 values [model units * mm^2]: coplanarity misclosure b . (r1 x r2)
+ *   F_D_orientation[5] 1x5 Jacobian, row-major: [5*i + j] = d F[i] / d col j; 1x5: columns by, bz, then the right angles
+ *   F_D_obs[4]     1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
+ * Operations: 42 add/sub, 84 mul, 6 sin/cos/atan
+ */
+void phototri_coplanarity_dependent_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
+
+/* phototri_coplanarity_dependent_opk over n points: per-point inputs (obs) and all outputs are
+ * arrays of n consecutive records of the sizes above (point-major); the other inputs are
+ * shared by all n points and their work is done once. Operations per point: 38 add/sub, 63 mul. */
+void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
+
+/* CasADi external phototri_coplanarity_dependent_opk_casadi: inputs obs, f, angles_right, bx, byz (column vectors), outputs
+ * F (the values); jac_phototri_coplanarity_dependent_opk_casadi returns the generated Jacobian
+ * blocks with their sparsity. Load with casadi.external("phototri_coplanarity_dependent_opk_casadi", path). */
+int phototri_coplanarity_dependent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int phototri_coplanarity_dependent_opk_casadi_n_in(void);
+casadi_int phototri_coplanarity_dependent_opk_casadi_n_out(void);
+const char *phototri_coplanarity_dependent_opk_casadi_name_in(casadi_int i);
+const char *phototri_coplanarity_dependent_opk_casadi_name_out(casadi_int i);
+const casadi_int *phototri_coplanarity_dependent_opk_casadi_sparsity_in(casadi_int i);
+const casadi_int *phototri_coplanarity_dependent_opk_casadi_sparsity_out(casadi_int i);
+int phototri_coplanarity_dependent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int jac_phototri_coplanarity_dependent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int jac_phototri_coplanarity_dependent_opk_casadi_n_in(void);
+casadi_int jac_phototri_coplanarity_dependent_opk_casadi_n_out(void);
+const char *jac_phototri_coplanarity_dependent_opk_casadi_name_in(casadi_int i);
+const char *jac_phototri_coplanarity_dependent_opk_casadi_name_out(casadi_int i);
+const casadi_int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_in(casadi_int i);
+const casadi_int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_out(casadi_int i);
+int jac_phototri_coplanarity_dependent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* PHOTOTRI_COPLANARITY_H */

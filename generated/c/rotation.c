@@ -1,0 +1,881 @@
+/* generated from derive/rotation.py by templates/c/family.c.jinja; do not edit; run `make generate`. */
+#include "rotation.h"
+
+#include <math.h>
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_rotation_aok: Direction-cosine matrix M of a photo or model, alpha-omega-kappa angles.
+ *
+ * alpha-omega-kappa (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha)
+ * = [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]]. M maps camera (or model) coordinates to
+ * object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is
+ * element (i, j). Eq 13 (M), READING.md 'Angles'.
+ *
+ * Inputs (const double *, row-major):
+ *   angles[3]      [rad] (alpha, omega, kappa)
+ * Outputs (double *, row-major, all written):
+ *   M[9]           9 values [1]: direction-cosine matrix, row-major
+ *   M_D_angles[27] 9x3 Jacobian, row-major: [3*i + j] = d M[i] / d col j; 9x3: row 3*i + j is d M(i, j) / d(angles)
+ * Operations: 4 add/sub, 21 mul, 6 sin/cos/atan
+ */
+void phototri_rotation_aok(const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles) {
+  /* inputs */
+  const double alpha = angles[0];
+  const double omega = angles[1];
+  const double kappa = angles[2];
+  /* intermediate terms */
+  const double t12 = cos(omega);
+  const double t3 = sin(alpha);
+  const double t4 = sin(kappa);
+  const double t5 = t3*t4;
+  const double da1_domega = -t12*t5;
+  const double t1 = cos(kappa);
+  const double t8 = t1*t3;
+  const double da2_domega = -t12*t8;
+  const double t0 = cos(alpha);
+  const double t17 = t0*t12;
+  const double da3_dalpha = -t17;
+  const double t2 = sin(omega);
+  const double da3_domega = t2*t3;
+  const double db1_domega = -t2*t4;
+  const double db2_domega = -t1*t2;
+  const double t18 = t12*t4;
+  const double db2_dkappa = -t18;
+  const double b3 = -t2;
+  const double db3_domega = -t12;
+  const double t9 = t0*t4;
+  const double dc1_domega = t12*t9;
+  const double t14 = t0*t1;
+  const double dc2_domega = t12*t14;
+  const double dc3_domega = -t0*t2;
+  const double t6 = -t0*t1 + t2*t5;
+  const double t7 = -t6;
+  const double t10 = t2*t9 + t8;
+  const double t11 = -t10;
+  const double t13 = -t2*t8 - t9;
+  const double t15 = -t14*t2 + t5;
+  const double t16 = -t12*t3;
+  const double t19 = t1*t12;
+  const double t20 = -t15;
+  /* outputs */
+  M[0] = t7;
+  M[1] = t13;
+  M[2] = t16;
+  M[3] = t18;
+  M[4] = t19;
+  M[5] = b3;
+  M[6] = t10;
+  M[7] = t20;
+  M[8] = t17;
+  M_D_angles[0] = t11;
+  M_D_angles[1] = da1_domega;
+  M_D_angles[2] = t13;
+  M_D_angles[3] = t15;
+  M_D_angles[4] = da2_domega;
+  M_D_angles[5] = t6;
+  M_D_angles[6] = da3_dalpha;
+  M_D_angles[7] = da3_domega;
+  M_D_angles[8] = 0;
+  M_D_angles[9] = 0;
+  M_D_angles[10] = db1_domega;
+  M_D_angles[11] = t19;
+  M_D_angles[12] = 0;
+  M_D_angles[13] = db2_domega;
+  M_D_angles[14] = db2_dkappa;
+  M_D_angles[15] = 0;
+  M_D_angles[16] = db3_domega;
+  M_D_angles[17] = 0;
+  M_D_angles[18] = t7;
+  M_D_angles[19] = dc1_domega;
+  M_D_angles[20] = t20;
+  M_D_angles[21] = t13;
+  M_D_angles[22] = dc2_domega;
+  M_D_angles[23] = t11;
+  M_D_angles[24] = t16;
+  M_D_angles[25] = dc3_domega;
+  M_D_angles[26] = 0;
+}
+
+static const casadi_int phototri_rotation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_rotation_aok_casadi_sp_out0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+
+int phototri_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double alpha = arg[0] ? arg[0][0] : 0.0;
+  const double omega = arg[0] ? arg[0][1] : 0.0;
+  const double kappa = arg[0] ? arg[0][2] : 0.0;
+  const double t0 = cos(alpha);
+  const double t1 = cos(kappa);
+  const double t2 = sin(omega);
+  const double t3 = sin(alpha);
+  const double t4 = sin(kappa);
+  const double t5 = t3*t4;
+  const double a1 = t0*t1 - t2*t5;
+  const double t6 = t0*t4;
+  const double t7 = t1*t3;
+  const double a2 = -t2*t7 - t6;
+  const double t8 = cos(omega);
+  const double a3 = -t3*t8;
+  const double b1 = t4*t8;
+  const double b2 = t1*t8;
+  const double b3 = -t2;
+  const double c1 = t2*t6 + t7;
+  const double c2 = t0*t1*t2 - t5;
+  const double c3 = t0*t8;
+  if (res[0]) {
+    res[0][0] = a1;
+    res[0][1] = a2;
+    res[0][2] = a3;
+    res[0][3] = b1;
+    res[0][4] = b2;
+    res[0][5] = b3;
+    res[0][6] = c1;
+    res[0][7] = c2;
+    res[0][8] = c3;
+  }
+  return 0;
+}
+
+casadi_int phototri_rotation_aok_casadi_n_in(void) { return 1; }
+casadi_int phototri_rotation_aok_casadi_n_out(void) { return 1; }
+
+const char *phototri_rotation_aok_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "angles";
+    default: return 0;
+  }
+}
+
+const char *phototri_rotation_aok_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M";
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_rotation_aok_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_rotation_aok_casadi_sp_in0;
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_rotation_aok_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_rotation_aok_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const casadi_int jac_phototri_rotation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_rotation_aok_casadi_sp_in1[4] = {9, 1, 0, 0};
+static const casadi_int jac_phototri_rotation_aok_casadi_sp_out0[27] = {9, 3, 0, 6, 15, 21, 0, 1, 2, 6, 7, 8, 0, 1, 2, 3, 4, 5, 6, 7, 8, 0, 1, 3, 4, 6, 7};
+
+int jac_phototri_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double alpha = arg[0] ? arg[0][0] : 0.0;
+  const double omega = arg[0] ? arg[0][1] : 0.0;
+  const double kappa = arg[0] ? arg[0][2] : 0.0;
+  const double t12 = cos(omega);
+  const double t3 = sin(alpha);
+  const double t4 = sin(kappa);
+  const double t5 = t3*t4;
+  const double da1_domega = -t12*t5;
+  const double t1 = cos(kappa);
+  const double t8 = t1*t3;
+  const double da2_domega = -t12*t8;
+  const double t0 = cos(alpha);
+  const double t17 = t0*t12;
+  const double da3_dalpha = -t17;
+  const double t2 = sin(omega);
+  const double da3_domega = t2*t3;
+  const double db1_domega = -t2*t4;
+  const double db2_domega = -t1*t2;
+  const double t18 = t12*t4;
+  const double db2_dkappa = -t18;
+  const double db3_domega = -t12;
+  const double t9 = t0*t4;
+  const double dc1_domega = t12*t9;
+  const double t14 = t0*t1;
+  const double dc2_domega = t12*t14;
+  const double dc3_domega = -t0*t2;
+  const double t6 = -t0*t1 + t2*t5;
+  const double t7 = -t6;
+  const double t10 = t2*t9 + t8;
+  const double t11 = -t10;
+  const double t13 = -t2*t8 - t9;
+  const double t15 = -t14*t2 + t5;
+  const double t16 = -t12*t3;
+  const double t19 = t1*t12;
+  const double t20 = -t15;
+  if (res[0]) {
+    res[0][0] = t11;
+    res[0][1] = t15;
+    res[0][2] = da3_dalpha;
+    res[0][3] = t7;
+    res[0][4] = t13;
+    res[0][5] = t16;
+    res[0][6] = da1_domega;
+    res[0][7] = da2_domega;
+    res[0][8] = da3_domega;
+    res[0][9] = db1_domega;
+    res[0][10] = db2_domega;
+    res[0][11] = db3_domega;
+    res[0][12] = dc1_domega;
+    res[0][13] = dc2_domega;
+    res[0][14] = dc3_domega;
+    res[0][15] = t13;
+    res[0][16] = t6;
+    res[0][17] = t19;
+    res[0][18] = db2_dkappa;
+    res[0][19] = t20;
+    res[0][20] = t11;
+  }
+  return 0;
+}
+
+casadi_int jac_phototri_rotation_aok_casadi_n_in(void) { return 2; }
+casadi_int jac_phototri_rotation_aok_casadi_n_out(void) { return 1; }
+
+const char *jac_phototri_rotation_aok_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "angles";
+    case 1: return "out_M";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_rotation_aok_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_M_angles";
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_rotation_aok_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_rotation_aok_casadi_sp_in0;
+    case 1: return jac_phototri_rotation_aok_casadi_sp_in1;
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_rotation_aok_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_rotation_aok_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int jac_phototri_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_angles_from_rotation_aok: The alpha-omega-kappa angles of a rotation matrix (inverse of rotation_aok).
+ *
+ * alpha-omega-kappa (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha)
+ * = [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]]. M maps camera (or model) coordinates to
+ * object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is
+ * element (i, j). The middle angle is asin of one element, so it lies in [-pi/2, pi/2];
+ * the others come from atan2 and lie in (-pi, pi]. Undefined at gimbal lock (middle angle
+ * = +-pi/2).
+ *
+ * Inputs (const double *, row-major):
+ *   M[9]           [1] rotation matrix, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ * Outputs (double *, row-major, all written):
+ *   angles[3]      3 values [rad]: (alpha, omega, kappa)
+ * Operations: 3 sin/cos/atan
+ */
+void phototri_angles_from_rotation_aok(const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles) {
+  /* inputs */
+  const double a3 = M[2];
+  const double b1 = M[3];
+  const double b2 = M[4];
+  const double b3 = M[5];
+  const double c3 = M[8];
+  /* intermediate terms */
+  /* outputs */
+  angles[0] = atan2(-a3, c3);
+  angles[1] = -asin(b3);
+  angles[2] = atan2(b1, b2);
+}
+
+static const casadi_int phototri_angles_from_rotation_aok_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const casadi_int phototri_angles_from_rotation_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+
+int phototri_angles_from_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double a3 = arg[0] ? arg[0][2] : 0.0;
+  const double b1 = arg[0] ? arg[0][3] : 0.0;
+  const double b2 = arg[0] ? arg[0][4] : 0.0;
+  const double b3 = arg[0] ? arg[0][5] : 0.0;
+  const double c3 = arg[0] ? arg[0][8] : 0.0;
+  if (res[0]) {
+    res[0][0] = atan2(-a3, c3);
+    res[0][1] = -asin(b3);
+    res[0][2] = atan2(b1, b2);
+  }
+  return 0;
+}
+
+casadi_int phototri_angles_from_rotation_aok_casadi_n_in(void) { return 1; }
+casadi_int phototri_angles_from_rotation_aok_casadi_n_out(void) { return 1; }
+
+const char *phototri_angles_from_rotation_aok_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "M";
+    default: return 0;
+  }
+}
+
+const char *phototri_angles_from_rotation_aok_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "angles";
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_angles_from_rotation_aok_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_angles_from_rotation_aok_casadi_sp_in0;
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_angles_from_rotation_aok_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_angles_from_rotation_aok_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_angles_from_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const casadi_int jac_phototri_angles_from_rotation_aok_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const casadi_int jac_phototri_angles_from_rotation_aok_casadi_sp_in1[4] = {3, 1, 0, 0};
+static const casadi_int jac_phototri_angles_from_rotation_aok_casadi_sp_out0[17] = {3, 9, 0, 0, 0, 1, 2, 3, 4, 4, 4, 5, 0, 2, 2, 1, 0};
+
+int jac_phototri_angles_from_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double a3 = arg[0] ? arg[0][2] : 0.0;
+  const double b1 = arg[0] ? arg[0][3] : 0.0;
+  const double b2 = arg[0] ? arg[0][4] : 0.0;
+  const double b3 = arg[0] ? arg[0][5] : 0.0;
+  const double c3 = arg[0] ? arg[0][8] : 0.0;
+  const double t0 = (1.0/((a3*a3) + (c3*c3)));
+  const double t1 = (1.0/((b1*b1) + (b2*b2)));
+  if (res[0]) {
+    res[0][0] = -c3*t0;
+    res[0][1] = b2*t1;
+    res[0][2] = -b1*t1;
+    res[0][3] = -1/sqrt((1 - (b3*b3)));
+    res[0][4] = a3*t0;
+  }
+  return 0;
+}
+
+casadi_int jac_phototri_angles_from_rotation_aok_casadi_n_in(void) { return 2; }
+casadi_int jac_phototri_angles_from_rotation_aok_casadi_n_out(void) { return 1; }
+
+const char *jac_phototri_angles_from_rotation_aok_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "M";
+    case 1: return "out_angles";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_angles_from_rotation_aok_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_angles_M";
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_angles_from_rotation_aok_casadi_sp_in0;
+    case 1: return jac_phototri_angles_from_rotation_aok_casadi_sp_in1;
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_angles_from_rotation_aok_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int jac_phototri_angles_from_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_rotation_opk: Direction-cosine matrix M of a photo or model, omega-phi-kappa angles.
+ *
+ * omega-phi-kappa (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-
+ * handed. M maps camera (or model) coordinates to object coordinates: object = M @ camera.
+ * Angles in radians. Row-major: M[3*i + j] is element (i, j). Eq 13 (M), READING.md
+ * 'Angles'.
+ *
+ * Inputs (const double *, row-major):
+ *   angles[3]      [rad] (omega, phi, kappa)
+ * Outputs (double *, row-major, all written):
+ *   M[9]           9 values [1]: direction-cosine matrix, row-major
+ *   M_D_angles[27] 9x3 Jacobian, row-major: [3*i + j] = d M[i] / d col j; 9x3: row 3*i + j is d M(i, j) / d(angles)
+ * Operations: 4 add/sub, 21 mul, 6 sin/cos/atan
+ */
+void phototri_rotation_opk(const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles) {
+  /* inputs */
+  const double omega = angles[0];
+  const double phi = angles[1];
+  const double kappa = angles[2];
+  /* intermediate terms */
+  const double t0 = cos(kappa);
+  const double t3 = sin(phi);
+  const double t4 = t0*t3;
+  const double da1_dphi = -t4;
+  const double t1 = cos(phi);
+  const double t2 = t0*t1;
+  const double da2_dkappa = -t2;
+  const double t10 = sin(omega);
+  const double db1_dphi = t10*t2;
+  const double t5 = sin(kappa);
+  const double t8 = t3*t5;
+  const double t9 = cos(omega);
+  const double t15 = t0*t10 + t8*t9;
+  const double db2_domega = -t15;
+  const double t6 = t1*t5;
+  const double db2_dphi = -t10*t6;
+  const double t11 = t10*t4 + t5*t9;
+  const double db2_dkappa = -t11;
+  const double t17 = t1*t9;
+  const double db3_domega = -t17;
+  const double db3_dphi = t10*t3;
+  const double dc1_dphi = -t2*t9;
+  const double dc2_dphi = t6*t9;
+  const double dc3_dphi = -t3*t9;
+  const double t7 = -t6;
+  const double t12 = -t0*t3*t9 + t10*t5;
+  const double t13 = -t12;
+  const double t14 = t0*t9 - t10*t8;
+  const double t16 = -t1*t10;
+  /* outputs */
+  M[0] = t2;
+  M[1] = t7;
+  M[2] = t3;
+  M[3] = t11;
+  M[4] = t14;
+  M[5] = t16;
+  M[6] = t12;
+  M[7] = t15;
+  M[8] = t17;
+  M_D_angles[0] = 0;
+  M_D_angles[1] = da1_dphi;
+  M_D_angles[2] = t7;
+  M_D_angles[3] = 0;
+  M_D_angles[4] = t8;
+  M_D_angles[5] = da2_dkappa;
+  M_D_angles[6] = 0;
+  M_D_angles[7] = t1;
+  M_D_angles[8] = 0;
+  M_D_angles[9] = t13;
+  M_D_angles[10] = db1_dphi;
+  M_D_angles[11] = t14;
+  M_D_angles[12] = db2_domega;
+  M_D_angles[13] = db2_dphi;
+  M_D_angles[14] = db2_dkappa;
+  M_D_angles[15] = db3_domega;
+  M_D_angles[16] = db3_dphi;
+  M_D_angles[17] = 0;
+  M_D_angles[18] = t11;
+  M_D_angles[19] = dc1_dphi;
+  M_D_angles[20] = t15;
+  M_D_angles[21] = t14;
+  M_D_angles[22] = dc2_dphi;
+  M_D_angles[23] = t13;
+  M_D_angles[24] = t16;
+  M_D_angles[25] = dc3_dphi;
+  M_D_angles[26] = 0;
+}
+
+static const casadi_int phototri_rotation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_rotation_opk_casadi_sp_out0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+
+int phototri_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double omega = arg[0] ? arg[0][0] : 0.0;
+  const double phi = arg[0] ? arg[0][1] : 0.0;
+  const double kappa = arg[0] ? arg[0][2] : 0.0;
+  const double t0 = cos(kappa);
+  const double t1 = cos(phi);
+  const double a1 = t0*t1;
+  const double t2 = sin(kappa);
+  const double a2 = -t1*t2;
+  const double t3 = sin(phi);
+  const double t4 = cos(omega);
+  const double t5 = t2*t4;
+  const double t6 = sin(omega);
+  const double t7 = t0*t6;
+  const double b1 = t3*t7 + t5;
+  const double t8 = t2*t6;
+  const double b2 = t0*t4 - t3*t8;
+  const double b3 = -t1*t6;
+  const double c1 = -t0*t3*t4 + t8;
+  const double c2 = t3*t5 + t7;
+  const double c3 = t1*t4;
+  if (res[0]) {
+    res[0][0] = a1;
+    res[0][1] = a2;
+    res[0][2] = t3;
+    res[0][3] = b1;
+    res[0][4] = b2;
+    res[0][5] = b3;
+    res[0][6] = c1;
+    res[0][7] = c2;
+    res[0][8] = c3;
+  }
+  return 0;
+}
+
+casadi_int phototri_rotation_opk_casadi_n_in(void) { return 1; }
+casadi_int phototri_rotation_opk_casadi_n_out(void) { return 1; }
+
+const char *phototri_rotation_opk_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "angles";
+    default: return 0;
+  }
+}
+
+const char *phototri_rotation_opk_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "M";
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_rotation_opk_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_rotation_opk_casadi_sp_in0;
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_rotation_opk_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_rotation_opk_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const casadi_int jac_phototri_rotation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_rotation_opk_casadi_sp_in1[4] = {9, 1, 0, 0};
+static const casadi_int jac_phototri_rotation_opk_casadi_sp_out0[27] = {9, 3, 0, 6, 15, 21, 3, 4, 5, 6, 7, 8, 0, 1, 2, 3, 4, 5, 6, 7, 8, 0, 1, 3, 4, 6, 7};
+
+int jac_phototri_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double omega = arg[0] ? arg[0][0] : 0.0;
+  const double phi = arg[0] ? arg[0][1] : 0.0;
+  const double kappa = arg[0] ? arg[0][2] : 0.0;
+  const double t0 = cos(kappa);
+  const double t3 = sin(phi);
+  const double t4 = t0*t3;
+  const double da1_dphi = -t4;
+  const double t1 = cos(phi);
+  const double t2 = t0*t1;
+  const double da2_dkappa = -t2;
+  const double t10 = sin(omega);
+  const double db1_dphi = t10*t2;
+  const double t5 = sin(kappa);
+  const double t8 = t3*t5;
+  const double t9 = cos(omega);
+  const double t15 = t0*t10 + t8*t9;
+  const double db2_domega = -t15;
+  const double t6 = t1*t5;
+  const double db2_dphi = -t10*t6;
+  const double t11 = t10*t4 + t5*t9;
+  const double db2_dkappa = -t11;
+  const double t17 = t1*t9;
+  const double db3_domega = -t17;
+  const double db3_dphi = t10*t3;
+  const double dc1_dphi = -t2*t9;
+  const double dc2_dphi = t6*t9;
+  const double dc3_dphi = -t3*t9;
+  const double t7 = -t6;
+  const double t12 = -t0*t3*t9 + t10*t5;
+  const double t13 = -t12;
+  const double t14 = t0*t9 - t10*t8;
+  const double t16 = -t1*t10;
+  if (res[0]) {
+    res[0][0] = t13;
+    res[0][1] = db2_domega;
+    res[0][2] = db3_domega;
+    res[0][3] = t11;
+    res[0][4] = t14;
+    res[0][5] = t16;
+    res[0][6] = da1_dphi;
+    res[0][7] = t8;
+    res[0][8] = t1;
+    res[0][9] = db1_dphi;
+    res[0][10] = db2_dphi;
+    res[0][11] = db3_dphi;
+    res[0][12] = dc1_dphi;
+    res[0][13] = dc2_dphi;
+    res[0][14] = dc3_dphi;
+    res[0][15] = t7;
+    res[0][16] = da2_dkappa;
+    res[0][17] = t14;
+    res[0][18] = db2_dkappa;
+    res[0][19] = t15;
+    res[0][20] = t13;
+  }
+  return 0;
+}
+
+casadi_int jac_phototri_rotation_opk_casadi_n_in(void) { return 2; }
+casadi_int jac_phototri_rotation_opk_casadi_n_out(void) { return 1; }
+
+const char *jac_phototri_rotation_opk_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "angles";
+    case 1: return "out_M";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_rotation_opk_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_M_angles";
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_rotation_opk_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_rotation_opk_casadi_sp_in0;
+    case 1: return jac_phototri_rotation_opk_casadi_sp_in1;
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_rotation_opk_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_rotation_opk_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int jac_phototri_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_angles_from_rotation_opk: The omega-phi-kappa angles of a rotation matrix (inverse of rotation_opk).
+ *
+ * omega-phi-kappa (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-
+ * handed. M maps camera (or model) coordinates to object coordinates: object = M @ camera.
+ * Angles in radians. Row-major: M[3*i + j] is element (i, j). The middle angle is asin of
+ * one element, so it lies in [-pi/2, pi/2]; the others come from atan2 and lie in (-pi,
+ * pi]. Undefined at gimbal lock (middle angle = +-pi/2).
+ *
+ * Inputs (const double *, row-major):
+ *   M[9]           [1] rotation matrix, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ * Outputs (double *, row-major, all written):
+ *   angles[3]      3 values [rad]: (omega, phi, kappa)
+ * Operations: 3 sin/cos/atan
+ */
+void phototri_angles_from_rotation_opk(const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles) {
+  /* inputs */
+  const double a1 = M[0];
+  const double a2 = M[1];
+  const double a3 = M[2];
+  const double b3 = M[5];
+  const double c3 = M[8];
+  /* intermediate terms */
+  /* outputs */
+  angles[0] = atan2(-b3, c3);
+  angles[1] = asin(a3);
+  angles[2] = atan2(-a2, a1);
+}
+
+static const casadi_int phototri_angles_from_rotation_opk_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const casadi_int phototri_angles_from_rotation_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+
+int phototri_angles_from_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double a1 = arg[0] ? arg[0][0] : 0.0;
+  const double a2 = arg[0] ? arg[0][1] : 0.0;
+  const double a3 = arg[0] ? arg[0][2] : 0.0;
+  const double b3 = arg[0] ? arg[0][5] : 0.0;
+  const double c3 = arg[0] ? arg[0][8] : 0.0;
+  if (res[0]) {
+    res[0][0] = atan2(-b3, c3);
+    res[0][1] = asin(a3);
+    res[0][2] = atan2(-a2, a1);
+  }
+  return 0;
+}
+
+casadi_int phototri_angles_from_rotation_opk_casadi_n_in(void) { return 1; }
+casadi_int phototri_angles_from_rotation_opk_casadi_n_out(void) { return 1; }
+
+const char *phototri_angles_from_rotation_opk_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "M";
+    default: return 0;
+  }
+}
+
+const char *phototri_angles_from_rotation_opk_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "angles";
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_angles_from_rotation_opk_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_angles_from_rotation_opk_casadi_sp_in0;
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_angles_from_rotation_opk_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_angles_from_rotation_opk_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_angles_from_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const casadi_int jac_phototri_angles_from_rotation_opk_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const casadi_int jac_phototri_angles_from_rotation_opk_casadi_sp_in1[4] = {3, 1, 0, 0};
+static const casadi_int jac_phototri_angles_from_rotation_opk_casadi_sp_out0[17] = {3, 9, 0, 1, 2, 3, 3, 3, 4, 4, 4, 5, 2, 2, 1, 0, 0};
+
+int jac_phototri_angles_from_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double a1 = arg[0] ? arg[0][0] : 0.0;
+  const double a2 = arg[0] ? arg[0][1] : 0.0;
+  const double a3 = arg[0] ? arg[0][2] : 0.0;
+  const double b3 = arg[0] ? arg[0][5] : 0.0;
+  const double c3 = arg[0] ? arg[0][8] : 0.0;
+  const double t0 = (1.0/((b3*b3) + (c3*c3)));
+  const double t1 = (1.0/((a1*a1) + (a2*a2)));
+  if (res[0]) {
+    res[0][0] = a2*t1;
+    res[0][1] = -a1*t1;
+    res[0][2] = (1.0/sqrt((1 - (a3*a3))));
+    res[0][3] = -c3*t0;
+    res[0][4] = b3*t0;
+  }
+  return 0;
+}
+
+casadi_int jac_phototri_angles_from_rotation_opk_casadi_n_in(void) { return 2; }
+casadi_int jac_phototri_angles_from_rotation_opk_casadi_n_out(void) { return 1; }
+
+const char *jac_phototri_angles_from_rotation_opk_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "M";
+    case 1: return "out_angles";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_angles_from_rotation_opk_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_angles_M";
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_angles_from_rotation_opk_casadi_sp_in0;
+    case 1: return jac_phototri_angles_from_rotation_opk_casadi_sp_in1;
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_angles_from_rotation_opk_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int jac_phototri_angles_from_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+

@@ -1,0 +1,180 @@
+/* generated from derive/rotation.py by templates/c/family.h.jinja; do not edit; run `make generate`. */
+#ifndef PHOTOTRI_ROTATION_H
+#define PHOTOTRI_ROTATION_H
+
+#include <stddef.h>
+
+#ifndef PHOTOTRI_RESTRICT
+#ifdef __cplusplus
+#define PHOTOTRI_RESTRICT __restrict__
+#else
+#define PHOTOTRI_RESTRICT restrict
+#endif
+#endif
+
+/* CasADi's external-function ABI: casadi_int must be long long int (casadi issue 2616). */
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/**
+ * phototri_rotation_aok: Direction-cosine matrix M of a photo or model, alpha-omega-kappa angles.
+ *
+ * alpha-omega-kappa (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha)
+ * = [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]]. M maps camera (or model) coordinates to
+ * object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is
+ * element (i, j). Eq 13 (M), READING.md 'Angles'.
+ *
+ * Inputs (const double *, row-major):
+ *   angles[3]      [rad] (alpha, omega, kappa)
+ * Outputs (double *, row-major, all written):
+ *   M[9]           9 values [1]: direction-cosine matrix, row-major
+ *   M_D_angles[27] 9x3 Jacobian, row-major: [3*i + j] = d M[i] / d col j; 9x3: row 3*i + j is d M(i, j) / d(angles)
+ * Operations: 4 add/sub, 21 mul, 6 sin/cos/atan
+ */
+void phototri_rotation_aok(const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles);
+
+/* CasADi external phototri_rotation_aok_casadi: inputs angles (column vectors), outputs
+ * M (the values); jac_phototri_rotation_aok_casadi returns the generated Jacobian
+ * blocks with their sparsity. Load with casadi.external("phototri_rotation_aok_casadi", path). */
+int phototri_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int phototri_rotation_aok_casadi_n_in(void);
+casadi_int phototri_rotation_aok_casadi_n_out(void);
+const char *phototri_rotation_aok_casadi_name_in(casadi_int i);
+const char *phototri_rotation_aok_casadi_name_out(casadi_int i);
+const casadi_int *phototri_rotation_aok_casadi_sparsity_in(casadi_int i);
+const casadi_int *phototri_rotation_aok_casadi_sparsity_out(casadi_int i);
+int phototri_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int jac_phototri_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int jac_phototri_rotation_aok_casadi_n_in(void);
+casadi_int jac_phototri_rotation_aok_casadi_n_out(void);
+const char *jac_phototri_rotation_aok_casadi_name_in(casadi_int i);
+const char *jac_phototri_rotation_aok_casadi_name_out(casadi_int i);
+const casadi_int *jac_phototri_rotation_aok_casadi_sparsity_in(casadi_int i);
+const casadi_int *jac_phototri_rotation_aok_casadi_sparsity_out(casadi_int i);
+int jac_phototri_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/**
+ * phototri_angles_from_rotation_aok: The alpha-omega-kappa angles of a rotation matrix (inverse of rotation_aok).
+ *
+ * alpha-omega-kappa (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha)
+ * = [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]]. M maps camera (or model) coordinates to
+ * object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is
+ * element (i, j). The middle angle is asin of one element, so it lies in [-pi/2, pi/2];
+ * the others come from atan2 and lie in (-pi, pi]. Undefined at gimbal lock (middle angle
+ * = +-pi/2).
+ *
+ * Inputs (const double *, row-major):
+ *   M[9]           [1] rotation matrix, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ * Outputs (double *, row-major, all written):
+ *   angles[3]      3 values [rad]: (alpha, omega, kappa)
+ * Operations: 3 sin/cos/atan
+ */
+void phototri_angles_from_rotation_aok(const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles);
+
+/* CasADi external phototri_angles_from_rotation_aok_casadi: inputs M (column vectors), outputs
+ * angles (the values); jac_phototri_angles_from_rotation_aok_casadi returns the generated Jacobian
+ * blocks with their sparsity. Load with casadi.external("phototri_angles_from_rotation_aok_casadi", path). */
+int phototri_angles_from_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int phototri_angles_from_rotation_aok_casadi_n_in(void);
+casadi_int phototri_angles_from_rotation_aok_casadi_n_out(void);
+const char *phototri_angles_from_rotation_aok_casadi_name_in(casadi_int i);
+const char *phototri_angles_from_rotation_aok_casadi_name_out(casadi_int i);
+const casadi_int *phototri_angles_from_rotation_aok_casadi_sparsity_in(casadi_int i);
+const casadi_int *phototri_angles_from_rotation_aok_casadi_sparsity_out(casadi_int i);
+int phototri_angles_from_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int jac_phototri_angles_from_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int jac_phototri_angles_from_rotation_aok_casadi_n_in(void);
+casadi_int jac_phototri_angles_from_rotation_aok_casadi_n_out(void);
+const char *jac_phototri_angles_from_rotation_aok_casadi_name_in(casadi_int i);
+const char *jac_phototri_angles_from_rotation_aok_casadi_name_out(casadi_int i);
+const casadi_int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_in(casadi_int i);
+const casadi_int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_out(casadi_int i);
+int jac_phototri_angles_from_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/**
+ * phototri_rotation_opk: Direction-cosine matrix M of a photo or model, omega-phi-kappa angles.
+ *
+ * omega-phi-kappa (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-
+ * handed. M maps camera (or model) coordinates to object coordinates: object = M @ camera.
+ * Angles in radians. Row-major: M[3*i + j] is element (i, j). Eq 13 (M), READING.md
+ * 'Angles'.
+ *
+ * Inputs (const double *, row-major):
+ *   angles[3]      [rad] (omega, phi, kappa)
+ * Outputs (double *, row-major, all written):
+ *   M[9]           9 values [1]: direction-cosine matrix, row-major
+ *   M_D_angles[27] 9x3 Jacobian, row-major: [3*i + j] = d M[i] / d col j; 9x3: row 3*i + j is d M(i, j) / d(angles)
+ * Operations: 4 add/sub, 21 mul, 6 sin/cos/atan
+ */
+void phototri_rotation_opk(const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles);
+
+/* CasADi external phototri_rotation_opk_casadi: inputs angles (column vectors), outputs
+ * M (the values); jac_phototri_rotation_opk_casadi returns the generated Jacobian
+ * blocks with their sparsity. Load with casadi.external("phototri_rotation_opk_casadi", path). */
+int phototri_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int phototri_rotation_opk_casadi_n_in(void);
+casadi_int phototri_rotation_opk_casadi_n_out(void);
+const char *phototri_rotation_opk_casadi_name_in(casadi_int i);
+const char *phototri_rotation_opk_casadi_name_out(casadi_int i);
+const casadi_int *phototri_rotation_opk_casadi_sparsity_in(casadi_int i);
+const casadi_int *phototri_rotation_opk_casadi_sparsity_out(casadi_int i);
+int phototri_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int jac_phototri_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int jac_phototri_rotation_opk_casadi_n_in(void);
+casadi_int jac_phototri_rotation_opk_casadi_n_out(void);
+const char *jac_phototri_rotation_opk_casadi_name_in(casadi_int i);
+const char *jac_phototri_rotation_opk_casadi_name_out(casadi_int i);
+const casadi_int *jac_phototri_rotation_opk_casadi_sparsity_in(casadi_int i);
+const casadi_int *jac_phototri_rotation_opk_casadi_sparsity_out(casadi_int i);
+int jac_phototri_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+/**
+ * phototri_angles_from_rotation_opk: The omega-phi-kappa angles of a rotation matrix (inverse of rotation_opk).
+ *
+ * omega-phi-kappa (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-
+ * handed. M maps camera (or model) coordinates to object coordinates: object = M @ camera.
+ * Angles in radians. Row-major: M[3*i + j] is element (i, j). The middle angle is asin of
+ * one element, so it lies in [-pi/2, pi/2]; the others come from atan2 and lie in (-pi,
+ * pi]. Undefined at gimbal lock (middle angle = +-pi/2).
+ *
+ * Inputs (const double *, row-major):
+ *   M[9]           [1] rotation matrix, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ * Outputs (double *, row-major, all written):
+ *   angles[3]      3 values [rad]: (omega, phi, kappa)
+ * Operations: 3 sin/cos/atan
+ */
+void phototri_angles_from_rotation_opk(const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles);
+
+/* CasADi external phototri_angles_from_rotation_opk_casadi: inputs M (column vectors), outputs
+ * angles (the values); jac_phototri_angles_from_rotation_opk_casadi returns the generated Jacobian
+ * blocks with their sparsity. Load with casadi.external("phototri_angles_from_rotation_opk_casadi", path). */
+int phototri_angles_from_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int phototri_angles_from_rotation_opk_casadi_n_in(void);
+casadi_int phototri_angles_from_rotation_opk_casadi_n_out(void);
+const char *phototri_angles_from_rotation_opk_casadi_name_in(casadi_int i);
+const char *phototri_angles_from_rotation_opk_casadi_name_out(casadi_int i);
+const casadi_int *phototri_angles_from_rotation_opk_casadi_sparsity_in(casadi_int i);
+const casadi_int *phototri_angles_from_rotation_opk_casadi_sparsity_out(casadi_int i);
+int phototri_angles_from_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int jac_phototri_angles_from_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+casadi_int jac_phototri_angles_from_rotation_opk_casadi_n_in(void);
+casadi_int jac_phototri_angles_from_rotation_opk_casadi_n_out(void);
+const char *jac_phototri_angles_from_rotation_opk_casadi_name_in(casadi_int i);
+const char *jac_phototri_angles_from_rotation_opk_casadi_name_out(casadi_int i);
+const casadi_int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_in(casadi_int i);
+const casadi_int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_out(casadi_int i);
+int jac_phototri_angles_from_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+
+#ifdef __cplusplus
+} /* extern "C" */
+#endif
+
+#endif /* PHOTOTRI_ROTATION_H */

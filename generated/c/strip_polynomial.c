@@ -1,0 +1,348 @@
+/* generated from derive/strip_polynomial.py by templates/c/family.c.jinja; do not edit; run `make generate`. */
+#include "strip_polynomial.h"
+
+#include <math.h>
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_strip_polynomial: Second-degree (conformal planimetric, quadratic height) correction of strip coordinates.
+ *
+ * X + iY = x + iy + (a0 + i b0) + (a1 + i a2)(x + iy) + (a3 + i a4)(x + iy)^2; Z = z + c0
+ * + c1 x + c2 y + c3 x^2 + c4 x y. Coefficients (a0, b0, a1, a2, a3, a4, c0, c1, c2, c3,
+ * c4); x, y, z reduced strip coordinates.
+ *
+ * Inputs (const double *, row-major):
+ *   p[3]           [reduced strip units] strip coordinates (x, y, z) (per point)
+ *   coef[11]       [1] polynomial coefficients (a0, b0, a1, a2, a3, a4, c0, c1, c2, c3, c4)
+ * Outputs (double *, row-major, all written):
+ *   P[3]           3 values [reduced strip units]: corrected coordinates (X, Y, Z)
+ *   P_D_coef[33]   3x11 Jacobian, row-major: [11*i + j] = d P[i] / d col j; 3x11: columns in coefficient order
+ *   P_D_p[9]       3x3 Jacobian, row-major: [3*i + j] = d P[i] / d col j; 3x3: columns x, y, z
+ * Operations: 26 add/sub, 27 mul
+ */
+void phototri_strip_polynomial(const double *PHOTOTRI_RESTRICT p, const double *PHOTOTRI_RESTRICT coef, double *PHOTOTRI_RESTRICT P, double *PHOTOTRI_RESTRICT P_D_coef, double *PHOTOTRI_RESTRICT P_D_p) {
+  /* inputs */
+  const double xs = p[0];
+  const double ys = p[1];
+  const double zs = p[2];
+  const double a0 = coef[0];
+  const double b0 = coef[1];
+  const double a1 = coef[2];
+  const double a2 = coef[3];
+  const double a3 = coef[4];
+  const double a4 = coef[5];
+  const double c0 = coef[6];
+  const double c1 = coef[7];
+  const double c2 = coef[8];
+  const double c3 = coef[9];
+  const double c4 = coef[10];
+  /* intermediate terms */
+  const double t0 = (xs*xs);
+  const double t1 = (ys*ys);
+  const double t2 = xs*ys;
+  const double t3 = 2.0*t2;
+  const double t4 = t0 - t1;
+  const double t5 = 2.0*ys;
+  const double t6 = 2.0*xs;
+  const double t7 = a1 + a3*t6 - a4*t5 + 1;
+  const double t8 = a2 + a3*t5 + a4*t6;
+  /* outputs */
+  P[0] = a0 + a1*xs - a2*ys + a3*t0 - a3*t1 - a4*t3 + xs;
+  P[1] = a1*ys + a2*xs + a3*t3 + a4*t0 - a4*t1 + b0 + ys;
+  P[2] = c0 + c1*xs + c2*ys + c3*t0 + c4*t2 + zs;
+  P_D_coef[0] = 1;
+  P_D_coef[1] = 0;
+  P_D_coef[2] = xs;
+  P_D_coef[3] = -ys;
+  P_D_coef[4] = t4;
+  P_D_coef[5] = -t3;
+  P_D_coef[6] = 0;
+  P_D_coef[7] = 0;
+  P_D_coef[8] = 0;
+  P_D_coef[9] = 0;
+  P_D_coef[10] = 0;
+  P_D_coef[11] = 0;
+  P_D_coef[12] = 1;
+  P_D_coef[13] = ys;
+  P_D_coef[14] = xs;
+  P_D_coef[15] = t3;
+  P_D_coef[16] = t4;
+  P_D_coef[17] = 0;
+  P_D_coef[18] = 0;
+  P_D_coef[19] = 0;
+  P_D_coef[20] = 0;
+  P_D_coef[21] = 0;
+  P_D_coef[22] = 0;
+  P_D_coef[23] = 0;
+  P_D_coef[24] = 0;
+  P_D_coef[25] = 0;
+  P_D_coef[26] = 0;
+  P_D_coef[27] = 0;
+  P_D_coef[28] = 1;
+  P_D_coef[29] = xs;
+  P_D_coef[30] = ys;
+  P_D_coef[31] = t0;
+  P_D_coef[32] = t2;
+  P_D_p[0] = t7;
+  P_D_p[1] = -t8;
+  P_D_p[2] = 0;
+  P_D_p[3] = t8;
+  P_D_p[4] = t7;
+  P_D_p[5] = 0;
+  P_D_p[6] = c1 + c3*t6 + c4*ys;
+  P_D_p[7] = c2 + c4*xs;
+  P_D_p[8] = 1;
+}
+
+void phototri_strip_polynomial_batch(size_t n, const double *PHOTOTRI_RESTRICT p, const double *PHOTOTRI_RESTRICT coef, double *PHOTOTRI_RESTRICT P, double *PHOTOTRI_RESTRICT P_D_coef, double *PHOTOTRI_RESTRICT P_D_p) {
+  size_t i;
+  /* shared inputs, and the work that depends on them alone */
+  const double a0 = coef[0];
+  const double b0 = coef[1];
+  const double a1 = coef[2];
+  const double a2 = coef[3];
+  const double a3 = coef[4];
+  const double a4 = coef[5];
+  const double c0 = coef[6];
+  const double c1 = coef[7];
+  const double c2 = coef[8];
+  const double c3 = coef[9];
+  const double c4 = coef[10];
+  for (i = 0; i < n; ++i) {
+    const double xs = p[3*i + 0];
+    const double ys = p[3*i + 1];
+    const double zs = p[3*i + 2];
+    const double t0 = (xs*xs);
+    const double t1 = (ys*ys);
+    const double t2 = xs*ys;
+    const double t3 = 2.0*t2;
+    const double t4 = t0 - t1;
+    const double t5 = 2.0*ys;
+    const double t6 = 2.0*xs;
+    const double t7 = a1 + a3*t6 - a4*t5 + 1;
+    const double t8 = a2 + a3*t5 + a4*t6;
+    P[3*i + 0] = a0 + a1*xs - a2*ys + a3*t0 - a3*t1 - a4*t3 + xs;
+    P[3*i + 1] = a1*ys + a2*xs + a3*t3 + a4*t0 - a4*t1 + b0 + ys;
+    P[3*i + 2] = c0 + c1*xs + c2*ys + c3*t0 + c4*t2 + zs;
+    P_D_coef[33*i + 0] = 1;
+    P_D_coef[33*i + 1] = 0;
+    P_D_coef[33*i + 2] = xs;
+    P_D_coef[33*i + 3] = -ys;
+    P_D_coef[33*i + 4] = t4;
+    P_D_coef[33*i + 5] = -t3;
+    P_D_coef[33*i + 6] = 0;
+    P_D_coef[33*i + 7] = 0;
+    P_D_coef[33*i + 8] = 0;
+    P_D_coef[33*i + 9] = 0;
+    P_D_coef[33*i + 10] = 0;
+    P_D_coef[33*i + 11] = 0;
+    P_D_coef[33*i + 12] = 1;
+    P_D_coef[33*i + 13] = ys;
+    P_D_coef[33*i + 14] = xs;
+    P_D_coef[33*i + 15] = t3;
+    P_D_coef[33*i + 16] = t4;
+    P_D_coef[33*i + 17] = 0;
+    P_D_coef[33*i + 18] = 0;
+    P_D_coef[33*i + 19] = 0;
+    P_D_coef[33*i + 20] = 0;
+    P_D_coef[33*i + 21] = 0;
+    P_D_coef[33*i + 22] = 0;
+    P_D_coef[33*i + 23] = 0;
+    P_D_coef[33*i + 24] = 0;
+    P_D_coef[33*i + 25] = 0;
+    P_D_coef[33*i + 26] = 0;
+    P_D_coef[33*i + 27] = 0;
+    P_D_coef[33*i + 28] = 1;
+    P_D_coef[33*i + 29] = xs;
+    P_D_coef[33*i + 30] = ys;
+    P_D_coef[33*i + 31] = t0;
+    P_D_coef[33*i + 32] = t2;
+    P_D_p[9*i + 0] = t7;
+    P_D_p[9*i + 1] = -t8;
+    P_D_p[9*i + 2] = 0;
+    P_D_p[9*i + 3] = t8;
+    P_D_p[9*i + 4] = t7;
+    P_D_p[9*i + 5] = 0;
+    P_D_p[9*i + 6] = c1 + c3*t6 + c4*ys;
+    P_D_p[9*i + 7] = c2 + c4*xs;
+    P_D_p[9*i + 8] = 1;
+  }
+}
+
+static const casadi_int phototri_strip_polynomial_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int phototri_strip_polynomial_casadi_sp_in1[15] = {11, 1, 0, 11, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+static const casadi_int phototri_strip_polynomial_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+
+int phototri_strip_polynomial_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double xs = arg[0] ? arg[0][0] : 0.0;
+  const double ys = arg[0] ? arg[0][1] : 0.0;
+  const double zs = arg[0] ? arg[0][2] : 0.0;
+  const double a0 = arg[1] ? arg[1][0] : 0.0;
+  const double b0 = arg[1] ? arg[1][1] : 0.0;
+  const double a1 = arg[1] ? arg[1][2] : 0.0;
+  const double a2 = arg[1] ? arg[1][3] : 0.0;
+  const double a3 = arg[1] ? arg[1][4] : 0.0;
+  const double a4 = arg[1] ? arg[1][5] : 0.0;
+  const double c0 = arg[1] ? arg[1][6] : 0.0;
+  const double c1 = arg[1] ? arg[1][7] : 0.0;
+  const double c2 = arg[1] ? arg[1][8] : 0.0;
+  const double c3 = arg[1] ? arg[1][9] : 0.0;
+  const double c4 = arg[1] ? arg[1][10] : 0.0;
+  const double t0 = (xs*xs);
+  const double t1 = (ys*ys);
+  const double t2 = xs*ys;
+  const double t3 = 2.0*t2;
+  if (res[0]) {
+    res[0][0] = a0 + a1*xs - a2*ys + a3*t0 - a3*t1 - a4*t3 + xs;
+    res[0][1] = a1*ys + a2*xs + a3*t3 + a4*t0 - a4*t1 + b0 + ys;
+    res[0][2] = c0 + c1*xs + c2*ys + c3*t0 + c4*t2 + zs;
+  }
+  return 0;
+}
+
+casadi_int phototri_strip_polynomial_casadi_n_in(void) { return 2; }
+casadi_int phototri_strip_polynomial_casadi_n_out(void) { return 1; }
+
+const char *phototri_strip_polynomial_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "p";
+    case 1: return "coef";
+    default: return 0;
+  }
+}
+
+const char *phototri_strip_polynomial_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "P";
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_strip_polynomial_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_strip_polynomial_casadi_sp_in0;
+    case 1: return phototri_strip_polynomial_casadi_sp_in1;
+    default: return 0;
+  }
+}
+
+const casadi_int *phototri_strip_polynomial_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return phototri_strip_polynomial_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_strip_polynomial_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const casadi_int jac_phototri_strip_polynomial_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const casadi_int jac_phototri_strip_polynomial_casadi_sp_in1[15] = {11, 1, 0, 11, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+static const casadi_int jac_phototri_strip_polynomial_casadi_sp_in2[4] = {3, 1, 0, 0};
+static const casadi_int jac_phototri_strip_polynomial_casadi_sp_out0[13] = {3, 3, 0, 3, 6, 7, 0, 1, 2, 0, 1, 2, 2};
+static const casadi_int jac_phototri_strip_polynomial_casadi_sp_out1[29] = {3, 11, 0, 1, 2, 4, 6, 8, 10, 11, 12, 13, 14, 15, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 2, 2, 2, 2, 2};
+
+int jac_phototri_strip_polynomial_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double xs = arg[0] ? arg[0][0] : 0.0;
+  const double ys = arg[0] ? arg[0][1] : 0.0;
+  const double a1 = arg[1] ? arg[1][2] : 0.0;
+  const double a2 = arg[1] ? arg[1][3] : 0.0;
+  const double a3 = arg[1] ? arg[1][4] : 0.0;
+  const double a4 = arg[1] ? arg[1][5] : 0.0;
+  const double c1 = arg[1] ? arg[1][7] : 0.0;
+  const double c2 = arg[1] ? arg[1][8] : 0.0;
+  const double c3 = arg[1] ? arg[1][9] : 0.0;
+  const double c4 = arg[1] ? arg[1][10] : 0.0;
+  const double t0 = 2.0*ys;
+  const double t1 = 2.0*xs;
+  const double t2 = a1 + a3*t1 - a4*t0 + 1;
+  const double t3 = a2 + a3*t0 + a4*t1;
+  const double t4 = (xs*xs);
+  const double t5 = t4 - (ys*ys);
+  const double t6 = xs*ys;
+  const double t7 = 2.0*t6;
+  if (res[0]) {
+    res[0][0] = t2;
+    res[0][1] = t3;
+    res[0][2] = c1 + c3*t1 + c4*ys;
+    res[0][3] = -t3;
+    res[0][4] = t2;
+    res[0][5] = c2 + c4*xs;
+    res[0][6] = 1;
+  }
+  if (res[1]) {
+    res[1][0] = 1;
+    res[1][1] = 1;
+    res[1][2] = xs;
+    res[1][3] = ys;
+    res[1][4] = -ys;
+    res[1][5] = xs;
+    res[1][6] = t5;
+    res[1][7] = t7;
+    res[1][8] = -t7;
+    res[1][9] = t5;
+    res[1][10] = 1;
+    res[1][11] = xs;
+    res[1][12] = ys;
+    res[1][13] = t4;
+    res[1][14] = t6;
+  }
+  return 0;
+}
+
+casadi_int jac_phototri_strip_polynomial_casadi_n_in(void) { return 3; }
+casadi_int jac_phototri_strip_polynomial_casadi_n_out(void) { return 2; }
+
+const char *jac_phototri_strip_polynomial_casadi_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "p";
+    case 1: return "coef";
+    case 2: return "out_P";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_strip_polynomial_casadi_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "jac_P_p";
+    case 1: return "jac_P_coef";
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_strip_polynomial_casadi_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_strip_polynomial_casadi_sp_in0;
+    case 1: return jac_phototri_strip_polynomial_casadi_sp_in1;
+    case 2: return jac_phototri_strip_polynomial_casadi_sp_in2;
+    default: return 0;
+  }
+}
+
+const casadi_int *jac_phototri_strip_polynomial_casadi_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return jac_phototri_strip_polynomial_casadi_sp_out0;
+    case 1: return jac_phototri_strip_polynomial_casadi_sp_out1;
+    default: return 0;
+  }
+}
+
+int jac_phototri_strip_polynomial_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+

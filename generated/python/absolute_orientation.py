@@ -1,0 +1,749 @@
+"""generated from derive/absolute_orientation.py by templates/python/family.py.jinja; do not edit; run `make generate`.
+
+numpy kernels of the absolute_orientation family: Absolute (geodetic) orientation of a model (eqs 19-20).
+
+Every function broadcasts over leading axes: an argument of size n has shape (..., n), a
+3x3 matrix (..., 3, 3), a scalar (...); outputs likewise, a Jacobian block of an output of
+size r w.r.t. c columns has shape (..., r, c). The dtype follows the inputs, so complex
+inputs give complex-step derivatives.
+"""
+
+import numpy as np
+from numpy import arcsin, arctan2, cos, sin, sqrt  # noqa: F401
+
+from ._support import prepare
+
+
+def absolute_orientation_aok(P_H, angles, t, P_G):
+    """Model coordinates of a ground point and B_i (eqs 19-20), alpha-omega-kappa angles.
+
+    T = t * M0^T (P_G - P_H), eq 19; B_i = dT/d(X_H, Y_H, Z_H, angles, t, X_G, Y_G, Z_G), eq
+    20. Angles: alpha-omega-kappa (the paper's system): M = R_y(alpha) R_x(omega)
+    R_z(kappa), R_y(alpha) = [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]]. Ground frame right-
+    handed, metres.
+
+    Args:
+        P_H: (..., 3) [m] ground coordinates (X_H, Y_H, Z_H) of the model origin
+        angles: (..., 3) [rad] model rotation (alpha, omega, kappa): ground = M0 @ model
+        t: (...) [model units per m] scale of the model
+        P_G: (..., 3) [m] ground coordinates (X_G, Y_G, Z_G) of the point
+
+    Returns:
+        T: (..., 3) 3 values [model units]: model coordinates (X, Y, Z)
+        B: (..., 3, 10) 3x10 Jacobian, row-major: [10*i + j] = d B[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
+    """
+    (P_H, angles, t, P_G,), shape, dtype = prepare(
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'])
+    XH = P_H[..., 0]
+    YH = P_H[..., 1]
+    ZH = P_H[..., 2]
+    alpha_0 = angles[..., 0]
+    omega_0 = angles[..., 1]
+    kappa_0 = angles[..., 2]
+    t_ = t
+    XG = P_G[..., 0]
+    YG = P_G[..., 1]
+    ZG = P_G[..., 2]
+    t12 = cos(omega_0)
+    t3 = sin(alpha_0)
+    t4 = sin(kappa_0)
+    t5 = t3*t4
+    da1_0_domega_0 = -t12*t5
+    t1 = cos(kappa_0)
+    t8 = t1*t3
+    da2_0_domega_0 = -t12*t8
+    t0 = cos(alpha_0)
+    t17 = t0*t12
+    da3_0_dalpha_0 = -t17
+    t2 = sin(omega_0)
+    da3_0_domega_0 = t2*t3
+    db1_0_domega_0 = -t2*t4
+    db2_0_domega_0 = -t1*t2
+    t18 = t12*t4
+    db2_0_dkappa_0 = -t18
+    b3_0 = -t2
+    db3_0_domega_0 = -t12
+    t9 = t0*t4
+    dc1_0_domega_0 = t12*t9
+    t14 = t0*t1
+    dc2_0_domega_0 = t12*t14
+    dc3_0_domega_0 = -t0*t2
+    DX = XG - XH
+    DY = YG - YH
+    DZ = ZG - ZH
+    t10 = t2*t9 + t8
+    t6 = -t0*t1 + t2*t5
+    t7 = -t6
+    u1 = DX*t7 + DY*t18 + DZ*t10
+    t11 = -t10
+    du1_dalpha_0 = DX*t11 + DZ*t7
+    du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0
+    t13 = -t2*t8 - t9
+    t19 = t1*t12
+    t15 = -t14*t2 + t5
+    t20 = -t15
+    du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20
+    u2 = DX*t13 + DY*t19 + DZ*t20
+    du2_dalpha_0 = DX*t15 + DZ*t13
+    du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0
+    du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11
+    t16 = -t12*t3
+    u3 = DX*t16 + DY*b3_0 + DZ*t17
+    du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16
+    du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0
+    t21 = t_*t7
+    t22 = t_*t18
+    t23 = t_*t10
+    t24 = t_*t13
+    t25 = t_*t19
+    t26 = t_*t20
+    t27 = t_*t16
+    t28 = b3_0*t_
+    t29 = t_*t17
+    T = np.zeros(shape + (3,), dtype)
+    T[..., 0] = t_*u1
+    T[..., 1] = t_*u2
+    T[..., 2] = t_*u3
+    B = np.zeros(shape + (3, 10), dtype)
+    B[..., 0, 0] = -t21
+    B[..., 0, 1] = -t22
+    B[..., 0, 2] = -t23
+    B[..., 0, 3] = du1_dalpha_0*t_
+    B[..., 0, 4] = du1_domega_0*t_
+    B[..., 0, 5] = du1_dkappa_0*t_
+    B[..., 0, 6] = u1
+    B[..., 0, 7] = t21
+    B[..., 0, 8] = t22
+    B[..., 0, 9] = t23
+    B[..., 1, 0] = -t24
+    B[..., 1, 1] = -t25
+    B[..., 1, 2] = -t26
+    B[..., 1, 3] = du2_dalpha_0*t_
+    B[..., 1, 4] = du2_domega_0*t_
+    B[..., 1, 5] = du2_dkappa_0*t_
+    B[..., 1, 6] = u2
+    B[..., 1, 7] = t24
+    B[..., 1, 8] = t25
+    B[..., 1, 9] = t26
+    B[..., 2, 0] = -t27
+    B[..., 2, 1] = -t28
+    B[..., 2, 2] = -t29
+    B[..., 2, 3] = du3_dalpha_0*t_
+    B[..., 2, 4] = du3_domega_0*t_
+    B[..., 2, 6] = u3
+    B[..., 2, 7] = t27
+    B[..., 2, 8] = t28
+    B[..., 2, 9] = t29
+    return T, B
+def absolute_orientation_aok_jacobians(P_H, angles, t, P_G):
+    """Every output of absolute_orientation_aok w.r.t. every argument (the blocks of jac_phototri_absolute_orientation_aok_casadi).
+
+    Returns jac_T_P_H, jac_T_angles, jac_T_t, jac_T_P_G, each (..., rows, cols).
+    """
+    (P_H, angles, t, P_G,), shape, dtype = prepare(
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'])
+    XH = P_H[..., 0]
+    YH = P_H[..., 1]
+    ZH = P_H[..., 2]
+    alpha_0 = angles[..., 0]
+    omega_0 = angles[..., 1]
+    kappa_0 = angles[..., 2]
+    t_ = t
+    XG = P_G[..., 0]
+    YG = P_G[..., 1]
+    ZG = P_G[..., 2]
+    t12 = cos(omega_0)
+    t3 = sin(alpha_0)
+    t4 = sin(kappa_0)
+    t5 = t3*t4
+    da1_0_domega_0 = -t12*t5
+    t1 = cos(kappa_0)
+    t8 = t1*t3
+    da2_0_domega_0 = -t12*t8
+    t0 = cos(alpha_0)
+    t17 = t0*t12
+    da3_0_dalpha_0 = -t17
+    t2 = sin(omega_0)
+    da3_0_domega_0 = t2*t3
+    db1_0_domega_0 = -t2*t4
+    db2_0_domega_0 = -t1*t2
+    t18 = t12*t4
+    db2_0_dkappa_0 = -t18
+    b3_0 = -t2
+    db3_0_domega_0 = -t12
+    t9 = t0*t4
+    dc1_0_domega_0 = t12*t9
+    t14 = t0*t1
+    dc2_0_domega_0 = t12*t14
+    dc3_0_domega_0 = -t0*t2
+    DX = XG - XH
+    DY = YG - YH
+    DZ = ZG - ZH
+    t10 = t2*t9 + t8
+    t6 = -t0*t1 + t2*t5
+    t7 = -t6
+    u1 = DX*t7 + DY*t18 + DZ*t10
+    t11 = -t10
+    du1_dalpha_0 = DX*t11 + DZ*t7
+    du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0
+    t13 = -t2*t8 - t9
+    t19 = t1*t12
+    t15 = -t14*t2 + t5
+    t20 = -t15
+    du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20
+    u2 = DX*t13 + DY*t19 + DZ*t20
+    du2_dalpha_0 = DX*t15 + DZ*t13
+    du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0
+    du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11
+    t16 = -t12*t3
+    u3 = DX*t16 + DY*b3_0 + DZ*t17
+    du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16
+    du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0
+    t21 = t_*t7
+    t22 = t_*t18
+    t23 = t_*t10
+    t24 = t_*t13
+    t25 = t_*t19
+    t26 = t_*t20
+    t27 = t_*t16
+    t28 = b3_0*t_
+    t29 = t_*t17
+    jac_T_P_H = np.zeros(shape + (3, 3), dtype)
+    jac_T_P_H[..., 0, 0] = -t21
+    jac_T_P_H[..., 0, 1] = -t22
+    jac_T_P_H[..., 0, 2] = -t23
+    jac_T_P_H[..., 1, 0] = -t24
+    jac_T_P_H[..., 1, 1] = -t25
+    jac_T_P_H[..., 1, 2] = -t26
+    jac_T_P_H[..., 2, 0] = -t27
+    jac_T_P_H[..., 2, 1] = -t28
+    jac_T_P_H[..., 2, 2] = -t29
+    jac_T_angles = np.zeros(shape + (3, 3), dtype)
+    jac_T_angles[..., 0, 0] = du1_dalpha_0*t_
+    jac_T_angles[..., 0, 1] = du1_domega_0*t_
+    jac_T_angles[..., 0, 2] = du1_dkappa_0*t_
+    jac_T_angles[..., 1, 0] = du2_dalpha_0*t_
+    jac_T_angles[..., 1, 1] = du2_domega_0*t_
+    jac_T_angles[..., 1, 2] = du2_dkappa_0*t_
+    jac_T_angles[..., 2, 0] = du3_dalpha_0*t_
+    jac_T_angles[..., 2, 1] = du3_domega_0*t_
+    jac_T_t = np.zeros(shape + (3, 1), dtype)
+    jac_T_t[..., 0, 0] = u1
+    jac_T_t[..., 1, 0] = u2
+    jac_T_t[..., 2, 0] = u3
+    jac_T_P_G = np.zeros(shape + (3, 3), dtype)
+    jac_T_P_G[..., 0, 0] = t21
+    jac_T_P_G[..., 0, 1] = t22
+    jac_T_P_G[..., 0, 2] = t23
+    jac_T_P_G[..., 1, 0] = t24
+    jac_T_P_G[..., 1, 1] = t25
+    jac_T_P_G[..., 1, 2] = t26
+    jac_T_P_G[..., 2, 0] = t27
+    jac_T_P_G[..., 2, 1] = t28
+    jac_T_P_G[..., 2, 2] = t29
+    return jac_T_P_H, jac_T_angles, jac_T_t, jac_T_P_G
+
+
+def ground_from_model_aok(P_H, angles, t, T):
+    """Ground coordinates of a model point (eq 19 solved for P_G), alpha-omega-kappa angles.
+
+    P_G = P_H + M0 T / t, the inverse of absolute_orientation_aok. Angles: alpha-omega-kappa
+    (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha) = [[cos, 0,
+    -sin], [0, 1, 0], [sin, 0, cos]].
+
+    Args:
+        P_H: (..., 3) [m] ground coordinates (X_H, Y_H, Z_H) of the model origin
+        angles: (..., 3) [rad] model rotation (alpha, omega, kappa): ground = M0 @ model
+        t: (...) [model units per m] scale of the model
+        T: (..., 3) [model units] model coordinates (X, Y, Z) of the point
+
+    Returns:
+        P_G: (..., 3) 3 values [m]: ground coordinates (X_G, Y_G, Z_G)
+        P_G_D_T: (..., 3, 3) 3x3 Jacobian, row-major: [3*i + j] = d P_G[i] / d col j; 3x3: dP_G/d(X, Y, Z)
+    """
+    (P_H, angles, t, T,), shape, dtype = prepare(
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'])
+    XH = P_H[..., 0]
+    YH = P_H[..., 1]
+    ZH = P_H[..., 2]
+    alpha_0 = angles[..., 0]
+    omega_0 = angles[..., 1]
+    kappa_0 = angles[..., 2]
+    t_ = t
+    Xm = T[..., 0]
+    Ym = T[..., 1]
+    Zm = T[..., 2]
+    t0 = cos(alpha_0)
+    t1 = cos(kappa_0)
+    t2 = sin(omega_0)
+    t3 = sin(alpha_0)
+    t4 = sin(kappa_0)
+    t5 = t3*t4
+    a1_0 = t0*t1 - t2*t5
+    t6 = t0*t4
+    t7 = t1*t3
+    a2_0 = -t2*t7 - t6
+    t8 = cos(omega_0)
+    a3_0 = -t3*t8
+    b1_0 = t4*t8
+    b2_0 = t1*t8
+    b3_0 = -t2
+    c1_0 = t2*t6 + t7
+    c2_0 = t0*t1*t2 - t5
+    c3_0 = t0*t8
+    t9 = (1.0/t_)
+    P_G = np.zeros(shape + (3,), dtype)
+    P_G[..., 0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0)
+    P_G[..., 1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0)
+    P_G[..., 2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0)
+    P_G_D_T = np.zeros(shape + (3, 3), dtype)
+    P_G_D_T[..., 0, 0] = a1_0*t9
+    P_G_D_T[..., 0, 1] = a2_0*t9
+    P_G_D_T[..., 0, 2] = a3_0*t9
+    P_G_D_T[..., 1, 0] = b1_0*t9
+    P_G_D_T[..., 1, 1] = b2_0*t9
+    P_G_D_T[..., 1, 2] = b3_0*t9
+    P_G_D_T[..., 2, 0] = c1_0*t9
+    P_G_D_T[..., 2, 1] = c2_0*t9
+    P_G_D_T[..., 2, 2] = c3_0*t9
+    return P_G, P_G_D_T
+def ground_from_model_aok_jacobians(P_H, angles, t, T):
+    """Every output of ground_from_model_aok w.r.t. every argument (the blocks of jac_phototri_ground_from_model_aok_casadi).
+
+    Returns jac_P_G_P_H, jac_P_G_angles, jac_P_G_t, jac_P_G_T, each (..., rows, cols).
+    """
+    (P_H, angles, t, T,), shape, dtype = prepare(
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'])
+    alpha_0 = angles[..., 0]
+    omega_0 = angles[..., 1]
+    kappa_0 = angles[..., 2]
+    t_ = t
+    Xm = T[..., 0]
+    Ym = T[..., 1]
+    Zm = T[..., 2]
+    t12 = cos(omega_0)
+    t3 = sin(alpha_0)
+    t4 = sin(kappa_0)
+    t5 = t3*t4
+    da1_0_domega_0 = -t12*t5
+    t1 = cos(kappa_0)
+    t8 = t1*t3
+    da2_0_domega_0 = -t12*t8
+    t0 = cos(alpha_0)
+    t17 = t0*t12
+    da3_0_dalpha_0 = -t17
+    t2 = sin(omega_0)
+    da3_0_domega_0 = t2*t3
+    db1_0_domega_0 = -t2*t4
+    db2_0_domega_0 = -t1*t2
+    t18 = t12*t4
+    db2_0_dkappa_0 = -t18
+    b3_0 = -t2
+    db3_0_domega_0 = -t12
+    t9 = t0*t4
+    dc1_0_domega_0 = t12*t9
+    t14 = t0*t1
+    dc2_0_domega_0 = t12*t14
+    dc3_0_domega_0 = -t0*t2
+    t6 = -t0*t1 + t2*t5
+    t7 = -t6
+    t10 = t2*t9 + t8
+    t11 = -t10
+    t13 = -t2*t8 - t9
+    t15 = -t14*t2 + t5
+    t16 = -t12*t3
+    t19 = t1*t12
+    t20 = -t15
+    t21 = (1.0/t_)
+    t22 = Xm*t21
+    t23 = Ym*t21
+    t24 = Zm*t21
+    t25 = (1.0/(t_*t_))
+    jac_P_G_P_H = np.zeros(shape + (3, 3), dtype)
+    jac_P_G_P_H[..., 0, 0] = 1
+    jac_P_G_P_H[..., 1, 1] = 1
+    jac_P_G_P_H[..., 2, 2] = 1
+    jac_P_G_angles = np.zeros(shape + (3, 3), dtype)
+    jac_P_G_angles[..., 0, 0] = da3_0_dalpha_0*t24 + t11*t22 + t15*t23
+    jac_P_G_angles[..., 0, 1] = da1_0_domega_0*t22 + da2_0_domega_0*t23 + da3_0_domega_0*t24
+    jac_P_G_angles[..., 0, 2] = t13*t22 + t23*t6
+    jac_P_G_angles[..., 1, 1] = db1_0_domega_0*t22 + db2_0_domega_0*t23 + db3_0_domega_0*t24
+    jac_P_G_angles[..., 1, 2] = db2_0_dkappa_0*t23 + t19*t22
+    jac_P_G_angles[..., 2, 0] = t13*t23 + t16*t24 + t22*t7
+    jac_P_G_angles[..., 2, 1] = dc1_0_domega_0*t22 + dc2_0_domega_0*t23 + dc3_0_domega_0*t24
+    jac_P_G_angles[..., 2, 2] = t11*t23 + t20*t22
+    jac_P_G_t = np.zeros(shape + (3, 1), dtype)
+    jac_P_G_t[..., 0, 0] = -t25*(Xm*t7 + Ym*t13 + Zm*t16)
+    jac_P_G_t[..., 1, 0] = -t25*(Xm*t18 + Ym*t19 + Zm*b3_0)
+    jac_P_G_t[..., 2, 0] = -t25*(Xm*t10 + Ym*t20 + Zm*t17)
+    jac_P_G_T = np.zeros(shape + (3, 3), dtype)
+    jac_P_G_T[..., 0, 0] = t21*t7
+    jac_P_G_T[..., 0, 1] = t13*t21
+    jac_P_G_T[..., 0, 2] = t16*t21
+    jac_P_G_T[..., 1, 0] = t18*t21
+    jac_P_G_T[..., 1, 1] = t19*t21
+    jac_P_G_T[..., 1, 2] = b3_0*t21
+    jac_P_G_T[..., 2, 0] = t10*t21
+    jac_P_G_T[..., 2, 1] = t20*t21
+    jac_P_G_T[..., 2, 2] = t17*t21
+    return jac_P_G_P_H, jac_P_G_angles, jac_P_G_t, jac_P_G_T
+
+
+def absolute_orientation_opk(P_H, angles, t, P_G):
+    """Model coordinates of a ground point and B_i (eqs 19-20), omega-phi-kappa angles.
+
+    T = t * M0^T (P_G - P_H), eq 19; B_i = dT/d(X_H, Y_H, Z_H, angles, t, X_G, Y_G, Z_G), eq
+    20. Angles: omega-phi-kappa (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all
+    right-handed. Ground frame right-handed, metres.
+
+    Args:
+        P_H: (..., 3) [m] ground coordinates (X_H, Y_H, Z_H) of the model origin
+        angles: (..., 3) [rad] model rotation (omega, phi, kappa): ground = M0 @ model
+        t: (...) [model units per m] scale of the model
+        P_G: (..., 3) [m] ground coordinates (X_G, Y_G, Z_G) of the point
+
+    Returns:
+        T: (..., 3) 3 values [model units]: model coordinates (X, Y, Z)
+        B: (..., 3, 10) 3x10 Jacobian, row-major: [10*i + j] = d B[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
+    """
+    (P_H, angles, t, P_G,), shape, dtype = prepare(
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'])
+    XH = P_H[..., 0]
+    YH = P_H[..., 1]
+    ZH = P_H[..., 2]
+    omega_0 = angles[..., 0]
+    phi_0 = angles[..., 1]
+    kappa_0 = angles[..., 2]
+    t_ = t
+    XG = P_G[..., 0]
+    YG = P_G[..., 1]
+    ZG = P_G[..., 2]
+    t0 = cos(kappa_0)
+    t3 = sin(phi_0)
+    t4 = t0*t3
+    da1_0_dphi_0 = -t4
+    t1 = cos(phi_0)
+    t2 = t0*t1
+    da2_0_dkappa_0 = -t2
+    t10 = sin(omega_0)
+    db1_0_dphi_0 = t10*t2
+    t5 = sin(kappa_0)
+    t8 = t3*t5
+    t9 = cos(omega_0)
+    t15 = t0*t10 + t8*t9
+    db2_0_domega_0 = -t15
+    t6 = t1*t5
+    db2_0_dphi_0 = -t10*t6
+    t11 = t10*t4 + t5*t9
+    db2_0_dkappa_0 = -t11
+    t17 = t1*t9
+    db3_0_domega_0 = -t17
+    db3_0_dphi_0 = t10*t3
+    dc1_0_dphi_0 = -t2*t9
+    dc2_0_dphi_0 = t6*t9
+    dc3_0_dphi_0 = -t3*t9
+    DX = XG - XH
+    DY = YG - YH
+    DZ = ZG - ZH
+    t12 = -t0*t3*t9 + t10*t5
+    u1 = DX*t2 + DY*t11 + DZ*t12
+    t13 = -t12
+    du1_domega_0 = DY*t13 + DZ*t11
+    du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0
+    t14 = t0*t9 - t10*t8
+    t7 = -t6
+    du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15
+    u2 = DX*t7 + DY*t14 + DZ*t15
+    du2_domega_0 = DY*db2_0_domega_0 + DZ*t14
+    du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0
+    du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13
+    t16 = -t1*t10
+    u3 = DX*t3 + DY*t16 + DZ*t17
+    du3_domega_0 = DY*db3_0_domega_0 + DZ*t16
+    du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0
+    t18 = t_*t2
+    t19 = t_*t11
+    t20 = t_*t12
+    t21 = t_*t7
+    t22 = t_*t14
+    t23 = t_*t15
+    t24 = t_*t3
+    t25 = t_*t16
+    t26 = t_*t17
+    T = np.zeros(shape + (3,), dtype)
+    T[..., 0] = t_*u1
+    T[..., 1] = t_*u2
+    T[..., 2] = t_*u3
+    B = np.zeros(shape + (3, 10), dtype)
+    B[..., 0, 0] = -t18
+    B[..., 0, 1] = -t19
+    B[..., 0, 2] = -t20
+    B[..., 0, 3] = du1_domega_0*t_
+    B[..., 0, 4] = du1_dphi_0*t_
+    B[..., 0, 5] = du1_dkappa_0*t_
+    B[..., 0, 6] = u1
+    B[..., 0, 7] = t18
+    B[..., 0, 8] = t19
+    B[..., 0, 9] = t20
+    B[..., 1, 0] = -t21
+    B[..., 1, 1] = -t22
+    B[..., 1, 2] = -t23
+    B[..., 1, 3] = du2_domega_0*t_
+    B[..., 1, 4] = du2_dphi_0*t_
+    B[..., 1, 5] = du2_dkappa_0*t_
+    B[..., 1, 6] = u2
+    B[..., 1, 7] = t21
+    B[..., 1, 8] = t22
+    B[..., 1, 9] = t23
+    B[..., 2, 0] = -t24
+    B[..., 2, 1] = -t25
+    B[..., 2, 2] = -t26
+    B[..., 2, 3] = du3_domega_0*t_
+    B[..., 2, 4] = du3_dphi_0*t_
+    B[..., 2, 6] = u3
+    B[..., 2, 7] = t24
+    B[..., 2, 8] = t25
+    B[..., 2, 9] = t26
+    return T, B
+def absolute_orientation_opk_jacobians(P_H, angles, t, P_G):
+    """Every output of absolute_orientation_opk w.r.t. every argument (the blocks of jac_phototri_absolute_orientation_opk_casadi).
+
+    Returns jac_T_P_H, jac_T_angles, jac_T_t, jac_T_P_G, each (..., rows, cols).
+    """
+    (P_H, angles, t, P_G,), shape, dtype = prepare(
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'])
+    XH = P_H[..., 0]
+    YH = P_H[..., 1]
+    ZH = P_H[..., 2]
+    omega_0 = angles[..., 0]
+    phi_0 = angles[..., 1]
+    kappa_0 = angles[..., 2]
+    t_ = t
+    XG = P_G[..., 0]
+    YG = P_G[..., 1]
+    ZG = P_G[..., 2]
+    t0 = cos(kappa_0)
+    t3 = sin(phi_0)
+    t4 = t0*t3
+    da1_0_dphi_0 = -t4
+    t1 = cos(phi_0)
+    t2 = t0*t1
+    da2_0_dkappa_0 = -t2
+    t10 = sin(omega_0)
+    db1_0_dphi_0 = t10*t2
+    t5 = sin(kappa_0)
+    t8 = t3*t5
+    t9 = cos(omega_0)
+    t15 = t0*t10 + t8*t9
+    db2_0_domega_0 = -t15
+    t6 = t1*t5
+    db2_0_dphi_0 = -t10*t6
+    t11 = t10*t4 + t5*t9
+    db2_0_dkappa_0 = -t11
+    t17 = t1*t9
+    db3_0_domega_0 = -t17
+    db3_0_dphi_0 = t10*t3
+    dc1_0_dphi_0 = -t2*t9
+    dc2_0_dphi_0 = t6*t9
+    dc3_0_dphi_0 = -t3*t9
+    DX = XG - XH
+    DY = YG - YH
+    DZ = ZG - ZH
+    t12 = -t0*t3*t9 + t10*t5
+    u1 = DX*t2 + DY*t11 + DZ*t12
+    t13 = -t12
+    du1_domega_0 = DY*t13 + DZ*t11
+    du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0
+    t14 = t0*t9 - t10*t8
+    t7 = -t6
+    du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15
+    u2 = DX*t7 + DY*t14 + DZ*t15
+    du2_domega_0 = DY*db2_0_domega_0 + DZ*t14
+    du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0
+    du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13
+    t16 = -t1*t10
+    u3 = DX*t3 + DY*t16 + DZ*t17
+    du3_domega_0 = DY*db3_0_domega_0 + DZ*t16
+    du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0
+    t18 = t_*t2
+    t19 = t_*t11
+    t20 = t_*t12
+    t21 = t_*t7
+    t22 = t_*t14
+    t23 = t_*t15
+    t24 = t_*t3
+    t25 = t_*t16
+    t26 = t_*t17
+    jac_T_P_H = np.zeros(shape + (3, 3), dtype)
+    jac_T_P_H[..., 0, 0] = -t18
+    jac_T_P_H[..., 0, 1] = -t19
+    jac_T_P_H[..., 0, 2] = -t20
+    jac_T_P_H[..., 1, 0] = -t21
+    jac_T_P_H[..., 1, 1] = -t22
+    jac_T_P_H[..., 1, 2] = -t23
+    jac_T_P_H[..., 2, 0] = -t24
+    jac_T_P_H[..., 2, 1] = -t25
+    jac_T_P_H[..., 2, 2] = -t26
+    jac_T_angles = np.zeros(shape + (3, 3), dtype)
+    jac_T_angles[..., 0, 0] = du1_domega_0*t_
+    jac_T_angles[..., 0, 1] = du1_dphi_0*t_
+    jac_T_angles[..., 0, 2] = du1_dkappa_0*t_
+    jac_T_angles[..., 1, 0] = du2_domega_0*t_
+    jac_T_angles[..., 1, 1] = du2_dphi_0*t_
+    jac_T_angles[..., 1, 2] = du2_dkappa_0*t_
+    jac_T_angles[..., 2, 0] = du3_domega_0*t_
+    jac_T_angles[..., 2, 1] = du3_dphi_0*t_
+    jac_T_t = np.zeros(shape + (3, 1), dtype)
+    jac_T_t[..., 0, 0] = u1
+    jac_T_t[..., 1, 0] = u2
+    jac_T_t[..., 2, 0] = u3
+    jac_T_P_G = np.zeros(shape + (3, 3), dtype)
+    jac_T_P_G[..., 0, 0] = t18
+    jac_T_P_G[..., 0, 1] = t19
+    jac_T_P_G[..., 0, 2] = t20
+    jac_T_P_G[..., 1, 0] = t21
+    jac_T_P_G[..., 1, 1] = t22
+    jac_T_P_G[..., 1, 2] = t23
+    jac_T_P_G[..., 2, 0] = t24
+    jac_T_P_G[..., 2, 1] = t25
+    jac_T_P_G[..., 2, 2] = t26
+    return jac_T_P_H, jac_T_angles, jac_T_t, jac_T_P_G
+
+
+def ground_from_model_opk(P_H, angles, t, T):
+    """Ground coordinates of a model point (eq 19 solved for P_G), omega-phi-kappa angles.
+
+    P_G = P_H + M0 T / t, the inverse of absolute_orientation_opk. Angles: omega-phi-kappa
+    (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-handed.
+
+    Args:
+        P_H: (..., 3) [m] ground coordinates (X_H, Y_H, Z_H) of the model origin
+        angles: (..., 3) [rad] model rotation (omega, phi, kappa): ground = M0 @ model
+        t: (...) [model units per m] scale of the model
+        T: (..., 3) [model units] model coordinates (X, Y, Z) of the point
+
+    Returns:
+        P_G: (..., 3) 3 values [m]: ground coordinates (X_G, Y_G, Z_G)
+        P_G_D_T: (..., 3, 3) 3x3 Jacobian, row-major: [3*i + j] = d P_G[i] / d col j; 3x3: dP_G/d(X, Y, Z)
+    """
+    (P_H, angles, t, T,), shape, dtype = prepare(
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'])
+    XH = P_H[..., 0]
+    YH = P_H[..., 1]
+    ZH = P_H[..., 2]
+    omega_0 = angles[..., 0]
+    phi_0 = angles[..., 1]
+    kappa_0 = angles[..., 2]
+    t_ = t
+    Xm = T[..., 0]
+    Ym = T[..., 1]
+    Zm = T[..., 2]
+    t0 = cos(kappa_0)
+    t1 = cos(phi_0)
+    a1_0 = t0*t1
+    t2 = sin(kappa_0)
+    a2_0 = -t1*t2
+    t3 = sin(phi_0)
+    t4 = cos(omega_0)
+    t5 = t2*t4
+    t6 = sin(omega_0)
+    t7 = t0*t6
+    b1_0 = t3*t7 + t5
+    t8 = t2*t6
+    b2_0 = t0*t4 - t3*t8
+    b3_0 = -t1*t6
+    c1_0 = -t0*t3*t4 + t8
+    c2_0 = t3*t5 + t7
+    c3_0 = t1*t4
+    t9 = (1.0/t_)
+    P_G = np.zeros(shape + (3,), dtype)
+    P_G[..., 0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*t3)
+    P_G[..., 1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0)
+    P_G[..., 2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0)
+    P_G_D_T = np.zeros(shape + (3, 3), dtype)
+    P_G_D_T[..., 0, 0] = a1_0*t9
+    P_G_D_T[..., 0, 1] = a2_0*t9
+    P_G_D_T[..., 0, 2] = t3*t9
+    P_G_D_T[..., 1, 0] = b1_0*t9
+    P_G_D_T[..., 1, 1] = b2_0*t9
+    P_G_D_T[..., 1, 2] = b3_0*t9
+    P_G_D_T[..., 2, 0] = c1_0*t9
+    P_G_D_T[..., 2, 1] = c2_0*t9
+    P_G_D_T[..., 2, 2] = c3_0*t9
+    return P_G, P_G_D_T
+def ground_from_model_opk_jacobians(P_H, angles, t, T):
+    """Every output of ground_from_model_opk w.r.t. every argument (the blocks of jac_phototri_ground_from_model_opk_casadi).
+
+    Returns jac_P_G_P_H, jac_P_G_angles, jac_P_G_t, jac_P_G_T, each (..., rows, cols).
+    """
+    (P_H, angles, t, T,), shape, dtype = prepare(
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'])
+    omega_0 = angles[..., 0]
+    phi_0 = angles[..., 1]
+    kappa_0 = angles[..., 2]
+    t_ = t
+    Xm = T[..., 0]
+    Ym = T[..., 1]
+    Zm = T[..., 2]
+    t0 = cos(kappa_0)
+    t3 = sin(phi_0)
+    t4 = t0*t3
+    da1_0_dphi_0 = -t4
+    t1 = cos(phi_0)
+    t2 = t0*t1
+    da2_0_dkappa_0 = -t2
+    t10 = sin(omega_0)
+    db1_0_dphi_0 = t10*t2
+    t5 = sin(kappa_0)
+    t8 = t3*t5
+    t9 = cos(omega_0)
+    t15 = t0*t10 + t8*t9
+    db2_0_domega_0 = -t15
+    t6 = t1*t5
+    db2_0_dphi_0 = -t10*t6
+    t11 = t10*t4 + t5*t9
+    db2_0_dkappa_0 = -t11
+    t17 = t1*t9
+    db3_0_domega_0 = -t17
+    db3_0_dphi_0 = t10*t3
+    dc1_0_dphi_0 = -t2*t9
+    dc2_0_dphi_0 = t6*t9
+    dc3_0_dphi_0 = -t3*t9
+    t7 = -t6
+    t12 = -t0*t3*t9 + t10*t5
+    t13 = -t12
+    t14 = t0*t9 - t10*t8
+    t16 = -t1*t10
+    t18 = (1.0/t_)
+    t19 = Xm*t18
+    t20 = Ym*t18
+    t21 = Zm*t18
+    t22 = (1.0/(t_*t_))
+    jac_P_G_P_H = np.zeros(shape + (3, 3), dtype)
+    jac_P_G_P_H[..., 0, 0] = 1
+    jac_P_G_P_H[..., 1, 1] = 1
+    jac_P_G_P_H[..., 2, 2] = 1
+    jac_P_G_angles = np.zeros(shape + (3, 3), dtype)
+    jac_P_G_angles[..., 0, 1] = da1_0_dphi_0*t19 + t1*t21 + t20*t8
+    jac_P_G_angles[..., 0, 2] = da2_0_dkappa_0*t20 + t19*t7
+    jac_P_G_angles[..., 1, 0] = db2_0_domega_0*t20 + db3_0_domega_0*t21 + t13*t19
+    jac_P_G_angles[..., 1, 1] = db1_0_dphi_0*t19 + db2_0_dphi_0*t20 + db3_0_dphi_0*t21
+    jac_P_G_angles[..., 1, 2] = db2_0_dkappa_0*t20 + t14*t19
+    jac_P_G_angles[..., 2, 0] = t11*t19 + t14*t20 + t16*t21
+    jac_P_G_angles[..., 2, 1] = dc1_0_dphi_0*t19 + dc2_0_dphi_0*t20 + dc3_0_dphi_0*t21
+    jac_P_G_angles[..., 2, 2] = t13*t20 + t15*t19
+    jac_P_G_t = np.zeros(shape + (3, 1), dtype)
+    jac_P_G_t[..., 0, 0] = -t22*(Xm*t2 + Ym*t7 + Zm*t3)
+    jac_P_G_t[..., 1, 0] = -t22*(Xm*t11 + Ym*t14 + Zm*t16)
+    jac_P_G_t[..., 2, 0] = -t22*(Xm*t12 + Ym*t15 + Zm*t17)
+    jac_P_G_T = np.zeros(shape + (3, 3), dtype)
+    jac_P_G_T[..., 0, 0] = t18*t2
+    jac_P_G_T[..., 0, 1] = t18*t7
+    jac_P_G_T[..., 0, 2] = t18*t3
+    jac_P_G_T[..., 1, 0] = t11*t18
+    jac_P_G_T[..., 1, 1] = t14*t18
+    jac_P_G_T[..., 1, 2] = t16*t18
+    jac_P_G_T[..., 2, 0] = t12*t18
+    jac_P_G_T[..., 2, 1] = t15*t18
+    jac_P_G_T[..., 2, 2] = t17*t18
+    return jac_P_G_P_H, jac_P_G_angles, jac_P_G_t, jac_P_G_T

@@ -1,0 +1,832 @@
+"""generated from derive/coplanarity.py by templates/python/family.py.jinja; do not edit; run `make generate`.
+
+numpy kernels of the coplanarity family: Coplanarity condition of one stereo pair (relative orientation).
+
+Every function broadcasts over leading axes: an argument of size n has shape (..., n), a
+3x3 matrix (..., 3, 3), a scalar (...); outputs likewise, a Jacobian block of an output of
+size r w.r.t. c columns has shape (..., r, c). The dtype follows the inputs, so complex
+inputs give complex-step derivatives.
+"""
+
+import numpy as np
+from numpy import arcsin, arctan2, cos, sin, sqrt  # noqa: F401
+
+from ._support import prepare
+
+
+def coplanarity_independent_aok(obs, f, angles_left, angles_right, bx):
+    """Coplanarity condition, independent pair (base along X, angles of both photos), alpha-omega-kappa.
+
+    F = bx (Y1' Z2' - Z1' Y2'). Angles: alpha-omega-kappa (the paper's system): M =
+    R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha) = [[cos, 0, -sin], [0, 1, 0], [sin, 0,
+    cos]].
+
+    Args:
+        obs: (..., 4) [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign
+        f: (...) [mm] focal length (principal distance), the same for both photos
+        angles_left: (..., 3) [rad] left photo's angles (alpha, omega, kappa)
+        angles_right: (..., 3) [rad] right photo's angles (alpha, omega, kappa)
+        bx: (...) [model units] base component along the model X axis (sets the scale)
+
+    Returns:
+        F: (...) 1 values [model units * mm^2]: coplanarity misclosure b . (r1 x r2)
+        F_D_angles: (..., 1, 6) 1x6 Jacobian, row-major: [6*i + j] = d F[i] / d col j; 1x6: columns the left angles, then the right angles
+        F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
+    """
+    (obs, f, angles_left, angles_right, bx,), shape, dtype = prepare(
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'])
+    x = obs[..., 0]
+    y = obs[..., 1]
+    xr = obs[..., 2]
+    yr = obs[..., 3]
+    f_ = f
+    alpha_l = angles_left[..., 0]
+    omega_l = angles_left[..., 1]
+    kappa_l = angles_left[..., 2]
+    alpha_r = angles_right[..., 0]
+    omega_r = angles_right[..., 1]
+    kappa_r = angles_right[..., 2]
+    bx_ = bx
+    t2 = sin(omega_l)
+    t4 = sin(kappa_l)
+    db1_l_domega_l = -t2*t4
+    t1 = cos(kappa_l)
+    db2_l_domega_l = -t1*t2
+    t12 = cos(omega_l)
+    t18 = t12*t4
+    db2_l_dkappa_l = -t18
+    b3_l = -t2
+    db3_l_domega_l = -t12
+    t0 = cos(alpha_l)
+    t9 = t0*t4
+    dc1_l_domega_l = t12*t9
+    t14 = t0*t1
+    dc2_l_domega_l = t12*t14
+    dc3_l_domega_l = -t0*t2
+    t23 = sin(omega_r)
+    t25 = sin(kappa_r)
+    db1_r_domega_r = -t23*t25
+    t22 = cos(kappa_r)
+    db2_r_domega_r = -t22*t23
+    t33 = cos(omega_r)
+    t39 = t25*t33
+    db2_r_dkappa_r = -t39
+    b3_r = -t23
+    db3_r_domega_r = -t33
+    t21 = cos(alpha_r)
+    t30 = t21*t25
+    dc1_r_domega_r = t30*t33
+    t35 = t21*t22
+    dc2_r_domega_r = t33*t35
+    dc3_r_domega_r = -t21*t23
+    t19 = t1*t12
+    Y1 = -b3_l*f_ + t18*x + t19*y
+    dY1_domega_l = db1_l_domega_l*x + db2_l_domega_l*y - db3_l_domega_l*f_
+    dY1_dkappa_l = db2_l_dkappa_l*y + t19*x
+    t3 = sin(alpha_l)
+    t8 = t1*t3
+    t10 = t2*t9 + t8
+    t17 = t0*t12
+    t5 = t3*t4
+    t15 = -t14*t2 + t5
+    t20 = -t15
+    Z1 = -f_*t17 + t10*x + t20*y
+    t13 = -t2*t8 - t9
+    t16 = -t12*t3
+    t6 = -t0*t1 + t2*t5
+    t7 = -t6
+    dZ1_dalpha_l = -f_*t16 + t13*y + t7*x
+    dZ1_domega_l = dc1_l_domega_l*x + dc2_l_domega_l*y - dc3_l_domega_l*f_
+    t11 = -t10
+    dZ1_dkappa_l = t11*y + t20*x
+    t40 = t22*t33
+    Y2 = -b3_r*f_ + t39*xr + t40*yr
+    dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
+    dY2_dkappa_r = db2_r_dkappa_r*yr + t40*xr
+    t24 = sin(alpha_r)
+    t29 = t22*t24
+    t31 = t23*t30 + t29
+    t38 = t21*t33
+    t26 = t24*t25
+    t36 = -t23*t35 + t26
+    t41 = -t36
+    Z2 = -f_*t38 + t31*xr + t41*yr
+    t27 = -t21*t22 + t23*t26
+    t28 = -t27
+    t34 = -t23*t29 - t30
+    t37 = -t24*t33
+    dZ2_dalpha_r = -f_*t37 + t28*xr + t34*yr
+    dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
+    t32 = -t31
+    dZ2_dkappa_r = t32*yr + t41*xr
+    t42 = Y2*bx_
+    t43 = Y1*bx_
+    t44 = Z1*bx_
+    F = np.zeros(shape + (), dtype)
+    F[...] = bx_*(Y1*Z2 - Y2*Z1)
+    F_D_angles = np.zeros(shape + (1, 6), dtype)
+    F_D_angles[..., 0, 0] = -dZ1_dalpha_l*t42
+    F_D_angles[..., 0, 1] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t42
+    F_D_angles[..., 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t42
+    F_D_angles[..., 0, 3] = dZ2_dalpha_r*t43
+    F_D_angles[..., 0, 4] = -dY2_domega_r*t44 + dZ2_domega_r*t43
+    F_D_angles[..., 0, 5] = -dY2_dkappa_r*t44 + dZ2_dkappa_r*t43
+    F_D_obs = np.zeros(shape + (1, 4), dtype)
+    F_D_obs[..., 0, 0] = Z2*bx_*t18 - t10*t42
+    F_D_obs[..., 0, 1] = Z2*bx_*t19 - t20*t42
+    F_D_obs[..., 0, 2] = t31*t43 - t39*t44
+    F_D_obs[..., 0, 3] = -t40*t44 + t41*t43
+    return F, F_D_angles, F_D_obs
+def coplanarity_independent_aok_jacobians(obs, f, angles_left, angles_right, bx):
+    """Every output of coplanarity_independent_aok w.r.t. every argument (the blocks of jac_phototri_coplanarity_independent_aok_casadi).
+
+    Returns jac_F_obs, jac_F_f, jac_F_angles_left, jac_F_angles_right, jac_F_bx, each (..., rows, cols).
+    """
+    (obs, f, angles_left, angles_right, bx,), shape, dtype = prepare(
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'])
+    x = obs[..., 0]
+    y = obs[..., 1]
+    xr = obs[..., 2]
+    yr = obs[..., 3]
+    f_ = f
+    alpha_l = angles_left[..., 0]
+    omega_l = angles_left[..., 1]
+    kappa_l = angles_left[..., 2]
+    alpha_r = angles_right[..., 0]
+    omega_r = angles_right[..., 1]
+    kappa_r = angles_right[..., 2]
+    bx_ = bx
+    t2 = sin(omega_l)
+    t4 = sin(kappa_l)
+    db1_l_domega_l = -t2*t4
+    t1 = cos(kappa_l)
+    db2_l_domega_l = -t1*t2
+    t12 = cos(omega_l)
+    t18 = t12*t4
+    db2_l_dkappa_l = -t18
+    b3_l = -t2
+    db3_l_domega_l = -t12
+    t0 = cos(alpha_l)
+    t9 = t0*t4
+    dc1_l_domega_l = t12*t9
+    t14 = t0*t1
+    dc2_l_domega_l = t12*t14
+    dc3_l_domega_l = -t0*t2
+    t23 = sin(omega_r)
+    t25 = sin(kappa_r)
+    db1_r_domega_r = -t23*t25
+    t22 = cos(kappa_r)
+    db2_r_domega_r = -t22*t23
+    t33 = cos(omega_r)
+    t39 = t25*t33
+    db2_r_dkappa_r = -t39
+    b3_r = -t23
+    db3_r_domega_r = -t33
+    t21 = cos(alpha_r)
+    t30 = t21*t25
+    dc1_r_domega_r = t30*t33
+    t35 = t21*t22
+    dc2_r_domega_r = t33*t35
+    dc3_r_domega_r = -t21*t23
+    t19 = t1*t12
+    Y1 = -b3_l*f_ + t18*x + t19*y
+    dY1_domega_l = db1_l_domega_l*x + db2_l_domega_l*y - db3_l_domega_l*f_
+    dY1_dkappa_l = db2_l_dkappa_l*y + t19*x
+    t3 = sin(alpha_l)
+    t8 = t1*t3
+    t10 = t2*t9 + t8
+    t17 = t0*t12
+    t5 = t3*t4
+    t15 = -t14*t2 + t5
+    t20 = -t15
+    Z1 = -f_*t17 + t10*x + t20*y
+    t13 = -t2*t8 - t9
+    t16 = -t12*t3
+    t6 = -t0*t1 + t2*t5
+    t7 = -t6
+    dZ1_dalpha_l = -f_*t16 + t13*y + t7*x
+    dZ1_domega_l = dc1_l_domega_l*x + dc2_l_domega_l*y - dc3_l_domega_l*f_
+    t11 = -t10
+    dZ1_dkappa_l = t11*y + t20*x
+    t40 = t22*t33
+    Y2 = -b3_r*f_ + t39*xr + t40*yr
+    dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
+    dY2_dkappa_r = db2_r_dkappa_r*yr + t40*xr
+    t24 = sin(alpha_r)
+    t29 = t22*t24
+    t31 = t23*t30 + t29
+    t38 = t21*t33
+    t26 = t24*t25
+    t36 = -t23*t35 + t26
+    t41 = -t36
+    Z2 = -f_*t38 + t31*xr + t41*yr
+    t27 = -t21*t22 + t23*t26
+    t28 = -t27
+    t34 = -t23*t29 - t30
+    t37 = -t24*t33
+    dZ2_dalpha_r = -f_*t37 + t28*xr + t34*yr
+    dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
+    t32 = -t31
+    dZ2_dkappa_r = t32*yr + t41*xr
+    t42 = Y2*bx_
+    t43 = Y1*bx_
+    t44 = Z1*bx_
+    jac_F_obs = np.zeros(shape + (1, 4), dtype)
+    jac_F_obs[..., 0, 0] = Z2*bx_*t18 - t10*t42
+    jac_F_obs[..., 0, 1] = Z2*bx_*t19 - t20*t42
+    jac_F_obs[..., 0, 2] = t31*t43 - t39*t44
+    jac_F_obs[..., 0, 3] = -t40*t44 + t41*t43
+    jac_F_f = np.zeros(shape + (1, 1), dtype)
+    jac_F_f[..., 0, 0] = Y2*bx_*t17 + Z1*b3_r*bx_ - Z2*b3_l*bx_ - t38*t43
+    jac_F_angles_left = np.zeros(shape + (1, 3), dtype)
+    jac_F_angles_left[..., 0, 0] = -dZ1_dalpha_l*t42
+    jac_F_angles_left[..., 0, 1] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t42
+    jac_F_angles_left[..., 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t42
+    jac_F_angles_right = np.zeros(shape + (1, 3), dtype)
+    jac_F_angles_right[..., 0, 0] = dZ2_dalpha_r*t43
+    jac_F_angles_right[..., 0, 1] = -dY2_domega_r*t44 + dZ2_domega_r*t43
+    jac_F_angles_right[..., 0, 2] = -dY2_dkappa_r*t44 + dZ2_dkappa_r*t43
+    jac_F_bx = np.zeros(shape + (1, 1), dtype)
+    jac_F_bx[..., 0, 0] = Y1*Z2 - Y2*Z1
+    return jac_F_obs, jac_F_f, jac_F_angles_left, jac_F_angles_right, jac_F_bx
+
+
+def coplanarity_dependent_aok(obs, f, angles_right, bx, byz):
+    """Coplanarity condition, dependent pair (left photo fixed; by, bz, right angles), alpha-omega-kappa.
+
+    F = b . (r1 x r2) with r1 = (x, y, -f). Angles: alpha-omega-kappa (the paper's system):
+    M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha) = [[cos, 0, -sin], [0, 1, 0], [sin, 0,
+    cos]].
+
+    Args:
+        obs: (..., 4) [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign
+        f: (...) [mm] focal length (principal distance), the same for both photos
+        angles_right: (..., 3) [rad] right photo's angles (alpha, omega, kappa)
+        bx: (...) [model units] base component along X (fixed: sets the scale)
+        byz: (..., 2) [model units] base components (by, bz)
+
+    Returns:
+        F: (...) 1 values [model units * mm^2]: coplanarity misclosure b . (r1 x r2)
+        F_D_orientation: (..., 1, 5) 1x5 Jacobian, row-major: [5*i + j] = d F[i] / d col j; 1x5: columns by, bz, then the right angles
+        F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
+    """
+    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
+    x = obs[..., 0]
+    y = obs[..., 1]
+    xr = obs[..., 2]
+    yr = obs[..., 3]
+    f_ = f
+    alpha_r = angles_right[..., 0]
+    omega_r = angles_right[..., 1]
+    kappa_r = angles_right[..., 2]
+    bx_ = bx
+    by = byz[..., 0]
+    bz = byz[..., 1]
+    t12 = cos(omega_r)
+    t3 = sin(alpha_r)
+    t4 = sin(kappa_r)
+    t5 = t3*t4
+    da1_r_domega_r = -t12*t5
+    t1 = cos(kappa_r)
+    t8 = t1*t3
+    da2_r_domega_r = -t12*t8
+    t0 = cos(alpha_r)
+    t17 = t0*t12
+    da3_r_dalpha_r = -t17
+    t2 = sin(omega_r)
+    da3_r_domega_r = t2*t3
+    db1_r_domega_r = -t2*t4
+    db2_r_domega_r = -t1*t2
+    t18 = t12*t4
+    db2_r_dkappa_r = -t18
+    b3_r = -t2
+    db3_r_domega_r = -t12
+    t9 = t0*t4
+    dc1_r_domega_r = t12*t9
+    t14 = t0*t1
+    dc2_r_domega_r = t12*t14
+    dc3_r_domega_r = -t0*t2
+    Z1 = -f_
+    t13 = -t2*t8 - t9
+    t16 = -t12*t3
+    t6 = -t0*t1 + t2*t5
+    t7 = -t6
+    X2 = -f_*t16 + t13*yr + t7*xr
+    t10 = t2*t9 + t8
+    t11 = -t10
+    t15 = -t14*t2 + t5
+    dX2_dalpha_r = -da3_r_dalpha_r*f_ + t11*xr + t15*yr
+    dX2_domega_r = da1_r_domega_r*xr + da2_r_domega_r*yr - da3_r_domega_r*f_
+    dX2_dkappa_r = t13*xr + t6*yr
+    t19 = t1*t12
+    Y2 = -b3_r*f_ + t18*xr + t19*yr
+    dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
+    dY2_dkappa_r = db2_r_dkappa_r*yr + t19*xr
+    t20 = -t15
+    Z2 = -f_*t17 + t10*xr + t20*yr
+    dZ2_dalpha_r = -f_*t16 + t13*yr + t7*xr
+    dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
+    dZ2_dkappa_r = t11*yr + t20*xr
+    t21 = X2*Z1 - Z2*x
+    t22 = -X2*y + Y2*x
+    t23 = Z1*by - bz*y
+    t24 = bx_*y - by*x
+    t25 = -Z1*bx_ + bz*x
+    F = np.zeros(shape + (), dtype)
+    F[...] = bx_*(-Y2*Z1 + Z2*y) + by*t21 + bz*t22
+    F_D_orientation = np.zeros(shape + (1, 5), dtype)
+    F_D_orientation[..., 0, 0] = t21
+    F_D_orientation[..., 0, 1] = t22
+    F_D_orientation[..., 0, 2] = dX2_dalpha_r*t23 + dZ2_dalpha_r*t24
+    F_D_orientation[..., 0, 3] = dX2_domega_r*t23 + dY2_domega_r*t25 + dZ2_domega_r*t24
+    F_D_orientation[..., 0, 4] = dX2_dkappa_r*t23 + dY2_dkappa_r*t25 + dZ2_dkappa_r*t24
+    F_D_obs = np.zeros(shape + (1, 4), dtype)
+    F_D_obs[..., 0, 0] = Y2*bz - Z2*by
+    F_D_obs[..., 0, 1] = -X2*bz + Z2*bx_
+    F_D_obs[..., 0, 2] = t10*t24 + t18*t25 + t23*t7
+    F_D_obs[..., 0, 3] = t13*t23 + t19*t25 + t20*t24
+    return F, F_D_orientation, F_D_obs
+def coplanarity_dependent_aok_jacobians(obs, f, angles_right, bx, byz):
+    """Every output of coplanarity_dependent_aok w.r.t. every argument (the blocks of jac_phototri_coplanarity_dependent_aok_casadi).
+
+    Returns jac_F_obs, jac_F_f, jac_F_angles_right, jac_F_bx, jac_F_byz, each (..., rows, cols).
+    """
+    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
+    x = obs[..., 0]
+    y = obs[..., 1]
+    xr = obs[..., 2]
+    yr = obs[..., 3]
+    f_ = f
+    alpha_r = angles_right[..., 0]
+    omega_r = angles_right[..., 1]
+    kappa_r = angles_right[..., 2]
+    bx_ = bx
+    by = byz[..., 0]
+    bz = byz[..., 1]
+    t12 = cos(omega_r)
+    t3 = sin(alpha_r)
+    t4 = sin(kappa_r)
+    t5 = t3*t4
+    da1_r_domega_r = -t12*t5
+    t1 = cos(kappa_r)
+    t8 = t1*t3
+    da2_r_domega_r = -t12*t8
+    t0 = cos(alpha_r)
+    t17 = t0*t12
+    da3_r_dalpha_r = -t17
+    t2 = sin(omega_r)
+    da3_r_domega_r = t2*t3
+    db1_r_domega_r = -t2*t4
+    db2_r_domega_r = -t1*t2
+    t18 = t12*t4
+    db2_r_dkappa_r = -t18
+    b3_r = -t2
+    db3_r_domega_r = -t12
+    t9 = t0*t4
+    dc1_r_domega_r = t12*t9
+    t14 = t0*t1
+    dc2_r_domega_r = t12*t14
+    dc3_r_domega_r = -t0*t2
+    Z1 = -f_
+    t13 = -t2*t8 - t9
+    t16 = -t12*t3
+    t6 = -t0*t1 + t2*t5
+    t7 = -t6
+    X2 = -f_*t16 + t13*yr + t7*xr
+    t10 = t2*t9 + t8
+    t11 = -t10
+    t15 = -t14*t2 + t5
+    dX2_dalpha_r = -da3_r_dalpha_r*f_ + t11*xr + t15*yr
+    dX2_domega_r = da1_r_domega_r*xr + da2_r_domega_r*yr - da3_r_domega_r*f_
+    dX2_dkappa_r = t13*xr + t6*yr
+    t19 = t1*t12
+    Y2 = -b3_r*f_ + t18*xr + t19*yr
+    dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
+    dY2_dkappa_r = db2_r_dkappa_r*yr + t19*xr
+    t20 = -t15
+    Z2 = -f_*t17 + t10*xr + t20*yr
+    dZ2_dalpha_r = -f_*t16 + t13*yr + t7*xr
+    dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
+    dZ2_dkappa_r = t11*yr + t20*xr
+    t21 = Z1*by - bz*y
+    t22 = -Z1*bx_ + bz*x
+    t23 = bx_*y - by*x
+    jac_F_obs = np.zeros(shape + (1, 4), dtype)
+    jac_F_obs[..., 0, 0] = Y2*bz - Z2*by
+    jac_F_obs[..., 0, 1] = -X2*bz + Z2*bx_
+    jac_F_obs[..., 0, 2] = t10*t23 + t18*t22 + t21*t7
+    jac_F_obs[..., 0, 3] = t13*t21 + t19*t22 + t20*t23
+    jac_F_f = np.zeros(shape + (1, 1), dtype)
+    jac_F_f[..., 0, 0] = -X2*by + Y2*bx_ - b3_r*t22 - t16*t21 - t17*t23
+    jac_F_angles_right = np.zeros(shape + (1, 3), dtype)
+    jac_F_angles_right[..., 0, 0] = dX2_dalpha_r*t21 + dZ2_dalpha_r*t23
+    jac_F_angles_right[..., 0, 1] = dX2_domega_r*t21 + dY2_domega_r*t22 + dZ2_domega_r*t23
+    jac_F_angles_right[..., 0, 2] = dX2_dkappa_r*t21 + dY2_dkappa_r*t22 + dZ2_dkappa_r*t23
+    jac_F_bx = np.zeros(shape + (1, 1), dtype)
+    jac_F_bx[..., 0, 0] = -Y2*Z1 + Z2*y
+    jac_F_byz = np.zeros(shape + (1, 2), dtype)
+    jac_F_byz[..., 0, 0] = X2*Z1 - Z2*x
+    jac_F_byz[..., 0, 1] = -X2*y + Y2*x
+    return jac_F_obs, jac_F_f, jac_F_angles_right, jac_F_bx, jac_F_byz
+
+
+def coplanarity_independent_opk(obs, f, angles_left, angles_right, bx):
+    """Coplanarity condition, independent pair (base along X, angles of both photos), omega-phi-kappa.
+
+    F = bx (Y1' Z2' - Z1' Y2'). Angles: omega-phi-kappa (Western practice): M = R_x(omega)
+    R_y(phi) R_z(kappa), all right-handed.
+
+    Args:
+        obs: (..., 4) [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign
+        f: (...) [mm] focal length (principal distance), the same for both photos
+        angles_left: (..., 3) [rad] left photo's angles (omega, phi, kappa)
+        angles_right: (..., 3) [rad] right photo's angles (omega, phi, kappa)
+        bx: (...) [model units] base component along the model X axis (sets the scale)
+
+    Returns:
+        F: (...) 1 values [model units * mm^2]: coplanarity misclosure b . (r1 x r2)
+        F_D_angles: (..., 1, 6) 1x6 Jacobian, row-major: [6*i + j] = d F[i] / d col j; 1x6: columns the left angles, then the right angles
+        F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
+    """
+    (obs, f, angles_left, angles_right, bx,), shape, dtype = prepare(
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'])
+    x = obs[..., 0]
+    y = obs[..., 1]
+    xr = obs[..., 2]
+    yr = obs[..., 3]
+    f_ = f
+    omega_l = angles_left[..., 0]
+    phi_l = angles_left[..., 1]
+    kappa_l = angles_left[..., 2]
+    omega_r = angles_right[..., 0]
+    phi_r = angles_right[..., 1]
+    kappa_r = angles_right[..., 2]
+    bx_ = bx
+    t10 = sin(omega_l)
+    t0 = cos(kappa_l)
+    t1 = cos(phi_l)
+    t2 = t0*t1
+    db1_l_dphi_l = t10*t2
+    t3 = sin(phi_l)
+    t5 = sin(kappa_l)
+    t8 = t3*t5
+    t9 = cos(omega_l)
+    t15 = t0*t10 + t8*t9
+    db2_l_domega_l = -t15
+    t6 = t1*t5
+    db2_l_dphi_l = -t10*t6
+    t4 = t0*t3
+    t11 = t10*t4 + t5*t9
+    db2_l_dkappa_l = -t11
+    t17 = t1*t9
+    db3_l_domega_l = -t17
+    db3_l_dphi_l = t10*t3
+    dc1_l_dphi_l = -t2*t9
+    dc2_l_dphi_l = t6*t9
+    dc3_l_dphi_l = -t3*t9
+    t18 = cos(kappa_r)
+    t19 = cos(phi_r)
+    t20 = t18*t19
+    t28 = sin(omega_r)
+    db1_r_dphi_r = t20*t28
+    t21 = sin(phi_r)
+    t23 = sin(kappa_r)
+    t26 = t21*t23
+    t27 = cos(omega_r)
+    t33 = t18*t28 + t26*t27
+    db2_r_domega_r = -t33
+    t24 = t19*t23
+    db2_r_dphi_r = -t24*t28
+    t22 = t18*t21
+    t29 = t22*t28 + t23*t27
+    db2_r_dkappa_r = -t29
+    t35 = t19*t27
+    db3_r_domega_r = -t35
+    db3_r_dphi_r = t21*t28
+    dc1_r_dphi_r = -t20*t27
+    dc2_r_dphi_r = t24*t27
+    dc3_r_dphi_r = -t21*t27
+    t14 = t0*t9 - t10*t8
+    t16 = -t1*t10
+    Y1 = -f_*t16 + t11*x + t14*y
+    t12 = -t0*t3*t9 + t10*t5
+    t13 = -t12
+    dY1_domega_l = db2_l_domega_l*y - db3_l_domega_l*f_ + t13*x
+    dY1_dphi_l = db1_l_dphi_l*x + db2_l_dphi_l*y - db3_l_dphi_l*f_
+    dY1_dkappa_l = db2_l_dkappa_l*y + t14*x
+    Z1 = -f_*t17 + t12*x + t15*y
+    dZ1_domega_l = -f_*t16 + t11*x + t14*y
+    dZ1_dphi_l = dc1_l_dphi_l*x + dc2_l_dphi_l*y - dc3_l_dphi_l*f_
+    dZ1_dkappa_l = t13*y + t15*x
+    t32 = t18*t27 - t26*t28
+    t34 = -t19*t28
+    Y2 = -f_*t34 + t29*xr + t32*yr
+    t30 = -t18*t21*t27 + t23*t28
+    t31 = -t30
+    dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t31*xr
+    dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
+    dY2_dkappa_r = db2_r_dkappa_r*yr + t32*xr
+    Z2 = -f_*t35 + t30*xr + t33*yr
+    dZ2_domega_r = -f_*t34 + t29*xr + t32*yr
+    dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
+    dZ2_dkappa_r = t31*yr + t33*xr
+    t36 = Y2*bx_
+    t37 = Y1*bx_
+    t38 = Z1*bx_
+    F = np.zeros(shape + (), dtype)
+    F[...] = bx_*(Y1*Z2 - Y2*Z1)
+    F_D_angles = np.zeros(shape + (1, 6), dtype)
+    F_D_angles[..., 0, 0] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t36
+    F_D_angles[..., 0, 1] = Z2*bx_*dY1_dphi_l - dZ1_dphi_l*t36
+    F_D_angles[..., 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t36
+    F_D_angles[..., 0, 3] = -dY2_domega_r*t38 + dZ2_domega_r*t37
+    F_D_angles[..., 0, 4] = -dY2_dphi_r*t38 + dZ2_dphi_r*t37
+    F_D_angles[..., 0, 5] = -dY2_dkappa_r*t38 + dZ2_dkappa_r*t37
+    F_D_obs = np.zeros(shape + (1, 4), dtype)
+    F_D_obs[..., 0, 0] = Z2*bx_*t11 - t12*t36
+    F_D_obs[..., 0, 1] = Z2*bx_*t14 - t15*t36
+    F_D_obs[..., 0, 2] = -t29*t38 + t30*t37
+    F_D_obs[..., 0, 3] = -t32*t38 + t33*t37
+    return F, F_D_angles, F_D_obs
+def coplanarity_independent_opk_jacobians(obs, f, angles_left, angles_right, bx):
+    """Every output of coplanarity_independent_opk w.r.t. every argument (the blocks of jac_phototri_coplanarity_independent_opk_casadi).
+
+    Returns jac_F_obs, jac_F_f, jac_F_angles_left, jac_F_angles_right, jac_F_bx, each (..., rows, cols).
+    """
+    (obs, f, angles_left, angles_right, bx,), shape, dtype = prepare(
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'])
+    x = obs[..., 0]
+    y = obs[..., 1]
+    xr = obs[..., 2]
+    yr = obs[..., 3]
+    f_ = f
+    omega_l = angles_left[..., 0]
+    phi_l = angles_left[..., 1]
+    kappa_l = angles_left[..., 2]
+    omega_r = angles_right[..., 0]
+    phi_r = angles_right[..., 1]
+    kappa_r = angles_right[..., 2]
+    bx_ = bx
+    t10 = sin(omega_l)
+    t0 = cos(kappa_l)
+    t1 = cos(phi_l)
+    t2 = t0*t1
+    db1_l_dphi_l = t10*t2
+    t3 = sin(phi_l)
+    t5 = sin(kappa_l)
+    t8 = t3*t5
+    t9 = cos(omega_l)
+    t15 = t0*t10 + t8*t9
+    db2_l_domega_l = -t15
+    t6 = t1*t5
+    db2_l_dphi_l = -t10*t6
+    t4 = t0*t3
+    t11 = t10*t4 + t5*t9
+    db2_l_dkappa_l = -t11
+    t17 = t1*t9
+    db3_l_domega_l = -t17
+    db3_l_dphi_l = t10*t3
+    dc1_l_dphi_l = -t2*t9
+    dc2_l_dphi_l = t6*t9
+    dc3_l_dphi_l = -t3*t9
+    t18 = cos(kappa_r)
+    t19 = cos(phi_r)
+    t20 = t18*t19
+    t28 = sin(omega_r)
+    db1_r_dphi_r = t20*t28
+    t21 = sin(phi_r)
+    t23 = sin(kappa_r)
+    t26 = t21*t23
+    t27 = cos(omega_r)
+    t33 = t18*t28 + t26*t27
+    db2_r_domega_r = -t33
+    t24 = t19*t23
+    db2_r_dphi_r = -t24*t28
+    t22 = t18*t21
+    t29 = t22*t28 + t23*t27
+    db2_r_dkappa_r = -t29
+    t35 = t19*t27
+    db3_r_domega_r = -t35
+    db3_r_dphi_r = t21*t28
+    dc1_r_dphi_r = -t20*t27
+    dc2_r_dphi_r = t24*t27
+    dc3_r_dphi_r = -t21*t27
+    t14 = t0*t9 - t10*t8
+    t16 = -t1*t10
+    Y1 = -f_*t16 + t11*x + t14*y
+    t12 = -t0*t3*t9 + t10*t5
+    t13 = -t12
+    dY1_domega_l = db2_l_domega_l*y - db3_l_domega_l*f_ + t13*x
+    dY1_dphi_l = db1_l_dphi_l*x + db2_l_dphi_l*y - db3_l_dphi_l*f_
+    dY1_dkappa_l = db2_l_dkappa_l*y + t14*x
+    Z1 = -f_*t17 + t12*x + t15*y
+    dZ1_domega_l = -f_*t16 + t11*x + t14*y
+    dZ1_dphi_l = dc1_l_dphi_l*x + dc2_l_dphi_l*y - dc3_l_dphi_l*f_
+    dZ1_dkappa_l = t13*y + t15*x
+    t32 = t18*t27 - t26*t28
+    t34 = -t19*t28
+    Y2 = -f_*t34 + t29*xr + t32*yr
+    t30 = -t18*t21*t27 + t23*t28
+    t31 = -t30
+    dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t31*xr
+    dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
+    dY2_dkappa_r = db2_r_dkappa_r*yr + t32*xr
+    Z2 = -f_*t35 + t30*xr + t33*yr
+    dZ2_domega_r = -f_*t34 + t29*xr + t32*yr
+    dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
+    dZ2_dkappa_r = t31*yr + t33*xr
+    t36 = Y2*bx_
+    t37 = Y1*bx_
+    t38 = Z1*bx_
+    jac_F_obs = np.zeros(shape + (1, 4), dtype)
+    jac_F_obs[..., 0, 0] = Z2*bx_*t11 - t12*t36
+    jac_F_obs[..., 0, 1] = Z2*bx_*t14 - t15*t36
+    jac_F_obs[..., 0, 2] = -t29*t38 + t30*t37
+    jac_F_obs[..., 0, 3] = -t32*t38 + t33*t37
+    jac_F_f = np.zeros(shape + (1, 1), dtype)
+    jac_F_f[..., 0, 0] = Y2*bx_*t17 + Z1*bx_*t34 - Z2*bx_*t16 - t35*t37
+    jac_F_angles_left = np.zeros(shape + (1, 3), dtype)
+    jac_F_angles_left[..., 0, 0] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t36
+    jac_F_angles_left[..., 0, 1] = Z2*bx_*dY1_dphi_l - dZ1_dphi_l*t36
+    jac_F_angles_left[..., 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t36
+    jac_F_angles_right = np.zeros(shape + (1, 3), dtype)
+    jac_F_angles_right[..., 0, 0] = -dY2_domega_r*t38 + dZ2_domega_r*t37
+    jac_F_angles_right[..., 0, 1] = -dY2_dphi_r*t38 + dZ2_dphi_r*t37
+    jac_F_angles_right[..., 0, 2] = -dY2_dkappa_r*t38 + dZ2_dkappa_r*t37
+    jac_F_bx = np.zeros(shape + (1, 1), dtype)
+    jac_F_bx[..., 0, 0] = Y1*Z2 - Y2*Z1
+    return jac_F_obs, jac_F_f, jac_F_angles_left, jac_F_angles_right, jac_F_bx
+
+
+def coplanarity_dependent_opk(obs, f, angles_right, bx, byz):
+    """Coplanarity condition, dependent pair (left photo fixed; by, bz, right angles), omega-phi-kappa.
+
+    F = b . (r1 x r2) with r1 = (x, y, -f). Angles: omega-phi-kappa (Western practice): M =
+    R_x(omega) R_y(phi) R_z(kappa), all right-handed.
+
+    Args:
+        obs: (..., 4) [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign
+        f: (...) [mm] focal length (principal distance), the same for both photos
+        angles_right: (..., 3) [rad] right photo's angles (omega, phi, kappa)
+        bx: (...) [model units] base component along X (fixed: sets the scale)
+        byz: (..., 2) [model units] base components (by, bz)
+
+    Returns:
+        F: (...) 1 values [model units * mm^2]: coplanarity misclosure b . (r1 x r2)
+        F_D_orientation: (..., 1, 5) 1x5 Jacobian, row-major: [5*i + j] = d F[i] / d col j; 1x5: columns by, bz, then the right angles
+        F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
+    """
+    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
+    x = obs[..., 0]
+    y = obs[..., 1]
+    xr = obs[..., 2]
+    yr = obs[..., 3]
+    f_ = f
+    omega_r = angles_right[..., 0]
+    phi_r = angles_right[..., 1]
+    kappa_r = angles_right[..., 2]
+    bx_ = bx
+    by = byz[..., 0]
+    bz = byz[..., 1]
+    t0 = cos(kappa_r)
+    t3 = sin(phi_r)
+    t4 = t0*t3
+    da1_r_dphi_r = -t4
+    t1 = cos(phi_r)
+    t2 = t0*t1
+    da2_r_dkappa_r = -t2
+    t10 = sin(omega_r)
+    db1_r_dphi_r = t10*t2
+    t5 = sin(kappa_r)
+    t8 = t3*t5
+    t9 = cos(omega_r)
+    t15 = t0*t10 + t8*t9
+    db2_r_domega_r = -t15
+    t6 = t1*t5
+    db2_r_dphi_r = -t10*t6
+    t11 = t10*t4 + t5*t9
+    db2_r_dkappa_r = -t11
+    t17 = t1*t9
+    db3_r_domega_r = -t17
+    db3_r_dphi_r = t10*t3
+    dc1_r_dphi_r = -t2*t9
+    dc2_r_dphi_r = t6*t9
+    dc3_r_dphi_r = -t3*t9
+    Z1 = -f_
+    t7 = -t6
+    X2 = -f_*t3 + t2*xr + t7*yr
+    dX2_dphi_r = da1_r_dphi_r*xr - f_*t1 + t8*yr
+    dX2_dkappa_r = da2_r_dkappa_r*yr + t7*xr
+    t14 = t0*t9 - t10*t8
+    t16 = -t1*t10
+    Y2 = -f_*t16 + t11*xr + t14*yr
+    t12 = -t0*t3*t9 + t10*t5
+    t13 = -t12
+    dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t13*xr
+    dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
+    dY2_dkappa_r = db2_r_dkappa_r*yr + t14*xr
+    Z2 = -f_*t17 + t12*xr + t15*yr
+    dZ2_domega_r = -f_*t16 + t11*xr + t14*yr
+    dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
+    dZ2_dkappa_r = t13*yr + t15*xr
+    t18 = X2*Z1 - Z2*x
+    t19 = -X2*y + Y2*x
+    t20 = -Z1*bx_ + bz*x
+    t21 = bx_*y - by*x
+    t22 = Z1*by - bz*y
+    F = np.zeros(shape + (), dtype)
+    F[...] = bx_*(-Y2*Z1 + Z2*y) + by*t18 + bz*t19
+    F_D_orientation = np.zeros(shape + (1, 5), dtype)
+    F_D_orientation[..., 0, 0] = t18
+    F_D_orientation[..., 0, 1] = t19
+    F_D_orientation[..., 0, 2] = dY2_domega_r*t20 + dZ2_domega_r*t21
+    F_D_orientation[..., 0, 3] = dX2_dphi_r*t22 + dY2_dphi_r*t20 + dZ2_dphi_r*t21
+    F_D_orientation[..., 0, 4] = dX2_dkappa_r*t22 + dY2_dkappa_r*t20 + dZ2_dkappa_r*t21
+    F_D_obs = np.zeros(shape + (1, 4), dtype)
+    F_D_obs[..., 0, 0] = Y2*bz - Z2*by
+    F_D_obs[..., 0, 1] = -X2*bz + Z2*bx_
+    F_D_obs[..., 0, 2] = t11*t20 + t12*t21 + t2*t22
+    F_D_obs[..., 0, 3] = t14*t20 + t15*t21 + t22*t7
+    return F, F_D_orientation, F_D_obs
+def coplanarity_dependent_opk_jacobians(obs, f, angles_right, bx, byz):
+    """Every output of coplanarity_dependent_opk w.r.t. every argument (the blocks of jac_phototri_coplanarity_dependent_opk_casadi).
+
+    Returns jac_F_obs, jac_F_f, jac_F_angles_right, jac_F_bx, jac_F_byz, each (..., rows, cols).
+    """
+    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
+    x = obs[..., 0]
+    y = obs[..., 1]
+    xr = obs[..., 2]
+    yr = obs[..., 3]
+    f_ = f
+    omega_r = angles_right[..., 0]
+    phi_r = angles_right[..., 1]
+    kappa_r = angles_right[..., 2]
+    bx_ = bx
+    by = byz[..., 0]
+    bz = byz[..., 1]
+    t0 = cos(kappa_r)
+    t3 = sin(phi_r)
+    t4 = t0*t3
+    da1_r_dphi_r = -t4
+    t1 = cos(phi_r)
+    t2 = t0*t1
+    da2_r_dkappa_r = -t2
+    t10 = sin(omega_r)
+    db1_r_dphi_r = t10*t2
+    t5 = sin(kappa_r)
+    t8 = t3*t5
+    t9 = cos(omega_r)
+    t15 = t0*t10 + t8*t9
+    db2_r_domega_r = -t15
+    t6 = t1*t5
+    db2_r_dphi_r = -t10*t6
+    t11 = t10*t4 + t5*t9
+    db2_r_dkappa_r = -t11
+    t17 = t1*t9
+    db3_r_domega_r = -t17
+    db3_r_dphi_r = t10*t3
+    dc1_r_dphi_r = -t2*t9
+    dc2_r_dphi_r = t6*t9
+    dc3_r_dphi_r = -t3*t9
+    Z1 = -f_
+    t7 = -t6
+    X2 = -f_*t3 + t2*xr + t7*yr
+    dX2_dphi_r = da1_r_dphi_r*xr - f_*t1 + t8*yr
+    dX2_dkappa_r = da2_r_dkappa_r*yr + t7*xr
+    t14 = t0*t9 - t10*t8
+    t16 = -t1*t10
+    Y2 = -f_*t16 + t11*xr + t14*yr
+    t12 = -t0*t3*t9 + t10*t5
+    t13 = -t12
+    dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t13*xr
+    dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
+    dY2_dkappa_r = db2_r_dkappa_r*yr + t14*xr
+    Z2 = -f_*t17 + t12*xr + t15*yr
+    dZ2_domega_r = -f_*t16 + t11*xr + t14*yr
+    dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
+    dZ2_dkappa_r = t13*yr + t15*xr
+    t18 = Z1*by - bz*y
+    t19 = -Z1*bx_ + bz*x
+    t20 = bx_*y - by*x
+    jac_F_obs = np.zeros(shape + (1, 4), dtype)
+    jac_F_obs[..., 0, 0] = Y2*bz - Z2*by
+    jac_F_obs[..., 0, 1] = -X2*bz + Z2*bx_
+    jac_F_obs[..., 0, 2] = t11*t19 + t12*t20 + t18*t2
+    jac_F_obs[..., 0, 3] = t14*t19 + t15*t20 + t18*t7
+    jac_F_f = np.zeros(shape + (1, 1), dtype)
+    jac_F_f[..., 0, 0] = -X2*by + Y2*bx_ - t16*t19 - t17*t20 - t18*t3
+    jac_F_angles_right = np.zeros(shape + (1, 3), dtype)
+    jac_F_angles_right[..., 0, 0] = dY2_domega_r*t19 + dZ2_domega_r*t20
+    jac_F_angles_right[..., 0, 1] = dX2_dphi_r*t18 + dY2_dphi_r*t19 + dZ2_dphi_r*t20
+    jac_F_angles_right[..., 0, 2] = dX2_dkappa_r*t18 + dY2_dkappa_r*t19 + dZ2_dkappa_r*t20
+    jac_F_bx = np.zeros(shape + (1, 1), dtype)
+    jac_F_bx[..., 0, 0] = -Y2*Z1 + Z2*y
+    jac_F_byz = np.zeros(shape + (1, 2), dtype)
+    jac_F_byz[..., 0, 0] = X2*Z1 - Z2*x
+    jac_F_byz[..., 0, 1] = -X2*y + Y2*x
+    return jac_F_obs, jac_F_f, jac_F_angles_right, jac_F_bx, jac_F_byz

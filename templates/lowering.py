@@ -1,0 +1,241 @@
+"""From derive/'s kernels to what the templates lay out: programs, names and lines.
+
+For each kernel three programs are lowered (see derive/ir.py):
+
+* ``native``: the values and the Jacobians the kernel declares (``phototri_<name>``,
+  ``phototri_<name>_batch`` in C; ``<name>`` in numpy);
+* ``values``: the values alone (the CasADi external entry ``phototri_<name>_casadi``);
+* ``jacobian``: every value output w.r.t. every argument (``jac_phototri_<name>_casadi``
+  in C, ``<name>_jacobians`` in numpy), with its sparsity.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from ..derive import ir
+from .printers import C_RESERVED, PY_RESERVED, CPrinter, PyPrinter, local_names
+
+PREFIX = "phototri_"
+
+
+@dataclass
+class Lowered:
+    kernel: ir.Kernel
+    module: str
+    native: ir.Program
+    values: ir.Program
+    jacobian: ir.Program
+    derivation: ir.Derivation
+    docs: dict = field(default_factory=dict)
+
+    @property
+    def name(self) -> str:
+        return self.kernel.name
+
+    @property
+    def c_name(self) -> str:
+        return PREFIX + self.kernel.name
+
+
+def lower_kernel(kernel: ir.Kernel, module: str) -> Lowered:
+    blocks, deriv = ir.native_blocks(kernel)
+    native = ir.lower(kernel, kernel.name, blocks, deriv.stages)
+    values = ir.lower(kernel, kernel.name + "_values", ir.value_blocks(kernel), kernel.stages)
+    full = ir.derive(kernel, [s for a in kernel.args for s in a.symbols])
+    jac = ir.lower(kernel, kernel.name + "_jacobians", ir.full_jacobian_blocks(kernel), full.stages)
+    return Lowered(kernel, module, native, values, jac, deriv)
+
+
+def _used(program: ir.Program) -> set[sp.Symbol]:
+    used: set[sp.Symbol] = set()
+    for a in program.assignments:
+        used |= a.expr.free_symbols
+    for b in program.blocks:
+        for e in b.entries:
+            used |= e.free_symbols
+    return used
+
+
+# ----------------------------------------------------------------------------------
+# C
+
+
+@dataclass
+class CBody:
+    shared_loads: list[str]
+    point_loads: list[str]
+    hoisted: list[str]
+    per_point: list[str]
+    stores: list[str]
+
+
+def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CBody:
+    """Lines of a C function body.
+
+    ``casadi``: None for the native API (outputs are the block names, dense, row-major);
+    "values" or "jacobian" for CasADi's external ABI (inputs ``arg[k]`` may be NULL and
+    read as zeros, outputs ``res[k]`` may be NULL and are skipped; Jacobian blocks
+    stored as their compressed-column nonzeros).
+    """
+    params = [a.name for a in program.args] + [b.name for b in program.blocks]
+    syms = [s for a in program.args for s in a.symbols] + [a.symbol for a in program.assignments]
+    names = local_names(syms, params, C_RESERVED)
+    pr = CPrinter(names)
+    used = _used(program)
+    shared_loads, point_loads = [], []
+    for k, a in enumerate(program.args):
+        for j, s in enumerate(a.symbols):
+            if s not in used:
+                continue
+            if casadi:
+                src = f"arg[{k}] ? arg[{k}][{j}] : 0.0"
+            elif batch and a.per_point:
+                src = f"{a.name}[{a.size}*i + {j}]"
+            else:
+                src = f"{a.name}[{j}]"
+            (point_loads if (batch and a.per_point) else shared_loads).append(
+                f"const double {names[s]} = {src};")
+    hoisted = [f"const double {names[a.symbol]} = {pr.doprint(a.expr)};" for a in program.assignments if a.shared]
+    per_point = [f"const double {names[a.symbol]} = {pr.doprint(a.expr)};" for a in program.assignments if not a.shared]
+    if not batch:
+        per_point = hoisted + per_point
+        hoisted = []
+    stores = []
+    for k, b in enumerate(program.blocks):
+        if casadi is None:
+            off = f"{b.size}*i + " if batch else ""
+            stores += [f"{b.name}[{off}{j}] = {pr.doprint(e)};" for j, e in enumerate(b.entries)]
+        else:
+            entries = b.entries if casadi == "values" else [b.entries[idx] for idx in ccs_order(b)]
+            if not entries:
+                continue
+            stores.append(f"if (res[{k}]) {{")
+            stores += [f"  res[{k}][{j}] = {pr.doprint(e)};" for j, e in enumerate(entries)]
+            stores.append("}")
+    return CBody(shared_loads, point_loads, hoisted, per_point, stores)
+
+
+def ccs_order(block: ir.Block) -> list[int]:
+    """Row-major indices of the structural nonzeros, in compressed-column order."""
+    return [i * block.cols + j for j in range(block.cols) for i in range(block.rows)
+            if block.entries[i * block.cols + j] != 0]
+
+
+def ccs_sparsity(rows: int, cols: int, nonzero) -> list[int]:
+    """CasADi's sparsity table [nrow, ncol, colind[ncol+1], row[nnz]]."""
+    colind, row = [0], []
+    for j in range(cols):
+        for i in range(rows):
+            if nonzero(i, j):
+                row.append(i)
+        colind.append(len(row))
+    return [rows, cols] + colind + row
+
+
+def casadi_tables(low: Lowered) -> dict:
+    """Names and sparsity tables of the two external entry points."""
+    k = low.kernel
+    args = [(a.name, ccs_sparsity(a.size, 1, lambda i, j: True)) for a in k.args]
+    outs = [(o.name, ccs_sparsity(o.size, 1, lambda i, j: True)) for o in k.outputs]
+    nominal = [(f"out_{o.name}", ccs_sparsity(o.size, 1, lambda i, j: False)) for o in k.outputs]
+    jac_outs = [
+        (b.name, ccs_sparsity(b.rows, b.cols, lambda i, j, b=b: b.entries[i * b.cols + j] != 0))
+        for b in low.jacobian.blocks
+    ]
+    return {"values": {"in": args, "out": outs}, "jacobian": {"in": args + nominal, "out": jac_outs}}
+
+
+# ----------------------------------------------------------------------------------
+# numpy
+
+
+@dataclass
+class PyBody:
+    loads: list[str]
+    assignments: list[str]
+    blocks: list[dict]
+
+
+def py_body(program: ir.Program) -> PyBody:
+    params = [a.name for a in program.args]
+    syms = [s for a in program.args for s in a.symbols] + [a.symbol for a in program.assignments]
+    names = local_names(syms, [p for p in params], PY_RESERVED)
+    # A scalar group's only symbol may share the group's name: the argument is its value.
+    pr = PyPrinter(names)
+    used = _used(program)
+    loads = []
+    for a in program.args:
+        for j, s in enumerate(a.symbols):
+            if s not in used:
+                continue
+            if a.dims == ():
+                src = a.name
+            elif len(a.dims) == 2:
+                src = f"{a.name}[..., {j // a.dims[1]}, {j % a.dims[1]}]"
+            else:
+                src = f"{a.name}[..., {j}]"
+            loads.append(f"{names[s]} = {src}")
+    assigns = [f"{names[a.symbol]} = {pr.doprint(a.expr)}" for a in program.assignments]
+    blocks = []
+    for b in program.blocks:
+        stores = []
+        for j, e in enumerate(b.entries):
+            if e == 0:
+                continue
+            if b.numpy_dims == ():
+                idx = "..."
+            elif len(b.numpy_dims) == 1:
+                idx = f"..., {j}"
+            else:
+                idx = f"..., {j // b.numpy_dims[1]}, {j % b.numpy_dims[1]}"
+            stores.append(f"{b.name}[{idx}] = {pr.doprint(e)}")
+        blocks.append({"name": b.name, "dims": b.numpy_dims, "stores": stores, "doc": b.doc,
+                       "unit": b.unit, "rows": b.rows, "cols": b.cols})
+    return PyBody(loads, assigns, blocks)
+
+
+# ----------------------------------------------------------------------------------
+# Documents
+
+
+def latex_names(low: Lowered) -> dict[sp.Symbol, str]:
+    k = low.kernel
+    names = dict(k.latex)
+    for s in [s for a in k.args for s in a.symbols] + [s for s, _ in k.stages]:
+        names.setdefault(s, sp.latex(s))
+    for ds, (s, v) in low.derivation.derivative_symbols.items():
+        names[ds] = rf"\frac{{\partial {names.get(s, sp.latex(s))}}}{{\partial {names.get(v, sp.latex(v))}}}"
+    return names
+
+
+def doc_view(low: Lowered) -> dict:
+    k = low.kernel
+    names = latex_names(low)
+
+    def tex(e):
+        return sp.latex(e, symbol_names=names)
+
+    value_stages = [(tex(s), tex(e)) for s, e in k.stages]
+    value_set = {s for s, _ in k.stages}
+    partials = [(tex(s), tex(e)) for s, e in low.derivation.stages if s not in value_set]
+    outputs = []
+    for o in k.outputs:
+        outputs.append({"name": o.name, "unit": o.unit, "doc": o.doc,
+                        "entries": [tex(e) for e in o.exprs]})
+    jacobians = []
+    for j in k.jacobians:
+        o = k.output(j.of)
+        cols = k.wrt_symbols(j.wrt)
+        rows = []
+        for i, e in enumerate(o.exprs):
+            for v in cols:
+                d = low.derivation.total(e, v)
+                if d != 0:
+                    rows.append((rf"\frac{{\partial {o.name}_{{{i + 1}}}}}{{\partial {names.get(v, tex(v))}}}", tex(d)))
+        jacobians.append({"name": j.name, "doc": j.doc, "rows": o.size, "cols": len(cols),
+                          "columns": [names.get(v, tex(v)) for v in cols], "entries": rows})
+    return {"value_stages": value_stages, "partials": partials, "outputs": outputs,
+            "jacobians": jacobians, "args": [(a, [names.get(s, tex(s)) for s in a.symbols]) for a in k.args]}

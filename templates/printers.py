@@ -1,0 +1,83 @@
+"""Expression printers of the backends: C99 and numpy.
+
+Both print integer and half-integer powers as multiplications, divisions and square
+roots (``pow`` is slow and, for complex-step differentiation, not always analytic),
+and rename symbols that would clash with a parameter, a keyword or a libm function.
+"""
+
+from __future__ import annotations
+
+import keyword
+
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+from sympy.printing.numpy import NumPyPrinter
+
+# Names a generated local must not take: libm's Bessel functions (declared by glibc's
+# <math.h> in C++ and GNU modes), the loop variables, C/C++ keywords we could meet.
+C_RESERVED = {"y0", "y1", "yn", "j0", "j1", "jn", "i", "n", "gamma", "exp", "log", "pow", "int",
+              "double", "const", "this", "new", "delete", "register", "arg", "res", "iw", "w", "mem"}
+PY_RESERVED = set(keyword.kwlist) | {"np", "shape", "dtype", "sqrt", "sin", "cos", "arcsin", "arctan2"}
+
+
+def local_names(symbols, params, reserved) -> dict[sp.Symbol, str]:
+    """A valid, clash-free local identifier for each symbol."""
+    taken = set(params) | reserved
+    out = {}
+    for s in symbols:
+        name = str(s)
+        while name in taken:
+            name += "_"
+        out[s] = name
+    return out
+
+
+def _power_parts(base_str: str, p: sp.Rational, sqrt_fn: str) -> str | None:
+    """x**p for integer or half-integer p as products, one division and one sqrt."""
+    if not p.is_Rational or p.q not in (1, 2) or abs(p) > 8:
+        return None
+    k = abs(p.p) // p.q if p.q == 1 else abs(p.p) // 2
+    factors = [base_str] * k
+    if p.q == 2:
+        factors.append(f"{sqrt_fn}({base_str})")
+    prod = "*".join(factors) if factors else "1"
+    if len(factors) > 1:
+        prod = f"({prod})"
+    return f"(1.0/{prod})" if p < 0 else prod
+
+
+class CPrinter(C99CodePrinter):
+    def __init__(self, names: dict[sp.Symbol, str]):
+        super().__init__()
+        self._names = names
+
+    def _print_Symbol(self, expr):
+        return self._names.get(expr, str(expr))
+
+    def _print_Pow(self, expr):
+        b, p = expr.args
+        out = _power_parts(self.parenthesize(b, 100), p, "sqrt")
+        return out if out is not None else super()._print_Pow(expr)
+
+    def _print_Rational(self, expr):
+        return f"({float(expr.p)!r}/{float(expr.q)!r})"
+
+    def _print_Integer(self, expr):
+        return f"{float(expr.p)!r}" if expr.p not in (0, 1, -1) else super()._print_Integer(expr)
+
+
+class PyPrinter(NumPyPrinter):
+    def __init__(self, names: dict[sp.Symbol, str]):
+        super().__init__({"fully_qualified_modules": False, "allow_unknown_functions": False})
+        self._names = names
+
+    def _print_Symbol(self, expr):
+        return self._names.get(expr, str(expr))
+
+    def _print_Pow(self, expr, rational=False):
+        b, p = expr.args
+        out = _power_parts(self.parenthesize(b, 100), p, "sqrt")
+        return out if out is not None else super()._print_Pow(expr, rational)
+
+    def _print_Rational(self, expr):
+        return f"({expr.p}/{expr.q})"

@@ -1,0 +1,201 @@
+"""Write (or check) generated/ from derive/ through the templates.
+
+    python -m phototri.templates.render --out generated      # make generate
+    python -m phototri.templates.render --check generated    # make check-generated
+
+Output is deterministic: no timestamps, no versions inside the files (those go to
+generated/manifest.json), sorted and ordered iteration everywhere.
+"""
+
+from __future__ import annotations
+
+import argparse
+import difflib
+import json
+import os
+import shutil
+import sys
+import tempfile
+import textwrap
+from pathlib import Path
+
+import jinja2
+import sympy
+
+from .. import derive
+from ..derive import ir
+from . import lowering
+
+HERE = Path(__file__).resolve().parent
+
+
+def banner(module: str, template: str) -> str:
+    return (f"generated from derive/{module}.py by templates/{template}; do not edit; "
+            "run `make generate`.")
+
+
+def _env() -> jinja2.Environment:
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(HERE)),
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        autoescape=False,
+    )
+
+
+def _dims_text(dims) -> str:
+    return "(...)" if dims == () else "(..., " + ", ".join(map(str, dims)) + ")"
+
+
+def _layout(b: ir.Block, kernel: ir.Kernel) -> str:
+    if b.cols == 1:
+        return f"{b.rows} values [{b.unit}]: {b.doc}"
+    return (f"{b.rows}x{b.cols} Jacobian, row-major: [{b.cols}*i + j] = d {b.name.split('_D_')[0]}[i] / d col j; "
+            f"{b.doc}")
+
+
+def _wrap(text: str) -> list[str]:
+    return textwrap.wrap(" ".join(text.split()), 88)
+
+
+def kernel_view(low: lowering.Lowered) -> dict:
+    k = low.kernel
+    native = low.native
+    bodies = {
+        "native": lowering.c_body(native, batch=False),
+        "batch": lowering.c_body(native, batch=True),
+        "values": lowering.c_body(low.values, batch=False, casadi="values"),
+        "jacobian": lowering.c_body(low.jacobian, batch=False, casadi="jacobian"),
+    }
+    blocks = [dict(name=b.name, size=b.size, rows=b.rows, cols=b.cols, layout=_layout(b, k))
+              for b in native.blocks]
+    per_point = [a.expr for a in native.assignments if not a.shared] + [e for b in native.blocks for e in b.entries]
+    py = {"native": lowering.py_body(native), "jacobian": lowering.py_body(low.jacobian)}
+    for blk, b in zip(py["native"].blocks, native.blocks):
+        blk["layout"] = f"{_dims_text(b.numpy_dims)} " + _layout(b, k)
+    tables = lowering.casadi_tables(low)
+    return dict(
+        name=k.name, c_name=low.c_name, family=k.family, module=low.module, summary=k.summary,
+        doc=k.doc, doc_lines=_wrap(k.doc), batched=k.batched,
+        args=[dict(name=a.name, size=a.size, unit=a.unit, doc=a.doc, per_point=a.per_point,
+                   dims_text=_dims_text(a.dims)) for a in k.args],
+        arg_names=[a.name for a in k.args], arg_dims=tuple(a.dims for a in k.args),
+        arg_table=tuple((a.name, a.dims, a.per_point) for a in k.args),
+        out_table=tuple((b.name, b.numpy_dims, *_jac_of(k, b.name)) for b in native.blocks),
+        point_args=[a.name for a in k.args if a.per_point],
+        blocks=blocks, ops=native.ops_text(), ops_counts=native.ops,
+        batch_ops=ir.ops_text(ir.count_ops(per_point)),
+        casadi_in=[n for n, _ in tables["values"]["in"]], casadi_out=[n for n, _ in tables["values"]["out"]],
+        tables=tables, bodies=_Attr(bodies), py=_Attr(py), doc_view=lowering.doc_view(low),
+    )
+
+
+def _jac_of(k: ir.Kernel, block: str) -> tuple:
+    """(output, wrt args) of a Jacobian block; (None, None) for a value output."""
+    j = next((j for j in k.jacobians if j.name == block), None)
+    return (j.of, j.wrt) if j else (None, None)
+
+
+class _Attr(dict):
+    __getattr__ = dict.__getitem__
+
+
+def render_all() -> dict[str, str]:
+    """Every generated file: {relative path: text}."""
+    env = _env()
+    files: dict[str, str] = {}
+    views_by_family = {}
+    for family, module in derive.FAMILIES.items():
+        mod_name = module.__name__.rsplit(".", 1)[-1]
+        views = [_Attr(kernel_view(lowering.lower_kernel(k, mod_name))) for k in module.kernels()]
+        views_by_family[family] = (module, views)
+        summary = (module.__doc__ or "").strip().splitlines()[0]
+        title, eqs = derive.TITLES[family]
+        ctx = dict(family=family, kernels=views, family_summary=summary, title=title, eqs=eqs,
+                   module_doc=textwrap.dedent((module.__doc__ or "").strip()))
+        for rel, tpl in ((f"c/{family}.h", "c/family.h.jinja"), (f"c/{family}.c", "c/family.c.jinja"),
+                         (f"docs/{family}.md", "docs/family.md.jinja")):
+            files[rel] = env.get_template(tpl).render(banner=banner(mod_name, tpl), **ctx)
+        py_ctx = dict(ctx, kernels=[_Attr(v, bodies=v["py"]) for v in views])
+        files[f"python/{family}.py"] = env.get_template("python/family.py.jinja").render(
+            banner=banner(mod_name, "python/family.py.jinja"), **py_ctx)
+    all_views = [v for _, vs in views_by_family.values() for v in vs]
+    fams = [dict(name=f, title=derive.TITLES[f][0], eqs=derive.TITLES[f][1], kernels=vs)
+            for f, (_, vs) in views_by_family.items()]
+    init_banner = banner("__init__", "python/__init__.py.jinja")
+    files["python/__init__.py"] = env.get_template("python/__init__.py.jinja").render(
+        banner=init_banner, families=list(views_by_family), all_kernels=all_views)
+    files["python/_support.py"] = env.get_template("python/_support.py.jinja").render(
+        banner=banner("__init__", "python/_support.py.jinja"))
+    files["__init__.py"] = env.get_template("generated_init.py.jinja").render(
+        banner=banner("__init__", "generated_init.py.jinja"))
+    files["docs/index.md"] = env.get_template("docs/index.md.jinja").render(
+        banner=banner("__init__", "docs/index.md.jinja"), families=fams, all_kernels=all_views)
+    manifest = {
+        "note": "tool versions that produced generated/; the files themselves carry none",
+        "tools": {"sympy": sympy.__version__, "jinja2": jinja2.__version__,
+                  "python": "%d.%d" % sys.version_info[:2]},
+        "kernels": {v["c_name"]: {"family": v["family"], "ops": v["ops_counts"], "ops_text": v["ops"],
+                                  "batched": v["batched"]} for v in all_views},
+    }
+    files["manifest.json"] = json.dumps(manifest, indent=2, sort_keys=True) + "\n"
+    return files
+
+
+def write_tree(files: dict[str, str], out: Path) -> None:
+    """Replace out/ with exactly these files (a stale file from a removed kernel goes too)."""
+    out = out.resolve()
+    tmp = Path(tempfile.mkdtemp(prefix=".generated-", dir=out.parent))
+    try:
+        for rel, text in files.items():
+            p = tmp / rel
+            p.parent.mkdir(parents=True, exist_ok=True)
+            p.write_text(text, encoding="utf-8")
+        if out.exists():
+            shutil.rmtree(out)
+        os.replace(tmp, out)
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp)
+
+
+def check_tree(files: dict[str, str], out: Path) -> list[str]:
+    """Differences between what would be generated and out/, as unified diffs."""
+    problems = []
+    existing = {str(p.relative_to(out)) for p in out.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+    for rel in sorted(existing - files.keys()):
+        problems.append(f"stale file (no longer generated): {out / rel}\n")
+    for rel in sorted(files):
+        p = out / rel
+        old = p.read_text(encoding="utf-8") if p.exists() else ""
+        if old != files[rel]:
+            problems.append("".join(difflib.unified_diff(
+                old.splitlines(True), files[rel].splitlines(True), f"{out / rel} (checked in)",
+                f"{out / rel} (make generate)", n=2)) or f"missing: {p}\n")
+    return problems
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    g = ap.add_mutually_exclusive_group(required=True)
+    g.add_argument("--out", type=Path, help="write the generated tree here (replacing it)")
+    g.add_argument("--check", type=Path, help="fail with a diff if this tree is not what would be generated")
+    a = ap.parse_args(argv)
+    files = render_all()
+    if a.out:
+        write_tree(files, a.out)
+        print(f"wrote {len(files)} files to {a.out}")
+        return 0
+    problems = check_tree(files, a.check)
+    if problems:
+        sys.stdout.write("".join(problems)[:20000])
+        print(f"\n{a.check} is stale: {len(problems)} file(s) differ; run `make generate` and commit.")
+        return 1
+    print(f"{a.check} is current ({len(files)} files)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
