@@ -10,11 +10,11 @@ with x, y, x', y' the image coordinates [mm] reduced to the principal point (the
 caller subtracts x0, y0), diapositive sign, and f the focal length [mm]. The model
 point lies on the left ray, T = N r1 (eq 13), with the paper's scale (eq 14)
 
-    N = |b x r2| / |r1 x r2|.
+    N = |v| / |u|,   u = r1 x r2,   v = b x r2.
 
 When the rays intersect, N is the signed closest-approach scale
 
-    N_c = ((b x r2) . (r1 x r2)) / |r1 x r2|^2
+    N_c = (v . u) / |u|^2
 
 as well. When they do not (a y-parallax is left), write b = N_c r1 - M r2 + d n with n
 the unit normal of both rays and d their distance; then b x r2 = N_c (r1 x r2) + d (n x r2),
@@ -58,8 +58,9 @@ def _point_stages(ml: sp.Matrix, mr: sp.Matrix, scale: str):
     """Stages from the rotation elements to T; returns (stages, T exprs, latex)."""
     r1s = sp.symbols("X1 Y1 Z1", real=True)
     r2s = sp.symbols("X2 Y2 Z2", real=True)
-    cs = sp.symbols("c1 c2 c3", real=True)
-    ds = sp.symbols("d1 d2 d3", real=True)
+    # u = r1 x r2 and v = b x r2 (c and d would clash with the paper's c1..c3 of M).
+    cs = sp.symbols("u1 u2 u3", real=True)
+    ds = sp.symbols("v1 v2 v3", real=True)
     Ns = sp.Symbol("N", real=True)
     r1 = ml * sp.Matrix([X, Y, -F])
     r2 = mr * sp.Matrix([XR, YR, -F])
@@ -75,7 +76,7 @@ def _point_stages(ml: sp.Matrix, mr: sp.Matrix, scale: str):
               + [(Ns, n_expr)])
     latex = {r1s[0]: "X'_1", r1s[1]: "Y'_1", r1s[2]: "Z'_1",
              r2s[0]: "X'_2", r2s[1]: "Y'_2", r2s[2]: "Z'_2",
-             cs[0]: "c_1", cs[1]: "c_2", cs[2]: "c_3", ds[0]: "d_1", ds[1]: "d_2", ds[2]: "d_3",
+             cs[0]: "u_1", cs[1]: "u_2", cs[2]: "u_3", ds[0]: "v_1", ds[1]: "v_2", ds[2]: "v_3",
              Ns: "N"}
     return stages, tuple(Ns * s for s in r1s), latex
 

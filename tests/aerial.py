@@ -1,0 +1,157 @@
+"""Realistic inputs for every kernel, from simulated aerial geometry.
+
+Written independently of derive/: the rotation matrices below are typed from
+READING.md ("Angles") and the textbook omega-phi-kappa matrix, and image coordinates
+come from projecting simulated ground points, so the kernels are tested against
+geometry, not against themselves.
+
+Aerial geometry: f 100-350 mm, image coordinates within +-100 mm, angles within
++-0.1 rad, 60 % overlap of an 18 cm format (image base about 72 mm).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+FORMAT_HALF = 100.0  # mm: image coordinates are kept within +-100 mm
+
+
+def rot_aok(a, w, k):
+    """M = R_y(alpha) R_x(omega) R_z(kappa), elements as printed in READING.md."""
+    ca, sa, cw, sw, ck, sk = np.cos(a), np.sin(a), np.cos(w), np.sin(w), np.cos(k), np.sin(k)
+    return np.stack([
+        np.stack([ca * ck - sa * sw * sk, -ca * sk - sa * sw * ck, -sa * cw], -1),
+        np.stack([cw * sk, cw * ck, -sw], -1),
+        np.stack([sa * ck + ca * sw * sk, -sa * sk + ca * sw * ck, ca * cw], -1),
+    ], -2)
+
+
+def rot_opk(w, p, k):
+    """Kraus's M = R_x(omega) R_y(phi) R_z(kappa), camera to object."""
+    cw, sw, cp, sp_, ck, sk = np.cos(w), np.sin(w), np.cos(p), np.sin(p), np.cos(k), np.sin(k)
+    return np.stack([
+        np.stack([cp * ck, -cp * sk, sp_], -1),
+        np.stack([cw * sk + sw * sp_ * ck, cw * ck - sw * sp_ * sk, -sw * cp], -1),
+        np.stack([sw * sk - cw * sp_ * ck, sw * ck + cw * sp_ * sk, cw * cp], -1),
+    ], -2)
+
+
+ROT = {"aok": rot_aok, "opk": rot_opk}
+
+
+def rotation(system, angles):
+    angles = np.asarray(angles)
+    return ROT[system](angles[..., 0], angles[..., 1], angles[..., 2])
+
+
+def project(system, P, S, angles, f):
+    """Image coordinates (reduced to the principal point) of ground points P from centre S."""
+    M = rotation(system, angles)
+    d = np.einsum("...ji,...j->...i", M, P - S)  # M^T (P - S)
+    return np.stack([-f * d[..., 0] / d[..., 2], -f * d[..., 1] / d[..., 2]], -1)
+
+
+def _angles(rng, n, scale=0.1):
+    return rng.uniform(-scale, scale, (n, 3))
+
+
+def stereo(rng, n, system, *, base_along_x=False, left_fixed=False, noise_mm=0.005):
+    """n stereo pairs in the model frame (origin at the left centre), one point each.
+
+    Returns dict obs (n,4), f (n,), angles_left, angles_right (n,3), base (n,3),
+    points (n,3): the simulated model point before noise.
+    """
+    out = {k: [] for k in ("obs", "f", "angles_left", "angles_right", "base", "points")}
+    count = 0
+    while count < n:
+        m = 2 * (n - count) + 8
+        f = rng.uniform(100.0, 350.0, m)
+        B = rng.uniform(0.5, 1.5, m)
+        H = B * f / rng.uniform(60.0, 80.0, m)
+        base = np.stack([B, rng.uniform(-0.05, 0.05, m) * B, rng.uniform(-0.05, 0.05, m) * B], -1)
+        if base_along_x:
+            base[:, 1:] = 0.0
+        al = np.zeros((m, 3)) if left_fixed else _angles(rng, m)
+        ar = _angles(rng, m)
+        half_width = 0.8 * H * 90.0 / f
+        P = np.stack([rng.uniform(-0.2, 1.2, m) * B, rng.uniform(-1, 1, m) * half_width,
+                      -H * rng.uniform(0.9, 1.1, m)], -1)
+        xl = project(system, P, np.zeros(3), al, f)
+        xr = project(system, P, base, ar, f)
+        obs = np.concatenate([xl, xr], -1) + rng.normal(0.0, noise_mm, (m, 4))
+        ok = np.all(np.abs(obs) < FORMAT_HALF, -1)
+        for k, v in (("obs", obs), ("f", f), ("angles_left", al), ("angles_right", ar),
+                     ("base", base), ("points", P)):
+            out[k].append(v[ok])
+        count += int(ok.sum())
+    return {k: np.concatenate(v)[:n] for k, v in out.items()}
+
+
+def ground_scene(rng, n):
+    """Ground points, projection centres and photo angles of aerial photography [m]."""
+    f = rng.uniform(100.0, 350.0, n)
+    H = rng.uniform(200.0, 3000.0, n)
+    S = np.stack([rng.uniform(4.0e5, 6.0e5, n), rng.uniform(5.0e6, 6.0e6, n), H + rng.uniform(0, 500, n)], -1)
+    half = 0.8 * H * 90.0 / f
+    P = S + np.stack([rng.uniform(-1, 1, n) * half, rng.uniform(-1, 1, n) * half, -H], -1)
+    return f, S, P
+
+
+def inputs(kernel: str, n: int, rng: np.random.Generator) -> dict[str, np.ndarray]:
+    """Arguments of the named kernel for n realistic cases, by argument name."""
+    system = "opk" if kernel.endswith(("opk", "opk_closest")) else "aok"
+    if kernel.startswith("model_point"):
+        g = stereo(rng, n, system)
+        args = {k: g[k] for k in ("obs", "f", "angles_left", "angles_right", "base")}
+        if kernel.startswith("model_point_rot"):
+            args["M_left"] = rotation("aok", g["angles_left"])
+            args["M_right"] = rotation("aok", g["angles_right"])
+        return args
+    if kernel.startswith("coplanarity_independent"):
+        g = stereo(rng, n, system, base_along_x=True)
+        return {"obs": g["obs"], "f": g["f"], "angles_left": g["angles_left"],
+                "angles_right": g["angles_right"], "bx": g["base"][:, 0]}
+    if kernel.startswith("coplanarity_dependent"):
+        g = stereo(rng, n, system, left_fixed=True)
+        return {"obs": g["obs"], "f": g["f"], "angles_right": g["angles_right"],
+                "bx": g["base"][:, 0], "byz": g["base"][:, 1:]}
+    if kernel.startswith("rotation"):
+        return {"angles": _angles(rng, n)}
+    if kernel.startswith("angles_from_rotation"):
+        return {"M": rotation(system, _angles(rng, n, 0.3))}
+    if kernel.startswith(("absolute_orientation", "ground_from_model")):
+        f, S, P = ground_scene(rng, n)
+        t = rng.uniform(0.3, 3.0, n) / (S[:, 2] - P[:, 2])  # model units per metre
+        args = {"P_H": S, "angles": _angles(rng, n, 0.5), "t": t}
+        if kernel.startswith("absolute"):
+            args["P_G"] = P
+        else:
+            args["T"] = (P - S) * t[:, None]
+        return args
+    if kernel.startswith("collinearity"):
+        f, S, P = ground_scene(rng, n)
+        interior = np.stack([f, rng.uniform(-0.05, 0.05, n), rng.uniform(-0.05, 0.05, n)], -1)
+        return {"P_G": P, "P_S": S, "angles": _angles(rng, n), "interior": interior}
+    if kernel == "strip_polynomial":
+        return {"p": rng.uniform(-1, 1, (n, 3)), "coef": rng.normal(0.0, 1e-3, (n, 11))}
+    raise KeyError(kernel)
+
+
+#: Length over which a kernel varies appreciably with each argument, in its units: the
+#: finite-difference step of a variable is chosen from it (and from the variable's
+#: magnitude, which sets its rounding error), see test_jacobians.py.
+LENGTH_SCALE = {
+    "obs": 100.0, "f": 100.0, "interior": 1.0,                      # mm
+    "angles": 1.0, "angles_left": 1.0, "angles_right": 1.0,         # rad
+    "M": 1.0, "M_left": 1.0, "M_right": 1.0,
+    "base": 1.0, "bx": 1.0, "byz": 1.0,                             # model units
+    "T": 10.0,  # ground_from_model is linear in T: only rounding (of large P_G) matters
+    "P_G": 100.0, "P_H": 100.0, "P_S": 100.0,                       # m: at least H/2
+    "t": None,                                                      # relative: |t|
+    "p": 1.0, "coef": 1.0,
+}
+
+
+def length_scale(arg: str, values: np.ndarray) -> np.ndarray:
+    s = LENGTH_SCALE[arg]
+    return np.abs(values) if s is None else np.full(np.shape(values), s)

@@ -1,0 +1,78 @@
+"""Calling the generated kernels by name, from numpy and from C (ctypes), and the ledger
+of the largest errors each check saw (printed at the end of the run)."""
+
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+
+from phototri.generated.python import KERNELS
+
+LEDGER: dict[str, tuple[float, str]] = {}
+
+
+def record(check: str, value: float, where: str) -> None:
+    """Keep the largest error per check."""
+    if check not in LEDGER or value > LEDGER[check][0]:
+        LEDGER[check] = (float(value), where)
+
+
+def kernel_names():
+    return sorted(KERNELS)
+
+
+def call(name: str, args: dict):
+    """Call the generated numpy kernel by name with arguments by name."""
+    module, arg_table, _ = KERNELS[name]
+    return getattr(module, name)(*(args[a] for a, _, _ in arg_table))
+
+
+def call_jacobians(name: str, args: dict):
+    module, arg_table, _ = KERNELS[name]
+    return getattr(module, name + "_jacobians")(*(args[a] for a, _, _ in arg_table))
+
+
+def flat(a: np.ndarray, dims: tuple) -> np.ndarray:
+    """(n, *dims) -> (n, prod(dims)), row-major."""
+    return np.ascontiguousarray(a, dtype=np.float64).reshape(a.shape[0] if a.ndim > len(dims) else 1, -1)
+
+
+class CKernel:
+    """ctypes access to phototri_<name> and phototri_<name>_batch."""
+
+    def __init__(self, lib: ctypes.CDLL, name: str):
+        self.name = name
+        _, self.args, self.outs = KERNELS[name]
+        self.single = getattr(lib, "phototri_" + name)
+        self.single.restype = None
+        self.batch = getattr(lib, "phototri_" + name + "_batch", None)
+        if self.batch is not None:
+            self.batch.restype = None
+
+    @staticmethod
+    def _size(dims):
+        return int(np.prod(dims)) if dims else 1
+
+    def call_each(self, args: dict) -> list[np.ndarray]:
+        """The single-point function once per case: outputs (n, size) per block."""
+        n = len(next(iter(args.values())))
+        ins = [np.ascontiguousarray(np.asarray(args[a], dtype=np.float64).reshape(n, -1)) for a, _, _ in self.args]
+        outs = [np.zeros((n, self._size(d))) for _, d, *_ in self.outs]
+        for i in range(n):
+            ptrs = [x[i].ctypes.data_as(ctypes.c_void_p) for x in ins]
+            ptrs += [o[i].ctypes.data_as(ctypes.c_void_p) for o in outs]
+            self.single(*ptrs)
+        return outs
+
+    def call_batch(self, args: dict) -> list[np.ndarray]:
+        """The batched function: per-point arrays of n records, shared inputs from case 0."""
+        n = len(next(iter(args.values())))
+        ins = []
+        for a, _, per_point in self.args:
+            x = np.asarray(args[a], dtype=np.float64).reshape(n, -1)
+            ins.append(np.ascontiguousarray(x if per_point else x[0]))
+        outs = [np.zeros((n, self._size(d))) for _, d, *_ in self.outs]
+        ptrs = [x.ctypes.data_as(ctypes.c_void_p) for x in ins + outs]
+        self.batch(ctypes.c_size_t(n), *ptrs)
+        return outs
