@@ -51,8 +51,16 @@ def project(system, P, S, angles, f):
     return np.stack([-f * d[..., 0] / d[..., 2], -f * d[..., 1] / d[..., 2]], -1)
 
 
+#: When set (see kappa_near_pi), every sampled swing lies within 0.05 rad of +-pi: a
+#: strip flown the other way.
+_KAPPA_NEAR_PI = [False]
+
+
 def _angles(rng, n, scale=0.1):
-    return rng.uniform(-scale, scale, (n, 3))
+    a = rng.uniform(-scale, scale, (n, 3))
+    if _KAPPA_NEAR_PI[0]:
+        a[:, 2] = np.angle(np.exp(1j * (np.pi + rng.uniform(-0.05, 0.05, n))))
+    return a
 
 
 def stereo(rng, n, system, *, base_along_x=False, left_fixed=False, noise_mm=0.005):
@@ -97,8 +105,19 @@ def ground_scene(rng, n):
     return f, S, P
 
 
-def inputs(kernel: str, n: int, rng: np.random.Generator) -> dict[str, np.ndarray]:
-    """Arguments of the named kernel for n realistic cases, by argument name."""
+def inputs(kernel: str, n: int, rng: np.random.Generator, kappa_near_pi: bool = False) -> dict[str, np.ndarray]:
+    """Arguments of the named kernel for n realistic cases, by argument name.
+
+    With kappa_near_pi, every photo's and model's swing is within 0.05 rad of +-pi.
+    """
+    _KAPPA_NEAR_PI[0] = kappa_near_pi
+    try:
+        return _inputs(kernel, n, rng)
+    finally:
+        _KAPPA_NEAR_PI[0] = False
+
+
+def _inputs(kernel, n, rng):
     system = "opk" if kernel.endswith(("opk", "opk_closest")) else "aok"
     if kernel.startswith("model_point"):
         g = stereo(rng, n, system)

@@ -155,3 +155,24 @@ def test_point_on_the_base_line():
         T, _ = MP.model_point_aok(rays_on_base, 150.0, np.array([np.pi / 2, 0, 0]), np.array([np.pi / 2, 0, 0]),
                                   np.array([1.0, 0, 0]))
     assert not np.isfinite(T).all()
+
+
+def test_strip_polynomial_planimetry_is_conformal():
+    """The planimetric part is an analytic function of x + iy: Cauchy-Riemann holds for
+    every coefficient set, and the identity coefficients leave the strip unchanged."""
+    from phototri.generated.python import strip_polynomial as SP
+
+    rng = np.random.default_rng(31)
+    p = rng.uniform(-1, 1, (300, 3))
+    coef = rng.normal(0, 0.01, (300, 11))
+    _, _, J = SP.strip_polynomial(p, coef)
+    assert np.allclose(J[:, 0, 0], J[:, 1, 1], atol=1e-15) and np.allclose(J[:, 0, 1], -J[:, 1, 0], atol=1e-15)
+    P, _, _ = SP.strip_polynomial(p, np.zeros(11))
+    assert np.array_equal(P, p)
+    # a pure second-degree term: (a3 + i a4)(x + iy)^2 and c3 x^2 + c4 x y
+    c = np.zeros(11)
+    c[[4, 5, 9, 10]] = [0.1, 0.2, 0.3, 0.4]
+    P, _, _ = SP.strip_polynomial(p, c)
+    w = (p[:, 0] + 1j * p[:, 1]) + (0.1 + 0.2j) * (p[:, 0] + 1j * p[:, 1]) ** 2
+    assert np.allclose(P[:, 0] + 1j * P[:, 1], w, atol=1e-15)
+    assert np.allclose(P[:, 2], p[:, 2] + 0.3 * p[:, 0] ** 2 + 0.4 * p[:, 0] * p[:, 1], atol=1e-15)

@@ -110,6 +110,24 @@ def test_native_jacobian(kernel, block, method, bound):
     assert err.max() < bound, f"{kernel}.{block}: worst column error {err.max():.2e} at point {np.unravel_index(err.argmax(), err.shape)}"
 
 
+ANGLE_CASES = [(k, b) for k, b in JACOBIAN_CASES
+               if any(a.startswith("angles") for a, _, _ in KERNELS[k][1])]
+
+
+@pytest.mark.parametrize("kernel,block", ANGLE_CASES)
+def test_native_jacobian_with_kappa_near_pi(kernel, block):
+    """The swing near +-pi (a strip flown the other way), against complex step."""
+    args = inputs(kernel, 200, np.random.default_rng(99), kappa_near_pi=True)
+    assert np.abs(np.abs(np.concatenate([np.asarray(args[a])[:, 2] for a in args if a.startswith("angles")]))
+                  - np.pi).max() < 0.06
+    outputs = call(kernel, args)
+    i, _, of, wrt = next(c for c in native_jacobians(kernel) if c[1] == block)
+    D = numeric_jacobian(kernel, args, of, wrt, "cs")
+    err = column_errors(outputs[i].reshape(D.shape), D, column_lengths(kernel, args, wrt))
+    record(f"cs kappa~pi {kernel}.{block}", err.max(), "200 points")
+    assert err.max() < CS_BOUND
+
+
 @pytest.mark.parametrize("kernel", kernel_names())
 def test_casadi_jacobian_blocks(kernel):
     """The full Jacobians behind jac_phototri_<name>_casadi, every output w.r.t. every argument.
