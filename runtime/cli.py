@@ -1,10 +1,15 @@
-"""The ``phototri`` command line."""
+"""The ``phototri`` command line.
+
+Exit status: 0 success, 2 bad input (one line per problem on stderr, nothing written),
+1 a failure during the adjustment. No traceback unless --debug.
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
 import sys
+from pathlib import Path
 
 from .. import __version__
 from ..generated import C_DIR
@@ -29,14 +34,67 @@ def _build(args) -> int:
     return 0
 
 
+def _adjust(args) -> int:
+    from . import output, pipeline
+    from .block import BlockError, read_block
+    from .developed import AdjustmentError
+    from .relative_orientation import OrientationError
+    from .start import StartError
+
+    def say(msg):
+        if not args.quiet:
+            print(msg, file=sys.stderr)
+
+    try:
+        out = Path(args.out)
+        output.check_destination(out, Path(args.block))
+        block = read_block(args.block)
+        for w in block.warnings:
+            say(f"warning: {w}")
+        res = pipeline.run(block, log=say if sys.stderr.isatty() and not args.quiet else None)
+        for w in res.warnings[len(block.warnings):]:
+            say(f"warning: {w}")
+        output.write(out, output.files(res))
+    except (BlockError, output.OutputError) as e:
+        for line in str(e).splitlines():
+            print(f"phototri: {line}", file=sys.stderr)
+        return 2
+    except (OrientationError, StartError, AdjustmentError) as e:
+        print(f"phototri: {e}", file=sys.stderr)
+        return 1
+    if not args.quiet:
+        print(output.report_md(res, output.report_json(res)) if args.print_report else
+              f"wrote {out}: sigma0 {res.solution.sigma0:.3f}, {len(res.solution.iterations)} iterations, "
+              + (f"check m_x {res.check['m_x']:.3f} m_y {res.check['m_y']:.3f} m_z {res.check['m_z']:.3f} m"
+                 if res.check["n"] else "no check points"))
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="phototri", description="Rigorous aerial triangulation from independent models.")
     ap.add_argument("--version", action="version", version=f"phototri {__version__}")
+    ap.add_argument("--debug", action="store_true", help="show tracebacks")
     sub = ap.add_subparsers(dest="command", required=True)
     sub.add_parser("kernels", help="list the generated kernels and their operation counts").set_defaults(run=_kernels)
     sub.add_parser("build", help="compile the generated C kernels; print the library's path").set_defaults(run=_build)
+    p = sub.add_parser("adjust", help="adjust a block directory (docs/format.md)")
+    p.add_argument("block", help="block directory")
+    p.add_argument("-o", "--out", required=True, help="output directory (written whole, never inside BLOCK)")
+    p.add_argument("--method", choices=["developed"], default="developed")
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    p.add_argument("--print-report", action="store_true", help="print report.md when done")
+    p.set_defaults(run=_adjust)
     args = ap.parse_args(argv)
-    return args.run(args)
+    if args.debug:
+        return args.run(args)
+    try:
+        return args.run(args)
+    except KeyboardInterrupt:
+        return 130
+    except Exception as e:  # an unexpected failure: one line, not a traceback
+        print(f"phototri: internal error: {type(e).__name__}: {e} (run with --debug for the traceback)",
+              file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

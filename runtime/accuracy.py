@@ -1,0 +1,95 @@
+"""The rigorous accuracy estimate: cofactors of the unknowns and of the corrections.
+
+From the inverse of the bordered normal matrix (runtime/linalg.py): its lower-right block
+is -Q_uu, the cofactor matrix of the unknowns (their covariance for sigma0 = 1), and its
+upper-left block is Q_KK, so that the cofactors of the image corrections are
+Q_vv = S alpha^T Q_KK alpha S. Only the blocks asked for are kept: the 3x3 block of a
+point or a projection centre, the 7x7 block of a model's elements; the full correlation
+matrix only for small problems (or on request). Standard deviations are a posteriori:
+sigma = sigma0 * sqrt(cofactor).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .developed import Solution
+from .models import StereoModel, model_points
+
+FULL_CORRELATION_LIMIT = 1500  # unknowns
+
+
+@dataclass
+class Accuracy:
+    point_cov: dict[str, np.ndarray]    # 3x3, m^2, internal frame
+    photo_cov: dict[str, np.ndarray]    # 3x3
+    model_cov: dict[str, np.ndarray]    # 7x7: X_H, Y_H, Z_H, angles, t
+    qvv: dict[str, np.ndarray]          # per model (n, 4): cofactor diagonal of the image corrections
+    correlation: np.ndarray | None      # of all unknowns, when small
+    labels: list[str]
+
+
+def unknown_labels(sol: Solution, angle_names: tuple[str, str, str]) -> list[str]:
+    labels = [""] * sol.layout.n_unknown
+    for p, c in sol.layout.photo_col.items():
+        for k, a in enumerate("XYZ"):
+            labels[c + k] = f"photo {p} {a}_S"
+    for m, c in sol.layout.model_col.items():
+        for k, a in enumerate(angle_names + ("t",)):
+            labels[c + k] = f"model {m} {a}"
+    for p, c in sol.layout.point_col.items():
+        for k, a in enumerate("XYZ"):
+            labels[c + k] = f"point {p} {a}"
+    return labels
+
+
+def estimate(sol: Solution, models: list[StereoModel], kernels, f: float, angle_names, full: bool | None = None):
+    lay = sol.layout
+    nc = lay.n_cond
+    s2 = sol.sigma0**2 if np.isfinite(sol.sigma0) else 1.0
+    want_full = lay.n_unknown <= FULL_CORRELATION_LIMIT if full is None else full
+    groups = {("point", p): [c, c + 1, c + 2] for p, c in lay.point_col.items()}
+    groups.update({("photo", p): [c, c + 1, c + 2] for p, c in lay.photo_col.items()})
+    for m in models:
+        pc, mc = lay.photo_col[m.left], lay.model_col[m.id]
+        groups[("model", m.id)] = [pc, pc + 1, pc + 2, mc, mc + 1, mc + 2, mc + 3]
+    owner = {}
+    for key, cols in groups.items():
+        for c in cols:
+            owner.setdefault(c, []).append(key)
+    blocks = {key: np.zeros((len(cols), len(cols))) for key, cols in groups.items()}
+    full_q = np.zeros((lay.n_unknown, lay.n_unknown)) if want_full else None
+    cols_all = np.arange(lay.n_unknown)
+    for idx, X in sol.kkt.inverse_columns(nc + cols_all):
+        Xu = -X[nc:, :]   # Q_uu[:, idx]
+        for j, c in enumerate(idx - nc):
+            for key in owner.get(int(c), []):
+                g = groups[key]
+                blocks[key][:, g.index(int(c))] = Xu[g, j]
+        if full_q is not None:
+            full_q[:, idx - nc] = Xu
+    # Q_KK blocks of the model points' conditions -> Q_vv
+    qvv = {}
+    for m in models:
+        r0 = lay.model_rows[m.id]
+        n = len(m.points)
+        rows = np.arange(r0, r0 + 3 * n)
+        qkk = np.zeros((n, 3, 3))
+        for idx, X in sol.kkt.inverse_columns(rows):
+            for j, r in enumerate(idx):
+                i, a = divmod(int(r) - r0, 3)
+                qkk[i, :, a] = X[r0 + 3 * i:r0 + 3 * i + 3, j]
+        _, alpha = model_points(m, sol.lam[m.id], f, kernels)
+        SA = np.einsum("nij,nkj->nik", m.cov, alpha)           # S alpha^T  (n, 4, 3)
+        qvv[m.id] = np.einsum("nik,nkl,nil->ni", SA, qkk, SA)  # diagonal of S a^T Qkk a S
+    corr = None
+    if full_q is not None:
+        d = np.sqrt(np.maximum(np.diag(full_q), 1e-300))
+        corr = full_q / np.outer(d, d)
+    cov = {k: s2 * b for k, b in blocks.items()}
+    return Accuracy({k[1]: v for k, v in cov.items() if k[0] == "point"},
+                    {k[1]: v for k, v in cov.items() if k[0] == "photo"},
+                    {k[1]: v for k, v in cov.items() if k[0] == "model"},
+                    qvv, corr, unknown_labels(sol, angle_names))

@@ -1,0 +1,225 @@
+"""Writing OUT/: the coordinate catalogue, orientations, residuals and the reports.
+
+OUT is built in a temporary sibling directory and renamed into place when complete,
+so it is written whole or not at all; an existing OUT is replaced only then. OUT may
+not be, or lie inside, the input block directory. Column names: docs/format.md.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .block import cov_to_input_axes, natural_key, to_input_axes
+from .pipeline import Result
+
+
+class OutputError(Exception):
+    pass
+
+
+def check_destination(out: Path, block_dir: Path) -> None:
+    out, block_dir = out.resolve(), block_dir.resolve()
+    if out == block_dir or block_dir in out.parents:
+        raise OutputError(f"{out}: the output directory is, or is inside, the input block directory {block_dir}; "
+                          "choose another -o")
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"{out}: exists and is not a directory")
+
+
+def _csv(header, rows) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    for r in rows:
+        w.writerow([_fmt(v) for v in r])
+    return buf.getvalue()
+
+
+def _fmt(v):
+    if isinstance(v, (float, np.floating)):
+        return "" if not math.isfinite(v) else f"{v:.6f}" if abs(v) >= 1e-3 or v == 0 else f"{v:.6e}"
+    return v
+
+
+def files(res: Result) -> dict[str, str]:
+    b = res.block
+    axes = b.options.axes
+    an = res.angle_names
+    sol, acc = res.solution, res.accuracy
+    roles = {p: g.role for p, g in b.ground.items()}
+    check = {r["point_id"]: r for r in res.check["points"]}
+    out = {}
+
+    rows = []
+    for p in sorted(res.points, key=natural_key):
+        x = to_input_axes(axes, res.points[p])
+        s = np.sqrt(np.diag(cov_to_input_axes(axes, acc.point_cov[p])))
+        c = check.get(p)
+        extra = [*c["d"], int(c["flag"])] if c else ["", "", "", ""]
+        rows.append([p, *x, *s, roles.get(p, "tie"), *extra])
+    out["points.csv"] = _csv(["point_id", "X", "Y", "Z", "sigma_X", "sigma_Y", "sigma_Z", "role",
+                              "dX", "dY", "dZ", "flagged"], rows)
+
+    rows = []
+    for p, ph in sorted(res.photos.items(), key=lambda kv: natural_key(kv[0])):
+        x = to_input_axes(axes, ph.centre)
+        s = np.sqrt(np.diag(cov_to_input_axes(axes, ph.centre_cov)))
+        rows.append([p, *x, *ph.angles, *s, ";".join(ph.estimates), ph.discrepancy])
+    out["photos.csv"] = _csv(["photo_id", "X_S", "Y_S", "Z_S", *an, "sigma_X_S", "sigma_Y_S", "sigma_Z_S",
+                              "models", "angle_discrepancy_rad"], rows)
+
+    rows = []
+    lay = sol.layout
+    for m in res.models:
+        pc, mc = lay.photo_col[m.left], lay.model_col[m.id]
+        x = to_input_axes(axes, sol.u[pc:pc + 3])
+        cov = acc.model_cov[m.id]
+        s = np.sqrt(np.diag(cov))
+        s_xyz = to_input_axes(axes, s[:3])
+        rows.append([m.id, m.left, m.right, *x, *sol.u[mc:mc + 4], *s_xyz, *s[3:], m.ro.y_parallax_rms_mm,
+                     m.ro.iterations, len(m.points)])
+    out["models.csv"] = _csv(["model_id", "left_photo", "right_photo", "X_H", "Y_H", "Z_H", *[a + "0" for a in an],
+                              "t", "sigma_X_H", "sigma_Y_H", "sigma_Z_H", *[f"sigma_{a}0" for a in an], "sigma_t",
+                              "ro_y_parallax_rms_mm", "ro_iterations", "points"], rows)
+
+    rows = []
+    for m in res.models:
+        v = sol.v[m.id]
+        q = acc.qvv[m.id]
+        for i, p in enumerate(m.points):
+            for side, photo in ((0, m.left), (1, m.right)):
+                vx, vy = v[i, 2 * side], v[i, 2 * side + 1]
+                qx, qy = q[i, 2 * side], q[i, 2 * side + 1]
+                # an observation without redundancy (sigma_v ~ 0) has no standardized residual
+                sx, sy = math.sqrt(m.cov[i, 2 * side, 2 * side]), math.sqrt(m.cov[i, 2 * side + 1, 2 * side + 1])
+                wx = vx / math.sqrt(qx) if qx > (1e-6 * sx) ** 2 else float("nan")
+                wy = vy / math.sqrt(qy) if qy > (1e-6 * sy) ** 2 else float("nan")
+                rows.append([photo, p, m.id, vx, vy, wx, wy, math.sqrt(max(qx, 0)), math.sqrt(max(qy, 0))])
+    out["residuals.csv"] = _csv(["photo_id", "point_id", "model_id", "v_x_mm", "v_y_mm", "w_x", "w_y",
+                                 "sigma_v_x_mm", "sigma_v_y_mm"], rows)
+
+    if acc.correlation is not None:
+        out["correlation.csv"] = _csv(["unknown", *acc.labels],
+                                      [[lab, *row] for lab, row in zip(acc.labels, acc.correlation)])
+    report = report_json(res)
+    out["report.json"] = json.dumps(report, indent=2) + "\n"
+    out["report.md"] = report_md(res, report)
+    return out
+
+
+def report_json(res: Result) -> dict:
+    b = res.block
+    sol = res.solution
+    chk = res.check
+    return {
+        "method": "developed",
+        "converged": sol.converged,
+        "iterations": len(sol.iterations),
+        "sigma0": sol.sigma0,
+        "sigma0_note": "a-posteriori unit-weight sigma divided by the a-priori one (dimensionless)",
+        "redundancy": sol.redundancy,
+        "chi2_test": res.chi2,
+        "check": {"n": chk["n"], "m_x": chk["m_x"], "m_y": chk["m_y"], "m_z": chk["m_z"],
+                  "m_z_over_H": chk["m_z_over_H"], "sigma_x": chk["sigma"][0], "sigma_y": chk["sigma"][1],
+                  "sigma_z": chk["sigma"][2],
+                  "flagged": [r["point_id"] for r in chk["points"] if r["flag"]]},
+        "flying_height_m": res.flying_height,
+        "settings": {"angles": b.options.angles_name, "axes": b.options.axes, "f_mm": b.camera.f_mm,
+                     "x0_mm": b.camera.x0_mm, "y0_mm": b.camera.y0_mm, "sigma_mm": b.camera.sigma_mm,
+                     "tolerance_m": b.options.tolerance_m, "max_iterations": b.options.max_iterations,
+                     "earth_curvature": b.options.earth_curvature, "refraction": b.options.refraction,
+                     "per_model_copies_of_shared_rows": b.shared_rows},
+        "history": [{"M_x": it.M[0], "M_y": it.M[1], "M_z": it.M[2], "max_correction_m": it.max_du,
+                     "sigma0": it.sigma0} for it in sol.iterations],
+        "relative_orientation": {m.id: {"iterations": m.ro.iterations, "y_parallax_rms_mm": m.ro.y_parallax_rms_mm,
+                                        "points": len(m.points), "sigma0": m.ro.sigma0} for m in res.models},
+        "counts": {"models": len(res.models), "photos": len(res.photos), "points": len(res.points),
+                   "conditions": sol.layout.n_cond, "unknowns": sol.layout.n_unknown},
+        "timings_s": res.timings,
+        "warnings": res.warnings,
+    }
+
+
+def report_md(res: Result, rep: dict) -> str:
+    b = res.block
+    an = res.angle_names
+    axes = b.options.axes
+    L = [f"# phototri: developed independent-model adjustment of `{b.path.name}`", ""]
+    L += ["## Settings", "", f"- angles: {b.options.angles_name}; ground axes: {axes}",
+          f"- camera: f = {b.camera.f_mm} mm, principal point ({b.camera.x0_mm}, {b.camera.y0_mm}) mm, "
+          f"a-priori sigma {b.camera.sigma_mm} mm",
+          f"- {rep['counts']['models']} models, {rep['counts']['photos']} photos, {rep['counts']['points']} points; "
+          f"{rep['counts']['conditions']} conditions, {rep['counts']['unknowns']} unknowns", ""]
+    if res.warnings:
+        L += ["## Warnings", ""] + [f"- {w}" for w in res.warnings] + [""]
+    L += ["## Relative orientation", "", "| model | points | iterations | y-parallax RMS [um] |", "|---|---|---|---|"]
+    L += [f"| {m.id} | {len(m.points)} | {m.ro.iterations} | {m.ro.y_parallax_rms_mm * 1000:.1f} |"
+          for m in res.models]
+    L += ["", "## Iterations", "", "| iteration | M_x [m] | M_y [m] | M_z [m] | max correction [m] | sigma0 |",
+          "|---|---|---|---|---|---|"]
+    L += [f"| {i} | {h['M_x']:.4f} | {h['M_y']:.4f} | {h['M_z']:.4f} | {h['max_correction_m']:.2e} | "
+          f"{h['sigma0']:.3f} |" for i, h in enumerate(rep["history"], 1)]
+    t = rep["chi2_test"]
+    L += ["", "## Accuracy", "", f"- sigma0 = {rep['sigma0']:.3f} (a posteriori / a priori), redundancy "
+          f"{rep['redundancy']}, converged: {rep['converged']} after {rep['iterations']} iterations"]
+    if t["statistic"] is not None:
+        L.append(f"- global test (alpha {t['alpha']}): r*sigma0^2 = {t['statistic']:.1f} in "
+                 f"[{t['lower']:.1f}, {t['upper']:.1f}]: {'passed' if t['passed'] else 'FAILED'}")
+    c = rep["check"]
+    if c["n"]:
+        L += ["", "## Check points", "", f"m_x = {c['m_x']:.3f} m, m_y = {c['m_y']:.3f} m, m_z = {c['m_z']:.3f} m, "
+              f"m_z/H = 1:{1 / c['m_z_over_H']:.0f} (H = {res.flying_height:.0f} m), {c['n']} check points; "
+              f"predicted sigma (RMS) {c['sigma_x']:.3f}, {c['sigma_y']:.3f}, {c['sigma_z']:.3f} m", "",
+              "| point | dX [m] | dY [m] | dZ [m] | sigma X | sigma Y | sigma Z | flagged |",
+              "|---|---|---|---|---|---|---|---|"]
+        L += [f"| {r['point_id']} | {r['d'][0]:.3f} | {r['d'][1]:.3f} | {r['d'][2]:.3f} | {r['sigma'][0]:.3f} | "
+              f"{r['sigma'][1]:.3f} | {r['sigma'][2]:.3f} | {'**yes**' if r['flag'] else ''} |"
+              for r in res.check["points"]]
+    L += ["", "## Coordinate catalogue", "", "| point | role | X [m] | Y [m] | Z [m] | sigma X | sigma Y | sigma Z |",
+          "|---|---|---|---|---|---|---|---|"]
+    roles = {p: g.role for p, g in b.ground.items()}
+    for p in sorted(res.points, key=natural_key):
+        x = to_input_axes(axes, res.points[p])
+        s = np.sqrt(np.diag(cov_to_input_axes(axes, res.accuracy.point_cov[p])))
+        L.append(f"| {p} | {roles.get(p, 'tie')} | {x[0]:.3f} | {x[1]:.3f} | {x[2]:.3f} | {s[0]:.3f} | {s[1]:.3f} | "
+                 f"{s[2]:.3f} |")
+    L += ["", "## Exterior orientation", "",
+          f"Angles ({b.options.angles_name}, radians) relative to the right-handed (east, north, up) frame.", "",
+          f"| photo | X_S | Y_S | Z_S | {an[0]} | {an[1]} | {an[2]} | sigma X_S | sigma Y_S | sigma Z_S | "
+          "discrepancy [rad] |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for p, ph in sorted(res.photos.items(), key=lambda kv: natural_key(kv[0])):
+        x = to_input_axes(axes, ph.centre)
+        s = np.sqrt(np.diag(cov_to_input_axes(axes, ph.centre_cov)))
+        L.append(f"| {p} | {x[0]:.3f} | {x[1]:.3f} | {x[2]:.3f} | {ph.angles[0]:.6f} | {ph.angles[1]:.6f} | "
+                 f"{ph.angles[2]:.6f} | {s[0]:.3f} | {s[1]:.3f} | {s[2]:.3f} | {ph.discrepancy:.2e} |")
+    return "\n".join(L) + "\n"
+
+
+def write(out: Path, contents: dict[str, str]) -> None:
+    """Write OUT whole: into a temporary sibling, then rename over any previous OUT."""
+    out = out.resolve()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
+    old = None
+    try:
+        for name, text in contents.items():
+            (tmp / name).write_text(text, encoding="utf-8")
+        if out.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old.", dir=out.parent))
+            os.replace(out, old / out.name)
+        os.replace(tmp, out)
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp)
+        if old is not None:
+            shutil.rmtree(old, ignore_errors=True)
+

@@ -1,0 +1,126 @@
+"""Starting values of the absolute orientation and the ground coordinates, from the models.
+
+No approximate projection centres and no flight direction are assumed. The models are
+first joined into one free frame, the first model's, one at a time through their common
+points (tie points and the shared projection centre) by closed-form similarities; the
+joined block is then brought onto the control points by one more similarity. Each
+model's seven elements follow from the two similarities; every point's ground
+coordinates are the mean over the models that contain it.
+
+Similarity convention, that of eq 19: ground = P_H + M0 @ model / t.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .models import StereoModel
+
+
+class StartError(Exception):
+    pass
+
+
+@dataclass
+class Similarity:
+    """target = shift + scale * R @ source."""
+
+    R: np.ndarray
+    scale: float
+    shift: np.ndarray
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        return self.shift + self.scale * (x @ self.R.T)
+
+    def then(self, other: "Similarity") -> "Similarity":
+        """other(self(x))."""
+        return Similarity(other.R @ self.R, other.scale * self.scale, other(self.shift))
+
+
+def fit_similarity(source: np.ndarray, target: np.ndarray) -> Similarity:
+    """Least-squares similarity (Umeyama 1991) with a proper rotation (det R = +1)."""
+    ms, mt = source.mean(0), target.mean(0)
+    a, b = source - ms, target - mt
+    U, S, Vt = np.linalg.svd(b.T @ a)
+    d = np.sign(np.linalg.det(U @ Vt))
+    D = np.diag([1.0, 1.0, d])
+    R = U @ D @ Vt
+    var = (a * a).sum()
+    scale = float(np.trace(np.diag(S) @ D) / var)
+    return Similarity(R, scale, mt - scale * R @ ms)
+
+
+@dataclass
+class Start:
+    P_H: dict[str, np.ndarray]      # per model: ground position of its origin (left centre)
+    M0: dict[str, np.ndarray]       # per model: rotation, ground = M0 @ model
+    t: dict[str, float]             # per model: model units per metre
+    points: dict[str, np.ndarray]   # ground coordinates of every model point
+    centres: dict[str, np.ndarray]  # ground coordinates of every photo in a model
+
+
+def _model_coords(m: StereoModel, T: np.ndarray) -> dict[str, np.ndarray]:
+    """Model coordinates of the model's points and of its two projection centres."""
+    coords = {("pt", p): T[i] for i, p in enumerate(m.points)}
+    coords[("ph", m.left)] = np.zeros(3)
+    coords[("ph", m.right)] = m.ro.base
+    return coords
+
+
+def starting_values(models: list[StereoModel], T: dict[str, np.ndarray],
+                    control: dict[str, np.ndarray]) -> Start:
+    """T: model coordinates per model; control: full (X, Y, Z) control points, internal frame."""
+    coords = {m.id: _model_coords(m, T[m.id]) for m in models}
+    to_free: dict[str, Similarity] = {}
+    free: dict[tuple, list[np.ndarray]] = {}
+
+    def add(mid):
+        for key, x in coords[mid].items():
+            free.setdefault(key, []).append(to_free[mid](x[None])[0])
+
+    pending = [m.id for m in models]
+    to_free[pending[0]] = Similarity(np.eye(3), 1.0, np.zeros(3))
+    add(pending.pop(0))
+    while pending:
+        best = None
+        for mid in pending:
+            common = [k for k in coords[mid] if k in free]
+            if len(common) >= 3 and (best is None or len(common) > best[1]):
+                best = (mid, len(common), common)
+        if best is None:
+            raise StartError("the block falls apart: model(s) " + ", ".join(f"'{m}'" for m in pending)
+                             + " share fewer than 3 points (tie points or projection centres) with the rest")
+        mid, _, common = best
+        src = np.array([coords[mid][k] for k in common])
+        dst = np.array([np.mean(free[k], axis=0) for k in common])
+        if np.linalg.matrix_rank(src - src.mean(0), tol=1e-9 * np.abs(src).max()) < 2:
+            raise StartError(f"model '{mid}': its common points with the rest lie on a line")
+        to_free[mid] = fit_similarity(src, dst)
+        add(mid)
+        pending.remove(mid)
+
+    known = [p for p in control if ("pt", p) in free]
+    if len(known) < 3:
+        raise StartError(f"too little control for the datum: {len(known)} point(s) with X, Y and Z are measured "
+                         "in the models; the starting values need at least 3 not on a line")
+    src = np.array([np.mean(free[("pt", p)], axis=0) for p in known])
+    dst = np.array([control[p] for p in known])
+    if np.linalg.matrix_rank(dst - dst.mean(0), tol=1e-6 * np.abs(dst - dst.mean(0)).max()) < 2:
+        raise StartError("too little control for the datum: the control points lie on a line")
+    to_ground = fit_similarity(src, dst)
+
+    start = Start({}, {}, {}, {}, {})
+    acc_pt: dict[str, list] = {}
+    acc_ph: dict[str, list] = {}
+    for m in models:
+        s = to_free[m.id].then(to_ground)
+        start.P_H[m.id] = s.shift.copy()
+        start.M0[m.id] = s.R.copy()
+        start.t[m.id] = 1.0 / s.scale
+        for (kind, key), x in coords[m.id].items():
+            (acc_pt if kind == "pt" else acc_ph).setdefault(key, []).append(s(x[None])[0])
+    start.points = {k: np.mean(v, axis=0) for k, v in acc_pt.items()}
+    start.centres = {k: np.mean(v, axis=0) for k, v in acc_ph.items()}
+    return start
