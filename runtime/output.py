@@ -46,7 +46,7 @@ def _csv(header, rows) -> str:
 
 def _fmt(v):
     if isinstance(v, (float, np.floating)):
-        return "" if not math.isfinite(v) else f"{v:.6f}" if abs(v) >= 1e-3 or v == 0 else f"{v:.6e}"
+        return "" if not math.isfinite(v) else repr(float(v))  # exact: a reader gets the same double
     return v
 
 

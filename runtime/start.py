@@ -69,37 +69,53 @@ def _model_coords(m: StereoModel, T: np.ndarray) -> dict[str, np.ndarray]:
     return coords
 
 
+def _join(models, coords):
+    """Join all models into one frame: repeatedly merge the two groups of models that share
+    the most points (at least 3, not on a line), so that a strip is joined through its tie
+    points and projection centres first, and strips to each other through the points of
+    their side overlap. Returns each model's similarity into the frame, and the positions
+    of every point in it (one per model that has it)."""
+    identity = Similarity(np.eye(3), 1.0, np.zeros(3))
+    groups = [{"sims": {m.id: identity}, "pos": {k: [x] for k, x in coords[m.id].items()}} for m in models]
+    while len(groups) > 1:
+        where: dict[tuple, list[int]] = {}
+        for gi, g in enumerate(groups):
+            for k in g["pos"]:
+                where.setdefault(k, []).append(gi)
+        shared: dict[tuple[int, int], list] = {}
+        for k, gs in where.items():
+            for a in range(len(gs)):
+                for b in range(a + 1, len(gs)):
+                    shared.setdefault((gs[a], gs[b]), []).append(k)
+        best = None
+        for (a, b), keys in sorted(shared.items(), key=lambda kv: -len(kv[1])):
+            if len(keys) < 3:
+                break
+            src = np.array([np.mean(groups[b]["pos"][k], axis=0) for k in keys])
+            if np.linalg.matrix_rank(src - src.mean(0), tol=1e-9 * np.abs(src).max()) >= 2:
+                best = (a, b, keys, src)
+                break
+        if best is None:
+            parts = [sorted(g["sims"]) for g in groups]
+            raise StartError("the block falls apart into parts that share fewer than 3 points (tie points or "
+                             "projection centres): " + " | ".join(", ".join(p) for p in parts))
+        a, b, keys, src = best
+        dst = np.array([np.mean(groups[a]["pos"][k], axis=0) for k in keys])
+        s = fit_similarity(src, dst)
+        ga, gb = groups[a], groups[b]
+        for mid, sim in gb["sims"].items():
+            ga["sims"][mid] = sim.then(s)
+        for k, xs in gb["pos"].items():
+            ga["pos"].setdefault(k, []).extend(s(np.array(xs)))
+        del groups[b]
+    return groups[0]["sims"], groups[0]["pos"]
+
+
 def starting_values(models: list[StereoModel], T: dict[str, np.ndarray],
                     control: dict[str, np.ndarray]) -> Start:
     """T: model coordinates per model; control: full (X, Y, Z) control points, internal frame."""
     coords = {m.id: _model_coords(m, T[m.id]) for m in models}
-    to_free: dict[str, Similarity] = {}
-    free: dict[tuple, list[np.ndarray]] = {}
-
-    def add(mid):
-        for key, x in coords[mid].items():
-            free.setdefault(key, []).append(to_free[mid](x[None])[0])
-
-    pending = [m.id for m in models]
-    to_free[pending[0]] = Similarity(np.eye(3), 1.0, np.zeros(3))
-    add(pending.pop(0))
-    while pending:
-        best = None
-        for mid in pending:
-            common = [k for k in coords[mid] if k in free]
-            if len(common) >= 3 and (best is None or len(common) > best[1]):
-                best = (mid, len(common), common)
-        if best is None:
-            raise StartError("the block falls apart: model(s) " + ", ".join(f"'{m}'" for m in pending)
-                             + " share fewer than 3 points (tie points or projection centres) with the rest")
-        mid, _, common = best
-        src = np.array([coords[mid][k] for k in common])
-        dst = np.array([np.mean(free[k], axis=0) for k in common])
-        if np.linalg.matrix_rank(src - src.mean(0), tol=1e-9 * np.abs(src).max()) < 2:
-            raise StartError(f"model '{mid}': its common points with the rest lie on a line")
-        to_free[mid] = fit_similarity(src, dst)
-        add(mid)
-        pending.remove(mid)
+    to_free, free = _join(models, coords)
 
     known = [p for p in control if ("pt", p) in free]
     if len(known) < 3:
