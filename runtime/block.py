@@ -48,6 +48,7 @@ class Options:
     refraction: bool = False
     tolerance_m: float = 1e-4
     max_iterations: int = 20
+    shared_rows: str = "copy"           # copy | shared: how a row without model_id serves its models
 
     @property
     def angles_name(self) -> str:
@@ -226,7 +227,7 @@ def _toml(path: Path, problems: _Problems):
 
 def _settings(doc: dict, problems: _Problems):
     known = {"camera": {"f_mm", "x0_mm", "y0_mm", "sigma_mm"},
-             "options": {"angles", "tolerance_m", "max_iterations"},
+             "options": {"angles", "tolerance_m", "max_iterations", "shared_rows"},
              "ground": {"axes", "earth_curvature", "refraction"}}
     for section, value in doc.items():
         if section not in known or not isinstance(value, dict):
@@ -274,11 +275,14 @@ def _settings(doc: dict, problems: _Problems):
     if not isinstance(maxit, int) or isinstance(maxit, bool) or maxit < 1:
         problems.add("block.toml", None, "options.max_iterations", f"{maxit!r} (expected an integer >= 1)")
         maxit = 20
+    shared = opt.get("shared_rows", "copy")
+    if shared not in ("copy", "shared"):
+        problems.add("block.toml", None, "options.shared_rows", f"{shared!r} (expected \"copy\" or \"shared\")")
     del cam
     if None in (f, x0, y0, sigma, tol) or angles not in ANGLE_SYSTEMS or axes not in AXES:
         return None, None
     return (Camera(f, x0, y0, sigma),
-            Options(ANGLE_SYSTEMS[angles], axes, flags["earth_curvature"], flags["refraction"], tol, maxit))
+            Options(ANGLE_SYSTEMS[angles], axes, flags["earth_curvature"], flags["refraction"], tol, maxit, shared))
 
 
 def read_block(path: str | Path) -> Block:

@@ -140,6 +140,8 @@ def report_json(res: Result) -> dict:
                      "per_model_copies_of_shared_rows": b.shared_rows},
         "history": [{"M_x": it.M[0], "M_y": it.M[1], "M_z": it.M[2], "max_correction_m": it.max_du,
                      "sigma0": it.sigma0} for it in sol.iterations],
+        "photos": {p: {"estimates": {m: list(map(float, a)) for m, a in ph.estimates.items()},
+                       "angle_discrepancy_rad": ph.discrepancy} for p, ph in res.photos.items()},
         "relative_orientation": {m.id: {"iterations": m.ro.iterations, "y_parallax_rms_mm": m.ro.y_parallax_rms_mm,
                                         "points": len(m.points), "sigma0": m.ro.sigma0} for m in res.models},
         "counts": {"models": len(res.models), "photos": len(res.photos), "points": len(res.points),

@@ -12,6 +12,7 @@ import numpy as np
 
 from . import accuracy as acc_mod
 from .block import Block, to_input_axes
+from .corrections import correct
 from .developed import AdjustmentError, Solution, adjust
 from .kernels import Kernels
 from .models import StereoModel, build_models, model_points, orient_models
@@ -58,11 +59,30 @@ def run(block: Block, kernels: Kernels | None = None, log=None) -> Result:
     t0 = time.perf_counter()
     models, warnings = build_models(block)
     warnings = list(block.warnings) + warnings
+    if block.shared_rows and block.options.shared_rows == "shared":
+        raise AdjustmentError(
+            "block.toml [options] shared_rows = \"shared\" asks for one measurement serving two models; with the "
+            "relative orientation held fixed and the model point on the left ray (eq 14), the right photo's "
+            "coordinates move a model point only along the left ray, so a tie point seen on three photos gives six "
+            "conditions but five independent corrections: the developed adjustment is degenerate (AQA^T singular). "
+            "Use shared_rows = \"copy\" (each model takes its own copy of the row, eq 18)")
     if block.shared_rows:
         warnings.append("image rows without model_id serve several models: each model takes its own copy of such "
                         "a row as its own measurement (eq 18); a row shared between models would make the developed "
                         "adjustment degenerate")
     orient_models(models, block, kernels)
+    if block.options.earth_curvature or block.options.refraction:
+        # the corrections need the flying height: take it from a first set of starting values
+        T0 = {m.id: model_points(m, m.obs, block.camera.f_mm, kernels)[0] for m in models}
+        first = starting_values(models, T0, {k: np.array(g.xyz) for k, g in block.control().items()
+                                             if None not in g.xyz})
+        z_ground = float(np.mean([x[2] for x in first.points.values()]))
+        for m in models:
+            for side, photo in ((0, m.left), (2, m.right)):
+                m.obs[:, side:side + 2] = correct(m.obs[:, side:side + 2], block.camera.f_mm,
+                                                  float(first.centres[photo][2]), z_ground,
+                                                  block.options.earth_curvature, block.options.refraction)
+        orient_models(models, block, kernels)
     for m in models:
         if log:
             log(f"model {m.id}: relative orientation in {m.ro.iterations} iterations, "

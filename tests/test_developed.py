@@ -283,3 +283,104 @@ def test_output_inside_the_input_is_refused(tmp_path):
     r = subprocess.run([str(BIN), "adjust", str(d), "-o", str(d / "out")], capture_output=True, text=True)
     assert r.returncode == 2 and "inside, the input block directory" in r.stderr
     assert sorted(p.name for p in d.iterdir()) == before
+
+
+def test_earth_curvature_and_refraction_textbook_values():
+    from phototri.runtime import corrections as C
+
+    # r = 100 mm, f = 150 mm, H = 3000 m: about 10 um of earth curvature (Kraus, vol. 1)
+    assert C.curvature_dr(100.0, 150.0, 3000.0) == pytest.approx(1e6 * 3000 / (2 * 6.371e6 * 150**2))
+    assert 0.0104 < C.curvature_dr(100.0, 150.0, 3000.0) < 0.0105
+    # ARDC atmosphere, camera at 3 km over sea-level ground: K = 30 micro-radians
+    assert C.refraction_k(3000.0, 0.0) == pytest.approx(2410 * 3 / 241 * 1e-6)
+
+
+@pytest.mark.parametrize("option", ["earth_curvature", "refraction"])
+def test_image_corrections_are_applied_with_the_right_sign(tmp_path, option):
+    """Image coordinates displaced the way the earth's curvature (inward) or refraction
+    (outward) displaces them: with the option the truth comes back, without it does not."""
+    from phototri.runtime import corrections as C
+
+    d, truth = _block(tmp_path, **_exact(preset="paper-1", seed=41))
+    f, z_ground = 350.0, np.mean([v[2] for v in truth["points"].values()])
+    rows = list(csv.DictReader(open(d / "image_points.csv")))
+    toml = (d / "block.toml").read_text()
+    x0 = float(toml.split("x0_mm = ")[1].split()[0])
+    y0 = float(toml.split("y0_mm = ")[1].split()[0])
+    for r in rows:
+        x, y = float(r["x_mm"]) - x0, float(r["y_mm"]) - y0
+        rr = np.hypot(x, y)
+        zs = truth["photos"][r["photo_id"]]["Z"]
+        dr = -C.curvature_dr(rr, f, zs - z_ground) if option == "earth_curvature" else C.refraction_dr(rr, f, zs, z_ground)
+        r["x_mm"], r["y_mm"] = repr(float(x0 + x * (1 + dr / rr))), repr(float(y0 + y * (1 + dr / rr)))
+    with open(d / "image_points.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    without = _max_error(pipeline.run(read_block(d)), truth)
+    (d / "block.toml").write_text(toml.replace(f"{option} = false", f"{option} = true"))
+    with_it = _max_error(pipeline.run(read_block(d)), truth)
+    assert with_it < 0.05 * without and with_it < 0.02, (with_it, without)
+
+
+def _edit_csv(path, edit):
+    rows = list(csv.DictReader(open(path)))
+    rows = edit(rows)
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def test_a_mistyped_check_coordinate_stands_out(tmp_path):
+    d, _ = _block(tmp_path, preset="paper-1", seed=51)
+
+    def typo(rows):
+        r = next(r for r in rows if r["role"] == "check")
+        r["Z"] = repr(float(r["Z"]) + 2.0)  # 2 m off: a typing error
+        typo.point = r["point_id"]
+        return rows
+
+    _edit_csv(d / "ground_points.csv", typo)
+    res = pipeline.run(read_block(d))
+    flagged = [p["point_id"] for p in res.check["points"] if p["flag"]]
+    assert flagged == [typo.point]
+
+
+def test_shared_measurements_are_refused_when_asked_for(tmp_path):
+    d, _ = _block(tmp_path, preset="paper-1", seed=52, shared_rows=True)
+    (d / "block.toml").write_text((d / "block.toml").read_text().replace("[options]", '[options]\nshared_rows = "shared"'))
+    r = subprocess.run([str(BIN), "adjust", str(d), "-o", str(tmp_path / "out")], capture_output=True, text=True)
+    assert r.returncode == 1 and "degenerate" in r.stderr and 'shared_rows = "copy"' in r.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_swapped_left_and_right_photo_is_named(tmp_path):
+    d, _ = _block(tmp_path, preset="paper-1", seed=53)
+
+    def swap(rows):
+        rows[1]["left_photo"], rows[1]["right_photo"] = rows[1]["right_photo"], rows[1]["left_photo"]
+        swap.model = rows[1]["model_id"]
+        return rows
+
+    _edit_csv(d / "models.csv", swap)
+    r = subprocess.run([str(BIN), "adjust", str(d), "-o", str(tmp_path / "out")], capture_output=True, text=True)
+    assert r.returncode == 1 and f"model '{swap.model}'" in r.stderr and "swapped" in r.stderr
+
+
+def test_iteration_limit_stops_with_a_message(tmp_path):
+    d, _ = _block(tmp_path, preset="paper-1", seed=54)
+    (d / "block.toml").write_text((d / "block.toml").read_text().replace("[options]", "[options]\nmax_iterations = 1"))
+    r = subprocess.run([str(BIN), "adjust", str(d), "-o", str(tmp_path / "out")], capture_output=True, text=True)
+    assert r.returncode == 1 and "did not converge in 1 iterations" in r.stderr
+
+
+def test_a_photo_in_two_models_reports_both_estimates(tmp_path):
+    d, truth = _block(tmp_path, preset="paper-1", seed=55)
+    res = pipeline.run(read_block(d))
+    inner = [ph for ph in res.photos.values() if len(ph.estimates) == 2]
+    assert len(inner) == 3
+    for ph in inner:
+        a, b = ph.estimates.values()
+        assert ph.discrepancy == pytest.approx(np.abs(np.angle(np.exp(1j * (a - b)))).max())
+        assert 0 < ph.discrepancy < 1e-3  # noise-sized, not zero
