@@ -61,29 +61,32 @@ def estimate(sol: Solution, models: list[StereoModel], kernels, f: float, angle_
             owner.setdefault(c, []).append(key)
     blocks = {key: np.zeros((len(cols), len(cols))) for key, cols in groups.items()}
     full_q = np.zeros((lay.n_unknown, lay.n_unknown)) if want_full else None
-    cols_all = np.arange(lay.n_unknown)
-    for idx, X in sol.kkt.inverse_columns(nc + cols_all):
-        Xu = -X[nc:, :]   # Q_uu[:, idx]
-        for j, c in enumerate(idx - nc):
-            for key in owner.get(int(c), []):
-                g = groups[key]
-                blocks[key][:, g.index(int(c))] = Xu[g, j]
-        if full_q is not None:
-            full_q[:, idx - nc] = Xu
-    # Q_KK blocks of the model points' conditions -> Q_vv
+    # One pass over the inverse: the unknowns' columns (Q_uu) and the model points'
+    # condition rows (Q_KK), a chunk of columns at a time.
+    cond_rows = {m.id: np.arange(lay.model_rows[m.id], lay.model_rows[m.id] + 3 * len(m.points)) for m in models}
+    qkk = {m.id: np.zeros((len(m.points), 3, 3)) for m in models}
+    row_owner = {int(r): (m.id, *divmod(int(r) - lay.model_rows[m.id], 3)) for m in models for r in cond_rows[m.id]}
+    wanted = np.concatenate([nc + np.arange(lay.n_unknown)] + list(cond_rows.values()))
+    for idx, X in sol.kkt.inverse_columns(wanted):
+        for j, col in enumerate(idx):
+            col = int(col)
+            if col >= nc:
+                c = col - nc
+                Xu = -X[nc:, j]   # column c of Q_uu
+                for key in owner.get(c, []):
+                    g = groups[key]
+                    blocks[key][:, g.index(c)] = Xu[g]
+                if full_q is not None:
+                    full_q[:, c] = Xu
+            else:
+                mid, i, a = row_owner[col]
+                r0 = lay.model_rows[mid] + 3 * i
+                qkk[mid][i, :, a] = X[r0:r0 + 3, j]
     qvv = {}
     for m in models:
-        r0 = lay.model_rows[m.id]
-        n = len(m.points)
-        rows = np.arange(r0, r0 + 3 * n)
-        qkk = np.zeros((n, 3, 3))
-        for idx, X in sol.kkt.inverse_columns(rows):
-            for j, r in enumerate(idx):
-                i, a = divmod(int(r) - r0, 3)
-                qkk[i, :, a] = X[r0 + 3 * i:r0 + 3 * i + 3, j]
         _, alpha = model_points(m, sol.lam[m.id], f, kernels)
-        SA = np.einsum("nij,nkj->nik", m.cov, alpha)           # S alpha^T  (n, 4, 3)
-        qvv[m.id] = np.einsum("nik,nkl,nil->ni", SA, qkk, SA)  # diagonal of S a^T Qkk a S
+        SA = np.einsum("nij,nkj->nik", m.cov, alpha)                 # S alpha^T  (n, 4, 3)
+        qvv[m.id] = np.einsum("nik,nkl,nil->ni", SA, qkk[m.id], SA)  # diagonal of S a^T Qkk a S
     corr = None
     if full_q is not None:
         d = np.sqrt(np.maximum(np.diag(full_q), 1e-300))

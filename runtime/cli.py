@@ -84,6 +84,11 @@ def main(argv=None) -> int:
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.add_argument("--print-report", action="store_true", help="print report.md when done")
     p.set_defaults(run=_adjust)
+    from . import simulate
+
+    p = sub.add_parser("simulate", help="write a simulated block directory (the paper's settings, or a block)")
+    simulate.add_arguments(p)
+    p.set_defaults(run=simulate.run)
     args = ap.parse_args(argv)
     if args.debug:
         return args.run(args)

@@ -5,7 +5,10 @@ Eq 9 as one symmetric indefinite system,
     [ Q   B ] [ K  ]   [ -W ]
     [ B^T 0 ] [ du ] = [  0 ],
 
-solved by CasADi's sparse LU (CSparse). Eliminating K (B^T Q^-1 B du = -B^T Q^-1 W)
+solved by CasADi's sparse QR ("qr": a fill-reducing column ordering, and no pivoting
+trouble with the zero diagonal; on a 96-model block it solves in 0.04 s where CSparse's
+LU takes 4 s and loses three digits, and MUMPS through CasADi returned wrong solutions
+for this indefinite matrix). Eliminating K (B^T Q^-1 B du = -B^T Q^-1 W)
 needs Q regular, and Q has zero rows: the projection centres and fixed control have no
 measurements behind them. The bordered form stays regular as long as [Q B] has full row
 rank and B full column rank, which is what the datum requires anyway. No dense matrix of
@@ -35,7 +38,7 @@ class KKT:
         # mapping[i]: the nonzero that input entry i lands in
         self.sparsity, self._mapping = ca.Sparsity.triplet(n, n, r_all.tolist(), c_all.tolist(), True)
         self._mapping = np.asarray(self._mapping, dtype=np.int64)
-        self.solver = ca.Linsol("kkt", "csparse", self.sparsity)
+        self.solver = ca.Linsol("kkt", "qr", self.sparsity)
         self.matrix = None
 
     def set(self, values: np.ndarray) -> None:
