@@ -51,7 +51,8 @@ def _adjust(args) -> int:
         block = read_block(args.block)
         for w in block.warnings:
             say(f"warning: {w}")
-        res = pipeline.run(block, log=say if sys.stderr.isatty() and not args.quiet else None)
+        res = pipeline.run(block, log=say if sys.stderr.isatty() and not args.quiet else None,
+                           full_correlation=True if args.correlation else None)
         for w in res.warnings[len(block.warnings):]:
             say(f"warning: {w}")
         output.write(out, output.files(res))
@@ -83,6 +84,8 @@ def main(argv=None) -> int:
     p.add_argument("--method", choices=["developed"], default="developed")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.add_argument("--print-report", action="store_true", help="print report.md when done")
+    p.add_argument("--correlation", action="store_true",
+                   help="write the full correlation matrix of the unknowns (default: only up to 1500 unknowns)")
     p.set_defaults(run=_adjust)
     from . import simulate
 

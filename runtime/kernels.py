@@ -68,7 +68,7 @@ class Kernels:
         n = _count(table, args)
         if self.backend == "numpy":
             res = getattr(module, name)(*(_broadcast(args[a], dims, pp, n) for a, dims, pp in table))
-            return [r for r, o in zip(res, outs) if o[2] is None]
+            return [_leading(r, table) for r, o in zip(res, outs) if o[2] is None]
         fm, _ = self._mapped(name, n)
         res = fm(*self._columns(name, args, n))
         res = [res] if not isinstance(res, (list, tuple)) else res
@@ -84,7 +84,7 @@ class Kernels:
         if self.backend == "numpy":
             blocks = getattr(module, name + "_jacobians")(*(_broadcast(args[a], d, pp, n) for a, d, pp in table))
             k0 = [o[0] for o in values].index(of) * len(table)
-            picked = [np.asarray(blocks[k0 + arg_names.index(a)]).reshape(n, rows, -1) for a in wrt]
+            picked = [_leading(blocks[k0 + arg_names.index(a)], table).reshape(n, rows, -1) for a in wrt]
             return np.concatenate(picked, axis=2)
         _, jm = self._mapped(name, n)
         nominal = [np.zeros((int(np.prod(o[1]) or 1), n)) for o in values]
@@ -104,6 +104,12 @@ def _count(table, args) -> int:
             x = np.asarray(args[a])
             return x.shape[0] if x.ndim > len(dims) else 1
     return 1
+
+
+def _leading(r, table):
+    """A kernel without per-point inputs returns no leading axis: give it one, as CasADi's map does."""
+    r = np.asarray(r)
+    return r if any(pp for _, _, pp in table) else r[None]
 
 
 def _broadcast(x, dims, per_point, n):

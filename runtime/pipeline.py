@@ -53,7 +53,7 @@ class Result:
         return ANGLE_NAMES[self.block.options.angles]
 
 
-def run(block: Block, kernels: Kernels | None = None, log=None) -> Result:
+def run(block: Block, kernels: Kernels | None = None, log=None, full_correlation: bool | None = None) -> Result:
     kernels = kernels or Kernels()
     timings = {}
     t0 = time.perf_counter()
@@ -103,7 +103,7 @@ def run(block: Block, kernels: Kernels | None = None, log=None) -> Result:
                               "(options.max_iterations)")
     t0 = time.perf_counter()
     angle_names = ANGLE_NAMES[block.options.angles]
-    accuracy = acc_mod.estimate(sol, models, kernels, block.camera.f_mm, angle_names)
+    accuracy = acc_mod.estimate(sol, models, kernels, block.camera.f_mm, angle_names, full_correlation)
     timings["accuracy"] = time.perf_counter() - t0
 
     lay = sol.layout

@@ -384,3 +384,27 @@ def test_a_photo_in_two_models_reports_both_estimates(tmp_path):
         a, b = ph.estimates.values()
         assert ph.discrepancy == pytest.approx(np.abs(np.angle(np.exp(1j * (a - b)))).max())
         assert 0 < ph.discrepancy < 1e-3  # noise-sized, not zero
+
+
+def test_numpy_kernels_give_the_same_adjustment_as_the_casadi_externals(tmp_path):
+    """Where no compiler is available the runtime falls back to the generated numpy kernels."""
+    from phototri.runtime.kernels import Kernels
+
+    d, _ = _block(tmp_path, preset="paper-2", seed=61)
+    block = read_block(d)
+    a = pipeline.run(block, kernels=Kernels("casadi"))
+    b = pipeline.run(block, kernels=Kernels("numpy"))
+    # the same iterations in another rounding: agreement far below the iteration tolerance (1e-4 m)
+    assert a.solution.sigma0 == pytest.approx(b.solution.sigma0, rel=1e-8)
+    assert max(np.abs(a.points[p] - b.points[p]).max() for p in a.points) < 1e-7
+
+
+def test_no_compiler_falls_back_to_numpy_with_a_warning(tmp_path, monkeypatch):
+    from phototri.runtime.kernels import Kernels
+
+    monkeypatch.setenv("PHOTOTRI_BUILD_DIR", str(tmp_path))
+    monkeypatch.setenv("PATH", str(tmp_path))
+    monkeypatch.delenv("CC", raising=False)
+    with pytest.warns(RuntimeWarning, match="numpy kernels"):
+        k = Kernels()
+    assert k.backend == "numpy"
