@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .developed import Solution
-from .models import StereoModel, model_points
+from .models import StereoModel
 
 FULL_CORRELATION_LIMIT = 1500  # unknowns
 
@@ -47,46 +47,14 @@ def unknown_labels(sol: Solution, angle_names: tuple[str, str, str]) -> list[str
 
 def estimate(sol: Solution, models: list[StereoModel], kernels, f: float, angle_names, full: bool | None = None):
     lay = sol.layout
-    nc = lay.n_cond
     s2 = sol.sigma0**2 if np.isfinite(sol.sigma0) else 1.0
     want_full = lay.n_unknown <= FULL_CORRELATION_LIMIT if full is None else full
     groups = {("point", p): [c, c + 1, c + 2] for p, c in lay.point_col.items()}
     groups.update({("photo", p): [c, c + 1, c + 2] for p, c in lay.photo_col.items()})
     for m in models:
-        pc, mc = lay.photo_col[m.left], lay.model_col[m.id]
-        groups[("model", m.id)] = [pc, pc + 1, pc + 2, mc, mc + 1, mc + 2, mc + 3]
-    owner = {}
-    for key, cols in groups.items():
-        for c in cols:
-            owner.setdefault(c, []).append(key)
-    blocks = {key: np.zeros((len(cols), len(cols))) for key, cols in groups.items()}
-    full_q = np.zeros((lay.n_unknown, lay.n_unknown)) if want_full else None
-    # One pass over the inverse: the unknowns' columns (Q_uu) and the model points'
-    # condition rows (Q_KK), a chunk of columns at a time.
-    cond_rows = {m.id: np.arange(lay.model_rows[m.id], lay.model_rows[m.id] + 3 * len(m.points)) for m in models}
-    qkk = {m.id: np.zeros((len(m.points), 3, 3)) for m in models}
-    row_owner = {int(r): (m.id, *divmod(int(r) - lay.model_rows[m.id], 3)) for m in models for r in cond_rows[m.id]}
-    wanted = np.concatenate([nc + np.arange(lay.n_unknown)] + list(cond_rows.values()))
-    for idx, X in sol.kkt.inverse_columns(wanted):
-        for j, col in enumerate(idx):
-            col = int(col)
-            if col >= nc:
-                c = col - nc
-                Xu = -X[nc:, j]   # column c of Q_uu
-                for key in owner.get(c, []):
-                    g = groups[key]
-                    blocks[key][:, g.index(c)] = Xu[g]
-                if full_q is not None:
-                    full_q[:, c] = Xu
-            else:
-                mid, i, a = row_owner[col]
-                r0 = lay.model_rows[mid] + 3 * i
-                qkk[mid][i, :, a] = X[r0:r0 + 3, j]
-    qvv = {}
-    for m in models:
-        _, alpha = model_points(m, sol.lam[m.id], f, kernels)
-        SA = np.einsum("nij,nkj->nik", m.cov, alpha)                 # S alpha^T  (n, 4, 3)
-        qvv[m.id] = np.einsum("nik,nkl,nil->ni", SA, qkk[m.id], SA)  # diagonal of S a^T Qkk a S
+        groups[("model", m.id)] = lay.model_columns(m)
+    blocks, full_q, qvv_b = sol.gh.cofactors(sol.batches, groups, want_full, set(sol.point_batch.values()))
+    qvv = {m.id: qvv_b[sol.point_batch[m.id]] for m in models}
     corr = None
     if full_q is not None:
         d = np.sqrt(np.maximum(np.diag(full_q), 1e-300))

@@ -15,9 +15,9 @@ coordinates. Conditions (eq 19), per model point and per right projection centre
 
     Phi = T(lambda) - t M0^T (P_G - P_H) = 0,
 
-with A = dPhi/dT = I, so Q = alpha S alpha^T per model point (eq 10 as corrected in
-READING.md) and 0 for a projection centre; and per control coordinate
-P_G - lambda_G = 0. The bordered system is solved in runtime/linalg.py.
+with A = dPhi/dlambda = alpha_i (eq 16), so Q = alpha S alpha^T per model point (eq 10
+as corrected in READING.md) and 0 for a projection centre; and per control coordinate
+P_G - lambda_G = 0. runtime/gauss_helmert.py solves them.
 
 Iterations re-evaluate T and alpha at the adjusted measurements lambda + V; they stop
 when the RMS corrections M_x, M_y, M_z of the space coordinates (alpha V, in metres on
@@ -27,13 +27,13 @@ the ground) agree between two successive iterations and the unknowns no longer m
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
 from .block import Block
+from .gauss_helmert import Batch, GaussHelmert
 from .kernels import Kernels
-from .linalg import KKT
 from .models import StereoModel, model_points
 from .start import Start
 
@@ -44,18 +44,21 @@ class AdjustmentError(Exception):
 
 @dataclass
 class Layout:
-    """Column of every unknown and row of every condition."""
+    """Column of every unknown; the control coordinates that enter as measurements."""
 
     photo_col: dict[str, int]
     model_col: dict[str, int]     # angles (3) then t (1)
     point_col: dict[str, int]
     n_unknown: int
-    model_rows: dict[str, int]    # first row of a model's conditions: its points, then its right centre
-    control_rows: list[tuple[int, str, int, float, float]]  # row, point, axis, observed value, variance
-    n_cond: int
+    control: list[tuple[str, int, float, float]]  # point, axis, observed value, variance
+
+    def model_columns(self, m: StereoModel) -> list[int]:
+        """The unknowns of eq 20 but the point's: X_H, Y_H, Z_H, the angles, t."""
+        ph, mc = self.photo_col[m.left], self.model_col[m.id]
+        return [ph, ph + 1, ph + 2, mc, mc + 1, mc + 2, mc + 3]
 
 
-def layout(models: list[StereoModel], control: dict, block: Block) -> Layout:
+def layout(models: list[StereoModel], control: dict) -> Layout:
     col = 0
     photo_col, model_col, point_col = {}, {}, {}
     for m in models:
@@ -71,22 +74,15 @@ def layout(models: list[StereoModel], control: dict, block: Block) -> Layout:
             if p not in point_col:
                 point_col[p] = col
                 col += 3
-    row = 0
-    model_rows = {}
-    for m in models:
-        model_rows[m.id] = row
-        row += 3 * (len(m.points) + 1)
-    control_rows = []
+    ctrl = []
     for pid, g in sorted(control.items()):
         if pid not in point_col:
             continue
         for axis, value in enumerate(g.xyz):
-            if value is None:
-                continue
-            sigma = g.sigma_z if axis == 2 else g.sigma_xy
-            control_rows.append((row, pid, axis, value, sigma**2))
-            row += 1
-    return Layout(photo_col, model_col, point_col, col, model_rows, control_rows, row)
+            if value is not None:
+                sigma = g.sigma_z if axis == 2 else g.sigma_xy
+                ctrl.append((pid, axis, value, sigma**2))
+    return Layout(photo_col, model_col, point_col, col, ctrl)
 
 
 @dataclass
@@ -102,15 +98,15 @@ class Solution:
     u: np.ndarray
     lam: dict[str, np.ndarray]        # adjusted measurements per model (n, 4)
     v: dict[str, np.ndarray]          # corrections per model (n, 4)
-    v_control: np.ndarray             # corrections of the control coordinates, per control row
-    K: np.ndarray
-    kkt: KKT
+    v_control: np.ndarray             # corrections of the control coordinates
+    gh: GaussHelmert
+    batches: list[Batch]              # the last linearisation
+    point_batch: dict[str, int]       # index of each model's point batch in batches
     iterations: list[Iteration]
     converged: bool
     sigma0: float
     redundancy: int
     omega: float
-    history: list = field(default_factory=list)
 
 
 def _unknowns(start: Start, lay: Layout, models, angles: str, kernels: Kernels) -> np.ndarray:
@@ -127,94 +123,72 @@ def _unknowns(start: Start, lay: Layout, models, angles: str, kernels: Kernels) 
     return u
 
 
+def _batches(models, lay: Layout, u, lam, f, angles, kernels):
+    """The linearised conditions at (u, lam): per model its points and its right centre,
+    then the control coordinates."""
+    batches, point_batch, alphas = [], {}, {}
+    for m in models:
+        T, alpha = model_points(m, lam[m.id], f, kernels)
+        alphas[m.id] = alpha
+        mcols = lay.model_columns(m)
+        mc = lay.model_col[m.id]
+        P_G = np.array([u[lay.point_col[p]:lay.point_col[p] + 3] for p in m.points]
+                       + [u[lay.photo_col[m.right]:lay.photo_col[m.right] + 3]])
+        ao = dict(P_H=u[mcols[0]:mcols[0] + 3], angles=u[mc:mc + 3], t=u[mc + 3], P_G=P_G)
+        (T_ao,) = kernels.values(f"absolute_orientation_{angles}", **ao)
+        B = kernels.jacobian(f"absolute_orientation_{angles}", "T", ("P_H", "angles", "t", "P_G"), **ao)
+        cols = np.array([mcols + [c, c + 1, c + 2] for c in
+                         [lay.point_col[p] for p in m.points] + [lay.photo_col[m.right]]])
+        n = len(m.points)
+        W = T + np.einsum("nij,nj->ni", alpha, m.obs - lam[m.id]) - T_ao[:n]
+        point_batch[m.id] = len(batches)
+        batches.append(Batch(cols[:n], -B[:n], W, alpha, m.cov))
+        batches.append(Batch(cols[n:], -B[n:], m.ro.base[None] - T_ao[n:]))
+    if lay.control:
+        cols = np.array([[lay.point_col[p] + axis] for p, axis, _, _ in lay.control])
+        obs = np.array([v for _, _, v, _ in lay.control])
+        var = np.array([v for _, _, _, v in lay.control])
+        n = len(obs)
+        batches.append(Batch(cols, np.ones((n, 1, 1)), (u[cols[:, 0]] - obs)[:, None],
+                             -np.ones((n, 1, 1)), var.reshape(n, 1, 1)))
+    return batches, point_batch, alphas
+
+
 def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kernels, log=None) -> Solution:
     angles = block.options.angles
     f = block.camera.f_mm
-    control = block.control()
-    lay = layout(models, control, block)
+    lay = layout(models, block.control())
     u = _unknowns(start, lay, models, angles, kernels)
     lam = {m.id: m.obs.copy() for m in models}
-
-    # Fixed positions of Q and B entries (the sparsity of the KKT matrix).
-    rows, cols = [], []
-    for m in models:
-        r0 = lay.model_rows[m.id]
-        P_H = lay.photo_col[m.left]
-        mc = lay.model_col[m.id]
-        for i, p in enumerate(m.points + [None]):
-            r = r0 + 3 * i
-            if p is not None:
-                for a in range(3):
-                    for b in range(3):
-                        rows.append(r + a)
-                        cols.append(r + b)
-            pg = lay.point_col[p] if p is not None else lay.photo_col[m.right]
-            ucols = [P_H, P_H + 1, P_H + 2, mc, mc + 1, mc + 2, mc + 3, pg, pg + 1, pg + 2]
-            for a in range(3):
-                rows += [r + a] * 10
-                cols += [lay.n_cond + c for c in ucols]
-    for r, pid, axis, _, var in lay.control_rows:
-        rows += [r, r]
-        cols += [r, lay.n_cond + lay.point_col[pid] + axis]
-    kkt = KKT(lay.n_cond, lay.n_unknown, rows, cols)
-    redundancy = lay.n_cond - lay.n_unknown
-    if redundancy < 0:
-        raise AdjustmentError(f"the adjustment has {lay.n_cond} conditions for {lay.n_unknown} unknowns: "
+    batches, point_batch, alphas = _batches(models, lay, u, lam, f, angles, kernels)
+    gh = GaussHelmert(batches, lay.n_unknown)
+    if gh.redundancy < 0:
+        raise AdjustmentError(f"the adjustment has {gh.n_cond} conditions for {lay.n_unknown} unknowns: "
                               "too little control for the datum")
-
     history: list[Iteration] = []
     prev_M = None
     converged = False
     for it in range(1, block.options.max_iterations + 1):
-        values = []
-        W = np.zeros(lay.n_cond)
-        alphas = {}
-        for m in models:
-            T, alpha = model_points(m, lam[m.id], f, kernels)
-            alphas[m.id] = alpha
-            mc = lay.model_col[m.id]
-            P_H = u[lay.photo_col[m.left]:lay.photo_col[m.left] + 3]
-            P_G = np.array([u[lay.point_col[p]:lay.point_col[p] + 3] for p in m.points]
-                           + [u[lay.photo_col[m.right]:lay.photo_col[m.right] + 3]])
-            ao = dict(P_H=P_H, angles=u[mc:mc + 3], t=u[mc + 3], P_G=P_G)
-            (T_ao,) = kernels.values(f"absolute_orientation_{angles}", **ao)
-            B = kernels.jacobian(f"absolute_orientation_{angles}", "T", ("P_H", "angles", "t", "P_G"), **ao)
-            T_model = np.vstack([T + np.einsum("nij,nj->ni", alpha, m.obs - lam[m.id]), m.ro.base[None]])
-            r0 = lay.model_rows[m.id]
-            W[r0:r0 + T_model.size] = (T_model - T_ao).ravel()
-            Q = np.einsum("nij,njk,nlk->nil", alpha, m.cov, alpha)
-            for i in range(len(m.points) + 1):
-                if i < len(m.points):
-                    values.append(Q[i].ravel())
-                values.append((-B[i]).ravel())
-        for r, pid, axis, obs, var in lay.control_rows:
-            W[r] = u[lay.point_col[pid] + axis] - obs
-            values.append(np.array([var, 1.0]))
-        kkt.set(np.concatenate(values))
-        x = kkt.solve(np.concatenate([-W, np.zeros(lay.n_unknown)]))[:, 0]
-        if not np.all(np.isfinite(x)):
+        if it > 1:
+            batches, point_batch, alphas = _batches(models, lay, u, lam, f, angles, kernels)
+        try:
+            du, Ks = gh.solve(batches)
+        except np.linalg.LinAlgError:
             raise AdjustmentError("the normal equations are singular: the datum is not fixed (too little control, "
-                                  "or a part of the block not connected to it)")
-        K, du = x[:lay.n_cond], x[lay.n_cond:]
+                                  "or a part of the block not connected to it)") from None
         u = u + du
         corr = []
-        omega = 0.0
         for m in models:
-            r0 = lay.model_rows[m.id]
-            Ki = K[r0:r0 + 3 * len(m.points)].reshape(-1, 3)
-            v = np.einsum("nkj,nik,ni->nj", m.cov, alphas[m.id], Ki)  # S alpha^T K
+            i = point_batch[m.id]
+            v = gh.corrections(batches[i], Ks[i])
             lam[m.id] = m.obs + v
-            omega += float(np.einsum("ni,nij,nj->", v, np.linalg.inv(m.cov), v))
             mc = lay.model_col[m.id]
             M0 = kernels.values(f"rotation_{angles}", angles=u[mc:mc + 3][None])[0][0]
             corr.append(np.einsum("ij,nj->ni", M0, np.einsum("nij,nj->ni", alphas[m.id], v)) / u[mc + 3])
-        vc = np.array([-var * K[r] for r, _, _, _, var in lay.control_rows])
-        for (r, _, _, _, var), vk in zip(lay.control_rows, vc):
-            if var > 0:
-                omega += vk * vk / var
+        omega = gh.omega(batches, Ks)
         corr = np.vstack(corr)
-        M = tuple(float(v) for v in np.sqrt(np.mean(corr**2, axis=0)))
-        sigma0 = float(np.sqrt(omega / redundancy)) if redundancy else float("nan")
+        M = tuple(float(x) for x in np.sqrt(np.mean(corr**2, axis=0)))
+        sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
         max_du = float(np.abs(du[[c + k for c in lay.point_col.values() for k in range(3)]]).max())
         history.append(Iteration(M, max_du, sigma0))
         if log:
@@ -227,5 +201,6 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
             converged = True
             break
         prev_M = M
-    return Solution(lay, u, lam, {m.id: lam[m.id] - m.obs for m in models}, vc, K, kkt, history, converged,
-                    sigma0, redundancy, omega)
+    vc = gh.corrections(batches[-1], Ks[-1])[:, 0] if lay.control else np.zeros(0)
+    return Solution(lay, u, lam, {m.id: lam[m.id] - m.obs for m in models}, vc, gh, batches, point_batch,
+                    history, converged, sigma0, gh.redundancy, omega)

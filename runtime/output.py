@@ -145,7 +145,7 @@ def report_json(res: Result) -> dict:
         "relative_orientation": {m.id: {"iterations": m.ro.iterations, "y_parallax_rms_mm": m.ro.y_parallax_rms_mm,
                                         "points": len(m.points), "sigma0": m.ro.sigma0} for m in res.models},
         "counts": {"models": len(res.models), "photos": len(res.photos), "points": len(res.points),
-                   "conditions": sol.layout.n_cond, "unknowns": sol.layout.n_unknown},
+                   "conditions": sol.gh.n_cond, "unknowns": sol.layout.n_unknown},
         "timings_s": res.timings,
         "warnings": res.warnings,
     }
