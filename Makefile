@@ -3,8 +3,10 @@ PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
-# The generator's output must not depend on Python's string-hash seed.
-GEN    := PYTHONHASHSEED=0 $(PY) -m phototri.templates.render
+# The generator's output must not depend on Python's string-hash seed; the seed is left
+# free here (tests/test_generated.py regenerates with another one), so a hash-order
+# dependence shows up instead of being pinned away.
+GEN    := $(PY) -m phototri.templates.render
 CWARN  := -Wall -Wextra -Wpedantic -Werror
 
 .PHONY: install generate check-generated check-c test demo clean

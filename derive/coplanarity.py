@@ -12,9 +12,15 @@ Two parameterisations of the five elements of relative orientation:
 
 * independent pair (``coplanarity_independent_*``): the base along the model X axis,
   b = (bx, 0, 0), and the angles of both photos; F is linear in bx, so bx only sets the
-  model scale. Of the six angles one combination (the rotation of both photos about the
-  base: omega of both in aok) is not determined; the caller fixes it (classically
-  omega_L = 0, leaving alpha_L, kappa_L, alpha_R, omega_R, kappa_R).
+  model scale. Of the six angles one combination is not determined: a common rotation
+  of both photos about the base (the model X axis), which turns the epipolar plane
+  about the base and leaves F unchanged. The caller fixes it, classically omega_L = 0
+  in aok (leaving alpha_L, kappa_L, alpha_R, omega_R, kappa_R). That removes the null
+  direction but is not the same as it: in aok, omega is applied after alpha, so only at
+  zero longitudinal tilt (alpha_L = alpha_R = 0) is the null direction exactly an equal
+  change of both omegas; with alpha nonzero a rotation about X changes alpha and kappa
+  as well. (In opk, omega is the first rotation, about X itself, and the null
+  direction is an equal change of both omegas at any attitude.)
 * dependent pair (``coplanarity_dependent_*``): the left photo fixed (M_L = I), the base
   (bx, by, bz) with bx fixed for the scale, unknowns by, bz and the right photo's angles.
 

@@ -345,48 +345,77 @@ OP_KINDS = ("add", "mul", "div", "sqrt", "trig", "other")
 
 
 def count_ops(exprs: Sequence[sp.Expr]) -> dict[str, int]:
-    """Floating-point operations of the emitted expressions.
+    """Floating-point operations of the emitted expressions, as the C printer prints them.
 
-    Counted on the expression trees the printers emit: an n-ary sum is n-1 additions
-    (a subtraction counts as an addition), an n-ary product n-1 multiplications (a
-    factor -1 is a sign change, not counted), x**k with integer k > 1 is k-1
-    multiplications, a negative power a division, a half-integer power a square root;
-    sin, cos and the inverse functions count as ``trig``.
+    The rules follow templates/printers.py (integer and half-integer powers up to 8 as
+    products, one division and one square root) and SymPy's C printing of products
+    (factors with a negative power go to one denominator: x*y**-1 prints as x/y,
+    x*y**-1*z**-2 as x/(y*(z*z))):
+
+    * an n-ary sum: n-1 additions (a subtraction counts as an addition);
+    * a product: with p factors of non-negative power (a factor -1 is a sign change, not
+      a factor; a rational coefficient is one constant) and q factors of negative power,
+      max(p - 1, 0) multiplications, and for q > 0 one division plus q - 1
+      multiplications forming the denominator;
+    * a power x**k, or a denominator factor x**-k, with |k| an integer: |k| - 1
+      multiplications; with |k| = m + 1/2: one square root and m multiplications;
+      a standalone negative power (1.0/x) is one division more;
+    * any other power (printed with pow): ``other``;
+    * sin, cos and the inverse functions: ``trig``.
+
+    The counts match the operators of the printed C: tests/test_generated.py counts
+    them in the emitted code of every kernel.
     """
     c = dict.fromkeys(OP_KINDS, 0)
+
+    def printed_as_products(p: sp.Expr) -> bool:
+        return bool(p.is_Rational and p.q in (1, 2) and abs(p) <= 8)
+
+    def power(p: sp.Expr) -> None:
+        """The operations of b**p, p > 0, b excluded."""
+        if not printed_as_products(p):
+            c["other"] += 1
+        elif p.q == 1:
+            c["mul"] += int(p) - 1
+        else:
+            c["sqrt"] += 1
+            c["mul"] += int(p.p) // 2
 
     def walk(e: sp.Expr) -> None:
         if e.is_Atom:
             return
         if e.is_Add:
             c["add"] += len(e.args) - 1
+            for a in e.args:
+                walk(a)
         elif e.is_Mul:
             factors = [a for a in e.args if a != -1]
-            nums = [a for a in factors if a.is_Number]
-            c["mul"] += max(len(factors) - 1, 0)
-            if any(a.is_Rational and not a.is_Integer for a in nums):
-                pass  # a rational coefficient is printed as one constant
+            den = [a for a in factors if a.is_Pow and a.exp.is_Rational and a.exp.is_negative]
+            num = [a for a in factors if not (a.is_Pow and a.exp.is_Rational and a.exp.is_negative)]
+            c["mul"] += max(len(num) - 1, 0)
+            if den:
+                c["div"] += 1
+                c["mul"] += len(den) - 1
+            for a in num:
+                walk(a)
+            for a in den:
+                power(-a.exp)
+                walk(a.base)
         elif e.is_Pow:
             b, p = e.args
-            if p.is_Integer:
-                k = abs(int(p))
-                c["mul"] += k - 1
-                if p < 0:
-                    c["div"] += 1
-            elif p.is_Rational and p.q == 2:
-                c["sqrt"] += 1
-                k = abs(int(p.p)) // 2
-                c["mul"] += k
-                if p < 0:
-                    c["div"] += 1
+            if p.is_negative and printed_as_products(p):
+                c["div"] += 1
+                power(-p)
+            else:
+                power(p)
+            walk(b)
+        else:
+            if isinstance(e, (sp.sin, sp.cos, sp.tan, sp.asin, sp.acos, sp.atan, sp.atan2)):
+                c["trig"] += 1
             else:
                 c["other"] += 1
-        elif isinstance(e, (sp.sin, sp.cos, sp.tan, sp.asin, sp.acos, sp.atan, sp.atan2)):
-            c["trig"] += 1
-        else:
-            c["other"] += 1
-        for a in e.args:
-            walk(a)
+            for a in e.args:
+                walk(a)
 
     for e in exprs:
         walk(e)

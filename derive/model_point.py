@@ -12,18 +12,20 @@ point lies on the left ray, T = N r1 (eq 13), with the paper's scale (eq 14)
 
     N = |v| / |u|,   u = r1 x r2,   v = b x r2.
 
-When the rays intersect, N is the signed closest-approach scale
+Compare the signed closest-approach scale
 
-    N_c = (v . u) / |u|^2
+    N_c = (v . u) / |u|^2.
 
-as well. When they do not (a y-parallax is left), write b = N_c r1 - M r2 + d n with n
+When the rays intersect, N = |N_c|: the two agree for a point in front of the cameras
+(N_c > 0), and N has the opposite sign for one behind them. When they do not (a
+y-parallax is left), write b = N_c r1 - mu r2 + d n, with mu the right ray's scale, n
 the unit normal of both rays and d their distance; then b x r2 = N_c (r1 x r2) + d (n x r2),
 whose two parts are orthogonal, so
 
     N^2 = N_c^2 + d^2 |r2|^2 / |r1 x r2|^2,   N - |N_c| ~ d^2 |r2|^2 / (2 |N_c| |r1 x r2|^2).
 
 The paper's N is never smaller than |N_c|, has no sign (a point behind the cameras
-comes out in front) and differs from N_c in the second order of the y-parallax. The
+comes out in front) and differs from |N_c| in the second order of the y-parallax. The
 ``closest`` kernels use N_c: the foot, on the left ray, of the shortest segment
 between the rays. Units of T are those of the base.
 """
@@ -126,24 +128,45 @@ def angles_kernel(system: AngleSystem, scale: str, full: bool) -> Kernel:
     )
 
 
-def rotation_form_kernel(scale: str) -> Kernel:
-    """The per-point form: the model's two rotation matrices come in precomputed."""
+def rotation_form_kernel(scale: str, full: bool = False) -> Kernel:
+    """The per-point form: the model's two rotation matrices come in precomputed.
+
+    With ``full``, the Jacobian is w.r.t. everything, the nine elements of each matrix
+    taken as independent: chained with rotation_*'s M_D_angles (computed once per model)
+    it gives the Jacobian w.r.t. the angles without a sine or cosine per point.
+    """
     al, ml, lat_l = matrix_arg("M_left", "_l", "left photo's rotation matrix in the model frame,", "L")
     ar, mr, lat_r = matrix_arg("M_right", "_r", "right photo's rotation matrix in the model frame,", "R")
     stages, t, latex = _point_stages(ml, mr, scale)
     latex.update(LATEX)
     latex.update(lat_l)
     latex.update(lat_r)
+    doc = _doc(scale) + (" The rotations belong to the model: compute them once with "
+                         "rotation_aok / rotation_opk, then call this per point (no sines or cosines).")
+    if full:
+        jac = Jacobian("T_D_all", "T", ("obs", "M_left", "M_right", "base"),
+                       "3x25: columns x, y, x', y', the nine elements of M_left (row-major), the nine "
+                       "of M_right, X0, Y0, Z0")
+        name = "model_point_rot_full"
+        summary = ("Model point and its Jacobian w.r.t. the image coordinates, both rotation matrices "
+                   f"and the base (eqs 13-16), {scale} scale.")
+        doc += (" T_D_all takes the nine elements of each matrix as independent variables, so "
+                "dT/d(angles_left) = T_D_all[:, 4:13] M_D_angles(left) and dT/d(angles_right) = "
+                "T_D_all[:, 13:22] M_D_angles(right), with M_D_angles from rotation_aok / rotation_opk "
+                "once per model.")
+    else:
+        jac = Jacobian("T_D_obs", "T", ("obs",), "3x4: alpha_i of eq 16, columns x, y, x', y'")
+        name = "model_point_rot"
+        summary = f"Model point and alpha_i (eqs 13-16) from the two rotation matrices, {scale} scale."
     return Kernel(
-        name="model_point_rot" + _suffix(scale),
+        name=name + _suffix(scale),
         family="model_point",
-        summary=f"Model point and alpha_i (eqs 13-16) from the two rotation matrices, {scale} scale.",
-        doc=_doc(scale) + (" The rotations belong to the model: compute them once with "
-                           "rotation_aok / rotation_opk, then call this per point (no sines or cosines)."),
+        summary=summary,
+        doc=doc,
         args=[OBS, FOCAL, al, ar, BASE_ARG],
         stages=stages,
         outputs=[Output("T", t, "model units", "model coordinates (X, Y, Z)")],
-        jacobians=[Jacobian("T_D_obs", "T", ("obs",), "3x4: alpha_i of eq 16, columns x, y, x', y'")],
+        jacobians=[jac],
         latex=latex,
     )
 
@@ -155,4 +178,5 @@ def kernels() -> list[Kernel]:
             out.append(angles_kernel(system, scale, full=False))
             out.append(angles_kernel(system, scale, full=True))
         out.append(rotation_form_kernel(scale))
+        out.append(rotation_form_kernel(scale, full=True))
     return out

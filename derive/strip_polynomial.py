@@ -2,9 +2,10 @@
 
 A strip built by successive model connection accumulates the errors of each
 connection: a scale and azimuth drift along the strip (planimetry) and a longitudinal
-curvature and twist (heights). The classical remedy (Schut, 1968; the Soviet
-practice of the paper's time alike) corrects the strip coordinates, brought near the
-ground frame by a similarity, by low-degree polynomials fitted to the control:
+curvature and twist (heights). The classical remedy corrects the strip coordinates,
+brought near the ground frame by a similarity, by low-degree polynomials fitted to the
+control, in the conformal-planimetry / polynomial-height form of polynomial strip
+adjustment (as in Schut's strip adjustment):
 
     X + iY = x + iy + (a0 + i b0) + (a1 + i a2)(x + iy) + (a3 + i a4)(x + iy)^2
     Z      = z + c0 + c1 x + c2 y + c3 x^2 + c4 x y

@@ -50,10 +50,10 @@ def _dims_text(dims) -> str:
 
 
 def _layout(b: ir.Block, kernel: ir.Kernel) -> str:
-    if b.cols == 1:
+    of, _ = _jac_of(kernel, b.name)
+    if of is None:
         return f"{b.rows} values [{b.unit}]: {b.doc}"
-    return (f"{b.rows}x{b.cols} Jacobian, row-major: [{b.cols}*i + j] = d {b.name.split('_D_')[0]}[i] / d col j; "
-            f"{b.doc}")
+    return f"{b.rows}x{b.cols} Jacobian, row-major: [{b.cols}*i + j] = d {of}[i] / d col j; {b.doc}"
 
 
 def _wrap(text: str) -> list[str]:
@@ -76,6 +76,7 @@ def kernel_view(low: lowering.Lowered) -> dict:
     for blk, b in zip(py["native"].blocks, native.blocks):
         blk["layout"] = f"{_dims_text(b.numpy_dims)} " + _layout(b, k)
     tables = lowering.casadi_tables(low)
+    casadi_doc = _casadi_doc(low.c_name, tables)
     return dict(
         name=k.name, c_name=low.c_name, family=k.family, module=low.module, summary=k.summary,
         doc=k.doc, doc_lines=_wrap(k.doc), batched=k.batched,
@@ -87,9 +88,31 @@ def kernel_view(low: lowering.Lowered) -> dict:
         point_args=[a.name for a in k.args if a.per_point],
         blocks=blocks, ops=native.ops_text(), ops_counts=native.ops,
         batch_ops=ir.ops_text(ir.count_ops(per_point)),
-        casadi_in=[n for n, _ in tables["values"]["in"]], casadi_out=[n for n, _ in tables["values"]["out"]],
-        tables=tables, bodies=_Attr(bodies), py=_Attr(py), doc_view=lowering.doc_view(low),
+        tables=tables, casadi_doc_lines=_wrap(casadi_doc), bodies=_Attr(bodies), py=_Attr(py),
+        doc_view=lowering.doc_view(low),
     )
+
+
+def _casadi_doc(c_name: str, tables: dict) -> str:
+    """What the header says about the two CasADi entry points of a kernel."""
+    vals, jac = tables["values"], tables["jacobian"]
+    args = [n for n, _ in vals["in"]]
+    nominal = [n for n, _ in jac["in"]][len(args):]
+
+    def block(name, sp):
+        rows, cols = sp[0], sp[1]
+        return f"{name} ({rows}x{cols}, {sp[2 + cols]} nonzeros)"
+
+    return (f"{c_name}_casadi: inputs {', '.join(args)}, each argument as a column vector of its "
+            f"values (a matrix in row-major order, as under Inputs); outputs "
+            f"{', '.join(n for n, _ in vals['out'])}, the values as column vectors (likewise). "
+            f"jac_{c_name}_casadi: inputs the same arguments, then the "
+            f"nominal outputs {', '.join(nominal)} (ignored); outputs "
+            f"{', '.join(block(n, sp) for n, sp in jac['out'])}: jac_<o>_<arg> = d o / d arg for every "
+            "value output o and every argument, each stored as its structural nonzeros in CasADi's "
+            "compressed-column order (column by column, rows ascending; the pattern is given by "
+            "_sparsity_out). A NULL arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays "
+            "(iw, w unused).")
 
 
 def _jac_of(k: ir.Kernel, block: str) -> tuple:
@@ -161,20 +184,40 @@ def write_tree(files: dict[str, str], out: Path) -> None:
             shutil.rmtree(tmp)
 
 
-def check_tree(files: dict[str, str], out: Path) -> list[str]:
-    """Differences between what would be generated and out/, as unified diffs."""
+def _tree_files(root: Path) -> set[str]:
+    return {str(p.relative_to(root)) for p in root.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+
+
+def compare_trees(fresh: Path, out: Path) -> list[str]:
+    """Differences between a freshly generated tree and out/, file by file: a unified diff
+    for each file that differs, then the stale and the missing files."""
     problems = []
-    existing = {str(p.relative_to(out)) for p in out.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
-    for rel in sorted(existing - files.keys()):
-        problems.append(f"stale file (no longer generated): {out / rel}\n")
-    for rel in sorted(files):
-        p = out / rel
-        old = p.read_text(encoding="utf-8") if p.exists() else ""
-        if old != files[rel]:
+    have, want = _tree_files(out), _tree_files(fresh)
+    for rel in sorted(have & want):
+        old, new = (out / rel).read_bytes(), (fresh / rel).read_bytes()
+        if old != new:
             problems.append("".join(difflib.unified_diff(
-                old.splitlines(True), files[rel].splitlines(True), f"{out / rel} (checked in)",
-                f"{out / rel} (make generate)", n=2)) or f"missing: {p}\n")
+                old.decode("utf-8", "replace").splitlines(True), new.decode("utf-8", "replace").splitlines(True),
+                f"{out / rel} (checked in)", f"{out / rel} (make generate)", n=2))
+                or f"differs (line endings or encoding only): {out / rel}\n")
+    for rel in sorted(have - want):
+        problems.append(f"stale file (no longer generated): {out / rel}\n")
+    for rel in sorted(want - have):
+        problems.append(f"missing: {out / rel}\n")
     return problems
+
+
+def check_tree(files: dict[str, str], out: Path) -> list[str]:
+    """Differences between what would be generated and out/: the files are written by
+    write_tree into a temporary folder (exactly what `make generate` writes), which is
+    compared with out/ file by file and removed."""
+    tmp = Path(tempfile.mkdtemp(prefix="phototri-check-"))
+    try:
+        fresh = tmp / "generated"
+        write_tree(files, fresh)
+        return compare_trees(fresh, out)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 def main(argv=None) -> int:

@@ -63,30 +63,61 @@ def _angles(rng, n, scale=0.1):
     return a
 
 
-def stereo(rng, n, system, *, base_along_x=False, left_fixed=False, noise_mm=0.005):
+#: Hard geometry for the model_point* and coplanarity* kernels, see stereo(case=...).
+HARD_CASES = ("nearly_parallel", "epipolar_plane")
+HARD_CASE_KERNELS = ("model_point", "coplanarity")
+
+
+def stereo(rng, n, system, *, base_along_x=False, left_fixed=False, noise_mm=0.005, case=None):
     """n stereo pairs in the model frame (origin at the left centre), one point each.
+
+    ``case`` (HARD_CASES) replaces the aerial geometry by a hard one:
+
+    * "nearly_parallel": points 10^3 to 10^4 base lengths away, so the two rays are
+      about 1e-4 to 1e-3 rad apart (see ray_angle; in vertical photos an x-parallax
+      f B / H of 0.01 to 0.35 mm); the noise is scaled down by 100 so that it leaves
+      the parallax its sign;
+    * "epipolar_plane": the base along X and the points in the plane through the base
+      and the nadir (Y = 0), photos within 1e-3 rad of vertical, every other pair
+      exactly vertical: image y and y' within a fraction of a millimetre of 0, exactly
+      0 for the vertical pairs (no noise on y, y').
 
     Returns dict obs (n,4), f (n,), angles_left, angles_right (n,3), base (n,3),
     points (n,3): the simulated model point before noise.
     """
+    if case not in (None, *HARD_CASES):
+        raise ValueError(case)
     out = {k: [] for k in ("obs", "f", "angles_left", "angles_right", "base", "points")}
     count = 0
     while count < n:
         m = 2 * (n - count) + 8
         f = rng.uniform(100.0, 350.0, m)
         B = rng.uniform(0.5, 1.5, m)
-        H = B * f / rng.uniform(60.0, 80.0, m)
+        if case == "nearly_parallel":
+            H = B * 10.0 ** rng.uniform(3.0, 4.0, m)
+        else:
+            H = B * f / rng.uniform(60.0, 80.0, m)
         base = np.stack([B, rng.uniform(-0.05, 0.05, m) * B, rng.uniform(-0.05, 0.05, m) * B], -1)
-        if base_along_x:
+        if base_along_x or case == "epipolar_plane":
             base[:, 1:] = 0.0
         al = np.zeros((m, 3)) if left_fixed else _angles(rng, m)
         ar = _angles(rng, m)
         half_width = 0.8 * H * 90.0 / f
         P = np.stack([rng.uniform(-0.2, 1.2, m) * B, rng.uniform(-1, 1, m) * half_width,
                       -H * rng.uniform(0.9, 1.1, m)], -1)
+        noise = rng.normal(0.0, noise_mm, (m, 4))
+        if case == "nearly_parallel":
+            P[:, 0] = B / 2 + rng.uniform(-1, 1, m) * half_width
+            noise *= 1e-2
+        elif case == "epipolar_plane":
+            P[:, 1] = 0.0
+            vertical = np.arange(m) % 2 == 0
+            al = np.where(vertical[:, None] | left_fixed, 0.0, _angles(rng, m, 1e-3))
+            ar = np.where(vertical[:, None], 0.0, _angles(rng, m, 1e-3))
+            noise[:, [1, 3]] = 0.0
         xl = project(system, P, np.zeros(3), al, f)
         xr = project(system, P, base, ar, f)
-        obs = np.concatenate([xl, xr], -1) + rng.normal(0.0, noise_mm, (m, 4))
+        obs = np.concatenate([xl, xr], -1) + noise
         ok = np.all(np.abs(obs) < FORMAT_HALF, -1)
         for k, v in (("obs", obs), ("f", f), ("angles_left", al), ("angles_right", ar),
                      ("base", base), ("points", P)):
@@ -105,33 +136,57 @@ def ground_scene(rng, n):
     return f, S, P
 
 
-def inputs(kernel: str, n: int, rng: np.random.Generator, kappa_near_pi: bool = False) -> dict[str, np.ndarray]:
+def inputs(kernel: str, n: int, rng: np.random.Generator, kappa_near_pi: bool = False,
+           case: str | None = None) -> dict[str, np.ndarray]:
     """Arguments of the named kernel for n realistic cases, by argument name.
 
     With kappa_near_pi, every photo's and model's swing is within 0.05 rad of +-pi.
+    ``case`` (one of HARD_CASES, for the HARD_CASE_KERNELS): the hard geometry of stereo().
     """
+    if case is not None and not kernel.startswith(HARD_CASE_KERNELS):
+        raise ValueError(f"{kernel}: no {case} case")
     _KAPPA_NEAR_PI[0] = kappa_near_pi
     try:
-        return _inputs(kernel, n, rng)
+        return _inputs(kernel, n, rng, case)
     finally:
         _KAPPA_NEAR_PI[0] = False
 
 
-def _inputs(kernel, n, rng):
-    system = "opk" if kernel.endswith(("opk", "opk_closest")) else "aok"
+def _system(kernel):
+    return "opk" if kernel.endswith(("opk", "opk_closest")) else "aok"
+
+
+def ray_angle(kernel: str, args: dict) -> np.ndarray:
+    """Angle [rad] between the two rays of each sampled point of a HARD_CASE_KERNELS kernel."""
+    system, o, f = _system(kernel), np.asarray(args["obs"]), np.asarray(args["f"])
+
+    def matrix(side):
+        if f"M_{side}" in args:
+            return np.asarray(args[f"M_{side}"])
+        if f"angles_{side}" in args:
+            return rotation(system, args[f"angles_{side}"])
+        return np.broadcast_to(np.eye(3), (len(o), 3, 3))  # dependent pair: M_L = I
+
+    r1 = np.einsum("nij,nj->ni", matrix("left"), np.stack([o[:, 0], o[:, 1], -f], -1))
+    r2 = np.einsum("nij,nj->ni", matrix("right"), np.stack([o[:, 2], o[:, 3], -f], -1))
+    return np.arctan2(np.linalg.norm(np.cross(r1, r2), axis=1), np.einsum("ni,ni->n", r1, r2))
+
+
+def _inputs(kernel, n, rng, case=None):
+    system = _system(kernel)
     if kernel.startswith("model_point"):
-        g = stereo(rng, n, system)
+        g = stereo(rng, n, system, case=case)
         args = {k: g[k] for k in ("obs", "f", "angles_left", "angles_right", "base")}
         if kernel.startswith("model_point_rot"):
             args["M_left"] = rotation("aok", g["angles_left"])
             args["M_right"] = rotation("aok", g["angles_right"])
         return args
     if kernel.startswith("coplanarity_independent"):
-        g = stereo(rng, n, system, base_along_x=True)
+        g = stereo(rng, n, system, base_along_x=True, case=case)
         return {"obs": g["obs"], "f": g["f"], "angles_left": g["angles_left"],
                 "angles_right": g["angles_right"], "bx": g["base"][:, 0]}
     if kernel.startswith("coplanarity_dependent"):
-        g = stereo(rng, n, system, left_fixed=True)
+        g = stereo(rng, n, system, left_fixed=True, case=case)
         return {"obs": g["obs"], "f": g["f"], "angles_right": g["angles_right"],
                 "bx": g["base"][:, 0], "byz": g["base"][:, 1:]}
     if kernel.startswith("rotation"):

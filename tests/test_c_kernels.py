@@ -2,8 +2,11 @@
 
 Both libraries are built by the fixtures with -Wall -Wextra -Wpedantic -Werror, so a
 warning in the generated C fails here too. Agreement: |c - py| <= 1e-12 * max(|py|, s)
-per output block, s the block's largest magnitude at that point (a relative bound
-that does not explode on entries that are zero up to rounding).
+entry by entry, s the largest magnitude at that point of the entry's column: of the
+whole value for a value output, of the column for a Jacobian block (as
+test_jacobians.py scales its errors), so a block that mixes units (B of
+absolute_orientation: X_H columns ~1e-3, a t column ~1e3) is checked at 1e-12 relative
+in each column, and entries that are zero up to rounding do not blow the bound up.
 """
 
 from __future__ import annotations
@@ -23,8 +26,11 @@ BOUND = 1e-12
 
 def _compare(name, c_out, py_out, label):
     worst = 0.0
-    for (blk, dims, *_), c, p in zip(KERNELS[name][2], c_out, py_out):
-        p = np.asarray(p).reshape(len(c), -1)
+    for (blk, dims, of, _), c, p in zip(KERNELS[name][2], c_out, py_out):
+        # (n, rows, cols): a value output is one column, a Jacobian block its columns
+        shape = (len(c), -1, 1) if of is None else (len(c),) + tuple(dims)
+        p = np.asarray(p).reshape(shape)
+        c = np.asarray(c).reshape(p.shape)
         scale = np.maximum(np.abs(p), np.abs(p).max(axis=1, keepdims=True))
         err = (np.abs(c - p) / np.maximum(scale, 1e-300)).max()
         worst = max(worst, err)

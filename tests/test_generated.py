@@ -53,7 +53,63 @@ def test_every_file_names_its_source_and_no_timestamp():
         assert re.search(r"generated from derive/\w+\.py by templates/[\w/.]+\.jinja; do not edit; run `make generate`",
                          head), p
         assert not re.search(r"20\d\d-\d\d-\d\d|\d\d:\d\d:\d\d", text), f"{p}: looks like a timestamp"
-        assert "sympy" not in head.lower() or "version" not in head.lower()
+
+
+def test_no_file_but_the_manifest_names_a_tool_version():
+    """The versions of SymPy, Jinja2 and Python are in manifest.json and nowhere else, in
+    no line of any generated file (a version in a file would churn it on every upgrade)."""
+    import json
+
+    tools = json.loads((GENERATED / "manifest.json").read_text())["tools"]
+    assert {"sympy", "jinja2", "python"} <= tools.keys()
+    patterns = {tool: re.compile(rf"(?<![\d.]){re.escape(v)}(?!\.?\d)") for tool, v in tools.items()}
+    checked = 0
+    for p in GENERATED.rglob("*"):
+        if not p.is_file() or p.name == "manifest.json" or "__pycache__" in p.parts:
+            continue
+        text = p.read_text()
+        for tool, pattern in patterns.items():
+            m = pattern.search(text)
+            assert not m, f"{p}: names {tool} {tools[tool]} at offset {m.start()}"
+        checked += 1
+    assert checked > 20
+
+
+def _printed_ops(lines):
+    """Operators in printed C assignments, counted on the text (independently of derive/ir.py)."""
+    ops = dict.fromkeys(("add", "mul", "div", "sqrt", "trig", "other"), 0)
+    for line in lines:
+        rhs = line.split("=", 1)[1].rstrip(";")
+        rhs = re.sub(r"\(\d+\.\d*/\d+\.\d*\)", "K", rhs)  # a rational constant, (1.0/2.0)
+        rhs = re.sub(r"(?<![\w.])\d+\.?\d*(?:[eE][+-]?\d+)?", "K", rhs)  # numbers, with exponents
+        ops["mul"] += rhs.count("*")
+        ops["div"] += rhs.count("/")
+        ops["sqrt"] += len(re.findall(r"\bsqrt\(", rhs))
+        ops["trig"] += len(re.findall(r"\b(?:sin|cos|tan|asin|acos|atan|atan2)\(", rhs))
+        ops["other"] += len(re.findall(r"\bpow\(", rhs))
+        prev = None
+        for tok in re.findall(r"\w+|[-+*/(),]", rhs):
+            if tok in "+-" and prev is not None and (prev == ")" or re.match(r"\w", prev)):
+                ops["add"] += 1  # binary; a sign after (, an operator or at the start is not
+            prev = tok
+    return ops
+
+
+def test_operation_counts_are_those_of_the_printed_c():
+    """count_ops on the expressions equals the operators in the C they print as, for the
+    native, values and jacobian program of every kernel."""
+    from phototri import derive
+    from phototri.templates import lowering
+
+    checked = 0
+    for mod in derive.FAMILIES.values():
+        for k in mod.kernels():
+            low = lowering.lower_kernel(k, mod.__name__.rsplit(".", 1)[-1])
+            for program in (low.native, low.values, low.jacobian):
+                body = lowering.c_body(program, batch=False)
+                assert _printed_ops(body.per_point + body.stores) == program.ops, program.name
+                checked += 1
+    assert checked > 80
 
 
 def test_manifest_holds_the_tool_versions():

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from aerial import rotation, stereo
+from kernel_calls import record
 from phototri.generated.python import (absolute_orientation as AO, collinearity as CL, coplanarity as CP,
                                        model_point as MP, rotation as R)
 
@@ -138,16 +139,43 @@ def test_nearly_parallel_rays_stay_finite_and_differentiable():
     assert np.abs(J - D).max() / np.abs(J).max() < 1e-6
 
 
-def test_point_on_the_base_line():
-    """y = y' = 0 with the base along X: the epipolar plane through both principal points.
-    A legitimate point; F and its partials are regular. A point *on* the base line itself
-    (both rays along the base) has no intersection: the kernel returns non-finite values,
-    which the runtime must refuse."""
-    obs = np.array([30.0, 0.0, -42.0, 0.0])
-    T, J = MP.model_point_aok(obs, 150.0, np.zeros(3), np.zeros(3), np.array([1.0, 0, 0]))
-    assert np.isfinite(T).all() and np.isfinite(J).all()
-    F, dF, dFo = CP.coplanarity_independent_aok(obs, 150.0, np.zeros(3), np.zeros(3), 1.0)
-    assert F == 0.0 and np.isfinite(dF).all() and np.abs(dFo).max() > 0
+@pytest.mark.parametrize("scale", ["", "_closest"])
+def test_epipolar_plane_through_the_base_in_closed_form(scale):
+    """y = y' = 0 in vertical photos with the base along X: the epipolar plane through
+    both principal points, where u = r1 x r2 and v = b x r2 lie along Y. A legitimate
+    point with a closed form: N = bx / (x - x'), T = N (x, 0, -f), and since |u|^2 and
+    |v|^2 are even in y and y', dN/dy = dN/dy' = 0, so dT/dy = (0, N, 0) and dT/dy' = 0;
+    F = bx f (y' - y) with dF/d(x, y, x', y') = bx f (0, -1, 0, 1). (The Jacobians at
+    such points against complex step: test_jacobians.py, epipolar_plane.)"""
+    rng = np.random.default_rng(32)
+    n, f, bx = 50, rng.uniform(100, 350, 50), rng.uniform(0.5, 1.5, 50)
+    x = rng.uniform(-90, 90, n)
+    xr = x - rng.uniform(60, 80, n)
+    obs = np.stack([x, np.zeros(n), xr, np.zeros(n)], -1)
+    zero = np.zeros((n, 3))
+    base = np.stack([bx, np.zeros(n), np.zeros(n)], -1)
+    T, J = MP.__dict__[f"model_point_aok{scale}"](obs, f, zero, zero, base)
+    N = bx / (x - xr)
+    assert np.allclose(T, N[:, None] * np.stack([x, np.zeros(n), -f], -1), rtol=1e-14, atol=0)
+    dN_dx, dN_dxr = -N / (x - xr), N / (x - xr)
+    r1 = np.stack([x, np.zeros(n), -f], -1)
+    expected = np.zeros((n, 3, 4))
+    expected[:, :, 0] = N[:, None] * np.array([1.0, 0, 0]) + dN_dx[:, None] * r1
+    expected[:, 1, 1] = N
+    expected[:, :, 2] = dN_dxr[:, None] * r1
+    assert np.allclose(J, expected, rtol=1e-13, atol=1e-13 * np.abs(expected).max())
+    assert (J[:, :, 3] == 0).all() and (J[:, [0, 2], 1] == 0).all()
+    F, dF, dFo = CP.coplanarity_independent_aok(obs, f, zero, zero, bx)
+    assert (F == 0).all()
+    assert np.allclose(dFo[:, 0, :], (bx * f)[:, None] * np.array([0.0, -1, 0, 1]), rtol=1e-15, atol=0)
+    # tilting the left photo about X (omega_L, aok's second angle) turns its ray by
+    # dr1/domega = (0, f, 0) out of the plane: dF/domega_L = bx f Z2 = -bx f^2
+    assert np.allclose(dF[:, 0, 1], -bx * f**2, rtol=1e-14, atol=0)
+
+
+def test_rays_on_the_base_line_have_no_intersection():
+    """A point *on* the base line itself (both rays along the base) has no intersection:
+    the kernel returns non-finite values, which the runtime must refuse."""
     # rays along the base: the image point is at the epipole (x -> infinity in a vertical
     # photo), here reached by rotating both photos so that the rays lie on the base
     rays_on_base = np.array([0.0, 0.0, 0.0, 0.0])
@@ -155,6 +183,32 @@ def test_point_on_the_base_line():
         T, _ = MP.model_point_aok(rays_on_base, 150.0, np.array([np.pi / 2, 0, 0]), np.array([np.pi / 2, 0, 0]),
                                   np.array([1.0, 0, 0]))
     assert not np.isfinite(T).all()
+
+
+@pytest.mark.parametrize("system", ["aok", "opk"])
+@pytest.mark.parametrize("scale", ["", "_closest"])
+def test_rotation_form_full_jacobian_chains_to_the_angles(system, scale):
+    """model_point_rot_full's T_D_all, chained with rotation_<system>'s M_D_angles, is
+    model_point_full_<system>'s T_D_all (same point, columns obs, angles, base)."""
+    g = stereo(np.random.default_rng(33), 300, system)
+    rot = R.__dict__[f"rotation_{system}"]
+    ML, dML = rot(g["angles_left"])
+    MR, dMR = rot(g["angles_right"])
+    T, Jm = MP.__dict__[f"model_point_rot_full{scale}"](g["obs"], g["f"], ML, MR, g["base"])
+    Ta, Ja = MP.__dict__[f"model_point_full_{system}{scale}"](g["obs"], g["f"], g["angles_left"],
+                                                              g["angles_right"], g["base"])
+    assert Jm.shape == (300, 3, 25)
+    chained = np.concatenate([Jm[..., :4], Jm[..., 4:13] @ dML, Jm[..., 13:22] @ dMR, Jm[..., 22:]], -1)
+    assert np.allclose(T, Ta, rtol=1e-13, atol=0)
+    # Per column, relative to the column (or to its chained terms, if larger). The two
+    # routes round independently: each agrees with complex step to about 1e-13 per
+    # column (test_jacobians.py), and an entry well below its column's largest loses
+    # digits to the cancellation in dN/d(angles); a wrong column would be off by O(1).
+    terms = np.concatenate([np.abs(Jm[..., :4]), np.abs(Jm[..., 4:13]) @ np.abs(dML),
+                            np.abs(Jm[..., 13:22]) @ np.abs(dMR), np.abs(Jm[..., 22:])], -1)
+    err = np.abs(chained - Ja) / np.maximum(np.abs(Ja), terms).max(axis=1, keepdims=True)
+    record(f"chain rot_full{scale} to {system} angles", err.max(), "300 points")
+    assert err.max() < 1e-11
 
 
 def test_strip_polynomial_planimetry_is_conformal():

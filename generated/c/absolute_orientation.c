@@ -19,7 +19,7 @@
  *   P_G[3]         [m] ground coordinates (X_G, Y_G, Z_G) of the point (per point)
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
- *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d B[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
+ *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
  * Operations: 26 add/sub, 71 mul, 6 sin/cos/atan
  */
 void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
@@ -233,13 +233,13 @@ void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RE
   }
 }
 
-static const casadi_int phototri_absolute_orientation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_absolute_orientation_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_absolute_orientation_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_absolute_orientation_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_absolute_orientation_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_absolute_orientation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_absolute_orientation_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_absolute_orientation_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_absolute_orientation_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_absolute_orientation_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_absolute_orientation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_absolute_orientation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -285,10 +285,10 @@ int phototri_absolute_orientation_aok_casadi(const casadi_real **arg, casadi_rea
   return 0;
 }
 
-casadi_int phototri_absolute_orientation_aok_casadi_n_in(void) { return 4; }
-casadi_int phototri_absolute_orientation_aok_casadi_n_out(void) { return 1; }
+long long int phototri_absolute_orientation_aok_casadi_n_in(void) { return 4; }
+long long int phototri_absolute_orientation_aok_casadi_n_out(void) { return 1; }
 
-const char *phototri_absolute_orientation_aok_casadi_name_in(casadi_int i) {
+const char *phototri_absolute_orientation_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_H";
     case 1: return "angles";
@@ -298,14 +298,14 @@ const char *phototri_absolute_orientation_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_absolute_orientation_aok_casadi_name_out(casadi_int i) {
+const char *phototri_absolute_orientation_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_absolute_orientation_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_absolute_orientation_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_absolute_orientation_aok_casadi_sp_in0;
     case 1: return phototri_absolute_orientation_aok_casadi_sp_in1;
@@ -315,14 +315,14 @@ const casadi_int *phototri_absolute_orientation_aok_casadi_sparsity_in(casadi_in
   }
 }
 
-const casadi_int *phototri_absolute_orientation_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_absolute_orientation_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_absolute_orientation_aok_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_absolute_orientation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_absolute_orientation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -330,17 +330,17 @@ int phototri_absolute_orientation_aok_casadi_work(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_in4[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_out0[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_out1[14] = {3, 3, 0, 3, 6, 8, 0, 1, 2, 0, 1, 2, 0, 1};
-static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_absolute_orientation_aok_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_absolute_orientation_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_aok_casadi_sp_in4[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_absolute_orientation_aok_casadi_sp_out0[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_aok_casadi_sp_out1[14] = {3, 3, 0, 3, 6, 8, 0, 1, 2, 0, 1, 2, 0, 1};
+static const long long int jac_phototri_absolute_orientation_aok_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_aok_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_absolute_orientation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_absolute_orientation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -450,10 +450,10 @@ int jac_phototri_absolute_orientation_aok_casadi(const casadi_real **arg, casadi
   return 0;
 }
 
-casadi_int jac_phototri_absolute_orientation_aok_casadi_n_in(void) { return 5; }
-casadi_int jac_phototri_absolute_orientation_aok_casadi_n_out(void) { return 4; }
+long long int jac_phototri_absolute_orientation_aok_casadi_n_in(void) { return 5; }
+long long int jac_phototri_absolute_orientation_aok_casadi_n_out(void) { return 4; }
 
-const char *jac_phototri_absolute_orientation_aok_casadi_name_in(casadi_int i) {
+const char *jac_phototri_absolute_orientation_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_H";
     case 1: return "angles";
@@ -464,7 +464,7 @@ const char *jac_phototri_absolute_orientation_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_absolute_orientation_aok_casadi_name_out(casadi_int i) {
+const char *jac_phototri_absolute_orientation_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_P_H";
     case 1: return "jac_T_angles";
@@ -474,7 +474,7 @@ const char *jac_phototri_absolute_orientation_aok_casadi_name_out(casadi_int i) 
   }
 }
 
-const casadi_int *jac_phototri_absolute_orientation_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_absolute_orientation_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_absolute_orientation_aok_casadi_sp_in0;
     case 1: return jac_phototri_absolute_orientation_aok_casadi_sp_in1;
@@ -485,7 +485,7 @@ const casadi_int *jac_phototri_absolute_orientation_aok_casadi_sparsity_in(casad
   }
 }
 
-const casadi_int *jac_phototri_absolute_orientation_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_absolute_orientation_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_absolute_orientation_aok_casadi_sp_out0;
     case 1: return jac_phototri_absolute_orientation_aok_casadi_sp_out1;
@@ -495,7 +495,7 @@ const casadi_int *jac_phototri_absolute_orientation_aok_casadi_sparsity_out(casa
   }
 }
 
-int jac_phototri_absolute_orientation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_absolute_orientation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
@@ -617,13 +617,13 @@ void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTR
   }
 }
 
-static const casadi_int phototri_ground_from_model_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_ground_from_model_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_ground_from_model_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_ground_from_model_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_ground_from_model_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_ground_from_model_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_ground_from_model_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_ground_from_model_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_ground_from_model_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_ground_from_model_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_ground_from_model_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_ground_from_model_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -664,10 +664,10 @@ int phototri_ground_from_model_aok_casadi(const casadi_real **arg, casadi_real *
   return 0;
 }
 
-casadi_int phototri_ground_from_model_aok_casadi_n_in(void) { return 4; }
-casadi_int phototri_ground_from_model_aok_casadi_n_out(void) { return 1; }
+long long int phototri_ground_from_model_aok_casadi_n_in(void) { return 4; }
+long long int phototri_ground_from_model_aok_casadi_n_out(void) { return 1; }
 
-const char *phototri_ground_from_model_aok_casadi_name_in(casadi_int i) {
+const char *phototri_ground_from_model_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_H";
     case 1: return "angles";
@@ -677,14 +677,14 @@ const char *phototri_ground_from_model_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_ground_from_model_aok_casadi_name_out(casadi_int i) {
+const char *phototri_ground_from_model_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "P_G";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_ground_from_model_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_ground_from_model_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_ground_from_model_aok_casadi_sp_in0;
     case 1: return phototri_ground_from_model_aok_casadi_sp_in1;
@@ -694,14 +694,14 @@ const casadi_int *phototri_ground_from_model_aok_casadi_sparsity_in(casadi_int i
   }
 }
 
-const casadi_int *phototri_ground_from_model_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_ground_from_model_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_ground_from_model_aok_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_ground_from_model_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_ground_from_model_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -709,17 +709,17 @@ int phototri_ground_from_model_aok_casadi_work(casadi_int *sz_arg, casadi_int *s
   return 0;
 }
 
-static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_in4[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_out0[9] = {3, 3, 0, 1, 2, 3, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_out1[14] = {3, 3, 0, 2, 5, 8, 0, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_aok_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_ground_from_model_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_aok_casadi_sp_in4[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_ground_from_model_aok_casadi_sp_out0[9] = {3, 3, 0, 1, 2, 3, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_aok_casadi_sp_out1[14] = {3, 3, 0, 2, 5, 8, 0, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_aok_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_aok_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_ground_from_model_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_ground_from_model_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -802,10 +802,10 @@ int jac_phototri_ground_from_model_aok_casadi(const casadi_real **arg, casadi_re
   return 0;
 }
 
-casadi_int jac_phototri_ground_from_model_aok_casadi_n_in(void) { return 5; }
-casadi_int jac_phototri_ground_from_model_aok_casadi_n_out(void) { return 4; }
+long long int jac_phototri_ground_from_model_aok_casadi_n_in(void) { return 5; }
+long long int jac_phototri_ground_from_model_aok_casadi_n_out(void) { return 4; }
 
-const char *jac_phototri_ground_from_model_aok_casadi_name_in(casadi_int i) {
+const char *jac_phototri_ground_from_model_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_H";
     case 1: return "angles";
@@ -816,7 +816,7 @@ const char *jac_phototri_ground_from_model_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_ground_from_model_aok_casadi_name_out(casadi_int i) {
+const char *jac_phototri_ground_from_model_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_P_G_P_H";
     case 1: return "jac_P_G_angles";
@@ -826,7 +826,7 @@ const char *jac_phototri_ground_from_model_aok_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_ground_from_model_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_ground_from_model_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_ground_from_model_aok_casadi_sp_in0;
     case 1: return jac_phototri_ground_from_model_aok_casadi_sp_in1;
@@ -837,7 +837,7 @@ const casadi_int *jac_phototri_ground_from_model_aok_casadi_sparsity_in(casadi_i
   }
 }
 
-const casadi_int *jac_phototri_ground_from_model_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_ground_from_model_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_ground_from_model_aok_casadi_sp_out0;
     case 1: return jac_phototri_ground_from_model_aok_casadi_sp_out1;
@@ -847,7 +847,7 @@ const casadi_int *jac_phototri_ground_from_model_aok_casadi_sparsity_out(casadi_
   }
 }
 
-int jac_phototri_ground_from_model_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_ground_from_model_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
@@ -871,7 +871,7 @@ int jac_phototri_ground_from_model_aok_casadi_work(casadi_int *sz_arg, casadi_in
  *   P_G[3]         [m] ground coordinates (X_G, Y_G, Z_G) of the point (per point)
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
- *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d B[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
+ *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
  * Operations: 26 add/sub, 71 mul, 6 sin/cos/atan
  */
 void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
@@ -1077,13 +1077,13 @@ void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RE
   }
 }
 
-static const casadi_int phototri_absolute_orientation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_absolute_orientation_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_absolute_orientation_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_absolute_orientation_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_absolute_orientation_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_absolute_orientation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_absolute_orientation_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_absolute_orientation_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_absolute_orientation_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_absolute_orientation_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_absolute_orientation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_absolute_orientation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -1128,10 +1128,10 @@ int phototri_absolute_orientation_opk_casadi(const casadi_real **arg, casadi_rea
   return 0;
 }
 
-casadi_int phototri_absolute_orientation_opk_casadi_n_in(void) { return 4; }
-casadi_int phototri_absolute_orientation_opk_casadi_n_out(void) { return 1; }
+long long int phototri_absolute_orientation_opk_casadi_n_in(void) { return 4; }
+long long int phototri_absolute_orientation_opk_casadi_n_out(void) { return 1; }
 
-const char *phototri_absolute_orientation_opk_casadi_name_in(casadi_int i) {
+const char *phototri_absolute_orientation_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_H";
     case 1: return "angles";
@@ -1141,14 +1141,14 @@ const char *phototri_absolute_orientation_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_absolute_orientation_opk_casadi_name_out(casadi_int i) {
+const char *phototri_absolute_orientation_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_absolute_orientation_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_absolute_orientation_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_absolute_orientation_opk_casadi_sp_in0;
     case 1: return phototri_absolute_orientation_opk_casadi_sp_in1;
@@ -1158,14 +1158,14 @@ const casadi_int *phototri_absolute_orientation_opk_casadi_sparsity_in(casadi_in
   }
 }
 
-const casadi_int *phototri_absolute_orientation_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_absolute_orientation_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_absolute_orientation_opk_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_absolute_orientation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_absolute_orientation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -1173,17 +1173,17 @@ int phototri_absolute_orientation_opk_casadi_work(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_in4[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_out0[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_out1[14] = {3, 3, 0, 3, 6, 8, 0, 1, 2, 0, 1, 2, 0, 1};
-static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_absolute_orientation_opk_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_absolute_orientation_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_opk_casadi_sp_in4[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_absolute_orientation_opk_casadi_sp_out0[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_opk_casadi_sp_out1[14] = {3, 3, 0, 3, 6, 8, 0, 1, 2, 0, 1, 2, 0, 1};
+static const long long int jac_phototri_absolute_orientation_opk_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_absolute_orientation_opk_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_absolute_orientation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_absolute_orientation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -1289,10 +1289,10 @@ int jac_phototri_absolute_orientation_opk_casadi(const casadi_real **arg, casadi
   return 0;
 }
 
-casadi_int jac_phototri_absolute_orientation_opk_casadi_n_in(void) { return 5; }
-casadi_int jac_phototri_absolute_orientation_opk_casadi_n_out(void) { return 4; }
+long long int jac_phototri_absolute_orientation_opk_casadi_n_in(void) { return 5; }
+long long int jac_phototri_absolute_orientation_opk_casadi_n_out(void) { return 4; }
 
-const char *jac_phototri_absolute_orientation_opk_casadi_name_in(casadi_int i) {
+const char *jac_phototri_absolute_orientation_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_H";
     case 1: return "angles";
@@ -1303,7 +1303,7 @@ const char *jac_phototri_absolute_orientation_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_absolute_orientation_opk_casadi_name_out(casadi_int i) {
+const char *jac_phototri_absolute_orientation_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_P_H";
     case 1: return "jac_T_angles";
@@ -1313,7 +1313,7 @@ const char *jac_phototri_absolute_orientation_opk_casadi_name_out(casadi_int i) 
   }
 }
 
-const casadi_int *jac_phototri_absolute_orientation_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_absolute_orientation_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_absolute_orientation_opk_casadi_sp_in0;
     case 1: return jac_phototri_absolute_orientation_opk_casadi_sp_in1;
@@ -1324,7 +1324,7 @@ const casadi_int *jac_phototri_absolute_orientation_opk_casadi_sparsity_in(casad
   }
 }
 
-const casadi_int *jac_phototri_absolute_orientation_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_absolute_orientation_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_absolute_orientation_opk_casadi_sp_out0;
     case 1: return jac_phototri_absolute_orientation_opk_casadi_sp_out1;
@@ -1334,7 +1334,7 @@ const casadi_int *jac_phototri_absolute_orientation_opk_casadi_sparsity_out(casa
   }
 }
 
-int jac_phototri_absolute_orientation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_absolute_orientation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
@@ -1453,13 +1453,13 @@ void phototri_ground_from_model_opk_batch(size_t n, const double *PHOTOTRI_RESTR
   }
 }
 
-static const casadi_int phototri_ground_from_model_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_ground_from_model_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_ground_from_model_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_ground_from_model_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_ground_from_model_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_ground_from_model_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_ground_from_model_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_ground_from_model_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_ground_from_model_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_ground_from_model_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_ground_from_model_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_ground_from_model_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -1499,10 +1499,10 @@ int phototri_ground_from_model_opk_casadi(const casadi_real **arg, casadi_real *
   return 0;
 }
 
-casadi_int phototri_ground_from_model_opk_casadi_n_in(void) { return 4; }
-casadi_int phototri_ground_from_model_opk_casadi_n_out(void) { return 1; }
+long long int phototri_ground_from_model_opk_casadi_n_in(void) { return 4; }
+long long int phototri_ground_from_model_opk_casadi_n_out(void) { return 1; }
 
-const char *phototri_ground_from_model_opk_casadi_name_in(casadi_int i) {
+const char *phototri_ground_from_model_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_H";
     case 1: return "angles";
@@ -1512,14 +1512,14 @@ const char *phototri_ground_from_model_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_ground_from_model_opk_casadi_name_out(casadi_int i) {
+const char *phototri_ground_from_model_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "P_G";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_ground_from_model_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_ground_from_model_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_ground_from_model_opk_casadi_sp_in0;
     case 1: return phototri_ground_from_model_opk_casadi_sp_in1;
@@ -1529,14 +1529,14 @@ const casadi_int *phototri_ground_from_model_opk_casadi_sparsity_in(casadi_int i
   }
 }
 
-const casadi_int *phototri_ground_from_model_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_ground_from_model_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_ground_from_model_opk_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_ground_from_model_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_ground_from_model_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -1544,17 +1544,17 @@ int phototri_ground_from_model_opk_casadi_work(casadi_int *sz_arg, casadi_int *s
   return 0;
 }
 
-static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_in4[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_out0[9] = {3, 3, 0, 1, 2, 3, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_out1[14] = {3, 3, 0, 2, 5, 8, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_ground_from_model_opk_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_ground_from_model_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_opk_casadi_sp_in4[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_ground_from_model_opk_casadi_sp_out0[9] = {3, 3, 0, 1, 2, 3, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_opk_casadi_sp_out1[14] = {3, 3, 0, 2, 5, 8, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_opk_casadi_sp_out2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_ground_from_model_opk_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_ground_from_model_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_ground_from_model_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -1633,10 +1633,10 @@ int jac_phototri_ground_from_model_opk_casadi(const casadi_real **arg, casadi_re
   return 0;
 }
 
-casadi_int jac_phototri_ground_from_model_opk_casadi_n_in(void) { return 5; }
-casadi_int jac_phototri_ground_from_model_opk_casadi_n_out(void) { return 4; }
+long long int jac_phototri_ground_from_model_opk_casadi_n_in(void) { return 5; }
+long long int jac_phototri_ground_from_model_opk_casadi_n_out(void) { return 4; }
 
-const char *jac_phototri_ground_from_model_opk_casadi_name_in(casadi_int i) {
+const char *jac_phototri_ground_from_model_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_H";
     case 1: return "angles";
@@ -1647,7 +1647,7 @@ const char *jac_phototri_ground_from_model_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_ground_from_model_opk_casadi_name_out(casadi_int i) {
+const char *jac_phototri_ground_from_model_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_P_G_P_H";
     case 1: return "jac_P_G_angles";
@@ -1657,7 +1657,7 @@ const char *jac_phototri_ground_from_model_opk_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_ground_from_model_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_ground_from_model_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_ground_from_model_opk_casadi_sp_in0;
     case 1: return jac_phototri_ground_from_model_opk_casadi_sp_in1;
@@ -1668,7 +1668,7 @@ const casadi_int *jac_phototri_ground_from_model_opk_casadi_sparsity_in(casadi_i
   }
 }
 
-const casadi_int *jac_phototri_ground_from_model_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_ground_from_model_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_ground_from_model_opk_casadi_sp_out0;
     case 1: return jac_phototri_ground_from_model_opk_casadi_sp_out1;
@@ -1678,7 +1678,7 @@ const casadi_int *jac_phototri_ground_from_model_opk_casadi_sparsity_out(casadi_
   }
 }
 
-int jac_phototri_ground_from_model_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_ground_from_model_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;

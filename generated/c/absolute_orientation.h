@@ -5,20 +5,18 @@
 #include <stddef.h>
 
 #ifndef PHOTOTRI_RESTRICT
-#ifdef __cplusplus
+#if defined(__cplusplus) && defined(_MSC_VER)
+#define PHOTOTRI_RESTRICT __restrict
+#elif defined(__cplusplus)
 #define PHOTOTRI_RESTRICT __restrict__
 #else
 #define PHOTOTRI_RESTRICT restrict
 #endif
 #endif
 
-/* CasADi's external-function ABI: casadi_int must be long long int (casadi issue 2616). */
-#ifndef casadi_real
-#define casadi_real double
-#endif
-#ifndef casadi_int
-#define casadi_int long long int
-#endif
+/* The CasADi entry points follow CasADi's external-function ABI with casadi_real = double
+ * and casadi_int = long long int (64-bit; casadi issue 2616), written out here so that
+ * this header defines no casadi_* names of its own. */
 
 #ifdef __cplusplus
 extern "C" {
@@ -39,7 +37,7 @@ extern "C" {
  *   P_G[3]         [m] ground coordinates (X_G, Y_G, Z_G) of the point (per point)
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
- *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d B[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
+ *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
  * Operations: 26 add/sub, 71 mul, 6 sin/cos/atan
  */
 void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
@@ -49,25 +47,33 @@ void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, cons
  * shared by all n points and their work is done once. Operations per point: 22 add/sub, 41 mul. */
 void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
-/* CasADi external phototri_absolute_orientation_aok_casadi: inputs P_H, angles, t, P_G (column vectors), outputs
- * T (the values); jac_phototri_absolute_orientation_aok_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_absolute_orientation_aok_casadi", path). */
-int phototri_absolute_orientation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_absolute_orientation_aok_casadi_n_in(void);
-casadi_int phototri_absolute_orientation_aok_casadi_n_out(void);
-const char *phototri_absolute_orientation_aok_casadi_name_in(casadi_int i);
-const char *phototri_absolute_orientation_aok_casadi_name_out(casadi_int i);
-const casadi_int *phototri_absolute_orientation_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_absolute_orientation_aok_casadi_sparsity_out(casadi_int i);
-int phototri_absolute_orientation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_absolute_orientation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_absolute_orientation_aok_casadi_n_in(void);
-casadi_int jac_phototri_absolute_orientation_aok_casadi_n_out(void);
-const char *jac_phototri_absolute_orientation_aok_casadi_name_in(casadi_int i);
-const char *jac_phototri_absolute_orientation_aok_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_absolute_orientation_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_absolute_orientation_aok_casadi_sparsity_out(casadi_int i);
-int jac_phototri_absolute_orientation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_absolute_orientation_aok_casadi", path)):
+ * phototri_absolute_orientation_aok_casadi: inputs P_H, angles, t, P_G, each argument as a
+ * column vector of its values (a matrix in row-major order, as under Inputs); outputs T,
+ * the values as column vectors (likewise). jac_phototri_absolute_orientation_aok_casadi:
+ * inputs the same arguments, then the nominal outputs out_T (ignored); outputs jac_T_P_H
+ * (3x3, 9 nonzeros), jac_T_angles (3x3, 8 nonzeros), jac_T_t (3x1, 3 nonzeros), jac_T_P_G
+ * (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and every
+ * argument, each stored as its structural nonzeros in CasADi's compressed-column order
+ * (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL arg[k]
+ * reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_absolute_orientation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_absolute_orientation_aok_casadi_n_in(void);
+long long int phototri_absolute_orientation_aok_casadi_n_out(void);
+const char *phototri_absolute_orientation_aok_casadi_name_in(long long int i);
+const char *phototri_absolute_orientation_aok_casadi_name_out(long long int i);
+const long long int *phototri_absolute_orientation_aok_casadi_sparsity_in(long long int i);
+const long long int *phototri_absolute_orientation_aok_casadi_sparsity_out(long long int i);
+int phototri_absolute_orientation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_absolute_orientation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_absolute_orientation_aok_casadi_n_in(void);
+long long int jac_phototri_absolute_orientation_aok_casadi_n_out(void);
+const char *jac_phototri_absolute_orientation_aok_casadi_name_in(long long int i);
+const char *jac_phototri_absolute_orientation_aok_casadi_name_out(long long int i);
+const long long int *jac_phototri_absolute_orientation_aok_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_absolute_orientation_aok_casadi_sparsity_out(long long int i);
+int jac_phototri_absolute_orientation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_ground_from_model_aok: Ground coordinates of a model point (eq 19 solved for P_G), alpha-omega-kappa angles.
@@ -93,25 +99,34 @@ void phototri_ground_from_model_aok(const double *PHOTOTRI_RESTRICT P_H, const d
  * shared by all n points and their work is done once. Operations per point: 9 add/sub, 21 mul. */
 void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T);
 
-/* CasADi external phototri_ground_from_model_aok_casadi: inputs P_H, angles, t, T (column vectors), outputs
- * P_G (the values); jac_phototri_ground_from_model_aok_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_ground_from_model_aok_casadi", path). */
-int phototri_ground_from_model_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_ground_from_model_aok_casadi_n_in(void);
-casadi_int phototri_ground_from_model_aok_casadi_n_out(void);
-const char *phototri_ground_from_model_aok_casadi_name_in(casadi_int i);
-const char *phototri_ground_from_model_aok_casadi_name_out(casadi_int i);
-const casadi_int *phototri_ground_from_model_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_ground_from_model_aok_casadi_sparsity_out(casadi_int i);
-int phototri_ground_from_model_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_ground_from_model_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_ground_from_model_aok_casadi_n_in(void);
-casadi_int jac_phototri_ground_from_model_aok_casadi_n_out(void);
-const char *jac_phototri_ground_from_model_aok_casadi_name_in(casadi_int i);
-const char *jac_phototri_ground_from_model_aok_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_ground_from_model_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_ground_from_model_aok_casadi_sparsity_out(casadi_int i);
-int jac_phototri_ground_from_model_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_ground_from_model_aok_casadi", path)):
+ * phototri_ground_from_model_aok_casadi: inputs P_H, angles, t, T, each argument as a
+ * column vector of its values (a matrix in row-major order, as under Inputs); outputs P_G,
+ * the values as column vectors (likewise). jac_phototri_ground_from_model_aok_casadi:
+ * inputs the same arguments, then the nominal outputs out_P_G (ignored); outputs
+ * jac_P_G_P_H (3x3, 3 nonzeros), jac_P_G_angles (3x3, 8 nonzeros), jac_P_G_t (3x1, 3
+ * nonzeros), jac_P_G_T (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value
+ * output o and every argument, each stored as its structural nonzeros in CasADi's
+ * compressed-column order (column by column, rows ascending; the pattern is given by
+ * _sparsity_out). A NULL arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays
+ * (iw, w unused).
+ */
+int phototri_ground_from_model_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_ground_from_model_aok_casadi_n_in(void);
+long long int phototri_ground_from_model_aok_casadi_n_out(void);
+const char *phototri_ground_from_model_aok_casadi_name_in(long long int i);
+const char *phototri_ground_from_model_aok_casadi_name_out(long long int i);
+const long long int *phototri_ground_from_model_aok_casadi_sparsity_in(long long int i);
+const long long int *phototri_ground_from_model_aok_casadi_sparsity_out(long long int i);
+int phototri_ground_from_model_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_ground_from_model_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_ground_from_model_aok_casadi_n_in(void);
+long long int jac_phototri_ground_from_model_aok_casadi_n_out(void);
+const char *jac_phototri_ground_from_model_aok_casadi_name_in(long long int i);
+const char *jac_phototri_ground_from_model_aok_casadi_name_out(long long int i);
+const long long int *jac_phototri_ground_from_model_aok_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_ground_from_model_aok_casadi_sparsity_out(long long int i);
+int jac_phototri_ground_from_model_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_absolute_orientation_opk: Model coordinates of a ground point and B_i (eqs 19-20), omega-phi-kappa angles.
@@ -127,7 +142,7 @@ int jac_phototri_ground_from_model_aok_casadi_work(casadi_int *sz_arg, casadi_in
  *   P_G[3]         [m] ground coordinates (X_G, Y_G, Z_G) of the point (per point)
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
- *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d B[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
+ *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
  * Operations: 26 add/sub, 71 mul, 6 sin/cos/atan
  */
 void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
@@ -137,25 +152,33 @@ void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, cons
  * shared by all n points and their work is done once. Operations per point: 22 add/sub, 41 mul. */
 void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
-/* CasADi external phototri_absolute_orientation_opk_casadi: inputs P_H, angles, t, P_G (column vectors), outputs
- * T (the values); jac_phototri_absolute_orientation_opk_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_absolute_orientation_opk_casadi", path). */
-int phototri_absolute_orientation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_absolute_orientation_opk_casadi_n_in(void);
-casadi_int phototri_absolute_orientation_opk_casadi_n_out(void);
-const char *phototri_absolute_orientation_opk_casadi_name_in(casadi_int i);
-const char *phototri_absolute_orientation_opk_casadi_name_out(casadi_int i);
-const casadi_int *phototri_absolute_orientation_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_absolute_orientation_opk_casadi_sparsity_out(casadi_int i);
-int phototri_absolute_orientation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_absolute_orientation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_absolute_orientation_opk_casadi_n_in(void);
-casadi_int jac_phototri_absolute_orientation_opk_casadi_n_out(void);
-const char *jac_phototri_absolute_orientation_opk_casadi_name_in(casadi_int i);
-const char *jac_phototri_absolute_orientation_opk_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_absolute_orientation_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_absolute_orientation_opk_casadi_sparsity_out(casadi_int i);
-int jac_phototri_absolute_orientation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_absolute_orientation_opk_casadi", path)):
+ * phototri_absolute_orientation_opk_casadi: inputs P_H, angles, t, P_G, each argument as a
+ * column vector of its values (a matrix in row-major order, as under Inputs); outputs T,
+ * the values as column vectors (likewise). jac_phototri_absolute_orientation_opk_casadi:
+ * inputs the same arguments, then the nominal outputs out_T (ignored); outputs jac_T_P_H
+ * (3x3, 9 nonzeros), jac_T_angles (3x3, 8 nonzeros), jac_T_t (3x1, 3 nonzeros), jac_T_P_G
+ * (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and every
+ * argument, each stored as its structural nonzeros in CasADi's compressed-column order
+ * (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL arg[k]
+ * reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_absolute_orientation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_absolute_orientation_opk_casadi_n_in(void);
+long long int phototri_absolute_orientation_opk_casadi_n_out(void);
+const char *phototri_absolute_orientation_opk_casadi_name_in(long long int i);
+const char *phototri_absolute_orientation_opk_casadi_name_out(long long int i);
+const long long int *phototri_absolute_orientation_opk_casadi_sparsity_in(long long int i);
+const long long int *phototri_absolute_orientation_opk_casadi_sparsity_out(long long int i);
+int phototri_absolute_orientation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_absolute_orientation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_absolute_orientation_opk_casadi_n_in(void);
+long long int jac_phototri_absolute_orientation_opk_casadi_n_out(void);
+const char *jac_phototri_absolute_orientation_opk_casadi_name_in(long long int i);
+const char *jac_phototri_absolute_orientation_opk_casadi_name_out(long long int i);
+const long long int *jac_phototri_absolute_orientation_opk_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_absolute_orientation_opk_casadi_sparsity_out(long long int i);
+int jac_phototri_absolute_orientation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_ground_from_model_opk: Ground coordinates of a model point (eq 19 solved for P_G), omega-phi-kappa angles.
@@ -180,25 +203,34 @@ void phototri_ground_from_model_opk(const double *PHOTOTRI_RESTRICT P_H, const d
  * shared by all n points and their work is done once. Operations per point: 9 add/sub, 21 mul. */
 void phototri_ground_from_model_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T);
 
-/* CasADi external phototri_ground_from_model_opk_casadi: inputs P_H, angles, t, T (column vectors), outputs
- * P_G (the values); jac_phototri_ground_from_model_opk_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_ground_from_model_opk_casadi", path). */
-int phototri_ground_from_model_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_ground_from_model_opk_casadi_n_in(void);
-casadi_int phototri_ground_from_model_opk_casadi_n_out(void);
-const char *phototri_ground_from_model_opk_casadi_name_in(casadi_int i);
-const char *phototri_ground_from_model_opk_casadi_name_out(casadi_int i);
-const casadi_int *phototri_ground_from_model_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_ground_from_model_opk_casadi_sparsity_out(casadi_int i);
-int phototri_ground_from_model_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_ground_from_model_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_ground_from_model_opk_casadi_n_in(void);
-casadi_int jac_phototri_ground_from_model_opk_casadi_n_out(void);
-const char *jac_phototri_ground_from_model_opk_casadi_name_in(casadi_int i);
-const char *jac_phototri_ground_from_model_opk_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_ground_from_model_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_ground_from_model_opk_casadi_sparsity_out(casadi_int i);
-int jac_phototri_ground_from_model_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_ground_from_model_opk_casadi", path)):
+ * phototri_ground_from_model_opk_casadi: inputs P_H, angles, t, T, each argument as a
+ * column vector of its values (a matrix in row-major order, as under Inputs); outputs P_G,
+ * the values as column vectors (likewise). jac_phototri_ground_from_model_opk_casadi:
+ * inputs the same arguments, then the nominal outputs out_P_G (ignored); outputs
+ * jac_P_G_P_H (3x3, 3 nonzeros), jac_P_G_angles (3x3, 8 nonzeros), jac_P_G_t (3x1, 3
+ * nonzeros), jac_P_G_T (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value
+ * output o and every argument, each stored as its structural nonzeros in CasADi's
+ * compressed-column order (column by column, rows ascending; the pattern is given by
+ * _sparsity_out). A NULL arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays
+ * (iw, w unused).
+ */
+int phototri_ground_from_model_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_ground_from_model_opk_casadi_n_in(void);
+long long int phototri_ground_from_model_opk_casadi_n_out(void);
+const char *phototri_ground_from_model_opk_casadi_name_in(long long int i);
+const char *phototri_ground_from_model_opk_casadi_name_out(long long int i);
+const long long int *phototri_ground_from_model_opk_casadi_sparsity_in(long long int i);
+const long long int *phototri_ground_from_model_opk_casadi_sparsity_out(long long int i);
+int phototri_ground_from_model_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_ground_from_model_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_ground_from_model_opk_casadi_n_in(void);
+long long int jac_phototri_ground_from_model_opk_casadi_n_out(void);
+const char *jac_phototri_ground_from_model_opk_casadi_name_in(long long int i);
+const char *jac_phototri_ground_from_model_opk_casadi_name_out(long long int i);
+const long long int *jac_phototri_ground_from_model_opk_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_ground_from_model_opk_casadi_sparsity_out(long long int i);
+int jac_phototri_ground_from_model_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 #ifdef __cplusplus
 } /* extern "C" */

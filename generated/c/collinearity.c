@@ -228,13 +228,13 @@ void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P
   }
 }
 
-static const casadi_int phototri_collinearity_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_collinearity_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_collinearity_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_collinearity_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_collinearity_aok_casadi_sp_out0[6] = {2, 1, 0, 2, 0, 1};
+static const long long int phototri_collinearity_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_collinearity_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_collinearity_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_collinearity_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_collinearity_aok_casadi_sp_out0[6] = {2, 1, 0, 2, 0, 1};
 
-int phototri_collinearity_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_collinearity_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -282,10 +282,10 @@ int phototri_collinearity_aok_casadi(const casadi_real **arg, casadi_real **res,
   return 0;
 }
 
-casadi_int phototri_collinearity_aok_casadi_n_in(void) { return 4; }
-casadi_int phototri_collinearity_aok_casadi_n_out(void) { return 1; }
+long long int phototri_collinearity_aok_casadi_n_in(void) { return 4; }
+long long int phototri_collinearity_aok_casadi_n_out(void) { return 1; }
 
-const char *phototri_collinearity_aok_casadi_name_in(casadi_int i) {
+const char *phototri_collinearity_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_G";
     case 1: return "P_S";
@@ -295,14 +295,14 @@ const char *phototri_collinearity_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_collinearity_aok_casadi_name_out(casadi_int i) {
+const char *phototri_collinearity_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "xy";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_collinearity_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_collinearity_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_collinearity_aok_casadi_sp_in0;
     case 1: return phototri_collinearity_aok_casadi_sp_in1;
@@ -312,14 +312,14 @@ const casadi_int *phototri_collinearity_aok_casadi_sparsity_in(casadi_int i) {
   }
 }
 
-const casadi_int *phototri_collinearity_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_collinearity_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_collinearity_aok_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_collinearity_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_collinearity_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -327,17 +327,17 @@ int phototri_collinearity_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res
   return 0;
 }
 
-static const casadi_int jac_phototri_collinearity_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_collinearity_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_collinearity_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_collinearity_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_collinearity_aok_casadi_sp_in4[4] = {2, 1, 0, 0};
-static const casadi_int jac_phototri_collinearity_aok_casadi_sp_out0[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
-static const casadi_int jac_phototri_collinearity_aok_casadi_sp_out1[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
-static const casadi_int jac_phototri_collinearity_aok_casadi_sp_out2[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
-static const casadi_int jac_phototri_collinearity_aok_casadi_sp_out3[10] = {2, 3, 0, 2, 3, 4, 0, 1, 0, 1};
+static const long long int jac_phototri_collinearity_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_collinearity_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_collinearity_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_collinearity_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_collinearity_aok_casadi_sp_in4[4] = {2, 1, 0, 0};
+static const long long int jac_phototri_collinearity_aok_casadi_sp_out0[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const long long int jac_phototri_collinearity_aok_casadi_sp_out1[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const long long int jac_phototri_collinearity_aok_casadi_sp_out2[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const long long int jac_phototri_collinearity_aok_casadi_sp_out3[10] = {2, 3, 0, 2, 3, 4, 0, 1, 0, 1};
 
-int jac_phototri_collinearity_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_collinearity_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -440,10 +440,10 @@ int jac_phototri_collinearity_aok_casadi(const casadi_real **arg, casadi_real **
   return 0;
 }
 
-casadi_int jac_phototri_collinearity_aok_casadi_n_in(void) { return 5; }
-casadi_int jac_phototri_collinearity_aok_casadi_n_out(void) { return 4; }
+long long int jac_phototri_collinearity_aok_casadi_n_in(void) { return 5; }
+long long int jac_phototri_collinearity_aok_casadi_n_out(void) { return 4; }
 
-const char *jac_phototri_collinearity_aok_casadi_name_in(casadi_int i) {
+const char *jac_phototri_collinearity_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_G";
     case 1: return "P_S";
@@ -454,7 +454,7 @@ const char *jac_phototri_collinearity_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_collinearity_aok_casadi_name_out(casadi_int i) {
+const char *jac_phototri_collinearity_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_xy_P_G";
     case 1: return "jac_xy_P_S";
@@ -464,7 +464,7 @@ const char *jac_phototri_collinearity_aok_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_collinearity_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_collinearity_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_collinearity_aok_casadi_sp_in0;
     case 1: return jac_phototri_collinearity_aok_casadi_sp_in1;
@@ -475,7 +475,7 @@ const casadi_int *jac_phototri_collinearity_aok_casadi_sparsity_in(casadi_int i)
   }
 }
 
-const casadi_int *jac_phototri_collinearity_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_collinearity_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_collinearity_aok_casadi_sp_out0;
     case 1: return jac_phototri_collinearity_aok_casadi_sp_out1;
@@ -485,7 +485,7 @@ const casadi_int *jac_phototri_collinearity_aok_casadi_sparsity_out(casadi_int i
   }
 }
 
-int jac_phototri_collinearity_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_collinearity_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
@@ -710,13 +710,13 @@ void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P
   }
 }
 
-static const casadi_int phototri_collinearity_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_collinearity_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_collinearity_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_collinearity_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_collinearity_opk_casadi_sp_out0[6] = {2, 1, 0, 2, 0, 1};
+static const long long int phototri_collinearity_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_collinearity_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_collinearity_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_collinearity_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_collinearity_opk_casadi_sp_out0[6] = {2, 1, 0, 2, 0, 1};
 
-int phototri_collinearity_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_collinearity_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -763,10 +763,10 @@ int phototri_collinearity_opk_casadi(const casadi_real **arg, casadi_real **res,
   return 0;
 }
 
-casadi_int phototri_collinearity_opk_casadi_n_in(void) { return 4; }
-casadi_int phototri_collinearity_opk_casadi_n_out(void) { return 1; }
+long long int phototri_collinearity_opk_casadi_n_in(void) { return 4; }
+long long int phototri_collinearity_opk_casadi_n_out(void) { return 1; }
 
-const char *phototri_collinearity_opk_casadi_name_in(casadi_int i) {
+const char *phototri_collinearity_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_G";
     case 1: return "P_S";
@@ -776,14 +776,14 @@ const char *phototri_collinearity_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_collinearity_opk_casadi_name_out(casadi_int i) {
+const char *phototri_collinearity_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "xy";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_collinearity_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_collinearity_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_collinearity_opk_casadi_sp_in0;
     case 1: return phototri_collinearity_opk_casadi_sp_in1;
@@ -793,14 +793,14 @@ const casadi_int *phototri_collinearity_opk_casadi_sparsity_in(casadi_int i) {
   }
 }
 
-const casadi_int *phototri_collinearity_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_collinearity_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_collinearity_opk_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_collinearity_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_collinearity_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 4;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -808,17 +808,17 @@ int phototri_collinearity_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res
   return 0;
 }
 
-static const casadi_int jac_phototri_collinearity_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_collinearity_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_collinearity_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_collinearity_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_collinearity_opk_casadi_sp_in4[4] = {2, 1, 0, 0};
-static const casadi_int jac_phototri_collinearity_opk_casadi_sp_out0[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
-static const casadi_int jac_phototri_collinearity_opk_casadi_sp_out1[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
-static const casadi_int jac_phototri_collinearity_opk_casadi_sp_out2[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
-static const casadi_int jac_phototri_collinearity_opk_casadi_sp_out3[10] = {2, 3, 0, 2, 3, 4, 0, 1, 0, 1};
+static const long long int jac_phototri_collinearity_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_collinearity_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_collinearity_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_collinearity_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_collinearity_opk_casadi_sp_in4[4] = {2, 1, 0, 0};
+static const long long int jac_phototri_collinearity_opk_casadi_sp_out0[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const long long int jac_phototri_collinearity_opk_casadi_sp_out1[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const long long int jac_phototri_collinearity_opk_casadi_sp_out2[12] = {2, 3, 0, 2, 4, 6, 0, 1, 0, 1, 0, 1};
+static const long long int jac_phototri_collinearity_opk_casadi_sp_out3[10] = {2, 3, 0, 2, 3, 4, 0, 1, 0, 1};
 
-int jac_phototri_collinearity_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_collinearity_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -917,10 +917,10 @@ int jac_phototri_collinearity_opk_casadi(const casadi_real **arg, casadi_real **
   return 0;
 }
 
-casadi_int jac_phototri_collinearity_opk_casadi_n_in(void) { return 5; }
-casadi_int jac_phototri_collinearity_opk_casadi_n_out(void) { return 4; }
+long long int jac_phototri_collinearity_opk_casadi_n_in(void) { return 5; }
+long long int jac_phototri_collinearity_opk_casadi_n_out(void) { return 4; }
 
-const char *jac_phototri_collinearity_opk_casadi_name_in(casadi_int i) {
+const char *jac_phototri_collinearity_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "P_G";
     case 1: return "P_S";
@@ -931,7 +931,7 @@ const char *jac_phototri_collinearity_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_collinearity_opk_casadi_name_out(casadi_int i) {
+const char *jac_phototri_collinearity_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_xy_P_G";
     case 1: return "jac_xy_P_S";
@@ -941,7 +941,7 @@ const char *jac_phototri_collinearity_opk_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_collinearity_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_collinearity_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_collinearity_opk_casadi_sp_in0;
     case 1: return jac_phototri_collinearity_opk_casadi_sp_in1;
@@ -952,7 +952,7 @@ const casadi_int *jac_phototri_collinearity_opk_casadi_sparsity_in(casadi_int i)
   }
 }
 
-const casadi_int *jac_phototri_collinearity_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_collinearity_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_collinearity_opk_casadi_sp_out0;
     case 1: return jac_phototri_collinearity_opk_casadi_sp_out1;
@@ -962,7 +962,7 @@ const casadi_int *jac_phototri_collinearity_opk_casadi_sparsity_out(casadi_int i
   }
 }
 
-int jac_phototri_collinearity_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_collinearity_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;

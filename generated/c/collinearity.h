@@ -5,20 +5,18 @@
 #include <stddef.h>
 
 #ifndef PHOTOTRI_RESTRICT
-#ifdef __cplusplus
+#if defined(__cplusplus) && defined(_MSC_VER)
+#define PHOTOTRI_RESTRICT __restrict
+#elif defined(__cplusplus)
 #define PHOTOTRI_RESTRICT __restrict__
 #else
 #define PHOTOTRI_RESTRICT restrict
 #endif
 #endif
 
-/* CasADi's external-function ABI: casadi_int must be long long int (casadi issue 2616). */
-#ifndef casadi_real
-#define casadi_real double
-#endif
-#ifndef casadi_int
-#define casadi_int long long int
-#endif
+/* The CasADi entry points follow CasADi's external-function ABI with casadi_real = double
+ * and casadi_int = long long int (64-bit; casadi issue 2616), written out here so that
+ * this header defines no casadi_* names of its own. */
 
 #ifdef __cplusplus
 extern "C" {
@@ -50,25 +48,33 @@ void phototri_collinearity_aok(const double *PHOTOTRI_RESTRICT P_G, const double
  * shared by all n points and their work is done once. Operations per point: 34 add/sub, 78 mul, 2 div. */
 void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
 
-/* CasADi external phototri_collinearity_aok_casadi: inputs P_G, P_S, angles, interior (column vectors), outputs
- * xy (the values); jac_phototri_collinearity_aok_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_collinearity_aok_casadi", path). */
-int phototri_collinearity_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_collinearity_aok_casadi_n_in(void);
-casadi_int phototri_collinearity_aok_casadi_n_out(void);
-const char *phototri_collinearity_aok_casadi_name_in(casadi_int i);
-const char *phototri_collinearity_aok_casadi_name_out(casadi_int i);
-const casadi_int *phototri_collinearity_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_collinearity_aok_casadi_sparsity_out(casadi_int i);
-int phototri_collinearity_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_collinearity_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_collinearity_aok_casadi_n_in(void);
-casadi_int jac_phototri_collinearity_aok_casadi_n_out(void);
-const char *jac_phototri_collinearity_aok_casadi_name_in(casadi_int i);
-const char *jac_phototri_collinearity_aok_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_collinearity_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_collinearity_aok_casadi_sparsity_out(casadi_int i);
-int jac_phototri_collinearity_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_collinearity_aok_casadi", path)):
+ * phototri_collinearity_aok_casadi: inputs P_G, P_S, angles, interior, each argument as a
+ * column vector of its values (a matrix in row-major order, as under Inputs); outputs xy,
+ * the values as column vectors (likewise). jac_phototri_collinearity_aok_casadi: inputs
+ * the same arguments, then the nominal outputs out_xy (ignored); outputs jac_xy_P_G (2x3,
+ * 6 nonzeros), jac_xy_P_S (2x3, 6 nonzeros), jac_xy_angles (2x3, 6 nonzeros),
+ * jac_xy_interior (2x3, 4 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o
+ * and every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_collinearity_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_collinearity_aok_casadi_n_in(void);
+long long int phototri_collinearity_aok_casadi_n_out(void);
+const char *phototri_collinearity_aok_casadi_name_in(long long int i);
+const char *phototri_collinearity_aok_casadi_name_out(long long int i);
+const long long int *phototri_collinearity_aok_casadi_sparsity_in(long long int i);
+const long long int *phototri_collinearity_aok_casadi_sparsity_out(long long int i);
+int phototri_collinearity_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_collinearity_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_collinearity_aok_casadi_n_in(void);
+long long int jac_phototri_collinearity_aok_casadi_n_out(void);
+const char *jac_phototri_collinearity_aok_casadi_name_in(long long int i);
+const char *jac_phototri_collinearity_aok_casadi_name_out(long long int i);
+const long long int *jac_phototri_collinearity_aok_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_collinearity_aok_casadi_sparsity_out(long long int i);
+int jac_phototri_collinearity_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_collinearity_opk: Image coordinates of a ground point and their partials, omega-phi-kappa angles.
@@ -95,25 +101,33 @@ void phototri_collinearity_opk(const double *PHOTOTRI_RESTRICT P_G, const double
  * shared by all n points and their work is done once. Operations per point: 34 add/sub, 78 mul, 2 div. */
 void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
 
-/* CasADi external phototri_collinearity_opk_casadi: inputs P_G, P_S, angles, interior (column vectors), outputs
- * xy (the values); jac_phototri_collinearity_opk_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_collinearity_opk_casadi", path). */
-int phototri_collinearity_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_collinearity_opk_casadi_n_in(void);
-casadi_int phototri_collinearity_opk_casadi_n_out(void);
-const char *phototri_collinearity_opk_casadi_name_in(casadi_int i);
-const char *phototri_collinearity_opk_casadi_name_out(casadi_int i);
-const casadi_int *phototri_collinearity_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_collinearity_opk_casadi_sparsity_out(casadi_int i);
-int phototri_collinearity_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_collinearity_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_collinearity_opk_casadi_n_in(void);
-casadi_int jac_phototri_collinearity_opk_casadi_n_out(void);
-const char *jac_phototri_collinearity_opk_casadi_name_in(casadi_int i);
-const char *jac_phototri_collinearity_opk_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_collinearity_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_collinearity_opk_casadi_sparsity_out(casadi_int i);
-int jac_phototri_collinearity_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_collinearity_opk_casadi", path)):
+ * phototri_collinearity_opk_casadi: inputs P_G, P_S, angles, interior, each argument as a
+ * column vector of its values (a matrix in row-major order, as under Inputs); outputs xy,
+ * the values as column vectors (likewise). jac_phototri_collinearity_opk_casadi: inputs
+ * the same arguments, then the nominal outputs out_xy (ignored); outputs jac_xy_P_G (2x3,
+ * 6 nonzeros), jac_xy_P_S (2x3, 6 nonzeros), jac_xy_angles (2x3, 6 nonzeros),
+ * jac_xy_interior (2x3, 4 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o
+ * and every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_collinearity_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_collinearity_opk_casadi_n_in(void);
+long long int phototri_collinearity_opk_casadi_n_out(void);
+const char *phototri_collinearity_opk_casadi_name_in(long long int i);
+const char *phototri_collinearity_opk_casadi_name_out(long long int i);
+const long long int *phototri_collinearity_opk_casadi_sparsity_in(long long int i);
+const long long int *phototri_collinearity_opk_casadi_sparsity_out(long long int i);
+int phototri_collinearity_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_collinearity_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_collinearity_opk_casadi_n_in(void);
+long long int jac_phototri_collinearity_opk_casadi_n_out(void);
+const char *jac_phototri_collinearity_opk_casadi_name_in(long long int i);
+const char *jac_phototri_collinearity_opk_casadi_name_out(long long int i);
+const long long int *jac_phototri_collinearity_opk_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_collinearity_opk_casadi_sparsity_out(long long int i);
+int jac_phototri_collinearity_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 #ifdef __cplusplus
 } /* extern "C" */

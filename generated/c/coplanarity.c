@@ -232,14 +232,14 @@ void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI
   }
 }
 
-static const casadi_int phototri_coplanarity_independent_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_coplanarity_independent_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_coplanarity_independent_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_coplanarity_independent_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_coplanarity_independent_aok_casadi_sp_in4[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_coplanarity_independent_aok_casadi_sp_out0[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_independent_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_coplanarity_independent_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_independent_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_coplanarity_independent_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_coplanarity_independent_aok_casadi_sp_in4[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_independent_aok_casadi_sp_out0[5] = {1, 1, 0, 1, 0};
 
-int phototri_coplanarity_independent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_coplanarity_independent_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -295,10 +295,10 @@ int phototri_coplanarity_independent_aok_casadi(const casadi_real **arg, casadi_
   return 0;
 }
 
-casadi_int phototri_coplanarity_independent_aok_casadi_n_in(void) { return 5; }
-casadi_int phototri_coplanarity_independent_aok_casadi_n_out(void) { return 1; }
+long long int phototri_coplanarity_independent_aok_casadi_n_in(void) { return 5; }
+long long int phototri_coplanarity_independent_aok_casadi_n_out(void) { return 1; }
 
-const char *phototri_coplanarity_independent_aok_casadi_name_in(casadi_int i) {
+const char *phototri_coplanarity_independent_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -309,14 +309,14 @@ const char *phototri_coplanarity_independent_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_coplanarity_independent_aok_casadi_name_out(casadi_int i) {
+const char *phototri_coplanarity_independent_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "F";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_coplanarity_independent_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_coplanarity_independent_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_coplanarity_independent_aok_casadi_sp_in0;
     case 1: return phototri_coplanarity_independent_aok_casadi_sp_in1;
@@ -327,14 +327,14 @@ const casadi_int *phototri_coplanarity_independent_aok_casadi_sparsity_in(casadi
   }
 }
 
-const casadi_int *phototri_coplanarity_independent_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_coplanarity_independent_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_coplanarity_independent_aok_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_coplanarity_independent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_coplanarity_independent_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -342,19 +342,19 @@ int phototri_coplanarity_independent_aok_casadi_work(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-static const casadi_int jac_phototri_coplanarity_independent_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_coplanarity_independent_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_independent_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_coplanarity_independent_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_coplanarity_independent_aok_casadi_sp_in4[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_independent_aok_casadi_sp_in5[4] = {1, 1, 0, 0};
-static const casadi_int jac_phototri_coplanarity_independent_aok_casadi_sp_out0[11] = {1, 4, 0, 1, 2, 3, 4, 0, 0, 0, 0};
-static const casadi_int jac_phototri_coplanarity_independent_aok_casadi_sp_out1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_independent_aok_casadi_sp_out2[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
-static const casadi_int jac_phototri_coplanarity_independent_aok_casadi_sp_out3[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
-static const casadi_int jac_phototri_coplanarity_independent_aok_casadi_sp_out4[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_independent_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_coplanarity_independent_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_independent_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_coplanarity_independent_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_coplanarity_independent_aok_casadi_sp_in4[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_independent_aok_casadi_sp_in5[4] = {1, 1, 0, 0};
+static const long long int jac_phototri_coplanarity_independent_aok_casadi_sp_out0[11] = {1, 4, 0, 1, 2, 3, 4, 0, 0, 0, 0};
+static const long long int jac_phototri_coplanarity_independent_aok_casadi_sp_out1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_independent_aok_casadi_sp_out2[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
+static const long long int jac_phototri_coplanarity_independent_aok_casadi_sp_out3[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
+static const long long int jac_phototri_coplanarity_independent_aok_casadi_sp_out4[5] = {1, 1, 0, 1, 0};
 
-int jac_phototri_coplanarity_independent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_coplanarity_independent_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -470,10 +470,10 @@ int jac_phototri_coplanarity_independent_aok_casadi(const casadi_real **arg, cas
   return 0;
 }
 
-casadi_int jac_phototri_coplanarity_independent_aok_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_coplanarity_independent_aok_casadi_n_out(void) { return 5; }
+long long int jac_phototri_coplanarity_independent_aok_casadi_n_in(void) { return 6; }
+long long int jac_phototri_coplanarity_independent_aok_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_coplanarity_independent_aok_casadi_name_in(casadi_int i) {
+const char *jac_phototri_coplanarity_independent_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -485,7 +485,7 @@ const char *jac_phototri_coplanarity_independent_aok_casadi_name_in(casadi_int i
   }
 }
 
-const char *jac_phototri_coplanarity_independent_aok_casadi_name_out(casadi_int i) {
+const char *jac_phototri_coplanarity_independent_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_F_obs";
     case 1: return "jac_F_f";
@@ -496,7 +496,7 @@ const char *jac_phototri_coplanarity_independent_aok_casadi_name_out(casadi_int 
   }
 }
 
-const casadi_int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_coplanarity_independent_aok_casadi_sp_in0;
     case 1: return jac_phototri_coplanarity_independent_aok_casadi_sp_in1;
@@ -508,7 +508,7 @@ const casadi_int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_in(ca
   }
 }
 
-const casadi_int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_coplanarity_independent_aok_casadi_sp_out0;
     case 1: return jac_phototri_coplanarity_independent_aok_casadi_sp_out1;
@@ -519,7 +519,7 @@ const casadi_int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_out(c
   }
 }
 
-int jac_phototri_coplanarity_independent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_coplanarity_independent_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -703,14 +703,14 @@ void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_R
   }
 }
 
-static const casadi_int phototri_coplanarity_dependent_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_coplanarity_dependent_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_coplanarity_dependent_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_coplanarity_dependent_aok_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_coplanarity_dependent_aok_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
-static const casadi_int phototri_coplanarity_dependent_aok_casadi_sp_out0[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_dependent_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_coplanarity_dependent_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_dependent_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_coplanarity_dependent_aok_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_dependent_aok_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
+static const long long int phototri_coplanarity_dependent_aok_casadi_sp_out0[5] = {1, 1, 0, 1, 0};
 
-int phototri_coplanarity_dependent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_coplanarity_dependent_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -753,10 +753,10 @@ int phototri_coplanarity_dependent_aok_casadi(const casadi_real **arg, casadi_re
   return 0;
 }
 
-casadi_int phototri_coplanarity_dependent_aok_casadi_n_in(void) { return 5; }
-casadi_int phototri_coplanarity_dependent_aok_casadi_n_out(void) { return 1; }
+long long int phototri_coplanarity_dependent_aok_casadi_n_in(void) { return 5; }
+long long int phototri_coplanarity_dependent_aok_casadi_n_out(void) { return 1; }
 
-const char *phototri_coplanarity_dependent_aok_casadi_name_in(casadi_int i) {
+const char *phototri_coplanarity_dependent_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -767,14 +767,14 @@ const char *phototri_coplanarity_dependent_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_coplanarity_dependent_aok_casadi_name_out(casadi_int i) {
+const char *phototri_coplanarity_dependent_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "F";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_coplanarity_dependent_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_coplanarity_dependent_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_coplanarity_dependent_aok_casadi_sp_in0;
     case 1: return phototri_coplanarity_dependent_aok_casadi_sp_in1;
@@ -785,14 +785,14 @@ const casadi_int *phototri_coplanarity_dependent_aok_casadi_sparsity_in(casadi_i
   }
 }
 
-const casadi_int *phototri_coplanarity_dependent_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_coplanarity_dependent_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_coplanarity_dependent_aok_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_coplanarity_dependent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_coplanarity_dependent_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -800,19 +800,19 @@ int phototri_coplanarity_dependent_aok_casadi_work(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-static const casadi_int jac_phototri_coplanarity_dependent_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_coplanarity_dependent_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_coplanarity_dependent_aok_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_aok_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
-static const casadi_int jac_phototri_coplanarity_dependent_aok_casadi_sp_in5[4] = {1, 1, 0, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_aok_casadi_sp_out0[11] = {1, 4, 0, 1, 2, 3, 4, 0, 0, 0, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_aok_casadi_sp_out1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_aok_casadi_sp_out2[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_aok_casadi_sp_out3[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_aok_casadi_sp_out4[7] = {1, 2, 0, 1, 2, 0, 0};
+static const long long int jac_phototri_coplanarity_dependent_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_coplanarity_dependent_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_coplanarity_dependent_aok_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_aok_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
+static const long long int jac_phototri_coplanarity_dependent_aok_casadi_sp_in5[4] = {1, 1, 0, 0};
+static const long long int jac_phototri_coplanarity_dependent_aok_casadi_sp_out0[11] = {1, 4, 0, 1, 2, 3, 4, 0, 0, 0, 0};
+static const long long int jac_phototri_coplanarity_dependent_aok_casadi_sp_out1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_aok_casadi_sp_out2[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
+static const long long int jac_phototri_coplanarity_dependent_aok_casadi_sp_out3[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_aok_casadi_sp_out4[7] = {1, 2, 0, 1, 2, 0, 0};
 
-int jac_phototri_coplanarity_dependent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_coplanarity_dependent_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -899,10 +899,10 @@ int jac_phototri_coplanarity_dependent_aok_casadi(const casadi_real **arg, casad
   return 0;
 }
 
-casadi_int jac_phototri_coplanarity_dependent_aok_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_coplanarity_dependent_aok_casadi_n_out(void) { return 5; }
+long long int jac_phototri_coplanarity_dependent_aok_casadi_n_in(void) { return 6; }
+long long int jac_phototri_coplanarity_dependent_aok_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_coplanarity_dependent_aok_casadi_name_in(casadi_int i) {
+const char *jac_phototri_coplanarity_dependent_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -914,7 +914,7 @@ const char *jac_phototri_coplanarity_dependent_aok_casadi_name_in(casadi_int i) 
   }
 }
 
-const char *jac_phototri_coplanarity_dependent_aok_casadi_name_out(casadi_int i) {
+const char *jac_phototri_coplanarity_dependent_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_F_obs";
     case 1: return "jac_F_f";
@@ -925,7 +925,7 @@ const char *jac_phototri_coplanarity_dependent_aok_casadi_name_out(casadi_int i)
   }
 }
 
-const casadi_int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_coplanarity_dependent_aok_casadi_sp_in0;
     case 1: return jac_phototri_coplanarity_dependent_aok_casadi_sp_in1;
@@ -937,7 +937,7 @@ const casadi_int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_in(casa
   }
 }
 
-const casadi_int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_coplanarity_dependent_aok_casadi_sp_out0;
     case 1: return jac_phototri_coplanarity_dependent_aok_casadi_sp_out1;
@@ -948,7 +948,7 @@ const casadi_int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_out(cas
   }
 }
 
-int jac_phototri_coplanarity_dependent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_coplanarity_dependent_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -1177,14 +1177,14 @@ void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI
   }
 }
 
-static const casadi_int phototri_coplanarity_independent_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_coplanarity_independent_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_coplanarity_independent_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_coplanarity_independent_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_coplanarity_independent_opk_casadi_sp_in4[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_coplanarity_independent_opk_casadi_sp_out0[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_independent_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_coplanarity_independent_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_independent_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_coplanarity_independent_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_coplanarity_independent_opk_casadi_sp_in4[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_independent_opk_casadi_sp_out0[5] = {1, 1, 0, 1, 0};
 
-int phototri_coplanarity_independent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_coplanarity_independent_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -1240,10 +1240,10 @@ int phototri_coplanarity_independent_opk_casadi(const casadi_real **arg, casadi_
   return 0;
 }
 
-casadi_int phototri_coplanarity_independent_opk_casadi_n_in(void) { return 5; }
-casadi_int phototri_coplanarity_independent_opk_casadi_n_out(void) { return 1; }
+long long int phototri_coplanarity_independent_opk_casadi_n_in(void) { return 5; }
+long long int phototri_coplanarity_independent_opk_casadi_n_out(void) { return 1; }
 
-const char *phototri_coplanarity_independent_opk_casadi_name_in(casadi_int i) {
+const char *phototri_coplanarity_independent_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -1254,14 +1254,14 @@ const char *phototri_coplanarity_independent_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_coplanarity_independent_opk_casadi_name_out(casadi_int i) {
+const char *phototri_coplanarity_independent_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "F";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_coplanarity_independent_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_coplanarity_independent_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_coplanarity_independent_opk_casadi_sp_in0;
     case 1: return phototri_coplanarity_independent_opk_casadi_sp_in1;
@@ -1272,14 +1272,14 @@ const casadi_int *phototri_coplanarity_independent_opk_casadi_sparsity_in(casadi
   }
 }
 
-const casadi_int *phototri_coplanarity_independent_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_coplanarity_independent_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_coplanarity_independent_opk_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_coplanarity_independent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_coplanarity_independent_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -1287,19 +1287,19 @@ int phototri_coplanarity_independent_opk_casadi_work(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-static const casadi_int jac_phototri_coplanarity_independent_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_coplanarity_independent_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_independent_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_coplanarity_independent_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_coplanarity_independent_opk_casadi_sp_in4[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_independent_opk_casadi_sp_in5[4] = {1, 1, 0, 0};
-static const casadi_int jac_phototri_coplanarity_independent_opk_casadi_sp_out0[11] = {1, 4, 0, 1, 2, 3, 4, 0, 0, 0, 0};
-static const casadi_int jac_phototri_coplanarity_independent_opk_casadi_sp_out1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_independent_opk_casadi_sp_out2[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
-static const casadi_int jac_phototri_coplanarity_independent_opk_casadi_sp_out3[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
-static const casadi_int jac_phototri_coplanarity_independent_opk_casadi_sp_out4[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_independent_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_coplanarity_independent_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_independent_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_coplanarity_independent_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_coplanarity_independent_opk_casadi_sp_in4[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_independent_opk_casadi_sp_in5[4] = {1, 1, 0, 0};
+static const long long int jac_phototri_coplanarity_independent_opk_casadi_sp_out0[11] = {1, 4, 0, 1, 2, 3, 4, 0, 0, 0, 0};
+static const long long int jac_phototri_coplanarity_independent_opk_casadi_sp_out1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_independent_opk_casadi_sp_out2[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
+static const long long int jac_phototri_coplanarity_independent_opk_casadi_sp_out3[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
+static const long long int jac_phototri_coplanarity_independent_opk_casadi_sp_out4[5] = {1, 1, 0, 1, 0};
 
-int jac_phototri_coplanarity_independent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_coplanarity_independent_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -1411,10 +1411,10 @@ int jac_phototri_coplanarity_independent_opk_casadi(const casadi_real **arg, cas
   return 0;
 }
 
-casadi_int jac_phototri_coplanarity_independent_opk_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_coplanarity_independent_opk_casadi_n_out(void) { return 5; }
+long long int jac_phototri_coplanarity_independent_opk_casadi_n_in(void) { return 6; }
+long long int jac_phototri_coplanarity_independent_opk_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_coplanarity_independent_opk_casadi_name_in(casadi_int i) {
+const char *jac_phototri_coplanarity_independent_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -1426,7 +1426,7 @@ const char *jac_phototri_coplanarity_independent_opk_casadi_name_in(casadi_int i
   }
 }
 
-const char *jac_phototri_coplanarity_independent_opk_casadi_name_out(casadi_int i) {
+const char *jac_phototri_coplanarity_independent_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_F_obs";
     case 1: return "jac_F_f";
@@ -1437,7 +1437,7 @@ const char *jac_phototri_coplanarity_independent_opk_casadi_name_out(casadi_int 
   }
 }
 
-const casadi_int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_coplanarity_independent_opk_casadi_sp_in0;
     case 1: return jac_phototri_coplanarity_independent_opk_casadi_sp_in1;
@@ -1449,7 +1449,7 @@ const casadi_int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_in(ca
   }
 }
 
-const casadi_int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_coplanarity_independent_opk_casadi_sp_out0;
     case 1: return jac_phototri_coplanarity_independent_opk_casadi_sp_out1;
@@ -1460,7 +1460,7 @@ const casadi_int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_out(c
   }
 }
 
-int jac_phototri_coplanarity_independent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_coplanarity_independent_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -1635,14 +1635,14 @@ void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_R
   }
 }
 
-static const casadi_int phototri_coplanarity_dependent_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_coplanarity_dependent_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_coplanarity_dependent_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_coplanarity_dependent_opk_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_coplanarity_dependent_opk_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
-static const casadi_int phototri_coplanarity_dependent_opk_casadi_sp_out0[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_dependent_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_coplanarity_dependent_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_dependent_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_coplanarity_dependent_opk_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_dependent_opk_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
+static const long long int phototri_coplanarity_dependent_opk_casadi_sp_out0[5] = {1, 1, 0, 1, 0};
 
-int phototri_coplanarity_dependent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_coplanarity_dependent_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -1684,10 +1684,10 @@ int phototri_coplanarity_dependent_opk_casadi(const casadi_real **arg, casadi_re
   return 0;
 }
 
-casadi_int phototri_coplanarity_dependent_opk_casadi_n_in(void) { return 5; }
-casadi_int phototri_coplanarity_dependent_opk_casadi_n_out(void) { return 1; }
+long long int phototri_coplanarity_dependent_opk_casadi_n_in(void) { return 5; }
+long long int phototri_coplanarity_dependent_opk_casadi_n_out(void) { return 1; }
 
-const char *phototri_coplanarity_dependent_opk_casadi_name_in(casadi_int i) {
+const char *phototri_coplanarity_dependent_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -1698,14 +1698,14 @@ const char *phototri_coplanarity_dependent_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_coplanarity_dependent_opk_casadi_name_out(casadi_int i) {
+const char *phototri_coplanarity_dependent_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "F";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_coplanarity_dependent_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_coplanarity_dependent_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_coplanarity_dependent_opk_casadi_sp_in0;
     case 1: return phototri_coplanarity_dependent_opk_casadi_sp_in1;
@@ -1716,14 +1716,14 @@ const casadi_int *phototri_coplanarity_dependent_opk_casadi_sparsity_in(casadi_i
   }
 }
 
-const casadi_int *phototri_coplanarity_dependent_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_coplanarity_dependent_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_coplanarity_dependent_opk_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_coplanarity_dependent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_coplanarity_dependent_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -1731,19 +1731,19 @@ int phototri_coplanarity_dependent_opk_casadi_work(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-static const casadi_int jac_phototri_coplanarity_dependent_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_coplanarity_dependent_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_coplanarity_dependent_opk_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_opk_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
-static const casadi_int jac_phototri_coplanarity_dependent_opk_casadi_sp_in5[4] = {1, 1, 0, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_opk_casadi_sp_out0[11] = {1, 4, 0, 1, 2, 3, 4, 0, 0, 0, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_opk_casadi_sp_out1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_opk_casadi_sp_out2[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_opk_casadi_sp_out3[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_coplanarity_dependent_opk_casadi_sp_out4[7] = {1, 2, 0, 1, 2, 0, 0};
+static const long long int jac_phototri_coplanarity_dependent_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_coplanarity_dependent_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_coplanarity_dependent_opk_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_opk_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
+static const long long int jac_phototri_coplanarity_dependent_opk_casadi_sp_in5[4] = {1, 1, 0, 0};
+static const long long int jac_phototri_coplanarity_dependent_opk_casadi_sp_out0[11] = {1, 4, 0, 1, 2, 3, 4, 0, 0, 0, 0};
+static const long long int jac_phototri_coplanarity_dependent_opk_casadi_sp_out1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_opk_casadi_sp_out2[9] = {1, 3, 0, 1, 2, 3, 0, 0, 0};
+static const long long int jac_phototri_coplanarity_dependent_opk_casadi_sp_out3[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_opk_casadi_sp_out4[7] = {1, 2, 0, 1, 2, 0, 0};
 
-int jac_phototri_coplanarity_dependent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_coplanarity_dependent_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -1826,10 +1826,10 @@ int jac_phototri_coplanarity_dependent_opk_casadi(const casadi_real **arg, casad
   return 0;
 }
 
-casadi_int jac_phototri_coplanarity_dependent_opk_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_coplanarity_dependent_opk_casadi_n_out(void) { return 5; }
+long long int jac_phototri_coplanarity_dependent_opk_casadi_n_in(void) { return 6; }
+long long int jac_phototri_coplanarity_dependent_opk_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_coplanarity_dependent_opk_casadi_name_in(casadi_int i) {
+const char *jac_phototri_coplanarity_dependent_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -1841,7 +1841,7 @@ const char *jac_phototri_coplanarity_dependent_opk_casadi_name_in(casadi_int i) 
   }
 }
 
-const char *jac_phototri_coplanarity_dependent_opk_casadi_name_out(casadi_int i) {
+const char *jac_phototri_coplanarity_dependent_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_F_obs";
     case 1: return "jac_F_f";
@@ -1852,7 +1852,7 @@ const char *jac_phototri_coplanarity_dependent_opk_casadi_name_out(casadi_int i)
   }
 }
 
-const casadi_int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_coplanarity_dependent_opk_casadi_sp_in0;
     case 1: return jac_phototri_coplanarity_dependent_opk_casadi_sp_in1;
@@ -1864,7 +1864,7 @@ const casadi_int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_in(casa
   }
 }
 
-const casadi_int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_coplanarity_dependent_opk_casadi_sp_out0;
     case 1: return jac_phototri_coplanarity_dependent_opk_casadi_sp_out1;
@@ -1875,7 +1875,7 @@ const casadi_int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_out(cas
   }
 }
 
-int jac_phototri_coplanarity_dependent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_coplanarity_dependent_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;

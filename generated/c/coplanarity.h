@@ -5,20 +5,18 @@
 #include <stddef.h>
 
 #ifndef PHOTOTRI_RESTRICT
-#ifdef __cplusplus
+#if defined(__cplusplus) && defined(_MSC_VER)
+#define PHOTOTRI_RESTRICT __restrict
+#elif defined(__cplusplus)
 #define PHOTOTRI_RESTRICT __restrict__
 #else
 #define PHOTOTRI_RESTRICT restrict
 #endif
 #endif
 
-/* CasADi's external-function ABI: casadi_int must be long long int (casadi issue 2616). */
-#ifndef casadi_real
-#define casadi_real double
-#endif
-#ifndef casadi_int
-#define casadi_int long long int
-#endif
+/* The CasADi entry points follow CasADi's external-function ABI with casadi_real = double
+ * and casadi_int = long long int (64-bit; casadi issue 2616), written out here so that
+ * this header defines no casadi_* names of its own. */
 
 #ifdef __cplusplus
 extern "C" {
@@ -50,25 +48,34 @@ void phototri_coplanarity_independent_aok(const double *PHOTOTRI_RESTRICT obs, c
  * shared by all n points and their work is done once. Operations per point: 33 add/sub, 66 mul. */
 void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
 
-/* CasADi external phototri_coplanarity_independent_aok_casadi: inputs obs, f, angles_left, angles_right, bx (column vectors), outputs
- * F (the values); jac_phototri_coplanarity_independent_aok_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_coplanarity_independent_aok_casadi", path). */
-int phototri_coplanarity_independent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_coplanarity_independent_aok_casadi_n_in(void);
-casadi_int phototri_coplanarity_independent_aok_casadi_n_out(void);
-const char *phototri_coplanarity_independent_aok_casadi_name_in(casadi_int i);
-const char *phototri_coplanarity_independent_aok_casadi_name_out(casadi_int i);
-const casadi_int *phototri_coplanarity_independent_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_coplanarity_independent_aok_casadi_sparsity_out(casadi_int i);
-int phototri_coplanarity_independent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_coplanarity_independent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_coplanarity_independent_aok_casadi_n_in(void);
-casadi_int jac_phototri_coplanarity_independent_aok_casadi_n_out(void);
-const char *jac_phototri_coplanarity_independent_aok_casadi_name_in(casadi_int i);
-const char *jac_phototri_coplanarity_independent_aok_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_out(casadi_int i);
-int jac_phototri_coplanarity_independent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_coplanarity_independent_aok_casadi", path)):
+ * phototri_coplanarity_independent_aok_casadi: inputs obs, f, angles_left, angles_right,
+ * bx, each argument as a column vector of its values (a matrix in row-major order, as
+ * under Inputs); outputs F, the values as column vectors (likewise).
+ * jac_phototri_coplanarity_independent_aok_casadi: inputs the same arguments, then the
+ * nominal outputs out_F (ignored); outputs jac_F_obs (1x4, 4 nonzeros), jac_F_f (1x1, 1
+ * nonzeros), jac_F_angles_left (1x3, 3 nonzeros), jac_F_angles_right (1x3, 3 nonzeros),
+ * jac_F_bx (1x1, 1 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and
+ * every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_coplanarity_independent_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_coplanarity_independent_aok_casadi_n_in(void);
+long long int phototri_coplanarity_independent_aok_casadi_n_out(void);
+const char *phototri_coplanarity_independent_aok_casadi_name_in(long long int i);
+const char *phototri_coplanarity_independent_aok_casadi_name_out(long long int i);
+const long long int *phototri_coplanarity_independent_aok_casadi_sparsity_in(long long int i);
+const long long int *phototri_coplanarity_independent_aok_casadi_sparsity_out(long long int i);
+int phototri_coplanarity_independent_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_coplanarity_independent_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_coplanarity_independent_aok_casadi_n_in(void);
+long long int jac_phototri_coplanarity_independent_aok_casadi_n_out(void);
+const char *jac_phototri_coplanarity_independent_aok_casadi_name_in(long long int i);
+const char *jac_phototri_coplanarity_independent_aok_casadi_name_out(long long int i);
+const long long int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_coplanarity_independent_aok_casadi_sparsity_out(long long int i);
+int jac_phototri_coplanarity_independent_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_coplanarity_dependent_aok: Coplanarity condition, dependent pair (left photo fixed; by, bz, right angles), alpha-omega-kappa.
@@ -96,25 +103,34 @@ void phototri_coplanarity_dependent_aok(const double *PHOTOTRI_RESTRICT obs, con
  * shared by all n points and their work is done once. Operations per point: 38 add/sub, 63 mul. */
 void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
 
-/* CasADi external phototri_coplanarity_dependent_aok_casadi: inputs obs, f, angles_right, bx, byz (column vectors), outputs
- * F (the values); jac_phototri_coplanarity_dependent_aok_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_coplanarity_dependent_aok_casadi", path). */
-int phototri_coplanarity_dependent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_coplanarity_dependent_aok_casadi_n_in(void);
-casadi_int phototri_coplanarity_dependent_aok_casadi_n_out(void);
-const char *phototri_coplanarity_dependent_aok_casadi_name_in(casadi_int i);
-const char *phototri_coplanarity_dependent_aok_casadi_name_out(casadi_int i);
-const casadi_int *phototri_coplanarity_dependent_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_coplanarity_dependent_aok_casadi_sparsity_out(casadi_int i);
-int phototri_coplanarity_dependent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_coplanarity_dependent_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_coplanarity_dependent_aok_casadi_n_in(void);
-casadi_int jac_phototri_coplanarity_dependent_aok_casadi_n_out(void);
-const char *jac_phototri_coplanarity_dependent_aok_casadi_name_in(casadi_int i);
-const char *jac_phototri_coplanarity_dependent_aok_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_out(casadi_int i);
-int jac_phototri_coplanarity_dependent_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_aok_casadi", path)):
+ * phototri_coplanarity_dependent_aok_casadi: inputs obs, f, angles_right, bx, byz, each
+ * argument as a column vector of its values (a matrix in row-major order, as under
+ * Inputs); outputs F, the values as column vectors (likewise).
+ * jac_phototri_coplanarity_dependent_aok_casadi: inputs the same arguments, then the
+ * nominal outputs out_F (ignored); outputs jac_F_obs (1x4, 4 nonzeros), jac_F_f (1x1, 1
+ * nonzeros), jac_F_angles_right (1x3, 3 nonzeros), jac_F_bx (1x1, 1 nonzeros), jac_F_byz
+ * (1x2, 2 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and every
+ * argument, each stored as its structural nonzeros in CasADi's compressed-column order
+ * (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL arg[k]
+ * reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_coplanarity_dependent_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_coplanarity_dependent_aok_casadi_n_in(void);
+long long int phototri_coplanarity_dependent_aok_casadi_n_out(void);
+const char *phototri_coplanarity_dependent_aok_casadi_name_in(long long int i);
+const char *phototri_coplanarity_dependent_aok_casadi_name_out(long long int i);
+const long long int *phototri_coplanarity_dependent_aok_casadi_sparsity_in(long long int i);
+const long long int *phototri_coplanarity_dependent_aok_casadi_sparsity_out(long long int i);
+int phototri_coplanarity_dependent_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_coplanarity_dependent_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_coplanarity_dependent_aok_casadi_n_in(void);
+long long int jac_phototri_coplanarity_dependent_aok_casadi_n_out(void);
+const char *jac_phototri_coplanarity_dependent_aok_casadi_name_in(long long int i);
+const char *jac_phototri_coplanarity_dependent_aok_casadi_name_out(long long int i);
+const long long int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_out(long long int i);
+int jac_phototri_coplanarity_dependent_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_coplanarity_independent_opk: Coplanarity condition, independent pair (base along X, angles of both photos), omega-phi-kappa.
@@ -141,25 +157,34 @@ void phototri_coplanarity_independent_opk(const double *PHOTOTRI_RESTRICT obs, c
  * shared by all n points and their work is done once. Operations per point: 39 add/sub, 75 mul. */
 void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
 
-/* CasADi external phototri_coplanarity_independent_opk_casadi: inputs obs, f, angles_left, angles_right, bx (column vectors), outputs
- * F (the values); jac_phototri_coplanarity_independent_opk_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_coplanarity_independent_opk_casadi", path). */
-int phototri_coplanarity_independent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_coplanarity_independent_opk_casadi_n_in(void);
-casadi_int phototri_coplanarity_independent_opk_casadi_n_out(void);
-const char *phototri_coplanarity_independent_opk_casadi_name_in(casadi_int i);
-const char *phototri_coplanarity_independent_opk_casadi_name_out(casadi_int i);
-const casadi_int *phototri_coplanarity_independent_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_coplanarity_independent_opk_casadi_sparsity_out(casadi_int i);
-int phototri_coplanarity_independent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_coplanarity_independent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_coplanarity_independent_opk_casadi_n_in(void);
-casadi_int jac_phototri_coplanarity_independent_opk_casadi_n_out(void);
-const char *jac_phototri_coplanarity_independent_opk_casadi_name_in(casadi_int i);
-const char *jac_phototri_coplanarity_independent_opk_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_out(casadi_int i);
-int jac_phototri_coplanarity_independent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_coplanarity_independent_opk_casadi", path)):
+ * phototri_coplanarity_independent_opk_casadi: inputs obs, f, angles_left, angles_right,
+ * bx, each argument as a column vector of its values (a matrix in row-major order, as
+ * under Inputs); outputs F, the values as column vectors (likewise).
+ * jac_phototri_coplanarity_independent_opk_casadi: inputs the same arguments, then the
+ * nominal outputs out_F (ignored); outputs jac_F_obs (1x4, 4 nonzeros), jac_F_f (1x1, 1
+ * nonzeros), jac_F_angles_left (1x3, 3 nonzeros), jac_F_angles_right (1x3, 3 nonzeros),
+ * jac_F_bx (1x1, 1 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and
+ * every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_coplanarity_independent_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_coplanarity_independent_opk_casadi_n_in(void);
+long long int phototri_coplanarity_independent_opk_casadi_n_out(void);
+const char *phototri_coplanarity_independent_opk_casadi_name_in(long long int i);
+const char *phototri_coplanarity_independent_opk_casadi_name_out(long long int i);
+const long long int *phototri_coplanarity_independent_opk_casadi_sparsity_in(long long int i);
+const long long int *phototri_coplanarity_independent_opk_casadi_sparsity_out(long long int i);
+int phototri_coplanarity_independent_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_coplanarity_independent_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_coplanarity_independent_opk_casadi_n_in(void);
+long long int jac_phototri_coplanarity_independent_opk_casadi_n_out(void);
+const char *jac_phototri_coplanarity_independent_opk_casadi_name_in(long long int i);
+const char *jac_phototri_coplanarity_independent_opk_casadi_name_out(long long int i);
+const long long int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_coplanarity_independent_opk_casadi_sparsity_out(long long int i);
+int jac_phototri_coplanarity_independent_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_coplanarity_dependent_opk: Coplanarity condition, dependent pair (left photo fixed; by, bz, right angles), omega-phi-kappa.
@@ -186,25 +211,34 @@ void phototri_coplanarity_dependent_opk(const double *PHOTOTRI_RESTRICT obs, con
  * shared by all n points and their work is done once. Operations per point: 38 add/sub, 63 mul. */
 void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
 
-/* CasADi external phototri_coplanarity_dependent_opk_casadi: inputs obs, f, angles_right, bx, byz (column vectors), outputs
- * F (the values); jac_phototri_coplanarity_dependent_opk_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_coplanarity_dependent_opk_casadi", path). */
-int phototri_coplanarity_dependent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_coplanarity_dependent_opk_casadi_n_in(void);
-casadi_int phototri_coplanarity_dependent_opk_casadi_n_out(void);
-const char *phototri_coplanarity_dependent_opk_casadi_name_in(casadi_int i);
-const char *phototri_coplanarity_dependent_opk_casadi_name_out(casadi_int i);
-const casadi_int *phototri_coplanarity_dependent_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_coplanarity_dependent_opk_casadi_sparsity_out(casadi_int i);
-int phototri_coplanarity_dependent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_coplanarity_dependent_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_coplanarity_dependent_opk_casadi_n_in(void);
-casadi_int jac_phototri_coplanarity_dependent_opk_casadi_n_out(void);
-const char *jac_phototri_coplanarity_dependent_opk_casadi_name_in(casadi_int i);
-const char *jac_phototri_coplanarity_dependent_opk_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_out(casadi_int i);
-int jac_phototri_coplanarity_dependent_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_opk_casadi", path)):
+ * phototri_coplanarity_dependent_opk_casadi: inputs obs, f, angles_right, bx, byz, each
+ * argument as a column vector of its values (a matrix in row-major order, as under
+ * Inputs); outputs F, the values as column vectors (likewise).
+ * jac_phototri_coplanarity_dependent_opk_casadi: inputs the same arguments, then the
+ * nominal outputs out_F (ignored); outputs jac_F_obs (1x4, 4 nonzeros), jac_F_f (1x1, 1
+ * nonzeros), jac_F_angles_right (1x3, 3 nonzeros), jac_F_bx (1x1, 1 nonzeros), jac_F_byz
+ * (1x2, 2 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and every
+ * argument, each stored as its structural nonzeros in CasADi's compressed-column order
+ * (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL arg[k]
+ * reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_coplanarity_dependent_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_coplanarity_dependent_opk_casadi_n_in(void);
+long long int phototri_coplanarity_dependent_opk_casadi_n_out(void);
+const char *phototri_coplanarity_dependent_opk_casadi_name_in(long long int i);
+const char *phototri_coplanarity_dependent_opk_casadi_name_out(long long int i);
+const long long int *phototri_coplanarity_dependent_opk_casadi_sparsity_in(long long int i);
+const long long int *phototri_coplanarity_dependent_opk_casadi_sparsity_out(long long int i);
+int phototri_coplanarity_dependent_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_coplanarity_dependent_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_coplanarity_dependent_opk_casadi_n_in(void);
+long long int jac_phototri_coplanarity_dependent_opk_casadi_n_out(void);
+const char *jac_phototri_coplanarity_dependent_opk_casadi_name_in(long long int i);
+const char *jac_phototri_coplanarity_dependent_opk_casadi_name_out(long long int i);
+const long long int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_out(long long int i);
+int jac_phototri_coplanarity_dependent_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -21,7 +21,7 @@
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 68 add/sub, 154 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 68 add/sub, 153 mul, 3 div, 2 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
   /* inputs */
@@ -252,14 +252,14 @@ void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
   }
 }
 
-static const casadi_int phototri_model_point_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_model_point_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_model_point_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_aok_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_aok_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_model_point_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_model_point_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -334,10 +334,10 @@ int phototri_model_point_aok_casadi(const casadi_real **arg, casadi_real **res, 
   return 0;
 }
 
-casadi_int phototri_model_point_aok_casadi_n_in(void) { return 5; }
-casadi_int phototri_model_point_aok_casadi_n_out(void) { return 1; }
+long long int phototri_model_point_aok_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_aok_casadi_n_out(void) { return 1; }
 
-const char *phototri_model_point_aok_casadi_name_in(casadi_int i) {
+const char *phototri_model_point_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -348,14 +348,14 @@ const char *phototri_model_point_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_model_point_aok_casadi_name_out(casadi_int i) {
+const char *phototri_model_point_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_model_point_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_model_point_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_aok_casadi_sp_in0;
     case 1: return phototri_model_point_aok_casadi_sp_in1;
@@ -366,14 +366,14 @@ const casadi_int *phototri_model_point_aok_casadi_sparsity_in(casadi_int i) {
   }
 }
 
-const casadi_int *phototri_model_point_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_model_point_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_aok_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_model_point_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_model_point_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -381,19 +381,19 @@ int phototri_model_point_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res,
   return 0;
 }
 
-static const casadi_int jac_phototri_model_point_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_model_point_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_model_point_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_casadi_sp_in5[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_model_point_aok_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_aok_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_model_point_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_model_point_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -637,10 +637,10 @@ int jac_phototri_model_point_aok_casadi(const casadi_real **arg, casadi_real **r
   return 0;
 }
 
-casadi_int jac_phototri_model_point_aok_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_model_point_aok_casadi_n_out(void) { return 5; }
+long long int jac_phototri_model_point_aok_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_aok_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_model_point_aok_casadi_name_in(casadi_int i) {
+const char *jac_phototri_model_point_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -652,7 +652,7 @@ const char *jac_phototri_model_point_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_model_point_aok_casadi_name_out(casadi_int i) {
+const char *jac_phototri_model_point_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_obs";
     case 1: return "jac_T_f";
@@ -663,7 +663,7 @@ const char *jac_phototri_model_point_aok_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_model_point_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_model_point_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_aok_casadi_sp_in0;
     case 1: return jac_phototri_model_point_aok_casadi_sp_in1;
@@ -675,7 +675,7 @@ const casadi_int *jac_phototri_model_point_aok_casadi_sparsity_in(casadi_int i) 
   }
 }
 
-const casadi_int *jac_phototri_model_point_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_model_point_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_aok_casadi_sp_out0;
     case 1: return jac_phototri_model_point_aok_casadi_sp_out1;
@@ -686,7 +686,7 @@ const casadi_int *jac_phototri_model_point_aok_casadi_sparsity_out(casadi_int i)
   }
 }
 
-int jac_phototri_model_point_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_model_point_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -713,7 +713,7 @@ int jac_phototri_model_point_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 147 add/sub, 352 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 147 add/sub, 351 mul, 3 div, 2 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_full_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
   /* inputs */
@@ -1168,14 +1168,14 @@ void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRI
   }
 }
 
-static const casadi_int phototri_model_point_full_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_model_point_full_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_model_point_full_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_aok_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_full_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_full_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_aok_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_model_point_full_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_model_point_full_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -1250,10 +1250,10 @@ int phototri_model_point_full_aok_casadi(const casadi_real **arg, casadi_real **
   return 0;
 }
 
-casadi_int phototri_model_point_full_aok_casadi_n_in(void) { return 5; }
-casadi_int phototri_model_point_full_aok_casadi_n_out(void) { return 1; }
+long long int phototri_model_point_full_aok_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_full_aok_casadi_n_out(void) { return 1; }
 
-const char *phototri_model_point_full_aok_casadi_name_in(casadi_int i) {
+const char *phototri_model_point_full_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -1264,14 +1264,14 @@ const char *phototri_model_point_full_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_model_point_full_aok_casadi_name_out(casadi_int i) {
+const char *phototri_model_point_full_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_model_point_full_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_model_point_full_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_full_aok_casadi_sp_in0;
     case 1: return phototri_model_point_full_aok_casadi_sp_in1;
@@ -1282,14 +1282,14 @@ const casadi_int *phototri_model_point_full_aok_casadi_sparsity_in(casadi_int i)
   }
 }
 
-const casadi_int *phototri_model_point_full_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_model_point_full_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_full_aok_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_model_point_full_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_model_point_full_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -1297,19 +1297,19 @@ int phototri_model_point_full_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz
   return 0;
 }
 
-static const casadi_int jac_phototri_model_point_full_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_model_point_full_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_model_point_full_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_casadi_sp_in5[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_model_point_full_aok_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_full_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_full_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_full_aok_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_model_point_full_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_model_point_full_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -1553,10 +1553,10 @@ int jac_phototri_model_point_full_aok_casadi(const casadi_real **arg, casadi_rea
   return 0;
 }
 
-casadi_int jac_phototri_model_point_full_aok_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_model_point_full_aok_casadi_n_out(void) { return 5; }
+long long int jac_phototri_model_point_full_aok_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_full_aok_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_model_point_full_aok_casadi_name_in(casadi_int i) {
+const char *jac_phototri_model_point_full_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -1568,7 +1568,7 @@ const char *jac_phototri_model_point_full_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_model_point_full_aok_casadi_name_out(casadi_int i) {
+const char *jac_phototri_model_point_full_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_obs";
     case 1: return "jac_T_f";
@@ -1579,7 +1579,7 @@ const char *jac_phototri_model_point_full_aok_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_model_point_full_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_model_point_full_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_full_aok_casadi_sp_in0;
     case 1: return jac_phototri_model_point_full_aok_casadi_sp_in1;
@@ -1591,7 +1591,7 @@ const casadi_int *jac_phototri_model_point_full_aok_casadi_sparsity_in(casadi_in
   }
 }
 
-const casadi_int *jac_phototri_model_point_full_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_model_point_full_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_full_aok_casadi_sp_out0;
     case 1: return jac_phototri_model_point_full_aok_casadi_sp_out1;
@@ -1602,7 +1602,7 @@ const casadi_int *jac_phototri_model_point_full_aok_casadi_sparsity_out(casadi_i
   }
 }
 
-int jac_phototri_model_point_full_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_model_point_full_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -1629,7 +1629,7 @@ int jac_phototri_model_point_full_aok_casadi_work(casadi_int *sz_arg, casadi_int
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 68 add/sub, 154 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 68 add/sub, 153 mul, 3 div, 2 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
   /* inputs */
@@ -1856,14 +1856,14 @@ void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
   }
 }
 
-static const casadi_int phototri_model_point_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_model_point_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_model_point_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_opk_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_opk_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_model_point_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_model_point_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -1936,10 +1936,10 @@ int phototri_model_point_opk_casadi(const casadi_real **arg, casadi_real **res, 
   return 0;
 }
 
-casadi_int phototri_model_point_opk_casadi_n_in(void) { return 5; }
-casadi_int phototri_model_point_opk_casadi_n_out(void) { return 1; }
+long long int phototri_model_point_opk_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_opk_casadi_n_out(void) { return 1; }
 
-const char *phototri_model_point_opk_casadi_name_in(casadi_int i) {
+const char *phototri_model_point_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -1950,14 +1950,14 @@ const char *phototri_model_point_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_model_point_opk_casadi_name_out(casadi_int i) {
+const char *phototri_model_point_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_model_point_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_model_point_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_opk_casadi_sp_in0;
     case 1: return phototri_model_point_opk_casadi_sp_in1;
@@ -1968,14 +1968,14 @@ const casadi_int *phototri_model_point_opk_casadi_sparsity_in(casadi_int i) {
   }
 }
 
-const casadi_int *phototri_model_point_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_model_point_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_opk_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_model_point_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_model_point_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -1983,19 +1983,19 @@ int phototri_model_point_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res,
   return 0;
 }
 
-static const casadi_int jac_phototri_model_point_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_model_point_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_model_point_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_casadi_sp_in5[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_model_point_opk_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_opk_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_model_point_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_model_point_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -2231,10 +2231,10 @@ int jac_phototri_model_point_opk_casadi(const casadi_real **arg, casadi_real **r
   return 0;
 }
 
-casadi_int jac_phototri_model_point_opk_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_model_point_opk_casadi_n_out(void) { return 5; }
+long long int jac_phototri_model_point_opk_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_opk_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_model_point_opk_casadi_name_in(casadi_int i) {
+const char *jac_phototri_model_point_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -2246,7 +2246,7 @@ const char *jac_phototri_model_point_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_model_point_opk_casadi_name_out(casadi_int i) {
+const char *jac_phototri_model_point_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_obs";
     case 1: return "jac_T_f";
@@ -2257,7 +2257,7 @@ const char *jac_phototri_model_point_opk_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_model_point_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_model_point_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_opk_casadi_sp_in0;
     case 1: return jac_phototri_model_point_opk_casadi_sp_in1;
@@ -2269,7 +2269,7 @@ const casadi_int *jac_phototri_model_point_opk_casadi_sparsity_in(casadi_int i) 
   }
 }
 
-const casadi_int *jac_phototri_model_point_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_model_point_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_opk_casadi_sp_out0;
     case 1: return jac_phototri_model_point_opk_casadi_sp_out1;
@@ -2280,7 +2280,7 @@ const casadi_int *jac_phototri_model_point_opk_casadi_sparsity_out(casadi_int i)
   }
 }
 
-int jac_phototri_model_point_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_model_point_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -2307,7 +2307,7 @@ int jac_phototri_model_point_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 147 add/sub, 352 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 147 add/sub, 351 mul, 3 div, 2 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_full_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
   /* inputs */
@@ -2746,14 +2746,14 @@ void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRI
   }
 }
 
-static const casadi_int phototri_model_point_full_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_model_point_full_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_model_point_full_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_opk_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_full_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_full_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_opk_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_model_point_full_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_model_point_full_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -2826,10 +2826,10 @@ int phototri_model_point_full_opk_casadi(const casadi_real **arg, casadi_real **
   return 0;
 }
 
-casadi_int phototri_model_point_full_opk_casadi_n_in(void) { return 5; }
-casadi_int phototri_model_point_full_opk_casadi_n_out(void) { return 1; }
+long long int phototri_model_point_full_opk_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_full_opk_casadi_n_out(void) { return 1; }
 
-const char *phototri_model_point_full_opk_casadi_name_in(casadi_int i) {
+const char *phototri_model_point_full_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -2840,14 +2840,14 @@ const char *phototri_model_point_full_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_model_point_full_opk_casadi_name_out(casadi_int i) {
+const char *phototri_model_point_full_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_model_point_full_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_model_point_full_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_full_opk_casadi_sp_in0;
     case 1: return phototri_model_point_full_opk_casadi_sp_in1;
@@ -2858,14 +2858,14 @@ const casadi_int *phototri_model_point_full_opk_casadi_sparsity_in(casadi_int i)
   }
 }
 
-const casadi_int *phototri_model_point_full_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_model_point_full_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_full_opk_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_model_point_full_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_model_point_full_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -2873,19 +2873,19 @@ int phototri_model_point_full_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz
   return 0;
 }
 
-static const casadi_int jac_phototri_model_point_full_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_model_point_full_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_model_point_full_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_casadi_sp_in5[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_model_point_full_opk_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_full_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_full_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_full_opk_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_model_point_full_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_model_point_full_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -3121,10 +3121,10 @@ int jac_phototri_model_point_full_opk_casadi(const casadi_real **arg, casadi_rea
   return 0;
 }
 
-casadi_int jac_phototri_model_point_full_opk_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_model_point_full_opk_casadi_n_out(void) { return 5; }
+long long int jac_phototri_model_point_full_opk_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_full_opk_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_model_point_full_opk_casadi_name_in(casadi_int i) {
+const char *jac_phototri_model_point_full_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -3136,7 +3136,7 @@ const char *jac_phototri_model_point_full_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_model_point_full_opk_casadi_name_out(casadi_int i) {
+const char *jac_phototri_model_point_full_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_obs";
     case 1: return "jac_T_f";
@@ -3147,7 +3147,7 @@ const char *jac_phototri_model_point_full_opk_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_model_point_full_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_model_point_full_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_full_opk_casadi_sp_in0;
     case 1: return jac_phototri_model_point_full_opk_casadi_sp_in1;
@@ -3159,7 +3159,7 @@ const casadi_int *jac_phototri_model_point_full_opk_casadi_sparsity_in(casadi_in
   }
 }
 
-const casadi_int *jac_phototri_model_point_full_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_model_point_full_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_full_opk_casadi_sp_out0;
     case 1: return jac_phototri_model_point_full_opk_casadi_sp_out1;
@@ -3170,7 +3170,7 @@ const casadi_int *jac_phototri_model_point_full_opk_casadi_sparsity_out(casadi_i
   }
 }
 
-int jac_phototri_model_point_full_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_model_point_full_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -3197,7 +3197,7 @@ int jac_phototri_model_point_full_opk_casadi_work(casadi_int *sz_arg, casadi_int
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 60 add/sub, 128 mul, 3 div, 2 sqrt
+ * Operations: 60 add/sub, 127 mul, 3 div, 2 sqrt
  */
 void phototri_model_point_rot(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
   /* inputs */
@@ -3380,14 +3380,14 @@ void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
   }
 }
 
-static const casadi_int phototri_model_point_rot_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_model_point_rot_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_model_point_rot_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int phototri_model_point_rot_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int phototri_model_point_rot_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_rot_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_rot_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_rot_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_rot_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_model_point_rot_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_model_point_rot_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_rot_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_model_point_rot_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_model_point_rot_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -3438,10 +3438,10 @@ int phototri_model_point_rot_casadi(const casadi_real **arg, casadi_real **res, 
   return 0;
 }
 
-casadi_int phototri_model_point_rot_casadi_n_in(void) { return 5; }
-casadi_int phototri_model_point_rot_casadi_n_out(void) { return 1; }
+long long int phototri_model_point_rot_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_rot_casadi_n_out(void) { return 1; }
 
-const char *phototri_model_point_rot_casadi_name_in(casadi_int i) {
+const char *phototri_model_point_rot_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -3452,14 +3452,14 @@ const char *phototri_model_point_rot_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_model_point_rot_casadi_name_out(casadi_int i) {
+const char *phototri_model_point_rot_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_model_point_rot_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_model_point_rot_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_rot_casadi_sp_in0;
     case 1: return phototri_model_point_rot_casadi_sp_in1;
@@ -3470,14 +3470,14 @@ const casadi_int *phototri_model_point_rot_casadi_sparsity_in(casadi_int i) {
   }
 }
 
-const casadi_int *phototri_model_point_rot_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_model_point_rot_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_rot_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_model_point_rot_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_model_point_rot_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -3485,19 +3485,19 @@ int phototri_model_point_rot_casadi_work(casadi_int *sz_arg, casadi_int *sz_res,
   return 0;
 }
 
-static const casadi_int jac_phototri_model_point_rot_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_model_point_rot_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_model_point_rot_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int jac_phototri_model_point_rot_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int jac_phototri_model_point_rot_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_rot_casadi_sp_in5[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_model_point_rot_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_rot_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_rot_casadi_sp_out2[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_rot_casadi_sp_out3[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_rot_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_rot_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_rot_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int jac_phototri_model_point_rot_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int jac_phototri_model_point_rot_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_rot_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_casadi_sp_out2[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_casadi_sp_out3[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_model_point_rot_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_model_point_rot_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -3749,10 +3749,10 @@ int jac_phototri_model_point_rot_casadi(const casadi_real **arg, casadi_real **r
   return 0;
 }
 
-casadi_int jac_phototri_model_point_rot_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_model_point_rot_casadi_n_out(void) { return 5; }
+long long int jac_phototri_model_point_rot_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_rot_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_model_point_rot_casadi_name_in(casadi_int i) {
+const char *jac_phototri_model_point_rot_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -3764,7 +3764,7 @@ const char *jac_phototri_model_point_rot_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_model_point_rot_casadi_name_out(casadi_int i) {
+const char *jac_phototri_model_point_rot_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_obs";
     case 1: return "jac_T_f";
@@ -3775,7 +3775,7 @@ const char *jac_phototri_model_point_rot_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_model_point_rot_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_model_point_rot_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_rot_casadi_sp_in0;
     case 1: return jac_phototri_model_point_rot_casadi_sp_in1;
@@ -3787,7 +3787,7 @@ const casadi_int *jac_phototri_model_point_rot_casadi_sparsity_in(casadi_int i) 
   }
 }
 
-const casadi_int *jac_phototri_model_point_rot_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_model_point_rot_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_rot_casadi_sp_out0;
     case 1: return jac_phototri_model_point_rot_casadi_sp_out1;
@@ -3798,7 +3798,926 @@ const casadi_int *jac_phototri_model_point_rot_casadi_sparsity_out(casadi_int i)
   }
 }
 
-int jac_phototri_model_point_rot_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_model_point_rot_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 5;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_model_point_rot_full: Model point and its Jacobian w.r.t. the image coordinates, both rotation matrices and the base (eqs 13-16), paper scale.
+ *
+ * Model point T = N r1 of eqs 13-15 with the scale of eq 14 as printed: N = |b x r2| / |r1
+ * x r2| (unsigned). Model frame: origin at the left projection centre, right-handed, units
+ * of the base. The rotations belong to the model: compute them once with rotation_aok /
+ * rotation_opk, then call this per point (no sines or cosines). T_D_all takes the nine
+ * elements of each matrix as independent variables, so dT/d(angles_left) = T_D_all[:,
+ * 4:13] M_D_angles(left) and dT/d(angles_right) = T_D_all[:, 13:22] M_D_angles(right),
+ * with M_D_angles from rotation_aok / rotation_opk once per model.
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   M_left[9]      [1] left photo's rotation matrix in the model frame, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ *   M_right[9]     [1] right photo's rotation matrix in the model frame, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ *   base[3]        [model units] base (X0, Y0, Z0): the right projection centre in the model frame
+ * Outputs (double *, row-major, all written):
+ *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
+ *   T_D_all[75]    3x25 Jacobian, row-major: [25*i + j] = d T[i] / d col j; 3x25: columns x, y, x', y', the nine elements of M_left (row-major), the nine of M_right, X0, Y0, Z0
+ * Operations: 108 add/sub, 322 mul, 3 div, 2 sqrt
+ */
+void phototri_model_point_rot_full(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
+  /* inputs */
+  const double x = obs[0];
+  const double y = obs[1];
+  const double xr = obs[2];
+  const double yr = obs[3];
+  const double f_ = f[0];
+  const double a1_l = M_left[0];
+  const double a2_l = M_left[1];
+  const double a3_l = M_left[2];
+  const double b1_l = M_left[3];
+  const double b2_l = M_left[4];
+  const double b3_l = M_left[5];
+  const double c1_l = M_left[6];
+  const double c2_l = M_left[7];
+  const double c3_l = M_left[8];
+  const double a1_r = M_right[0];
+  const double a2_r = M_right[1];
+  const double a3_r = M_right[2];
+  const double b1_r = M_right[3];
+  const double b2_r = M_right[4];
+  const double b3_r = M_right[5];
+  const double c1_r = M_right[6];
+  const double c2_r = M_right[7];
+  const double c3_r = M_right[8];
+  const double bx = base[0];
+  const double by = base[1];
+  const double bz = base[2];
+  /* intermediate terms */
+  const double dv1_dxr = -b1_r*bz + by*c1_r;
+  const double dv1_dyr = -b2_r*bz + by*c2_r;
+  const double t23 = by*f_;
+  const double dv1_dc3_r = -t23;
+  const double dv2_dxr = a1_r*bz - bx*c1_r;
+  const double dv2_dyr = a2_r*bz - bx*c2_r;
+  const double t20 = bz*f_;
+  const double dv2_da3_r = -t20;
+  const double dv3_dxr = -a1_r*by + b1_r*bx;
+  const double dv3_dyr = -a2_r*by + b2_r*bx;
+  const double t26 = bx*f_;
+  const double dv3_db3_r = -t26;
+  const double X1 = a1_l*x + a2_l*y - a3_l*f_;
+  const double Y1 = b1_l*x + b2_l*y - b3_l*f_;
+  const double Z1 = c1_l*x + c2_l*y - c3_l*f_;
+  const double X2 = a1_r*xr + a2_r*yr - a3_r*f_;
+  const double Y2 = b1_r*xr + b2_r*yr - b3_r*f_;
+  const double Z2 = c1_r*xr + c2_r*yr - c3_r*f_;
+  const double u1 = Y1*Z2 - Y2*Z1;
+  const double du1_dx = -Y2*c1_l + Z2*b1_l;
+  const double du1_dy = -Y2*c2_l + Z2*b2_l;
+  const double du1_dxr = Y1*c1_r - Z1*b1_r;
+  const double du1_dyr = Y1*c2_r - Z1*b2_r;
+  const double t2 = Z2*f_;
+  const double du1_db3_l = -t2;
+  const double t3 = Y2*x;
+  const double du1_dc1_l = -t3;
+  const double t4 = Y2*y;
+  const double du1_dc2_l = -t4;
+  const double t6 = Z1*xr;
+  const double du1_db1_r = -t6;
+  const double t7 = Z1*yr;
+  const double du1_db2_r = -t7;
+  const double t11 = Y1*f_;
+  const double du1_dc3_r = -t11;
+  const double u2 = -X1*Z2 + X2*Z1;
+  const double du2_dx = X2*c1_l - Z2*a1_l;
+  const double du2_dy = X2*c2_l - Z2*a2_l;
+  const double du2_dxr = -X1*c1_r + Z1*a1_r;
+  const double du2_dyr = -X1*c2_r + Z1*a2_r;
+  const double t0 = Z2*x;
+  const double du2_da1_l = -t0;
+  const double t1 = Z2*y;
+  const double du2_da2_l = -t1;
+  const double t14 = X2*f_;
+  const double du2_dc3_l = -t14;
+  const double t8 = Z1*f_;
+  const double du2_da3_r = -t8;
+  const double t15 = X1*xr;
+  const double du2_dc1_r = -t15;
+  const double t16 = X1*yr;
+  const double du2_dc2_r = -t16;
+  const double u3 = X1*Y2 - X2*Y1;
+  const double du3_dx = -X2*b1_l + Y2*a1_l;
+  const double du3_dy = -X2*b2_l + Y2*a2_l;
+  const double du3_dxr = X1*b1_r - Y1*a1_r;
+  const double du3_dyr = X1*b2_r - Y1*a2_r;
+  const double t5 = Y2*f_;
+  const double du3_da3_l = -t5;
+  const double t12 = X2*x;
+  const double du3_db1_l = -t12;
+  const double t13 = X2*y;
+  const double du3_db2_l = -t13;
+  const double t9 = Y1*xr;
+  const double du3_da1_r = -t9;
+  const double t10 = Y1*yr;
+  const double du3_da2_r = -t10;
+  const double t17 = X1*f_;
+  const double du3_db3_r = -t17;
+  const double v1 = -Y2*bz + Z2*by;
+  const double t18 = bz*xr;
+  const double dv1_db1_r = -t18;
+  const double t19 = bz*yr;
+  const double dv1_db2_r = -t19;
+  const double v2 = X2*bz - Z2*bx;
+  const double t24 = bx*xr;
+  const double dv2_dc1_r = -t24;
+  const double t25 = bx*yr;
+  const double dv2_dc2_r = -t25;
+  const double v3 = -X2*by + Y2*bx;
+  const double t21 = by*xr;
+  const double dv3_da1_r = -t21;
+  const double t22 = by*yr;
+  const double dv3_da2_r = -t22;
+  const double t27 = (u1*u1) + (u2*u2) + (u3*u3);
+  const double t28 = (1.0/sqrt(t27));
+  const double t29 = sqrt(((v1*v1) + (v2*v2) + (v3*v3)));
+  const double N = t28*t29;
+  const double t30 = N/t27;
+  const double t31 = t30*u1;
+  const double t32 = t30*u2;
+  const double t33 = t30*u3;
+  const double dN_dx = -du1_dx*t31 - du2_dx*t32 - du3_dx*t33;
+  const double dN_dy = -du1_dy*t31 - du2_dy*t32 - du3_dy*t33;
+  const double t34 = (1.0/t29);
+  const double dN_dxr = -du1_dxr*t31 - du2_dxr*t32 - du3_dxr*t33 + dv1_dxr*t28*t34*v1 + dv2_dxr*t28*t34*v2 + dv3_dxr*t28*t34*v3;
+  const double dN_dyr = -du1_dyr*t31 - du2_dyr*t32 - du3_dyr*t33 + dv1_dyr*t28*t34*v1 + dv2_dyr*t28*t34*v2 + dv3_dyr*t28*t34*v3;
+  const double dN_da1_l = -du2_da1_l*t32 - t3*t33;
+  const double dN_da2_l = -du2_da2_l*t32 - t33*t4;
+  const double dN_da3_l = -du3_da3_l*t33 - t2*t32;
+  const double dN_db1_l = -du3_db1_l*t33 - t0*t31;
+  const double dN_db2_l = -du3_db2_l*t33 - t1*t31;
+  const double dN_db3_l = -du1_db3_l*t31 - t14*t33;
+  const double dN_dc1_l = -du1_dc1_l*t31 - t12*t32;
+  const double dN_dc2_l = -du1_dc2_l*t31 - t13*t32;
+  const double dN_dc3_l = -du2_dc3_l*t32 - t31*t5;
+  const double dN_da1_r = -du3_da1_r*t33 + dv3_da1_r*t28*t34*v3 + t18*t28*t34*v2 - t32*t6;
+  const double dN_da2_r = -du3_da2_r*t33 + dv3_da2_r*t28*t34*v3 + t19*t28*t34*v2 - t32*t7;
+  const double dN_da3_r = -du2_da3_r*t32 + dv2_da3_r*t28*t34*v2 - t11*t33 + t23*t28*t34*v3;
+  const double dN_db1_r = -du1_db1_r*t31 + dv1_db1_r*t28*t34*v1 - t15*t33 + t24*t28*t34*v3;
+  const double dN_db2_r = -du1_db2_r*t31 + dv1_db2_r*t28*t34*v1 - t16*t33 + t25*t28*t34*v3;
+  const double dN_db3_r = -du3_db3_r*t33 + dv3_db3_r*t28*t34*v3 + t20*t28*t34*v1 - t31*t8;
+  const double dN_dc1_r = -du2_dc1_r*t32 + dv2_dc1_r*t28*t34*v2 + t21*t28*t34*v1 - t31*t9;
+  const double dN_dc2_r = -du2_dc2_r*t32 + dv2_dc2_r*t28*t34*v2 - t10*t31 + t22*t28*t34*v1;
+  const double dN_dc3_r = -du1_dc3_r*t31 + dv1_dc3_r*t28*t34*v1 - t17*t32 + t26*t28*t34*v2;
+  const double t35 = t28*t34;
+  const double t36 = t35*v3;
+  const double t37 = t35*v2;
+  const double dN_dbx = Y2*t36 - Z2*t37;
+  const double dN_dby = -X2*t36 + Z2*t28*t34*v1;
+  const double dN_dbz = X2*t37 - Y2*t35*v1;
+  const double t38 = N*x;
+  const double t39 = N*y;
+  const double t40 = N*f_;
+  /* outputs */
+  T[0] = N*X1;
+  T[1] = N*Y1;
+  T[2] = N*Z1;
+  T_D_all[0] = N*a1_l + X1*dN_dx;
+  T_D_all[1] = N*a2_l + X1*dN_dy;
+  T_D_all[2] = X1*dN_dxr;
+  T_D_all[3] = X1*dN_dyr;
+  T_D_all[4] = X1*dN_da1_l + t38;
+  T_D_all[5] = X1*dN_da2_l + t39;
+  T_D_all[6] = X1*dN_da3_l - t40;
+  T_D_all[7] = X1*dN_db1_l;
+  T_D_all[8] = X1*dN_db2_l;
+  T_D_all[9] = X1*dN_db3_l;
+  T_D_all[10] = X1*dN_dc1_l;
+  T_D_all[11] = X1*dN_dc2_l;
+  T_D_all[12] = X1*dN_dc3_l;
+  T_D_all[13] = X1*dN_da1_r;
+  T_D_all[14] = X1*dN_da2_r;
+  T_D_all[15] = X1*dN_da3_r;
+  T_D_all[16] = X1*dN_db1_r;
+  T_D_all[17] = X1*dN_db2_r;
+  T_D_all[18] = X1*dN_db3_r;
+  T_D_all[19] = X1*dN_dc1_r;
+  T_D_all[20] = X1*dN_dc2_r;
+  T_D_all[21] = X1*dN_dc3_r;
+  T_D_all[22] = X1*dN_dbx;
+  T_D_all[23] = X1*dN_dby;
+  T_D_all[24] = X1*dN_dbz;
+  T_D_all[25] = N*b1_l + Y1*dN_dx;
+  T_D_all[26] = N*b2_l + Y1*dN_dy;
+  T_D_all[27] = Y1*dN_dxr;
+  T_D_all[28] = Y1*dN_dyr;
+  T_D_all[29] = Y1*dN_da1_l;
+  T_D_all[30] = Y1*dN_da2_l;
+  T_D_all[31] = Y1*dN_da3_l;
+  T_D_all[32] = Y1*dN_db1_l + t38;
+  T_D_all[33] = Y1*dN_db2_l + t39;
+  T_D_all[34] = Y1*dN_db3_l - t40;
+  T_D_all[35] = Y1*dN_dc1_l;
+  T_D_all[36] = Y1*dN_dc2_l;
+  T_D_all[37] = Y1*dN_dc3_l;
+  T_D_all[38] = Y1*dN_da1_r;
+  T_D_all[39] = Y1*dN_da2_r;
+  T_D_all[40] = Y1*dN_da3_r;
+  T_D_all[41] = Y1*dN_db1_r;
+  T_D_all[42] = Y1*dN_db2_r;
+  T_D_all[43] = Y1*dN_db3_r;
+  T_D_all[44] = Y1*dN_dc1_r;
+  T_D_all[45] = Y1*dN_dc2_r;
+  T_D_all[46] = Y1*dN_dc3_r;
+  T_D_all[47] = Y1*dN_dbx;
+  T_D_all[48] = Y1*dN_dby;
+  T_D_all[49] = Y1*dN_dbz;
+  T_D_all[50] = N*c1_l + Z1*dN_dx;
+  T_D_all[51] = N*c2_l + Z1*dN_dy;
+  T_D_all[52] = Z1*dN_dxr;
+  T_D_all[53] = Z1*dN_dyr;
+  T_D_all[54] = Z1*dN_da1_l;
+  T_D_all[55] = Z1*dN_da2_l;
+  T_D_all[56] = Z1*dN_da3_l;
+  T_D_all[57] = Z1*dN_db1_l;
+  T_D_all[58] = Z1*dN_db2_l;
+  T_D_all[59] = Z1*dN_db3_l;
+  T_D_all[60] = Z1*dN_dc1_l + t38;
+  T_D_all[61] = Z1*dN_dc2_l + t39;
+  T_D_all[62] = Z1*dN_dc3_l - t40;
+  T_D_all[63] = Z1*dN_da1_r;
+  T_D_all[64] = Z1*dN_da2_r;
+  T_D_all[65] = Z1*dN_da3_r;
+  T_D_all[66] = Z1*dN_db1_r;
+  T_D_all[67] = Z1*dN_db2_r;
+  T_D_all[68] = Z1*dN_db3_r;
+  T_D_all[69] = Z1*dN_dc1_r;
+  T_D_all[70] = Z1*dN_dc2_r;
+  T_D_all[71] = Z1*dN_dc3_r;
+  T_D_all[72] = Z1*dN_dbx;
+  T_D_all[73] = Z1*dN_dby;
+  T_D_all[74] = Z1*dN_dbz;
+}
+
+void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
+  size_t i;
+  /* shared inputs, and the work that depends on them alone */
+  const double f_ = f[0];
+  const double a1_l = M_left[0];
+  const double a2_l = M_left[1];
+  const double a3_l = M_left[2];
+  const double b1_l = M_left[3];
+  const double b2_l = M_left[4];
+  const double b3_l = M_left[5];
+  const double c1_l = M_left[6];
+  const double c2_l = M_left[7];
+  const double c3_l = M_left[8];
+  const double a1_r = M_right[0];
+  const double a2_r = M_right[1];
+  const double a3_r = M_right[2];
+  const double b1_r = M_right[3];
+  const double b2_r = M_right[4];
+  const double b3_r = M_right[5];
+  const double c1_r = M_right[6];
+  const double c2_r = M_right[7];
+  const double c3_r = M_right[8];
+  const double bx = base[0];
+  const double by = base[1];
+  const double bz = base[2];
+  const double dv1_dxr = -b1_r*bz + by*c1_r;
+  const double dv1_dyr = -b2_r*bz + by*c2_r;
+  const double t23 = by*f_;
+  const double dv1_dc3_r = -t23;
+  const double dv2_dxr = a1_r*bz - bx*c1_r;
+  const double dv2_dyr = a2_r*bz - bx*c2_r;
+  const double t20 = bz*f_;
+  const double dv2_da3_r = -t20;
+  const double dv3_dxr = -a1_r*by + b1_r*bx;
+  const double dv3_dyr = -a2_r*by + b2_r*bx;
+  const double t26 = bx*f_;
+  const double dv3_db3_r = -t26;
+  for (i = 0; i < n; ++i) {
+    const double x = obs[4*i + 0];
+    const double y = obs[4*i + 1];
+    const double xr = obs[4*i + 2];
+    const double yr = obs[4*i + 3];
+    const double X1 = a1_l*x + a2_l*y - a3_l*f_;
+    const double Y1 = b1_l*x + b2_l*y - b3_l*f_;
+    const double Z1 = c1_l*x + c2_l*y - c3_l*f_;
+    const double X2 = a1_r*xr + a2_r*yr - a3_r*f_;
+    const double Y2 = b1_r*xr + b2_r*yr - b3_r*f_;
+    const double Z2 = c1_r*xr + c2_r*yr - c3_r*f_;
+    const double u1 = Y1*Z2 - Y2*Z1;
+    const double du1_dx = -Y2*c1_l + Z2*b1_l;
+    const double du1_dy = -Y2*c2_l + Z2*b2_l;
+    const double du1_dxr = Y1*c1_r - Z1*b1_r;
+    const double du1_dyr = Y1*c2_r - Z1*b2_r;
+    const double t2 = Z2*f_;
+    const double du1_db3_l = -t2;
+    const double t3 = Y2*x;
+    const double du1_dc1_l = -t3;
+    const double t4 = Y2*y;
+    const double du1_dc2_l = -t4;
+    const double t6 = Z1*xr;
+    const double du1_db1_r = -t6;
+    const double t7 = Z1*yr;
+    const double du1_db2_r = -t7;
+    const double t11 = Y1*f_;
+    const double du1_dc3_r = -t11;
+    const double u2 = -X1*Z2 + X2*Z1;
+    const double du2_dx = X2*c1_l - Z2*a1_l;
+    const double du2_dy = X2*c2_l - Z2*a2_l;
+    const double du2_dxr = -X1*c1_r + Z1*a1_r;
+    const double du2_dyr = -X1*c2_r + Z1*a2_r;
+    const double t0 = Z2*x;
+    const double du2_da1_l = -t0;
+    const double t1 = Z2*y;
+    const double du2_da2_l = -t1;
+    const double t14 = X2*f_;
+    const double du2_dc3_l = -t14;
+    const double t8 = Z1*f_;
+    const double du2_da3_r = -t8;
+    const double t15 = X1*xr;
+    const double du2_dc1_r = -t15;
+    const double t16 = X1*yr;
+    const double du2_dc2_r = -t16;
+    const double u3 = X1*Y2 - X2*Y1;
+    const double du3_dx = -X2*b1_l + Y2*a1_l;
+    const double du3_dy = -X2*b2_l + Y2*a2_l;
+    const double du3_dxr = X1*b1_r - Y1*a1_r;
+    const double du3_dyr = X1*b2_r - Y1*a2_r;
+    const double t5 = Y2*f_;
+    const double du3_da3_l = -t5;
+    const double t12 = X2*x;
+    const double du3_db1_l = -t12;
+    const double t13 = X2*y;
+    const double du3_db2_l = -t13;
+    const double t9 = Y1*xr;
+    const double du3_da1_r = -t9;
+    const double t10 = Y1*yr;
+    const double du3_da2_r = -t10;
+    const double t17 = X1*f_;
+    const double du3_db3_r = -t17;
+    const double v1 = -Y2*bz + Z2*by;
+    const double t18 = bz*xr;
+    const double dv1_db1_r = -t18;
+    const double t19 = bz*yr;
+    const double dv1_db2_r = -t19;
+    const double v2 = X2*bz - Z2*bx;
+    const double t24 = bx*xr;
+    const double dv2_dc1_r = -t24;
+    const double t25 = bx*yr;
+    const double dv2_dc2_r = -t25;
+    const double v3 = -X2*by + Y2*bx;
+    const double t21 = by*xr;
+    const double dv3_da1_r = -t21;
+    const double t22 = by*yr;
+    const double dv3_da2_r = -t22;
+    const double t27 = (u1*u1) + (u2*u2) + (u3*u3);
+    const double t28 = (1.0/sqrt(t27));
+    const double t29 = sqrt(((v1*v1) + (v2*v2) + (v3*v3)));
+    const double N = t28*t29;
+    const double t30 = N/t27;
+    const double t31 = t30*u1;
+    const double t32 = t30*u2;
+    const double t33 = t30*u3;
+    const double dN_dx = -du1_dx*t31 - du2_dx*t32 - du3_dx*t33;
+    const double dN_dy = -du1_dy*t31 - du2_dy*t32 - du3_dy*t33;
+    const double t34 = (1.0/t29);
+    const double dN_dxr = -du1_dxr*t31 - du2_dxr*t32 - du3_dxr*t33 + dv1_dxr*t28*t34*v1 + dv2_dxr*t28*t34*v2 + dv3_dxr*t28*t34*v3;
+    const double dN_dyr = -du1_dyr*t31 - du2_dyr*t32 - du3_dyr*t33 + dv1_dyr*t28*t34*v1 + dv2_dyr*t28*t34*v2 + dv3_dyr*t28*t34*v3;
+    const double dN_da1_l = -du2_da1_l*t32 - t3*t33;
+    const double dN_da2_l = -du2_da2_l*t32 - t33*t4;
+    const double dN_da3_l = -du3_da3_l*t33 - t2*t32;
+    const double dN_db1_l = -du3_db1_l*t33 - t0*t31;
+    const double dN_db2_l = -du3_db2_l*t33 - t1*t31;
+    const double dN_db3_l = -du1_db3_l*t31 - t14*t33;
+    const double dN_dc1_l = -du1_dc1_l*t31 - t12*t32;
+    const double dN_dc2_l = -du1_dc2_l*t31 - t13*t32;
+    const double dN_dc3_l = -du2_dc3_l*t32 - t31*t5;
+    const double dN_da1_r = -du3_da1_r*t33 + dv3_da1_r*t28*t34*v3 + t18*t28*t34*v2 - t32*t6;
+    const double dN_da2_r = -du3_da2_r*t33 + dv3_da2_r*t28*t34*v3 + t19*t28*t34*v2 - t32*t7;
+    const double dN_da3_r = -du2_da3_r*t32 + dv2_da3_r*t28*t34*v2 - t11*t33 + t23*t28*t34*v3;
+    const double dN_db1_r = -du1_db1_r*t31 + dv1_db1_r*t28*t34*v1 - t15*t33 + t24*t28*t34*v3;
+    const double dN_db2_r = -du1_db2_r*t31 + dv1_db2_r*t28*t34*v1 - t16*t33 + t25*t28*t34*v3;
+    const double dN_db3_r = -du3_db3_r*t33 + dv3_db3_r*t28*t34*v3 + t20*t28*t34*v1 - t31*t8;
+    const double dN_dc1_r = -du2_dc1_r*t32 + dv2_dc1_r*t28*t34*v2 + t21*t28*t34*v1 - t31*t9;
+    const double dN_dc2_r = -du2_dc2_r*t32 + dv2_dc2_r*t28*t34*v2 - t10*t31 + t22*t28*t34*v1;
+    const double dN_dc3_r = -du1_dc3_r*t31 + dv1_dc3_r*t28*t34*v1 - t17*t32 + t26*t28*t34*v2;
+    const double t35 = t28*t34;
+    const double t36 = t35*v3;
+    const double t37 = t35*v2;
+    const double dN_dbx = Y2*t36 - Z2*t37;
+    const double dN_dby = -X2*t36 + Z2*t28*t34*v1;
+    const double dN_dbz = X2*t37 - Y2*t35*v1;
+    const double t38 = N*x;
+    const double t39 = N*y;
+    const double t40 = N*f_;
+    T[3*i + 0] = N*X1;
+    T[3*i + 1] = N*Y1;
+    T[3*i + 2] = N*Z1;
+    T_D_all[75*i + 0] = N*a1_l + X1*dN_dx;
+    T_D_all[75*i + 1] = N*a2_l + X1*dN_dy;
+    T_D_all[75*i + 2] = X1*dN_dxr;
+    T_D_all[75*i + 3] = X1*dN_dyr;
+    T_D_all[75*i + 4] = X1*dN_da1_l + t38;
+    T_D_all[75*i + 5] = X1*dN_da2_l + t39;
+    T_D_all[75*i + 6] = X1*dN_da3_l - t40;
+    T_D_all[75*i + 7] = X1*dN_db1_l;
+    T_D_all[75*i + 8] = X1*dN_db2_l;
+    T_D_all[75*i + 9] = X1*dN_db3_l;
+    T_D_all[75*i + 10] = X1*dN_dc1_l;
+    T_D_all[75*i + 11] = X1*dN_dc2_l;
+    T_D_all[75*i + 12] = X1*dN_dc3_l;
+    T_D_all[75*i + 13] = X1*dN_da1_r;
+    T_D_all[75*i + 14] = X1*dN_da2_r;
+    T_D_all[75*i + 15] = X1*dN_da3_r;
+    T_D_all[75*i + 16] = X1*dN_db1_r;
+    T_D_all[75*i + 17] = X1*dN_db2_r;
+    T_D_all[75*i + 18] = X1*dN_db3_r;
+    T_D_all[75*i + 19] = X1*dN_dc1_r;
+    T_D_all[75*i + 20] = X1*dN_dc2_r;
+    T_D_all[75*i + 21] = X1*dN_dc3_r;
+    T_D_all[75*i + 22] = X1*dN_dbx;
+    T_D_all[75*i + 23] = X1*dN_dby;
+    T_D_all[75*i + 24] = X1*dN_dbz;
+    T_D_all[75*i + 25] = N*b1_l + Y1*dN_dx;
+    T_D_all[75*i + 26] = N*b2_l + Y1*dN_dy;
+    T_D_all[75*i + 27] = Y1*dN_dxr;
+    T_D_all[75*i + 28] = Y1*dN_dyr;
+    T_D_all[75*i + 29] = Y1*dN_da1_l;
+    T_D_all[75*i + 30] = Y1*dN_da2_l;
+    T_D_all[75*i + 31] = Y1*dN_da3_l;
+    T_D_all[75*i + 32] = Y1*dN_db1_l + t38;
+    T_D_all[75*i + 33] = Y1*dN_db2_l + t39;
+    T_D_all[75*i + 34] = Y1*dN_db3_l - t40;
+    T_D_all[75*i + 35] = Y1*dN_dc1_l;
+    T_D_all[75*i + 36] = Y1*dN_dc2_l;
+    T_D_all[75*i + 37] = Y1*dN_dc3_l;
+    T_D_all[75*i + 38] = Y1*dN_da1_r;
+    T_D_all[75*i + 39] = Y1*dN_da2_r;
+    T_D_all[75*i + 40] = Y1*dN_da3_r;
+    T_D_all[75*i + 41] = Y1*dN_db1_r;
+    T_D_all[75*i + 42] = Y1*dN_db2_r;
+    T_D_all[75*i + 43] = Y1*dN_db3_r;
+    T_D_all[75*i + 44] = Y1*dN_dc1_r;
+    T_D_all[75*i + 45] = Y1*dN_dc2_r;
+    T_D_all[75*i + 46] = Y1*dN_dc3_r;
+    T_D_all[75*i + 47] = Y1*dN_dbx;
+    T_D_all[75*i + 48] = Y1*dN_dby;
+    T_D_all[75*i + 49] = Y1*dN_dbz;
+    T_D_all[75*i + 50] = N*c1_l + Z1*dN_dx;
+    T_D_all[75*i + 51] = N*c2_l + Z1*dN_dy;
+    T_D_all[75*i + 52] = Z1*dN_dxr;
+    T_D_all[75*i + 53] = Z1*dN_dyr;
+    T_D_all[75*i + 54] = Z1*dN_da1_l;
+    T_D_all[75*i + 55] = Z1*dN_da2_l;
+    T_D_all[75*i + 56] = Z1*dN_da3_l;
+    T_D_all[75*i + 57] = Z1*dN_db1_l;
+    T_D_all[75*i + 58] = Z1*dN_db2_l;
+    T_D_all[75*i + 59] = Z1*dN_db3_l;
+    T_D_all[75*i + 60] = Z1*dN_dc1_l + t38;
+    T_D_all[75*i + 61] = Z1*dN_dc2_l + t39;
+    T_D_all[75*i + 62] = Z1*dN_dc3_l - t40;
+    T_D_all[75*i + 63] = Z1*dN_da1_r;
+    T_D_all[75*i + 64] = Z1*dN_da2_r;
+    T_D_all[75*i + 65] = Z1*dN_da3_r;
+    T_D_all[75*i + 66] = Z1*dN_db1_r;
+    T_D_all[75*i + 67] = Z1*dN_db2_r;
+    T_D_all[75*i + 68] = Z1*dN_db3_r;
+    T_D_all[75*i + 69] = Z1*dN_dc1_r;
+    T_D_all[75*i + 70] = Z1*dN_dc2_r;
+    T_D_all[75*i + 71] = Z1*dN_dc3_r;
+    T_D_all[75*i + 72] = Z1*dN_dbx;
+    T_D_all[75*i + 73] = Z1*dN_dby;
+    T_D_all[75*i + 74] = Z1*dN_dbz;
+  }
+}
+
+static const long long int phototri_model_point_rot_full_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_rot_full_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_rot_full_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_model_point_rot_full_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_model_point_rot_full_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_rot_full_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+
+int phototri_model_point_rot_full_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double x = arg[0] ? arg[0][0] : 0.0;
+  const double y = arg[0] ? arg[0][1] : 0.0;
+  const double xr = arg[0] ? arg[0][2] : 0.0;
+  const double yr = arg[0] ? arg[0][3] : 0.0;
+  const double f_ = arg[1] ? arg[1][0] : 0.0;
+  const double a1_l = arg[2] ? arg[2][0] : 0.0;
+  const double a2_l = arg[2] ? arg[2][1] : 0.0;
+  const double a3_l = arg[2] ? arg[2][2] : 0.0;
+  const double b1_l = arg[2] ? arg[2][3] : 0.0;
+  const double b2_l = arg[2] ? arg[2][4] : 0.0;
+  const double b3_l = arg[2] ? arg[2][5] : 0.0;
+  const double c1_l = arg[2] ? arg[2][6] : 0.0;
+  const double c2_l = arg[2] ? arg[2][7] : 0.0;
+  const double c3_l = arg[2] ? arg[2][8] : 0.0;
+  const double a1_r = arg[3] ? arg[3][0] : 0.0;
+  const double a2_r = arg[3] ? arg[3][1] : 0.0;
+  const double a3_r = arg[3] ? arg[3][2] : 0.0;
+  const double b1_r = arg[3] ? arg[3][3] : 0.0;
+  const double b2_r = arg[3] ? arg[3][4] : 0.0;
+  const double b3_r = arg[3] ? arg[3][5] : 0.0;
+  const double c1_r = arg[3] ? arg[3][6] : 0.0;
+  const double c2_r = arg[3] ? arg[3][7] : 0.0;
+  const double c3_r = arg[3] ? arg[3][8] : 0.0;
+  const double bx = arg[4] ? arg[4][0] : 0.0;
+  const double by = arg[4] ? arg[4][1] : 0.0;
+  const double bz = arg[4] ? arg[4][2] : 0.0;
+  const double X1 = a1_l*x + a2_l*y - a3_l*f_;
+  const double Y1 = b1_l*x + b2_l*y - b3_l*f_;
+  const double Z1 = c1_l*x + c2_l*y - c3_l*f_;
+  const double X2 = a1_r*xr + a2_r*yr - a3_r*f_;
+  const double Y2 = b1_r*xr + b2_r*yr - b3_r*f_;
+  const double Z2 = c1_r*xr + c2_r*yr - c3_r*f_;
+  const double u1 = Y1*Z2 - Y2*Z1;
+  const double u2 = -X1*Z2 + X2*Z1;
+  const double u3 = X1*Y2 - X2*Y1;
+  const double v1 = -Y2*bz + Z2*by;
+  const double v2 = X2*bz - Z2*bx;
+  const double v3 = -X2*by + Y2*bx;
+  const double N = sqrt(((v1*v1) + (v2*v2) + (v3*v3)))/sqrt(((u1*u1) + (u2*u2) + (u3*u3)));
+  if (res[0]) {
+    res[0][0] = N*X1;
+    res[0][1] = N*Y1;
+    res[0][2] = N*Z1;
+  }
+  return 0;
+}
+
+long long int phototri_model_point_rot_full_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_rot_full_casadi_n_out(void) { return 1; }
+
+const char *phototri_model_point_rot_full_casadi_name_in(long long int i) {
+  switch (i) {
+    case 0: return "obs";
+    case 1: return "f";
+    case 2: return "M_left";
+    case 3: return "M_right";
+    case 4: return "base";
+    default: return 0;
+  }
+}
+
+const char *phototri_model_point_rot_full_casadi_name_out(long long int i) {
+  switch (i) {
+    case 0: return "T";
+    default: return 0;
+  }
+}
+
+const long long int *phototri_model_point_rot_full_casadi_sparsity_in(long long int i) {
+  switch (i) {
+    case 0: return phototri_model_point_rot_full_casadi_sp_in0;
+    case 1: return phototri_model_point_rot_full_casadi_sp_in1;
+    case 2: return phototri_model_point_rot_full_casadi_sp_in2;
+    case 3: return phototri_model_point_rot_full_casadi_sp_in3;
+    case 4: return phototri_model_point_rot_full_casadi_sp_in4;
+    default: return 0;
+  }
+}
+
+const long long int *phototri_model_point_rot_full_casadi_sparsity_out(long long int i) {
+  switch (i) {
+    case 0: return phototri_model_point_rot_full_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_model_point_rot_full_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const long long int jac_phototri_model_point_rot_full_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_rot_full_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_rot_full_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int jac_phototri_model_point_rot_full_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int jac_phototri_model_point_rot_full_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_full_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_rot_full_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_full_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_full_casadi_sp_out2[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_full_casadi_sp_out3[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_full_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+
+int jac_phototri_model_point_rot_full_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double x = arg[0] ? arg[0][0] : 0.0;
+  const double y = arg[0] ? arg[0][1] : 0.0;
+  const double xr = arg[0] ? arg[0][2] : 0.0;
+  const double yr = arg[0] ? arg[0][3] : 0.0;
+  const double f_ = arg[1] ? arg[1][0] : 0.0;
+  const double a1_l = arg[2] ? arg[2][0] : 0.0;
+  const double a2_l = arg[2] ? arg[2][1] : 0.0;
+  const double a3_l = arg[2] ? arg[2][2] : 0.0;
+  const double b1_l = arg[2] ? arg[2][3] : 0.0;
+  const double b2_l = arg[2] ? arg[2][4] : 0.0;
+  const double b3_l = arg[2] ? arg[2][5] : 0.0;
+  const double c1_l = arg[2] ? arg[2][6] : 0.0;
+  const double c2_l = arg[2] ? arg[2][7] : 0.0;
+  const double c3_l = arg[2] ? arg[2][8] : 0.0;
+  const double a1_r = arg[3] ? arg[3][0] : 0.0;
+  const double a2_r = arg[3] ? arg[3][1] : 0.0;
+  const double a3_r = arg[3] ? arg[3][2] : 0.0;
+  const double b1_r = arg[3] ? arg[3][3] : 0.0;
+  const double b2_r = arg[3] ? arg[3][4] : 0.0;
+  const double b3_r = arg[3] ? arg[3][5] : 0.0;
+  const double c1_r = arg[3] ? arg[3][6] : 0.0;
+  const double c2_r = arg[3] ? arg[3][7] : 0.0;
+  const double c3_r = arg[3] ? arg[3][8] : 0.0;
+  const double bx = arg[4] ? arg[4][0] : 0.0;
+  const double by = arg[4] ? arg[4][1] : 0.0;
+  const double bz = arg[4] ? arg[4][2] : 0.0;
+  const double dv1_dxr = -b1_r*bz + by*c1_r;
+  const double dv1_dyr = -b2_r*bz + by*c2_r;
+  const double dv1_df = b3_r*bz - by*c3_r;
+  const double t23 = by*f_;
+  const double dv1_dc3_r = -t23;
+  const double dv2_dxr = a1_r*bz - bx*c1_r;
+  const double dv2_dyr = a2_r*bz - bx*c2_r;
+  const double dv2_df = -a3_r*bz + bx*c3_r;
+  const double t20 = bz*f_;
+  const double dv2_da3_r = -t20;
+  const double dv3_dxr = -a1_r*by + b1_r*bx;
+  const double dv3_dyr = -a2_r*by + b2_r*bx;
+  const double dv3_df = a3_r*by - b3_r*bx;
+  const double t26 = bx*f_;
+  const double dv3_db3_r = -t26;
+  const double X1 = a1_l*x + a2_l*y - a3_l*f_;
+  const double Y1 = b1_l*x + b2_l*y - b3_l*f_;
+  const double Z1 = c1_l*x + c2_l*y - c3_l*f_;
+  const double X2 = a1_r*xr + a2_r*yr - a3_r*f_;
+  const double Y2 = b1_r*xr + b2_r*yr - b3_r*f_;
+  const double Z2 = c1_r*xr + c2_r*yr - c3_r*f_;
+  const double u1 = Y1*Z2 - Y2*Z1;
+  const double du1_dx = -Y2*c1_l + Z2*b1_l;
+  const double du1_dy = -Y2*c2_l + Z2*b2_l;
+  const double du1_dxr = Y1*c1_r - Z1*b1_r;
+  const double du1_dyr = Y1*c2_r - Z1*b2_r;
+  const double du1_df = -Y1*c3_r + Y2*c3_l + Z1*b3_r - Z2*b3_l;
+  const double t2 = Z2*f_;
+  const double du1_db3_l = -t2;
+  const double t3 = Y2*x;
+  const double du1_dc1_l = -t3;
+  const double t4 = Y2*y;
+  const double du1_dc2_l = -t4;
+  const double t6 = Z1*xr;
+  const double du1_db1_r = -t6;
+  const double t7 = Z1*yr;
+  const double du1_db2_r = -t7;
+  const double t11 = Y1*f_;
+  const double du1_dc3_r = -t11;
+  const double u2 = -X1*Z2 + X2*Z1;
+  const double du2_dx = X2*c1_l - Z2*a1_l;
+  const double du2_dy = X2*c2_l - Z2*a2_l;
+  const double du2_dxr = -X1*c1_r + Z1*a1_r;
+  const double du2_dyr = -X1*c2_r + Z1*a2_r;
+  const double du2_df = X1*c3_r - X2*c3_l - Z1*a3_r + Z2*a3_l;
+  const double t0 = Z2*x;
+  const double du2_da1_l = -t0;
+  const double t1 = Z2*y;
+  const double du2_da2_l = -t1;
+  const double t14 = X2*f_;
+  const double du2_dc3_l = -t14;
+  const double t8 = Z1*f_;
+  const double du2_da3_r = -t8;
+  const double t15 = X1*xr;
+  const double du2_dc1_r = -t15;
+  const double t16 = X1*yr;
+  const double du2_dc2_r = -t16;
+  const double u3 = X1*Y2 - X2*Y1;
+  const double du3_dx = -X2*b1_l + Y2*a1_l;
+  const double du3_dy = -X2*b2_l + Y2*a2_l;
+  const double du3_dxr = X1*b1_r - Y1*a1_r;
+  const double du3_dyr = X1*b2_r - Y1*a2_r;
+  const double du3_df = -X1*b3_r + X2*b3_l + Y1*a3_r - Y2*a3_l;
+  const double t5 = Y2*f_;
+  const double du3_da3_l = -t5;
+  const double t12 = X2*x;
+  const double du3_db1_l = -t12;
+  const double t13 = X2*y;
+  const double du3_db2_l = -t13;
+  const double t9 = Y1*xr;
+  const double du3_da1_r = -t9;
+  const double t10 = Y1*yr;
+  const double du3_da2_r = -t10;
+  const double t17 = X1*f_;
+  const double du3_db3_r = -t17;
+  const double v1 = -Y2*bz + Z2*by;
+  const double t18 = bz*xr;
+  const double dv1_db1_r = -t18;
+  const double t19 = bz*yr;
+  const double dv1_db2_r = -t19;
+  const double v2 = X2*bz - Z2*bx;
+  const double t24 = bx*xr;
+  const double dv2_dc1_r = -t24;
+  const double t25 = bx*yr;
+  const double dv2_dc2_r = -t25;
+  const double v3 = -X2*by + Y2*bx;
+  const double t21 = by*xr;
+  const double dv3_da1_r = -t21;
+  const double t22 = by*yr;
+  const double dv3_da2_r = -t22;
+  const double t27 = (u1*u1) + (u2*u2) + (u3*u3);
+  const double t28 = (1.0/sqrt(t27));
+  const double t29 = sqrt(((v1*v1) + (v2*v2) + (v3*v3)));
+  const double N = t28*t29;
+  const double t30 = N/t27;
+  const double t31 = t30*u1;
+  const double t32 = t30*u2;
+  const double t33 = t30*u3;
+  const double dN_dx = -du1_dx*t31 - du2_dx*t32 - du3_dx*t33;
+  const double dN_dy = -du1_dy*t31 - du2_dy*t32 - du3_dy*t33;
+  const double t34 = (1.0/t29);
+  const double dN_dxr = -du1_dxr*t31 - du2_dxr*t32 - du3_dxr*t33 + dv1_dxr*t28*t34*v1 + dv2_dxr*t28*t34*v2 + dv3_dxr*t28*t34*v3;
+  const double dN_dyr = -du1_dyr*t31 - du2_dyr*t32 - du3_dyr*t33 + dv1_dyr*t28*t34*v1 + dv2_dyr*t28*t34*v2 + dv3_dyr*t28*t34*v3;
+  const double dN_df = -du1_df*t31 - du2_df*t32 - du3_df*t33 + dv1_df*t28*t34*v1 + dv2_df*t28*t34*v2 + dv3_df*t28*t34*v3;
+  const double dN_da1_l = -du2_da1_l*t32 - t3*t33;
+  const double dN_da2_l = -du2_da2_l*t32 - t33*t4;
+  const double dN_da3_l = -du3_da3_l*t33 - t2*t32;
+  const double dN_db1_l = -du3_db1_l*t33 - t0*t31;
+  const double dN_db2_l = -du3_db2_l*t33 - t1*t31;
+  const double dN_db3_l = -du1_db3_l*t31 - t14*t33;
+  const double dN_dc1_l = -du1_dc1_l*t31 - t12*t32;
+  const double dN_dc2_l = -du1_dc2_l*t31 - t13*t32;
+  const double dN_dc3_l = -du2_dc3_l*t32 - t31*t5;
+  const double dN_da1_r = -du3_da1_r*t33 + dv3_da1_r*t28*t34*v3 + t18*t28*t34*v2 - t32*t6;
+  const double dN_da2_r = -du3_da2_r*t33 + dv3_da2_r*t28*t34*v3 + t19*t28*t34*v2 - t32*t7;
+  const double dN_da3_r = -du2_da3_r*t32 + dv2_da3_r*t28*t34*v2 - t11*t33 + t23*t28*t34*v3;
+  const double dN_db1_r = -du1_db1_r*t31 + dv1_db1_r*t28*t34*v1 - t15*t33 + t24*t28*t34*v3;
+  const double dN_db2_r = -du1_db2_r*t31 + dv1_db2_r*t28*t34*v1 - t16*t33 + t25*t28*t34*v3;
+  const double dN_db3_r = -du3_db3_r*t33 + dv3_db3_r*t28*t34*v3 + t20*t28*t34*v1 - t31*t8;
+  const double dN_dc1_r = -du2_dc1_r*t32 + dv2_dc1_r*t28*t34*v2 + t21*t28*t34*v1 - t31*t9;
+  const double dN_dc2_r = -du2_dc2_r*t32 + dv2_dc2_r*t28*t34*v2 - t10*t31 + t22*t28*t34*v1;
+  const double dN_dc3_r = -du1_dc3_r*t31 + dv1_dc3_r*t28*t34*v1 - t17*t32 + t26*t28*t34*v2;
+  const double t35 = t28*t34;
+  const double t36 = t35*v3;
+  const double t37 = t35*v2;
+  const double dN_dbx = Y2*t36 - Z2*t37;
+  const double dN_dby = -X2*t36 + Z2*t28*t34*v1;
+  const double dN_dbz = X2*t37 - Y2*t35*v1;
+  const double t38 = N*x;
+  const double t39 = N*y;
+  const double t40 = N*f_;
+  if (res[0]) {
+    res[0][0] = N*a1_l + X1*dN_dx;
+    res[0][1] = N*b1_l + Y1*dN_dx;
+    res[0][2] = N*c1_l + Z1*dN_dx;
+    res[0][3] = N*a2_l + X1*dN_dy;
+    res[0][4] = N*b2_l + Y1*dN_dy;
+    res[0][5] = N*c2_l + Z1*dN_dy;
+    res[0][6] = X1*dN_dxr;
+    res[0][7] = Y1*dN_dxr;
+    res[0][8] = Z1*dN_dxr;
+    res[0][9] = X1*dN_dyr;
+    res[0][10] = Y1*dN_dyr;
+    res[0][11] = Z1*dN_dyr;
+  }
+  if (res[1]) {
+    res[1][0] = -N*a3_l + X1*dN_df;
+    res[1][1] = -N*b3_l + Y1*dN_df;
+    res[1][2] = -N*c3_l + Z1*dN_df;
+  }
+  if (res[2]) {
+    res[2][0] = X1*dN_da1_l + t38;
+    res[2][1] = Y1*dN_da1_l;
+    res[2][2] = Z1*dN_da1_l;
+    res[2][3] = X1*dN_da2_l + t39;
+    res[2][4] = Y1*dN_da2_l;
+    res[2][5] = Z1*dN_da2_l;
+    res[2][6] = X1*dN_da3_l - t40;
+    res[2][7] = Y1*dN_da3_l;
+    res[2][8] = Z1*dN_da3_l;
+    res[2][9] = X1*dN_db1_l;
+    res[2][10] = Y1*dN_db1_l + t38;
+    res[2][11] = Z1*dN_db1_l;
+    res[2][12] = X1*dN_db2_l;
+    res[2][13] = Y1*dN_db2_l + t39;
+    res[2][14] = Z1*dN_db2_l;
+    res[2][15] = X1*dN_db3_l;
+    res[2][16] = Y1*dN_db3_l - t40;
+    res[2][17] = Z1*dN_db3_l;
+    res[2][18] = X1*dN_dc1_l;
+    res[2][19] = Y1*dN_dc1_l;
+    res[2][20] = Z1*dN_dc1_l + t38;
+    res[2][21] = X1*dN_dc2_l;
+    res[2][22] = Y1*dN_dc2_l;
+    res[2][23] = Z1*dN_dc2_l + t39;
+    res[2][24] = X1*dN_dc3_l;
+    res[2][25] = Y1*dN_dc3_l;
+    res[2][26] = Z1*dN_dc3_l - t40;
+  }
+  if (res[3]) {
+    res[3][0] = X1*dN_da1_r;
+    res[3][1] = Y1*dN_da1_r;
+    res[3][2] = Z1*dN_da1_r;
+    res[3][3] = X1*dN_da2_r;
+    res[3][4] = Y1*dN_da2_r;
+    res[3][5] = Z1*dN_da2_r;
+    res[3][6] = X1*dN_da3_r;
+    res[3][7] = Y1*dN_da3_r;
+    res[3][8] = Z1*dN_da3_r;
+    res[3][9] = X1*dN_db1_r;
+    res[3][10] = Y1*dN_db1_r;
+    res[3][11] = Z1*dN_db1_r;
+    res[3][12] = X1*dN_db2_r;
+    res[3][13] = Y1*dN_db2_r;
+    res[3][14] = Z1*dN_db2_r;
+    res[3][15] = X1*dN_db3_r;
+    res[3][16] = Y1*dN_db3_r;
+    res[3][17] = Z1*dN_db3_r;
+    res[3][18] = X1*dN_dc1_r;
+    res[3][19] = Y1*dN_dc1_r;
+    res[3][20] = Z1*dN_dc1_r;
+    res[3][21] = X1*dN_dc2_r;
+    res[3][22] = Y1*dN_dc2_r;
+    res[3][23] = Z1*dN_dc2_r;
+    res[3][24] = X1*dN_dc3_r;
+    res[3][25] = Y1*dN_dc3_r;
+    res[3][26] = Z1*dN_dc3_r;
+  }
+  if (res[4]) {
+    res[4][0] = X1*dN_dbx;
+    res[4][1] = Y1*dN_dbx;
+    res[4][2] = Z1*dN_dbx;
+    res[4][3] = X1*dN_dby;
+    res[4][4] = Y1*dN_dby;
+    res[4][5] = Z1*dN_dby;
+    res[4][6] = X1*dN_dbz;
+    res[4][7] = Y1*dN_dbz;
+    res[4][8] = Z1*dN_dbz;
+  }
+  return 0;
+}
+
+long long int jac_phototri_model_point_rot_full_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_rot_full_casadi_n_out(void) { return 5; }
+
+const char *jac_phototri_model_point_rot_full_casadi_name_in(long long int i) {
+  switch (i) {
+    case 0: return "obs";
+    case 1: return "f";
+    case 2: return "M_left";
+    case 3: return "M_right";
+    case 4: return "base";
+    case 5: return "out_T";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_model_point_rot_full_casadi_name_out(long long int i) {
+  switch (i) {
+    case 0: return "jac_T_obs";
+    case 1: return "jac_T_f";
+    case 2: return "jac_T_M_left";
+    case 3: return "jac_T_M_right";
+    case 4: return "jac_T_base";
+    default: return 0;
+  }
+}
+
+const long long int *jac_phototri_model_point_rot_full_casadi_sparsity_in(long long int i) {
+  switch (i) {
+    case 0: return jac_phototri_model_point_rot_full_casadi_sp_in0;
+    case 1: return jac_phototri_model_point_rot_full_casadi_sp_in1;
+    case 2: return jac_phototri_model_point_rot_full_casadi_sp_in2;
+    case 3: return jac_phototri_model_point_rot_full_casadi_sp_in3;
+    case 4: return jac_phototri_model_point_rot_full_casadi_sp_in4;
+    case 5: return jac_phototri_model_point_rot_full_casadi_sp_in5;
+    default: return 0;
+  }
+}
+
+const long long int *jac_phototri_model_point_rot_full_casadi_sparsity_out(long long int i) {
+  switch (i) {
+    case 0: return jac_phototri_model_point_rot_full_casadi_sp_out0;
+    case 1: return jac_phototri_model_point_rot_full_casadi_sp_out1;
+    case 2: return jac_phototri_model_point_rot_full_casadi_sp_out2;
+    case 3: return jac_phototri_model_point_rot_full_casadi_sp_out3;
+    case 4: return jac_phototri_model_point_rot_full_casadi_sp_out4;
+    default: return 0;
+  }
+}
+
+int jac_phototri_model_point_rot_full_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -4057,14 +4976,14 @@ void phototri_model_point_aok_closest_batch(size_t n, const double *PHOTOTRI_RES
   }
 }
 
-static const casadi_int phototri_model_point_aok_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_model_point_aok_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_model_point_aok_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_aok_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_aok_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_aok_closest_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_aok_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_aok_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_aok_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_aok_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_aok_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_aok_closest_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_model_point_aok_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_model_point_aok_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -4139,10 +5058,10 @@ int phototri_model_point_aok_closest_casadi(const casadi_real **arg, casadi_real
   return 0;
 }
 
-casadi_int phototri_model_point_aok_closest_casadi_n_in(void) { return 5; }
-casadi_int phototri_model_point_aok_closest_casadi_n_out(void) { return 1; }
+long long int phototri_model_point_aok_closest_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_aok_closest_casadi_n_out(void) { return 1; }
 
-const char *phototri_model_point_aok_closest_casadi_name_in(casadi_int i) {
+const char *phototri_model_point_aok_closest_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -4153,14 +5072,14 @@ const char *phototri_model_point_aok_closest_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_model_point_aok_closest_casadi_name_out(casadi_int i) {
+const char *phototri_model_point_aok_closest_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_model_point_aok_closest_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_model_point_aok_closest_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_aok_closest_casadi_sp_in0;
     case 1: return phototri_model_point_aok_closest_casadi_sp_in1;
@@ -4171,14 +5090,14 @@ const casadi_int *phototri_model_point_aok_closest_casadi_sparsity_in(casadi_int
   }
 }
 
-const casadi_int *phototri_model_point_aok_closest_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_model_point_aok_closest_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_aok_closest_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_model_point_aok_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_model_point_aok_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -4186,19 +5105,19 @@ int phototri_model_point_aok_closest_casadi_work(casadi_int *sz_arg, casadi_int 
   return 0;
 }
 
-static const casadi_int jac_phototri_model_point_aok_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_model_point_aok_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_model_point_aok_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_closest_casadi_sp_in5[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_model_point_aok_closest_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_closest_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_closest_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_closest_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_aok_closest_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_aok_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_aok_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_closest_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_aok_closest_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_closest_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_closest_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_closest_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_aok_closest_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_model_point_aok_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_model_point_aok_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -4439,10 +5358,10 @@ int jac_phototri_model_point_aok_closest_casadi(const casadi_real **arg, casadi_
   return 0;
 }
 
-casadi_int jac_phototri_model_point_aok_closest_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_model_point_aok_closest_casadi_n_out(void) { return 5; }
+long long int jac_phototri_model_point_aok_closest_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_aok_closest_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_model_point_aok_closest_casadi_name_in(casadi_int i) {
+const char *jac_phototri_model_point_aok_closest_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -4454,7 +5373,7 @@ const char *jac_phototri_model_point_aok_closest_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_model_point_aok_closest_casadi_name_out(casadi_int i) {
+const char *jac_phototri_model_point_aok_closest_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_obs";
     case 1: return "jac_T_f";
@@ -4465,7 +5384,7 @@ const char *jac_phototri_model_point_aok_closest_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_model_point_aok_closest_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_model_point_aok_closest_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_aok_closest_casadi_sp_in0;
     case 1: return jac_phototri_model_point_aok_closest_casadi_sp_in1;
@@ -4477,7 +5396,7 @@ const casadi_int *jac_phototri_model_point_aok_closest_casadi_sparsity_in(casadi
   }
 }
 
-const casadi_int *jac_phototri_model_point_aok_closest_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_model_point_aok_closest_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_aok_closest_casadi_sp_out0;
     case 1: return jac_phototri_model_point_aok_closest_casadi_sp_out1;
@@ -4488,7 +5407,7 @@ const casadi_int *jac_phototri_model_point_aok_closest_casadi_sparsity_out(casad
   }
 }
 
-int jac_phototri_model_point_aok_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_model_point_aok_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -4965,14 +5884,14 @@ void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTR
   }
 }
 
-static const casadi_int phototri_model_point_full_aok_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_model_point_full_aok_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_model_point_full_aok_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_aok_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_aok_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_aok_closest_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_aok_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_full_aok_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_full_aok_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_aok_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_aok_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_aok_closest_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_model_point_full_aok_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_model_point_full_aok_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -5047,10 +5966,10 @@ int phototri_model_point_full_aok_closest_casadi(const casadi_real **arg, casadi
   return 0;
 }
 
-casadi_int phototri_model_point_full_aok_closest_casadi_n_in(void) { return 5; }
-casadi_int phototri_model_point_full_aok_closest_casadi_n_out(void) { return 1; }
+long long int phototri_model_point_full_aok_closest_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_full_aok_closest_casadi_n_out(void) { return 1; }
 
-const char *phototri_model_point_full_aok_closest_casadi_name_in(casadi_int i) {
+const char *phototri_model_point_full_aok_closest_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -5061,14 +5980,14 @@ const char *phototri_model_point_full_aok_closest_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_model_point_full_aok_closest_casadi_name_out(casadi_int i) {
+const char *phototri_model_point_full_aok_closest_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_model_point_full_aok_closest_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_model_point_full_aok_closest_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_full_aok_closest_casadi_sp_in0;
     case 1: return phototri_model_point_full_aok_closest_casadi_sp_in1;
@@ -5079,14 +5998,14 @@ const casadi_int *phototri_model_point_full_aok_closest_casadi_sparsity_in(casad
   }
 }
 
-const casadi_int *phototri_model_point_full_aok_closest_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_model_point_full_aok_closest_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_full_aok_closest_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_model_point_full_aok_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_model_point_full_aok_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -5094,19 +6013,19 @@ int phototri_model_point_full_aok_closest_casadi_work(casadi_int *sz_arg, casadi
   return 0;
 }
 
-static const casadi_int jac_phototri_model_point_full_aok_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_model_point_full_aok_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_model_point_full_aok_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_closest_casadi_sp_in5[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_model_point_full_aok_closest_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_closest_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_closest_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_closest_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_aok_closest_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_full_aok_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_full_aok_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_closest_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_full_aok_closest_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_closest_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_closest_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_closest_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_aok_closest_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_model_point_full_aok_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_model_point_full_aok_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -5347,10 +6266,10 @@ int jac_phototri_model_point_full_aok_closest_casadi(const casadi_real **arg, ca
   return 0;
 }
 
-casadi_int jac_phototri_model_point_full_aok_closest_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_model_point_full_aok_closest_casadi_n_out(void) { return 5; }
+long long int jac_phototri_model_point_full_aok_closest_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_full_aok_closest_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_model_point_full_aok_closest_casadi_name_in(casadi_int i) {
+const char *jac_phototri_model_point_full_aok_closest_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -5362,7 +6281,7 @@ const char *jac_phototri_model_point_full_aok_closest_casadi_name_in(casadi_int 
   }
 }
 
-const char *jac_phototri_model_point_full_aok_closest_casadi_name_out(casadi_int i) {
+const char *jac_phototri_model_point_full_aok_closest_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_obs";
     case 1: return "jac_T_f";
@@ -5373,7 +6292,7 @@ const char *jac_phototri_model_point_full_aok_closest_casadi_name_out(casadi_int
   }
 }
 
-const casadi_int *jac_phototri_model_point_full_aok_closest_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_model_point_full_aok_closest_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_full_aok_closest_casadi_sp_in0;
     case 1: return jac_phototri_model_point_full_aok_closest_casadi_sp_in1;
@@ -5385,7 +6304,7 @@ const casadi_int *jac_phototri_model_point_full_aok_closest_casadi_sparsity_in(c
   }
 }
 
-const casadi_int *jac_phototri_model_point_full_aok_closest_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_model_point_full_aok_closest_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_full_aok_closest_casadi_sp_out0;
     case 1: return jac_phototri_model_point_full_aok_closest_casadi_sp_out1;
@@ -5396,7 +6315,7 @@ const casadi_int *jac_phototri_model_point_full_aok_closest_casadi_sparsity_out(
   }
 }
 
-int jac_phototri_model_point_full_aok_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_model_point_full_aok_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -5650,14 +6569,14 @@ void phototri_model_point_opk_closest_batch(size_t n, const double *PHOTOTRI_RES
   }
 }
 
-static const casadi_int phototri_model_point_opk_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_model_point_opk_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_model_point_opk_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_opk_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_opk_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_opk_closest_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_opk_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_opk_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_opk_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_opk_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_opk_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_opk_closest_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_model_point_opk_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_model_point_opk_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -5730,10 +6649,10 @@ int phototri_model_point_opk_closest_casadi(const casadi_real **arg, casadi_real
   return 0;
 }
 
-casadi_int phototri_model_point_opk_closest_casadi_n_in(void) { return 5; }
-casadi_int phototri_model_point_opk_closest_casadi_n_out(void) { return 1; }
+long long int phototri_model_point_opk_closest_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_opk_closest_casadi_n_out(void) { return 1; }
 
-const char *phototri_model_point_opk_closest_casadi_name_in(casadi_int i) {
+const char *phototri_model_point_opk_closest_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -5744,14 +6663,14 @@ const char *phototri_model_point_opk_closest_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_model_point_opk_closest_casadi_name_out(casadi_int i) {
+const char *phototri_model_point_opk_closest_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_model_point_opk_closest_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_model_point_opk_closest_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_opk_closest_casadi_sp_in0;
     case 1: return phototri_model_point_opk_closest_casadi_sp_in1;
@@ -5762,14 +6681,14 @@ const casadi_int *phototri_model_point_opk_closest_casadi_sparsity_in(casadi_int
   }
 }
 
-const casadi_int *phototri_model_point_opk_closest_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_model_point_opk_closest_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_opk_closest_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_model_point_opk_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_model_point_opk_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -5777,19 +6696,19 @@ int phototri_model_point_opk_closest_casadi_work(casadi_int *sz_arg, casadi_int 
   return 0;
 }
 
-static const casadi_int jac_phototri_model_point_opk_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_model_point_opk_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_model_point_opk_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_closest_casadi_sp_in5[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_model_point_opk_closest_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_closest_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_closest_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_closest_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_opk_closest_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_opk_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_opk_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_closest_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_opk_closest_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_closest_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_closest_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_closest_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_opk_closest_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_model_point_opk_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_model_point_opk_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -6022,10 +6941,10 @@ int jac_phototri_model_point_opk_closest_casadi(const casadi_real **arg, casadi_
   return 0;
 }
 
-casadi_int jac_phototri_model_point_opk_closest_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_model_point_opk_closest_casadi_n_out(void) { return 5; }
+long long int jac_phototri_model_point_opk_closest_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_opk_closest_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_model_point_opk_closest_casadi_name_in(casadi_int i) {
+const char *jac_phototri_model_point_opk_closest_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -6037,7 +6956,7 @@ const char *jac_phototri_model_point_opk_closest_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_model_point_opk_closest_casadi_name_out(casadi_int i) {
+const char *jac_phototri_model_point_opk_closest_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_obs";
     case 1: return "jac_T_f";
@@ -6048,7 +6967,7 @@ const char *jac_phototri_model_point_opk_closest_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_model_point_opk_closest_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_model_point_opk_closest_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_opk_closest_casadi_sp_in0;
     case 1: return jac_phototri_model_point_opk_closest_casadi_sp_in1;
@@ -6060,7 +6979,7 @@ const casadi_int *jac_phototri_model_point_opk_closest_casadi_sparsity_in(casadi
   }
 }
 
-const casadi_int *jac_phototri_model_point_opk_closest_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_model_point_opk_closest_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_opk_closest_casadi_sp_out0;
     case 1: return jac_phototri_model_point_opk_closest_casadi_sp_out1;
@@ -6071,7 +6990,7 @@ const casadi_int *jac_phototri_model_point_opk_closest_casadi_sparsity_out(casad
   }
 }
 
-int jac_phototri_model_point_opk_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_model_point_opk_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -6531,14 +7450,14 @@ void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTR
   }
 }
 
-static const casadi_int phototri_model_point_full_opk_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_model_point_full_opk_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_model_point_full_opk_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_opk_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_opk_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_full_opk_closest_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_opk_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_full_opk_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_full_opk_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_opk_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_opk_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_full_opk_closest_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_model_point_full_opk_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_model_point_full_opk_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -6611,10 +7530,10 @@ int phototri_model_point_full_opk_closest_casadi(const casadi_real **arg, casadi
   return 0;
 }
 
-casadi_int phototri_model_point_full_opk_closest_casadi_n_in(void) { return 5; }
-casadi_int phototri_model_point_full_opk_closest_casadi_n_out(void) { return 1; }
+long long int phototri_model_point_full_opk_closest_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_full_opk_closest_casadi_n_out(void) { return 1; }
 
-const char *phototri_model_point_full_opk_closest_casadi_name_in(casadi_int i) {
+const char *phototri_model_point_full_opk_closest_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -6625,14 +7544,14 @@ const char *phototri_model_point_full_opk_closest_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_model_point_full_opk_closest_casadi_name_out(casadi_int i) {
+const char *phototri_model_point_full_opk_closest_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_model_point_full_opk_closest_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_model_point_full_opk_closest_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_full_opk_closest_casadi_sp_in0;
     case 1: return phototri_model_point_full_opk_closest_casadi_sp_in1;
@@ -6643,14 +7562,14 @@ const casadi_int *phototri_model_point_full_opk_closest_casadi_sparsity_in(casad
   }
 }
 
-const casadi_int *phototri_model_point_full_opk_closest_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_model_point_full_opk_closest_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_full_opk_closest_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_model_point_full_opk_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_model_point_full_opk_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -6658,19 +7577,19 @@ int phototri_model_point_full_opk_closest_casadi_work(casadi_int *sz_arg, casadi
   return 0;
 }
 
-static const casadi_int jac_phototri_model_point_full_opk_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_model_point_full_opk_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_model_point_full_opk_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_closest_casadi_sp_in5[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_model_point_full_opk_closest_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_closest_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_closest_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_closest_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_full_opk_closest_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_full_opk_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_full_opk_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_closest_casadi_sp_in3[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_closest_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_full_opk_closest_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_closest_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_closest_casadi_sp_out2[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_closest_casadi_sp_out3[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_full_opk_closest_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_model_point_full_opk_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_model_point_full_opk_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -6903,10 +7822,10 @@ int jac_phototri_model_point_full_opk_closest_casadi(const casadi_real **arg, ca
   return 0;
 }
 
-casadi_int jac_phototri_model_point_full_opk_closest_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_model_point_full_opk_closest_casadi_n_out(void) { return 5; }
+long long int jac_phototri_model_point_full_opk_closest_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_full_opk_closest_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_model_point_full_opk_closest_casadi_name_in(casadi_int i) {
+const char *jac_phototri_model_point_full_opk_closest_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -6918,7 +7837,7 @@ const char *jac_phototri_model_point_full_opk_closest_casadi_name_in(casadi_int 
   }
 }
 
-const char *jac_phototri_model_point_full_opk_closest_casadi_name_out(casadi_int i) {
+const char *jac_phototri_model_point_full_opk_closest_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_obs";
     case 1: return "jac_T_f";
@@ -6929,7 +7848,7 @@ const char *jac_phototri_model_point_full_opk_closest_casadi_name_out(casadi_int
   }
 }
 
-const casadi_int *jac_phototri_model_point_full_opk_closest_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_model_point_full_opk_closest_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_full_opk_closest_casadi_sp_in0;
     case 1: return jac_phototri_model_point_full_opk_closest_casadi_sp_in1;
@@ -6941,7 +7860,7 @@ const casadi_int *jac_phototri_model_point_full_opk_closest_casadi_sparsity_in(c
   }
 }
 
-const casadi_int *jac_phototri_model_point_full_opk_closest_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_model_point_full_opk_closest_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_full_opk_closest_casadi_sp_out0;
     case 1: return jac_phototri_model_point_full_opk_closest_casadi_sp_out1;
@@ -6952,7 +7871,7 @@ const casadi_int *jac_phototri_model_point_full_opk_closest_casadi_sparsity_out(
   }
 }
 
-int jac_phototri_model_point_full_opk_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_model_point_full_opk_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;
@@ -7162,14 +8081,14 @@ void phototri_model_point_rot_closest_batch(size_t n, const double *PHOTOTRI_RES
   }
 }
 
-static const casadi_int phototri_model_point_rot_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int phototri_model_point_rot_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int phototri_model_point_rot_closest_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int phototri_model_point_rot_closest_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int phototri_model_point_rot_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_model_point_rot_closest_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_rot_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_rot_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_rot_closest_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_model_point_rot_closest_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_model_point_rot_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_rot_closest_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_model_point_rot_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_model_point_rot_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -7220,10 +8139,10 @@ int phototri_model_point_rot_closest_casadi(const casadi_real **arg, casadi_real
   return 0;
 }
 
-casadi_int phototri_model_point_rot_closest_casadi_n_in(void) { return 5; }
-casadi_int phototri_model_point_rot_closest_casadi_n_out(void) { return 1; }
+long long int phototri_model_point_rot_closest_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_rot_closest_casadi_n_out(void) { return 1; }
 
-const char *phototri_model_point_rot_closest_casadi_name_in(casadi_int i) {
+const char *phototri_model_point_rot_closest_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -7234,14 +8153,14 @@ const char *phototri_model_point_rot_closest_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_model_point_rot_closest_casadi_name_out(casadi_int i) {
+const char *phototri_model_point_rot_closest_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "T";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_model_point_rot_closest_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_model_point_rot_closest_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_rot_closest_casadi_sp_in0;
     case 1: return phototri_model_point_rot_closest_casadi_sp_in1;
@@ -7252,14 +8171,14 @@ const casadi_int *phototri_model_point_rot_closest_casadi_sparsity_in(casadi_int
   }
 }
 
-const casadi_int *phototri_model_point_rot_closest_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_model_point_rot_closest_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_model_point_rot_closest_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_model_point_rot_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_model_point_rot_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 5;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -7267,19 +8186,19 @@ int phototri_model_point_rot_closest_casadi_work(casadi_int *sz_arg, casadi_int 
   return 0;
 }
 
-static const casadi_int jac_phototri_model_point_rot_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
-static const casadi_int jac_phototri_model_point_rot_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
-static const casadi_int jac_phototri_model_point_rot_closest_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int jac_phototri_model_point_rot_closest_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int jac_phototri_model_point_rot_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_rot_closest_casadi_sp_in5[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_model_point_rot_closest_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_rot_closest_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_rot_closest_casadi_sp_out2[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_rot_closest_casadi_sp_out3[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
-static const casadi_int jac_phototri_model_point_rot_closest_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_rot_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_rot_closest_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int jac_phototri_model_point_rot_closest_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int jac_phototri_model_point_rot_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_closest_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_rot_closest_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_closest_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_closest_casadi_sp_out2[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_closest_casadi_sp_out3[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_closest_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
 
-int jac_phototri_model_point_rot_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_model_point_rot_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -7528,10 +8447,10 @@ int jac_phototri_model_point_rot_closest_casadi(const casadi_real **arg, casadi_
   return 0;
 }
 
-casadi_int jac_phototri_model_point_rot_closest_casadi_n_in(void) { return 6; }
-casadi_int jac_phototri_model_point_rot_closest_casadi_n_out(void) { return 5; }
+long long int jac_phototri_model_point_rot_closest_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_rot_closest_casadi_n_out(void) { return 5; }
 
-const char *jac_phototri_model_point_rot_closest_casadi_name_in(casadi_int i) {
+const char *jac_phototri_model_point_rot_closest_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "obs";
     case 1: return "f";
@@ -7543,7 +8462,7 @@ const char *jac_phototri_model_point_rot_closest_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_model_point_rot_closest_casadi_name_out(casadi_int i) {
+const char *jac_phototri_model_point_rot_closest_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_T_obs";
     case 1: return "jac_T_f";
@@ -7554,7 +8473,7 @@ const char *jac_phototri_model_point_rot_closest_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_model_point_rot_closest_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_model_point_rot_closest_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_rot_closest_casadi_sp_in0;
     case 1: return jac_phototri_model_point_rot_closest_casadi_sp_in1;
@@ -7566,7 +8485,7 @@ const casadi_int *jac_phototri_model_point_rot_closest_casadi_sparsity_in(casadi
   }
 }
 
-const casadi_int *jac_phototri_model_point_rot_closest_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_model_point_rot_closest_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_model_point_rot_closest_casadi_sp_out0;
     case 1: return jac_phototri_model_point_rot_closest_casadi_sp_out1;
@@ -7577,7 +8496,917 @@ const casadi_int *jac_phototri_model_point_rot_closest_casadi_sparsity_out(casad
   }
 }
 
-int jac_phototri_model_point_rot_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_model_point_rot_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 5;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_model_point_rot_full_closest: Model point and its Jacobian w.r.t. the image coordinates, both rotation matrices and the base (eqs 13-16), closest scale.
+ *
+ * Model point T = N r1 of eqs 13-15 with the scale of signed closest approach: N = ((b x
+ * r2).(r1 x r2)) / |r1 x r2|^2. Model frame: origin at the left projection centre, right-
+ * handed, units of the base. The rotations belong to the model: compute them once with
+ * rotation_aok / rotation_opk, then call this per point (no sines or cosines). T_D_all
+ * takes the nine elements of each matrix as independent variables, so dT/d(angles_left) =
+ * T_D_all[:, 4:13] M_D_angles(left) and dT/d(angles_right) = T_D_all[:, 13:22]
+ * M_D_angles(right), with M_D_angles from rotation_aok / rotation_opk once per model.
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   M_left[9]      [1] left photo's rotation matrix in the model frame, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ *   M_right[9]     [1] right photo's rotation matrix in the model frame, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ *   base[3]        [model units] base (X0, Y0, Z0): the right projection centre in the model frame
+ * Outputs (double *, row-major, all written):
+ *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
+ *   T_D_all[75]    3x25 Jacobian, row-major: [25*i + j] = d T[i] / d col j; 3x25: columns x, y, x', y', the nine elements of M_left (row-major), the nine of M_right, X0, Y0, Z0
+ * Operations: 111 add/sub, 276 mul, 1 div
+ */
+void phototri_model_point_rot_full_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
+  /* inputs */
+  const double x = obs[0];
+  const double y = obs[1];
+  const double xr = obs[2];
+  const double yr = obs[3];
+  const double f_ = f[0];
+  const double a1_l = M_left[0];
+  const double a2_l = M_left[1];
+  const double a3_l = M_left[2];
+  const double b1_l = M_left[3];
+  const double b2_l = M_left[4];
+  const double b3_l = M_left[5];
+  const double c1_l = M_left[6];
+  const double c2_l = M_left[7];
+  const double c3_l = M_left[8];
+  const double a1_r = M_right[0];
+  const double a2_r = M_right[1];
+  const double a3_r = M_right[2];
+  const double b1_r = M_right[3];
+  const double b2_r = M_right[4];
+  const double b3_r = M_right[5];
+  const double c1_r = M_right[6];
+  const double c2_r = M_right[7];
+  const double c3_r = M_right[8];
+  const double bx = base[0];
+  const double by = base[1];
+  const double bz = base[2];
+  /* intermediate terms */
+  const double dv1_dxr = -b1_r*bz + by*c1_r;
+  const double dv1_dyr = -b2_r*bz + by*c2_r;
+  const double t23 = by*f_;
+  const double dv1_dc3_r = -t23;
+  const double dv2_dxr = a1_r*bz - bx*c1_r;
+  const double dv2_dyr = a2_r*bz - bx*c2_r;
+  const double t20 = bz*f_;
+  const double dv2_da3_r = -t20;
+  const double dv3_dxr = -a1_r*by + b1_r*bx;
+  const double dv3_dyr = -a2_r*by + b2_r*bx;
+  const double t26 = bx*f_;
+  const double dv3_db3_r = -t26;
+  const double X1 = a1_l*x + a2_l*y - a3_l*f_;
+  const double Y1 = b1_l*x + b2_l*y - b3_l*f_;
+  const double Z1 = c1_l*x + c2_l*y - c3_l*f_;
+  const double X2 = a1_r*xr + a2_r*yr - a3_r*f_;
+  const double Y2 = b1_r*xr + b2_r*yr - b3_r*f_;
+  const double Z2 = c1_r*xr + c2_r*yr - c3_r*f_;
+  const double u1 = Y1*Z2 - Y2*Z1;
+  const double du1_dx = -Y2*c1_l + Z2*b1_l;
+  const double du1_dy = -Y2*c2_l + Z2*b2_l;
+  const double du1_dxr = Y1*c1_r - Z1*b1_r;
+  const double du1_dyr = Y1*c2_r - Z1*b2_r;
+  const double t2 = Z2*f_;
+  const double du1_db3_l = -t2;
+  const double t3 = Y2*x;
+  const double du1_dc1_l = -t3;
+  const double t4 = Y2*y;
+  const double du1_dc2_l = -t4;
+  const double t6 = Z1*xr;
+  const double du1_db1_r = -t6;
+  const double t7 = Z1*yr;
+  const double du1_db2_r = -t7;
+  const double t11 = Y1*f_;
+  const double du1_dc3_r = -t11;
+  const double u2 = -X1*Z2 + X2*Z1;
+  const double du2_dx = X2*c1_l - Z2*a1_l;
+  const double du2_dy = X2*c2_l - Z2*a2_l;
+  const double du2_dxr = -X1*c1_r + Z1*a1_r;
+  const double du2_dyr = -X1*c2_r + Z1*a2_r;
+  const double t0 = Z2*x;
+  const double du2_da1_l = -t0;
+  const double t1 = Z2*y;
+  const double du2_da2_l = -t1;
+  const double t14 = X2*f_;
+  const double du2_dc3_l = -t14;
+  const double t8 = Z1*f_;
+  const double du2_da3_r = -t8;
+  const double t15 = X1*xr;
+  const double du2_dc1_r = -t15;
+  const double t16 = X1*yr;
+  const double du2_dc2_r = -t16;
+  const double u3 = X1*Y2 - X2*Y1;
+  const double du3_dx = -X2*b1_l + Y2*a1_l;
+  const double du3_dy = -X2*b2_l + Y2*a2_l;
+  const double du3_dxr = X1*b1_r - Y1*a1_r;
+  const double du3_dyr = X1*b2_r - Y1*a2_r;
+  const double t5 = Y2*f_;
+  const double du3_da3_l = -t5;
+  const double t12 = X2*x;
+  const double du3_db1_l = -t12;
+  const double t13 = X2*y;
+  const double du3_db2_l = -t13;
+  const double t9 = Y1*xr;
+  const double du3_da1_r = -t9;
+  const double t10 = Y1*yr;
+  const double du3_da2_r = -t10;
+  const double t17 = X1*f_;
+  const double du3_db3_r = -t17;
+  const double v1 = -Y2*bz + Z2*by;
+  const double t18 = bz*xr;
+  const double dv1_db1_r = -t18;
+  const double t19 = bz*yr;
+  const double dv1_db2_r = -t19;
+  const double v2 = X2*bz - Z2*bx;
+  const double t24 = bx*xr;
+  const double dv2_dc1_r = -t24;
+  const double t25 = bx*yr;
+  const double dv2_dc2_r = -t25;
+  const double v3 = -X2*by + Y2*bx;
+  const double t21 = by*xr;
+  const double dv3_da1_r = -t21;
+  const double t22 = by*yr;
+  const double dv3_da2_r = -t22;
+  const double t27 = (1.0/((u1*u1) + (u2*u2) + (u3*u3)));
+  const double N = t27*(u1*v1 + u2*v2 + u3*v3);
+  const double t28 = t27*u1;
+  const double t29 = 2.0*N;
+  const double t30 = t27*v1 - t28*t29;
+  const double t31 = t27*u2;
+  const double t32 = t27*v2 - t29*t31;
+  const double t33 = t27*u3;
+  const double t34 = t27*v3 - t29*t33;
+  const double dN_dx = du1_dx*t30 + du2_dx*t32 + du3_dx*t34;
+  const double dN_dy = du1_dy*t30 + du2_dy*t32 + du3_dy*t34;
+  const double dN_dxr = du1_dxr*t30 + du2_dxr*t32 + du3_dxr*t34 + dv1_dxr*t28 + dv2_dxr*t31 + dv3_dxr*t33;
+  const double dN_dyr = du1_dyr*t30 + du2_dyr*t32 + du3_dyr*t34 + dv1_dyr*t28 + dv2_dyr*t31 + dv3_dyr*t33;
+  const double dN_da1_l = du2_da1_l*t32 + t3*t34;
+  const double dN_da2_l = du2_da2_l*t32 + t34*t4;
+  const double dN_da3_l = du3_da3_l*t34 + t2*t32;
+  const double dN_db1_l = du3_db1_l*t34 + t0*t30;
+  const double dN_db2_l = du3_db2_l*t34 + t1*t30;
+  const double dN_db3_l = du1_db3_l*t30 + t14*t34;
+  const double dN_dc1_l = du1_dc1_l*t30 + t12*t32;
+  const double dN_dc2_l = du1_dc2_l*t30 + t13*t32;
+  const double dN_dc3_l = du2_dc3_l*t32 + t30*t5;
+  const double dN_da1_r = du3_da1_r*t34 + dv3_da1_r*t33 + t18*t31 + t32*t6;
+  const double dN_da2_r = du3_da2_r*t34 + dv3_da2_r*t33 + t19*t31 + t32*t7;
+  const double dN_da3_r = du2_da3_r*t32 + dv2_da3_r*t31 + t11*t34 + t23*t33;
+  const double dN_db1_r = du1_db1_r*t30 + dv1_db1_r*t28 + t15*t34 + t24*t33;
+  const double dN_db2_r = du1_db2_r*t30 + dv1_db2_r*t28 + t16*t34 + t25*t33;
+  const double dN_db3_r = du3_db3_r*t34 + dv3_db3_r*t33 + t20*t28 + t30*t8;
+  const double dN_dc1_r = du2_dc1_r*t32 + dv2_dc1_r*t31 + t21*t28 + t30*t9;
+  const double dN_dc2_r = du2_dc2_r*t32 + dv2_dc2_r*t31 + t10*t30 + t22*t28;
+  const double dN_dc3_r = du1_dc3_r*t30 + dv1_dc3_r*t28 + t17*t32 + t26*t31;
+  const double dN_dbx = Y2*t33 - Z2*t31;
+  const double dN_dby = -X2*t33 + Z2*t27*u1;
+  const double dN_dbz = X2*t31 - Y2*t28;
+  const double t35 = N*x;
+  const double t36 = N*y;
+  const double t37 = N*f_;
+  /* outputs */
+  T[0] = N*X1;
+  T[1] = N*Y1;
+  T[2] = N*Z1;
+  T_D_all[0] = N*a1_l + X1*dN_dx;
+  T_D_all[1] = N*a2_l + X1*dN_dy;
+  T_D_all[2] = X1*dN_dxr;
+  T_D_all[3] = X1*dN_dyr;
+  T_D_all[4] = X1*dN_da1_l + t35;
+  T_D_all[5] = X1*dN_da2_l + t36;
+  T_D_all[6] = X1*dN_da3_l - t37;
+  T_D_all[7] = X1*dN_db1_l;
+  T_D_all[8] = X1*dN_db2_l;
+  T_D_all[9] = X1*dN_db3_l;
+  T_D_all[10] = X1*dN_dc1_l;
+  T_D_all[11] = X1*dN_dc2_l;
+  T_D_all[12] = X1*dN_dc3_l;
+  T_D_all[13] = X1*dN_da1_r;
+  T_D_all[14] = X1*dN_da2_r;
+  T_D_all[15] = X1*dN_da3_r;
+  T_D_all[16] = X1*dN_db1_r;
+  T_D_all[17] = X1*dN_db2_r;
+  T_D_all[18] = X1*dN_db3_r;
+  T_D_all[19] = X1*dN_dc1_r;
+  T_D_all[20] = X1*dN_dc2_r;
+  T_D_all[21] = X1*dN_dc3_r;
+  T_D_all[22] = X1*dN_dbx;
+  T_D_all[23] = X1*dN_dby;
+  T_D_all[24] = X1*dN_dbz;
+  T_D_all[25] = N*b1_l + Y1*dN_dx;
+  T_D_all[26] = N*b2_l + Y1*dN_dy;
+  T_D_all[27] = Y1*dN_dxr;
+  T_D_all[28] = Y1*dN_dyr;
+  T_D_all[29] = Y1*dN_da1_l;
+  T_D_all[30] = Y1*dN_da2_l;
+  T_D_all[31] = Y1*dN_da3_l;
+  T_D_all[32] = Y1*dN_db1_l + t35;
+  T_D_all[33] = Y1*dN_db2_l + t36;
+  T_D_all[34] = Y1*dN_db3_l - t37;
+  T_D_all[35] = Y1*dN_dc1_l;
+  T_D_all[36] = Y1*dN_dc2_l;
+  T_D_all[37] = Y1*dN_dc3_l;
+  T_D_all[38] = Y1*dN_da1_r;
+  T_D_all[39] = Y1*dN_da2_r;
+  T_D_all[40] = Y1*dN_da3_r;
+  T_D_all[41] = Y1*dN_db1_r;
+  T_D_all[42] = Y1*dN_db2_r;
+  T_D_all[43] = Y1*dN_db3_r;
+  T_D_all[44] = Y1*dN_dc1_r;
+  T_D_all[45] = Y1*dN_dc2_r;
+  T_D_all[46] = Y1*dN_dc3_r;
+  T_D_all[47] = Y1*dN_dbx;
+  T_D_all[48] = Y1*dN_dby;
+  T_D_all[49] = Y1*dN_dbz;
+  T_D_all[50] = N*c1_l + Z1*dN_dx;
+  T_D_all[51] = N*c2_l + Z1*dN_dy;
+  T_D_all[52] = Z1*dN_dxr;
+  T_D_all[53] = Z1*dN_dyr;
+  T_D_all[54] = Z1*dN_da1_l;
+  T_D_all[55] = Z1*dN_da2_l;
+  T_D_all[56] = Z1*dN_da3_l;
+  T_D_all[57] = Z1*dN_db1_l;
+  T_D_all[58] = Z1*dN_db2_l;
+  T_D_all[59] = Z1*dN_db3_l;
+  T_D_all[60] = Z1*dN_dc1_l + t35;
+  T_D_all[61] = Z1*dN_dc2_l + t36;
+  T_D_all[62] = Z1*dN_dc3_l - t37;
+  T_D_all[63] = Z1*dN_da1_r;
+  T_D_all[64] = Z1*dN_da2_r;
+  T_D_all[65] = Z1*dN_da3_r;
+  T_D_all[66] = Z1*dN_db1_r;
+  T_D_all[67] = Z1*dN_db2_r;
+  T_D_all[68] = Z1*dN_db3_r;
+  T_D_all[69] = Z1*dN_dc1_r;
+  T_D_all[70] = Z1*dN_dc2_r;
+  T_D_all[71] = Z1*dN_dc3_r;
+  T_D_all[72] = Z1*dN_dbx;
+  T_D_all[73] = Z1*dN_dby;
+  T_D_all[74] = Z1*dN_dbz;
+}
+
+void phototri_model_point_rot_full_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
+  size_t i;
+  /* shared inputs, and the work that depends on them alone */
+  const double f_ = f[0];
+  const double a1_l = M_left[0];
+  const double a2_l = M_left[1];
+  const double a3_l = M_left[2];
+  const double b1_l = M_left[3];
+  const double b2_l = M_left[4];
+  const double b3_l = M_left[5];
+  const double c1_l = M_left[6];
+  const double c2_l = M_left[7];
+  const double c3_l = M_left[8];
+  const double a1_r = M_right[0];
+  const double a2_r = M_right[1];
+  const double a3_r = M_right[2];
+  const double b1_r = M_right[3];
+  const double b2_r = M_right[4];
+  const double b3_r = M_right[5];
+  const double c1_r = M_right[6];
+  const double c2_r = M_right[7];
+  const double c3_r = M_right[8];
+  const double bx = base[0];
+  const double by = base[1];
+  const double bz = base[2];
+  const double dv1_dxr = -b1_r*bz + by*c1_r;
+  const double dv1_dyr = -b2_r*bz + by*c2_r;
+  const double t23 = by*f_;
+  const double dv1_dc3_r = -t23;
+  const double dv2_dxr = a1_r*bz - bx*c1_r;
+  const double dv2_dyr = a2_r*bz - bx*c2_r;
+  const double t20 = bz*f_;
+  const double dv2_da3_r = -t20;
+  const double dv3_dxr = -a1_r*by + b1_r*bx;
+  const double dv3_dyr = -a2_r*by + b2_r*bx;
+  const double t26 = bx*f_;
+  const double dv3_db3_r = -t26;
+  for (i = 0; i < n; ++i) {
+    const double x = obs[4*i + 0];
+    const double y = obs[4*i + 1];
+    const double xr = obs[4*i + 2];
+    const double yr = obs[4*i + 3];
+    const double X1 = a1_l*x + a2_l*y - a3_l*f_;
+    const double Y1 = b1_l*x + b2_l*y - b3_l*f_;
+    const double Z1 = c1_l*x + c2_l*y - c3_l*f_;
+    const double X2 = a1_r*xr + a2_r*yr - a3_r*f_;
+    const double Y2 = b1_r*xr + b2_r*yr - b3_r*f_;
+    const double Z2 = c1_r*xr + c2_r*yr - c3_r*f_;
+    const double u1 = Y1*Z2 - Y2*Z1;
+    const double du1_dx = -Y2*c1_l + Z2*b1_l;
+    const double du1_dy = -Y2*c2_l + Z2*b2_l;
+    const double du1_dxr = Y1*c1_r - Z1*b1_r;
+    const double du1_dyr = Y1*c2_r - Z1*b2_r;
+    const double t2 = Z2*f_;
+    const double du1_db3_l = -t2;
+    const double t3 = Y2*x;
+    const double du1_dc1_l = -t3;
+    const double t4 = Y2*y;
+    const double du1_dc2_l = -t4;
+    const double t6 = Z1*xr;
+    const double du1_db1_r = -t6;
+    const double t7 = Z1*yr;
+    const double du1_db2_r = -t7;
+    const double t11 = Y1*f_;
+    const double du1_dc3_r = -t11;
+    const double u2 = -X1*Z2 + X2*Z1;
+    const double du2_dx = X2*c1_l - Z2*a1_l;
+    const double du2_dy = X2*c2_l - Z2*a2_l;
+    const double du2_dxr = -X1*c1_r + Z1*a1_r;
+    const double du2_dyr = -X1*c2_r + Z1*a2_r;
+    const double t0 = Z2*x;
+    const double du2_da1_l = -t0;
+    const double t1 = Z2*y;
+    const double du2_da2_l = -t1;
+    const double t14 = X2*f_;
+    const double du2_dc3_l = -t14;
+    const double t8 = Z1*f_;
+    const double du2_da3_r = -t8;
+    const double t15 = X1*xr;
+    const double du2_dc1_r = -t15;
+    const double t16 = X1*yr;
+    const double du2_dc2_r = -t16;
+    const double u3 = X1*Y2 - X2*Y1;
+    const double du3_dx = -X2*b1_l + Y2*a1_l;
+    const double du3_dy = -X2*b2_l + Y2*a2_l;
+    const double du3_dxr = X1*b1_r - Y1*a1_r;
+    const double du3_dyr = X1*b2_r - Y1*a2_r;
+    const double t5 = Y2*f_;
+    const double du3_da3_l = -t5;
+    const double t12 = X2*x;
+    const double du3_db1_l = -t12;
+    const double t13 = X2*y;
+    const double du3_db2_l = -t13;
+    const double t9 = Y1*xr;
+    const double du3_da1_r = -t9;
+    const double t10 = Y1*yr;
+    const double du3_da2_r = -t10;
+    const double t17 = X1*f_;
+    const double du3_db3_r = -t17;
+    const double v1 = -Y2*bz + Z2*by;
+    const double t18 = bz*xr;
+    const double dv1_db1_r = -t18;
+    const double t19 = bz*yr;
+    const double dv1_db2_r = -t19;
+    const double v2 = X2*bz - Z2*bx;
+    const double t24 = bx*xr;
+    const double dv2_dc1_r = -t24;
+    const double t25 = bx*yr;
+    const double dv2_dc2_r = -t25;
+    const double v3 = -X2*by + Y2*bx;
+    const double t21 = by*xr;
+    const double dv3_da1_r = -t21;
+    const double t22 = by*yr;
+    const double dv3_da2_r = -t22;
+    const double t27 = (1.0/((u1*u1) + (u2*u2) + (u3*u3)));
+    const double N = t27*(u1*v1 + u2*v2 + u3*v3);
+    const double t28 = t27*u1;
+    const double t29 = 2.0*N;
+    const double t30 = t27*v1 - t28*t29;
+    const double t31 = t27*u2;
+    const double t32 = t27*v2 - t29*t31;
+    const double t33 = t27*u3;
+    const double t34 = t27*v3 - t29*t33;
+    const double dN_dx = du1_dx*t30 + du2_dx*t32 + du3_dx*t34;
+    const double dN_dy = du1_dy*t30 + du2_dy*t32 + du3_dy*t34;
+    const double dN_dxr = du1_dxr*t30 + du2_dxr*t32 + du3_dxr*t34 + dv1_dxr*t28 + dv2_dxr*t31 + dv3_dxr*t33;
+    const double dN_dyr = du1_dyr*t30 + du2_dyr*t32 + du3_dyr*t34 + dv1_dyr*t28 + dv2_dyr*t31 + dv3_dyr*t33;
+    const double dN_da1_l = du2_da1_l*t32 + t3*t34;
+    const double dN_da2_l = du2_da2_l*t32 + t34*t4;
+    const double dN_da3_l = du3_da3_l*t34 + t2*t32;
+    const double dN_db1_l = du3_db1_l*t34 + t0*t30;
+    const double dN_db2_l = du3_db2_l*t34 + t1*t30;
+    const double dN_db3_l = du1_db3_l*t30 + t14*t34;
+    const double dN_dc1_l = du1_dc1_l*t30 + t12*t32;
+    const double dN_dc2_l = du1_dc2_l*t30 + t13*t32;
+    const double dN_dc3_l = du2_dc3_l*t32 + t30*t5;
+    const double dN_da1_r = du3_da1_r*t34 + dv3_da1_r*t33 + t18*t31 + t32*t6;
+    const double dN_da2_r = du3_da2_r*t34 + dv3_da2_r*t33 + t19*t31 + t32*t7;
+    const double dN_da3_r = du2_da3_r*t32 + dv2_da3_r*t31 + t11*t34 + t23*t33;
+    const double dN_db1_r = du1_db1_r*t30 + dv1_db1_r*t28 + t15*t34 + t24*t33;
+    const double dN_db2_r = du1_db2_r*t30 + dv1_db2_r*t28 + t16*t34 + t25*t33;
+    const double dN_db3_r = du3_db3_r*t34 + dv3_db3_r*t33 + t20*t28 + t30*t8;
+    const double dN_dc1_r = du2_dc1_r*t32 + dv2_dc1_r*t31 + t21*t28 + t30*t9;
+    const double dN_dc2_r = du2_dc2_r*t32 + dv2_dc2_r*t31 + t10*t30 + t22*t28;
+    const double dN_dc3_r = du1_dc3_r*t30 + dv1_dc3_r*t28 + t17*t32 + t26*t31;
+    const double dN_dbx = Y2*t33 - Z2*t31;
+    const double dN_dby = -X2*t33 + Z2*t27*u1;
+    const double dN_dbz = X2*t31 - Y2*t28;
+    const double t35 = N*x;
+    const double t36 = N*y;
+    const double t37 = N*f_;
+    T[3*i + 0] = N*X1;
+    T[3*i + 1] = N*Y1;
+    T[3*i + 2] = N*Z1;
+    T_D_all[75*i + 0] = N*a1_l + X1*dN_dx;
+    T_D_all[75*i + 1] = N*a2_l + X1*dN_dy;
+    T_D_all[75*i + 2] = X1*dN_dxr;
+    T_D_all[75*i + 3] = X1*dN_dyr;
+    T_D_all[75*i + 4] = X1*dN_da1_l + t35;
+    T_D_all[75*i + 5] = X1*dN_da2_l + t36;
+    T_D_all[75*i + 6] = X1*dN_da3_l - t37;
+    T_D_all[75*i + 7] = X1*dN_db1_l;
+    T_D_all[75*i + 8] = X1*dN_db2_l;
+    T_D_all[75*i + 9] = X1*dN_db3_l;
+    T_D_all[75*i + 10] = X1*dN_dc1_l;
+    T_D_all[75*i + 11] = X1*dN_dc2_l;
+    T_D_all[75*i + 12] = X1*dN_dc3_l;
+    T_D_all[75*i + 13] = X1*dN_da1_r;
+    T_D_all[75*i + 14] = X1*dN_da2_r;
+    T_D_all[75*i + 15] = X1*dN_da3_r;
+    T_D_all[75*i + 16] = X1*dN_db1_r;
+    T_D_all[75*i + 17] = X1*dN_db2_r;
+    T_D_all[75*i + 18] = X1*dN_db3_r;
+    T_D_all[75*i + 19] = X1*dN_dc1_r;
+    T_D_all[75*i + 20] = X1*dN_dc2_r;
+    T_D_all[75*i + 21] = X1*dN_dc3_r;
+    T_D_all[75*i + 22] = X1*dN_dbx;
+    T_D_all[75*i + 23] = X1*dN_dby;
+    T_D_all[75*i + 24] = X1*dN_dbz;
+    T_D_all[75*i + 25] = N*b1_l + Y1*dN_dx;
+    T_D_all[75*i + 26] = N*b2_l + Y1*dN_dy;
+    T_D_all[75*i + 27] = Y1*dN_dxr;
+    T_D_all[75*i + 28] = Y1*dN_dyr;
+    T_D_all[75*i + 29] = Y1*dN_da1_l;
+    T_D_all[75*i + 30] = Y1*dN_da2_l;
+    T_D_all[75*i + 31] = Y1*dN_da3_l;
+    T_D_all[75*i + 32] = Y1*dN_db1_l + t35;
+    T_D_all[75*i + 33] = Y1*dN_db2_l + t36;
+    T_D_all[75*i + 34] = Y1*dN_db3_l - t37;
+    T_D_all[75*i + 35] = Y1*dN_dc1_l;
+    T_D_all[75*i + 36] = Y1*dN_dc2_l;
+    T_D_all[75*i + 37] = Y1*dN_dc3_l;
+    T_D_all[75*i + 38] = Y1*dN_da1_r;
+    T_D_all[75*i + 39] = Y1*dN_da2_r;
+    T_D_all[75*i + 40] = Y1*dN_da3_r;
+    T_D_all[75*i + 41] = Y1*dN_db1_r;
+    T_D_all[75*i + 42] = Y1*dN_db2_r;
+    T_D_all[75*i + 43] = Y1*dN_db3_r;
+    T_D_all[75*i + 44] = Y1*dN_dc1_r;
+    T_D_all[75*i + 45] = Y1*dN_dc2_r;
+    T_D_all[75*i + 46] = Y1*dN_dc3_r;
+    T_D_all[75*i + 47] = Y1*dN_dbx;
+    T_D_all[75*i + 48] = Y1*dN_dby;
+    T_D_all[75*i + 49] = Y1*dN_dbz;
+    T_D_all[75*i + 50] = N*c1_l + Z1*dN_dx;
+    T_D_all[75*i + 51] = N*c2_l + Z1*dN_dy;
+    T_D_all[75*i + 52] = Z1*dN_dxr;
+    T_D_all[75*i + 53] = Z1*dN_dyr;
+    T_D_all[75*i + 54] = Z1*dN_da1_l;
+    T_D_all[75*i + 55] = Z1*dN_da2_l;
+    T_D_all[75*i + 56] = Z1*dN_da3_l;
+    T_D_all[75*i + 57] = Z1*dN_db1_l;
+    T_D_all[75*i + 58] = Z1*dN_db2_l;
+    T_D_all[75*i + 59] = Z1*dN_db3_l;
+    T_D_all[75*i + 60] = Z1*dN_dc1_l + t35;
+    T_D_all[75*i + 61] = Z1*dN_dc2_l + t36;
+    T_D_all[75*i + 62] = Z1*dN_dc3_l - t37;
+    T_D_all[75*i + 63] = Z1*dN_da1_r;
+    T_D_all[75*i + 64] = Z1*dN_da2_r;
+    T_D_all[75*i + 65] = Z1*dN_da3_r;
+    T_D_all[75*i + 66] = Z1*dN_db1_r;
+    T_D_all[75*i + 67] = Z1*dN_db2_r;
+    T_D_all[75*i + 68] = Z1*dN_db3_r;
+    T_D_all[75*i + 69] = Z1*dN_dc1_r;
+    T_D_all[75*i + 70] = Z1*dN_dc2_r;
+    T_D_all[75*i + 71] = Z1*dN_dc3_r;
+    T_D_all[75*i + 72] = Z1*dN_dbx;
+    T_D_all[75*i + 73] = Z1*dN_dby;
+    T_D_all[75*i + 74] = Z1*dN_dbz;
+  }
+}
+
+static const long long int phototri_model_point_rot_full_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_model_point_rot_full_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_model_point_rot_full_closest_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_model_point_rot_full_closest_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_model_point_rot_full_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_model_point_rot_full_closest_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+
+int phototri_model_point_rot_full_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double x = arg[0] ? arg[0][0] : 0.0;
+  const double y = arg[0] ? arg[0][1] : 0.0;
+  const double xr = arg[0] ? arg[0][2] : 0.0;
+  const double yr = arg[0] ? arg[0][3] : 0.0;
+  const double f_ = arg[1] ? arg[1][0] : 0.0;
+  const double a1_l = arg[2] ? arg[2][0] : 0.0;
+  const double a2_l = arg[2] ? arg[2][1] : 0.0;
+  const double a3_l = arg[2] ? arg[2][2] : 0.0;
+  const double b1_l = arg[2] ? arg[2][3] : 0.0;
+  const double b2_l = arg[2] ? arg[2][4] : 0.0;
+  const double b3_l = arg[2] ? arg[2][5] : 0.0;
+  const double c1_l = arg[2] ? arg[2][6] : 0.0;
+  const double c2_l = arg[2] ? arg[2][7] : 0.0;
+  const double c3_l = arg[2] ? arg[2][8] : 0.0;
+  const double a1_r = arg[3] ? arg[3][0] : 0.0;
+  const double a2_r = arg[3] ? arg[3][1] : 0.0;
+  const double a3_r = arg[3] ? arg[3][2] : 0.0;
+  const double b1_r = arg[3] ? arg[3][3] : 0.0;
+  const double b2_r = arg[3] ? arg[3][4] : 0.0;
+  const double b3_r = arg[3] ? arg[3][5] : 0.0;
+  const double c1_r = arg[3] ? arg[3][6] : 0.0;
+  const double c2_r = arg[3] ? arg[3][7] : 0.0;
+  const double c3_r = arg[3] ? arg[3][8] : 0.0;
+  const double bx = arg[4] ? arg[4][0] : 0.0;
+  const double by = arg[4] ? arg[4][1] : 0.0;
+  const double bz = arg[4] ? arg[4][2] : 0.0;
+  const double X1 = a1_l*x + a2_l*y - a3_l*f_;
+  const double Y1 = b1_l*x + b2_l*y - b3_l*f_;
+  const double Z1 = c1_l*x + c2_l*y - c3_l*f_;
+  const double X2 = a1_r*xr + a2_r*yr - a3_r*f_;
+  const double Y2 = b1_r*xr + b2_r*yr - b3_r*f_;
+  const double Z2 = c1_r*xr + c2_r*yr - c3_r*f_;
+  const double u1 = Y1*Z2 - Y2*Z1;
+  const double u2 = -X1*Z2 + X2*Z1;
+  const double u3 = X1*Y2 - X2*Y1;
+  const double v1 = -Y2*bz + Z2*by;
+  const double v2 = X2*bz - Z2*bx;
+  const double v3 = -X2*by + Y2*bx;
+  const double N = (u1*v1 + u2*v2 + u3*v3)/((u1*u1) + (u2*u2) + (u3*u3));
+  if (res[0]) {
+    res[0][0] = N*X1;
+    res[0][1] = N*Y1;
+    res[0][2] = N*Z1;
+  }
+  return 0;
+}
+
+long long int phototri_model_point_rot_full_closest_casadi_n_in(void) { return 5; }
+long long int phototri_model_point_rot_full_closest_casadi_n_out(void) { return 1; }
+
+const char *phototri_model_point_rot_full_closest_casadi_name_in(long long int i) {
+  switch (i) {
+    case 0: return "obs";
+    case 1: return "f";
+    case 2: return "M_left";
+    case 3: return "M_right";
+    case 4: return "base";
+    default: return 0;
+  }
+}
+
+const char *phototri_model_point_rot_full_closest_casadi_name_out(long long int i) {
+  switch (i) {
+    case 0: return "T";
+    default: return 0;
+  }
+}
+
+const long long int *phototri_model_point_rot_full_closest_casadi_sparsity_in(long long int i) {
+  switch (i) {
+    case 0: return phototri_model_point_rot_full_closest_casadi_sp_in0;
+    case 1: return phototri_model_point_rot_full_closest_casadi_sp_in1;
+    case 2: return phototri_model_point_rot_full_closest_casadi_sp_in2;
+    case 3: return phototri_model_point_rot_full_closest_casadi_sp_in3;
+    case 4: return phototri_model_point_rot_full_closest_casadi_sp_in4;
+    default: return 0;
+  }
+}
+
+const long long int *phototri_model_point_rot_full_closest_casadi_sparsity_out(long long int i) {
+  switch (i) {
+    case 0: return phototri_model_point_rot_full_closest_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_model_point_rot_full_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const long long int jac_phototri_model_point_rot_full_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_model_point_rot_full_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_model_point_rot_full_closest_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int jac_phototri_model_point_rot_full_closest_casadi_sp_in3[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int jac_phototri_model_point_rot_full_closest_casadi_sp_in4[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_full_closest_casadi_sp_in5[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_model_point_rot_full_closest_casadi_sp_out0[19] = {3, 4, 0, 3, 6, 9, 12, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_full_closest_casadi_sp_out1[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_full_closest_casadi_sp_out2[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_full_closest_casadi_sp_out3[39] = {3, 9, 0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+static const long long int jac_phototri_model_point_rot_full_closest_casadi_sp_out4[15] = {3, 3, 0, 3, 6, 9, 0, 1, 2, 0, 1, 2, 0, 1, 2};
+
+int jac_phototri_model_point_rot_full_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double x = arg[0] ? arg[0][0] : 0.0;
+  const double y = arg[0] ? arg[0][1] : 0.0;
+  const double xr = arg[0] ? arg[0][2] : 0.0;
+  const double yr = arg[0] ? arg[0][3] : 0.0;
+  const double f_ = arg[1] ? arg[1][0] : 0.0;
+  const double a1_l = arg[2] ? arg[2][0] : 0.0;
+  const double a2_l = arg[2] ? arg[2][1] : 0.0;
+  const double a3_l = arg[2] ? arg[2][2] : 0.0;
+  const double b1_l = arg[2] ? arg[2][3] : 0.0;
+  const double b2_l = arg[2] ? arg[2][4] : 0.0;
+  const double b3_l = arg[2] ? arg[2][5] : 0.0;
+  const double c1_l = arg[2] ? arg[2][6] : 0.0;
+  const double c2_l = arg[2] ? arg[2][7] : 0.0;
+  const double c3_l = arg[2] ? arg[2][8] : 0.0;
+  const double a1_r = arg[3] ? arg[3][0] : 0.0;
+  const double a2_r = arg[3] ? arg[3][1] : 0.0;
+  const double a3_r = arg[3] ? arg[3][2] : 0.0;
+  const double b1_r = arg[3] ? arg[3][3] : 0.0;
+  const double b2_r = arg[3] ? arg[3][4] : 0.0;
+  const double b3_r = arg[3] ? arg[3][5] : 0.0;
+  const double c1_r = arg[3] ? arg[3][6] : 0.0;
+  const double c2_r = arg[3] ? arg[3][7] : 0.0;
+  const double c3_r = arg[3] ? arg[3][8] : 0.0;
+  const double bx = arg[4] ? arg[4][0] : 0.0;
+  const double by = arg[4] ? arg[4][1] : 0.0;
+  const double bz = arg[4] ? arg[4][2] : 0.0;
+  const double dv1_dxr = -b1_r*bz + by*c1_r;
+  const double dv1_dyr = -b2_r*bz + by*c2_r;
+  const double dv1_df = b3_r*bz - by*c3_r;
+  const double t23 = by*f_;
+  const double dv1_dc3_r = -t23;
+  const double dv2_dxr = a1_r*bz - bx*c1_r;
+  const double dv2_dyr = a2_r*bz - bx*c2_r;
+  const double dv2_df = -a3_r*bz + bx*c3_r;
+  const double t20 = bz*f_;
+  const double dv2_da3_r = -t20;
+  const double dv3_dxr = -a1_r*by + b1_r*bx;
+  const double dv3_dyr = -a2_r*by + b2_r*bx;
+  const double dv3_df = a3_r*by - b3_r*bx;
+  const double t26 = bx*f_;
+  const double dv3_db3_r = -t26;
+  const double X1 = a1_l*x + a2_l*y - a3_l*f_;
+  const double Y1 = b1_l*x + b2_l*y - b3_l*f_;
+  const double Z1 = c1_l*x + c2_l*y - c3_l*f_;
+  const double X2 = a1_r*xr + a2_r*yr - a3_r*f_;
+  const double Y2 = b1_r*xr + b2_r*yr - b3_r*f_;
+  const double Z2 = c1_r*xr + c2_r*yr - c3_r*f_;
+  const double u1 = Y1*Z2 - Y2*Z1;
+  const double du1_dx = -Y2*c1_l + Z2*b1_l;
+  const double du1_dy = -Y2*c2_l + Z2*b2_l;
+  const double du1_dxr = Y1*c1_r - Z1*b1_r;
+  const double du1_dyr = Y1*c2_r - Z1*b2_r;
+  const double du1_df = -Y1*c3_r + Y2*c3_l + Z1*b3_r - Z2*b3_l;
+  const double t2 = Z2*f_;
+  const double du1_db3_l = -t2;
+  const double t3 = Y2*x;
+  const double du1_dc1_l = -t3;
+  const double t4 = Y2*y;
+  const double du1_dc2_l = -t4;
+  const double t6 = Z1*xr;
+  const double du1_db1_r = -t6;
+  const double t7 = Z1*yr;
+  const double du1_db2_r = -t7;
+  const double t11 = Y1*f_;
+  const double du1_dc3_r = -t11;
+  const double u2 = -X1*Z2 + X2*Z1;
+  const double du2_dx = X2*c1_l - Z2*a1_l;
+  const double du2_dy = X2*c2_l - Z2*a2_l;
+  const double du2_dxr = -X1*c1_r + Z1*a1_r;
+  const double du2_dyr = -X1*c2_r + Z1*a2_r;
+  const double du2_df = X1*c3_r - X2*c3_l - Z1*a3_r + Z2*a3_l;
+  const double t0 = Z2*x;
+  const double du2_da1_l = -t0;
+  const double t1 = Z2*y;
+  const double du2_da2_l = -t1;
+  const double t14 = X2*f_;
+  const double du2_dc3_l = -t14;
+  const double t8 = Z1*f_;
+  const double du2_da3_r = -t8;
+  const double t15 = X1*xr;
+  const double du2_dc1_r = -t15;
+  const double t16 = X1*yr;
+  const double du2_dc2_r = -t16;
+  const double u3 = X1*Y2 - X2*Y1;
+  const double du3_dx = -X2*b1_l + Y2*a1_l;
+  const double du3_dy = -X2*b2_l + Y2*a2_l;
+  const double du3_dxr = X1*b1_r - Y1*a1_r;
+  const double du3_dyr = X1*b2_r - Y1*a2_r;
+  const double du3_df = -X1*b3_r + X2*b3_l + Y1*a3_r - Y2*a3_l;
+  const double t5 = Y2*f_;
+  const double du3_da3_l = -t5;
+  const double t12 = X2*x;
+  const double du3_db1_l = -t12;
+  const double t13 = X2*y;
+  const double du3_db2_l = -t13;
+  const double t9 = Y1*xr;
+  const double du3_da1_r = -t9;
+  const double t10 = Y1*yr;
+  const double du3_da2_r = -t10;
+  const double t17 = X1*f_;
+  const double du3_db3_r = -t17;
+  const double v1 = -Y2*bz + Z2*by;
+  const double t18 = bz*xr;
+  const double dv1_db1_r = -t18;
+  const double t19 = bz*yr;
+  const double dv1_db2_r = -t19;
+  const double v2 = X2*bz - Z2*bx;
+  const double t24 = bx*xr;
+  const double dv2_dc1_r = -t24;
+  const double t25 = bx*yr;
+  const double dv2_dc2_r = -t25;
+  const double v3 = -X2*by + Y2*bx;
+  const double t21 = by*xr;
+  const double dv3_da1_r = -t21;
+  const double t22 = by*yr;
+  const double dv3_da2_r = -t22;
+  const double t27 = (1.0/((u1*u1) + (u2*u2) + (u3*u3)));
+  const double N = t27*(u1*v1 + u2*v2 + u3*v3);
+  const double t28 = t27*u1;
+  const double t29 = 2.0*N;
+  const double t30 = t27*v1 - t28*t29;
+  const double t31 = t27*u2;
+  const double t32 = t27*v2 - t29*t31;
+  const double t33 = t27*u3;
+  const double t34 = t27*v3 - t29*t33;
+  const double dN_dx = du1_dx*t30 + du2_dx*t32 + du3_dx*t34;
+  const double dN_dy = du1_dy*t30 + du2_dy*t32 + du3_dy*t34;
+  const double dN_dxr = du1_dxr*t30 + du2_dxr*t32 + du3_dxr*t34 + dv1_dxr*t28 + dv2_dxr*t31 + dv3_dxr*t33;
+  const double dN_dyr = du1_dyr*t30 + du2_dyr*t32 + du3_dyr*t34 + dv1_dyr*t28 + dv2_dyr*t31 + dv3_dyr*t33;
+  const double dN_df = du1_df*t30 + du2_df*t32 + du3_df*t34 + dv1_df*t28 + dv2_df*t31 + dv3_df*t33;
+  const double dN_da1_l = du2_da1_l*t32 + t3*t34;
+  const double dN_da2_l = du2_da2_l*t32 + t34*t4;
+  const double dN_da3_l = du3_da3_l*t34 + t2*t32;
+  const double dN_db1_l = du3_db1_l*t34 + t0*t30;
+  const double dN_db2_l = du3_db2_l*t34 + t1*t30;
+  const double dN_db3_l = du1_db3_l*t30 + t14*t34;
+  const double dN_dc1_l = du1_dc1_l*t30 + t12*t32;
+  const double dN_dc2_l = du1_dc2_l*t30 + t13*t32;
+  const double dN_dc3_l = du2_dc3_l*t32 + t30*t5;
+  const double dN_da1_r = du3_da1_r*t34 + dv3_da1_r*t33 + t18*t31 + t32*t6;
+  const double dN_da2_r = du3_da2_r*t34 + dv3_da2_r*t33 + t19*t31 + t32*t7;
+  const double dN_da3_r = du2_da3_r*t32 + dv2_da3_r*t31 + t11*t34 + t23*t33;
+  const double dN_db1_r = du1_db1_r*t30 + dv1_db1_r*t28 + t15*t34 + t24*t33;
+  const double dN_db2_r = du1_db2_r*t30 + dv1_db2_r*t28 + t16*t34 + t25*t33;
+  const double dN_db3_r = du3_db3_r*t34 + dv3_db3_r*t33 + t20*t28 + t30*t8;
+  const double dN_dc1_r = du2_dc1_r*t32 + dv2_dc1_r*t31 + t21*t28 + t30*t9;
+  const double dN_dc2_r = du2_dc2_r*t32 + dv2_dc2_r*t31 + t10*t30 + t22*t28;
+  const double dN_dc3_r = du1_dc3_r*t30 + dv1_dc3_r*t28 + t17*t32 + t26*t31;
+  const double dN_dbx = Y2*t33 - Z2*t31;
+  const double dN_dby = -X2*t33 + Z2*t27*u1;
+  const double dN_dbz = X2*t31 - Y2*t28;
+  const double t35 = N*x;
+  const double t36 = N*y;
+  const double t37 = N*f_;
+  if (res[0]) {
+    res[0][0] = N*a1_l + X1*dN_dx;
+    res[0][1] = N*b1_l + Y1*dN_dx;
+    res[0][2] = N*c1_l + Z1*dN_dx;
+    res[0][3] = N*a2_l + X1*dN_dy;
+    res[0][4] = N*b2_l + Y1*dN_dy;
+    res[0][5] = N*c2_l + Z1*dN_dy;
+    res[0][6] = X1*dN_dxr;
+    res[0][7] = Y1*dN_dxr;
+    res[0][8] = Z1*dN_dxr;
+    res[0][9] = X1*dN_dyr;
+    res[0][10] = Y1*dN_dyr;
+    res[0][11] = Z1*dN_dyr;
+  }
+  if (res[1]) {
+    res[1][0] = -N*a3_l + X1*dN_df;
+    res[1][1] = -N*b3_l + Y1*dN_df;
+    res[1][2] = -N*c3_l + Z1*dN_df;
+  }
+  if (res[2]) {
+    res[2][0] = X1*dN_da1_l + t35;
+    res[2][1] = Y1*dN_da1_l;
+    res[2][2] = Z1*dN_da1_l;
+    res[2][3] = X1*dN_da2_l + t36;
+    res[2][4] = Y1*dN_da2_l;
+    res[2][5] = Z1*dN_da2_l;
+    res[2][6] = X1*dN_da3_l - t37;
+    res[2][7] = Y1*dN_da3_l;
+    res[2][8] = Z1*dN_da3_l;
+    res[2][9] = X1*dN_db1_l;
+    res[2][10] = Y1*dN_db1_l + t35;
+    res[2][11] = Z1*dN_db1_l;
+    res[2][12] = X1*dN_db2_l;
+    res[2][13] = Y1*dN_db2_l + t36;
+    res[2][14] = Z1*dN_db2_l;
+    res[2][15] = X1*dN_db3_l;
+    res[2][16] = Y1*dN_db3_l - t37;
+    res[2][17] = Z1*dN_db3_l;
+    res[2][18] = X1*dN_dc1_l;
+    res[2][19] = Y1*dN_dc1_l;
+    res[2][20] = Z1*dN_dc1_l + t35;
+    res[2][21] = X1*dN_dc2_l;
+    res[2][22] = Y1*dN_dc2_l;
+    res[2][23] = Z1*dN_dc2_l + t36;
+    res[2][24] = X1*dN_dc3_l;
+    res[2][25] = Y1*dN_dc3_l;
+    res[2][26] = Z1*dN_dc3_l - t37;
+  }
+  if (res[3]) {
+    res[3][0] = X1*dN_da1_r;
+    res[3][1] = Y1*dN_da1_r;
+    res[3][2] = Z1*dN_da1_r;
+    res[3][3] = X1*dN_da2_r;
+    res[3][4] = Y1*dN_da2_r;
+    res[3][5] = Z1*dN_da2_r;
+    res[3][6] = X1*dN_da3_r;
+    res[3][7] = Y1*dN_da3_r;
+    res[3][8] = Z1*dN_da3_r;
+    res[3][9] = X1*dN_db1_r;
+    res[3][10] = Y1*dN_db1_r;
+    res[3][11] = Z1*dN_db1_r;
+    res[3][12] = X1*dN_db2_r;
+    res[3][13] = Y1*dN_db2_r;
+    res[3][14] = Z1*dN_db2_r;
+    res[3][15] = X1*dN_db3_r;
+    res[3][16] = Y1*dN_db3_r;
+    res[3][17] = Z1*dN_db3_r;
+    res[3][18] = X1*dN_dc1_r;
+    res[3][19] = Y1*dN_dc1_r;
+    res[3][20] = Z1*dN_dc1_r;
+    res[3][21] = X1*dN_dc2_r;
+    res[3][22] = Y1*dN_dc2_r;
+    res[3][23] = Z1*dN_dc2_r;
+    res[3][24] = X1*dN_dc3_r;
+    res[3][25] = Y1*dN_dc3_r;
+    res[3][26] = Z1*dN_dc3_r;
+  }
+  if (res[4]) {
+    res[4][0] = X1*dN_dbx;
+    res[4][1] = Y1*dN_dbx;
+    res[4][2] = Z1*dN_dbx;
+    res[4][3] = X1*dN_dby;
+    res[4][4] = Y1*dN_dby;
+    res[4][5] = Z1*dN_dby;
+    res[4][6] = X1*dN_dbz;
+    res[4][7] = Y1*dN_dbz;
+    res[4][8] = Z1*dN_dbz;
+  }
+  return 0;
+}
+
+long long int jac_phototri_model_point_rot_full_closest_casadi_n_in(void) { return 6; }
+long long int jac_phototri_model_point_rot_full_closest_casadi_n_out(void) { return 5; }
+
+const char *jac_phototri_model_point_rot_full_closest_casadi_name_in(long long int i) {
+  switch (i) {
+    case 0: return "obs";
+    case 1: return "f";
+    case 2: return "M_left";
+    case 3: return "M_right";
+    case 4: return "base";
+    case 5: return "out_T";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_model_point_rot_full_closest_casadi_name_out(long long int i) {
+  switch (i) {
+    case 0: return "jac_T_obs";
+    case 1: return "jac_T_f";
+    case 2: return "jac_T_M_left";
+    case 3: return "jac_T_M_right";
+    case 4: return "jac_T_base";
+    default: return 0;
+  }
+}
+
+const long long int *jac_phototri_model_point_rot_full_closest_casadi_sparsity_in(long long int i) {
+  switch (i) {
+    case 0: return jac_phototri_model_point_rot_full_closest_casadi_sp_in0;
+    case 1: return jac_phototri_model_point_rot_full_closest_casadi_sp_in1;
+    case 2: return jac_phototri_model_point_rot_full_closest_casadi_sp_in2;
+    case 3: return jac_phototri_model_point_rot_full_closest_casadi_sp_in3;
+    case 4: return jac_phototri_model_point_rot_full_closest_casadi_sp_in4;
+    case 5: return jac_phototri_model_point_rot_full_closest_casadi_sp_in5;
+    default: return 0;
+  }
+}
+
+const long long int *jac_phototri_model_point_rot_full_closest_casadi_sparsity_out(long long int i) {
+  switch (i) {
+    case 0: return jac_phototri_model_point_rot_full_closest_casadi_sp_out0;
+    case 1: return jac_phototri_model_point_rot_full_closest_casadi_sp_out1;
+    case 2: return jac_phototri_model_point_rot_full_closest_casadi_sp_out2;
+    case 3: return jac_phototri_model_point_rot_full_closest_casadi_sp_out3;
+    case 4: return jac_phototri_model_point_rot_full_closest_casadi_sp_out4;
+    default: return 0;
+  }
+}
+
+int jac_phototri_model_point_rot_full_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;

@@ -5,20 +5,18 @@
 #include <stddef.h>
 
 #ifndef PHOTOTRI_RESTRICT
-#ifdef __cplusplus
+#if defined(__cplusplus) && defined(_MSC_VER)
+#define PHOTOTRI_RESTRICT __restrict
+#elif defined(__cplusplus)
 #define PHOTOTRI_RESTRICT __restrict__
 #else
 #define PHOTOTRI_RESTRICT restrict
 #endif
 #endif
 
-/* CasADi's external-function ABI: casadi_int must be long long int (casadi issue 2616). */
-#ifndef casadi_real
-#define casadi_real double
-#endif
-#ifndef casadi_int
-#define casadi_int long long int
-#endif
+/* The CasADi entry points follow CasADi's external-function ABI with casadi_real = double
+ * and casadi_int = long long int (64-bit; casadi issue 2616), written out here so that
+ * this header defines no casadi_* names of its own. */
 
 #ifdef __cplusplus
 extern "C" {
@@ -41,34 +39,43 @@ extern "C" {
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 68 add/sub, 154 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 68 add/sub, 153 mul, 3 div, 2 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* phototri_model_point_aok over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 54 add/sub, 116 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 54 add/sub, 115 mul, 3 div, 2 sqrt. */
 void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
-/* CasADi external phototri_model_point_aok_casadi: inputs obs, f, angles_left, angles_right, base (column vectors), outputs
- * T (the values); jac_phototri_model_point_aok_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_model_point_aok_casadi", path). */
-int phototri_model_point_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_model_point_aok_casadi_n_in(void);
-casadi_int phototri_model_point_aok_casadi_n_out(void);
-const char *phototri_model_point_aok_casadi_name_in(casadi_int i);
-const char *phototri_model_point_aok_casadi_name_out(casadi_int i);
-const casadi_int *phototri_model_point_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_model_point_aok_casadi_sparsity_out(casadi_int i);
-int phototri_model_point_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_model_point_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_model_point_aok_casadi_n_in(void);
-casadi_int jac_phototri_model_point_aok_casadi_n_out(void);
-const char *jac_phototri_model_point_aok_casadi_name_in(casadi_int i);
-const char *jac_phototri_model_point_aok_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_model_point_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_model_point_aok_casadi_sparsity_out(casadi_int i);
-int jac_phototri_model_point_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_model_point_aok_casadi", path)):
+ * phototri_model_point_aok_casadi: inputs obs, f, angles_left, angles_right, base, each
+ * argument as a column vector of its values (a matrix in row-major order, as under
+ * Inputs); outputs T, the values as column vectors (likewise).
+ * jac_phototri_model_point_aok_casadi: inputs the same arguments, then the nominal outputs
+ * out_T (ignored); outputs jac_T_obs (3x4, 12 nonzeros), jac_T_f (3x1, 3 nonzeros),
+ * jac_T_angles_left (3x3, 9 nonzeros), jac_T_angles_right (3x3, 9 nonzeros), jac_T_base
+ * (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and every
+ * argument, each stored as its structural nonzeros in CasADi's compressed-column order
+ * (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL arg[k]
+ * reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_model_point_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_aok_casadi_n_in(void);
+long long int phototri_model_point_aok_casadi_n_out(void);
+const char *phototri_model_point_aok_casadi_name_in(long long int i);
+const char *phototri_model_point_aok_casadi_name_out(long long int i);
+const long long int *phototri_model_point_aok_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_aok_casadi_sparsity_out(long long int i);
+int phototri_model_point_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_aok_casadi_n_in(void);
+long long int jac_phototri_model_point_aok_casadi_n_out(void);
+const char *jac_phototri_model_point_aok_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_aok_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_aok_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_aok_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_model_point_full_aok: Model point and its Jacobian w.r.t. the image coordinates and the relative orientation (eqs 13-16), alpha-omega-kappa angles, paper scale.
@@ -87,34 +94,43 @@ int jac_phototri_model_point_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 147 add/sub, 352 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 147 add/sub, 351 mul, 3 div, 2 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_full_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_aok over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 133 add/sub, 298 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 133 add/sub, 297 mul, 3 div, 2 sqrt. */
 void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
-/* CasADi external phototri_model_point_full_aok_casadi: inputs obs, f, angles_left, angles_right, base (column vectors), outputs
- * T (the values); jac_phototri_model_point_full_aok_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_model_point_full_aok_casadi", path). */
-int phototri_model_point_full_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_model_point_full_aok_casadi_n_in(void);
-casadi_int phototri_model_point_full_aok_casadi_n_out(void);
-const char *phototri_model_point_full_aok_casadi_name_in(casadi_int i);
-const char *phototri_model_point_full_aok_casadi_name_out(casadi_int i);
-const casadi_int *phototri_model_point_full_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_model_point_full_aok_casadi_sparsity_out(casadi_int i);
-int phototri_model_point_full_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_model_point_full_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_model_point_full_aok_casadi_n_in(void);
-casadi_int jac_phototri_model_point_full_aok_casadi_n_out(void);
-const char *jac_phototri_model_point_full_aok_casadi_name_in(casadi_int i);
-const char *jac_phototri_model_point_full_aok_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_model_point_full_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_model_point_full_aok_casadi_sparsity_out(casadi_int i);
-int jac_phototri_model_point_full_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_model_point_full_aok_casadi", path)):
+ * phototri_model_point_full_aok_casadi: inputs obs, f, angles_left, angles_right, base,
+ * each argument as a column vector of its values (a matrix in row-major order, as under
+ * Inputs); outputs T, the values as column vectors (likewise).
+ * jac_phototri_model_point_full_aok_casadi: inputs the same arguments, then the nominal
+ * outputs out_T (ignored); outputs jac_T_obs (3x4, 12 nonzeros), jac_T_f (3x1, 3
+ * nonzeros), jac_T_angles_left (3x3, 9 nonzeros), jac_T_angles_right (3x3, 9 nonzeros),
+ * jac_T_base (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and
+ * every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_model_point_full_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_full_aok_casadi_n_in(void);
+long long int phototri_model_point_full_aok_casadi_n_out(void);
+const char *phototri_model_point_full_aok_casadi_name_in(long long int i);
+const char *phototri_model_point_full_aok_casadi_name_out(long long int i);
+const long long int *phototri_model_point_full_aok_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_full_aok_casadi_sparsity_out(long long int i);
+int phototri_model_point_full_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_full_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_full_aok_casadi_n_in(void);
+long long int jac_phototri_model_point_full_aok_casadi_n_out(void);
+const char *jac_phototri_model_point_full_aok_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_full_aok_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_full_aok_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_full_aok_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_full_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_model_point_opk: Model point and alpha_i = dT/d(x, y, x', y') (eqs 13-16), omega-phi-kappa angles, paper scale.
@@ -133,34 +149,43 @@ int jac_phototri_model_point_full_aok_casadi_work(casadi_int *sz_arg, casadi_int
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 68 add/sub, 154 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 68 add/sub, 153 mul, 3 div, 2 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* phototri_model_point_opk over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 54 add/sub, 116 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 54 add/sub, 115 mul, 3 div, 2 sqrt. */
 void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
-/* CasADi external phototri_model_point_opk_casadi: inputs obs, f, angles_left, angles_right, base (column vectors), outputs
- * T (the values); jac_phototri_model_point_opk_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_model_point_opk_casadi", path). */
-int phototri_model_point_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_model_point_opk_casadi_n_in(void);
-casadi_int phototri_model_point_opk_casadi_n_out(void);
-const char *phototri_model_point_opk_casadi_name_in(casadi_int i);
-const char *phototri_model_point_opk_casadi_name_out(casadi_int i);
-const casadi_int *phototri_model_point_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_model_point_opk_casadi_sparsity_out(casadi_int i);
-int phototri_model_point_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_model_point_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_model_point_opk_casadi_n_in(void);
-casadi_int jac_phototri_model_point_opk_casadi_n_out(void);
-const char *jac_phototri_model_point_opk_casadi_name_in(casadi_int i);
-const char *jac_phototri_model_point_opk_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_model_point_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_model_point_opk_casadi_sparsity_out(casadi_int i);
-int jac_phototri_model_point_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_model_point_opk_casadi", path)):
+ * phototri_model_point_opk_casadi: inputs obs, f, angles_left, angles_right, base, each
+ * argument as a column vector of its values (a matrix in row-major order, as under
+ * Inputs); outputs T, the values as column vectors (likewise).
+ * jac_phototri_model_point_opk_casadi: inputs the same arguments, then the nominal outputs
+ * out_T (ignored); outputs jac_T_obs (3x4, 12 nonzeros), jac_T_f (3x1, 3 nonzeros),
+ * jac_T_angles_left (3x3, 9 nonzeros), jac_T_angles_right (3x3, 9 nonzeros), jac_T_base
+ * (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and every
+ * argument, each stored as its structural nonzeros in CasADi's compressed-column order
+ * (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL arg[k]
+ * reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_model_point_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_opk_casadi_n_in(void);
+long long int phototri_model_point_opk_casadi_n_out(void);
+const char *phototri_model_point_opk_casadi_name_in(long long int i);
+const char *phototri_model_point_opk_casadi_name_out(long long int i);
+const long long int *phototri_model_point_opk_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_opk_casadi_sparsity_out(long long int i);
+int phototri_model_point_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_opk_casadi_n_in(void);
+long long int jac_phototri_model_point_opk_casadi_n_out(void);
+const char *jac_phototri_model_point_opk_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_opk_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_opk_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_opk_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_model_point_full_opk: Model point and its Jacobian w.r.t. the image coordinates and the relative orientation (eqs 13-16), omega-phi-kappa angles, paper scale.
@@ -179,34 +204,43 @@ int jac_phototri_model_point_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 147 add/sub, 352 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 147 add/sub, 351 mul, 3 div, 2 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_full_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_opk over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 133 add/sub, 298 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 133 add/sub, 297 mul, 3 div, 2 sqrt. */
 void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
-/* CasADi external phototri_model_point_full_opk_casadi: inputs obs, f, angles_left, angles_right, base (column vectors), outputs
- * T (the values); jac_phototri_model_point_full_opk_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_model_point_full_opk_casadi", path). */
-int phototri_model_point_full_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_model_point_full_opk_casadi_n_in(void);
-casadi_int phototri_model_point_full_opk_casadi_n_out(void);
-const char *phototri_model_point_full_opk_casadi_name_in(casadi_int i);
-const char *phototri_model_point_full_opk_casadi_name_out(casadi_int i);
-const casadi_int *phototri_model_point_full_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_model_point_full_opk_casadi_sparsity_out(casadi_int i);
-int phototri_model_point_full_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_model_point_full_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_model_point_full_opk_casadi_n_in(void);
-casadi_int jac_phototri_model_point_full_opk_casadi_n_out(void);
-const char *jac_phototri_model_point_full_opk_casadi_name_in(casadi_int i);
-const char *jac_phototri_model_point_full_opk_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_model_point_full_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_model_point_full_opk_casadi_sparsity_out(casadi_int i);
-int jac_phototri_model_point_full_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_model_point_full_opk_casadi", path)):
+ * phototri_model_point_full_opk_casadi: inputs obs, f, angles_left, angles_right, base,
+ * each argument as a column vector of its values (a matrix in row-major order, as under
+ * Inputs); outputs T, the values as column vectors (likewise).
+ * jac_phototri_model_point_full_opk_casadi: inputs the same arguments, then the nominal
+ * outputs out_T (ignored); outputs jac_T_obs (3x4, 12 nonzeros), jac_T_f (3x1, 3
+ * nonzeros), jac_T_angles_left (3x3, 9 nonzeros), jac_T_angles_right (3x3, 9 nonzeros),
+ * jac_T_base (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and
+ * every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_model_point_full_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_full_opk_casadi_n_in(void);
+long long int phototri_model_point_full_opk_casadi_n_out(void);
+const char *phototri_model_point_full_opk_casadi_name_in(long long int i);
+const char *phototri_model_point_full_opk_casadi_name_out(long long int i);
+const long long int *phototri_model_point_full_opk_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_full_opk_casadi_sparsity_out(long long int i);
+int phototri_model_point_full_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_full_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_full_opk_casadi_n_in(void);
+long long int jac_phototri_model_point_full_opk_casadi_n_out(void);
+const char *jac_phototri_model_point_full_opk_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_full_opk_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_full_opk_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_full_opk_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_full_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_model_point_rot: Model point and alpha_i (eqs 13-16) from the two rotation matrices, paper scale.
@@ -225,34 +259,101 @@ int jac_phototri_model_point_full_opk_casadi_work(casadi_int *sz_arg, casadi_int
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 60 add/sub, 128 mul, 3 div, 2 sqrt
+ * Operations: 60 add/sub, 127 mul, 3 div, 2 sqrt
  */
 void phototri_model_point_rot(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* phototri_model_point_rot over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 54 add/sub, 116 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 54 add/sub, 115 mul, 3 div, 2 sqrt. */
 void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
-/* CasADi external phototri_model_point_rot_casadi: inputs obs, f, M_left, M_right, base (column vectors), outputs
- * T (the values); jac_phototri_model_point_rot_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_model_point_rot_casadi", path). */
-int phototri_model_point_rot_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_model_point_rot_casadi_n_in(void);
-casadi_int phototri_model_point_rot_casadi_n_out(void);
-const char *phototri_model_point_rot_casadi_name_in(casadi_int i);
-const char *phototri_model_point_rot_casadi_name_out(casadi_int i);
-const casadi_int *phototri_model_point_rot_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_model_point_rot_casadi_sparsity_out(casadi_int i);
-int phototri_model_point_rot_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_model_point_rot_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_model_point_rot_casadi_n_in(void);
-casadi_int jac_phototri_model_point_rot_casadi_n_out(void);
-const char *jac_phototri_model_point_rot_casadi_name_in(casadi_int i);
-const char *jac_phototri_model_point_rot_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_model_point_rot_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_model_point_rot_casadi_sparsity_out(casadi_int i);
-int jac_phototri_model_point_rot_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_model_point_rot_casadi", path)):
+ * phototri_model_point_rot_casadi: inputs obs, f, M_left, M_right, base, each argument as
+ * a column vector of its values (a matrix in row-major order, as under Inputs); outputs T,
+ * the values as column vectors (likewise). jac_phototri_model_point_rot_casadi: inputs the
+ * same arguments, then the nominal outputs out_T (ignored); outputs jac_T_obs (3x4, 12
+ * nonzeros), jac_T_f (3x1, 3 nonzeros), jac_T_M_left (3x9, 27 nonzeros), jac_T_M_right
+ * (3x9, 27 nonzeros), jac_T_base (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every
+ * value output o and every argument, each stored as its structural nonzeros in CasADi's
+ * compressed-column order (column by column, rows ascending; the pattern is given by
+ * _sparsity_out). A NULL arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays
+ * (iw, w unused).
+ */
+int phototri_model_point_rot_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_rot_casadi_n_in(void);
+long long int phototri_model_point_rot_casadi_n_out(void);
+const char *phototri_model_point_rot_casadi_name_in(long long int i);
+const char *phototri_model_point_rot_casadi_name_out(long long int i);
+const long long int *phototri_model_point_rot_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_rot_casadi_sparsity_out(long long int i);
+int phototri_model_point_rot_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_rot_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_rot_casadi_n_in(void);
+long long int jac_phototri_model_point_rot_casadi_n_out(void);
+const char *jac_phototri_model_point_rot_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_rot_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_rot_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_rot_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_rot_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+
+/**
+ * phototri_model_point_rot_full: Model point and its Jacobian w.r.t. the image coordinates, both rotation matrices and the base (eqs 13-16), paper scale.
+ *
+ * Model point T = N r1 of eqs 13-15 with the scale of eq 14 as printed: N = |b x r2| / |r1
+ * x r2| (unsigned). Model frame: origin at the left projection centre, right-handed, units
+ * of the base. The rotations belong to the model: compute them once with rotation_aok /
+ * rotation_opk, then call this per point (no sines or cosines). T_D_all takes the nine
+ * elements of each matrix as independent variables, so dT/d(angles_left) = T_D_all[:,
+ * 4:13] M_D_angles(left) and dT/d(angles_right) = T_D_all[:, 13:22] M_D_angles(right),
+ * with M_D_angles from rotation_aok / rotation_opk once per model.
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   M_left[9]      [1] left photo's rotation matrix in the model frame, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ *   M_right[9]     [1] right photo's rotation matrix in the model frame, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ *   base[3]        [model units] base (X0, Y0, Z0): the right projection centre in the model frame
+ * Outputs (double *, row-major, all written):
+ *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
+ *   T_D_all[75]    3x25 Jacobian, row-major: [25*i + j] = d T[i] / d col j; 3x25: columns x, y, x', y', the nine elements of M_left (row-major), the nine of M_right, X0, Y0, Z0
+ * Operations: 108 add/sub, 322 mul, 3 div, 2 sqrt
+ */
+void phototri_model_point_rot_full(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
+
+/* phototri_model_point_rot_full over n points: per-point inputs (obs) and all outputs are
+ * arrays of n consecutive records of the sizes above (point-major); the other inputs are
+ * shared by all n points and their work is done once. Operations per point: 102 add/sub, 307 mul, 3 div, 2 sqrt. */
+void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
+
+/* CasADi external entry points (load with casadi.external("phototri_model_point_rot_full_casadi", path)):
+ * phototri_model_point_rot_full_casadi: inputs obs, f, M_left, M_right, base, each
+ * argument as a column vector of its values (a matrix in row-major order, as under
+ * Inputs); outputs T, the values as column vectors (likewise).
+ * jac_phototri_model_point_rot_full_casadi: inputs the same arguments, then the nominal
+ * outputs out_T (ignored); outputs jac_T_obs (3x4, 12 nonzeros), jac_T_f (3x1, 3
+ * nonzeros), jac_T_M_left (3x9, 27 nonzeros), jac_T_M_right (3x9, 27 nonzeros), jac_T_base
+ * (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and every
+ * argument, each stored as its structural nonzeros in CasADi's compressed-column order
+ * (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL arg[k]
+ * reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_model_point_rot_full_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_rot_full_casadi_n_in(void);
+long long int phototri_model_point_rot_full_casadi_n_out(void);
+const char *phototri_model_point_rot_full_casadi_name_in(long long int i);
+const char *phototri_model_point_rot_full_casadi_name_out(long long int i);
+const long long int *phototri_model_point_rot_full_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_rot_full_casadi_sparsity_out(long long int i);
+int phototri_model_point_rot_full_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_rot_full_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_rot_full_casadi_n_in(void);
+long long int jac_phototri_model_point_rot_full_casadi_n_out(void);
+const char *jac_phototri_model_point_rot_full_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_rot_full_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_rot_full_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_rot_full_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_rot_full_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_model_point_aok_closest: Model point and alpha_i = dT/d(x, y, x', y') (eqs 13-16), alpha-omega-kappa angles, closest scale.
@@ -281,25 +382,34 @@ void phototri_model_point_aok_closest(const double *PHOTOTRI_RESTRICT obs, const
  * shared by all n points and their work is done once. Operations per point: 57 add/sub, 110 mul, 1 div. */
 void phototri_model_point_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
-/* CasADi external phototri_model_point_aok_closest_casadi: inputs obs, f, angles_left, angles_right, base (column vectors), outputs
- * T (the values); jac_phototri_model_point_aok_closest_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_model_point_aok_closest_casadi", path). */
-int phototri_model_point_aok_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_model_point_aok_closest_casadi_n_in(void);
-casadi_int phototri_model_point_aok_closest_casadi_n_out(void);
-const char *phototri_model_point_aok_closest_casadi_name_in(casadi_int i);
-const char *phototri_model_point_aok_closest_casadi_name_out(casadi_int i);
-const casadi_int *phototri_model_point_aok_closest_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_model_point_aok_closest_casadi_sparsity_out(casadi_int i);
-int phototri_model_point_aok_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_model_point_aok_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_model_point_aok_closest_casadi_n_in(void);
-casadi_int jac_phototri_model_point_aok_closest_casadi_n_out(void);
-const char *jac_phototri_model_point_aok_closest_casadi_name_in(casadi_int i);
-const char *jac_phototri_model_point_aok_closest_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_model_point_aok_closest_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_model_point_aok_closest_casadi_sparsity_out(casadi_int i);
-int jac_phototri_model_point_aok_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_model_point_aok_closest_casadi", path)):
+ * phototri_model_point_aok_closest_casadi: inputs obs, f, angles_left, angles_right, base,
+ * each argument as a column vector of its values (a matrix in row-major order, as under
+ * Inputs); outputs T, the values as column vectors (likewise).
+ * jac_phototri_model_point_aok_closest_casadi: inputs the same arguments, then the nominal
+ * outputs out_T (ignored); outputs jac_T_obs (3x4, 12 nonzeros), jac_T_f (3x1, 3
+ * nonzeros), jac_T_angles_left (3x3, 9 nonzeros), jac_T_angles_right (3x3, 9 nonzeros),
+ * jac_T_base (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and
+ * every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_model_point_aok_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_aok_closest_casadi_n_in(void);
+long long int phototri_model_point_aok_closest_casadi_n_out(void);
+const char *phototri_model_point_aok_closest_casadi_name_in(long long int i);
+const char *phototri_model_point_aok_closest_casadi_name_out(long long int i);
+const long long int *phototri_model_point_aok_closest_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_aok_closest_casadi_sparsity_out(long long int i);
+int phototri_model_point_aok_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_aok_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_aok_closest_casadi_n_in(void);
+long long int jac_phototri_model_point_aok_closest_casadi_n_out(void);
+const char *jac_phototri_model_point_aok_closest_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_aok_closest_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_aok_closest_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_aok_closest_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_aok_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_model_point_full_aok_closest: Model point and its Jacobian w.r.t. the image coordinates and the relative orientation (eqs 13-16), alpha-omega-kappa angles, closest scale.
@@ -328,25 +438,34 @@ void phototri_model_point_full_aok_closest(const double *PHOTOTRI_RESTRICT obs, 
  * shared by all n points and their work is done once. Operations per point: 136 add/sub, 269 mul, 1 div. */
 void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
-/* CasADi external phototri_model_point_full_aok_closest_casadi: inputs obs, f, angles_left, angles_right, base (column vectors), outputs
- * T (the values); jac_phototri_model_point_full_aok_closest_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_model_point_full_aok_closest_casadi", path). */
-int phototri_model_point_full_aok_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_model_point_full_aok_closest_casadi_n_in(void);
-casadi_int phototri_model_point_full_aok_closest_casadi_n_out(void);
-const char *phototri_model_point_full_aok_closest_casadi_name_in(casadi_int i);
-const char *phototri_model_point_full_aok_closest_casadi_name_out(casadi_int i);
-const casadi_int *phototri_model_point_full_aok_closest_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_model_point_full_aok_closest_casadi_sparsity_out(casadi_int i);
-int phototri_model_point_full_aok_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_model_point_full_aok_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_model_point_full_aok_closest_casadi_n_in(void);
-casadi_int jac_phototri_model_point_full_aok_closest_casadi_n_out(void);
-const char *jac_phototri_model_point_full_aok_closest_casadi_name_in(casadi_int i);
-const char *jac_phototri_model_point_full_aok_closest_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_model_point_full_aok_closest_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_model_point_full_aok_closest_casadi_sparsity_out(casadi_int i);
-int jac_phototri_model_point_full_aok_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_model_point_full_aok_closest_casadi", path)):
+ * phototri_model_point_full_aok_closest_casadi: inputs obs, f, angles_left, angles_right,
+ * base, each argument as a column vector of its values (a matrix in row-major order, as
+ * under Inputs); outputs T, the values as column vectors (likewise).
+ * jac_phototri_model_point_full_aok_closest_casadi: inputs the same arguments, then the
+ * nominal outputs out_T (ignored); outputs jac_T_obs (3x4, 12 nonzeros), jac_T_f (3x1, 3
+ * nonzeros), jac_T_angles_left (3x3, 9 nonzeros), jac_T_angles_right (3x3, 9 nonzeros),
+ * jac_T_base (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and
+ * every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_model_point_full_aok_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_full_aok_closest_casadi_n_in(void);
+long long int phototri_model_point_full_aok_closest_casadi_n_out(void);
+const char *phototri_model_point_full_aok_closest_casadi_name_in(long long int i);
+const char *phototri_model_point_full_aok_closest_casadi_name_out(long long int i);
+const long long int *phototri_model_point_full_aok_closest_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_full_aok_closest_casadi_sparsity_out(long long int i);
+int phototri_model_point_full_aok_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_full_aok_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_full_aok_closest_casadi_n_in(void);
+long long int jac_phototri_model_point_full_aok_closest_casadi_n_out(void);
+const char *jac_phototri_model_point_full_aok_closest_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_full_aok_closest_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_full_aok_closest_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_full_aok_closest_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_full_aok_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_model_point_opk_closest: Model point and alpha_i = dT/d(x, y, x', y') (eqs 13-16), omega-phi-kappa angles, closest scale.
@@ -374,25 +493,34 @@ void phototri_model_point_opk_closest(const double *PHOTOTRI_RESTRICT obs, const
  * shared by all n points and their work is done once. Operations per point: 57 add/sub, 110 mul, 1 div. */
 void phototri_model_point_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
-/* CasADi external phototri_model_point_opk_closest_casadi: inputs obs, f, angles_left, angles_right, base (column vectors), outputs
- * T (the values); jac_phototri_model_point_opk_closest_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_model_point_opk_closest_casadi", path). */
-int phototri_model_point_opk_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_model_point_opk_closest_casadi_n_in(void);
-casadi_int phototri_model_point_opk_closest_casadi_n_out(void);
-const char *phototri_model_point_opk_closest_casadi_name_in(casadi_int i);
-const char *phototri_model_point_opk_closest_casadi_name_out(casadi_int i);
-const casadi_int *phototri_model_point_opk_closest_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_model_point_opk_closest_casadi_sparsity_out(casadi_int i);
-int phototri_model_point_opk_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_model_point_opk_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_model_point_opk_closest_casadi_n_in(void);
-casadi_int jac_phototri_model_point_opk_closest_casadi_n_out(void);
-const char *jac_phototri_model_point_opk_closest_casadi_name_in(casadi_int i);
-const char *jac_phototri_model_point_opk_closest_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_model_point_opk_closest_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_model_point_opk_closest_casadi_sparsity_out(casadi_int i);
-int jac_phototri_model_point_opk_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_model_point_opk_closest_casadi", path)):
+ * phototri_model_point_opk_closest_casadi: inputs obs, f, angles_left, angles_right, base,
+ * each argument as a column vector of its values (a matrix in row-major order, as under
+ * Inputs); outputs T, the values as column vectors (likewise).
+ * jac_phototri_model_point_opk_closest_casadi: inputs the same arguments, then the nominal
+ * outputs out_T (ignored); outputs jac_T_obs (3x4, 12 nonzeros), jac_T_f (3x1, 3
+ * nonzeros), jac_T_angles_left (3x3, 9 nonzeros), jac_T_angles_right (3x3, 9 nonzeros),
+ * jac_T_base (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and
+ * every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_model_point_opk_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_opk_closest_casadi_n_in(void);
+long long int phototri_model_point_opk_closest_casadi_n_out(void);
+const char *phototri_model_point_opk_closest_casadi_name_in(long long int i);
+const char *phototri_model_point_opk_closest_casadi_name_out(long long int i);
+const long long int *phototri_model_point_opk_closest_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_opk_closest_casadi_sparsity_out(long long int i);
+int phototri_model_point_opk_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_opk_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_opk_closest_casadi_n_in(void);
+long long int jac_phototri_model_point_opk_closest_casadi_n_out(void);
+const char *jac_phototri_model_point_opk_closest_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_opk_closest_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_opk_closest_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_opk_closest_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_opk_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_model_point_full_opk_closest: Model point and its Jacobian w.r.t. the image coordinates and the relative orientation (eqs 13-16), omega-phi-kappa angles, closest scale.
@@ -420,25 +548,34 @@ void phototri_model_point_full_opk_closest(const double *PHOTOTRI_RESTRICT obs, 
  * shared by all n points and their work is done once. Operations per point: 136 add/sub, 269 mul, 1 div. */
 void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
-/* CasADi external phototri_model_point_full_opk_closest_casadi: inputs obs, f, angles_left, angles_right, base (column vectors), outputs
- * T (the values); jac_phototri_model_point_full_opk_closest_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_model_point_full_opk_closest_casadi", path). */
-int phototri_model_point_full_opk_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_model_point_full_opk_closest_casadi_n_in(void);
-casadi_int phototri_model_point_full_opk_closest_casadi_n_out(void);
-const char *phototri_model_point_full_opk_closest_casadi_name_in(casadi_int i);
-const char *phototri_model_point_full_opk_closest_casadi_name_out(casadi_int i);
-const casadi_int *phototri_model_point_full_opk_closest_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_model_point_full_opk_closest_casadi_sparsity_out(casadi_int i);
-int phototri_model_point_full_opk_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_model_point_full_opk_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_model_point_full_opk_closest_casadi_n_in(void);
-casadi_int jac_phototri_model_point_full_opk_closest_casadi_n_out(void);
-const char *jac_phototri_model_point_full_opk_closest_casadi_name_in(casadi_int i);
-const char *jac_phototri_model_point_full_opk_closest_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_model_point_full_opk_closest_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_model_point_full_opk_closest_casadi_sparsity_out(casadi_int i);
-int jac_phototri_model_point_full_opk_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_model_point_full_opk_closest_casadi", path)):
+ * phototri_model_point_full_opk_closest_casadi: inputs obs, f, angles_left, angles_right,
+ * base, each argument as a column vector of its values (a matrix in row-major order, as
+ * under Inputs); outputs T, the values as column vectors (likewise).
+ * jac_phototri_model_point_full_opk_closest_casadi: inputs the same arguments, then the
+ * nominal outputs out_T (ignored); outputs jac_T_obs (3x4, 12 nonzeros), jac_T_f (3x1, 3
+ * nonzeros), jac_T_angles_left (3x3, 9 nonzeros), jac_T_angles_right (3x3, 9 nonzeros),
+ * jac_T_base (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and
+ * every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_model_point_full_opk_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_full_opk_closest_casadi_n_in(void);
+long long int phototri_model_point_full_opk_closest_casadi_n_out(void);
+const char *phototri_model_point_full_opk_closest_casadi_name_in(long long int i);
+const char *phototri_model_point_full_opk_closest_casadi_name_out(long long int i);
+const long long int *phototri_model_point_full_opk_closest_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_full_opk_closest_casadi_sparsity_out(long long int i);
+int phototri_model_point_full_opk_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_full_opk_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_full_opk_closest_casadi_n_in(void);
+long long int jac_phototri_model_point_full_opk_closest_casadi_n_out(void);
+const char *jac_phototri_model_point_full_opk_closest_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_full_opk_closest_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_full_opk_closest_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_full_opk_closest_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_full_opk_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_model_point_rot_closest: Model point and alpha_i (eqs 13-16) from the two rotation matrices, closest scale.
@@ -466,25 +603,92 @@ void phototri_model_point_rot_closest(const double *PHOTOTRI_RESTRICT obs, const
  * shared by all n points and their work is done once. Operations per point: 57 add/sub, 110 mul, 1 div. */
 void phototri_model_point_rot_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
-/* CasADi external phototri_model_point_rot_closest_casadi: inputs obs, f, M_left, M_right, base (column vectors), outputs
- * T (the values); jac_phototri_model_point_rot_closest_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_model_point_rot_closest_casadi", path). */
-int phototri_model_point_rot_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_model_point_rot_closest_casadi_n_in(void);
-casadi_int phototri_model_point_rot_closest_casadi_n_out(void);
-const char *phototri_model_point_rot_closest_casadi_name_in(casadi_int i);
-const char *phototri_model_point_rot_closest_casadi_name_out(casadi_int i);
-const casadi_int *phototri_model_point_rot_closest_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_model_point_rot_closest_casadi_sparsity_out(casadi_int i);
-int phototri_model_point_rot_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_model_point_rot_closest_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_model_point_rot_closest_casadi_n_in(void);
-casadi_int jac_phototri_model_point_rot_closest_casadi_n_out(void);
-const char *jac_phototri_model_point_rot_closest_casadi_name_in(casadi_int i);
-const char *jac_phototri_model_point_rot_closest_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_model_point_rot_closest_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_model_point_rot_closest_casadi_sparsity_out(casadi_int i);
-int jac_phototri_model_point_rot_closest_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_model_point_rot_closest_casadi", path)):
+ * phototri_model_point_rot_closest_casadi: inputs obs, f, M_left, M_right, base, each
+ * argument as a column vector of its values (a matrix in row-major order, as under
+ * Inputs); outputs T, the values as column vectors (likewise).
+ * jac_phototri_model_point_rot_closest_casadi: inputs the same arguments, then the nominal
+ * outputs out_T (ignored); outputs jac_T_obs (3x4, 12 nonzeros), jac_T_f (3x1, 3
+ * nonzeros), jac_T_M_left (3x9, 27 nonzeros), jac_T_M_right (3x9, 27 nonzeros), jac_T_base
+ * (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and every
+ * argument, each stored as its structural nonzeros in CasADi's compressed-column order
+ * (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL arg[k]
+ * reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_model_point_rot_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_rot_closest_casadi_n_in(void);
+long long int phototri_model_point_rot_closest_casadi_n_out(void);
+const char *phototri_model_point_rot_closest_casadi_name_in(long long int i);
+const char *phototri_model_point_rot_closest_casadi_name_out(long long int i);
+const long long int *phototri_model_point_rot_closest_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_rot_closest_casadi_sparsity_out(long long int i);
+int phototri_model_point_rot_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_rot_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_rot_closest_casadi_n_in(void);
+long long int jac_phototri_model_point_rot_closest_casadi_n_out(void);
+const char *jac_phototri_model_point_rot_closest_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_rot_closest_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_rot_closest_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_rot_closest_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_rot_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+
+/**
+ * phototri_model_point_rot_full_closest: Model point and its Jacobian w.r.t. the image coordinates, both rotation matrices and the base (eqs 13-16), closest scale.
+ *
+ * Model point T = N r1 of eqs 13-15 with the scale of signed closest approach: N = ((b x
+ * r2).(r1 x r2)) / |r1 x r2|^2. Model frame: origin at the left projection centre, right-
+ * handed, units of the base. The rotations belong to the model: compute them once with
+ * rotation_aok / rotation_opk, then call this per point (no sines or cosines). T_D_all
+ * takes the nine elements of each matrix as independent variables, so dT/d(angles_left) =
+ * T_D_all[:, 4:13] M_D_angles(left) and dT/d(angles_right) = T_D_all[:, 13:22]
+ * M_D_angles(right), with M_D_angles from rotation_aok / rotation_opk once per model.
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   M_left[9]      [1] left photo's rotation matrix in the model frame, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ *   M_right[9]     [1] right photo's rotation matrix in the model frame, M maps camera (or model) coordinates to object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is element (i, j).
+ *   base[3]        [model units] base (X0, Y0, Z0): the right projection centre in the model frame
+ * Outputs (double *, row-major, all written):
+ *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
+ *   T_D_all[75]    3x25 Jacobian, row-major: [25*i + j] = d T[i] / d col j; 3x25: columns x, y, x', y', the nine elements of M_left (row-major), the nine of M_right, X0, Y0, Z0
+ * Operations: 111 add/sub, 276 mul, 1 div
+ */
+void phototri_model_point_rot_full_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
+
+/* phototri_model_point_rot_full_closest over n points: per-point inputs (obs) and all outputs are
+ * arrays of n consecutive records of the sizes above (point-major); the other inputs are
+ * shared by all n points and their work is done once. Operations per point: 105 add/sub, 261 mul, 1 div. */
+void phototri_model_point_rot_full_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
+
+/* CasADi external entry points (load with casadi.external("phototri_model_point_rot_full_closest_casadi", path)):
+ * phototri_model_point_rot_full_closest_casadi: inputs obs, f, M_left, M_right, base, each
+ * argument as a column vector of its values (a matrix in row-major order, as under
+ * Inputs); outputs T, the values as column vectors (likewise).
+ * jac_phototri_model_point_rot_full_closest_casadi: inputs the same arguments, then the
+ * nominal outputs out_T (ignored); outputs jac_T_obs (3x4, 12 nonzeros), jac_T_f (3x1, 3
+ * nonzeros), jac_T_M_left (3x9, 27 nonzeros), jac_T_M_right (3x9, 27 nonzeros), jac_T_base
+ * (3x3, 9 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and every
+ * argument, each stored as its structural nonzeros in CasADi's compressed-column order
+ * (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL arg[k]
+ * reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_model_point_rot_full_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_model_point_rot_full_closest_casadi_n_in(void);
+long long int phototri_model_point_rot_full_closest_casadi_n_out(void);
+const char *phototri_model_point_rot_full_closest_casadi_name_in(long long int i);
+const char *phototri_model_point_rot_full_closest_casadi_name_out(long long int i);
+const long long int *phototri_model_point_rot_full_closest_casadi_sparsity_in(long long int i);
+const long long int *phototri_model_point_rot_full_closest_casadi_sparsity_out(long long int i);
+int phototri_model_point_rot_full_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_model_point_rot_full_closest_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_model_point_rot_full_closest_casadi_n_in(void);
+long long int jac_phototri_model_point_rot_full_closest_casadi_n_out(void);
+const char *jac_phototri_model_point_rot_full_closest_casadi_name_in(long long int i);
+const char *jac_phototri_model_point_rot_full_closest_casadi_name_out(long long int i);
+const long long int *jac_phototri_model_point_rot_full_closest_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_model_point_rot_full_closest_casadi_sparsity_out(long long int i);
+int jac_phototri_model_point_rot_full_closest_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -97,10 +97,10 @@ void phototri_rotation_aok(const double *PHOTOTRI_RESTRICT angles, double *PHOTO
   M_D_angles[26] = 0;
 }
 
-static const casadi_int phototri_rotation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_rotation_aok_casadi_sp_out0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_rotation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_rotation_aok_casadi_sp_out0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
 
-int phototri_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_rotation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -139,38 +139,38 @@ int phototri_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, cas
   return 0;
 }
 
-casadi_int phototri_rotation_aok_casadi_n_in(void) { return 1; }
-casadi_int phototri_rotation_aok_casadi_n_out(void) { return 1; }
+long long int phototri_rotation_aok_casadi_n_in(void) { return 1; }
+long long int phototri_rotation_aok_casadi_n_out(void) { return 1; }
 
-const char *phototri_rotation_aok_casadi_name_in(casadi_int i) {
+const char *phototri_rotation_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "angles";
     default: return 0;
   }
 }
 
-const char *phototri_rotation_aok_casadi_name_out(casadi_int i) {
+const char *phototri_rotation_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "M";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_rotation_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_rotation_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_rotation_aok_casadi_sp_in0;
     default: return 0;
   }
 }
 
-const casadi_int *phototri_rotation_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_rotation_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_rotation_aok_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_rotation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 1;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -178,11 +178,11 @@ int phototri_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, ca
   return 0;
 }
 
-static const casadi_int jac_phototri_rotation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_rotation_aok_casadi_sp_in1[4] = {9, 1, 0, 0};
-static const casadi_int jac_phototri_rotation_aok_casadi_sp_out0[27] = {9, 3, 0, 6, 15, 21, 0, 1, 2, 6, 7, 8, 0, 1, 2, 3, 4, 5, 6, 7, 8, 0, 1, 3, 4, 6, 7};
+static const long long int jac_phototri_rotation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_rotation_aok_casadi_sp_in1[4] = {9, 1, 0, 0};
+static const long long int jac_phototri_rotation_aok_casadi_sp_out0[27] = {9, 3, 0, 6, 15, 21, 0, 1, 2, 6, 7, 8, 0, 1, 2, 3, 4, 5, 6, 7, 8, 0, 1, 3, 4, 6, 7};
 
-int jac_phototri_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_rotation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -247,10 +247,10 @@ int jac_phototri_rotation_aok_casadi(const casadi_real **arg, casadi_real **res,
   return 0;
 }
 
-casadi_int jac_phototri_rotation_aok_casadi_n_in(void) { return 2; }
-casadi_int jac_phototri_rotation_aok_casadi_n_out(void) { return 1; }
+long long int jac_phototri_rotation_aok_casadi_n_in(void) { return 2; }
+long long int jac_phototri_rotation_aok_casadi_n_out(void) { return 1; }
 
-const char *jac_phototri_rotation_aok_casadi_name_in(casadi_int i) {
+const char *jac_phototri_rotation_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "angles";
     case 1: return "out_M";
@@ -258,14 +258,14 @@ const char *jac_phototri_rotation_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_rotation_aok_casadi_name_out(casadi_int i) {
+const char *jac_phototri_rotation_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_M_angles";
     default: return 0;
   }
 }
 
-const casadi_int *jac_phototri_rotation_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_rotation_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_rotation_aok_casadi_sp_in0;
     case 1: return jac_phototri_rotation_aok_casadi_sp_in1;
@@ -273,14 +273,14 @@ const casadi_int *jac_phototri_rotation_aok_casadi_sparsity_in(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_rotation_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_rotation_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_rotation_aok_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int jac_phototri_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_rotation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 2;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -320,10 +320,10 @@ void phototri_angles_from_rotation_aok(const double *PHOTOTRI_RESTRICT M, double
   angles[2] = atan2(b1, b2);
 }
 
-static const casadi_int phototri_angles_from_rotation_aok_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int phototri_angles_from_rotation_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_angles_from_rotation_aok_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_angles_from_rotation_aok_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_angles_from_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_angles_from_rotation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -340,38 +340,38 @@ int phototri_angles_from_rotation_aok_casadi(const casadi_real **arg, casadi_rea
   return 0;
 }
 
-casadi_int phototri_angles_from_rotation_aok_casadi_n_in(void) { return 1; }
-casadi_int phototri_angles_from_rotation_aok_casadi_n_out(void) { return 1; }
+long long int phototri_angles_from_rotation_aok_casadi_n_in(void) { return 1; }
+long long int phototri_angles_from_rotation_aok_casadi_n_out(void) { return 1; }
 
-const char *phototri_angles_from_rotation_aok_casadi_name_in(casadi_int i) {
+const char *phototri_angles_from_rotation_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "M";
     default: return 0;
   }
 }
 
-const char *phototri_angles_from_rotation_aok_casadi_name_out(casadi_int i) {
+const char *phototri_angles_from_rotation_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "angles";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_angles_from_rotation_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_angles_from_rotation_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_angles_from_rotation_aok_casadi_sp_in0;
     default: return 0;
   }
 }
 
-const casadi_int *phototri_angles_from_rotation_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_angles_from_rotation_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_angles_from_rotation_aok_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_angles_from_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_angles_from_rotation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 1;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -379,11 +379,11 @@ int phototri_angles_from_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-static const casadi_int jac_phototri_angles_from_rotation_aok_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int jac_phototri_angles_from_rotation_aok_casadi_sp_in1[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_angles_from_rotation_aok_casadi_sp_out0[17] = {3, 9, 0, 0, 0, 1, 2, 3, 4, 4, 4, 5, 0, 2, 2, 1, 0};
+static const long long int jac_phototri_angles_from_rotation_aok_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int jac_phototri_angles_from_rotation_aok_casadi_sp_in1[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_angles_from_rotation_aok_casadi_sp_out0[17] = {3, 9, 0, 0, 0, 1, 2, 3, 4, 4, 4, 5, 0, 2, 2, 1, 0};
 
-int jac_phototri_angles_from_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_angles_from_rotation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -404,10 +404,10 @@ int jac_phototri_angles_from_rotation_aok_casadi(const casadi_real **arg, casadi
   return 0;
 }
 
-casadi_int jac_phototri_angles_from_rotation_aok_casadi_n_in(void) { return 2; }
-casadi_int jac_phototri_angles_from_rotation_aok_casadi_n_out(void) { return 1; }
+long long int jac_phototri_angles_from_rotation_aok_casadi_n_in(void) { return 2; }
+long long int jac_phototri_angles_from_rotation_aok_casadi_n_out(void) { return 1; }
 
-const char *jac_phototri_angles_from_rotation_aok_casadi_name_in(casadi_int i) {
+const char *jac_phototri_angles_from_rotation_aok_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "M";
     case 1: return "out_angles";
@@ -415,14 +415,14 @@ const char *jac_phototri_angles_from_rotation_aok_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_angles_from_rotation_aok_casadi_name_out(casadi_int i) {
+const char *jac_phototri_angles_from_rotation_aok_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_angles_M";
     default: return 0;
   }
 }
 
-const casadi_int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_angles_from_rotation_aok_casadi_sp_in0;
     case 1: return jac_phototri_angles_from_rotation_aok_casadi_sp_in1;
@@ -430,14 +430,14 @@ const casadi_int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_in(casad
   }
 }
 
-const casadi_int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_angles_from_rotation_aok_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int jac_phototri_angles_from_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_angles_from_rotation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 2;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -536,10 +536,10 @@ void phototri_rotation_opk(const double *PHOTOTRI_RESTRICT angles, double *PHOTO
   M_D_angles[26] = 0;
 }
 
-static const casadi_int phototri_rotation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_rotation_opk_casadi_sp_out0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_rotation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_rotation_opk_casadi_sp_out0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
 
-int phototri_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_rotation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -577,38 +577,38 @@ int phototri_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, cas
   return 0;
 }
 
-casadi_int phototri_rotation_opk_casadi_n_in(void) { return 1; }
-casadi_int phototri_rotation_opk_casadi_n_out(void) { return 1; }
+long long int phototri_rotation_opk_casadi_n_in(void) { return 1; }
+long long int phototri_rotation_opk_casadi_n_out(void) { return 1; }
 
-const char *phototri_rotation_opk_casadi_name_in(casadi_int i) {
+const char *phototri_rotation_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "angles";
     default: return 0;
   }
 }
 
-const char *phototri_rotation_opk_casadi_name_out(casadi_int i) {
+const char *phototri_rotation_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "M";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_rotation_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_rotation_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_rotation_opk_casadi_sp_in0;
     default: return 0;
   }
 }
 
-const casadi_int *phototri_rotation_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_rotation_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_rotation_opk_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_rotation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 1;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -616,11 +616,11 @@ int phototri_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, ca
   return 0;
 }
 
-static const casadi_int jac_phototri_rotation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_rotation_opk_casadi_sp_in1[4] = {9, 1, 0, 0};
-static const casadi_int jac_phototri_rotation_opk_casadi_sp_out0[27] = {9, 3, 0, 6, 15, 21, 3, 4, 5, 6, 7, 8, 0, 1, 2, 3, 4, 5, 6, 7, 8, 0, 1, 3, 4, 6, 7};
+static const long long int jac_phototri_rotation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_rotation_opk_casadi_sp_in1[4] = {9, 1, 0, 0};
+static const long long int jac_phototri_rotation_opk_casadi_sp_out0[27] = {9, 3, 0, 6, 15, 21, 3, 4, 5, 6, 7, 8, 0, 1, 2, 3, 4, 5, 6, 7, 8, 0, 1, 3, 4, 6, 7};
 
-int jac_phototri_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_rotation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -682,10 +682,10 @@ int jac_phototri_rotation_opk_casadi(const casadi_real **arg, casadi_real **res,
   return 0;
 }
 
-casadi_int jac_phototri_rotation_opk_casadi_n_in(void) { return 2; }
-casadi_int jac_phototri_rotation_opk_casadi_n_out(void) { return 1; }
+long long int jac_phototri_rotation_opk_casadi_n_in(void) { return 2; }
+long long int jac_phototri_rotation_opk_casadi_n_out(void) { return 1; }
 
-const char *jac_phototri_rotation_opk_casadi_name_in(casadi_int i) {
+const char *jac_phototri_rotation_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "angles";
     case 1: return "out_M";
@@ -693,14 +693,14 @@ const char *jac_phototri_rotation_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_rotation_opk_casadi_name_out(casadi_int i) {
+const char *jac_phototri_rotation_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_M_angles";
     default: return 0;
   }
 }
 
-const casadi_int *jac_phototri_rotation_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_rotation_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_rotation_opk_casadi_sp_in0;
     case 1: return jac_phototri_rotation_opk_casadi_sp_in1;
@@ -708,14 +708,14 @@ const casadi_int *jac_phototri_rotation_opk_casadi_sparsity_in(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_rotation_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_rotation_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_rotation_opk_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int jac_phototri_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_rotation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 2;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -754,10 +754,10 @@ void phototri_angles_from_rotation_opk(const double *PHOTOTRI_RESTRICT M, double
   angles[2] = atan2(-a2, a1);
 }
 
-static const casadi_int phototri_angles_from_rotation_opk_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int phototri_angles_from_rotation_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_angles_from_rotation_opk_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int phototri_angles_from_rotation_opk_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_angles_from_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_angles_from_rotation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -774,38 +774,38 @@ int phototri_angles_from_rotation_opk_casadi(const casadi_real **arg, casadi_rea
   return 0;
 }
 
-casadi_int phototri_angles_from_rotation_opk_casadi_n_in(void) { return 1; }
-casadi_int phototri_angles_from_rotation_opk_casadi_n_out(void) { return 1; }
+long long int phototri_angles_from_rotation_opk_casadi_n_in(void) { return 1; }
+long long int phototri_angles_from_rotation_opk_casadi_n_out(void) { return 1; }
 
-const char *phototri_angles_from_rotation_opk_casadi_name_in(casadi_int i) {
+const char *phototri_angles_from_rotation_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "M";
     default: return 0;
   }
 }
 
-const char *phototri_angles_from_rotation_opk_casadi_name_out(casadi_int i) {
+const char *phototri_angles_from_rotation_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "angles";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_angles_from_rotation_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_angles_from_rotation_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_angles_from_rotation_opk_casadi_sp_in0;
     default: return 0;
   }
 }
 
-const casadi_int *phototri_angles_from_rotation_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_angles_from_rotation_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_angles_from_rotation_opk_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_angles_from_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_angles_from_rotation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 1;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -813,11 +813,11 @@ int phototri_angles_from_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-static const casadi_int jac_phototri_angles_from_rotation_opk_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
-static const casadi_int jac_phototri_angles_from_rotation_opk_casadi_sp_in1[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_angles_from_rotation_opk_casadi_sp_out0[17] = {3, 9, 0, 1, 2, 3, 3, 3, 4, 4, 4, 5, 2, 2, 1, 0, 0};
+static const long long int jac_phototri_angles_from_rotation_opk_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+static const long long int jac_phototri_angles_from_rotation_opk_casadi_sp_in1[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_angles_from_rotation_opk_casadi_sp_out0[17] = {3, 9, 0, 1, 2, 3, 3, 3, 4, 4, 4, 5, 2, 2, 1, 0, 0};
 
-int jac_phototri_angles_from_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_angles_from_rotation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -838,10 +838,10 @@ int jac_phototri_angles_from_rotation_opk_casadi(const casadi_real **arg, casadi
   return 0;
 }
 
-casadi_int jac_phototri_angles_from_rotation_opk_casadi_n_in(void) { return 2; }
-casadi_int jac_phototri_angles_from_rotation_opk_casadi_n_out(void) { return 1; }
+long long int jac_phototri_angles_from_rotation_opk_casadi_n_in(void) { return 2; }
+long long int jac_phototri_angles_from_rotation_opk_casadi_n_out(void) { return 1; }
 
-const char *jac_phototri_angles_from_rotation_opk_casadi_name_in(casadi_int i) {
+const char *jac_phototri_angles_from_rotation_opk_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "M";
     case 1: return "out_angles";
@@ -849,14 +849,14 @@ const char *jac_phototri_angles_from_rotation_opk_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_angles_from_rotation_opk_casadi_name_out(casadi_int i) {
+const char *jac_phototri_angles_from_rotation_opk_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_angles_M";
     default: return 0;
   }
 }
 
-const casadi_int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_angles_from_rotation_opk_casadi_sp_in0;
     case 1: return jac_phototri_angles_from_rotation_opk_casadi_sp_in1;
@@ -864,14 +864,14 @@ const casadi_int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_in(casad
   }
 }
 
-const casadi_int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_angles_from_rotation_opk_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int jac_phototri_angles_from_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_angles_from_rotation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 2;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;

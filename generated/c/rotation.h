@@ -5,20 +5,18 @@
 #include <stddef.h>
 
 #ifndef PHOTOTRI_RESTRICT
-#ifdef __cplusplus
+#if defined(__cplusplus) && defined(_MSC_VER)
+#define PHOTOTRI_RESTRICT __restrict
+#elif defined(__cplusplus)
 #define PHOTOTRI_RESTRICT __restrict__
 #else
 #define PHOTOTRI_RESTRICT restrict
 #endif
 #endif
 
-/* CasADi's external-function ABI: casadi_int must be long long int (casadi issue 2616). */
-#ifndef casadi_real
-#define casadi_real double
-#endif
-#ifndef casadi_int
-#define casadi_int long long int
-#endif
+/* The CasADi entry points follow CasADi's external-function ABI with casadi_real = double
+ * and casadi_int = long long int (64-bit; casadi issue 2616), written out here so that
+ * this header defines no casadi_* names of its own. */
 
 #ifdef __cplusplus
 extern "C" {
@@ -41,25 +39,32 @@ extern "C" {
  */
 void phototri_rotation_aok(const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles);
 
-/* CasADi external phototri_rotation_aok_casadi: inputs angles (column vectors), outputs
- * M (the values); jac_phototri_rotation_aok_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_rotation_aok_casadi", path). */
-int phototri_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_rotation_aok_casadi_n_in(void);
-casadi_int phototri_rotation_aok_casadi_n_out(void);
-const char *phototri_rotation_aok_casadi_name_in(casadi_int i);
-const char *phototri_rotation_aok_casadi_name_out(casadi_int i);
-const casadi_int *phototri_rotation_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_rotation_aok_casadi_sparsity_out(casadi_int i);
-int phototri_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_rotation_aok_casadi_n_in(void);
-casadi_int jac_phototri_rotation_aok_casadi_n_out(void);
-const char *jac_phototri_rotation_aok_casadi_name_in(casadi_int i);
-const char *jac_phototri_rotation_aok_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_rotation_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_rotation_aok_casadi_sparsity_out(casadi_int i);
-int jac_phototri_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_rotation_aok_casadi", path)):
+ * phototri_rotation_aok_casadi: inputs angles, each argument as a column vector of its
+ * values (a matrix in row-major order, as under Inputs); outputs M, the values as column
+ * vectors (likewise). jac_phototri_rotation_aok_casadi: inputs the same arguments, then
+ * the nominal outputs out_M (ignored); outputs jac_M_angles (9x3, 21 nonzeros):
+ * jac_<o>_<arg> = d o / d arg for every value output o and every argument, each stored as
+ * its structural nonzeros in CasADi's compressed-column order (column by column, rows
+ * ascending; the pattern is given by _sparsity_out). A NULL arg[k] reads as zeros, a NULL
+ * res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_rotation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_rotation_aok_casadi_n_in(void);
+long long int phototri_rotation_aok_casadi_n_out(void);
+const char *phototri_rotation_aok_casadi_name_in(long long int i);
+const char *phototri_rotation_aok_casadi_name_out(long long int i);
+const long long int *phototri_rotation_aok_casadi_sparsity_in(long long int i);
+const long long int *phototri_rotation_aok_casadi_sparsity_out(long long int i);
+int phototri_rotation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_rotation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_rotation_aok_casadi_n_in(void);
+long long int jac_phototri_rotation_aok_casadi_n_out(void);
+const char *jac_phototri_rotation_aok_casadi_name_in(long long int i);
+const char *jac_phototri_rotation_aok_casadi_name_out(long long int i);
+const long long int *jac_phototri_rotation_aok_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_rotation_aok_casadi_sparsity_out(long long int i);
+int jac_phototri_rotation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_angles_from_rotation_aok: The alpha-omega-kappa angles of a rotation matrix (inverse of rotation_aok).
@@ -79,25 +84,32 @@ int jac_phototri_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res
  */
 void phototri_angles_from_rotation_aok(const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles);
 
-/* CasADi external phototri_angles_from_rotation_aok_casadi: inputs M (column vectors), outputs
- * angles (the values); jac_phototri_angles_from_rotation_aok_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_angles_from_rotation_aok_casadi", path). */
-int phototri_angles_from_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_angles_from_rotation_aok_casadi_n_in(void);
-casadi_int phototri_angles_from_rotation_aok_casadi_n_out(void);
-const char *phototri_angles_from_rotation_aok_casadi_name_in(casadi_int i);
-const char *phototri_angles_from_rotation_aok_casadi_name_out(casadi_int i);
-const casadi_int *phototri_angles_from_rotation_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_angles_from_rotation_aok_casadi_sparsity_out(casadi_int i);
-int phototri_angles_from_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_angles_from_rotation_aok_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_angles_from_rotation_aok_casadi_n_in(void);
-casadi_int jac_phototri_angles_from_rotation_aok_casadi_n_out(void);
-const char *jac_phototri_angles_from_rotation_aok_casadi_name_in(casadi_int i);
-const char *jac_phototri_angles_from_rotation_aok_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_out(casadi_int i);
-int jac_phototri_angles_from_rotation_aok_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_angles_from_rotation_aok_casadi", path)):
+ * phototri_angles_from_rotation_aok_casadi: inputs M, each argument as a column vector of
+ * its values (a matrix in row-major order, as under Inputs); outputs angles, the values as
+ * column vectors (likewise). jac_phototri_angles_from_rotation_aok_casadi: inputs the same
+ * arguments, then the nominal outputs out_angles (ignored); outputs jac_angles_M (3x9, 5
+ * nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and every argument, each
+ * stored as its structural nonzeros in CasADi's compressed-column order (column by column,
+ * rows ascending; the pattern is given by _sparsity_out). A NULL arg[k] reads as zeros, a
+ * NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_angles_from_rotation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_angles_from_rotation_aok_casadi_n_in(void);
+long long int phototri_angles_from_rotation_aok_casadi_n_out(void);
+const char *phototri_angles_from_rotation_aok_casadi_name_in(long long int i);
+const char *phototri_angles_from_rotation_aok_casadi_name_out(long long int i);
+const long long int *phototri_angles_from_rotation_aok_casadi_sparsity_in(long long int i);
+const long long int *phototri_angles_from_rotation_aok_casadi_sparsity_out(long long int i);
+int phototri_angles_from_rotation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_angles_from_rotation_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_angles_from_rotation_aok_casadi_n_in(void);
+long long int jac_phototri_angles_from_rotation_aok_casadi_n_out(void);
+const char *jac_phototri_angles_from_rotation_aok_casadi_name_in(long long int i);
+const char *jac_phototri_angles_from_rotation_aok_casadi_name_out(long long int i);
+const long long int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_angles_from_rotation_aok_casadi_sparsity_out(long long int i);
+int jac_phototri_angles_from_rotation_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_rotation_opk: Direction-cosine matrix M of a photo or model, omega-phi-kappa angles.
@@ -116,25 +128,32 @@ int jac_phototri_angles_from_rotation_aok_casadi_work(casadi_int *sz_arg, casadi
  */
 void phototri_rotation_opk(const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles);
 
-/* CasADi external phototri_rotation_opk_casadi: inputs angles (column vectors), outputs
- * M (the values); jac_phototri_rotation_opk_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_rotation_opk_casadi", path). */
-int phototri_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_rotation_opk_casadi_n_in(void);
-casadi_int phototri_rotation_opk_casadi_n_out(void);
-const char *phototri_rotation_opk_casadi_name_in(casadi_int i);
-const char *phototri_rotation_opk_casadi_name_out(casadi_int i);
-const casadi_int *phototri_rotation_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_rotation_opk_casadi_sparsity_out(casadi_int i);
-int phototri_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_rotation_opk_casadi_n_in(void);
-casadi_int jac_phototri_rotation_opk_casadi_n_out(void);
-const char *jac_phototri_rotation_opk_casadi_name_in(casadi_int i);
-const char *jac_phototri_rotation_opk_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_rotation_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_rotation_opk_casadi_sparsity_out(casadi_int i);
-int jac_phototri_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_rotation_opk_casadi", path)):
+ * phototri_rotation_opk_casadi: inputs angles, each argument as a column vector of its
+ * values (a matrix in row-major order, as under Inputs); outputs M, the values as column
+ * vectors (likewise). jac_phototri_rotation_opk_casadi: inputs the same arguments, then
+ * the nominal outputs out_M (ignored); outputs jac_M_angles (9x3, 21 nonzeros):
+ * jac_<o>_<arg> = d o / d arg for every value output o and every argument, each stored as
+ * its structural nonzeros in CasADi's compressed-column order (column by column, rows
+ * ascending; the pattern is given by _sparsity_out). A NULL arg[k] reads as zeros, a NULL
+ * res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_rotation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_rotation_opk_casadi_n_in(void);
+long long int phototri_rotation_opk_casadi_n_out(void);
+const char *phototri_rotation_opk_casadi_name_in(long long int i);
+const char *phototri_rotation_opk_casadi_name_out(long long int i);
+const long long int *phototri_rotation_opk_casadi_sparsity_in(long long int i);
+const long long int *phototri_rotation_opk_casadi_sparsity_out(long long int i);
+int phototri_rotation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_rotation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_rotation_opk_casadi_n_in(void);
+long long int jac_phototri_rotation_opk_casadi_n_out(void);
+const char *jac_phototri_rotation_opk_casadi_name_in(long long int i);
+const char *jac_phototri_rotation_opk_casadi_name_out(long long int i);
+const long long int *jac_phototri_rotation_opk_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_rotation_opk_casadi_sparsity_out(long long int i);
+int jac_phototri_rotation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
  * phototri_angles_from_rotation_opk: The omega-phi-kappa angles of a rotation matrix (inverse of rotation_opk).
@@ -153,25 +172,32 @@ int jac_phototri_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res
  */
 void phototri_angles_from_rotation_opk(const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles);
 
-/* CasADi external phototri_angles_from_rotation_opk_casadi: inputs M (column vectors), outputs
- * angles (the values); jac_phototri_angles_from_rotation_opk_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_angles_from_rotation_opk_casadi", path). */
-int phototri_angles_from_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_angles_from_rotation_opk_casadi_n_in(void);
-casadi_int phototri_angles_from_rotation_opk_casadi_n_out(void);
-const char *phototri_angles_from_rotation_opk_casadi_name_in(casadi_int i);
-const char *phototri_angles_from_rotation_opk_casadi_name_out(casadi_int i);
-const casadi_int *phototri_angles_from_rotation_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_angles_from_rotation_opk_casadi_sparsity_out(casadi_int i);
-int phototri_angles_from_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_angles_from_rotation_opk_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_angles_from_rotation_opk_casadi_n_in(void);
-casadi_int jac_phototri_angles_from_rotation_opk_casadi_n_out(void);
-const char *jac_phototri_angles_from_rotation_opk_casadi_name_in(casadi_int i);
-const char *jac_phototri_angles_from_rotation_opk_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_out(casadi_int i);
-int jac_phototri_angles_from_rotation_opk_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_angles_from_rotation_opk_casadi", path)):
+ * phototri_angles_from_rotation_opk_casadi: inputs M, each argument as a column vector of
+ * its values (a matrix in row-major order, as under Inputs); outputs angles, the values as
+ * column vectors (likewise). jac_phototri_angles_from_rotation_opk_casadi: inputs the same
+ * arguments, then the nominal outputs out_angles (ignored); outputs jac_angles_M (3x9, 5
+ * nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and every argument, each
+ * stored as its structural nonzeros in CasADi's compressed-column order (column by column,
+ * rows ascending; the pattern is given by _sparsity_out). A NULL arg[k] reads as zeros, a
+ * NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_angles_from_rotation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_angles_from_rotation_opk_casadi_n_in(void);
+long long int phototri_angles_from_rotation_opk_casadi_n_out(void);
+const char *phototri_angles_from_rotation_opk_casadi_name_in(long long int i);
+const char *phototri_angles_from_rotation_opk_casadi_name_out(long long int i);
+const long long int *phototri_angles_from_rotation_opk_casadi_sparsity_in(long long int i);
+const long long int *phototri_angles_from_rotation_opk_casadi_sparsity_out(long long int i);
+int phototri_angles_from_rotation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_angles_from_rotation_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_angles_from_rotation_opk_casadi_n_in(void);
+long long int jac_phototri_angles_from_rotation_opk_casadi_n_out(void);
+const char *jac_phototri_angles_from_rotation_opk_casadi_name_in(long long int i);
+const char *jac_phototri_angles_from_rotation_opk_casadi_name_out(long long int i);
+const long long int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_angles_from_rotation_opk_casadi_sparsity_out(long long int i);
+int jac_phototri_angles_from_rotation_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -169,11 +169,11 @@ void phototri_strip_polynomial_batch(size_t n, const double *PHOTOTRI_RESTRICT p
   }
 }
 
-static const casadi_int phototri_strip_polynomial_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int phototri_strip_polynomial_casadi_sp_in1[15] = {11, 1, 0, 11, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
-static const casadi_int phototri_strip_polynomial_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_strip_polynomial_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_strip_polynomial_casadi_sp_in1[15] = {11, 1, 0, 11, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+static const long long int phototri_strip_polynomial_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};
 
-int phototri_strip_polynomial_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int phototri_strip_polynomial_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -203,10 +203,10 @@ int phototri_strip_polynomial_casadi(const casadi_real **arg, casadi_real **res,
   return 0;
 }
 
-casadi_int phototri_strip_polynomial_casadi_n_in(void) { return 2; }
-casadi_int phototri_strip_polynomial_casadi_n_out(void) { return 1; }
+long long int phototri_strip_polynomial_casadi_n_in(void) { return 2; }
+long long int phototri_strip_polynomial_casadi_n_out(void) { return 1; }
 
-const char *phototri_strip_polynomial_casadi_name_in(casadi_int i) {
+const char *phototri_strip_polynomial_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "p";
     case 1: return "coef";
@@ -214,14 +214,14 @@ const char *phototri_strip_polynomial_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *phototri_strip_polynomial_casadi_name_out(casadi_int i) {
+const char *phototri_strip_polynomial_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "P";
     default: return 0;
   }
 }
 
-const casadi_int *phototri_strip_polynomial_casadi_sparsity_in(casadi_int i) {
+const long long int *phototri_strip_polynomial_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return phototri_strip_polynomial_casadi_sp_in0;
     case 1: return phototri_strip_polynomial_casadi_sp_in1;
@@ -229,14 +229,14 @@ const casadi_int *phototri_strip_polynomial_casadi_sparsity_in(casadi_int i) {
   }
 }
 
-const casadi_int *phototri_strip_polynomial_casadi_sparsity_out(casadi_int i) {
+const long long int *phototri_strip_polynomial_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return phototri_strip_polynomial_casadi_sp_out0;
     default: return 0;
   }
 }
 
-int phototri_strip_polynomial_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int phototri_strip_polynomial_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 2;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
@@ -244,13 +244,13 @@ int phototri_strip_polynomial_casadi_work(casadi_int *sz_arg, casadi_int *sz_res
   return 0;
 }
 
-static const casadi_int jac_phototri_strip_polynomial_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
-static const casadi_int jac_phototri_strip_polynomial_casadi_sp_in1[15] = {11, 1, 0, 11, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
-static const casadi_int jac_phototri_strip_polynomial_casadi_sp_in2[4] = {3, 1, 0, 0};
-static const casadi_int jac_phototri_strip_polynomial_casadi_sp_out0[13] = {3, 3, 0, 3, 6, 7, 0, 1, 2, 0, 1, 2, 2};
-static const casadi_int jac_phototri_strip_polynomial_casadi_sp_out1[29] = {3, 11, 0, 1, 2, 4, 6, 8, 10, 11, 12, 13, 14, 15, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 2, 2, 2, 2, 2};
+static const long long int jac_phototri_strip_polynomial_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_strip_polynomial_casadi_sp_in1[15] = {11, 1, 0, 11, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+static const long long int jac_phototri_strip_polynomial_casadi_sp_in2[4] = {3, 1, 0, 0};
+static const long long int jac_phototri_strip_polynomial_casadi_sp_out0[13] = {3, 3, 0, 3, 6, 7, 0, 1, 2, 0, 1, 2, 2};
+static const long long int jac_phototri_strip_polynomial_casadi_sp_out1[29] = {3, 11, 0, 1, 2, 4, 6, 8, 10, 11, 12, 13, 14, 15, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 2, 2, 2, 2, 2};
 
-int jac_phototri_strip_polynomial_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem) {
+int jac_phototri_strip_polynomial_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
   (void)iw;
   (void)w;
   (void)mem;
@@ -301,10 +301,10 @@ int jac_phototri_strip_polynomial_casadi(const casadi_real **arg, casadi_real **
   return 0;
 }
 
-casadi_int jac_phototri_strip_polynomial_casadi_n_in(void) { return 3; }
-casadi_int jac_phototri_strip_polynomial_casadi_n_out(void) { return 2; }
+long long int jac_phototri_strip_polynomial_casadi_n_in(void) { return 3; }
+long long int jac_phototri_strip_polynomial_casadi_n_out(void) { return 2; }
 
-const char *jac_phototri_strip_polynomial_casadi_name_in(casadi_int i) {
+const char *jac_phototri_strip_polynomial_casadi_name_in(long long int i) {
   switch (i) {
     case 0: return "p";
     case 1: return "coef";
@@ -313,7 +313,7 @@ const char *jac_phototri_strip_polynomial_casadi_name_in(casadi_int i) {
   }
 }
 
-const char *jac_phototri_strip_polynomial_casadi_name_out(casadi_int i) {
+const char *jac_phototri_strip_polynomial_casadi_name_out(long long int i) {
   switch (i) {
     case 0: return "jac_P_p";
     case 1: return "jac_P_coef";
@@ -321,7 +321,7 @@ const char *jac_phototri_strip_polynomial_casadi_name_out(casadi_int i) {
   }
 }
 
-const casadi_int *jac_phototri_strip_polynomial_casadi_sparsity_in(casadi_int i) {
+const long long int *jac_phototri_strip_polynomial_casadi_sparsity_in(long long int i) {
   switch (i) {
     case 0: return jac_phototri_strip_polynomial_casadi_sp_in0;
     case 1: return jac_phototri_strip_polynomial_casadi_sp_in1;
@@ -330,7 +330,7 @@ const casadi_int *jac_phototri_strip_polynomial_casadi_sparsity_in(casadi_int i)
   }
 }
 
-const casadi_int *jac_phototri_strip_polynomial_casadi_sparsity_out(casadi_int i) {
+const long long int *jac_phototri_strip_polynomial_casadi_sparsity_out(long long int i) {
   switch (i) {
     case 0: return jac_phototri_strip_polynomial_casadi_sp_out0;
     case 1: return jac_phototri_strip_polynomial_casadi_sp_out1;
@@ -338,7 +338,7 @@ const casadi_int *jac_phototri_strip_polynomial_casadi_sparsity_out(casadi_int i
   }
 }
 
-int jac_phototri_strip_polynomial_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+int jac_phototri_strip_polynomial_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 2;
   if (sz_iw) *sz_iw = 0;

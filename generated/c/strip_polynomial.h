@@ -5,20 +5,18 @@
 #include <stddef.h>
 
 #ifndef PHOTOTRI_RESTRICT
-#ifdef __cplusplus
+#if defined(__cplusplus) && defined(_MSC_VER)
+#define PHOTOTRI_RESTRICT __restrict
+#elif defined(__cplusplus)
 #define PHOTOTRI_RESTRICT __restrict__
 #else
 #define PHOTOTRI_RESTRICT restrict
 #endif
 #endif
 
-/* CasADi's external-function ABI: casadi_int must be long long int (casadi issue 2616). */
-#ifndef casadi_real
-#define casadi_real double
-#endif
-#ifndef casadi_int
-#define casadi_int long long int
-#endif
+/* The CasADi entry points follow CasADi's external-function ABI with casadi_real = double
+ * and casadi_int = long long int (64-bit; casadi issue 2616), written out here so that
+ * this header defines no casadi_* names of its own. */
 
 #ifdef __cplusplus
 extern "C" {
@@ -47,25 +45,32 @@ void phototri_strip_polynomial(const double *PHOTOTRI_RESTRICT p, const double *
  * shared by all n points and their work is done once. Operations per point: 26 add/sub, 27 mul. */
 void phototri_strip_polynomial_batch(size_t n, const double *PHOTOTRI_RESTRICT p, const double *PHOTOTRI_RESTRICT coef, double *PHOTOTRI_RESTRICT P, double *PHOTOTRI_RESTRICT P_D_coef, double *PHOTOTRI_RESTRICT P_D_p);
 
-/* CasADi external phototri_strip_polynomial_casadi: inputs p, coef (column vectors), outputs
- * P (the values); jac_phototri_strip_polynomial_casadi returns the generated Jacobian
- * blocks with their sparsity. Load with casadi.external("phototri_strip_polynomial_casadi", path). */
-int phototri_strip_polynomial_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int phototri_strip_polynomial_casadi_n_in(void);
-casadi_int phototri_strip_polynomial_casadi_n_out(void);
-const char *phototri_strip_polynomial_casadi_name_in(casadi_int i);
-const char *phototri_strip_polynomial_casadi_name_out(casadi_int i);
-const casadi_int *phototri_strip_polynomial_casadi_sparsity_in(casadi_int i);
-const casadi_int *phototri_strip_polynomial_casadi_sparsity_out(casadi_int i);
-int phototri_strip_polynomial_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-int jac_phototri_strip_polynomial_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
-casadi_int jac_phototri_strip_polynomial_casadi_n_in(void);
-casadi_int jac_phototri_strip_polynomial_casadi_n_out(void);
-const char *jac_phototri_strip_polynomial_casadi_name_in(casadi_int i);
-const char *jac_phototri_strip_polynomial_casadi_name_out(casadi_int i);
-const casadi_int *jac_phototri_strip_polynomial_casadi_sparsity_in(casadi_int i);
-const casadi_int *jac_phototri_strip_polynomial_casadi_sparsity_out(casadi_int i);
-int jac_phototri_strip_polynomial_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+/* CasADi external entry points (load with casadi.external("phototri_strip_polynomial_casadi", path)):
+ * phototri_strip_polynomial_casadi: inputs p, coef, each argument as a column vector of
+ * its values (a matrix in row-major order, as under Inputs); outputs P, the values as
+ * column vectors (likewise). jac_phototri_strip_polynomial_casadi: inputs the same
+ * arguments, then the nominal outputs out_P (ignored); outputs jac_P_p (3x3, 7 nonzeros),
+ * jac_P_coef (3x11, 15 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and
+ * every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_strip_polynomial_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_strip_polynomial_casadi_n_in(void);
+long long int phototri_strip_polynomial_casadi_n_out(void);
+const char *phototri_strip_polynomial_casadi_name_in(long long int i);
+const char *phototri_strip_polynomial_casadi_name_out(long long int i);
+const long long int *phototri_strip_polynomial_casadi_sparsity_in(long long int i);
+const long long int *phototri_strip_polynomial_casadi_sparsity_out(long long int i);
+int phototri_strip_polynomial_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_strip_polynomial_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_strip_polynomial_casadi_n_in(void);
+long long int jac_phototri_strip_polynomial_casadi_n_out(void);
+const char *jac_phototri_strip_polynomial_casadi_name_in(long long int i);
+const char *jac_phototri_strip_polynomial_casadi_name_out(long long int i);
+const long long int *jac_phototri_strip_polynomial_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_strip_polynomial_casadi_sparsity_out(long long int i);
+int jac_phototri_strip_polynomial_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 #ifdef __cplusplus
 } /* extern "C" */

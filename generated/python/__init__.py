@@ -61,6 +61,11 @@ KERNELS = {
         (('obs', (4,), True), ('f', (), False), ('M_left', (3, 3), False), ('M_right', (3, 3), False), ('base', (3,), False)),
         (('T', (3,), None, None), ('T_D_obs', (3, 4), 'T', ('obs',))),
     ),
+    "model_point_rot_full": (
+        model_point,
+        (('obs', (4,), True), ('f', (), False), ('M_left', (3, 3), False), ('M_right', (3, 3), False), ('base', (3,), False)),
+        (('T', (3,), None, None), ('T_D_all', (3, 25), 'T', ('obs', 'M_left', 'M_right', 'base'))),
+    ),
     "model_point_aok_closest": (
         model_point,
         (('obs', (4,), True), ('f', (), False), ('angles_left', (3,), False), ('angles_right', (3,), False), ('base', (3,), False)),
@@ -85,6 +90,11 @@ KERNELS = {
         model_point,
         (('obs', (4,), True), ('f', (), False), ('M_left', (3, 3), False), ('M_right', (3, 3), False), ('base', (3,), False)),
         (('T', (3,), None, None), ('T_D_obs', (3, 4), 'T', ('obs',))),
+    ),
+    "model_point_rot_full_closest": (
+        model_point,
+        (('obs', (4,), True), ('f', (), False), ('M_left', (3, 3), False), ('M_right', (3, 3), False), ('base', (3,), False)),
+        (('T', (3,), None, None), ('T_D_all', (3, 25), 'T', ('obs', 'M_left', 'M_right', 'base'))),
     ),
     "absolute_orientation_aok": (
         absolute_orientation,

@@ -30,7 +30,7 @@ def absolute_orientation_aok(P_H, angles, t, P_G):
 
     Returns:
         T: (..., 3) 3 values [model units]: model coordinates (X, Y, Z)
-        B: (..., 3, 10) 3x10 Jacobian, row-major: [10*i + j] = d B[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
+        B: (..., 3, 10) 3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
     """
     (P_H, angles, t, P_G,), shape, dtype = prepare(
         (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'])
@@ -404,7 +404,7 @@ def absolute_orientation_opk(P_H, angles, t, P_G):
 
     Returns:
         T: (..., 3) 3 values [model units]: model coordinates (X, Y, Z)
-        B: (..., 3, 10) 3x10 Jacobian, row-major: [10*i + j] = d B[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
+        B: (..., 3, 10) 3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
     """
     (P_H, angles, t, P_G,), shape, dtype = prepare(
         (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'])
