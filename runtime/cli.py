@@ -13,6 +13,7 @@ from pathlib import Path
 
 from .. import __version__
 from ..generated import C_DIR
+from . import pipeline
 
 
 def _kernels(args) -> int:
@@ -35,7 +36,7 @@ def _build(args) -> int:
 
 
 def _adjust(args) -> int:
-    from . import output, pipeline
+    from . import output
     from .block import BlockError, read_block
     from .developed import AdjustmentError
     from .relative_orientation import OrientationError
@@ -51,7 +52,7 @@ def _adjust(args) -> int:
         block = read_block(args.block)
         for w in block.warnings:
             say(f"warning: {w}")
-        res = pipeline.run(block, log=say if sys.stderr.isatty() and not args.quiet else None,
+        res = pipeline.run(block, method=args.method, log=say if sys.stderr.isatty() and not args.quiet else None,
                            full_correlation=True if args.correlation else None)
         for w in res.warnings[len(block.warnings):]:
             say(f"warning: {w}")
@@ -65,7 +66,7 @@ def _adjust(args) -> int:
         return 1
     if not args.quiet:
         print(output.report_md(res, output.report_json(res)) if args.print_report else
-              f"wrote {out}: sigma0 {res.solution.sigma0:.3f}, {len(res.solution.iterations)} iterations, "
+              f"wrote {out}: {res.method}, sigma0 {res.adjusted.sigma0:.3f}, {len(res.adjusted.history)} iterations, "
               + (f"check m_x {res.check['m_x']:.3f} m_y {res.check['m_y']:.3f} m_z {res.check['m_z']:.3f} m"
                  if res.check["n"] else "no check points"))
     return 0
@@ -81,7 +82,8 @@ def main(argv=None) -> int:
     p = sub.add_parser("adjust", help="adjust a block directory (docs/format.md)")
     p.add_argument("block", help="block directory")
     p.add_argument("-o", "--out", required=True, help="output directory (written whole, never inside BLOCK)")
-    p.add_argument("--method", choices=["developed"], default="developed")
+    p.add_argument("--method", choices=list(pipeline.METHODS), default="developed",
+                   help="developed (the paper's method, default), classical, bundle, polynomial")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.add_argument("--print-report", action="store_true", help="print report.md when done")
     p.add_argument("--correlation", action="store_true",

@@ -54,15 +54,16 @@ def files(res: Result) -> dict[str, str]:
     b = res.block
     axes = b.options.axes
     an = res.angle_names
-    sol, acc = res.solution, res.accuracy
+    adj = res.adjusted
     roles = {p: g.role for p, g in b.ground.items()}
     check = {r["point_id"]: r for r in res.check["points"]}
     out = {}
 
     rows = []
-    for p in sorted(res.points, key=natural_key):
-        x = to_input_axes(axes, res.points[p])
-        s = np.sqrt(np.diag(cov_to_input_axes(axes, acc.point_cov[p])))
+    for p in sorted(adj.points, key=natural_key):
+        x = to_input_axes(axes, adj.points[p])
+        cov = adj.point_cov.get(p)
+        s = np.sqrt(np.diag(cov_to_input_axes(axes, cov))) if cov is not None else [float("nan")] * 3
         c = check.get(p)
         extra = [*c["d"], int(c["flag"])] if c else ["", "", "", ""]
         rows.append([p, *x, *s, roles.get(p, "tie"), *extra])
@@ -70,46 +71,34 @@ def files(res: Result) -> dict[str, str]:
                               "dX", "dY", "dZ", "flagged"], rows)
 
     rows = []
-    for p, ph in sorted(res.photos.items(), key=lambda kv: natural_key(kv[0])):
+    for p, ph in sorted(adj.photos.items(), key=lambda kv: natural_key(kv[0])):
         x = to_input_axes(axes, ph.centre)
         s = np.sqrt(np.diag(cov_to_input_axes(axes, ph.centre_cov)))
         rows.append([p, *x, *ph.angles, *s, ";".join(ph.estimates), ph.discrepancy])
     out["photos.csv"] = _csv(["photo_id", "X_S", "Y_S", "Z_S", *an, "sigma_X_S", "sigma_Y_S", "sigma_Z_S",
                               "models", "angle_discrepancy_rad"], rows)
 
-    rows = []
-    lay = sol.layout
-    for m in res.models:
-        pc, mc = lay.photo_col[m.left], lay.model_col[m.id]
-        x = to_input_axes(axes, sol.u[pc:pc + 3])
-        cov = acc.model_cov[m.id]
-        s = np.sqrt(np.diag(cov))
-        s_xyz = to_input_axes(axes, s[:3])
-        rows.append([m.id, m.left, m.right, *x, *sol.u[mc:mc + 4], *s_xyz, *s[3:], m.ro.y_parallax_rms_mm,
-                     m.ro.iterations, len(m.points)])
-    out["models.csv"] = _csv(["model_id", "left_photo", "right_photo", "X_H", "Y_H", "Z_H", *[a + "0" for a in an],
-                              "t", "sigma_X_H", "sigma_Y_H", "sigma_Z_H", *[f"sigma_{a}0" for a in an], "sigma_t",
-                              "ro_y_parallax_rms_mm", "ro_iterations", "points"], rows)
+    if adj.models:
+        rows = []
+        for m in res.models:
+            e = adj.models.get(m.id)
+            if e is None:
+                continue
+            x = to_input_axes(axes, e.values[:3])
+            s_xyz = to_input_axes(axes, e.sigmas[:3])
+            rows.append([m.id, m.left, m.right, *x, *e.values[3:], *s_xyz, *e.sigmas[3:], m.ro.y_parallax_rms_mm,
+                         m.ro.iterations, len(m.points)])
+        out["models.csv"] = _csv(["model_id", "left_photo", "right_photo", "X_H", "Y_H", "Z_H",
+                                  *[a + "0" for a in an], "t", "sigma_X_H", "sigma_Y_H", "sigma_Z_H",
+                                  *[f"sigma_{a}0" for a in an], "sigma_t", "ro_y_parallax_rms_mm", "ro_iterations",
+                                  "points"], rows)
 
-    rows = []
-    for m in res.models:
-        v = sol.v[m.id]
-        q = acc.qvv[m.id]
-        for i, p in enumerate(m.points):
-            for side, photo in ((0, m.left), (1, m.right)):
-                vx, vy = v[i, 2 * side], v[i, 2 * side + 1]
-                qx, qy = q[i, 2 * side], q[i, 2 * side + 1]
-                # an observation without redundancy (sigma_v ~ 0) has no standardized residual
-                sx, sy = math.sqrt(m.cov[i, 2 * side, 2 * side]), math.sqrt(m.cov[i, 2 * side + 1, 2 * side + 1])
-                wx = vx / math.sqrt(qx) if qx > (1e-6 * sx) ** 2 else float("nan")
-                wy = vy / math.sqrt(qy) if qy > (1e-6 * sy) ** 2 else float("nan")
-                rows.append([photo, p, m.id, vx, vy, wx, wy, math.sqrt(max(qx, 0)), math.sqrt(max(qy, 0))])
     out["residuals.csv"] = _csv(["photo_id", "point_id", "model_id", "v_x_mm", "v_y_mm", "w_x", "w_y",
-                                 "sigma_v_x_mm", "sigma_v_y_mm"], rows)
-
-    if acc.correlation is not None:
-        out["correlation.csv"] = _csv(["unknown", *acc.labels],
-                                      [[lab, *row] for lab, row in zip(acc.labels, acc.correlation)])
+                                 "sigma_v_x_mm", "sigma_v_y_mm"],
+                                [[r.photo, r.point, r.model, *r.v, *r.w, *r.sigma_v] for r in adj.residuals])
+    if adj.correlation is not None:
+        out["correlation.csv"] = _csv(["unknown", *adj.labels],
+                                      [[lab, *row] for lab, row in zip(adj.labels, adj.correlation)])
     report = report_json(res)
     out["report.json"] = json.dumps(report, indent=2) + "\n"
     out["report.md"] = report_md(res, report)
@@ -118,15 +107,15 @@ def files(res: Result) -> dict[str, str]:
 
 def report_json(res: Result) -> dict:
     b = res.block
-    sol = res.solution
+    adj = res.adjusted
     chk = res.check
     return {
-        "method": "developed",
-        "converged": sol.converged,
-        "iterations": len(sol.iterations),
-        "sigma0": sol.sigma0,
-        "sigma0_note": "a-posteriori unit-weight sigma divided by the a-priori one (dimensionless)",
-        "redundancy": sol.redundancy,
+        "method": res.method,
+        "converged": adj.converged,
+        "iterations": len(adj.history),
+        "sigma0": adj.sigma0,
+        "sigma0_note": adj.sigma0_note,
+        "redundancy": adj.redundancy,
         "chi2_test": res.chi2,
         "check": {"n": chk["n"], "m_x": chk["m_x"], "m_y": chk["m_y"], "m_z": chk["m_z"],
                   "m_z_over_H": chk["m_z_over_H"], "sigma_x": chk["sigma"][0], "sigma_y": chk["sigma"][1],
@@ -138,25 +127,31 @@ def report_json(res: Result) -> dict:
                      "tolerance_m": b.options.tolerance_m, "max_iterations": b.options.max_iterations,
                      "earth_curvature": b.options.earth_curvature, "refraction": b.options.refraction,
                      "per_model_copies_of_shared_rows": b.shared_rows},
-        "history": [{"M_x": it.M[0], "M_y": it.M[1], "M_z": it.M[2], "max_correction_m": it.max_du,
-                     "sigma0": it.sigma0} for it in sol.iterations],
+        "history": adj.history,
         "photos": {p: {"estimates": {m: list(map(float, a)) for m, a in ph.estimates.items()},
-                       "angle_discrepancy_rad": ph.discrepancy} for p, ph in res.photos.items()},
+                       "angle_discrepancy_rad": ph.discrepancy} for p, ph in adj.photos.items()},
         "relative_orientation": {m.id: {"iterations": m.ro.iterations, "y_parallax_rms_mm": m.ro.y_parallax_rms_mm,
                                         "points": len(m.points), "sigma0": m.ro.sigma0} for m in res.models},
-        "counts": {"models": len(res.models), "photos": len(res.photos), "points": len(res.points),
-                   "conditions": sol.gh.n_cond, "unknowns": sol.layout.n_unknown},
+        "counts": {"models": len(res.models), "photos": len(adj.photos), "points": len(adj.points),
+                   "conditions": adj.n_conditions, "unknowns": adj.n_unknowns},
         "timings_s": res.timings,
         "warnings": res.warnings,
     }
+
+
+TITLES = {"developed": "developed independent-model adjustment (functional model of the model coordinates kept)",
+          "classical": "classical independent-model adjustment (model coordinates as measurements)",
+          "bundle": "bundle adjustment (collinearity)",
+          "polynomial": "partially dependent models (strip formation and second-degree polynomials)"}
 
 
 def report_md(res: Result, rep: dict) -> str:
     b = res.block
     an = res.angle_names
     axes = b.options.axes
-    L = [f"# phototri: developed independent-model adjustment of `{b.path.name}`", ""]
-    L += ["## Settings", "", f"- angles: {b.options.angles_name}; ground axes: {axes}",
+    adj = res.adjusted
+    L = [f"# phototri: {TITLES[res.method]} of `{b.path.name}`", ""]
+    L += ["## Settings", "", f"- method: {res.method}; angles: {b.options.angles_name}; ground axes: {axes}",
           f"- camera: f = {b.camera.f_mm} mm, principal point ({b.camera.x0_mm}, {b.camera.y0_mm}) mm, "
           f"a-priori sigma {b.camera.sigma_mm} mm",
           f"- {rep['counts']['models']} models, {rep['counts']['photos']} photos, {rep['counts']['points']} points; "
@@ -171,38 +166,43 @@ def report_md(res: Result, rep: dict) -> str:
     L += [f"| {i} | {h['M_x']:.4f} | {h['M_y']:.4f} | {h['M_z']:.4f} | {h['max_correction_m']:.2e} | "
           f"{h['sigma0']:.3f} |" for i, h in enumerate(rep["history"], 1)]
     t = rep["chi2_test"]
-    L += ["", "## Accuracy", "", f"- sigma0 = {rep['sigma0']:.3f} (a posteriori / a priori), redundancy "
+    L += ["", "## Accuracy", "", f"- sigma0 = {rep['sigma0']:.3f} ({adj.sigma0_note}), redundancy "
           f"{rep['redundancy']}, converged: {rep['converged']} after {rep['iterations']} iterations"]
     if t["statistic"] is not None:
         L.append(f"- global test (alpha {t['alpha']}): r*sigma0^2 = {t['statistic']:.1f} in "
                  f"[{t['lower']:.1f}, {t['upper']:.1f}]: {'passed' if t['passed'] else 'FAILED'}")
     c = rep["check"]
+
+    def f3(v):
+        return "" if v is None or not np.isfinite(v) else f"{v:.3f}"
+
     if c["n"]:
         L += ["", "## Check points", "", f"m_x = {c['m_x']:.3f} m, m_y = {c['m_y']:.3f} m, m_z = {c['m_z']:.3f} m, "
               f"m_z/H = 1:{1 / c['m_z_over_H']:.0f} (H = {res.flying_height:.0f} m), {c['n']} check points; "
-              f"predicted sigma (RMS) {c['sigma_x']:.3f}, {c['sigma_y']:.3f}, {c['sigma_z']:.3f} m", "",
+              f"predicted sigma (RMS) {f3(c['sigma_x'])}, {f3(c['sigma_y'])}, {f3(c['sigma_z'])} m", "",
               "| point | dX [m] | dY [m] | dZ [m] | sigma X | sigma Y | sigma Z | flagged |",
               "|---|---|---|---|---|---|---|---|"]
-        L += [f"| {r['point_id']} | {r['d'][0]:.3f} | {r['d'][1]:.3f} | {r['d'][2]:.3f} | {r['sigma'][0]:.3f} | "
-              f"{r['sigma'][1]:.3f} | {r['sigma'][2]:.3f} | {'**yes**' if r['flag'] else ''} |"
+        L += [f"| {r['point_id']} | {r['d'][0]:.3f} | {r['d'][1]:.3f} | {r['d'][2]:.3f} | {f3(r['sigma'][0])} | "
+              f"{f3(r['sigma'][1])} | {f3(r['sigma'][2])} | {'**yes**' if r['flag'] else ''} |"
               for r in res.check["points"]]
     L += ["", "## Coordinate catalogue", "", "| point | role | X [m] | Y [m] | Z [m] | sigma X | sigma Y | sigma Z |",
           "|---|---|---|---|---|---|---|---|"]
     roles = {p: g.role for p, g in b.ground.items()}
-    for p in sorted(res.points, key=natural_key):
-        x = to_input_axes(axes, res.points[p])
-        s = np.sqrt(np.diag(cov_to_input_axes(axes, res.accuracy.point_cov[p])))
-        L.append(f"| {p} | {roles.get(p, 'tie')} | {x[0]:.3f} | {x[1]:.3f} | {x[2]:.3f} | {s[0]:.3f} | {s[1]:.3f} | "
-                 f"{s[2]:.3f} |")
+    for p in sorted(adj.points, key=natural_key):
+        x = to_input_axes(axes, adj.points[p])
+        cov = adj.point_cov.get(p)
+        s = np.sqrt(np.diag(cov_to_input_axes(axes, cov))) if cov is not None else [float("nan")] * 3
+        L.append(f"| {p} | {roles.get(p, 'tie')} | {x[0]:.3f} | {x[1]:.3f} | {x[2]:.3f} | {f3(s[0])} | {f3(s[1])} | "
+                 f"{f3(s[2])} |")
     L += ["", "## Exterior orientation", "",
           f"Angles ({b.options.angles_name}, radians) relative to the right-handed (east, north, up) frame.", "",
           f"| photo | X_S | Y_S | Z_S | {an[0]} | {an[1]} | {an[2]} | sigma X_S | sigma Y_S | sigma Z_S | "
           "discrepancy [rad] |", "|---|---|---|---|---|---|---|---|---|---|---|"]
-    for p, ph in sorted(res.photos.items(), key=lambda kv: natural_key(kv[0])):
+    for p, ph in sorted(adj.photos.items(), key=lambda kv: natural_key(kv[0])):
         x = to_input_axes(axes, ph.centre)
         s = np.sqrt(np.diag(cov_to_input_axes(axes, ph.centre_cov)))
         L.append(f"| {p} | {x[0]:.3f} | {x[1]:.3f} | {x[2]:.3f} | {ph.angles[0]:.6f} | {ph.angles[1]:.6f} | "
-                 f"{ph.angles[2]:.6f} | {s[0]:.3f} | {s[1]:.3f} | {s[2]:.3f} | {ph.discrepancy:.2e} |")
+                 f"{ph.angles[2]:.6f} | {f3(s[0])} | {f3(s[1])} | {f3(s[2])} | {ph.discrepancy:.2e} |")
     return "\n".join(L) + "\n"
 
 

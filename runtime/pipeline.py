@@ -1,7 +1,11 @@
-"""The developed method end to end: block -> models -> relative orientation -> model
-formation -> starting values -> adjustment -> accuracy -> exterior orientation and
-check points. Each step lives in its own module; this one only strings them together
-and collects what the reports print."""
+"""From a block to an adjusted block, by any method.
+
+Common to every method: the models' measurements, their relative orientation (with the
+image corrections of [ground]), model formation (eqs 13-15) and starting values from
+the models. Then the chosen method adjusts (runtime/<method>.py, each returning a
+result.Adjusted), and the block's check points and the mirrored-frame test are judged
+the same way for all.
+"""
 
 from __future__ import annotations
 
@@ -13,35 +17,25 @@ import numpy as np
 from . import accuracy as acc_mod
 from .block import Block, to_input_axes
 from .corrections import correct
-from .developed import AdjustmentError, Solution, adjust
+from .developed import AdjustmentError, adjust
 from .kernels import Kernels
 from .models import StereoModel, build_models, model_points, orient_models
+from .result import Adjusted, ModelElements, PhotoOrientation, Residual
 from .start import Start, starting_values
 from .stats import sigma0_test
 
 ANGLE_NAMES = {"aok": ("alpha", "omega", "kappa"), "opk": ("omega", "phi", "kappa")}
 CHECK_FLAG_SIGMAS = 4.0  # a check point's error beyond this many predicted sigmas is flagged
-
-
-@dataclass
-class PhotoOrientation:
-    photo: str
-    centre: np.ndarray              # internal frame
-    centre_cov: np.ndarray
-    angles: np.ndarray              # in the block's system, w.r.t. the internal (east, north, up) frame
-    estimates: dict[str, np.ndarray]  # angles per model the photo belongs to
-    discrepancy: float              # largest difference between those estimates [rad]
+METHODS = ("developed", "classical", "bundle", "polynomial")
 
 
 @dataclass
 class Result:
     block: Block
+    method: str
     models: list[StereoModel]
     start: Start
-    solution: Solution
-    accuracy: acc_mod.Accuracy
-    points: dict[str, np.ndarray]
-    photos: dict[str, PhotoOrientation]
+    adjusted: Adjusted
     check: dict
     chi2: dict
     flying_height: float
@@ -52,10 +46,18 @@ class Result:
     def angle_names(self):
         return ANGLE_NAMES[self.block.options.angles]
 
+    @property
+    def points(self):
+        return self.adjusted.points
 
-def run(block: Block, kernels: Kernels | None = None, log=None, full_correlation: bool | None = None) -> Result:
-    kernels = kernels or Kernels()
-    timings = {}
+    @property
+    def photos(self):
+        return self.adjusted.photos
+
+
+def prepare(block: Block, kernels: Kernels, log=None, timings=None):
+    """Models, their relative orientation and model points, and the starting values."""
+    timings = {} if timings is None else timings
     t0 = time.perf_counter()
     models, warnings = build_models(block)
     warnings = list(block.warnings) + warnings
@@ -71,11 +73,11 @@ def run(block: Block, kernels: Kernels | None = None, log=None, full_correlation
                         "a row as its own measurement (eq 18); a row shared between models would make the developed "
                         "adjustment degenerate")
     orient_models(models, block, kernels)
+    control = {k: np.array(g.xyz) for k, g in block.control().items() if None not in g.xyz}
     if block.options.earth_curvature or block.options.refraction:
         # the corrections need the flying height: take it from a first set of starting values
         T0 = {m.id: model_points(m, m.obs, block.camera.f_mm, kernels)[0] for m in models}
-        first = starting_values(models, T0, {k: np.array(g.xyz) for k, g in block.control().items()
-                                             if None not in g.xyz})
+        first = starting_values(models, T0, control)
         z_ground = float(np.mean([x[2] for x in first.points.values()]))
         for m in models:
             for side, photo in ((0, m.left), (2, m.right)):
@@ -92,70 +94,110 @@ def run(block: Block, kernels: Kernels | None = None, log=None, full_correlation
     T = {m.id: model_points(m, m.obs, block.camera.f_mm, kernels)[0] for m in models}
     timings["model_formation"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    full_control = {k: np.array(g.xyz) for k, g in block.control().items() if None not in g.xyz}
-    start = starting_values(models, T, full_control)
+    start = starting_values(models, T, control)
     timings["starting_values"] = time.perf_counter() - t0
+    return models, start, warnings
+
+
+def run(block: Block, method: str = "developed", kernels: Kernels | None = None, log=None,
+        full_correlation: bool | None = None) -> Result:
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r} (expected one of {', '.join(METHODS)})")
+    kernels = kernels or Kernels()
+    timings: dict[str, float] = {}
+    models, start, warnings = prepare(block, kernels, log, timings)
     t0 = time.perf_counter()
-    sol = adjust(block, models, start, kernels, log=log)
+    if method == "developed":
+        adj = developed(block, models, start, kernels, log, full_correlation)
+    elif method == "classical":
+        from . import classical
+        adj = classical.solve(block, models, start, kernels, log, full_correlation)
+    elif method == "bundle":
+        from . import bundle
+        adj = bundle.solve(block, models, start, kernels, log, full_correlation)
+    else:
+        from . import polynomial
+        adj = polynomial.solve(block, models, start, kernels, log)
     timings["adjustment"] = time.perf_counter() - t0
-    if not sol.converged:
+    if not adj.converged:
         raise AdjustmentError(f"the adjustment did not converge in {block.options.max_iterations} iterations "
                               "(options.max_iterations)")
-    t0 = time.perf_counter()
-    angle_names = ANGLE_NAMES[block.options.angles]
-    accuracy = acc_mod.estimate(sol, models, kernels, block.camera.f_mm, angle_names, full_correlation)
-    timings["accuracy"] = time.perf_counter() - t0
-
-    lay = sol.layout
-    points = {p: sol.u[c:c + 3].copy() for p, c in lay.point_col.items()}
-    photos = _exterior(block, models, sol, accuracy, kernels)
-    z_centres = np.mean([ph.centre[2] for ph in photos.values()])
-    z_ground = np.mean([x[2] for x in points.values()])
+    z_centres = np.mean([ph.centre[2] for ph in adj.photos.values()])
+    z_ground = np.mean([x[2] for x in adj.points.values()])
     if z_centres < z_ground:
         raise AdjustmentError(f"the projection centres come out below the terrain (mean Z {z_centres:.1f} m against "
                               f"{z_ground:.1f} m): a mirrored solution. Are the ground axes right? block.toml [ground] "
                               f"axes = \"{block.options.axes}\" (the other choice: "
                               f"\"{'east-north-up' if block.options.axes == 'north-east-up' else 'north-east-up'}\")")
     H = float(z_centres - z_ground)
-    check = _check_points(block, points, accuracy, H)
-    return Result(block, models, start, sol, accuracy, points, photos, check,
-                  sigma0_test(sol.sigma0, sol.redundancy), H, warnings, timings)
+    check = check_points(block, adj, H)
+    return Result(block, method, models, start, adj, check, sigma0_test(adj.sigma0, adj.redundancy), H,
+                  warnings, timings)
 
 
-def _exterior(block, models, sol, accuracy, kernels) -> dict[str, PhotoOrientation]:
-    angles = block.options.angles
+def developed(block, models, start, kernels, log, full_correlation) -> Adjusted:
+    """The paper's developed method (runtime/developed.py) and its accuracy estimate."""
+    sol = adjust(block, models, start, kernels, log=log)
+    angle_names = ANGLE_NAMES[block.options.angles]
+    acc = acc_mod.estimate(sol, models, kernels, block.camera.f_mm, angle_names, full_correlation)
     lay = sol.layout
+    elements = {}
+    for m in models:
+        cols = lay.model_columns(m)
+        elements[m.id] = ModelElements(sol.u[cols].copy(), np.sqrt(np.diag(acc.model_cov[m.id])))
+    residuals = []
+    for m in models:
+        v, q = sol.v[m.id], acc.qvv[m.id]
+        for i, p in enumerate(m.points):
+            for side, photo in ((0, m.left), (1, m.right)):
+                sl = slice(2 * side, 2 * side + 2)
+                residuals.append(Residual(photo, p, m.id, v[i, sl], np.sqrt(np.maximum(q[i, sl], 0))))
+    return Adjusted(
+        "developed", {p: sol.u[c:c + 3].copy() for p, c in lay.point_col.items()}, acc.point_cov,
+        exterior_from_models(block, models, {m.id: sol.u[lay.model_col[m.id]:lay.model_col[m.id] + 3] for m in models},
+                             {p: sol.u[c:c + 3].copy() for p, c in lay.photo_col.items()}, acc.photo_cov, kernels),
+        elements, residuals, sol.sigma0, sol.redundancy, sol.gh.n_cond, lay.n_unknown,
+        [{"M_x": it.M[0], "M_y": it.M[1], "M_z": it.M[2], "max_correction_m": it.max_du, "sigma0": it.sigma0}
+         for it in sol.iterations],
+        sol.converged, sol.omega, acc.correlation, acc.labels, details=sol)
+
+
+def exterior_from_models(block, models, model_angles, centres, centre_cov, kernels) -> dict[str, PhotoOrientation]:
+    """Each photo's rotation from every model it is in: M = M0 (left photo) or M0 M_R (right)."""
+    angles = block.options.angles
     est: dict[str, dict[str, np.ndarray]] = {}
     for m in models:
-        mc = lay.model_col[m.id]
-        (M0,) = kernels.values(f"rotation_{angles}", angles=sol.u[mc:mc + 3][None])[:1]
-        M0 = M0[0]
+        M0 = kernels.values(f"rotation_{angles}", angles=np.asarray(model_angles[m.id])[None])[0][0]
         for photo, R in ((m.left, np.eye(3)), (m.right, m.ro.M_right)):
             (a,) = kernels.values(f"angles_from_rotation_{angles}", M=(M0 @ R)[None])
             est.setdefault(photo, {})[m.id] = a[0]
     out = {}
-    for p, c in lay.photo_col.items():
+    for p, centre in centres.items():
         e = est[p]
         vals = list(e.values())
         diff = max((float(np.abs(np.angle(np.exp(1j * (a - b)))).max()) for a in vals for b in vals), default=0.0)
-        out[p] = PhotoOrientation(p, sol.u[c:c + 3].copy(), accuracy.photo_cov[p], vals[0], e, diff)
+        out[p] = PhotoOrientation(p, centre, centre_cov[p], vals[0], e, diff)
     return out
 
 
-def _check_points(block: Block, points, accuracy, H: float) -> dict:
+def check_points(block: Block, adj: Adjusted, H: float) -> dict:
     rows = []
     for pid, g in sorted(block.check().items()):
-        if pid not in points:
+        if pid not in adj.points:
             continue
         # errors and sigmas in the block's own ground axes
-        d = to_input_axes(block.options.axes, points[pid] - np.array(g.xyz))
-        s = to_input_axes(block.options.axes, np.sqrt(np.diag(accuracy.point_cov[pid])))
-        rows.append({"point_id": pid, "d": d, "sigma": s, "flag": bool(np.any(np.abs(d) > CHECK_FLAG_SIGMAS * s))})
+        d = to_input_axes(block.options.axes, adj.points[pid] - np.array(g.xyz))
+        cov = adj.point_cov.get(pid)
+        s = to_input_axes(block.options.axes, np.sqrt(np.diag(cov))) if cov is not None else np.full(3, np.nan)
+        rows.append({"point_id": pid, "d": d, "sigma": s,
+                     "flag": bool(np.any(np.abs(d) > CHECK_FLAG_SIGMAS * s)) if cov is not None else False})
     if not rows:
         return {"n": 0, "m_x": None, "m_y": None, "m_z": None, "m_z_over_H": None, "points": rows,
                 "sigma": [None, None, None]}
     d = np.array([r["d"] for r in rows])
     s = np.array([r["sigma"] for r in rows])
     m = np.sqrt(np.mean(d**2, axis=0))
+    sig = np.sqrt(np.mean(s**2, 0))
     return {"n": len(rows), "m_x": float(m[0]), "m_y": float(m[1]), "m_z": float(m[2]),
-            "m_z_over_H": float(m[2] / H), "points": rows, "sigma": [float(v) for v in np.sqrt(np.mean(s**2, 0))]}
+            "m_z_over_H": float(m[2] / H), "points": rows,
+            "sigma": [float(v) if np.isfinite(v) else None for v in sig]}

@@ -50,7 +50,7 @@ def _max_error(res, truth):
 def test_strip_without_noise_recovers_the_truth(tmp_path, angles, axes, shared_rows):
     d, truth = _block(tmp_path, **_exact(preset="paper-1", seed=11, angles=angles, axes=axes, shared_rows=shared_rows))
     res = pipeline.run(read_block(d))
-    assert res.solution.converged
+    assert res.adjusted.converged
     assert _max_error(res, truth) < 1e-6
     # photo orientation in the block's angle system
     for p, ph in res.photos.items():
@@ -163,7 +163,7 @@ def test_correlate_solution_equals_the_constrained_nlp_by_ipopt(tmp_path, angles
     for p, v in centre.items():
         worst = max(worst, np.abs(values[id(v)] + offset - res.photos[p].centre).max())
     assert worst < 1e-6
-    assert float(sol["f"]) == pytest.approx(res.solution.omega, rel=1e-6)
+    assert float(sol["f"]) == pytest.approx(res.adjusted.omega, rel=1e-6)
 
 
 def test_corrections_satisfy_the_optimality_condition_of_the_weight_matrix(tmp_path):
@@ -183,13 +183,13 @@ def test_corrections_satisfy_the_optimality_condition_of_the_weight_matrix(tmp_p
 
     worst = 0.0
     for m in res.models:
-        _, alpha = model_points(m, res.solution.lam[m.id], 350.0, pipeline.Kernels())
-        g = np.linalg.solve(m.cov, res.solution.v[m.id][..., None])[..., 0]  # S^-1 v, (n, 4)
+        _, alpha = model_points(m, res.adjusted.details.lam[m.id], 350.0, pipeline.Kernels())
+        g = np.linalg.solve(m.cov, res.adjusted.details.v[m.id][..., None])[..., 0]  # S^-1 v, (n, 4)
         for i in range(len(m.points)):
             K, *_ = np.linalg.lstsq(alpha[i].T, g[i], rcond=None)
             worst = max(worst, np.abs(alpha[i].T @ K - g[i]).max() / max(np.abs(g[i]).max(), 1e-300))
     assert worst < 1e-6
-    assert any(np.abs(res.solution.v[m.id]).max() > 1e-4 for m in res.models)  # there were corrections
+    assert any(np.abs(res.adjusted.details.v[m.id]).max() > 1e-4 for m in res.models)  # there were corrections
 
 
 # -- statistics ------------------------------------------------------------------------
@@ -205,7 +205,7 @@ def test_predicted_sigmas_and_sigma0_over_50_seeds(tmp_path):
     for seed in range(1, 51):
         d, _ = _block(tmp_path, f"s{seed}", preset="paper-1", seed=seed, distortion_mm=0.0, smear_mm=0.0)
         res = pipeline.run(read_block(d))
-        s0.append(res.solution.sigma0)
+        s0.append(res.adjusted.sigma0)
         err += [p["d"] for p in res.check["points"]]
         sig += [p["sigma"] for p in res.check["points"]]
     ratio = np.sqrt(np.mean(np.square(err), 0)) / np.sqrt(np.mean(np.square(sig), 0))
@@ -261,7 +261,7 @@ def test_adjust_example_from_the_command_line_writes_every_file(tmp_path):
 def test_real_whu_block(tmp_path):
     """Two strips of film photos measured by people (tests/data/whu-block/SOURCE.md)."""
     res = pipeline.run(read_block(ROOT / "tests" / "data" / "whu-block"))
-    assert res.solution.converged and res.check["n"] == 3
+    assert res.adjusted.converged and res.check["n"] == 3
     # measured: m_x 0.051, m_y 0.175, m_z 0.161 m at H = 390 m; guard against a regression
     assert res.check["m_x"] < 0.1 and res.check["m_y"] < 0.25 and res.check["m_z"] < 0.25
     assert 300 < res.flying_height < 500
@@ -395,7 +395,7 @@ def test_numpy_kernels_give_the_same_adjustment_as_the_casadi_externals(tmp_path
     a = pipeline.run(block, kernels=Kernels("casadi"))
     b = pipeline.run(block, kernels=Kernels("numpy"))
     # the same iterations in another rounding: agreement far below the iteration tolerance (1e-4 m)
-    assert a.solution.sigma0 == pytest.approx(b.solution.sigma0, rel=1e-8)
+    assert a.adjusted.sigma0 == pytest.approx(b.adjusted.sigma0, rel=1e-8)
     assert max(np.abs(a.points[p] - b.points[p]).max() for p in a.points) < 1e-7
 
 

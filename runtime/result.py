@@ -1,0 +1,64 @@
+"""What every adjustment method returns, in one shape, so that the reports and the
+experiment treat the methods alike. Coordinates in the internal (east, north, up) frame;
+covariances a posteriori (sigma0^2 times the cofactors)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass
+class PhotoOrientation:
+    photo: str
+    centre: np.ndarray                # internal frame [m]
+    centre_cov: np.ndarray
+    angles: np.ndarray                # in the block's system, w.r.t. the internal frame
+    estimates: dict[str, np.ndarray] = field(default_factory=dict)  # per model, for IM methods
+    discrepancy: float = 0.0          # largest difference between the estimates [rad]
+    angles_sigma: np.ndarray | None = None
+
+
+@dataclass
+class ModelElements:
+    """The seven elements of eq 19 and their sigmas."""
+
+    values: np.ndarray    # X_H, Y_H, Z_H (internal frame), three angles, t
+    sigmas: np.ndarray
+
+
+@dataclass
+class Residual:
+    photo: str
+    point: str
+    model: str            # "" for a method without models
+    v: np.ndarray         # (v_x, v_y) [mm]
+    sigma_v: np.ndarray   # from the cofactors Q_vv, a priori [mm]
+
+    @property
+    def w(self) -> np.ndarray:
+        """Standardized residuals; NaN where an observation has no redundancy."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.where(self.sigma_v > 1e-9, self.v / self.sigma_v, np.nan)
+
+
+@dataclass
+class Adjusted:
+    method: str
+    points: dict[str, np.ndarray]
+    point_cov: dict[str, np.ndarray]
+    photos: dict[str, PhotoOrientation]
+    models: dict[str, ModelElements]
+    residuals: list[Residual]
+    sigma0: float
+    redundancy: int
+    n_conditions: int
+    n_unknowns: int
+    history: list[dict]               # per iteration: M_x, M_y, M_z [m], max_correction_m, sigma0
+    converged: bool
+    omega: float = float("nan")       # v^T S^-1 v
+    correlation: np.ndarray | None = None
+    labels: list[str] = field(default_factory=list)
+    sigma0_note: str = "a-posteriori unit-weight sigma divided by the a-priori one (dimensionless)"
+    details: object = None            # the method's own solution object (e.g. developed.Solution)
