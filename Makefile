@@ -9,7 +9,7 @@ STAMP  := $(VENV)/.installed
 GEN    := $(PY) -m phototri.templates.render
 CWARN  := -Wall -Wextra -Wpedantic -Werror
 
-.PHONY: install generate check-generated check-c test demo clean
+.PHONY: install generate check-generated check-c test demo embed clean
 
 install: $(STAMP)
 
@@ -17,6 +17,7 @@ $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install --quiet --disable-pip-version-check -r requirements.txt
 	$(VENV)/bin/pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	$(VENV)/bin/phototri build > /dev/null  # compile the C kernels for casadi.external now
 	touch $@
 
 generate: $(STAMP)
@@ -35,9 +36,13 @@ check-c:
 test: $(STAMP)
 	$(PY) -m pytest
 
-# Until the adjustment runtime exists, the main job is: regenerate every kernel and run
-# the embedding example on them.
-demo: generate
+# The main job: adjust the bundled example (the paper's first strip, simulated) by the
+# developed method and print the report.
+demo: $(STAMP)
+	$(VENV)/bin/phototri adjust examples/paper-1 -o build/demo-paper-1 --print-report
+
+# The embedding example on the generated C kernels.
+embed:
 	$(MAKE) --no-print-directory -C examples/embed_c run
 
 clean:
