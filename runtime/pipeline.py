@@ -119,6 +119,7 @@ def run(block: Block, method: str = "developed", kernels: Kernels | None = None,
         from . import polynomial
         adj = polynomial.solve(block, models, start, kernels, log)
     timings["adjustment"] = time.perf_counter() - t0
+    warnings += adj.warnings
     if not adj.converged:
         raise AdjustmentError(f"the adjustment did not converge in {block.options.max_iterations} iterations "
                               "(options.max_iterations)")

@@ -62,3 +62,4 @@ class Adjusted:
     labels: list[str] = field(default_factory=list)
     sigma0_note: str = "a-posteriori unit-weight sigma divided by the a-priori one (dimensionless)"
     details: object = None            # the method's own solution object (e.g. developed.Solution)
+    warnings: list[str] = field(default_factory=list)

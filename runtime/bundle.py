@@ -1,0 +1,211 @@
+"""The bundle method: collinearity of every image observation (derive/collinearity.py).
+
+Unknowns: every photo's exterior orientation (X_S, Y_S, Z_S, three angles) and every
+point's ground coordinates; the interior orientation (f, x0, y0 of block.toml) is held
+fixed. Measurements: every row of image_points.csv with its own sigmas and correlation
+(a row that carries a model_id is that model's own measurement, so a point measured in
+two models of the same photo is two observations), and the control coordinates (fixed or
+weighted), on the same Gauss-Helmert engine with A = I:
+
+    x_obs + v - x(P_G, P_S, angles; f, x0, y0) = 0.
+
+Starting values come from the independent models (runtime/start.py): a photo's centre
+and rotation from the models it belongs to; a photo that belongs to no model (a single
+photo of a neighbouring strip) from a space resection on points that already have
+starting values. A point seen on a single ray enters only if it is fixed control.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .developed import AdjustmentError
+from .gauss_helmert import Batch, GaussHelmert
+from .result import Adjusted, PhotoOrientation, Residual
+
+
+def resection(xy: np.ndarray, P: np.ndarray, f: float, angles: str, kernels, iterations: int = 30):
+    """Exterior orientation of a photo from image points xy (n, 2) [mm, reduced to the
+    principal point] of known ground points P (n, 3): a linear start from the rays
+    (d_i x (R P_i + t) = 0 with R = M^T, t = -R S), then Gauss-Newton on collinearity."""
+    n = len(xy)
+    if n < 4:
+        raise AdjustmentError(f"space resection needs at least 4 points with starting values, got {n}")
+    c = P.mean(0)
+    Q = P - c
+    d = np.column_stack([xy, np.full(n, -f)])
+    rows = []
+    for di, Xi in zip(d, Q):
+        # [di]_x (R Xi + t) = 0: two independent rows per point, unknowns vec(R) row-major and t
+        cx = np.array([[0, -di[2], di[1]], [di[2], 0, -di[0]], [-di[1], di[0], 0]])
+        A = np.hstack([np.kron(np.eye(3), Xi[None, :]), np.eye(3)])
+        rows.append(cx @ A)
+    A = np.vstack(rows)
+    _, _, Vt = np.linalg.svd(A)
+    x = Vt[-1]
+    R, t = x[:9].reshape(3, 3), x[9:]
+    U, s, Wt = np.linalg.svd(R)
+    scale = s.mean()
+    R, t = U @ Wt, t / scale
+    if np.linalg.det(R) < 0:
+        R, t = -R, -t
+    # the points must be in front of the camera (w < 0: below it)
+    if np.mean((Q @ R.T + t)[:, 2]) > 0:
+        R, t = np.diag([-1.0, -1.0, 1.0]) @ R, np.diag([-1.0, -1.0, 1.0]) @ t
+    S = c - R.T @ t
+    (a,) = kernels.values(f"angles_from_rotation_{angles}", M=R.T[None])
+    a = a[0]
+    for _ in range(iterations):
+        args = dict(P_G=P, P_S=S, angles=a, interior=np.array([f, 0.0, 0.0]))
+        (pred,) = kernels.values(f"collinearity_{angles}", **args)
+        J = kernels.jacobian(f"collinearity_{angles}", "xy", ("P_S", "angles"), **args).reshape(-1, 6)
+        step, *_ = np.linalg.lstsq(J, (xy - pred).ravel(), rcond=None)
+        S, a = S + step[:3], a + step[3:]
+        if np.abs(step).max() < 1e-10:
+            break
+    return S, a
+
+
+def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adjusted:
+    from .pipeline import ANGLE_NAMES
+
+    angles = block.options.angles
+    cam = block.camera
+    interior = np.array([cam.f_mm, cam.x0_mm, cam.y0_mm])
+    control = block.control()
+    fixed = {p for p, g in control.items() if None not in g.xyz and g.sigma_xy == 0 and g.sigma_z == 0}
+    # starting values of the photos from the models
+    rot: dict[str, np.ndarray] = {}
+    for m in models:
+        for photo, R in ((m.left, np.eye(3)), (m.right, m.ro.M_right)):
+            rot.setdefault(photo, start.M0[m.id] @ R)
+    centres = dict(start.centres)
+    points = dict(start.points)
+    for p in fixed:
+        points.setdefault(p, np.array(control[p].xyz))
+    warnings = []
+    obs = [o for o in block.observations]
+    rays: dict[str, set] = {}
+    for o in obs:
+        rays.setdefault(o.point, set()).add(o.photo)
+    photo_angles = {}
+    for photo in sorted(block.photos):
+        if photo in rot:
+            (a,) = kernels.values(f"angles_from_rotation_{angles}", M=rot[photo][None])
+            photo_angles[photo] = a[0]
+    for photo in sorted(set(block.photos) - set(photo_angles)):
+        mine = [o for o in obs if o.photo == photo and o.point in points]
+        if len(mine) < 4:
+            warnings.append(f"photo '{photo}' is in no model and sees only {len(mine)} points with starting values; "
+                            "left out of the bundle")
+            continue
+        xy = np.array([[o.x - cam.x0_mm, o.y - cam.y0_mm] for o in mine])
+        S, a = resection(xy, np.array([points[o.point] for o in mine]), cam.f_mm, angles, kernels)
+        centres[photo], photo_angles[photo] = S, a
+    use = [o for o in obs if o.photo in photo_angles and o.point in points
+           and (len(rays[o.point]) >= 2 or o.point in fixed)]
+    col = 0
+    photo_col, point_col = {}, {}
+    for photo in sorted({o.photo for o in use}):
+        photo_col[photo] = col
+        col += 6
+    for p in sorted({o.point for o in use}):
+        point_col[p] = col
+        col += 3
+    n_unknown = col
+    u = np.zeros(n_unknown)
+    for photo, c in photo_col.items():
+        u[c:c + 3], u[c + 3:c + 6] = centres[photo], photo_angles[photo]
+    for p, c in point_col.items():
+        u[c:c + 3] = points[p]
+    by_photo: dict[str, list] = {}
+    for o in use:
+        by_photo.setdefault(o.photo, []).append(o)
+    xy_obs = {ph: np.array([[o.x, o.y] for o in os_]) for ph, os_ in by_photo.items()}
+    cov = {ph: np.array([[[o.sx**2, o.rho * o.sx * o.sy], [o.rho * o.sx * o.sy, o.sy**2]] for o in os_])
+           for ph, os_ in by_photo.items()}
+    ctrl = []
+    for pid, g in sorted(control.items()):
+        if pid in point_col:
+            for axis, value in enumerate(g.xyz):
+                if value is not None:
+                    ctrl.append((point_col[pid] + axis, value, (g.sigma_z if axis == 2 else g.sigma_xy) ** 2))
+    photos_order = sorted(by_photo)
+
+    def batches(u):
+        out = []
+        for ph in photos_order:
+            c = photo_col[ph]
+            os_ = by_photo[ph]
+            P_G = np.array([u[point_col[o.point]:point_col[o.point] + 3] for o in os_])
+            args = dict(P_G=P_G, P_S=u[c:c + 3], angles=u[c + 3:c + 6], interior=interior)
+            (pred,) = kernels.values(f"collinearity_{angles}", **args)
+            J = kernels.jacobian(f"collinearity_{angles}", "xy", ("P_S", "angles", "P_G"), **args)
+            n = len(os_)
+            cols = np.array([list(range(c, c + 6)) + [point_col[o.point] + k for k in range(3)] for o in os_])
+            out.append(Batch(cols, -J, xy_obs[ph] - pred, np.broadcast_to(np.eye(2), (n, 2, 2)).copy(), cov[ph]))
+        if ctrl:
+            cols = np.array([[c] for c, _, _ in ctrl])
+            val = np.array([v for _, v, _ in ctrl])
+            var = np.array([v for _, _, v in ctrl])
+            n = len(val)
+            out.append(Batch(cols, np.ones((n, 1, 1)), (u[cols[:, 0]] - val)[:, None], -np.ones((n, 1, 1)),
+                             var.reshape(n, 1, 1)))
+        return out
+
+    bs = batches(u)
+    gh = GaussHelmert(bs, n_unknown)
+    if gh.redundancy < 0:
+        raise AdjustmentError("too little control for the datum")
+    history, converged = [], False
+    point_cols = np.array([c + k for c in point_col.values() for k in range(3)])
+    for it in range(1, block.options.max_iterations + 1):
+        if it > 1:
+            bs = batches(u)
+        try:
+            du, Ks = gh.solve(bs)
+        except np.linalg.LinAlgError:
+            raise AdjustmentError("the normal equations are singular: the datum is not fixed") from None
+        u = u + du
+        omega = gh.omega(bs, Ks)
+        sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
+        max_du = float(np.abs(du[point_cols]).max())
+        v_all = np.vstack([gh.corrections(b, K) for b, K in zip(bs[:len(photos_order)], Ks)])
+        M = tuple(float(x) for x in np.sqrt(np.mean(v_all**2, axis=0))) + (0.0,)
+        history.append({"M_x": M[0], "M_y": M[1], "M_z": 0.0, "max_correction_m": max_du, "sigma0": sigma0,
+                        "note": "M_x, M_y: RMS image corrections [mm]"})
+        if log:
+            log(f"iteration {it}: max correction {max_du:.3g} m, sigma0 {sigma0:.3f}")
+        if max_du < block.options.tolerance_m and it > 1:
+            converged = True
+            break
+    groups = {("point", p): [c, c + 1, c + 2] for p, c in point_col.items()}
+    groups.update({("photo", p): list(range(c, c + 6)) for p, c in photo_col.items()})
+    want_full = n_unknown <= 1500 if full_correlation is None else full_correlation
+    blocks, full_q, qvv = gh.cofactors(bs, groups, want_full, set(range(len(photos_order))))
+    s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
+    residuals = []
+    for i, ph in enumerate(photos_order):
+        v = gh.corrections(bs[i], Ks[i])
+        for o, vi, qi in zip(by_photo[ph], v, qvv[i]):
+            residuals.append(Residual(ph, o.point, o.model or "", vi, np.sqrt(np.maximum(qi, 0))))
+    photos = {}
+    for ph, c in photo_col.items():
+        q = s2 * blocks[("photo", ph)]
+        photos[ph] = PhotoOrientation(ph, u[c:c + 3].copy(), q[:3, :3], u[c + 3:c + 6].copy(),
+                                      angles_sigma=np.sqrt(np.diag(q[3:, 3:])))
+    corr = None
+    if full_q is not None:
+        d = np.sqrt(np.maximum(np.diag(full_q), 1e-300))
+        corr = full_q / np.outer(d, d)
+    names = ANGLE_NAMES[angles]
+    labels = [""] * n_unknown
+    for ph, c in photo_col.items():
+        for k, a in enumerate(("X_S", "Y_S", "Z_S") + names):
+            labels[c + k] = f"photo {ph} {a}"
+    for p, c in point_col.items():
+        for k, a in enumerate("XYZ"):
+            labels[c + k] = f"point {p} {a}"
+    return Adjusted("bundle", {p: u[c:c + 3].copy() for p, c in point_col.items()},
+                    {p: s2 * blocks[("point", p)] for p in point_col}, photos, {}, residuals, sigma0, gh.redundancy,
+                    gh.n_cond, n_unknown, history, converged, omega, corr, labels, warnings=warnings)

@@ -1,0 +1,149 @@
+"""The classical independent-model method (the paper's and PAT-M's): the model
+coordinates are taken as if they were measured, with equal weights.
+
+Measurements: the model coordinates of every model point and of both projection centres
+(the left at the origin, the right at the base), each with the same a-priori sigma,
+block.toml's sigma_mm in model units (the models are formed at photo scale: the base
+component bx is the x-parallax in mm, so a model unit is about a millimetre of the photo).
+Unknowns: the seven elements of every model (eq 19: X_H, Y_H, Z_H, angles, t), the ground
+coordinates of every point and of every projection centre. Condition per model point
+T_obs + v - t M0^T (P_G - P_H) = 0: the same Gauss-Helmert engine with A = I.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .developed import AdjustmentError
+from .gauss_helmert import Batch, GaussHelmert
+from .models import model_points
+from .result import Adjusted, ModelElements
+
+
+def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adjusted:
+    from .pipeline import ANGLE_NAMES, exterior_from_models
+
+    angles = block.options.angles
+    f = block.camera.f_mm
+    sigma2 = block.camera.sigma_mm**2
+    col = 0
+    model_col, point_col, photo_col = {}, {}, {}
+    for m in models:
+        model_col[m.id] = col
+        col += 7
+    for m in models:
+        for p in m.points:
+            if p not in point_col:
+                point_col[p] = col
+                col += 3
+    for m in models:
+        for p in (m.left, m.right):
+            if p not in photo_col:
+                photo_col[p] = col
+                col += 3
+    n_unknown = col
+    u = np.zeros(n_unknown)
+    for m in models:
+        c = model_col[m.id]
+        u[c:c + 3] = start.P_H[m.id]
+        (a,) = kernels.values(f"angles_from_rotation_{angles}", M=start.M0[m.id][None])
+        u[c + 3:c + 6] = a[0]
+        u[c + 6] = start.t[m.id]
+    for p, c in point_col.items():
+        u[c:c + 3] = start.points[p]
+    for p, c in photo_col.items():
+        u[c:c + 3] = start.centres[p]
+    observed = {m.id: np.vstack([model_points(m, m.obs, f, kernels)[0], np.zeros(3), m.ro.base]) for m in models}
+    targets = {m.id: [point_col[p] for p in m.points] + [photo_col[m.left], photo_col[m.right]] for m in models}
+    control = []
+    for pid, g in sorted(block.control().items()):
+        if pid in point_col:
+            for axis, value in enumerate(g.xyz):
+                if value is not None:
+                    control.append((point_col[pid] + axis, value, (g.sigma_z if axis == 2 else g.sigma_xy) ** 2))
+
+    def batches(u):
+        out = []
+        for m in models:
+            c = model_col[m.id]
+            P_G = np.array([u[t:t + 3] for t in targets[m.id]])
+            ao = dict(P_H=u[c:c + 3], angles=u[c + 3:c + 6], t=u[c + 6], P_G=P_G)
+            (T_ao,) = kernels.values(f"absolute_orientation_{angles}", **ao)
+            B = kernels.jacobian(f"absolute_orientation_{angles}", "T", ("P_H", "angles", "t", "P_G"), **ao)
+            n = len(P_G)
+            cols = np.array([list(range(c, c + 7)) + [t, t + 1, t + 2] for t in targets[m.id]])
+            out.append(Batch(cols, -B, observed[m.id] - T_ao, np.broadcast_to(np.eye(3), (n, 3, 3)).copy(),
+                             np.broadcast_to(sigma2 * np.eye(3), (n, 3, 3)).copy()))
+        if control:
+            cols = np.array([[c] for c, _, _ in control])
+            obs = np.array([v for _, v, _ in control])
+            var = np.array([v for _, _, v in control])
+            n = len(obs)
+            out.append(Batch(cols, np.ones((n, 1, 1)), (u[cols[:, 0]] - obs)[:, None], -np.ones((n, 1, 1)),
+                             var.reshape(n, 1, 1)))
+        return out
+
+    bs = batches(u)
+    gh = GaussHelmert(bs, n_unknown)
+    if gh.redundancy < 0:
+        raise AdjustmentError("too little control for the datum")
+    history, converged, prev = [], False, None
+    point_cols = np.array([c + k for c in point_col.values() for k in range(3)])
+    for it in range(1, block.options.max_iterations + 1):
+        if it > 1:
+            bs = batches(u)
+        try:
+            du, Ks = gh.solve(bs)
+        except np.linalg.LinAlgError:
+            raise AdjustmentError("the normal equations are singular: the datum is not fixed") from None
+        u = u + du
+        resid = []
+        for m, b, K in zip(models, bs, Ks):
+            c = model_col[m.id]
+            M0 = kernels.values(f"rotation_{angles}", angles=u[c + 3:c + 6][None])[0][0]
+            resid.append(gh.corrections(b, K) @ M0.T / u[c + 6])  # model-coordinate residuals in metres
+        omega = gh.omega(bs, Ks)
+        M = tuple(float(x) for x in np.sqrt(np.mean(np.vstack(resid) ** 2, axis=0)))
+        sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
+        max_du = float(np.abs(du[point_cols]).max())
+        history.append({"M_x": M[0], "M_y": M[1], "M_z": M[2], "max_correction_m": max_du, "sigma0": sigma0})
+        if log:
+            log(f"iteration {it}: M_x {M[0]:.4f} M_y {M[1]:.4f} M_z {M[2]:.4f} m, sigma0 {sigma0:.3f}")
+        if prev is not None and max(abs(a - b) for a, b in zip(M, prev)) < block.options.tolerance_m \
+                and max_du < block.options.tolerance_m:
+            converged = True
+            break
+        prev = M
+
+    groups = {("point", p): [c, c + 1, c + 2] for p, c in point_col.items()}
+    groups.update({("photo", p): [c, c + 1, c + 2] for p, c in photo_col.items()})
+    groups.update({("model", m.id): list(range(model_col[m.id], model_col[m.id] + 7)) for m in models})
+    want_full = n_unknown <= 1500 if full_correlation is None else full_correlation
+    blocks, full_q, _ = gh.cofactors(bs, groups, want_full, set())
+    s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
+    cov = {k: s2 * b for k, b in blocks.items()}
+    corr = None
+    if full_q is not None:
+        d = np.sqrt(np.maximum(np.diag(full_q), 1e-300))
+        corr = full_q / np.outer(d, d)
+    names = ANGLE_NAMES[angles]
+    labels = [""] * n_unknown
+    for m, c in model_col.items():
+        for k, a in enumerate(("X_H", "Y_H", "Z_H") + names + ("t",)):
+            labels[c + k] = f"model {m} {a}"
+    for p, c in point_col.items():
+        for k, a in enumerate("XYZ"):
+            labels[c + k] = f"point {p} {a}"
+    for p, c in photo_col.items():
+        for k, a in enumerate("XYZ"):
+            labels[c + k] = f"photo {p} {a}_S"
+    photos = exterior_from_models(block, models, {m.id: u[model_col[m.id] + 3:model_col[m.id] + 6] for m in models},
+                                  {p: u[c:c + 3].copy() for p, c in photo_col.items()},
+                                  {p: cov[("photo", p)] for p in photo_col}, kernels)
+    elements = {m.id: ModelElements(u[model_col[m.id]:model_col[m.id] + 7].copy(),
+                                    np.sqrt(np.diag(cov[("model", m.id)]))) for m in models}
+    return Adjusted("classical", {p: u[c:c + 3].copy() for p, c in point_col.items()},
+                    {p: cov[("point", p)] for p in point_col}, photos, elements, [], sigma0, gh.redundancy,
+                    gh.n_cond, n_unknown, history, converged, omega, corr, labels,
+                    sigma0_note="a-posteriori sigma of a model coordinate divided by sigma_mm (model units: "
+                                "about mm at photo scale)")

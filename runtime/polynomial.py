@@ -1,0 +1,170 @@
+"""Partially dependent models: a strip built by successive model connection, brought onto
+the control by a similarity, its deformation removed by second-degree polynomials
+(derive/strip_polynomial.py).
+
+1. Per strip, the models are joined one by one, in flight order, into the first model's
+   frame by a similarity through their common points (the 3 tie points and the common
+   projection centre).
+2. The strips of a block are joined to each other the same way, through the points of
+   their side overlap.
+3. One similarity brings the block onto the control points (X, Y, Z known).
+4. Per strip, in a strip-aligned frame (x along the flight line from the first to the
+   last projection centre, centred, scaled by half the strip length), the polynomial
+   coefficients are fitted by least squares to the control in the strip and, in a block,
+   to the points it shares with strips already corrected; terms are taken as the control
+   allows (planimetry: the conformal similarity terms, the quadratic ones with 3 or more
+   points; heights: c0, then c1 c2 with 3, c3 with 4, the twist c4 with 5 or more).
+
+There is no stochastic model: sigma estimates are not given; the reported sigma0 is the
+RMS of the control residuals after the polynomial, in metres.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .result import Adjusted
+from .start import Similarity, fit_similarity
+
+
+def _join(items: list[str], coords: dict[str, dict], label: str) -> tuple[dict[str, Similarity], dict]:
+    """Join units one by one into the first's frame; returns their similarities and the
+    mean position of every key."""
+    sims = {items[0]: Similarity(np.eye(3), 1.0, np.zeros(3))}
+    pos: dict = {k: [x] for k, x in coords[items[0]].items()}
+    pending = list(items[1:])
+    while pending:
+        best = max(pending, key=lambda it: sum(k in pos for k in coords[it]))
+        keys = [k for k in coords[best] if k in pos]
+        if len(keys) < 3:
+            from .start import StartError
+            raise StartError(f"{label} '{best}' shares fewer than 3 points with the rest")
+        src = np.array([coords[best][k] for k in keys])
+        dst = np.array([np.mean(pos[k], axis=0) for k in keys])
+        sims[best] = fit_similarity(src, dst)
+        for k, x in coords[best].items():
+            pos.setdefault(k, []).append(sims[best](x[None])[0])
+        pending.remove(best)
+    return sims, {k: np.mean(v, axis=0) for k, v in pos.items()}
+
+
+def _terms(n_planimetric: int, n_height: int) -> np.ndarray:
+    """Which of the 11 coefficients (a0, b0, a1..a4, c0..c4) the control can determine."""
+    use = np.zeros(11, dtype=bool)
+    use[[0, 1, 2, 3]] = n_planimetric >= 2
+    use[[4, 5]] = n_planimetric >= 3
+    use[6] = n_height >= 1
+    use[[7, 8]] = n_height >= 3
+    use[9] = n_height >= 4
+    use[10] = n_height >= 5
+    return use
+
+
+def solve(block, models, start, kernels, log=None) -> Adjusted:
+    from .models import model_points
+    from .pipeline import exterior_from_models
+
+    f = block.camera.f_mm
+    angles = block.options.angles
+    coords = {}
+    for m in models:
+        T, _ = model_points(m, m.obs, f, kernels)
+        c = {("pt", p): T[i] for i, p in enumerate(m.points)}
+        c[("ph", m.left)] = np.zeros(3)
+        c[("ph", m.right)] = m.ro.base
+        coords[m.id] = c
+    strips: dict[str, list] = {}
+    for m in models:
+        strips.setdefault(block.photos[m.left].strip, []).append(m.id)
+    # 1. strips by successive connection; 2. strips joined into a block
+    in_strip, strip_coords = {}, {}
+    for s, mids in strips.items():
+        sims, pos = _join(mids, coords, "model")
+        in_strip.update(sims)
+        strip_coords[s] = pos
+    strip_ids = list(strips)
+    strip_sims, block_pos = _join(strip_ids, strip_coords, "strip")
+    # 3. the block onto the control
+    control = block.control()
+    full = [p for p, g in control.items() if None not in g.xyz and ("pt", p) in block_pos]
+    src = np.array([block_pos[("pt", p)] for p in full])
+    dst = np.array([control[p].xyz for p in full], dtype=float)
+    to_ground = fit_similarity(src, dst)
+    ground = {k: to_ground(x[None])[0] for k, x in block_pos.items()}
+    # 4. polynomials, strip by strip (most control first)
+    corrected: dict = {}
+    residuals = []
+    n_obs = n_coef = 0
+
+    def strip_control(s):
+        keys = [k for k in strip_coords[s]]
+        ctl = {k: np.array(control[k[1]].xyz, dtype=object) for k in keys if k[0] == "pt" and k[1] in control}
+        ties = {k: corrected[k] for k in keys if k in corrected and k not in ctl}
+        return ctl, ties
+
+    order = sorted(strip_ids, key=lambda s: -len(strip_control(s)[0]))
+    for s in order:
+        keys = list(strip_coords[s])
+        g = np.array([ground[k] for k in keys])
+        cents = [ground[("ph", m)] for m in sorted({k[1] for k in keys if k[0] == "ph"})]
+        axis = cents[-1][:2] - cents[0][:2] if len(cents) > 1 else np.array([1.0, 0.0])
+        axis = axis / np.linalg.norm(axis)
+        R = np.array([[axis[0], axis[1], 0], [-axis[1], axis[0], 0], [0, 0, 1.0]])
+        centre = g.mean(0)
+        L = max(np.abs((g - centre) @ R.T)[:, 0].max(), 1.0)
+
+        def reduce(x):
+            return ((x - centre) @ R.T) / L
+
+        def unreduce(p):
+            return centre + (p * L) @ R
+
+        ctl, ties = strip_control(s)
+        rows_p, rows_t, w_p = [], [], []
+        n_plan = n_h = 0
+        for k, target in list(ctl.items()) + list(ties.items()):
+            tgt = np.array([np.nan if v is None else float(v) for v in target])
+            if np.all(np.isfinite(tgt[:2])):
+                n_plan += 1
+            if np.isfinite(tgt[2]):
+                n_h += 1
+            filled = np.where(np.isfinite(tgt), tgt, ground[k])
+            tgt_red = reduce(filled)
+            rows_p.append(reduce(ground[k]))
+            rows_t.append(tgt_red)
+            w_p.append(np.isfinite(tgt))
+        use = _terms(n_plan, n_h)
+        p = np.array(rows_p)
+        t = np.array(rows_t)
+        known = np.array(w_p)
+        J = kernels.jacobian("strip_polynomial", "P", ("coef",), p=p, coef=np.zeros(11))  # P is affine in coef
+        # rows of the planimetric equations need X and Y known, of the height equation Z
+        mask = np.column_stack([known[:, 0] & known[:, 1], known[:, 0] & known[:, 1], known[:, 2]])
+        A = J[mask][:, use]
+        b = (t - p)[mask]
+        coef = np.zeros(11)
+        if A.size:
+            sol, *_ = np.linalg.lstsq(A, b, rcond=None)
+            coef[use] = sol
+            n_obs += A.shape[0]
+            n_coef += int(use.sum())
+        (P,) = kernels.values("strip_polynomial", p=np.array([reduce(ground[k]) for k in keys]), coef=coef)
+        for k, x in zip(keys, P):
+            corrected.setdefault(k, unreduce(x))
+        for k in ctl:
+            tgt = np.array([np.nan if v is None else float(v) for v in ctl[k]])
+            res = corrected[k] - tgt
+            residuals.append(np.where(np.isfinite(res), res, 0.0))
+    rms = float(np.sqrt(np.mean(np.square(residuals)))) if residuals else float("nan")
+    points = {k[1]: x for k, x in corrected.items() if k[0] == "pt"}
+    centres = {k[1]: x for k, x in corrected.items() if k[0] == "ph"}
+    rot = {}
+    for m in models:
+        s = block.photos[m.left].strip
+        total = in_strip[m.id].then(strip_sims[s]).then(to_ground)
+        (a,) = kernels.values(f"angles_from_rotation_{angles}", M=total.R[None])
+        rot[m.id] = a[0]
+    photos = exterior_from_models(block, models, rot, centres, {p: np.full((3, 3), np.nan) for p in centres}, kernels)
+    return Adjusted("polynomial", points, {}, photos, {}, [], rms, n_obs - n_coef, n_obs, n_coef,
+                    [{"M_x": 0.0, "M_y": 0.0, "M_z": 0.0, "max_correction_m": 0.0, "sigma0": rms}], True,
+                    sigma0_note="RMS of the control residuals after the polynomial [m] (no stochastic model)")
