@@ -35,6 +35,11 @@ def check_destination(out: Path, block_dir: Path) -> None:
         raise OutputError(f"{out}: exists and is not a directory")
 
 
+def _sd(cov) -> np.ndarray:
+    """Standard deviations from a covariance; a fixed quantity's rounding-level negative variance is 0."""
+    return np.sqrt(np.clip(np.diag(cov), 0.0, None))
+
+
 def _csv(header, rows) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
@@ -63,7 +68,7 @@ def files(res: Result) -> dict[str, str]:
     for p in sorted(adj.points, key=natural_key):
         x = to_input_axes(axes, adj.points[p])
         cov = adj.point_cov.get(p)
-        s = np.sqrt(np.diag(cov_to_input_axes(axes, cov))) if cov is not None else [float("nan")] * 3
+        s = _sd(cov_to_input_axes(axes, cov)) if cov is not None else [float("nan")] * 3
         c = check.get(p)
         extra = [*c["d"], int(c["flag"])] if c else ["", "", "", ""]
         rows.append([p, *x, *s, roles.get(p, "tie"), *extra])
@@ -73,7 +78,7 @@ def files(res: Result) -> dict[str, str]:
     rows = []
     for p, ph in sorted(adj.photos.items(), key=lambda kv: natural_key(kv[0])):
         x = to_input_axes(axes, ph.centre)
-        s = np.sqrt(np.diag(cov_to_input_axes(axes, ph.centre_cov)))
+        s = _sd(cov_to_input_axes(axes, ph.centre_cov))
         rows.append([p, *x, *ph.angles, *s, ";".join(ph.estimates), ph.discrepancy])
     out["photos.csv"] = _csv(["photo_id", "X_S", "Y_S", "Z_S", *an, "sigma_X_S", "sigma_Y_S", "sigma_Z_S",
                               "models", "angle_discrepancy_rad"], rows)
@@ -191,7 +196,7 @@ def report_md(res: Result, rep: dict) -> str:
     for p in sorted(adj.points, key=natural_key):
         x = to_input_axes(axes, adj.points[p])
         cov = adj.point_cov.get(p)
-        s = np.sqrt(np.diag(cov_to_input_axes(axes, cov))) if cov is not None else [float("nan")] * 3
+        s = _sd(cov_to_input_axes(axes, cov)) if cov is not None else [float("nan")] * 3
         L.append(f"| {p} | {roles.get(p, 'tie')} | {x[0]:.3f} | {x[1]:.3f} | {x[2]:.3f} | {f3(s[0])} | {f3(s[1])} | "
                  f"{f3(s[2])} |")
     L += ["", "## Exterior orientation", "",
@@ -200,7 +205,7 @@ def report_md(res: Result, rep: dict) -> str:
           "discrepancy [rad] |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for p, ph in sorted(adj.photos.items(), key=lambda kv: natural_key(kv[0])):
         x = to_input_axes(axes, ph.centre)
-        s = np.sqrt(np.diag(cov_to_input_axes(axes, ph.centre_cov)))
+        s = _sd(cov_to_input_axes(axes, ph.centre_cov))
         L.append(f"| {p} | {x[0]:.3f} | {x[1]:.3f} | {x[2]:.3f} | {ph.angles[0]:.6f} | {ph.angles[1]:.6f} | "
                  f"{ph.angles[2]:.6f} | {f3(s[0])} | {f3(s[1])} | {f3(s[2])} | {ph.discrepancy:.2e} |")
     return "\n".join(L) + "\n"

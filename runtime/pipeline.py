@@ -68,8 +68,8 @@ def prepare(block: Block, kernels: Kernels, log=None, timings=None):
             "coordinates move a model point only along the left ray, so a tie point seen on three photos gives six "
             "conditions but five independent corrections: the developed adjustment is degenerate (AQA^T singular). "
             "Use shared_rows = \"copy\" (each model takes its own copy of the row, eq 18)")
-    if block.shared_rows:
-        warnings.append("image rows without model_id serve several models: each model takes its own copy of such "
+    if block.shared_rows and len(block.models) > 1:
+        warnings.append("image rows without model_id serve several models: for the independent-model methods each model takes its own copy of such "
                         "a row as its own measurement (eq 18); a row shared between models would make the developed "
                         "adjustment degenerate")
     orient_models(models, block, kernels)
