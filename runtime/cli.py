@@ -94,6 +94,11 @@ def main(argv=None) -> int:
     p = sub.add_parser("simulate", help="write a simulated block directory (the paper's settings, or a block)")
     simulate.add_arguments(p)
     p.set_defaults(run=simulate.run)
+    from . import experiment
+
+    p = sub.add_parser("experiment", help="the paper's experiment by Monte Carlo: every method on its three settings")
+    experiment.add_arguments(p)
+    p.set_defaults(run=experiment.run)
     args = ap.parse_args(argv)
     if args.debug:
         return args.run(args)

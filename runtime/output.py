@@ -211,7 +211,7 @@ def report_md(res: Result, rep: dict) -> str:
     return "\n".join(L) + "\n"
 
 
-def write(out: Path, contents: dict[str, str]) -> None:
+def write(out: Path, contents: dict[str, str | bytes]) -> None:
     """Write OUT whole: into a temporary sibling, then rename over any previous OUT."""
     out = out.resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -219,7 +219,10 @@ def write(out: Path, contents: dict[str, str]) -> None:
     old = None
     try:
         for name, text in contents.items():
-            (tmp / name).write_text(text, encoding="utf-8")
+            if isinstance(text, bytes):
+                (tmp / name).write_bytes(text)
+            else:
+                (tmp / name).write_text(text, encoding="utf-8")
         if out.exists():
             old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old.", dir=out.parent))
             os.replace(out, old / out.name)

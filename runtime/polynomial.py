@@ -12,8 +12,7 @@ the control by a similarity, its deformation removed by second-degree polynomial
    last projection centre, centred, scaled by half the strip length), the polynomial
    coefficients are fitted by least squares to the control in the strip and, in a block,
    to the points it shares with strips already corrected; terms are taken as the control
-   allows (planimetry: the conformal similarity terms, the quadratic ones with 3 or more
-   points; heights: c0, then c1 c2 with 3, c3 with 4, the twist c4 with 5 or more).
+   determines them (see _select: in order of preference, each while it raises the rank).
 
 There is no stochastic model: sigma estimates are not given; the reported sigma0 is the
 RMS of the control residuals after the polynomial, in metres.
@@ -48,16 +47,38 @@ def _join(items: list[str], coords: dict[str, dict], label: str) -> tuple[dict[s
     return sims, {k: np.mean(v, axis=0) for k, v in pos.items()}
 
 
-def _terms(n_planimetric: int, n_height: int) -> np.ndarray:
-    """Which of the 11 coefficients (a0, b0, a1..a4, c0..c4) the control can determine."""
-    use = np.zeros(11, dtype=bool)
-    use[[0, 1, 2, 3]] = n_planimetric >= 2
-    use[[4, 5]] = n_planimetric >= 3
-    use[6] = n_height >= 1
-    use[[7, 8]] = n_height >= 3
-    use[9] = n_height >= 4
-    use[10] = n_height >= 5
-    return use
+# Preference order of the terms: planimetry a0 b0 (shift), a1 a2 (scale, rotation), then
+# a3 a4 (bending); heights c0 (shift), c1 c2 (tilts), c3 (curvature x^2), c4 (twist xy).
+PLANIMETRIC_TERMS = ((0, 1), (2, 3), (4, 5))
+HEIGHT_TERMS = ((6,), (7,), (8,), (9,), (10,))
+
+
+def _stations(x: np.ndarray, gap: float = 0.2) -> int:
+    """Number of distinct positions along the strip (reduced x, clusters farther apart than gap)."""
+    xs = np.sort(x)
+    return int(1 + np.sum(np.diff(xs) > gap)) if len(xs) else 0
+
+
+def _select(J: np.ndarray, x: np.ndarray, groups, tol: float = 0.1) -> list[int]:
+    """Terms, in order of preference, that the control determines. A quadratic term along
+    the strip (a3, a4 of the planimetry, the curvature c3) needs control at three or more
+    stations along it: on two stations x^2 is an affine function of x, so four control
+    points at the corners of a strip give the twist xy instead. Every group must raise the
+    rank of the column-normalised design and leave it well conditioned (smallest singular
+    value at least tol of the largest)."""
+    chosen: list[int] = []
+    for g in groups:
+        if set(g) & {4, 5, 9} and _stations(x) < 3:
+            continue
+        trial = chosen + list(g)
+        A = J[:, trial]
+        norms = np.linalg.norm(A, axis=0)
+        if A.shape[0] < len(trial) or np.any(norms == 0):
+            continue
+        sv = np.linalg.svd(A / norms, compute_uv=False)
+        if sv[-1] > tol * sv[0]:
+            chosen = trial
+    return chosen
 
 
 def solve(block, models, start, kernels, log=None) -> Adjusted:
@@ -121,33 +142,31 @@ def solve(block, models, start, kernels, log=None) -> Adjusted:
 
         ctl, ties = strip_control(s)
         rows_p, rows_t, w_p = [], [], []
-        n_plan = n_h = 0
         for k, target in list(ctl.items()) + list(ties.items()):
             tgt = np.array([np.nan if v is None else float(v) for v in target])
-            if np.all(np.isfinite(tgt[:2])):
-                n_plan += 1
-            if np.isfinite(tgt[2]):
-                n_h += 1
             filled = np.where(np.isfinite(tgt), tgt, ground[k])
             tgt_red = reduce(filled)
             rows_p.append(reduce(ground[k]))
             rows_t.append(tgt_red)
             w_p.append(np.isfinite(tgt))
-        use = _terms(n_plan, n_h)
         p = np.array(rows_p)
         t = np.array(rows_t)
         known = np.array(w_p)
         J = kernels.jacobian("strip_polynomial", "P", ("coef",), p=p, coef=np.zeros(11))  # P is affine in coef
-        # rows of the planimetric equations need X and Y known, of the height equation Z
-        mask = np.column_stack([known[:, 0] & known[:, 1], known[:, 0] & known[:, 1], known[:, 2]])
-        A = J[mask][:, use]
-        b = (t - p)[mask]
+        # planimetric equations where X and Y are known, height equations where Z is
+        plan = known[:, 0] & known[:, 1]
+        Jp = np.concatenate([J[plan, 0, :], J[plan, 1, :]])
+        Jh = J[known[:, 2], 2, :]
+        use = _select(Jp, np.concatenate([p[plan, 0], p[plan, 0]]), PLANIMETRIC_TERMS) \
+            + _select(Jh, p[known[:, 2], 0], HEIGHT_TERMS)
+        A = np.concatenate([Jp[:, use], Jh[:, use]])
+        b = np.concatenate([(t - p)[plan, 0], (t - p)[plan, 1], (t - p)[known[:, 2], 2]])
         coef = np.zeros(11)
-        if A.size:
+        if use:
             sol, *_ = np.linalg.lstsq(A, b, rcond=None)
             coef[use] = sol
             n_obs += A.shape[0]
-            n_coef += int(use.sum())
+            n_coef += len(use)
         (P,) = kernels.values("strip_polynomial", p=np.array([reduce(ground[k]) for k in keys]), coef=coef)
         for k, x in zip(keys, P):
             corrected.setdefault(k, unreduce(x))
