@@ -33,7 +33,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .ir import Arg, Jacobian, Kernel, Output
+from .ir import Arg, Jacobian, Kernel, Output, derive
 from .model_point import FOCAL, LATEX as MP_LATEX, OBS, X, XR, Y, YR, F as FSYM
 from .rotation import SYSTEMS, AngleSystem, rotation_stages
 
@@ -105,5 +105,43 @@ def dependent_kernel(system: AngleSystem) -> Kernel:
     )
 
 
+def gradient_kernel(system: AngleSystem) -> Kernel:
+    """The gradient of the dependent-pair condition and its second derivatives.
+
+    For the rigorous method, the relative orientation rho = (by, bz, right angles) is a
+    function of all the model's image coordinates through the normal equations of the
+    weighted least squares g(rho, lambda) = sum_i G_i F_i / q_i = 0, G_i = dF_i/drho; the
+    implicit function theorem gives drho/dlambda = -(dg/drho)^-1 dg/dlambda, which needs
+    dG/drho (5x5) and dG/dlambda (5x4): the Jacobians of this kernel's output G.
+    """
+    base = dependent_kernel(system)
+    rho = base.wrt_symbols(("byz", "angles_right"))
+    deriv = derive(base, rho)
+    (F,) = base.output("F").exprs
+    G = tuple(deriv.total(F, v) for v in rho)
+    latex = dict(base.latex)
+    for ds, (st, v) in deriv.derivative_symbols.items():
+        latex[ds] = rf"\frac{{\partial {latex.get(st, sp.latex(st))}}}{{\partial {latex.get(v, sp.latex(v))}}}"
+    return Kernel(
+        name=f"coplanarity_dependent_gradient_{system.key}",
+        family="coplanarity",
+        summary=("Gradient of the dependent-pair coplanarity condition w.r.t. (by, bz, right angles) and its "
+                 f"second derivatives, {system.name}."),
+        doc=("G = dF/d(by, bz, angles_right) with F of coplanarity_dependent; G_D_orientation = d2F/drho2 "
+             "(5x5, symmetric), G_D_obs = d2F/drho dlambda (5x4): the derivatives behind dg/drho and "
+             f"dg/dlambda of the relative orientation's normal equations. Angles: {system.doc}."),
+        args=base.args,
+        stages=deriv.stages,
+        outputs=[Output("G", G, "model units * mm^2 per unit of (by, bz, angles)",
+                        "dF/d(by, bz, angles_right)")],
+        jacobians=[
+            Jacobian("G_D_orientation", "G", ("byz", "angles_right"), "5x5: columns by, bz, then the right angles"),
+            Jacobian("G_D_obs", "G", ("obs",), "5x4: columns x, y, x', y'"),
+        ],
+        latex=latex,
+    )
+
+
 def kernels() -> list[Kernel]:
-    return [k for s in SYSTEMS.values() for k in (independent_kernel(s), dependent_kernel(s))]
+    return [k for s in SYSTEMS.values()
+            for k in (independent_kernel(s), dependent_kernel(s), gradient_kernel(s))]

@@ -959,6 +959,703 @@ int jac_phototri_coplanarity_dependent_aok_casadi_work(long long int *sz_arg, lo
 
 /* ---------------------------------------------------------------------------------- */
 /**
+ * phototri_coplanarity_dependent_gradient_aok: Gradient of the dependent-pair coplanarity condition w.r.t. (by, bz, right angles) and its second derivatives, alpha-omega-kappa.
+ *
+ * G = dF/d(by, bz, angles_right) with F of coplanarity_dependent; G_D_orientation =
+ * d2F/drho2 (5x5, symmetric), G_D_obs = d2F/drho dlambda (5x4): the derivatives behind
+ * dg/drho and dg/dlambda of the relative orientation's normal equations. Angles: alpha-
+ * omega-kappa (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha) =
+ * [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]].
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   angles_right[3] [rad] right photo's angles (alpha, omega, kappa)
+ *   bx[1]          [model units] base component along X (fixed: sets the scale)
+ *   byz[2]         [model units] base components (by, bz)
+ * Outputs (double *, row-major, all written):
+ *   G[5]           5 values [model units * mm^2 per unit of (by, bz, angles)]: dF/d(by, bz, angles_right)
+ *   G_D_orientation[25] 5x5 Jacobian, row-major: [5*i + j] = d G[i] / d col j; 5x5: columns by, bz, then the right angles
+ *   G_D_obs[20]    5x4 Jacobian, row-major: [4*i + j] = d G[i] / d col j; 5x4: columns x, y, x', y'
+ * Operations: 101 add/sub, 190 mul, 6 sin/cos/atan
+ */
+void phototri_coplanarity_dependent_gradient_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs) {
+  /* inputs */
+  const double x = obs[0];
+  const double y = obs[1];
+  const double xr = obs[2];
+  const double yr = obs[3];
+  const double f_ = f[0];
+  const double alpha_r = angles_right[0];
+  const double omega_r = angles_right[1];
+  const double kappa_r = angles_right[2];
+  const double bx_ = bx[0];
+  const double by = byz[0];
+  const double bz = byz[1];
+  /* intermediate terms */
+  const double t2 = sin(omega_r);
+  const double b3_r = -t2;
+  const double t0 = cos(alpha_r);
+  const double t4 = sin(kappa_r);
+  const double t10 = t0*t4;
+  const double t11 = t10*t2;
+  const double ddc1_r_domega_r_domega_r = -t11;
+  const double Z1 = -f_;
+  const double t1 = cos(kappa_r);
+  const double t3 = sin(alpha_r);
+  const double t9 = t1*t3;
+  const double t17 = t2*t9;
+  const double t18 = t10 + t17;
+  const double t19 = -t18;
+  const double t14 = cos(omega_r);
+  const double t28 = t14*t3;
+  const double t29 = -t28;
+  const double t5 = t3*t4;
+  const double t6 = t2*t5;
+  const double t7 = -t0*t1 + t6;
+  const double t8 = -t7;
+  const double t20 = t10*t14;
+  const double t21 = -t20;
+  const double t22 = t0*t1;
+  const double t26 = t14*t22;
+  const double t27 = -t26;
+  const double t33 = t0*t2;
+  const double t12 = t11 + t9;
+  const double t23 = -t2*t22;
+  const double t24 = t23 + t5;
+  const double t15 = t14*t5;
+  const double t25 = -t14*t9;
+  const double t13 = -t12;
+  const double t16 = -t15;
+  const double t30 = t0*t14;
+  const double t31 = -t30;
+  const double t32 = t2*t3;
+  const double t34 = t14*t4;
+  const double t35 = t2*t4;
+  const double t36 = -t35;
+  const double t37 = t1*t14;
+  const double t38 = -t34;
+  const double t39 = -t1*t2;
+  const double t40 = -t37;
+  const double t41 = -t14;
+  const double t42 = -t24;
+  const double t43 = -t33;
+  const double X2 = -f_*t29 + t19*yr + t8*xr;
+  const double ddX2_dalpha_r_dalpha_r = -f_*t28 + t18*yr + t7*xr;
+  const double ddX2_dalpha_r_domega_r = -f_*t33 + t21*xr + t27*yr;
+  const double ddX2_dalpha_r_dkappa_r = t12*yr + t24*xr;
+  const double ddX2_domega_r_dalpha_r = -f_*t33 + t21*xr + t27*yr;
+  const double ddX2_domega_r_domega_r = -f_*t28 + t17*yr + t6*xr;
+  const double ddX2_domega_r_dkappa_r = t15*yr + t25*xr;
+  const double t44 = -f_*t31 + t13*xr + t24*yr;
+  const double t45 = -f_*t32 + t16*xr + t25*yr;
+  const double t46 = t19*xr + t7*yr;
+  const double t47 = -f_*t41 + t36*xr + t39*yr;
+  const double t48 = t37*xr + t38*yr;
+  const double t49 = -f_*t29 + t19*yr + t8*xr;
+  const double t50 = -f_*t43 + t20*xr + t26*yr;
+  const double t51 = t13*yr + t42*xr;
+  const double t52 = Z1*by - bz*y;
+  const double t53 = bx_*y - by*x;
+  const double t54 = -Z1*bx_ + bz*x;
+  const double t55 = Z1*t44 - t49*x;
+  const double t56 = Z1*t45 - t50*x;
+  const double t57 = Z1*t46 - t51*x;
+  const double t58 = -t44*y;
+  const double t59 = -t45*y + t47*x;
+  const double t60 = -t46*y + t48*x;
+  const double ddX2_dkappa_r_dalpha_r = t12*yr + t24*xr;
+  const double ddX2_dkappa_r_domega_r = t15*yr + t25*xr;
+  const double ddX2_dkappa_r_dkappa_r = t18*yr + t7*xr;
+  const double Y2 = -b3_r*f_ + t34*xr + t37*yr;
+  const double ddY2_domega_r_domega_r = -f_*t2 + t38*xr + t40*yr;
+  const double ddY2_domega_r_dkappa_r = t35*yr + t39*xr;
+  const double ddY2_dkappa_r_domega_r = t35*yr + t39*xr;
+  const double ddY2_dkappa_r_dkappa_r = t38*xr + t40*yr;
+  const double Z2 = -f_*t30 + t12*xr + t42*yr;
+  const double ddZ2_dalpha_r_dalpha_r = -f_*t31 + t13*xr + t24*yr;
+  const double ddZ2_dalpha_r_domega_r = -f_*t32 + t16*xr + t25*yr;
+  const double ddZ2_dalpha_r_dkappa_r = t19*xr + t7*yr;
+  const double ddZ2_domega_r_dalpha_r = -f_*t32 + t16*xr + t25*yr;
+  const double ddZ2_domega_r_domega_r = ddc1_r_domega_r_domega_r*xr - f_*t31 + t23*yr;
+  const double ddZ2_domega_r_dkappa_r = t21*yr + t26*xr;
+  const double ddZ2_dkappa_r_dalpha_r = t19*xr + t7*yr;
+  const double ddZ2_dkappa_r_domega_r = t21*yr + t26*xr;
+  const double ddZ2_dkappa_r_dkappa_r = t13*xr + t24*yr;
+  /* outputs */
+  G[0] = X2*Z1 - Z2*x;
+  G[1] = -X2*y + Y2*x;
+  G[2] = t44*t52 + t49*t53;
+  G[3] = t45*t52 + t47*t54 + t50*t53;
+  G[4] = t46*t52 + t48*t54 + t51*t53;
+  G_D_orientation[0] = 0;
+  G_D_orientation[1] = 0;
+  G_D_orientation[2] = t55;
+  G_D_orientation[3] = t56;
+  G_D_orientation[4] = t57;
+  G_D_orientation[5] = 0;
+  G_D_orientation[6] = 0;
+  G_D_orientation[7] = t58;
+  G_D_orientation[8] = t59;
+  G_D_orientation[9] = t60;
+  G_D_orientation[10] = t55;
+  G_D_orientation[11] = t58;
+  G_D_orientation[12] = ddX2_dalpha_r_dalpha_r*t52 + ddZ2_dalpha_r_dalpha_r*t53;
+  G_D_orientation[13] = ddX2_dalpha_r_domega_r*t52 + ddZ2_dalpha_r_domega_r*t53;
+  G_D_orientation[14] = ddX2_dalpha_r_dkappa_r*t52 + ddZ2_dalpha_r_dkappa_r*t53;
+  G_D_orientation[15] = t56;
+  G_D_orientation[16] = t59;
+  G_D_orientation[17] = ddX2_domega_r_dalpha_r*t52 + ddZ2_domega_r_dalpha_r*t53;
+  G_D_orientation[18] = ddX2_domega_r_domega_r*t52 + ddY2_domega_r_domega_r*t54 + ddZ2_domega_r_domega_r*t53;
+  G_D_orientation[19] = ddX2_domega_r_dkappa_r*t52 + ddY2_domega_r_dkappa_r*t54 + ddZ2_domega_r_dkappa_r*t53;
+  G_D_orientation[20] = t57;
+  G_D_orientation[21] = t60;
+  G_D_orientation[22] = ddX2_dkappa_r_dalpha_r*t52 + ddZ2_dkappa_r_dalpha_r*t53;
+  G_D_orientation[23] = ddX2_dkappa_r_domega_r*t52 + ddY2_dkappa_r_domega_r*t54 + ddZ2_dkappa_r_domega_r*t53;
+  G_D_orientation[24] = ddX2_dkappa_r_dkappa_r*t52 + ddY2_dkappa_r_dkappa_r*t54 + ddZ2_dkappa_r_dkappa_r*t53;
+  G_D_obs[0] = -Z2;
+  G_D_obs[1] = 0;
+  G_D_obs[2] = Z1*t8 - t12*x;
+  G_D_obs[3] = Z1*t19 - t42*x;
+  G_D_obs[4] = Y2;
+  G_D_obs[5] = -X2;
+  G_D_obs[6] = t34*x - t8*y;
+  G_D_obs[7] = -t19*y + t37*x;
+  G_D_obs[8] = -by*t49;
+  G_D_obs[9] = bx_*t49 - bz*t44;
+  G_D_obs[10] = t13*t52 + t53*t8;
+  G_D_obs[11] = t19*t53 + t24*t52;
+  G_D_obs[12] = -by*t50 + bz*t47;
+  G_D_obs[13] = bx_*t50 - bz*t45;
+  G_D_obs[14] = t16*t52 + t20*t53 + t36*t54;
+  G_D_obs[15] = t25*t52 + t26*t53 + t39*t54;
+  G_D_obs[16] = -by*t51 + bz*t48;
+  G_D_obs[17] = bx_*t51 - bz*t46;
+  G_D_obs[18] = t19*t52 + t37*t54 + t42*t53;
+  G_D_obs[19] = t13*t53 + t38*t54 + t52*t7;
+}
+
+void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs) {
+  size_t i;
+  /* shared inputs, and the work that depends on them alone */
+  const double f_ = f[0];
+  const double alpha_r = angles_right[0];
+  const double omega_r = angles_right[1];
+  const double kappa_r = angles_right[2];
+  const double bx_ = bx[0];
+  const double by = byz[0];
+  const double bz = byz[1];
+  const double t2 = sin(omega_r);
+  const double b3_r = -t2;
+  const double t0 = cos(alpha_r);
+  const double t4 = sin(kappa_r);
+  const double t10 = t0*t4;
+  const double t11 = t10*t2;
+  const double ddc1_r_domega_r_domega_r = -t11;
+  const double Z1 = -f_;
+  const double t1 = cos(kappa_r);
+  const double t3 = sin(alpha_r);
+  const double t9 = t1*t3;
+  const double t17 = t2*t9;
+  const double t18 = t10 + t17;
+  const double t19 = -t18;
+  const double t14 = cos(omega_r);
+  const double t28 = t14*t3;
+  const double t29 = -t28;
+  const double t5 = t3*t4;
+  const double t6 = t2*t5;
+  const double t7 = -t0*t1 + t6;
+  const double t8 = -t7;
+  const double t20 = t10*t14;
+  const double t21 = -t20;
+  const double t22 = t0*t1;
+  const double t26 = t14*t22;
+  const double t27 = -t26;
+  const double t33 = t0*t2;
+  const double t12 = t11 + t9;
+  const double t23 = -t2*t22;
+  const double t24 = t23 + t5;
+  const double t15 = t14*t5;
+  const double t25 = -t14*t9;
+  const double t13 = -t12;
+  const double t16 = -t15;
+  const double t30 = t0*t14;
+  const double t31 = -t30;
+  const double t32 = t2*t3;
+  const double t34 = t14*t4;
+  const double t35 = t2*t4;
+  const double t36 = -t35;
+  const double t37 = t1*t14;
+  const double t38 = -t34;
+  const double t39 = -t1*t2;
+  const double t40 = -t37;
+  const double t41 = -t14;
+  const double t42 = -t24;
+  const double t43 = -t33;
+  for (i = 0; i < n; ++i) {
+    const double x = obs[4*i + 0];
+    const double y = obs[4*i + 1];
+    const double xr = obs[4*i + 2];
+    const double yr = obs[4*i + 3];
+    const double X2 = -f_*t29 + t19*yr + t8*xr;
+    const double ddX2_dalpha_r_dalpha_r = -f_*t28 + t18*yr + t7*xr;
+    const double ddX2_dalpha_r_domega_r = -f_*t33 + t21*xr + t27*yr;
+    const double ddX2_dalpha_r_dkappa_r = t12*yr + t24*xr;
+    const double ddX2_domega_r_dalpha_r = -f_*t33 + t21*xr + t27*yr;
+    const double ddX2_domega_r_domega_r = -f_*t28 + t17*yr + t6*xr;
+    const double ddX2_domega_r_dkappa_r = t15*yr + t25*xr;
+    const double t44 = -f_*t31 + t13*xr + t24*yr;
+    const double t45 = -f_*t32 + t16*xr + t25*yr;
+    const double t46 = t19*xr + t7*yr;
+    const double t47 = -f_*t41 + t36*xr + t39*yr;
+    const double t48 = t37*xr + t38*yr;
+    const double t49 = -f_*t29 + t19*yr + t8*xr;
+    const double t50 = -f_*t43 + t20*xr + t26*yr;
+    const double t51 = t13*yr + t42*xr;
+    const double t52 = Z1*by - bz*y;
+    const double t53 = bx_*y - by*x;
+    const double t54 = -Z1*bx_ + bz*x;
+    const double t55 = Z1*t44 - t49*x;
+    const double t56 = Z1*t45 - t50*x;
+    const double t57 = Z1*t46 - t51*x;
+    const double t58 = -t44*y;
+    const double t59 = -t45*y + t47*x;
+    const double t60 = -t46*y + t48*x;
+    const double ddX2_dkappa_r_dalpha_r = t12*yr + t24*xr;
+    const double ddX2_dkappa_r_domega_r = t15*yr + t25*xr;
+    const double ddX2_dkappa_r_dkappa_r = t18*yr + t7*xr;
+    const double Y2 = -b3_r*f_ + t34*xr + t37*yr;
+    const double ddY2_domega_r_domega_r = -f_*t2 + t38*xr + t40*yr;
+    const double ddY2_domega_r_dkappa_r = t35*yr + t39*xr;
+    const double ddY2_dkappa_r_domega_r = t35*yr + t39*xr;
+    const double ddY2_dkappa_r_dkappa_r = t38*xr + t40*yr;
+    const double Z2 = -f_*t30 + t12*xr + t42*yr;
+    const double ddZ2_dalpha_r_dalpha_r = -f_*t31 + t13*xr + t24*yr;
+    const double ddZ2_dalpha_r_domega_r = -f_*t32 + t16*xr + t25*yr;
+    const double ddZ2_dalpha_r_dkappa_r = t19*xr + t7*yr;
+    const double ddZ2_domega_r_dalpha_r = -f_*t32 + t16*xr + t25*yr;
+    const double ddZ2_domega_r_domega_r = ddc1_r_domega_r_domega_r*xr - f_*t31 + t23*yr;
+    const double ddZ2_domega_r_dkappa_r = t21*yr + t26*xr;
+    const double ddZ2_dkappa_r_dalpha_r = t19*xr + t7*yr;
+    const double ddZ2_dkappa_r_domega_r = t21*yr + t26*xr;
+    const double ddZ2_dkappa_r_dkappa_r = t13*xr + t24*yr;
+    G[5*i + 0] = X2*Z1 - Z2*x;
+    G[5*i + 1] = -X2*y + Y2*x;
+    G[5*i + 2] = t44*t52 + t49*t53;
+    G[5*i + 3] = t45*t52 + t47*t54 + t50*t53;
+    G[5*i + 4] = t46*t52 + t48*t54 + t51*t53;
+    G_D_orientation[25*i + 0] = 0;
+    G_D_orientation[25*i + 1] = 0;
+    G_D_orientation[25*i + 2] = t55;
+    G_D_orientation[25*i + 3] = t56;
+    G_D_orientation[25*i + 4] = t57;
+    G_D_orientation[25*i + 5] = 0;
+    G_D_orientation[25*i + 6] = 0;
+    G_D_orientation[25*i + 7] = t58;
+    G_D_orientation[25*i + 8] = t59;
+    G_D_orientation[25*i + 9] = t60;
+    G_D_orientation[25*i + 10] = t55;
+    G_D_orientation[25*i + 11] = t58;
+    G_D_orientation[25*i + 12] = ddX2_dalpha_r_dalpha_r*t52 + ddZ2_dalpha_r_dalpha_r*t53;
+    G_D_orientation[25*i + 13] = ddX2_dalpha_r_domega_r*t52 + ddZ2_dalpha_r_domega_r*t53;
+    G_D_orientation[25*i + 14] = ddX2_dalpha_r_dkappa_r*t52 + ddZ2_dalpha_r_dkappa_r*t53;
+    G_D_orientation[25*i + 15] = t56;
+    G_D_orientation[25*i + 16] = t59;
+    G_D_orientation[25*i + 17] = ddX2_domega_r_dalpha_r*t52 + ddZ2_domega_r_dalpha_r*t53;
+    G_D_orientation[25*i + 18] = ddX2_domega_r_domega_r*t52 + ddY2_domega_r_domega_r*t54 + ddZ2_domega_r_domega_r*t53;
+    G_D_orientation[25*i + 19] = ddX2_domega_r_dkappa_r*t52 + ddY2_domega_r_dkappa_r*t54 + ddZ2_domega_r_dkappa_r*t53;
+    G_D_orientation[25*i + 20] = t57;
+    G_D_orientation[25*i + 21] = t60;
+    G_D_orientation[25*i + 22] = ddX2_dkappa_r_dalpha_r*t52 + ddZ2_dkappa_r_dalpha_r*t53;
+    G_D_orientation[25*i + 23] = ddX2_dkappa_r_domega_r*t52 + ddY2_dkappa_r_domega_r*t54 + ddZ2_dkappa_r_domega_r*t53;
+    G_D_orientation[25*i + 24] = ddX2_dkappa_r_dkappa_r*t52 + ddY2_dkappa_r_dkappa_r*t54 + ddZ2_dkappa_r_dkappa_r*t53;
+    G_D_obs[20*i + 0] = -Z2;
+    G_D_obs[20*i + 1] = 0;
+    G_D_obs[20*i + 2] = Z1*t8 - t12*x;
+    G_D_obs[20*i + 3] = Z1*t19 - t42*x;
+    G_D_obs[20*i + 4] = Y2;
+    G_D_obs[20*i + 5] = -X2;
+    G_D_obs[20*i + 6] = t34*x - t8*y;
+    G_D_obs[20*i + 7] = -t19*y + t37*x;
+    G_D_obs[20*i + 8] = -by*t49;
+    G_D_obs[20*i + 9] = bx_*t49 - bz*t44;
+    G_D_obs[20*i + 10] = t13*t52 + t53*t8;
+    G_D_obs[20*i + 11] = t19*t53 + t24*t52;
+    G_D_obs[20*i + 12] = -by*t50 + bz*t47;
+    G_D_obs[20*i + 13] = bx_*t50 - bz*t45;
+    G_D_obs[20*i + 14] = t16*t52 + t20*t53 + t36*t54;
+    G_D_obs[20*i + 15] = t25*t52 + t26*t53 + t39*t54;
+    G_D_obs[20*i + 16] = -by*t51 + bz*t48;
+    G_D_obs[20*i + 17] = bx_*t51 - bz*t46;
+    G_D_obs[20*i + 18] = t19*t52 + t37*t54 + t42*t53;
+    G_D_obs[20*i + 19] = t13*t53 + t38*t54 + t52*t7;
+  }
+}
+
+static const long long int phototri_coplanarity_dependent_gradient_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_coplanarity_dependent_gradient_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_dependent_gradient_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_coplanarity_dependent_gradient_aok_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_dependent_gradient_aok_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
+static const long long int phototri_coplanarity_dependent_gradient_aok_casadi_sp_out0[9] = {5, 1, 0, 5, 0, 1, 2, 3, 4};
+
+int phototri_coplanarity_dependent_gradient_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double x = arg[0] ? arg[0][0] : 0.0;
+  const double y = arg[0] ? arg[0][1] : 0.0;
+  const double xr = arg[0] ? arg[0][2] : 0.0;
+  const double yr = arg[0] ? arg[0][3] : 0.0;
+  const double f_ = arg[1] ? arg[1][0] : 0.0;
+  const double alpha_r = arg[2] ? arg[2][0] : 0.0;
+  const double omega_r = arg[2] ? arg[2][1] : 0.0;
+  const double kappa_r = arg[2] ? arg[2][2] : 0.0;
+  const double bx_ = arg[3] ? arg[3][0] : 0.0;
+  const double by = arg[4] ? arg[4][0] : 0.0;
+  const double bz = arg[4] ? arg[4][1] : 0.0;
+  const double t12 = cos(omega_r);
+  const double t3 = sin(alpha_r);
+  const double t4 = sin(kappa_r);
+  const double t5 = t3*t4;
+  const double da1_r_domega_r = -t12*t5;
+  const double t1 = cos(kappa_r);
+  const double t8 = t1*t3;
+  const double da2_r_domega_r = -t12*t8;
+  const double t0 = cos(alpha_r);
+  const double t17 = t0*t12;
+  const double da3_r_dalpha_r = -t17;
+  const double t2 = sin(omega_r);
+  const double da3_r_domega_r = t2*t3;
+  const double db1_r_domega_r = -t2*t4;
+  const double db2_r_domega_r = -t1*t2;
+  const double t18 = t12*t4;
+  const double db2_r_dkappa_r = -t18;
+  const double b3_r = -t2;
+  const double db3_r_domega_r = -t12;
+  const double t9 = t0*t4;
+  const double dc1_r_domega_r = t12*t9;
+  const double t14 = t0*t1;
+  const double dc2_r_domega_r = t12*t14;
+  const double dc3_r_domega_r = -t0*t2;
+  const double Z1 = -f_;
+  const double t13 = -t2*t8 - t9;
+  const double t16 = -t12*t3;
+  const double t6 = -t0*t1 + t2*t5;
+  const double t7 = -t6;
+  const double t10 = t2*t9 + t8;
+  const double t11 = -t10;
+  const double t15 = -t14*t2 + t5;
+  const double t19 = t1*t12;
+  const double t20 = -t15;
+  const double X2 = -f_*t16 + t13*yr + t7*xr;
+  const double dX2_dalpha_r = -da3_r_dalpha_r*f_ + t11*xr + t15*yr;
+  const double dX2_domega_r = da1_r_domega_r*xr + da2_r_domega_r*yr - da3_r_domega_r*f_;
+  const double dX2_dkappa_r = t13*xr + t6*yr;
+  const double Y2 = -b3_r*f_ + t18*xr + t19*yr;
+  const double dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_;
+  const double dY2_dkappa_r = db2_r_dkappa_r*yr + t19*xr;
+  const double Z2 = -f_*t17 + t10*xr + t20*yr;
+  const double dZ2_dalpha_r = -f_*t16 + t13*yr + t7*xr;
+  const double dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_;
+  const double dZ2_dkappa_r = t11*yr + t20*xr;
+  const double t21 = Z1*by - bz*y;
+  const double t22 = bx_*y - by*x;
+  const double t23 = -Z1*bx_ + bz*x;
+  if (res[0]) {
+    res[0][0] = X2*Z1 - Z2*x;
+    res[0][1] = -X2*y + Y2*x;
+    res[0][2] = dX2_dalpha_r*t21 + dZ2_dalpha_r*t22;
+    res[0][3] = dX2_domega_r*t21 + dY2_domega_r*t23 + dZ2_domega_r*t22;
+    res[0][4] = dX2_dkappa_r*t21 + dY2_dkappa_r*t23 + dZ2_dkappa_r*t22;
+  }
+  return 0;
+}
+
+long long int phototri_coplanarity_dependent_gradient_aok_casadi_n_in(void) { return 5; }
+long long int phototri_coplanarity_dependent_gradient_aok_casadi_n_out(void) { return 1; }
+
+const char *phototri_coplanarity_dependent_gradient_aok_casadi_name_in(long long int i) {
+  switch (i) {
+    case 0: return "obs";
+    case 1: return "f";
+    case 2: return "angles_right";
+    case 3: return "bx";
+    case 4: return "byz";
+    default: return 0;
+  }
+}
+
+const char *phototri_coplanarity_dependent_gradient_aok_casadi_name_out(long long int i) {
+  switch (i) {
+    case 0: return "G";
+    default: return 0;
+  }
+}
+
+const long long int *phototri_coplanarity_dependent_gradient_aok_casadi_sparsity_in(long long int i) {
+  switch (i) {
+    case 0: return phototri_coplanarity_dependent_gradient_aok_casadi_sp_in0;
+    case 1: return phototri_coplanarity_dependent_gradient_aok_casadi_sp_in1;
+    case 2: return phototri_coplanarity_dependent_gradient_aok_casadi_sp_in2;
+    case 3: return phototri_coplanarity_dependent_gradient_aok_casadi_sp_in3;
+    case 4: return phototri_coplanarity_dependent_gradient_aok_casadi_sp_in4;
+    default: return 0;
+  }
+}
+
+const long long int *phototri_coplanarity_dependent_gradient_aok_casadi_sparsity_out(long long int i) {
+  switch (i) {
+    case 0: return phototri_coplanarity_dependent_gradient_aok_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_coplanarity_dependent_gradient_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
+static const long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in5[4] = {5, 1, 0, 0};
+static const long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_out0[26] = {5, 4, 0, 5, 9, 14, 19, 0, 1, 2, 3, 4, 1, 2, 3, 4, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4};
+static const long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_out1[9] = {5, 1, 0, 5, 0, 1, 2, 3, 4};
+static const long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_out2[21] = {5, 3, 0, 5, 10, 15, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4};
+static const long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_out3[7] = {5, 1, 0, 3, 2, 3, 4};
+static const long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_out4[11] = {5, 2, 0, 3, 6, 2, 3, 4, 2, 3, 4};
+
+int jac_phototri_coplanarity_dependent_gradient_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double x = arg[0] ? arg[0][0] : 0.0;
+  const double y = arg[0] ? arg[0][1] : 0.0;
+  const double xr = arg[0] ? arg[0][2] : 0.0;
+  const double yr = arg[0] ? arg[0][3] : 0.0;
+  const double f_ = arg[1] ? arg[1][0] : 0.0;
+  const double alpha_r = arg[2] ? arg[2][0] : 0.0;
+  const double omega_r = arg[2] ? arg[2][1] : 0.0;
+  const double kappa_r = arg[2] ? arg[2][2] : 0.0;
+  const double bx_ = arg[3] ? arg[3][0] : 0.0;
+  const double by = arg[4] ? arg[4][0] : 0.0;
+  const double bz = arg[4] ? arg[4][1] : 0.0;
+  const double t2 = sin(omega_r);
+  const double b3_r = -t2;
+  const double t0 = cos(alpha_r);
+  const double t4 = sin(kappa_r);
+  const double t10 = t0*t4;
+  const double t11 = t10*t2;
+  const double ddc1_r_domega_r_domega_r = -t11;
+  const double Z1 = -f_;
+  const double t1 = cos(kappa_r);
+  const double t3 = sin(alpha_r);
+  const double t9 = t1*t3;
+  const double t17 = t2*t9;
+  const double t18 = t10 + t17;
+  const double t19 = -t18;
+  const double t14 = cos(omega_r);
+  const double t28 = t14*t3;
+  const double t29 = -t28;
+  const double t5 = t3*t4;
+  const double t6 = t2*t5;
+  const double t7 = -t0*t1 + t6;
+  const double t8 = -t7;
+  const double t20 = t10*t14;
+  const double t21 = -t20;
+  const double t22 = t0*t1;
+  const double t26 = t14*t22;
+  const double t27 = -t26;
+  const double t33 = t0*t2;
+  const double t12 = t11 + t9;
+  const double t23 = -t2*t22;
+  const double t24 = t23 + t5;
+  const double t15 = t14*t5;
+  const double t25 = -t14*t9;
+  const double t13 = -t12;
+  const double t16 = -t15;
+  const double t30 = t0*t14;
+  const double t31 = -t30;
+  const double t32 = t2*t3;
+  const double t34 = t14*t4;
+  const double t35 = t2*t4;
+  const double t36 = -t35;
+  const double t37 = t1*t14;
+  const double t38 = -t34;
+  const double t39 = -t1*t2;
+  const double t40 = -t37;
+  const double t41 = -t14;
+  const double t42 = -t24;
+  const double t43 = -t33;
+  const double X2 = -f_*t29 + t19*yr + t8*xr;
+  const double ddX2_dalpha_r_dalpha_r = -f_*t28 + t18*yr + t7*xr;
+  const double ddX2_dalpha_r_domega_r = -f_*t33 + t21*xr + t27*yr;
+  const double ddX2_dalpha_r_dkappa_r = t12*yr + t24*xr;
+  const double ddX2_domega_r_dalpha_r = -f_*t33 + t21*xr + t27*yr;
+  const double ddX2_domega_r_domega_r = -f_*t28 + t17*yr + t6*xr;
+  const double ddX2_domega_r_dkappa_r = t15*yr + t25*xr;
+  const double t44 = -f_*t31 + t13*xr + t24*yr;
+  const double t45 = -f_*t32 + t16*xr + t25*yr;
+  const double t46 = t19*xr + t7*yr;
+  const double t47 = -f_*t41 + t36*xr + t39*yr;
+  const double t48 = t37*xr + t38*yr;
+  const double t49 = -f_*t29 + t19*yr + t8*xr;
+  const double t50 = -f_*t43 + t20*xr + t26*yr;
+  const double t51 = t13*yr + t42*xr;
+  const double t52 = Z1*by - bz*y;
+  const double t53 = bx_*y - by*x;
+  const double t54 = -Z1*bx_ + bz*x;
+  const double t55 = Z1*t44 - t49*x;
+  const double t56 = Z1*t45 - t50*x;
+  const double t57 = Z1*t46 - t51*x;
+  const double t58 = -t44*y;
+  const double t59 = -t45*y + t47*x;
+  const double t60 = -t46*y + t48*x;
+  const double ddX2_dkappa_r_dalpha_r = t12*yr + t24*xr;
+  const double ddX2_dkappa_r_domega_r = t15*yr + t25*xr;
+  const double ddX2_dkappa_r_dkappa_r = t18*yr + t7*xr;
+  const double Y2 = -b3_r*f_ + t34*xr + t37*yr;
+  const double ddY2_domega_r_domega_r = -f_*t2 + t38*xr + t40*yr;
+  const double ddY2_domega_r_dkappa_r = t35*yr + t39*xr;
+  const double ddY2_dkappa_r_domega_r = t35*yr + t39*xr;
+  const double ddY2_dkappa_r_dkappa_r = t38*xr + t40*yr;
+  const double Z2 = -f_*t30 + t12*xr + t42*yr;
+  const double ddZ2_dalpha_r_dalpha_r = -f_*t31 + t13*xr + t24*yr;
+  const double ddZ2_dalpha_r_domega_r = -f_*t32 + t16*xr + t25*yr;
+  const double ddZ2_dalpha_r_dkappa_r = t19*xr + t7*yr;
+  const double ddZ2_domega_r_dalpha_r = -f_*t32 + t16*xr + t25*yr;
+  const double ddZ2_domega_r_domega_r = ddc1_r_domega_r_domega_r*xr - f_*t31 + t23*yr;
+  const double ddZ2_domega_r_dkappa_r = t21*yr + t26*xr;
+  const double ddZ2_dkappa_r_dalpha_r = t19*xr + t7*yr;
+  const double ddZ2_dkappa_r_domega_r = t21*yr + t26*xr;
+  const double ddZ2_dkappa_r_dkappa_r = t13*xr + t24*yr;
+  if (res[0]) {
+    res[0][0] = -Z2;
+    res[0][1] = Y2;
+    res[0][2] = -by*t49;
+    res[0][3] = -by*t50 + bz*t47;
+    res[0][4] = -by*t51 + bz*t48;
+    res[0][5] = -X2;
+    res[0][6] = bx_*t49 - bz*t44;
+    res[0][7] = bx_*t50 - bz*t45;
+    res[0][8] = bx_*t51 - bz*t46;
+    res[0][9] = Z1*t8 - t12*x;
+    res[0][10] = t34*x - t8*y;
+    res[0][11] = t13*t52 + t53*t8;
+    res[0][12] = t16*t52 + t20*t53 + t36*t54;
+    res[0][13] = t19*t52 + t37*t54 + t42*t53;
+    res[0][14] = Z1*t19 - t42*x;
+    res[0][15] = -t19*y + t37*x;
+    res[0][16] = t19*t53 + t24*t52;
+    res[0][17] = t25*t52 + t26*t53 + t39*t54;
+    res[0][18] = t13*t53 + t38*t54 + t52*t7;
+  }
+  if (res[1]) {
+    res[1][0] = -X2 - Z1*t29 + t30*x;
+    res[1][1] = -b3_r*x + t29*y;
+    res[1][2] = -by*t44 - t29*t53 - t31*t52;
+    res[1][3] = bx_*t47 - by*t45 - t32*t52 - t41*t54 - t43*t53;
+    res[1][4] = bx_*t48 - by*t46;
+  }
+  if (res[2]) {
+    res[2][0] = t55;
+    res[2][1] = t58;
+    res[2][2] = ddX2_dalpha_r_dalpha_r*t52 + ddZ2_dalpha_r_dalpha_r*t53;
+    res[2][3] = ddX2_domega_r_dalpha_r*t52 + ddZ2_domega_r_dalpha_r*t53;
+    res[2][4] = ddX2_dkappa_r_dalpha_r*t52 + ddZ2_dkappa_r_dalpha_r*t53;
+    res[2][5] = t56;
+    res[2][6] = t59;
+    res[2][7] = ddX2_dalpha_r_domega_r*t52 + ddZ2_dalpha_r_domega_r*t53;
+    res[2][8] = ddX2_domega_r_domega_r*t52 + ddY2_domega_r_domega_r*t54 + ddZ2_domega_r_domega_r*t53;
+    res[2][9] = ddX2_dkappa_r_domega_r*t52 + ddY2_dkappa_r_domega_r*t54 + ddZ2_dkappa_r_domega_r*t53;
+    res[2][10] = t57;
+    res[2][11] = t60;
+    res[2][12] = ddX2_dalpha_r_dkappa_r*t52 + ddZ2_dalpha_r_dkappa_r*t53;
+    res[2][13] = ddX2_domega_r_dkappa_r*t52 + ddY2_domega_r_dkappa_r*t54 + ddZ2_domega_r_dkappa_r*t53;
+    res[2][14] = ddX2_dkappa_r_dkappa_r*t52 + ddY2_dkappa_r_dkappa_r*t54 + ddZ2_dkappa_r_dkappa_r*t53;
+  }
+  if (res[3]) {
+    res[3][0] = t49*y;
+    res[3][1] = -Z1*t47 + t50*y;
+    res[3][2] = -Z1*t48 + t51*y;
+  }
+  if (res[4]) {
+    res[4][0] = t55;
+    res[4][1] = t56;
+    res[4][2] = t57;
+    res[4][3] = t58;
+    res[4][4] = t59;
+    res[4][5] = t60;
+  }
+  return 0;
+}
+
+long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_n_in(void) { return 6; }
+long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_n_out(void) { return 5; }
+
+const char *jac_phototri_coplanarity_dependent_gradient_aok_casadi_name_in(long long int i) {
+  switch (i) {
+    case 0: return "obs";
+    case 1: return "f";
+    case 2: return "angles_right";
+    case 3: return "bx";
+    case 4: return "byz";
+    case 5: return "out_G";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_coplanarity_dependent_gradient_aok_casadi_name_out(long long int i) {
+  switch (i) {
+    case 0: return "jac_G_obs";
+    case 1: return "jac_G_f";
+    case 2: return "jac_G_angles_right";
+    case 3: return "jac_G_bx";
+    case 4: return "jac_G_byz";
+    default: return 0;
+  }
+}
+
+const long long int *jac_phototri_coplanarity_dependent_gradient_aok_casadi_sparsity_in(long long int i) {
+  switch (i) {
+    case 0: return jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in0;
+    case 1: return jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in1;
+    case 2: return jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in2;
+    case 3: return jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in3;
+    case 4: return jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in4;
+    case 5: return jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_in5;
+    default: return 0;
+  }
+}
+
+const long long int *jac_phototri_coplanarity_dependent_gradient_aok_casadi_sparsity_out(long long int i) {
+  switch (i) {
+    case 0: return jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_out0;
+    case 1: return jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_out1;
+    case 2: return jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_out2;
+    case 3: return jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_out3;
+    case 4: return jac_phototri_coplanarity_dependent_gradient_aok_casadi_sp_out4;
+    default: return 0;
+  }
+}
+
+int jac_phototri_coplanarity_dependent_gradient_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 5;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+
+/* ---------------------------------------------------------------------------------- */
+/**
  * phototri_coplanarity_independent_opk: Coplanarity condition, independent pair (base along X, angles of both photos), omega-phi-kappa.
  *
  * F = bx (Y1' Z2' - Z1' Y2'). Angles: omega-phi-kappa (Western practice): M = R_x(omega)
@@ -1876,6 +2573,686 @@ const long long int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_out(
 }
 
 int jac_phototri_coplanarity_dependent_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 5;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+
+/* ---------------------------------------------------------------------------------- */
+/**
+ * phototri_coplanarity_dependent_gradient_opk: Gradient of the dependent-pair coplanarity condition w.r.t. (by, bz, right angles) and its second derivatives, omega-phi-kappa.
+ *
+ * G = dF/d(by, bz, angles_right) with F of coplanarity_dependent; G_D_orientation =
+ * d2F/drho2 (5x5, symmetric), G_D_obs = d2F/drho dlambda (5x4): the derivatives behind
+ * dg/drho and dg/dlambda of the relative orientation's normal equations. Angles: omega-
+ * phi-kappa (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-handed.
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   angles_right[3] [rad] right photo's angles (omega, phi, kappa)
+ *   bx[1]          [model units] base component along X (fixed: sets the scale)
+ *   byz[2]         [model units] base components (by, bz)
+ * Outputs (double *, row-major, all written):
+ *   G[5]           5 values [model units * mm^2 per unit of (by, bz, angles)]: dF/d(by, bz, angles_right)
+ *   G_D_orientation[25] 5x5 Jacobian, row-major: [5*i + j] = d G[i] / d col j; 5x5: columns by, bz, then the right angles
+ *   G_D_obs[20]    5x4 Jacobian, row-major: [4*i + j] = d G[i] / d col j; 5x4: columns x, y, x', y'
+ * Operations: 100 add/sub, 190 mul, 6 sin/cos/atan
+ */
+void phototri_coplanarity_dependent_gradient_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs) {
+  /* inputs */
+  const double x = obs[0];
+  const double y = obs[1];
+  const double xr = obs[2];
+  const double yr = obs[3];
+  const double f_ = f[0];
+  const double omega_r = angles_right[0];
+  const double phi_r = angles_right[1];
+  const double kappa_r = angles_right[2];
+  const double bx_ = bx[0];
+  const double by = byz[0];
+  const double bz = byz[1];
+  /* intermediate terms */
+  const double t3 = sin(phi_r);
+  const double dda3_r_dphi_r_dphi_r = -t3;
+  const double t12 = sin(omega_r);
+  const double t0 = cos(kappa_r);
+  const double t4 = t0*t3;
+  const double t13 = t12*t4;
+  const double ddb1_r_dphi_r_dphi_r = -t13;
+  const double t11 = cos(omega_r);
+  const double ddc1_r_dphi_r_dphi_r = t11*t4;
+  const double t6 = sin(kappa_r);
+  const double t10 = t3*t6;
+  const double t23 = t10*t11;
+  const double ddc2_r_dphi_r_dphi_r = -t23;
+  const double Z1 = -f_;
+  const double t1 = cos(phi_r);
+  const double t2 = t0*t1;
+  const double t7 = t1*t6;
+  const double t8 = -t7;
+  const double t9 = -t2;
+  const double t14 = t11*t6 + t13;
+  const double t18 = t10*t12;
+  const double t19 = -t0*t11 + t18;
+  const double t20 = -t19;
+  const double t30 = t1*t12;
+  const double t31 = -t30;
+  const double t5 = -t4;
+  const double t15 = -t0*t11*t3 + t12*t6;
+  const double t16 = -t15;
+  const double t17 = t12*t2;
+  const double t21 = -t14;
+  const double t22 = t11*t2;
+  const double t24 = t0*t12 + t23;
+  const double t25 = -t24;
+  const double t26 = -t12*t7;
+  const double t27 = t11*t7;
+  const double t28 = -t27;
+  const double t29 = -t17;
+  const double t32 = t1*t11;
+  const double t33 = -t32;
+  const double t34 = t12*t3;
+  const double t35 = t11*t3;
+  const double t36 = -t22;
+  const double t37 = -t35;
+  const double X2 = -f_*t3 + t2*xr + t8*yr;
+  const double ddX2_dphi_r_dphi_r = -dda3_r_dphi_r_dphi_r*f_ + t7*yr + t9*xr;
+  const double ddX2_dphi_r_dkappa_r = t10*xr + t4*yr;
+  const double ddX2_dkappa_r_dphi_r = t10*xr + t4*yr;
+  const double ddX2_dkappa_r_dkappa_r = t7*yr + t9*xr;
+  const double Y2 = -f_*t31 + t14*xr + t20*yr;
+  const double t38 = -f_*t1 + t10*yr + t5*xr;
+  const double t39 = t8*xr + t9*yr;
+  const double t40 = -f_*t33 + t16*xr + t25*yr;
+  const double t41 = -f_*t34 + t17*xr + t26*yr;
+  const double t42 = t20*xr + t21*yr;
+  const double t43 = -f_*t31 + t14*xr + t20*yr;
+  const double t44 = -f_*t37 + t27*yr + t36*xr;
+  const double t45 = t16*yr + t24*xr;
+  const double t46 = -Z1*bx_ + bz*x;
+  const double t47 = bx_*y - by*x;
+  const double t48 = Z1*by - bz*y;
+  const double t49 = -t43*x;
+  const double t50 = Z1*t38 - t44*x;
+  const double t51 = Z1*t39 - t45*x;
+  const double t52 = t40*x;
+  const double t53 = -t38*y + t41*x;
+  const double t54 = -t39*y + t42*x;
+  const double ddY2_domega_r_domega_r = -f_*t30 + t19*yr + t21*xr;
+  const double ddY2_domega_r_dphi_r = -f_*t35 + t22*xr + t28*yr;
+  const double ddY2_domega_r_dkappa_r = t15*yr + t25*xr;
+  const double ddY2_dphi_r_domega_r = -f_*t35 + t22*xr + t28*yr;
+  const double ddY2_dphi_r_dphi_r = ddb1_r_dphi_r_dphi_r*xr - f_*t30 + t18*yr;
+  const double ddY2_dphi_r_dkappa_r = t26*xr + t29*yr;
+  const double ddY2_dkappa_r_domega_r = t15*yr + t25*xr;
+  const double ddY2_dkappa_r_dphi_r = t26*xr + t29*yr;
+  const double ddY2_dkappa_r_dkappa_r = t19*yr + t21*xr;
+  const double Z2 = -f_*t32 + t15*xr + t24*yr;
+  const double ddZ2_domega_r_domega_r = -f_*t33 + t16*xr + t25*yr;
+  const double ddZ2_domega_r_dphi_r = -f_*t34 + t17*xr + t26*yr;
+  const double ddZ2_domega_r_dkappa_r = t20*xr + t21*yr;
+  const double ddZ2_dphi_r_domega_r = -f_*t34 + t17*xr + t26*yr;
+  const double ddZ2_dphi_r_dphi_r = ddc1_r_dphi_r_dphi_r*xr + ddc2_r_dphi_r_dphi_r*yr - f_*t33;
+  const double ddZ2_dphi_r_dkappa_r = t22*yr + t27*xr;
+  const double ddZ2_dkappa_r_domega_r = t20*xr + t21*yr;
+  const double ddZ2_dkappa_r_dphi_r = t22*yr + t27*xr;
+  const double ddZ2_dkappa_r_dkappa_r = t16*xr + t25*yr;
+  /* outputs */
+  G[0] = X2*Z1 - Z2*x;
+  G[1] = -X2*y + Y2*x;
+  G[2] = t40*t46 + t43*t47;
+  G[3] = t38*t48 + t41*t46 + t44*t47;
+  G[4] = t39*t48 + t42*t46 + t45*t47;
+  G_D_orientation[0] = 0;
+  G_D_orientation[1] = 0;
+  G_D_orientation[2] = t49;
+  G_D_orientation[3] = t50;
+  G_D_orientation[4] = t51;
+  G_D_orientation[5] = 0;
+  G_D_orientation[6] = 0;
+  G_D_orientation[7] = t52;
+  G_D_orientation[8] = t53;
+  G_D_orientation[9] = t54;
+  G_D_orientation[10] = t49;
+  G_D_orientation[11] = t52;
+  G_D_orientation[12] = ddY2_domega_r_domega_r*t46 + ddZ2_domega_r_domega_r*t47;
+  G_D_orientation[13] = ddY2_domega_r_dphi_r*t46 + ddZ2_domega_r_dphi_r*t47;
+  G_D_orientation[14] = ddY2_domega_r_dkappa_r*t46 + ddZ2_domega_r_dkappa_r*t47;
+  G_D_orientation[15] = t50;
+  G_D_orientation[16] = t53;
+  G_D_orientation[17] = ddY2_dphi_r_domega_r*t46 + ddZ2_dphi_r_domega_r*t47;
+  G_D_orientation[18] = ddX2_dphi_r_dphi_r*t48 + ddY2_dphi_r_dphi_r*t46 + ddZ2_dphi_r_dphi_r*t47;
+  G_D_orientation[19] = ddX2_dphi_r_dkappa_r*t48 + ddY2_dphi_r_dkappa_r*t46 + ddZ2_dphi_r_dkappa_r*t47;
+  G_D_orientation[20] = t51;
+  G_D_orientation[21] = t54;
+  G_D_orientation[22] = ddY2_dkappa_r_domega_r*t46 + ddZ2_dkappa_r_domega_r*t47;
+  G_D_orientation[23] = ddX2_dkappa_r_dphi_r*t48 + ddY2_dkappa_r_dphi_r*t46 + ddZ2_dkappa_r_dphi_r*t47;
+  G_D_orientation[24] = ddX2_dkappa_r_dkappa_r*t48 + ddY2_dkappa_r_dkappa_r*t46 + ddZ2_dkappa_r_dkappa_r*t47;
+  G_D_obs[0] = -Z2;
+  G_D_obs[1] = 0;
+  G_D_obs[2] = Z1*t2 - t15*x;
+  G_D_obs[3] = Z1*t8 - t24*x;
+  G_D_obs[4] = Y2;
+  G_D_obs[5] = -X2;
+  G_D_obs[6] = t14*x - t2*y;
+  G_D_obs[7] = t20*x - t8*y;
+  G_D_obs[8] = -by*t43 + bz*t40;
+  G_D_obs[9] = bx_*t43;
+  G_D_obs[10] = t14*t47 + t16*t46;
+  G_D_obs[11] = t20*t47 + t25*t46;
+  G_D_obs[12] = -by*t44 + bz*t41;
+  G_D_obs[13] = bx_*t44 - bz*t38;
+  G_D_obs[14] = t17*t46 + t36*t47 + t48*t5;
+  G_D_obs[15] = t10*t48 + t26*t46 + t27*t47;
+  G_D_obs[16] = -by*t45 + bz*t42;
+  G_D_obs[17] = bx_*t45 - bz*t39;
+  G_D_obs[18] = t20*t46 + t24*t47 + t48*t8;
+  G_D_obs[19] = t16*t47 + t21*t46 + t48*t9;
+}
+
+void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs) {
+  size_t i;
+  /* shared inputs, and the work that depends on them alone */
+  const double f_ = f[0];
+  const double omega_r = angles_right[0];
+  const double phi_r = angles_right[1];
+  const double kappa_r = angles_right[2];
+  const double bx_ = bx[0];
+  const double by = byz[0];
+  const double bz = byz[1];
+  const double t3 = sin(phi_r);
+  const double dda3_r_dphi_r_dphi_r = -t3;
+  const double t12 = sin(omega_r);
+  const double t0 = cos(kappa_r);
+  const double t4 = t0*t3;
+  const double t13 = t12*t4;
+  const double ddb1_r_dphi_r_dphi_r = -t13;
+  const double t11 = cos(omega_r);
+  const double ddc1_r_dphi_r_dphi_r = t11*t4;
+  const double t6 = sin(kappa_r);
+  const double t10 = t3*t6;
+  const double t23 = t10*t11;
+  const double ddc2_r_dphi_r_dphi_r = -t23;
+  const double Z1 = -f_;
+  const double t1 = cos(phi_r);
+  const double t2 = t0*t1;
+  const double t7 = t1*t6;
+  const double t8 = -t7;
+  const double t9 = -t2;
+  const double t14 = t11*t6 + t13;
+  const double t18 = t10*t12;
+  const double t19 = -t0*t11 + t18;
+  const double t20 = -t19;
+  const double t30 = t1*t12;
+  const double t31 = -t30;
+  const double t5 = -t4;
+  const double t15 = -t0*t11*t3 + t12*t6;
+  const double t16 = -t15;
+  const double t17 = t12*t2;
+  const double t21 = -t14;
+  const double t22 = t11*t2;
+  const double t24 = t0*t12 + t23;
+  const double t25 = -t24;
+  const double t26 = -t12*t7;
+  const double t27 = t11*t7;
+  const double t28 = -t27;
+  const double t29 = -t17;
+  const double t32 = t1*t11;
+  const double t33 = -t32;
+  const double t34 = t12*t3;
+  const double t35 = t11*t3;
+  const double t36 = -t22;
+  const double t37 = -t35;
+  for (i = 0; i < n; ++i) {
+    const double x = obs[4*i + 0];
+    const double y = obs[4*i + 1];
+    const double xr = obs[4*i + 2];
+    const double yr = obs[4*i + 3];
+    const double X2 = -f_*t3 + t2*xr + t8*yr;
+    const double ddX2_dphi_r_dphi_r = -dda3_r_dphi_r_dphi_r*f_ + t7*yr + t9*xr;
+    const double ddX2_dphi_r_dkappa_r = t10*xr + t4*yr;
+    const double ddX2_dkappa_r_dphi_r = t10*xr + t4*yr;
+    const double ddX2_dkappa_r_dkappa_r = t7*yr + t9*xr;
+    const double Y2 = -f_*t31 + t14*xr + t20*yr;
+    const double t38 = -f_*t1 + t10*yr + t5*xr;
+    const double t39 = t8*xr + t9*yr;
+    const double t40 = -f_*t33 + t16*xr + t25*yr;
+    const double t41 = -f_*t34 + t17*xr + t26*yr;
+    const double t42 = t20*xr + t21*yr;
+    const double t43 = -f_*t31 + t14*xr + t20*yr;
+    const double t44 = -f_*t37 + t27*yr + t36*xr;
+    const double t45 = t16*yr + t24*xr;
+    const double t46 = -Z1*bx_ + bz*x;
+    const double t47 = bx_*y - by*x;
+    const double t48 = Z1*by - bz*y;
+    const double t49 = -t43*x;
+    const double t50 = Z1*t38 - t44*x;
+    const double t51 = Z1*t39 - t45*x;
+    const double t52 = t40*x;
+    const double t53 = -t38*y + t41*x;
+    const double t54 = -t39*y + t42*x;
+    const double ddY2_domega_r_domega_r = -f_*t30 + t19*yr + t21*xr;
+    const double ddY2_domega_r_dphi_r = -f_*t35 + t22*xr + t28*yr;
+    const double ddY2_domega_r_dkappa_r = t15*yr + t25*xr;
+    const double ddY2_dphi_r_domega_r = -f_*t35 + t22*xr + t28*yr;
+    const double ddY2_dphi_r_dphi_r = ddb1_r_dphi_r_dphi_r*xr - f_*t30 + t18*yr;
+    const double ddY2_dphi_r_dkappa_r = t26*xr + t29*yr;
+    const double ddY2_dkappa_r_domega_r = t15*yr + t25*xr;
+    const double ddY2_dkappa_r_dphi_r = t26*xr + t29*yr;
+    const double ddY2_dkappa_r_dkappa_r = t19*yr + t21*xr;
+    const double Z2 = -f_*t32 + t15*xr + t24*yr;
+    const double ddZ2_domega_r_domega_r = -f_*t33 + t16*xr + t25*yr;
+    const double ddZ2_domega_r_dphi_r = -f_*t34 + t17*xr + t26*yr;
+    const double ddZ2_domega_r_dkappa_r = t20*xr + t21*yr;
+    const double ddZ2_dphi_r_domega_r = -f_*t34 + t17*xr + t26*yr;
+    const double ddZ2_dphi_r_dphi_r = ddc1_r_dphi_r_dphi_r*xr + ddc2_r_dphi_r_dphi_r*yr - f_*t33;
+    const double ddZ2_dphi_r_dkappa_r = t22*yr + t27*xr;
+    const double ddZ2_dkappa_r_domega_r = t20*xr + t21*yr;
+    const double ddZ2_dkappa_r_dphi_r = t22*yr + t27*xr;
+    const double ddZ2_dkappa_r_dkappa_r = t16*xr + t25*yr;
+    G[5*i + 0] = X2*Z1 - Z2*x;
+    G[5*i + 1] = -X2*y + Y2*x;
+    G[5*i + 2] = t40*t46 + t43*t47;
+    G[5*i + 3] = t38*t48 + t41*t46 + t44*t47;
+    G[5*i + 4] = t39*t48 + t42*t46 + t45*t47;
+    G_D_orientation[25*i + 0] = 0;
+    G_D_orientation[25*i + 1] = 0;
+    G_D_orientation[25*i + 2] = t49;
+    G_D_orientation[25*i + 3] = t50;
+    G_D_orientation[25*i + 4] = t51;
+    G_D_orientation[25*i + 5] = 0;
+    G_D_orientation[25*i + 6] = 0;
+    G_D_orientation[25*i + 7] = t52;
+    G_D_orientation[25*i + 8] = t53;
+    G_D_orientation[25*i + 9] = t54;
+    G_D_orientation[25*i + 10] = t49;
+    G_D_orientation[25*i + 11] = t52;
+    G_D_orientation[25*i + 12] = ddY2_domega_r_domega_r*t46 + ddZ2_domega_r_domega_r*t47;
+    G_D_orientation[25*i + 13] = ddY2_domega_r_dphi_r*t46 + ddZ2_domega_r_dphi_r*t47;
+    G_D_orientation[25*i + 14] = ddY2_domega_r_dkappa_r*t46 + ddZ2_domega_r_dkappa_r*t47;
+    G_D_orientation[25*i + 15] = t50;
+    G_D_orientation[25*i + 16] = t53;
+    G_D_orientation[25*i + 17] = ddY2_dphi_r_domega_r*t46 + ddZ2_dphi_r_domega_r*t47;
+    G_D_orientation[25*i + 18] = ddX2_dphi_r_dphi_r*t48 + ddY2_dphi_r_dphi_r*t46 + ddZ2_dphi_r_dphi_r*t47;
+    G_D_orientation[25*i + 19] = ddX2_dphi_r_dkappa_r*t48 + ddY2_dphi_r_dkappa_r*t46 + ddZ2_dphi_r_dkappa_r*t47;
+    G_D_orientation[25*i + 20] = t51;
+    G_D_orientation[25*i + 21] = t54;
+    G_D_orientation[25*i + 22] = ddY2_dkappa_r_domega_r*t46 + ddZ2_dkappa_r_domega_r*t47;
+    G_D_orientation[25*i + 23] = ddX2_dkappa_r_dphi_r*t48 + ddY2_dkappa_r_dphi_r*t46 + ddZ2_dkappa_r_dphi_r*t47;
+    G_D_orientation[25*i + 24] = ddX2_dkappa_r_dkappa_r*t48 + ddY2_dkappa_r_dkappa_r*t46 + ddZ2_dkappa_r_dkappa_r*t47;
+    G_D_obs[20*i + 0] = -Z2;
+    G_D_obs[20*i + 1] = 0;
+    G_D_obs[20*i + 2] = Z1*t2 - t15*x;
+    G_D_obs[20*i + 3] = Z1*t8 - t24*x;
+    G_D_obs[20*i + 4] = Y2;
+    G_D_obs[20*i + 5] = -X2;
+    G_D_obs[20*i + 6] = t14*x - t2*y;
+    G_D_obs[20*i + 7] = t20*x - t8*y;
+    G_D_obs[20*i + 8] = -by*t43 + bz*t40;
+    G_D_obs[20*i + 9] = bx_*t43;
+    G_D_obs[20*i + 10] = t14*t47 + t16*t46;
+    G_D_obs[20*i + 11] = t20*t47 + t25*t46;
+    G_D_obs[20*i + 12] = -by*t44 + bz*t41;
+    G_D_obs[20*i + 13] = bx_*t44 - bz*t38;
+    G_D_obs[20*i + 14] = t17*t46 + t36*t47 + t48*t5;
+    G_D_obs[20*i + 15] = t10*t48 + t26*t46 + t27*t47;
+    G_D_obs[20*i + 16] = -by*t45 + bz*t42;
+    G_D_obs[20*i + 17] = bx_*t45 - bz*t39;
+    G_D_obs[20*i + 18] = t20*t46 + t24*t47 + t48*t8;
+    G_D_obs[20*i + 19] = t16*t47 + t21*t46 + t48*t9;
+  }
+}
+
+static const long long int phototri_coplanarity_dependent_gradient_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int phototri_coplanarity_dependent_gradient_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_dependent_gradient_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int phototri_coplanarity_dependent_gradient_opk_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
+static const long long int phototri_coplanarity_dependent_gradient_opk_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
+static const long long int phototri_coplanarity_dependent_gradient_opk_casadi_sp_out0[9] = {5, 1, 0, 5, 0, 1, 2, 3, 4};
+
+int phototri_coplanarity_dependent_gradient_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double x = arg[0] ? arg[0][0] : 0.0;
+  const double y = arg[0] ? arg[0][1] : 0.0;
+  const double xr = arg[0] ? arg[0][2] : 0.0;
+  const double yr = arg[0] ? arg[0][3] : 0.0;
+  const double f_ = arg[1] ? arg[1][0] : 0.0;
+  const double omega_r = arg[2] ? arg[2][0] : 0.0;
+  const double phi_r = arg[2] ? arg[2][1] : 0.0;
+  const double kappa_r = arg[2] ? arg[2][2] : 0.0;
+  const double bx_ = arg[3] ? arg[3][0] : 0.0;
+  const double by = arg[4] ? arg[4][0] : 0.0;
+  const double bz = arg[4] ? arg[4][1] : 0.0;
+  const double t0 = cos(kappa_r);
+  const double t3 = sin(phi_r);
+  const double t4 = t0*t3;
+  const double da1_r_dphi_r = -t4;
+  const double t1 = cos(phi_r);
+  const double t2 = t0*t1;
+  const double da2_r_dkappa_r = -t2;
+  const double t10 = sin(omega_r);
+  const double db1_r_dphi_r = t10*t2;
+  const double t5 = sin(kappa_r);
+  const double t8 = t3*t5;
+  const double t9 = cos(omega_r);
+  const double t15 = t0*t10 + t8*t9;
+  const double db2_r_domega_r = -t15;
+  const double t6 = t1*t5;
+  const double db2_r_dphi_r = -t10*t6;
+  const double t11 = t10*t4 + t5*t9;
+  const double db2_r_dkappa_r = -t11;
+  const double t17 = t1*t9;
+  const double db3_r_domega_r = -t17;
+  const double db3_r_dphi_r = t10*t3;
+  const double dc1_r_dphi_r = -t2*t9;
+  const double dc2_r_dphi_r = t6*t9;
+  const double dc3_r_dphi_r = -t3*t9;
+  const double Z1 = -f_;
+  const double t7 = -t6;
+  const double t14 = t0*t9 - t10*t8;
+  const double t16 = -t1*t10;
+  const double t12 = -t0*t3*t9 + t10*t5;
+  const double t13 = -t12;
+  const double X2 = -f_*t3 + t2*xr + t7*yr;
+  const double dX2_dphi_r = da1_r_dphi_r*xr - f_*t1 + t8*yr;
+  const double dX2_dkappa_r = da2_r_dkappa_r*yr + t7*xr;
+  const double Y2 = -f_*t16 + t11*xr + t14*yr;
+  const double dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t13*xr;
+  const double dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_;
+  const double dY2_dkappa_r = db2_r_dkappa_r*yr + t14*xr;
+  const double Z2 = -f_*t17 + t12*xr + t15*yr;
+  const double dZ2_domega_r = -f_*t16 + t11*xr + t14*yr;
+  const double dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_;
+  const double dZ2_dkappa_r = t13*yr + t15*xr;
+  const double t18 = -Z1*bx_ + bz*x;
+  const double t19 = bx_*y - by*x;
+  const double t20 = Z1*by - bz*y;
+  if (res[0]) {
+    res[0][0] = X2*Z1 - Z2*x;
+    res[0][1] = -X2*y + Y2*x;
+    res[0][2] = dY2_domega_r*t18 + dZ2_domega_r*t19;
+    res[0][3] = dX2_dphi_r*t20 + dY2_dphi_r*t18 + dZ2_dphi_r*t19;
+    res[0][4] = dX2_dkappa_r*t20 + dY2_dkappa_r*t18 + dZ2_dkappa_r*t19;
+  }
+  return 0;
+}
+
+long long int phototri_coplanarity_dependent_gradient_opk_casadi_n_in(void) { return 5; }
+long long int phototri_coplanarity_dependent_gradient_opk_casadi_n_out(void) { return 1; }
+
+const char *phototri_coplanarity_dependent_gradient_opk_casadi_name_in(long long int i) {
+  switch (i) {
+    case 0: return "obs";
+    case 1: return "f";
+    case 2: return "angles_right";
+    case 3: return "bx";
+    case 4: return "byz";
+    default: return 0;
+  }
+}
+
+const char *phototri_coplanarity_dependent_gradient_opk_casadi_name_out(long long int i) {
+  switch (i) {
+    case 0: return "G";
+    default: return 0;
+  }
+}
+
+const long long int *phototri_coplanarity_dependent_gradient_opk_casadi_sparsity_in(long long int i) {
+  switch (i) {
+    case 0: return phototri_coplanarity_dependent_gradient_opk_casadi_sp_in0;
+    case 1: return phototri_coplanarity_dependent_gradient_opk_casadi_sp_in1;
+    case 2: return phototri_coplanarity_dependent_gradient_opk_casadi_sp_in2;
+    case 3: return phototri_coplanarity_dependent_gradient_opk_casadi_sp_in3;
+    case 4: return phototri_coplanarity_dependent_gradient_opk_casadi_sp_in4;
+    default: return 0;
+  }
+}
+
+const long long int *phototri_coplanarity_dependent_gradient_opk_casadi_sparsity_out(long long int i) {
+  switch (i) {
+    case 0: return phototri_coplanarity_dependent_gradient_opk_casadi_sp_out0;
+    default: return 0;
+  }
+}
+
+int phototri_coplanarity_dependent_gradient_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
+  if (sz_arg) *sz_arg = 5;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+static const long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
+static const long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
+static const long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in3[5] = {1, 1, 0, 1, 0};
+static const long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in4[6] = {2, 1, 0, 2, 0, 1};
+static const long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in5[4] = {5, 1, 0, 0};
+static const long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_out0[26] = {5, 4, 0, 5, 9, 14, 19, 0, 1, 2, 3, 4, 1, 2, 3, 4, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4};
+static const long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_out1[9] = {5, 1, 0, 5, 0, 1, 2, 3, 4};
+static const long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_out2[21] = {5, 3, 0, 5, 10, 15, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4};
+static const long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_out3[7] = {5, 1, 0, 3, 2, 3, 4};
+static const long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_out4[11] = {5, 2, 0, 3, 6, 2, 3, 4, 2, 3, 4};
+
+int jac_phototri_coplanarity_dependent_gradient_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem) {
+  (void)iw;
+  (void)w;
+  (void)mem;
+  const double x = arg[0] ? arg[0][0] : 0.0;
+  const double y = arg[0] ? arg[0][1] : 0.0;
+  const double xr = arg[0] ? arg[0][2] : 0.0;
+  const double yr = arg[0] ? arg[0][3] : 0.0;
+  const double f_ = arg[1] ? arg[1][0] : 0.0;
+  const double omega_r = arg[2] ? arg[2][0] : 0.0;
+  const double phi_r = arg[2] ? arg[2][1] : 0.0;
+  const double kappa_r = arg[2] ? arg[2][2] : 0.0;
+  const double bx_ = arg[3] ? arg[3][0] : 0.0;
+  const double by = arg[4] ? arg[4][0] : 0.0;
+  const double bz = arg[4] ? arg[4][1] : 0.0;
+  const double t3 = sin(phi_r);
+  const double dda3_r_dphi_r_dphi_r = -t3;
+  const double t12 = sin(omega_r);
+  const double t0 = cos(kappa_r);
+  const double t4 = t0*t3;
+  const double t13 = t12*t4;
+  const double ddb1_r_dphi_r_dphi_r = -t13;
+  const double t11 = cos(omega_r);
+  const double ddc1_r_dphi_r_dphi_r = t11*t4;
+  const double t6 = sin(kappa_r);
+  const double t10 = t3*t6;
+  const double t23 = t10*t11;
+  const double ddc2_r_dphi_r_dphi_r = -t23;
+  const double Z1 = -f_;
+  const double t1 = cos(phi_r);
+  const double t2 = t0*t1;
+  const double t7 = t1*t6;
+  const double t8 = -t7;
+  const double t9 = -t2;
+  const double t14 = t11*t6 + t13;
+  const double t18 = t10*t12;
+  const double t19 = -t0*t11 + t18;
+  const double t20 = -t19;
+  const double t30 = t1*t12;
+  const double t31 = -t30;
+  const double t5 = -t4;
+  const double t15 = -t0*t11*t3 + t12*t6;
+  const double t16 = -t15;
+  const double t17 = t12*t2;
+  const double t21 = -t14;
+  const double t22 = t11*t2;
+  const double t24 = t0*t12 + t23;
+  const double t25 = -t24;
+  const double t26 = -t12*t7;
+  const double t27 = t11*t7;
+  const double t28 = -t27;
+  const double t29 = -t17;
+  const double t32 = t1*t11;
+  const double t33 = -t32;
+  const double t34 = t12*t3;
+  const double t35 = t11*t3;
+  const double t36 = -t22;
+  const double t37 = -t35;
+  const double X2 = -f_*t3 + t2*xr + t8*yr;
+  const double ddX2_dphi_r_dphi_r = -dda3_r_dphi_r_dphi_r*f_ + t7*yr + t9*xr;
+  const double ddX2_dphi_r_dkappa_r = t10*xr + t4*yr;
+  const double ddX2_dkappa_r_dphi_r = t10*xr + t4*yr;
+  const double ddX2_dkappa_r_dkappa_r = t7*yr + t9*xr;
+  const double Y2 = -f_*t31 + t14*xr + t20*yr;
+  const double t38 = -f_*t1 + t10*yr + t5*xr;
+  const double t39 = t8*xr + t9*yr;
+  const double t40 = -f_*t33 + t16*xr + t25*yr;
+  const double t41 = -f_*t34 + t17*xr + t26*yr;
+  const double t42 = t20*xr + t21*yr;
+  const double t43 = -f_*t31 + t14*xr + t20*yr;
+  const double t44 = -f_*t37 + t27*yr + t36*xr;
+  const double t45 = t16*yr + t24*xr;
+  const double t46 = -Z1*bx_ + bz*x;
+  const double t47 = bx_*y - by*x;
+  const double t48 = Z1*by - bz*y;
+  const double t49 = -t43*x;
+  const double t50 = Z1*t38 - t44*x;
+  const double t51 = Z1*t39 - t45*x;
+  const double t52 = t40*x;
+  const double t53 = -t38*y + t41*x;
+  const double t54 = -t39*y + t42*x;
+  const double ddY2_domega_r_domega_r = -f_*t30 + t19*yr + t21*xr;
+  const double ddY2_domega_r_dphi_r = -f_*t35 + t22*xr + t28*yr;
+  const double ddY2_domega_r_dkappa_r = t15*yr + t25*xr;
+  const double ddY2_dphi_r_domega_r = -f_*t35 + t22*xr + t28*yr;
+  const double ddY2_dphi_r_dphi_r = ddb1_r_dphi_r_dphi_r*xr - f_*t30 + t18*yr;
+  const double ddY2_dphi_r_dkappa_r = t26*xr + t29*yr;
+  const double ddY2_dkappa_r_domega_r = t15*yr + t25*xr;
+  const double ddY2_dkappa_r_dphi_r = t26*xr + t29*yr;
+  const double ddY2_dkappa_r_dkappa_r = t19*yr + t21*xr;
+  const double Z2 = -f_*t32 + t15*xr + t24*yr;
+  const double ddZ2_domega_r_domega_r = -f_*t33 + t16*xr + t25*yr;
+  const double ddZ2_domega_r_dphi_r = -f_*t34 + t17*xr + t26*yr;
+  const double ddZ2_domega_r_dkappa_r = t20*xr + t21*yr;
+  const double ddZ2_dphi_r_domega_r = -f_*t34 + t17*xr + t26*yr;
+  const double ddZ2_dphi_r_dphi_r = ddc1_r_dphi_r_dphi_r*xr + ddc2_r_dphi_r_dphi_r*yr - f_*t33;
+  const double ddZ2_dphi_r_dkappa_r = t22*yr + t27*xr;
+  const double ddZ2_dkappa_r_domega_r = t20*xr + t21*yr;
+  const double ddZ2_dkappa_r_dphi_r = t22*yr + t27*xr;
+  const double ddZ2_dkappa_r_dkappa_r = t16*xr + t25*yr;
+  if (res[0]) {
+    res[0][0] = -Z2;
+    res[0][1] = Y2;
+    res[0][2] = -by*t43 + bz*t40;
+    res[0][3] = -by*t44 + bz*t41;
+    res[0][4] = -by*t45 + bz*t42;
+    res[0][5] = -X2;
+    res[0][6] = bx_*t43;
+    res[0][7] = bx_*t44 - bz*t38;
+    res[0][8] = bx_*t45 - bz*t39;
+    res[0][9] = Z1*t2 - t15*x;
+    res[0][10] = t14*x - t2*y;
+    res[0][11] = t14*t47 + t16*t46;
+    res[0][12] = t17*t46 + t36*t47 + t48*t5;
+    res[0][13] = t20*t46 + t24*t47 + t48*t8;
+    res[0][14] = Z1*t8 - t24*x;
+    res[0][15] = t20*x - t8*y;
+    res[0][16] = t20*t47 + t25*t46;
+    res[0][17] = t10*t48 + t26*t46 + t27*t47;
+    res[0][18] = t16*t47 + t21*t46 + t48*t9;
+  }
+  if (res[1]) {
+    res[1][0] = -X2 - Z1*t3 + t32*x;
+    res[1][1] = t3*y - t31*x;
+    res[1][2] = bx_*t40 - t31*t47 - t33*t46;
+    res[1][3] = bx_*t41 - by*t38 - t1*t48 - t34*t46 - t37*t47;
+    res[1][4] = bx_*t42 - by*t39;
+  }
+  if (res[2]) {
+    res[2][0] = t49;
+    res[2][1] = t52;
+    res[2][2] = ddY2_domega_r_domega_r*t46 + ddZ2_domega_r_domega_r*t47;
+    res[2][3] = ddY2_dphi_r_domega_r*t46 + ddZ2_dphi_r_domega_r*t47;
+    res[2][4] = ddY2_dkappa_r_domega_r*t46 + ddZ2_dkappa_r_domega_r*t47;
+    res[2][5] = t50;
+    res[2][6] = t53;
+    res[2][7] = ddY2_domega_r_dphi_r*t46 + ddZ2_domega_r_dphi_r*t47;
+    res[2][8] = ddX2_dphi_r_dphi_r*t48 + ddY2_dphi_r_dphi_r*t46 + ddZ2_dphi_r_dphi_r*t47;
+    res[2][9] = ddX2_dkappa_r_dphi_r*t48 + ddY2_dkappa_r_dphi_r*t46 + ddZ2_dkappa_r_dphi_r*t47;
+    res[2][10] = t51;
+    res[2][11] = t54;
+    res[2][12] = ddY2_domega_r_dkappa_r*t46 + ddZ2_domega_r_dkappa_r*t47;
+    res[2][13] = ddX2_dphi_r_dkappa_r*t48 + ddY2_dphi_r_dkappa_r*t46 + ddZ2_dphi_r_dkappa_r*t47;
+    res[2][14] = ddX2_dkappa_r_dkappa_r*t48 + ddY2_dkappa_r_dkappa_r*t46 + ddZ2_dkappa_r_dkappa_r*t47;
+  }
+  if (res[3]) {
+    res[3][0] = -Z1*t40 + t43*y;
+    res[3][1] = -Z1*t41 + t44*y;
+    res[3][2] = -Z1*t42 + t45*y;
+  }
+  if (res[4]) {
+    res[4][0] = t49;
+    res[4][1] = t50;
+    res[4][2] = t51;
+    res[4][3] = t52;
+    res[4][4] = t53;
+    res[4][5] = t54;
+  }
+  return 0;
+}
+
+long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_n_in(void) { return 6; }
+long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_n_out(void) { return 5; }
+
+const char *jac_phototri_coplanarity_dependent_gradient_opk_casadi_name_in(long long int i) {
+  switch (i) {
+    case 0: return "obs";
+    case 1: return "f";
+    case 2: return "angles_right";
+    case 3: return "bx";
+    case 4: return "byz";
+    case 5: return "out_G";
+    default: return 0;
+  }
+}
+
+const char *jac_phototri_coplanarity_dependent_gradient_opk_casadi_name_out(long long int i) {
+  switch (i) {
+    case 0: return "jac_G_obs";
+    case 1: return "jac_G_f";
+    case 2: return "jac_G_angles_right";
+    case 3: return "jac_G_bx";
+    case 4: return "jac_G_byz";
+    default: return 0;
+  }
+}
+
+const long long int *jac_phototri_coplanarity_dependent_gradient_opk_casadi_sparsity_in(long long int i) {
+  switch (i) {
+    case 0: return jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in0;
+    case 1: return jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in1;
+    case 2: return jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in2;
+    case 3: return jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in3;
+    case 4: return jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in4;
+    case 5: return jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_in5;
+    default: return 0;
+  }
+}
+
+const long long int *jac_phototri_coplanarity_dependent_gradient_opk_casadi_sparsity_out(long long int i) {
+  switch (i) {
+    case 0: return jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_out0;
+    case 1: return jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_out1;
+    case 2: return jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_out2;
+    case 3: return jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_out3;
+    case 4: return jac_phototri_coplanarity_dependent_gradient_opk_casadi_sp_out4;
+    default: return 0;
+  }
+}
+
+int jac_phototri_coplanarity_dependent_gradient_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w) {
   if (sz_arg) *sz_arg = 6;
   if (sz_res) *sz_res = 5;
   if (sz_iw) *sz_iw = 0;

@@ -133,6 +133,63 @@ const long long int *jac_phototri_coplanarity_dependent_aok_casadi_sparsity_out(
 int jac_phototri_coplanarity_dependent_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 /**
+ * phototri_coplanarity_dependent_gradient_aok: Gradient of the dependent-pair coplanarity condition w.r.t. (by, bz, right angles) and its second derivatives, alpha-omega-kappa.
+ *
+ * G = dF/d(by, bz, angles_right) with F of coplanarity_dependent; G_D_orientation =
+ * d2F/drho2 (5x5, symmetric), G_D_obs = d2F/drho dlambda (5x4): the derivatives behind
+ * dg/drho and dg/dlambda of the relative orientation's normal equations. Angles: alpha-
+ * omega-kappa (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha) =
+ * [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]].
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   angles_right[3] [rad] right photo's angles (alpha, omega, kappa)
+ *   bx[1]          [model units] base component along X (fixed: sets the scale)
+ *   byz[2]         [model units] base components (by, bz)
+ * Outputs (double *, row-major, all written):
+ *   G[5]           5 values [model units * mm^2 per unit of (by, bz, angles)]: dF/d(by, bz, angles_right)
+ *   G_D_orientation[25] 5x5 Jacobian, row-major: [5*i + j] = d G[i] / d col j; 5x5: columns by, bz, then the right angles
+ *   G_D_obs[20]    5x4 Jacobian, row-major: [4*i + j] = d G[i] / d col j; 5x4: columns x, y, x', y'
+ * Operations: 101 add/sub, 190 mul, 6 sin/cos/atan
+ */
+void phototri_coplanarity_dependent_gradient_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
+
+/* phototri_coplanarity_dependent_gradient_aok over n points: per-point inputs (obs) and all outputs are
+ * arrays of n consecutive records of the sizes above (point-major); the other inputs are
+ * shared by all n points and their work is done once. Operations per point: 97 add/sub, 169 mul. */
+void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
+
+/* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_gradient_aok_casadi", path)):
+ * phototri_coplanarity_dependent_gradient_aok_casadi: inputs obs, f, angles_right, bx,
+ * byz, each argument as a column vector of its values (a matrix in row-major order, as
+ * under Inputs); outputs G, the values as column vectors (likewise).
+ * jac_phototri_coplanarity_dependent_gradient_aok_casadi: inputs the same arguments, then
+ * the nominal outputs out_G (ignored); outputs jac_G_obs (5x4, 19 nonzeros), jac_G_f (5x1,
+ * 5 nonzeros), jac_G_angles_right (5x3, 15 nonzeros), jac_G_bx (5x1, 3 nonzeros),
+ * jac_G_byz (5x2, 6 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and
+ * every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_coplanarity_dependent_gradient_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_coplanarity_dependent_gradient_aok_casadi_n_in(void);
+long long int phototri_coplanarity_dependent_gradient_aok_casadi_n_out(void);
+const char *phototri_coplanarity_dependent_gradient_aok_casadi_name_in(long long int i);
+const char *phototri_coplanarity_dependent_gradient_aok_casadi_name_out(long long int i);
+const long long int *phototri_coplanarity_dependent_gradient_aok_casadi_sparsity_in(long long int i);
+const long long int *phototri_coplanarity_dependent_gradient_aok_casadi_sparsity_out(long long int i);
+int phototri_coplanarity_dependent_gradient_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_coplanarity_dependent_gradient_aok_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_n_in(void);
+long long int jac_phototri_coplanarity_dependent_gradient_aok_casadi_n_out(void);
+const char *jac_phototri_coplanarity_dependent_gradient_aok_casadi_name_in(long long int i);
+const char *jac_phototri_coplanarity_dependent_gradient_aok_casadi_name_out(long long int i);
+const long long int *jac_phototri_coplanarity_dependent_gradient_aok_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_coplanarity_dependent_gradient_aok_casadi_sparsity_out(long long int i);
+int jac_phototri_coplanarity_dependent_gradient_aok_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+
+/**
  * phototri_coplanarity_independent_opk: Coplanarity condition, independent pair (base along X, angles of both photos), omega-phi-kappa.
  *
  * F = bx (Y1' Z2' - Z1' Y2'). Angles: omega-phi-kappa (Western practice): M = R_x(omega)
@@ -239,6 +296,62 @@ const char *jac_phototri_coplanarity_dependent_opk_casadi_name_out(long long int
 const long long int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_in(long long int i);
 const long long int *jac_phototri_coplanarity_dependent_opk_casadi_sparsity_out(long long int i);
 int jac_phototri_coplanarity_dependent_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+
+/**
+ * phototri_coplanarity_dependent_gradient_opk: Gradient of the dependent-pair coplanarity condition w.r.t. (by, bz, right angles) and its second derivatives, omega-phi-kappa.
+ *
+ * G = dF/d(by, bz, angles_right) with F of coplanarity_dependent; G_D_orientation =
+ * d2F/drho2 (5x5, symmetric), G_D_obs = d2F/drho dlambda (5x4): the derivatives behind
+ * dg/drho and dg/dlambda of the relative orientation's normal equations. Angles: omega-
+ * phi-kappa (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-handed.
+ *
+ * Inputs (const double *, row-major):
+ *   obs[4]         [mm] image coordinates (x, y) of the left and (x', y') of the right photo, reduced to the principal point, diapositive sign (per point)
+ *   f[1]           [mm] focal length (principal distance), the same for both photos
+ *   angles_right[3] [rad] right photo's angles (omega, phi, kappa)
+ *   bx[1]          [model units] base component along X (fixed: sets the scale)
+ *   byz[2]         [model units] base components (by, bz)
+ * Outputs (double *, row-major, all written):
+ *   G[5]           5 values [model units * mm^2 per unit of (by, bz, angles)]: dF/d(by, bz, angles_right)
+ *   G_D_orientation[25] 5x5 Jacobian, row-major: [5*i + j] = d G[i] / d col j; 5x5: columns by, bz, then the right angles
+ *   G_D_obs[20]    5x4 Jacobian, row-major: [4*i + j] = d G[i] / d col j; 5x4: columns x, y, x', y'
+ * Operations: 100 add/sub, 190 mul, 6 sin/cos/atan
+ */
+void phototri_coplanarity_dependent_gradient_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
+
+/* phototri_coplanarity_dependent_gradient_opk over n points: per-point inputs (obs) and all outputs are
+ * arrays of n consecutive records of the sizes above (point-major); the other inputs are
+ * shared by all n points and their work is done once. Operations per point: 96 add/sub, 168 mul. */
+void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
+
+/* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_gradient_opk_casadi", path)):
+ * phototri_coplanarity_dependent_gradient_opk_casadi: inputs obs, f, angles_right, bx,
+ * byz, each argument as a column vector of its values (a matrix in row-major order, as
+ * under Inputs); outputs G, the values as column vectors (likewise).
+ * jac_phototri_coplanarity_dependent_gradient_opk_casadi: inputs the same arguments, then
+ * the nominal outputs out_G (ignored); outputs jac_G_obs (5x4, 19 nonzeros), jac_G_f (5x1,
+ * 5 nonzeros), jac_G_angles_right (5x3, 15 nonzeros), jac_G_bx (5x1, 3 nonzeros),
+ * jac_G_byz (5x2, 6 nonzeros): jac_<o>_<arg> = d o / d arg for every value output o and
+ * every argument, each stored as its structural nonzeros in CasADi's compressed-column
+ * order (column by column, rows ascending; the pattern is given by _sparsity_out). A NULL
+ * arg[k] reads as zeros, a NULL res[k] is skipped; no work arrays (iw, w unused).
+ */
+int phototri_coplanarity_dependent_gradient_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int phototri_coplanarity_dependent_gradient_opk_casadi_n_in(void);
+long long int phototri_coplanarity_dependent_gradient_opk_casadi_n_out(void);
+const char *phototri_coplanarity_dependent_gradient_opk_casadi_name_in(long long int i);
+const char *phototri_coplanarity_dependent_gradient_opk_casadi_name_out(long long int i);
+const long long int *phototri_coplanarity_dependent_gradient_opk_casadi_sparsity_in(long long int i);
+const long long int *phototri_coplanarity_dependent_gradient_opk_casadi_sparsity_out(long long int i);
+int phototri_coplanarity_dependent_gradient_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
+int jac_phototri_coplanarity_dependent_gradient_opk_casadi(const double **arg, double **res, long long int *iw, double *w, int mem);
+long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_n_in(void);
+long long int jac_phototri_coplanarity_dependent_gradient_opk_casadi_n_out(void);
+const char *jac_phototri_coplanarity_dependent_gradient_opk_casadi_name_in(long long int i);
+const char *jac_phototri_coplanarity_dependent_gradient_opk_casadi_name_out(long long int i);
+const long long int *jac_phototri_coplanarity_dependent_gradient_opk_casadi_sparsity_in(long long int i);
+const long long int *jac_phototri_coplanarity_dependent_gradient_opk_casadi_sparsity_out(long long int i);
+int jac_phototri_coplanarity_dependent_gradient_opk_casadi_work(long long int *sz_arg, long long int *sz_res, long long int *sz_iw, long long int *sz_w);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -126,6 +126,11 @@ KERNELS = {
         (('obs', (4,), True), ('f', (), False), ('angles_right', (3,), False), ('bx', (), False), ('byz', (2,), False)),
         (('F', (), None, None), ('F_D_orientation', (1, 5), 'F', ('byz', 'angles_right')), ('F_D_obs', (1, 4), 'F', ('obs',))),
     ),
+    "coplanarity_dependent_gradient_aok": (
+        coplanarity,
+        (('obs', (4,), True), ('f', (), False), ('angles_right', (3,), False), ('bx', (), False), ('byz', (2,), False)),
+        (('G', (5,), None, None), ('G_D_orientation', (5, 5), 'G', ('byz', 'angles_right')), ('G_D_obs', (5, 4), 'G', ('obs',))),
+    ),
     "coplanarity_independent_opk": (
         coplanarity,
         (('obs', (4,), True), ('f', (), False), ('angles_left', (3,), False), ('angles_right', (3,), False), ('bx', (), False)),
@@ -135,6 +140,11 @@ KERNELS = {
         coplanarity,
         (('obs', (4,), True), ('f', (), False), ('angles_right', (3,), False), ('bx', (), False), ('byz', (2,), False)),
         (('F', (), None, None), ('F_D_orientation', (1, 5), 'F', ('byz', 'angles_right')), ('F_D_obs', (1, 4), 'F', ('obs',))),
+    ),
+    "coplanarity_dependent_gradient_opk": (
+        coplanarity,
+        (('obs', (4,), True), ('f', (), False), ('angles_right', (3,), False), ('bx', (), False), ('byz', (2,), False)),
+        (('G', (5,), None, None), ('G_D_orientation', (5, 5), 'G', ('byz', 'angles_right')), ('G_D_obs', (5, 4), 'G', ('obs',))),
     ),
     "collinearity_aok": (
         collinearity,
