@@ -29,17 +29,19 @@ class Accuracy:
     qvv: dict[str, np.ndarray]          # per model (n, 4): cofactor diagonal of the image corrections
     correlation: np.ndarray | None      # of all unknowns, when small
     labels: list[str]
+    point_cofactor: dict[str, np.ndarray]
 
 
-def unknown_labels(sol: Solution, angle_names: tuple[str, str, str]) -> list[str]:
-    labels = [""] * sol.layout.n_unknown
-    for p, c in sol.layout.photo_col.items():
+def unknown_labels(lay, angle_names: tuple[str, str, str]) -> list[str]:
+    """Names of the unknowns of a developed.Layout, in column order."""
+    labels = [""] * lay.n_unknown
+    for p, c in lay.photo_col.items():
         for k, a in enumerate("XYZ"):
             labels[c + k] = f"photo {p} {a}_S"
-    for m, c in sol.layout.model_col.items():
+    for m, c in lay.model_col.items():
         for k, a in enumerate(angle_names + ("t",)):
             labels[c + k] = f"model {m} {a}"
-    for p, c in sol.layout.point_col.items():
+    for p, c in lay.point_col.items():
         for k, a in enumerate("XYZ"):
             labels[c + k] = f"point {p} {a}"
     return labels
@@ -63,4 +65,5 @@ def estimate(sol: Solution, models: list[StereoModel], kernels, f: float, angle_
     return Accuracy({k[1]: v for k, v in cov.items() if k[0] == "point"},
                     {k[1]: v for k, v in cov.items() if k[0] == "photo"},
                     {k[1]: v for k, v in cov.items() if k[0] == "model"},
-                    qvv, corr, unknown_labels(sol, angle_names))
+                    qvv, corr, unknown_labels(lay, angle_names),
+                    {k[1]: b for k, b in blocks.items() if k[0] == "point"})

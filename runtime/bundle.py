@@ -208,4 +208,5 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
             labels[c + k] = f"point {p} {a}"
     return Adjusted("bundle", {p: u[c:c + 3].copy() for p, c in point_col.items()},
                     {p: s2 * blocks[("point", p)] for p in point_col}, photos, {}, residuals, sigma0, gh.redundancy,
-                    gh.n_cond, n_unknown, history, converged, omega, corr, labels, warnings=warnings)
+                    gh.n_cond, n_unknown, history, converged, omega, corr, labels, warnings=warnings,
+                    point_cofactor={p: blocks[("point", p)] for p in point_col})

@@ -53,7 +53,8 @@ def _adjust(args) -> int:
         for w in block.warnings:
             say(f"warning: {w}")
         res = pipeline.run(block, method=args.method, log=say if sys.stderr.isatty() and not args.quiet else None,
-                           full_correlation=True if args.correlation else None)
+                           full_correlation=True if args.correlation else None,
+                           link_rotations=args.link_rotations, efficient_triangulation=args.efficient_triangulation)
         for w in res.warnings[len(block.warnings):]:
             say(f"warning: {w}")
         output.write(out, output.files(res))
@@ -83,7 +84,11 @@ def main(argv=None) -> int:
     p.add_argument("block", help="block directory")
     p.add_argument("-o", "--out", required=True, help="output directory (written whole, never inside BLOCK)")
     p.add_argument("--method", choices=list(pipeline.METHODS), default="developed",
-                   help="developed (the paper's method, default), classical, bundle, polynomial")
+                   help="developed (the paper's method, default), classical, bundle, polynomial, rigorous")
+    p.add_argument("--link-rotations", action="store_true",
+                   help="rigorous: a photo shared by two models has one rotation in both")
+    p.add_argument("--efficient-triangulation", action="store_true",
+                   help="rigorous: model points from optimally corrected image coordinates (not eq 13's left ray)")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.add_argument("--print-report", action="store_true", help="print report.md when done")
     p.add_argument("--correlation", action="store_true",

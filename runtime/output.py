@@ -147,7 +147,8 @@ def report_json(res: Result) -> dict:
 TITLES = {"developed": "developed independent-model adjustment (functional model of the model coordinates kept)",
           "classical": "classical independent-model adjustment (model coordinates as measurements)",
           "bundle": "bundle adjustment (collinearity)",
-          "polynomial": "partially dependent models (strip formation and second-degree polynomials)"}
+          "polynomial": "partially dependent models (strip formation and second-degree polynomials)",
+          "rigorous": "rigorous independent-model adjustment (relative orientation in the stochastic model)"}
 
 
 def report_md(res: Result, rep: dict) -> str:

@@ -26,7 +26,7 @@ from .stats import sigma0_test
 
 ANGLE_NAMES = {"aok": ("alpha", "omega", "kappa"), "opk": ("omega", "phi", "kappa")}
 CHECK_FLAG_SIGMAS = 4.0  # a check point's error beyond this many predicted sigmas is flagged
-METHODS = ("developed", "classical", "bundle", "polynomial")
+METHODS = ("developed", "classical", "bundle", "polynomial", "rigorous")
 
 
 @dataclass
@@ -100,7 +100,8 @@ def prepare(block: Block, kernels: Kernels, log=None, timings=None):
 
 
 def run(block: Block, method: str = "developed", kernels: Kernels | None = None, log=None,
-        full_correlation: bool | None = None) -> Result:
+        full_correlation: bool | None = None, link_rotations: bool = False,
+        efficient_triangulation: bool = False) -> Result:
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r} (expected one of {', '.join(METHODS)})")
     kernels = kernels or Kernels()
@@ -115,6 +116,10 @@ def run(block: Block, method: str = "developed", kernels: Kernels | None = None,
     elif method == "bundle":
         from . import bundle
         adj = bundle.solve(block, models, start, kernels, log, full_correlation)
+    elif method == "rigorous":
+        from . import rigorous
+        adj = rigorous.solve(block, models, start, kernels, log, full_correlation, link_rotations,
+                             efficient_triangulation)
     else:
         from . import polynomial
         adj = polynomial.solve(block, models, start, kernels, log)
@@ -160,16 +165,19 @@ def developed(block, models, start, kernels, log, full_correlation) -> Adjusted:
         elements, residuals, sol.sigma0, sol.redundancy, sol.gh.n_cond, lay.n_unknown,
         [{"M_x": it.M[0], "M_y": it.M[1], "M_z": it.M[2], "max_correction_m": it.max_du, "sigma0": it.sigma0}
          for it in sol.iterations],
-        sol.converged, sol.omega, acc.correlation, acc.labels, details=sol)
+        sol.converged, sol.omega, acc.correlation, acc.labels, details=sol, point_cofactor=acc.point_cofactor)
 
 
-def exterior_from_models(block, models, model_angles, centres, centre_cov, kernels) -> dict[str, PhotoOrientation]:
-    """Each photo's rotation from every model it is in: M = M0 (left photo) or M0 M_R (right)."""
+def exterior_from_models(block, models, model_angles, centres, centre_cov, kernels,
+                         right_rotations=None) -> dict[str, PhotoOrientation]:
+    """Each photo's rotation from every model it is in: M = M0 (left photo) or M0 M_R (right);
+    M_R from the models' relative orientation unless given per model."""
     angles = block.options.angles
     est: dict[str, dict[str, np.ndarray]] = {}
     for m in models:
         M0 = kernels.values(f"rotation_{angles}", angles=np.asarray(model_angles[m.id])[None])[0][0]
-        for photo, R in ((m.left, np.eye(3)), (m.right, m.ro.M_right)):
+        MR = right_rotations[m.id] if right_rotations else m.ro.M_right
+        for photo, R in ((m.left, np.eye(3)), (m.right, MR)):
             (a,) = kernels.values(f"angles_from_rotation_{angles}", M=(M0 @ R)[None])
             est.setdefault(photo, {})[m.id] = a[0]
     out = {}

@@ -63,3 +63,4 @@ class Adjusted:
     sigma0_note: str = "a-posteriori unit-weight sigma divided by the a-priori one (dimensionless)"
     details: object = None            # the method's own solution object (e.g. developed.Solution)
     warnings: list[str] = field(default_factory=list)
+    point_cofactor: dict[str, np.ndarray] = field(default_factory=dict)  # covariance / sigma0^2 (a priori)

@@ -1,0 +1,265 @@
+"""A rigorous independent-model method: the relative orientation's errors in the
+stochastic model (beyond the paper).
+
+The developed method holds each model's relative orientation rho exact: alpha-bar
+(eq 16) has partials only w.r.t. a point's own four image coordinates. Here rho =
+(by, bz, right angles) of the dependent pair (runtime/relative_orientation.py) is a
+function of all the model's measurements lambda, through the normal equations of its
+weighted least squares
+
+    g(rho, lambda) = sum_i G_i F_i / q_i = 0,   G_i = dF_i/drho,  q_i = a_i S_i a_i^T,
+
+(the weights q_i held at their values), so by the implicit function theorem
+
+    drho/dlambda_i = -(dg/drho)^-1 dg/dlambda_i,
+    dg/drho = sum_i (G_i G_i^T + F_i d2F_i/drho2) / q_i,
+    dg/dlambda_i = (F_i d2F_i/drho dlambda_i + G_i a_i^T) / q_i,
+
+with the second derivatives from the generated coplanarity_dependent_gradient kernels.
+A model's conditions then depend on all its measurements: one dense group per model in
+the Gauss-Helmert engine (runtime/gauss_helmert.py), Q no longer zero on its projection
+centre's rows (the base depends on rho). Each iteration re-solves every relative
+orientation at the adjusted measurements, so the conditions hold exactly at convergence.
+
+Options:
+* link_rotations: a photo shared by two models has one rotation in both: per junction,
+  angles(M0_j M_R,j) - angles(M0_k) = 0 (model j's right photo is model k's left photo,
+  whose rotation in the ground frame is M0_k), in model j's group.
+* efficient_triangulation: the model point from the first-order corrected (optimal)
+  image coordinates lambda* = lambda - S a^T F / q (the rays then intersect), in place
+  of eq 13's point on the left ray, which carries the whole y-parallax noise of that ray.
+With both, at zero noise, the cofactors of the ground points are the bundle's (each
+model's measurements counted as that model's own).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .developed import AdjustmentError, layout
+from .gauss_helmert import Batch, GaussHelmert
+from .relative_orientation import OrientationError
+from .result import Adjusted, ModelElements, Residual
+
+
+@dataclass
+class Orientation:
+    rho: np.ndarray        # by, bz, right angles
+    drho: np.ndarray       # (5, n, 4): d rho / d lambda_i
+    F: np.ndarray          # (n,) coplanarity misclosures
+    a: np.ndarray          # (n, 4) dF/dlambda
+    b: np.ndarray          # (n, 5) dF/drho
+    q: np.ndarray          # (n,)
+
+
+def orient(m, lam: np.ndarray, f: float, angles: str, kernels, rho0: np.ndarray, bx: float,
+           iterations: int = 50, tol: float = 1e-13) -> Orientation:
+    """Weighted least squares of the coplanarity misclosures (weights 1/q_i), and its
+    derivative w.r.t. every measurement."""
+    name = f"coplanarity_dependent_{angles}"
+    rho = rho0.copy()
+    for _ in range(iterations):
+        args = dict(obs=lam, f=f, angles_right=rho[2:], bx=bx, byz=rho[:2])
+        (F,) = kernels.values(name, **args)
+        a = kernels.jacobian(name, "F", ("obs",), **args)[:, 0, :]
+        b = kernels.jacobian(name, "F", ("byz", "angles_right"), **args)[:, 0, :]
+        q = np.einsum("ij,ijk,ik->i", a, m.cov, a)
+        N = b.T @ (b / q[:, None])
+        step = -np.linalg.solve(N, b.T @ (F / q))
+        rho = rho + step
+        if np.abs(step).max() < tol * max(1.0, np.abs(rho).max()):
+            break
+    else:
+        raise OrientationError(f"model '{m.id}': the relative orientation did not converge at the adjusted "
+                               "measurements")
+    args = dict(obs=lam, f=f, angles_right=rho[2:], bx=bx, byz=rho[:2])
+    (F,) = kernels.values(name, **args)
+    a = kernels.jacobian(name, "F", ("obs",), **args)[:, 0, :]
+    b = kernels.jacobian(name, "F", ("byz", "angles_right"), **args)[:, 0, :]
+    q = np.einsum("ij,ijk,ik->i", a, m.cov, a)
+    grad = f"coplanarity_dependent_gradient_{angles}"
+    Hrr = kernels.jacobian(grad, "G", ("byz", "angles_right"), **args)   # (n, 5, 5)
+    Hrl = kernels.jacobian(grad, "G", ("obs",), **args)                  # (n, 5, 4)
+    dg_drho = np.einsum("ni,nj->ij", b / q[:, None], b) + np.einsum("n,nij->ij", F / q, Hrr)
+    dg_dlam = (F / q)[:, None, None] * Hrl + np.einsum("ni,nj->nij", b / q[:, None], a)   # (n, 5, 4)
+    drho = -np.linalg.solve(dg_drho, dg_dlam.transpose(1, 0, 2).reshape(5, -1)).reshape(5, len(lam), 4)
+    return Orientation(rho, drho, F, a, b, q)
+
+
+def _rotation(angles, a, kernels):
+    M, dM = kernels.values(f"rotation_{angles}", angles=a[None])[0][0], \
+        kernels.jacobian(f"rotation_{angles}", "M", ("angles",), angles=a[None])[0]
+    return M, dM.reshape(3, 3, 3).transpose(2, 0, 1)  # dM[k] = dM/da_k
+
+
+def solve(block, models, start, kernels, log=None, full_correlation=None, link_rotations=False,
+          efficient_triangulation=False) -> Adjusted:
+    from .accuracy import unknown_labels
+    from .developed import _unknowns
+    from .pipeline import ANGLE_NAMES, exterior_from_models
+
+    angles = block.options.angles
+    f = block.camera.f_mm
+    lay = layout(models, block.control())
+    u = _unknowns(start, lay, models, angles, kernels)
+    lam = {m.id: m.obs.copy() for m in models}
+    rho = {m.id: np.concatenate([m.ro.byz, m.ro.angles_right]) for m in models}
+    left_of = {m.left: m for m in models}
+    links = {m.id: left_of[m.right] for m in models if link_rotations and m.right in left_of}
+    S = {}
+    for m in models:
+        n = len(m.points)
+        S[m.id] = np.zeros((4 * n, 4 * n))
+        for i in range(n):
+            S[m.id][4 * i:4 * i + 4, 4 * i:4 * i + 4] = m.cov[i]
+
+    def linearise(u, lam):
+        batches, orients = [], {}
+        for m in models:
+            n = len(m.points)
+            o = orient(m, lam[m.id], f, angles, kernels, rho[m.id], m.ro.bx)
+            orients[m.id] = o
+            r = o.rho
+            base = np.array([m.ro.bx, r[0], r[1]])
+            obs = lam[m.id]
+            if efficient_triangulation:
+                corr = np.einsum("nij,nj->ni", m.cov, o.a) * (o.F / o.q)[:, None]   # S a^T F / q
+                obs_t = obs - corr
+            else:
+                obs_t = obs
+            margs = dict(obs=obs_t, f=f, angles_left=np.zeros(3), angles_right=r[2:], base=base)
+            (T,) = kernels.values(f"model_point_full_{angles}", **margs)
+            J = kernels.jacobian(f"model_point_full_{angles}", "T", ("obs", "angles_right", "base"), **margs)
+            J_obs, J_rho = J[:, :, :4], np.concatenate([J[:, :, 8:10], J[:, :, 4:7]], axis=2)  # by, bz, angles
+            if efficient_triangulation:
+                SA = np.einsum("nij,nj->ni", m.cov, o.a) / o.q[:, None]          # S a^T / q  (n, 4)
+                P = np.eye(4)[None] - np.einsum("ni,nj->nij", SA, o.a)          # d lambda*/d lambda
+                J_rho = J_rho - np.einsum("nij,nj,nk->nik", J_obs, SA, o.b)
+                J_obs = np.einsum("nij,njk->nik", J_obs, P)
+            drho = o.drho.reshape(5, 4 * n)
+            rows_A = []
+            for i in range(n):
+                Ai = J_rho[i] @ drho
+                Ai[:, 4 * i:4 * i + 4] += J_obs[i]
+                rows_A.append(Ai)
+            dbase = np.zeros((3, 5))
+            dbase[1, 0] = dbase[2, 1] = 1.0
+            rows_A.append(dbase @ drho)
+            # absolute orientation of the model's points and right centre (eq 19)
+            mcols = lay.model_columns(m)
+            mc = lay.model_col[m.id]
+            P_G = np.array([u[lay.point_col[p]:lay.point_col[p] + 3] for p in m.points]
+                           + [u[lay.photo_col[m.right]:lay.photo_col[m.right] + 3]])
+            ao = dict(P_H=u[mcols[0]:mcols[0] + 3], angles=u[mc:mc + 3], t=u[mc + 3], P_G=P_G)
+            (T_ao,) = kernels.values(f"absolute_orientation_{angles}", **ao)
+            B_ao = kernels.jacobian(f"absolute_orientation_{angles}", "T", ("P_H", "angles", "t", "P_G"), **ao)
+            targets = [lay.point_col[p] for p in m.points] + [lay.photo_col[m.right]]
+            cols = list(mcols) + [c + k for c in targets for k in range(3)]
+            W_rows = list(T) + [base]
+            k_rows = 3 * (n + 1)
+            link = links.get(m.id)
+            if link is not None:
+                cols += [lay.model_col[link.id] + k for k in range(3)]
+                k_rows += 3
+            B = np.zeros((k_rows, len(cols)))
+            for i in range(n + 1):
+                B[3 * i:3 * i + 3, :7] = -B_ao[i, :, :7]
+                B[3 * i:3 * i + 3, 7 + 3 * i:10 + 3 * i] = -B_ao[i, :, 7:]
+            W = (np.array(W_rows) - T_ao).ravel()
+            A = np.vstack(rows_A)
+            if link is not None:
+                M0, dM0 = _rotation(angles, u[mc:mc + 3], kernels)
+                MR, dMR = _rotation(angles, r[2:], kernels)
+                Mt = M0 @ MR
+                (a_t,) = kernels.values(f"angles_from_rotation_{angles}", M=Mt[None])
+                dA = kernels.jacobian(f"angles_from_rotation_{angles}", "angles", ("M",), M=Mt[None])[0]  # 3x9
+                d_a0 = np.stack([(dM0[k] @ MR).ravel() for k in range(3)], axis=1)          # 9x3
+                d_rho = np.zeros((9, 5))
+                d_rho[:, 2:] = np.stack([(M0 @ dMR[k]).ravel() for k in range(3)], axis=1)
+                lk = lay.model_col[link.id]
+                diff = np.angle(np.exp(1j * (a_t[0] - u[lk:lk + 3])))
+                B[-3:, 3:6] = dA @ d_a0
+                B[-3:, -3:] = -np.eye(3)
+                A = np.vstack([A, dA @ d_rho @ drho])
+                W = np.concatenate([W, diff])
+            W = W + A @ (m.obs - lam[m.id]).ravel()
+            batches.append(Batch(np.array([cols]), B[None], W[None], A[None], S[m.id][None]))
+        if lay.control:
+            cols = np.array([[lay.point_col[p] + axis] for p, axis, _, _ in lay.control])
+            obs = np.array([v for _, _, v, _ in lay.control])
+            var = np.array([v for _, _, _, v in lay.control])
+            n = len(obs)
+            batches.append(Batch(cols, np.ones((n, 1, 1)), (u[cols[:, 0]] - obs)[:, None], -np.ones((n, 1, 1)),
+                                 var.reshape(n, 1, 1)))
+        return batches, orients
+
+    batches, orients = linearise(u, lam)
+    gh = GaussHelmert(batches, lay.n_unknown)
+    if gh.redundancy < 0:
+        raise AdjustmentError("too little control for the datum")
+    history, converged, prev = [], False, None
+    point_cols = np.array([c + k for c in lay.point_col.values() for k in range(3)])
+    for it in range(1, block.options.max_iterations + 1):
+        if it > 1:
+            batches, orients = linearise(u, lam)
+        for m in models:
+            rho[m.id] = orients[m.id].rho
+        try:
+            du, Ks = gh.solve(batches)
+        except np.linalg.LinAlgError:
+            raise AdjustmentError("the normal equations are singular: the datum is not fixed") from None
+        u = u + du
+        for m, b, K in zip(models, batches, Ks):
+            lam[m.id] = m.obs + gh.corrections(b, K)[0].reshape(-1, 4)
+        omega = gh.omega(batches, Ks)
+        sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
+        v_all = np.vstack([lam[m.id] - m.obs for m in models])
+        max_du = float(np.abs(du[point_cols]).max())
+        M = tuple(float(x) for x in np.sqrt(np.mean(v_all[:, :3] ** 2, axis=0)))
+        history.append({"M_x": M[0], "M_y": M[1], "M_z": M[2], "max_correction_m": max_du, "sigma0": sigma0,
+                        "note": "M: RMS image corrections x, y, x' [mm]"})
+        if log:
+            log(f"iteration {it}: max correction {max_du:.3g} m, sigma0 {sigma0:.3f}")
+        if prev is not None and max_du < block.options.tolerance_m:
+            converged = True
+            break
+        prev = max_du
+    # accuracy: the last linearisation at the solution
+    batches, orients = linearise(u, lam)
+    groups = {("point", p): [c, c + 1, c + 2] for p, c in lay.point_col.items()}
+    groups.update({("photo", p): [c, c + 1, c + 2] for p, c in lay.photo_col.items()})
+    for m in models:
+        groups[("model", m.id)] = lay.model_columns(m)
+    want_full = lay.n_unknown <= 1500 if full_correlation is None else full_correlation
+    blocks, full_q, qvv = gh.cofactors(batches, groups, want_full, set(range(len(models))))
+    s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
+    cov = {k: s2 * b for k, b in blocks.items()}
+    residuals = []
+    for i, m in enumerate(models):
+        v = (lam[m.id] - m.obs)
+        q = qvv[i][0].reshape(-1, 4)
+        for j, p in enumerate(m.points):
+            for side, photo in ((0, m.left), (1, m.right)):
+                sl = slice(2 * side, 2 * side + 2)
+                residuals.append(Residual(photo, p, m.id, v[j, sl], np.sqrt(np.maximum(q[j, sl], 0))))
+    corr = None
+    if full_q is not None:
+        d = np.sqrt(np.maximum(np.diag(full_q), 1e-300))
+        corr = full_q / np.outer(d, d)
+
+    # exterior orientation: the models' rotations with their re-solved relative orientations
+    right = {m.id: kernels.values(f"rotation_{angles}", angles=orients[m.id].rho[2:][None])[0][0] for m in models}
+    photos = exterior_from_models(block, models, {m.id: u[lay.model_col[m.id]:lay.model_col[m.id] + 3]
+                                                  for m in models},
+                                  {p: u[c:c + 3].copy() for p, c in lay.photo_col.items()},
+                                  {p: cov[("photo", p)] for p in lay.photo_col}, kernels, right)
+    elements = {m.id: ModelElements(u[lay.model_columns(m)].copy(), np.sqrt(np.diag(cov[("model", m.id)])))
+                for m in models}
+    details = {"rho": {m.id: orients[m.id].rho for m in models}, "lam": lam}
+    return Adjusted("rigorous", {p: u[c:c + 3].copy() for p, c in lay.point_col.items()},
+                    {p: cov[("point", p)] for p in lay.point_col}, photos, elements, residuals, sigma0,
+                    gh.redundancy, gh.n_cond, lay.n_unknown, history, converged, omega, corr,
+                    unknown_labels(lay, ANGLE_NAMES[angles]), details=details,
+                    point_cofactor={p: blocks[("point", p)] for p in lay.point_col})
