@@ -9,7 +9,8 @@ weighted least squares
 
     g(rho, lambda) = sum_i G_i F_i / q_i = 0,   G_i = dF_i/drho,  q_i = a_i S_i a_i^T,
 
-(the weights q_i held at their values), so by the implicit function theorem
+with the weights q_i held fixed (computed once, at the measurements and the model's
+first relative orientation), so by the implicit function theorem
 
     drho/dlambda_i = -(dg/drho)^-1 dg/dlambda_i,
     dg/drho = sum_i (G_i G_i^T + F_i d2F_i/drho2) / q_i,
@@ -54,18 +55,24 @@ class Orientation:
     q: np.ndarray          # (n,)
 
 
-def orient(m, lam: np.ndarray, f: float, angles: str, kernels, rho0: np.ndarray, bx: float,
+def weights(m, f: float, angles: str, kernels) -> np.ndarray:
+    """q_i = a_i S_i a_i^T at the measurements and the model's relative orientation."""
+    name = f"coplanarity_dependent_{angles}"
+    args = dict(obs=m.obs, f=f, angles_right=m.ro.angles_right, bx=m.ro.bx, byz=m.ro.byz)
+    a = kernels.jacobian(name, "F", ("obs",), **args)[:, 0, :]
+    return np.einsum("ij,ijk,ik->i", a, m.cov, a)
+
+
+def orient(m, lam: np.ndarray, f: float, angles: str, kernels, rho0: np.ndarray, bx: float, q: np.ndarray,
            iterations: int = 50, tol: float = 1e-13) -> Orientation:
-    """Weighted least squares of the coplanarity misclosures (weights 1/q_i), and its
+    """Least squares of the coplanarity misclosures with the fixed weights 1/q_i, and its
     derivative w.r.t. every measurement."""
     name = f"coplanarity_dependent_{angles}"
     rho = rho0.copy()
     for _ in range(iterations):
         args = dict(obs=lam, f=f, angles_right=rho[2:], bx=bx, byz=rho[:2])
         (F,) = kernels.values(name, **args)
-        a = kernels.jacobian(name, "F", ("obs",), **args)[:, 0, :]
         b = kernels.jacobian(name, "F", ("byz", "angles_right"), **args)[:, 0, :]
-        q = np.einsum("ij,ijk,ik->i", a, m.cov, a)
         N = b.T @ (b / q[:, None])
         step = -np.linalg.solve(N, b.T @ (F / q))
         rho = rho + step
@@ -78,7 +85,6 @@ def orient(m, lam: np.ndarray, f: float, angles: str, kernels, rho0: np.ndarray,
     (F,) = kernels.values(name, **args)
     a = kernels.jacobian(name, "F", ("obs",), **args)[:, 0, :]
     b = kernels.jacobian(name, "F", ("byz", "angles_right"), **args)[:, 0, :]
-    q = np.einsum("ij,ijk,ik->i", a, m.cov, a)
     grad = f"coplanarity_dependent_gradient_{angles}"
     Hrr = kernels.jacobian(grad, "G", ("byz", "angles_right"), **args)   # (n, 5, 5)
     Hrl = kernels.jacobian(grad, "G", ("obs",), **args)                  # (n, 5, 4)
@@ -106,6 +112,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None, link_r
     u = _unknowns(start, lay, models, angles, kernels)
     lam = {m.id: m.obs.copy() for m in models}
     rho = {m.id: np.concatenate([m.ro.byz, m.ro.angles_right]) for m in models}
+    q_fixed = {m.id: weights(m, f, angles, kernels) for m in models}
     left_of = {m.left: m for m in models}
     links = {m.id: left_of[m.right] for m in models if link_rotations and m.right in left_of}
     S = {}
@@ -119,13 +126,14 @@ def solve(block, models, start, kernels, log=None, full_correlation=None, link_r
         batches, orients = [], {}
         for m in models:
             n = len(m.points)
-            o = orient(m, lam[m.id], f, angles, kernels, rho[m.id], m.ro.bx)
+            o = orient(m, lam[m.id], f, angles, kernels, rho[m.id], m.ro.bx, q_fixed[m.id])
             orients[m.id] = o
             r = o.rho
             base = np.array([m.ro.bx, r[0], r[1]])
             obs = lam[m.id]
             if efficient_triangulation:
-                corr = np.einsum("nij,nj->ni", m.cov, o.a) * (o.F / o.q)[:, None]   # S a^T F / q
+                q_now = np.einsum("ij,ijk,ik->i", o.a, m.cov, o.a)
+                corr = np.einsum("nij,nj->ni", m.cov, o.a) * (o.F / q_now)[:, None]   # S a^T F / q
                 obs_t = obs - corr
             else:
                 obs_t = obs
@@ -134,7 +142,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None, link_r
             J = kernels.jacobian(f"model_point_full_{angles}", "T", ("obs", "angles_right", "base"), **margs)
             J_obs, J_rho = J[:, :, :4], np.concatenate([J[:, :, 8:10], J[:, :, 4:7]], axis=2)  # by, bz, angles
             if efficient_triangulation:
-                SA = np.einsum("nij,nj->ni", m.cov, o.a) / o.q[:, None]          # S a^T / q  (n, 4)
+                SA = np.einsum("nij,nj->ni", m.cov, o.a) / q_now[:, None]         # S a^T / q  (n, 4)
                 P = np.eye(4)[None] - np.einsum("ni,nj->nij", SA, o.a)          # d lambda*/d lambda
                 J_rho = J_rho - np.einsum("nij,nj,nk->nik", J_obs, SA, o.b)
                 J_obs = np.einsum("nij,njk->nik", J_obs, P)
@@ -213,8 +221,13 @@ def solve(block, models, start, kernels, log=None, full_correlation=None, link_r
         u = u + du
         for m, b, K in zip(models, batches, Ks):
             lam[m.id] = m.obs + gh.corrections(b, K)[0].reshape(-1, 4)
-        omega = gh.omega(batches, Ks)
-        sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
+        # The conditions constrain a model point only through its three coordinates; the
+        # coplanarity misfit left at the adjusted measurements (the y-parallaxes, sum F^2/q,
+        # with n - 5 redundancy per model) belongs to the same least squares: count both.
+        omega_ro = sum(float(np.sum(orients[m.id].F**2 / orients[m.id].q)) for m in models)
+        omega = gh.omega(batches, Ks) + omega_ro
+        redundancy = gh.redundancy + sum(len(m.points) - 5 for m in models)
+        sigma0 = float(np.sqrt(omega / redundancy)) if redundancy else float("nan")
         v_all = np.vstack([lam[m.id] - m.obs for m in models])
         max_du = float(np.abs(du[point_cols]).max())
         M = tuple(float(x) for x in np.sqrt(np.mean(v_all[:, :3] ** 2, axis=0)))
@@ -228,6 +241,9 @@ def solve(block, models, start, kernels, log=None, full_correlation=None, link_r
         prev = max_du
     # accuracy: the last linearisation at the solution
     batches, orients = linearise(u, lam)
+    omega_ro = sum(float(np.sum(orients[m.id].F**2 / orients[m.id].q)) for m in models)
+    omega = gh.omega(batches, gh.solve(batches)[1]) + omega_ro
+    sigma0 = float(np.sqrt(omega / redundancy)) if redundancy else float("nan")
     groups = {("point", p): [c, c + 1, c + 2] for p, c in lay.point_col.items()}
     groups.update({("photo", p): [c, c + 1, c + 2] for p, c in lay.photo_col.items()})
     for m in models:
@@ -260,6 +276,6 @@ def solve(block, models, start, kernels, log=None, full_correlation=None, link_r
     details = {"rho": {m.id: orients[m.id].rho for m in models}, "lam": lam}
     return Adjusted("rigorous", {p: u[c:c + 3].copy() for p, c in lay.point_col.items()},
                     {p: cov[("point", p)] for p in lay.point_col}, photos, elements, residuals, sigma0,
-                    gh.redundancy, gh.n_cond, lay.n_unknown, history, converged, omega, corr,
+                    redundancy, gh.n_cond, lay.n_unknown, history, converged, omega, corr,
                     unknown_labels(lay, ANGLE_NAMES[angles]), details=details,
                     point_cofactor={p: blocks[("point", p)] for p in lay.point_col})
