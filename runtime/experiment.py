@@ -22,9 +22,12 @@ from pathlib import Path
 import numpy as np
 
 SETTINGS = ("paper-1", "paper-2", "paper-3")
-METHODS = ("bundle", "developed", "classical", "polynomial")
+PAPER_METHODS = ("bundle", "developed", "classical", "polynomial")
+METHODS = PAPER_METHODS + ("rigorous",)
 LABELS = {"bundle": "bundle", "developed": "developed IM", "classical": "classical IM",
-          "polynomial": "partially dependent"}
+          "polynomial": "partially dependent", "rigorous": "rigorous IM (ours)"}
+# the rigorous method (beyond the paper) runs with both of its options
+OPTIONS = {"rigorous": dict(link_rotations=True, efficient_triangulation=True)}
 DESCRIPTION = {"paper-1": "n=4, f=350 mm, H=1700 m, 6 control",
                "paper-2": "n=4, f=100 mm, H=200 m, 6 control",
                "paper-3": "n=4, f=100 mm, H=200 m, 4 control"}
@@ -65,7 +68,8 @@ def replicate(setting: str, index: int, methods=METHODS) -> dict:
         out = {}
         for method in methods:
             try:
-                res = pipeline.run(block, method=method, kernels=kernels, full_correlation=False)
+                res = pipeline.run(block, method=method, kernels=kernels, full_correlation=False,
+                                   **OPTIONS.get(method, {}))
             except Exception as e:  # a failed replicate is counted, not hidden
                 out[method] = {"error": f"{type(e).__name__}: {e}"}
                 continue
@@ -120,7 +124,8 @@ def run_all(replicates: int, settings=SETTINGS, methods=METHODS, workers: int | 
     return sorted(results, key=lambda x: (SETTINGS.index(x["setting"]), x["replicate"]))
 
 
-def summarize(results: list[dict], methods=METHODS) -> dict:
+def summarize(results: list[dict]) -> dict:
+    methods = [m for m in METHODS if results and m in results[0]["methods"]]
     table = {}
     for s in SETTINGS:
         rows = [r for r in results if r["setting"] == s]
@@ -135,7 +140,14 @@ def summarize(results: list[dict], methods=METHODS) -> dict:
             M = np.array([o["m"] for o in ok])
             sig = np.array([[np.nan if v is None else v for v in o["sigma"]] for o in ok], dtype=float)
             it = [o["iterations"] for o in ok if o["iterations"] is not None]
-            table[s][m] = {"m": M.mean(0).tolist(), "m_sd": M.std(0).tolist(),
+            dist = None
+            if m != "bundle" and "bundle" in methods:
+                pairs = [(r["methods"][m], r["methods"]["bundle"]) for r in rows
+                         if "error" not in r["methods"][m] and "error" not in r["methods"]["bundle"]]
+                # per seed, the RMS over the check points of the distance to the bundle's coordinates
+                dist = np.mean([np.sqrt(np.mean([(np.array(a["points"][p]) - b["points"][p]) ** 2
+                                                 for p in a["points"]], axis=0)) for a, b in pairs], axis=0).tolist()
+            table[s][m] = {"m": M.mean(0).tolist(), "m_sd": M.std(0).tolist(), "distance_to_bundle": dist,
                            "m_z_over_H": float(np.mean([o["m_z_over_H"] for o in ok])),
                            "n": ok[0]["n"], "sigma": np.nanmean(sig, 0).tolist() if np.isfinite(sig).any() else None,
                            "iterations": float(np.mean(it)) if it else None,
@@ -155,19 +167,30 @@ def markdown(table: dict, replicates: int) -> str:
     for s, rows in table.items():
         first = True
         for m, t in rows.items():
-            p = PAPER[s][m]
+            p = PAPER[s].get(m, (None,) * 9)
             label = DESCRIPTION[s] if first else ""
             first = False
             if "m" not in t:
                 L.append(f"| {label} | {LABELS[m]} | failed in {t['failed']} replicates |||||||||")
                 continue
             sig = t["sigma"] or [None] * 3
-            L.append(f"| {label} | {LABELS[m]} | {_f(t['m'][0])} ({p[0]:.2f}) | {_f(t['m'][1])} ({p[1]:.2f}) | "
-                     f"{_f(t['m'][2])} ({p[2]:.2f}) | 1:{1 / t['m_z_over_H']:.0f} (1:{p[3]}) | {t['n']} ({p[4]}) | "
-                     f"{_f(sig[0])} ({p[5]:.2f}) | {_f(sig[1])} ({p[6]:.2f}) | {_f(sig[2])} ({p[7]:.2f}) | "
-                     f"{_f(t['iterations'], '{:.1f}')} ({p[8] if p[8] is not None else '—'}) |")
+            ratio = "—" if p[3] is None else f"1:{p[3]}"
+            L.append(f"| {label} | {LABELS[m]} | {_f(t['m'][0])} ({_f(p[0])}) | {_f(t['m'][1])} ({_f(p[1])}) | "
+                     f"{_f(t['m'][2])} ({_f(p[2])}) | 1:{1 / t['m_z_over_H']:.0f} ({ratio}) | {t['n']} "
+                     f"({_f(p[4], '{}')}) | {_f(sig[0])} ({_f(p[5])}) | {_f(sig[1])} ({_f(p[6])}) | "
+                     f"{_f(sig[2])} ({_f(p[7])}) | {_f(t['iterations'], '{:.1f}')} ({_f(p[8], '{}')}) |")
     L += ["", "Each cell: measured (paper). m: RMS error at the check points [m]; σ: predicted standard deviation "
-          "(RMS over the check points, a posteriori) [m]; iter: iterations to convergence."]
+          "(RMS over the check points, a posteriori) [m]; iter: iterations to convergence. The rigorous method "
+          "(beyond the paper) runs with --link-rotations --efficient-triangulation.", "",
+          "Mean over the replicates of the per-replicate RMS distance of the check points to the bundle's "
+          "coordinates [m], and sigma0:", "",
+          "| strip | method | dX | dY | dZ | sigma0 |", "|---|---|---|---|---|---|"]
+    for s, rows in table.items():
+        for m, t in rows.items():
+            if t.get("distance_to_bundle") is not None or m == "bundle":
+                d = t.get("distance_to_bundle") or [0.0, 0.0, 0.0]
+                L.append(f"| {DESCRIPTION[s]} | {LABELS[m]} | {d[0]:.4f} | {d[1]:.4f} | {d[2]:.4f} | "
+                         f"{t['sigma0']:.2f} |")
     return "\n".join(L) + "\n"
 
 
@@ -186,7 +209,8 @@ def figure(table: dict, path: Path) -> None:
         for i, m in enumerate(methods):
             t = table[s][m]
             ax.bar(x + i * w, t["m"], w, yerr=t["m_sd"], capsize=2, label=f"{LABELS[m]} (measured)")
-            ax.plot(x + i * w, PAPER[s][m][:3], "k_", markersize=12, mew=2)
+            if m in PAPER[s]:
+                ax.plot(x + i * w, PAPER[s][m][:3], "k_", markersize=12, mew=2)
         ax.set_xticks(x + w * (len(methods) - 1) / 2, ["m_x", "m_y", "m_z"])
         ax.set_title(DESCRIPTION[s], fontsize=9)
         ax.set_ylabel("RMS error at check points [m]")

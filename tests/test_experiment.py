@@ -21,8 +21,9 @@ def test_experiment_command_writes_the_table_and_the_figure(tmp_path):
     r = subprocess.run([str(BIN), "experiment", "-o", str(out), "--replicates", "1", "--workers", "2", "--quiet"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    table = (out / "table.md").read_text()
+    table = (out / "table.md").read_text().split("Mean over the replicates")[0]
     assert table.count("| bundle |") == 3 and table.count("| partially dependent |") == 3
+    assert table.count("| rigorous IM (ours) |") == 3
     assert "(1:6000)" in table and "(0.27)" in table
     data = json.loads((out / "results.json").read_text())
     assert set(data["summary"]) == set(experiment.SETTINGS) and len(data["runs"]) == 3
@@ -48,7 +49,7 @@ def test_results_do_not_depend_on_the_executor():
 @pytest.fixture(scope="module")
 def seeds20():
     """Replicates 1-20 of every setting, every method (the statements' fixed seeds)."""
-    runs = experiment.run_all(20, workers=2, quiet=True)
+    runs = experiment.run_all(20, methods=experiment.PAPER_METHODS, workers=2, quiet=True)
     by = {}
     for r in runs:
         for m, v in r["methods"].items():
@@ -60,7 +61,7 @@ def seeds20():
 def test_on_degraded_photographs_the_developed_method_loses_and_partially_dependent_models_win(seeds20):
     """Setting 2 (distortion 0.035 mm, smear 0.05 mm, 6 control): per seed, the developed
     method's m_z is the largest of the four and the partially dependent models' the smallest."""
-    z = {m: seeds20[("paper-2", m)][:, 2] for m in experiment.METHODS}
+    z = {m: seeds20[("paper-2", m)][:, 2] for m in experiment.PAPER_METHODS}
     others = ("bundle", "classical", "polynomial")
     assert np.mean([all(z["developed"][i] > z[m][i] for m in others) for i in range(20)]) >= 0.9
     assert np.mean([all(z["polynomial"][i] < z[m][i] for m in ("bundle", "classical", "developed"))
@@ -71,7 +72,7 @@ def test_on_degraded_photographs_the_developed_method_loses_and_partially_depend
 def test_on_photographs_of_high_metric_quality_the_methods_agree(seeds20):
     """Setting 1: mean m_z of the four methods within 20 % of each other; the bundle is best
     in most seeds; the classical method's Y is not the paper's 1.7 times worse."""
-    z = {m: seeds20[("paper-1", m)][:, 2].mean() for m in experiment.METHODS}
+    z = {m: seeds20[("paper-1", m)][:, 2].mean() for m in experiment.PAPER_METHODS}
     assert max(z.values()) < 1.2 * min(z.values())
     zb, zd = seeds20[("paper-1", "bundle")][:, 2], seeds20[("paper-1", "developed")][:, 2]
     assert np.mean(zb < zd) >= 0.6
@@ -82,6 +83,6 @@ def test_on_photographs_of_high_metric_quality_the_methods_agree(seeds20):
 def test_with_four_control_points_heights_are_alike_for_all_methods(seeds20):
     """Setting 3: the heights' bending by distortion and smear, which four corner control
     points cannot remove, dominates every method alike (mean m_z within 10 %)."""
-    z = {m: seeds20[("paper-3", m)][:, 2].mean() for m in experiment.METHODS}
+    z = {m: seeds20[("paper-3", m)][:, 2].mean() for m in experiment.PAPER_METHODS}
     assert max(z.values()) < 1.1 * min(z.values())
     assert min(z.values()) > 2 * seeds20[("paper-2", "bundle")][:, 2].mean()

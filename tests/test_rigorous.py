@@ -112,3 +112,20 @@ def test_rigorous_from_the_command_line(tmp_path):
                         "rigorous", "--link-rotations", "--efficient-triangulation"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert "rigorous" in (out / "report.md").read_text().splitlines()[0]
+
+
+def test_sigma0_matches_theory_for_independent_and_for_copied_rows(tmp_path):
+    """Image noise only, seeds 1-10: with every model measured on its own, sigma0 is 1 (0.997
+    measured over 20 seeds); with one row per photo copied into both of its models, the copies
+    are counted twice and sigma0 drops (0.87 over 20 seeds), as theory predicts for duplicated
+    rows."""
+    k = Kernels()
+    s0 = {True: [], False: []}
+    for seed in range(1, 11):
+        for shared in (True, False):
+            d = tmp_path / f"{seed}-{shared}"
+            simulate(d, preset="paper-1", seed=seed, distortion_mm=0.0, smear_mm=0.0, shared_rows=shared)
+            s0[shared].append(pipeline.run(read_block(d), method="rigorous", kernels=k, **BOTH).adjusted.sigma0)
+    assert 0.92 < np.mean(s0[False]) < 1.08
+    assert 0.78 < np.mean(s0[True]) < 0.95
+    assert np.mean(s0[True]) < np.mean(s0[False]) - 0.05
