@@ -225,10 +225,19 @@ def _toml(path: Path, problems: _Problems):
         return None
 
 
+# raw measurements (runtime/raw.py validates them) and the exchange CRS (runtime/geojson.py)
+RAW_SETTINGS = {"camera": {"f_mm", "x0_mm", "y0_mm", "sigma_mm", "fiducials", "distortion_radii_mm",
+                           "distortion_dr_mm", "distortion_k"},
+                "interior": {"transformation", "unit_mm"},
+                "stereocomparator": {"x_offset", "y_offset", "p_offset", "q_offset"},
+                "ground": {"axes", "earth_curvature", "refraction", "crs"}}
+
+
 def _settings(doc: dict, problems: _Problems):
     known = {"camera": {"f_mm", "x0_mm", "y0_mm", "sigma_mm"},
              "options": {"angles", "tolerance_m", "max_iterations", "shared_rows"},
              "ground": {"axes", "earth_curvature", "refraction"}}
+    known.update(RAW_SETTINGS)
     for section, value in doc.items():
         if section not in known or not isinstance(value, dict):
             problems.add("block.toml", None, section, f"unknown section [{section}] (allowed: {', '.join(known)})")

@@ -36,8 +36,8 @@ def _build(args) -> int:
 
 
 def _adjust(args) -> int:
-    from . import output
-    from .block import BlockError, read_block
+    from . import output, raw
+    from .block import BlockError
     from .developed import AdjustmentError
     from .relative_orientation import OrientationError
     from .start import StartError
@@ -49,14 +49,18 @@ def _adjust(args) -> int:
     try:
         out = Path(args.out)
         output.check_destination(out, Path(args.block))
-        block = read_block(args.block)
+        # progress only to a person watching: a terminal, and not --quiet
+        progress = say if sys.stderr.isatty() and not args.quiet else None
+        block = raw.load(args.block, log=progress)  # read_block, after preparing raw measurements if any
         for w in block.warnings:
             say(f"warning: {w}")
-        res = pipeline.run(block, method=args.method, log=say if sys.stderr.isatty() and not args.quiet else None,
+        res = pipeline.run(block, method=args.method, log=progress,
                            full_correlation=True if args.correlation else None)
         for w in res.warnings[len(block.warnings):]:
             say(f"warning: {w}")
-        output.write(out, output.files(res))
+        if progress:
+            progress("writing the outputs" + ("" if args.no_figures else ", the figures") + " and report.html")
+        output.write(out, output.files(res, figures=not args.no_figures))
     except (BlockError, output.OutputError) as e:
         for line in str(e).splitlines():
             print(f"phototri: {line}", file=sys.stderr)
@@ -69,6 +73,24 @@ def _adjust(args) -> int:
               f"wrote {out}: {res.method}, sigma0 {res.adjusted.sigma0:.3f}, {len(res.adjusted.history)} iterations, "
               + (f"check m_x {res.check['m_x']:.3f} m_y {res.check['m_y']:.3f} m_z {res.check['m_z']:.3f} m"
                  if res.check["n"] else "no check points"))
+    return 0
+
+
+def _prepare(args) -> int:
+    from . import output, raw
+    from .block import BlockError
+
+    try:
+        out = Path(args.out)
+        output.check_destination(out, Path(args.block))
+        files, summary, _ = raw.prepare_files(args.block)
+        output.write(out, files)
+    except (BlockError, output.OutputError) as e:
+        for line in str(e).splitlines():
+            print(f"phototri: {line}", file=sys.stderr)
+        return 2
+    if not args.quiet:
+        print(f"wrote {out}: {summary}")
     return 0
 
 
@@ -88,7 +110,14 @@ def main(argv=None) -> int:
     p.add_argument("--print-report", action="store_true", help="print report.md when done")
     p.add_argument("--correlation", action="store_true",
                    help="write the full correlation matrix of the unknowns (default: only up to 1500 unknowns)")
+    p.add_argument("--no-figures", action="store_true", help="skip OUT/figures/ (report.html then has none)")
     p.set_defaults(run=_adjust)
+    p = sub.add_parser("prepare", help="turn raw measurements (comparator.csv, stereocomparator.csv) into a "
+                                       "block with image_points.csv, for inspection")
+    p.add_argument("block", help="block directory with raw measurements")
+    p.add_argument("-o", "--out", required=True, help="block directory to write (written whole, never inside BLOCK)")
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    p.set_defaults(run=_prepare)
     from . import simulate
 
     p = sub.add_parser("simulate", help="write a simulated block directory (the paper's settings, or a block)")

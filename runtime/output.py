@@ -55,7 +55,7 @@ def _fmt(v):
     return v
 
 
-def files(res: Result) -> dict[str, str]:
+def files(res: Result, figures: bool = True) -> dict[str, str | bytes]:
     b = res.block
     axes = b.options.axes
     an = res.angle_names
@@ -107,6 +107,20 @@ def files(res: Result) -> dict[str, str]:
     report = report_json(res)
     out["report.json"] = json.dumps(report, indent=2) + "\n"
     out["report.md"] = report_md(res, report)
+    out.update(extras(res, report, figures))
+    return out
+
+
+def extras(res: Result, report: dict, figures: bool) -> dict[str, str | bytes]:
+    """The figures (figures/*.png, *.svg), report.html and, with [ground] crs, points.geojson."""
+    from . import html_report
+
+    out = {}
+    if figures:
+        from .figures import figures as draw
+
+        out.update(draw(res))
+    out["report.html"] = html_report.report_html(res, report, out, html_report.sections(res))
     return out
 
 
@@ -219,6 +233,7 @@ def write(out: Path, contents: dict[str, str | bytes]) -> None:
     old = None
     try:
         for name, text in contents.items():
+            (tmp / name).parent.mkdir(parents=True, exist_ok=True)  # "figures/layout.png"
             if isinstance(text, bytes):
                 (tmp / name).write_bytes(text)
             else:
