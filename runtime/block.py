@@ -129,7 +129,8 @@ class Block:
 
 class _Problems(list):
     def add(self, file: str, line: int | None, column: str | None, message: str) -> None:
-        where = file if line is None else f"{file}:{line}" + (f":{column}" if column else "")
+        # a TOML setting has no line (tomllib gives none): name the setting instead
+        where = (file + (f": {column}" if column else "")) if line is None else f"{file}:{line}" + (f":{column}" if column else "")
         self.append(f"{where}: {message}")
 
 

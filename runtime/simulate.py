@@ -211,8 +211,11 @@ class OutputExists(FileExistsError):
 
 def simulate(out_dir, preset="paper-1", seed=1, strips=None, models=None, noise_mm=None,
              distortion_mm=None, smear_mm=None, axes="east-north-up", angles="alpha-omega-kappa",
-             shared_rows=False) -> dict:
+             shared_rows=False, raw=None, fiducial_noise_mm=None) -> dict:
     """Write a simulated block to out_dir; return the truth (as written to truth.json).
+
+    raw = "comparator" | "stereocomparator" writes raw readings instead of image_points.csv
+    (runtime/simulate_raw.py), fiducials read with fiducial_noise_mm (default: noise_mm).
 
     None takes the preset's value (one strip of 4 models for every preset). Raises
     OutputExists for an existing non-empty out_dir, ValueError for bad settings.
@@ -227,8 +230,28 @@ def simulate(out_dir, preset="paper-1", seed=1, strips=None, models=None, noise_
     _assign_roles(st, block.points)
     rows = _measure(rng, st, block)
     truth = _truth(st, block)
-    _write_atomically(out, _files(st, block, rows, truth))
+    files = _files(st, block, rows, truth)
+    if raw is not None:
+        files = _raw_files(rng, st, raw, rows, truth, files,
+                           st.noise_mm if fiducial_noise_mm is None else float(fiducial_noise_mm))
+    _write_atomically(out, files)
     return truth
+
+
+def _raw_files(rng, st, kind, rows, truth, files, fiducial_noise_mm):
+    from . import simulate_raw
+
+    if kind not in simulate_raw.KINDS:
+        raise ValueError(f"raw must be one of {simulate_raw.KINDS}")
+    name, text, (camera, sections) = simulate_raw.readings(
+        rng, kind, rows, truth["models"], fiducial_noise_mm, st.distortion_mm / FORMAT_HALF_MM**3, st.shared_rows)
+    toml = files["block.toml"].replace("\n[options]", simulate_raw.fiducial_toml() + camera + "\n[options]", 1)
+    files = {k: v for k, v in files.items() if k != "image_points.csv"}
+    files["block.toml"] = toml + "\n" + sections
+    files[name] = text
+    truth["raw"] = {"kind": kind, "fiducial_noise_mm": fiducial_noise_mm}
+    files["truth.json"] = _json(truth)
+    return files
 
 
 # ---------------------------------------------------------------- settings
@@ -544,12 +567,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--angles", choices=ANGLES, default="alpha-omega-kappa", help="angle system written")
     parser.add_argument("--shared-rows", action="store_true",
                         help="one image row per photo and point, without model_id")
+    parser.add_argument("--raw", choices=("comparator", "stereocomparator"),
+                        help="write raw readings with fiducial marks, film shrinkage and the distortion's "
+                             "calibration instead of image_points.csv")
 
 
 def run(args) -> int:
     try:
         truth = simulate(args.out, args.preset, args.seed, args.strips, args.models, args.noise_mm,
-                         args.distortion_mm, args.smear_mm, args.axes, args.angles, args.shared_rows)
+                         args.distortion_mm, args.smear_mm, args.axes, args.angles, args.shared_rows,
+                         getattr(args, "raw", None))
     except (OutputExists, ValueError) as e:
         print(f"phototri simulate: {e}", file=sys.stderr)
         return 2
