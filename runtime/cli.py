@@ -36,7 +36,7 @@ def _build(args) -> int:
 
 
 def _adjust(args) -> int:
-    from . import output, raw
+    from . import geojson, output, raw
     from .block import BlockError
     from .developed import AdjustmentError
     from .relative_orientation import OrientationError
@@ -52,6 +52,7 @@ def _adjust(args) -> int:
         # progress only to a person watching: a terminal, and not --quiet
         progress = say if sys.stderr.isatty() and not args.quiet else None
         block = raw.load(args.block, log=progress)  # read_block, after preparing raw measurements if any
+        block.crs = geojson.crs_of(block)  # validated before any work: bad input writes nothing
         for w in block.warnings:
             say(f"warning: {w}")
         res = pipeline.run(block, method=args.method, log=progress,

@@ -121,6 +121,11 @@ def extras(res: Result, report: dict, figures: bool) -> dict[str, str | bytes]:
 
         out.update(draw(res))
     out["report.html"] = html_report.report_html(res, report, out, html_report.sections(res))
+    crs = getattr(res.block, "crs", None)  # set by the command line from [ground] crs (runtime/geojson.py)
+    if crs:
+        from .geojson import points_geojson
+
+        out["points.geojson"] = points_geojson(res, crs)
     return out
 
 
