@@ -60,6 +60,7 @@ class Photo:
     id: str
     strip: str
     approx: tuple[float, float, float] | None  # internal (east, north, up) frame
+    line: int | None = None
 
 
 @dataclass(frozen=True)
@@ -67,6 +68,7 @@ class Model:
     id: str
     left: str
     right: str
+    line: int | None = None   # of models.csv, or of the right photo in photos.csv
 
 
 @dataclass(frozen=True)
@@ -129,7 +131,7 @@ class Block:
 
 class _Problems(list):
     def add(self, file: str, line: int | None, column: str | None, message: str) -> None:
-        where = file if line is None else f"{file}:{line}" + (f":{column}" if column else "")
+        where = file + (f":{line}" if line is not None else "") + (f":{column}" if column else "")
         self.append(f"{where}: {message}")
 
 
@@ -297,6 +299,7 @@ def read_block(path: str | Path) -> Block:
 
     photos: dict[str, Photo] = {}
     rows = _read_csv(path / "photos.csv", ("photo_id", "strip"), ("X", "Y", "Z"), problems)
+    photos_ok = rows is not None  # else every reference to a photo would repeat that one problem
     for line, r in rows or []:
         pid = r["photo_id"]
         if not pid:
@@ -309,12 +312,14 @@ def read_block(path: str | Path) -> Block:
         if any(r.get(c) for c in ("X", "Y", "Z")):
             xyz = [_number(problems, "photos.csv", line, c, r.get(c, "")) for c in ("X", "Y", "Z")]
             approx = _to_internal(axes, *xyz) if None not in xyz else None
-        photos[pid] = Photo(pid, r["strip"], approx)
+        photos[pid] = Photo(pid, r["strip"], approx, line)
 
     models: list[Model] = []
+    refused: set[str] = set()   # models reported once already: their rows are not reported again
     models_given = (path / "models.csv").exists()
     if models_given:
         rows = _read_csv(path / "models.csv", ("model_id", "left_photo", "right_photo"), (), problems)
+        models_ok = rows is not None
         seen = set()
         for line, r in rows or []:
             mid = r["model_id"]
@@ -325,22 +330,26 @@ def read_block(path: str | Path) -> Block:
             ok = True
             for col in ("left_photo", "right_photo"):
                 if r[col] not in photos:
-                    problems.add("models.csv", line, col, f"photo '{r[col]}' is not in photos.csv")
+                    if photos_ok:
+                        problems.add("models.csv", line, col, f"photo '{r[col]}' is not in photos.csv")
                     ok = False
             if ok and r["left_photo"] == r["right_photo"]:
                 problems.add("models.csv", line, "right_photo", "the same photo as left_photo")
                 ok = False
             if ok:
-                models.append(Model(mid, r["left_photo"], r["right_photo"]))
+                models.append(Model(mid, r["left_photo"], r["right_photo"], line))
+            else:
+                refused.add(mid)
     else:
         by_strip: dict[str, list[str]] = {}
         for p in photos.values():
             by_strip.setdefault(p.strip, []).append(p.id)
         for ids in by_strip.values():
             for a, b in zip(ids, ids[1:]):
-                models.append(Model(f"{a}-{b}", a, b))
+                models.append(Model(f"{a}-{b}", a, b, photos[b].line))
 
     model_ids = {m.id: m for m in models}
+    unknown_refs: dict[tuple[str, str], list[int]] = {}   # (column, id) -> lines: reported once, at the first
     obs: list[ImageObs] = []
     rows = _read_csv(path / "image_points.csv", ("photo_id", "point_id", "x_mm", "y_mm"),
                      ("sigma_x_mm", "sigma_y_mm", "rho_xy", "model_id"), problems)
@@ -350,7 +359,8 @@ def read_block(path: str | Path) -> Block:
         pid, pt = r["photo_id"], r["point_id"]
         ok = True
         if pid not in photos:
-            problems.add(f, line, "photo_id", f"photo '{pid}' is not in photos.csv")
+            if photos_ok:
+                unknown_refs.setdefault(("photo_id", pid), []).append(line)
             ok = False
         if not pt:
             problems.add(f, line, "point_id", "empty id")
@@ -368,9 +378,10 @@ def read_block(path: str | Path) -> Block:
         if mid is not None:
             m = model_ids.get(mid)
             if m is None:
-                problems.add(f, line, "model_id", f"model '{mid}' is not a model of the block")
+                if mid not in refused and (models_ok if models_given else photos_ok):
+                    unknown_refs.setdefault(("model_id", mid), []).append(line)
                 ok = False
-            elif pid not in (m.left, m.right):
+            elif pid in photos and pid not in (m.left, m.right):
                 problems.add(f, line, "model_id", f"photo '{pid}' is not in model '{mid}' ({m.left}, {m.right})")
                 ok = False
         for v, col in ((x, "x_mm"), (y, "y_mm")):
@@ -387,6 +398,10 @@ def read_block(path: str | Path) -> Block:
         if ok and None not in (x, y):
             obs.append(ImageObs(pid, pt, x, y, sx or default, sy or default, rho or 0.0, mid, line))
 
+    for (col, ref), lines in unknown_refs.items():
+        what = f"photo '{ref}' is not in photos.csv" if col == "photo_id" else f"model '{ref}' is not a model of the block"
+        more = f" (and on {len(lines) - 1} more rows, the last at line {lines[-1]})" if len(lines) > 1 else ""
+        problems.add("image_points.csv", lines[0], col, what + more)
     ground: dict[str, GroundPoint] = {}
     rows = _read_csv(path / "ground_points.csv", ("point_id", "X", "Y", "Z", "sigma_xy", "sigma_z", "role"), (),
                      problems)

@@ -187,8 +187,9 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     residuals = []
     for i, ph in enumerate(photos_order):
         v = gh.corrections(bs[i], Ks[i])
-        for o, vi, qi in zip(by_photo[ph], v, qvv[i]):
-            residuals.append(Residual(ph, o.point, o.model or "", vi, np.sqrt(np.maximum(qi, 0))))
+        for o, vi, qi, si in zip(by_photo[ph], v, qvv[i], cov[ph]):
+            residuals.append(Residual(ph, o.point, o.model or "", vi, np.sqrt(np.maximum(qi, 0)),
+                                      np.clip(qi / np.diagonal(si), 0.0, 1.0)))
     photos = {}
     for ph, c in photo_col.items():
         q = s2 * blocks[("photo", ph)]

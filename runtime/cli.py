@@ -40,6 +40,7 @@ def _adjust(args) -> int:
     from .block import BlockError, read_block
     from .developed import AdjustmentError
     from .relative_orientation import OrientationError
+    from . import snooping, validate
     from .start import StartError
 
     def say(msg):
@@ -50,10 +51,16 @@ def _adjust(args) -> int:
         out = Path(args.out)
         output.check_destination(out, Path(args.block))
         block = read_block(args.block)
+        validate.validate(block, args.method, args.snoop or args.robust)
         for w in block.warnings:
             say(f"warning: {w}")
-        res = pipeline.run(block, method=args.method, log=say if sys.stderr.isatty() and not args.quiet else None,
-                           full_correlation=True if args.correlation else None)
+
+        def adjust(b):
+            return pipeline.run(b, method=args.method, log=say if sys.stderr.isatty() and not args.quiet else None,
+                                full_correlation=True if args.correlation else None)
+
+        res = snooping.snoop(block, adjust) if args.snoop else snooping.robust(block, adjust) if args.robust \
+            else adjust(block)
         for w in res.warnings[len(block.warnings):]:
             say(f"warning: {w}")
         output.write(out, output.files(res))
@@ -61,7 +68,7 @@ def _adjust(args) -> int:
         for line in str(e).splitlines():
             print(f"phototri: {line}", file=sys.stderr)
         return 2
-    except (OrientationError, StartError, AdjustmentError) as e:
+    except (OrientationError, StartError, AdjustmentError, snooping.SnoopError) as e:
         print(f"phototri: {e}", file=sys.stderr)
         return 1
     if not args.quiet:
@@ -88,6 +95,13 @@ def main(argv=None) -> int:
     p.add_argument("--print-report", action="store_true", help="print report.md when done")
     p.add_argument("--correlation", action="store_true",
                    help="write the full correlation matrix of the unknowns (default: only up to 1500 unknowns)")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--snoop", action="store_true",
+                   help="data snooping: remove the worst observation failing the w-test, re-adjust, repeat "
+                        "(developed and bundle)")
+    g.add_argument("--robust", action="store_true",
+                   help="the Danish method: down-weight observations failing the w-test, re-adjust, repeat "
+                        "(developed and bundle)")
     p.set_defaults(run=_adjust)
     from . import simulate
 

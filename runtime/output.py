@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import reliability
 from .block import cov_to_input_axes, natural_key, to_input_axes
 from .pipeline import Result
 
@@ -31,8 +32,14 @@ def check_destination(out: Path, block_dir: Path) -> None:
     if out == block_dir or block_dir in out.parents:
         raise OutputError(f"{out}: the output directory is, or is inside, the input block directory {block_dir}; "
                           "choose another -o")
+    if out in block_dir.parents:
+        raise OutputError(f"{out}: the output directory contains the input block directory {block_dir}; "
+                          "replacing it would delete the input: choose another -o")
     if out.exists() and not out.is_dir():
         raise OutputError(f"{out}: exists and is not a directory")
+    if out.is_dir() and any(out.iterdir()) and not (out / "report.json").is_file():
+        raise OutputError(f"{out}: exists, is not empty and holds no earlier phototri output (report.json); "
+                          "it would be replaced whole: choose another -o")
 
 
 def _sd(cov) -> np.ndarray:
@@ -99,8 +106,11 @@ def files(res: Result) -> dict[str, str]:
                                   "points"], rows)
 
     out["residuals.csv"] = _csv(["photo_id", "point_id", "model_id", "v_x_mm", "v_y_mm", "w_x", "w_y",
-                                 "sigma_v_x_mm", "sigma_v_y_mm"],
-                                [[r.photo, r.point, r.model, *r.v, *r.w, *r.sigma_v] for r in adj.residuals])
+                                 "sigma_v_x_mm", "sigma_v_y_mm", "r_x", "r_y", "w_test_failed"],
+                                [[r.photo, r.point, r.model, *r.v, *r.w, *r.sigma_v,
+                                  *(r.r if r.r is not None else ["", ""]),
+                                  reliability.failed_flag(r)]
+                                 for r in adj.residuals])
     if adj.correlation is not None:
         out["correlation.csv"] = _csv(["unknown", *adj.labels],
                                       [[lab, *row] for lab, row in zip(adj.labels, adj.correlation)])
@@ -141,6 +151,7 @@ def report_json(res: Result) -> dict:
                    "conditions": adj.n_conditions, "unknowns": adj.n_unknowns},
         "timings_s": res.timings,
         "warnings": res.warnings,
+        "reliability": reliability.report(res),
     }
 
 
@@ -190,7 +201,8 @@ def report_md(res: Result, rep: dict) -> str:
         L += [f"| {r['point_id']} | {r['d'][0]:.3f} | {r['d'][1]:.3f} | {r['d'][2]:.3f} | {f3(r['sigma'][0])} | "
               f"{f3(r['sigma'][1])} | {f3(r['sigma'][2])} | {'**yes**' if r['flag'] else ''} |"
               for r in res.check["points"]]
-    L += ["", "## Coordinate catalogue", "", "| point | role | X [m] | Y [m] | Z [m] | sigma X | sigma Y | sigma Z |",
+    L += [""] + reliability.report_md(rep["reliability"])
+    L += ["## Coordinate catalogue", "", "| point | role | X [m] | Y [m] | Z [m] | sigma X | sigma Y | sigma Z |",
           "|---|---|---|---|---|---|---|---|"]
     roles = {p: g.role for p, g in b.ground.items()}
     for p in sorted(adj.points, key=natural_key):

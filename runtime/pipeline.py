@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import accuracy as acc_mod
+from . import reliability
 from .block import Block, to_input_axes
 from .corrections import correct
 from .developed import AdjustmentError, adjust
@@ -41,6 +42,7 @@ class Result:
     flying_height: float
     warnings: list[str]
     timings: dict[str, float] = field(default_factory=dict)
+    reliability: dict = field(default_factory=dict)   # what --snoop / --robust removed or down-weighted
 
     @property
     def angle_names(self):
@@ -85,6 +87,7 @@ def prepare(block: Block, kernels: Kernels, log=None, timings=None):
                                                   float(first.centres[photo][2]), z_ground,
                                                   block.options.earth_curvature, block.options.refraction)
         orient_models(models, block, kernels)
+    warnings += reliability.orientation_warnings(models)
     for m in models:
         if log:
             log(f"model {m.id}: relative orientation in {m.ro.iterations} iterations, "
@@ -152,7 +155,9 @@ def developed(block, models, start, kernels, log, full_correlation) -> Adjusted:
         for i, p in enumerate(m.points):
             for side, photo in ((0, m.left), (1, m.right)):
                 sl = slice(2 * side, 2 * side + 2)
-                residuals.append(Residual(photo, p, m.id, v[i, sl], np.sqrt(np.maximum(q[i, sl], 0))))
+                q_ll = np.diagonal(m.cov[i])[sl]
+                residuals.append(Residual(photo, p, m.id, v[i, sl], np.sqrt(np.maximum(q[i, sl], 0)),
+                                          np.clip(q[i, sl] / q_ll, 0.0, 1.0)))
     return Adjusted(
         "developed", {p: sol.u[c:c + 3].copy() for p, c in lay.point_col.items()}, acc.point_cov,
         exterior_from_models(block, models, {m.id: sol.u[lay.model_col[m.id]:lay.model_col[m.id] + 3] for m in models},

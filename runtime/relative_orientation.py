@@ -32,6 +32,7 @@ class RelativeOrientation:
     y_parallax_rms_mm: float
     y_parallax_mm: np.ndarray  # per point, at the final orientation
     sigma0: float              # a-posteriori unit-weight sigma of the orientation (ratio to a priori)
+    w_parallax: np.ndarray | None = None  # per point, the coplanarity misclosure standardized (w-test)
 
     @property
     def base(self) -> np.ndarray:
@@ -77,8 +78,14 @@ def orient(model: str, obs: np.ndarray, cov: np.ndarray, f: float, angles: str, 
     (F,) = kernels.values(name, **args)
     A = kernels.jacobian(name, "F", ("obs",), **args)[:, 0, :]
     py = F / A[:, 3]
+    # the misclosure's cofactor q - b N^-1 b^T: standardized, a gross error names its point
+    B_m = kernels.jacobian(name, "F", ("byz", "angles_right"), **args)[:, 0, :]
+    q_m = np.einsum("ij,ijk,ik->i", A, cov, A)
+    q_e = q_m - np.einsum("ij,jk,ik->i", B_m, np.linalg.inv(B_m.T @ (B_m / q_m[:, None])), B_m)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        w_par = np.where(q_e > 1e-9 * q_m, F / np.sqrt(np.abs(q_e)), np.nan)
     redundancy = n - 5
     omega = float(np.sum(k * k * q))
     M = kernels.values(f"rotation_{angles}", angles=rho[2:][None, :])[0][0]
     return RelativeOrientation(model, bx, rho[:2].copy(), rho[2:].copy(), M, it, float(np.sqrt(np.mean(py**2))),
-                               py, float(np.sqrt(omega / redundancy)) if redundancy else float("nan"))
+                               py, float(np.sqrt(omega / redundancy)) if redundancy else float("nan"), w_par)

@@ -35,6 +35,7 @@ class Residual:
     model: str            # "" for a method without models
     v: np.ndarray         # (v_x, v_y) [mm]
     sigma_v: np.ndarray   # from the cofactors Q_vv, a priori [mm]
+    r: np.ndarray | None = None   # redundancy numbers q_vv / q_ll of x and y (runtime/reliability.py)
 
     @property
     def w(self) -> np.ndarray:
