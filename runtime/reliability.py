@@ -82,14 +82,18 @@ def orientation_warnings(models, critical: float = CRITICAL_W) -> list[str]:
     out = []
     for m in models:
         w = getattr(m.ro, "w_parallax", None)
-        if w is None:
+        if w is None or not np.any(np.abs(np.nan_to_num(w)) > critical):
             continue
-        for i in np.flatnonzero(np.abs(w) > critical):
-            lines = m.rows[i]
-            out.append(f"model '{m.id}': point '{m.points[i]}' has a y-parallax of "
-                       f"{m.ro.y_parallax_mm[i] * 1000:.1f} um after relative orientation (w = {w[i]:.1f}, "
-                       f"critical {critical}): a gross error in its image coordinates? "
-                       f"(image_points.csv lines {lines[0]} and {lines[1]})")
+        # one gross error spreads into the other points' parallaxes: name the worst, as snooping would
+        aw = np.abs(np.nan_to_num(w))
+        i = int(np.argmax(aw))
+        others = int(np.sum(aw > critical)) - 1
+        lines = m.rows[i]
+        out.append(f"model '{m.id}': point '{m.points[i]}' has a y-parallax of "
+                   f"{m.ro.y_parallax_mm[i] * 1000:.1f} um after relative orientation (w = {w[i]:.1f}, "
+                   f"critical {critical}): a gross error in its image coordinates? "
+                   f"(image_points.csv lines {lines[0]} and {lines[1]})"
+                   + (f"; {others} more points of the model above the critical value" if others else ""))
     return out
 
 

@@ -96,7 +96,8 @@ def robust(block: Block, adjust, critical: float = CRITICAL_W):
             k = "xy".index(t["coordinate"])
             f = factors.setdefault(key, [1.0, 1.0])
             f[k] = max(MIN_WEIGHT, f[k] * math.exp(-abs(t["w"]) / critical))
-            worst_w.setdefault(key, [0.0, 0.0])[k] = max(worst_w[key][k], abs(t["w"]))
+            ww = worst_w.setdefault(key, [0.0, 0.0])
+            ww[k] = max(ww[k], abs(t["w"]))
         obs = list(base.observations)
         for key in factors:
             if not any(o.photo == key[0] and o.point == key[1] and o.model == key[2] for o in obs):

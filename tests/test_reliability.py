@@ -1,0 +1,115 @@
+"""Gross errors: redundancy numbers, the w-test, data snooping, the Danish method and the
+relative orientation's early warning, on a simulated strip with one blunder (fixed seeds;
+the Monte Carlo is bench/reliability.py, docs/reliability.md)."""
+
+from __future__ import annotations
+
+import csv
+import json
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from phototri.runtime import cli, pipeline
+from phototri.runtime.block import read_block
+from phototri.runtime.reliability import CRITICAL_W
+from phototri.runtime.reliability import tested as w_tested
+from phototri.runtime.simulate import simulate
+
+
+@pytest.fixture(scope="module")
+def strip(tmp_path_factory):
+    d = tmp_path_factory.mktemp("rel") / "block"
+    simulate(d, preset="paper-1", seed=2, distortion_mm=0.0, smear_mm=0.0)
+    return d
+
+
+def blunder(src, dst, point, photo, coord, k_sigma, sigma=0.005):
+    """Copy a block with k_sigma added to one image coordinate; returns the row's line number."""
+    dst.mkdir()
+    for f in src.iterdir():
+        (dst / f.name).write_bytes(f.read_bytes())
+    lines = (dst / "image_points.csv").read_text().splitlines()
+    cols = lines[0].split(",")
+    for i, ln in enumerate(lines[1:], 2):
+        f = ln.split(",")
+        if f[cols.index("point_id")] == point and f[cols.index("photo_id")] == photo:
+            c = cols.index(f"{coord}_mm")
+            f[c] = repr(float(f[c]) + k_sigma * sigma)
+            lines[i - 1] = ",".join(f)
+            (dst / "image_points.csv").write_text("\n".join(lines) + "\n")
+            return i
+    raise AssertionError("no such row")
+
+
+@pytest.mark.parametrize("method", ["developed", "bundle"])
+def test_redundancy_numbers_add_up_to_the_redundancy(strip, method):
+    res = pipeline.run(read_block(strip), method=method)
+    r = sum(float(np.sum(x.r)) for x in res.adjusted.residuals)
+    assert abs(r - res.adjusted.redundancy) < 0.05 * res.adjusted.redundancy ** 0.5
+    assert all(np.all((x.r >= 0) & (x.r <= 1)) for x in res.adjusted.residuals)
+
+
+def test_bundle_names_a_30_sigma_blunder_and_snooping_removes_it(strip, tmp_path, capsys):
+    block = tmp_path / "b"
+    line = blunder(strip, block, "t02", "p02", "y", 30)
+    assert cli.main(["adjust", str(block), "-o", str(tmp_path / "plain"), "--method", "bundle"]) == 0
+    rep = json.loads((tmp_path / "plain" / "report.json").read_text())
+    worst = rep["reliability"]["w_test"]["failed"][0]
+    assert (worst["photo"], worst["point"], worst["coordinate"]) == ("p02", "t02", "y")
+    assert abs(worst["w"]) > 10
+    rows = list(csv.DictReader(open(tmp_path / "plain" / "residuals.csv")))
+    flagged = {(r["photo_id"], r["point_id"]) for r in rows if r["w_test_failed"] == "1"}
+    worst_row = max(rows, key=lambda r: max(abs(float(r["w_x"] or 0)), abs(float(r["w_y"] or 0))))
+    assert ("p02", "t02") in flagged and (worst_row["photo_id"], worst_row["point_id"]) == ("p02", "t02")
+    assert "| p02 | t02 |" in (tmp_path / "plain" / "report.md").read_text()
+
+    assert cli.main(["adjust", str(block), "-o", str(tmp_path / "snoop"), "--method", "bundle", "--snoop"]) == 0
+    rep = json.loads((tmp_path / "snoop" / "report.json").read_text())
+    removed = rep["reliability"]["snooping"]["entries"]
+    assert [(e["photo"], e["point"], e["line"]) for e in removed] == [("p02", "t02", line)]
+    assert rep["reliability"]["w_test"]["failed"] == []
+    assert f"removed image_points.csv line {line}" in (tmp_path / "snoop" / "report.md").read_text()
+    # the re-adjustment without the blunder is the adjustment of the clean block without that row
+    clean = pipeline.run(read_block(strip), method="bundle")
+    assert rep["sigma0"] == pytest.approx(clean.adjusted.sigma0, rel=0.1)
+
+
+def test_the_danish_method_down_weights_the_blunder(strip, tmp_path):
+    block = tmp_path / "b"
+    blunder(strip, block, "t02", "p02", "y", 30)
+    assert cli.main(["adjust", str(block), "-o", str(tmp_path / "out"), "--method", "bundle", "--robust"]) == 0
+    rep = json.loads((tmp_path / "out" / "report.json").read_text())
+    entries = rep["reliability"]["snooping"]["entries"]
+    worst = min(entries, key=lambda e: e["weight_factor"])
+    assert (worst["photo"], worst["point"], worst["coordinate"]) == ("p02", "t02", "y")
+    assert worst["weight_factor"] < 1e-3
+    assert all(e["weight_factor"] > 1e-2 for e in entries if e is not worst)
+    clean = pipeline.run(read_block(strip), method="bundle")
+    pts = list(csv.DictReader(open(tmp_path / "out" / "points.csv")))
+    t02 = next(p for p in pts if p["point_id"] == "t02")
+    assert np.allclose([float(t02[c]) for c in "XYZ"], clean.adjusted.points["t02"], atol=0.05)
+
+
+def test_developed_w_test_names_a_blunder_on_a_tie_point(strip):
+    b = read_block(strip)
+    i = next(k for k, o in enumerate(b.observations) if o.point == "t02" and o.photo == "p02")
+    obs = list(b.observations)
+    obs[i] = replace(obs[i], x=obs[i].x + 40 * 0.005)
+    res = pipeline.run(replace(b, observations=obs, warnings=[]), method="developed")
+    worst = max(w_tested(res), key=lambda t: abs(t["w"]))
+    assert (worst["photo"], worst["point"]) == ("p02", "t02") and abs(worst["w"]) > CRITICAL_W
+
+
+def test_relative_orientation_names_a_y_parallax_blunder(strip):
+    b = read_block(strip)
+    i = next(k for k, o in enumerate(b.observations) if o.point == "m02")
+    o = b.observations[i]
+    obs = list(b.observations)
+    obs[i] = replace(o, y=o.y + 30 * 0.005)
+    res = pipeline.run(replace(b, observations=obs, warnings=[]), method="developed")
+    hits = [w for w in res.warnings if "after relative orientation" in w]
+    assert len(hits) == 1 and f"model '{o.model}': point 'm02'" in hits[0]
+    clean = pipeline.run(b, method="developed")
+    assert not [w for w in clean.warnings if "after relative orientation" in w]
