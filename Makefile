@@ -26,12 +26,13 @@ generate: $(STAMP)
 check-generated: $(STAMP)
 	$(GEN) --check generated
 
-# The generated C compiles clean as C99 and as C++.
+# The generated C compiles clean as C99 (gcc and clang) and as C++.
 check-c:
 	@for f in generated/c/*.c; do \
-	  cc -std=c99 $(CWARN) -c $$f -o /dev/null || exit 1; \
+	  gcc -std=c99 $(CWARN) -c $$f -o /dev/null || exit 1; \
+	  clang -std=c99 $(CWARN) -c $$f -o /dev/null || exit 1; \
 	  g++ -x c++ $(CWARN) -c $$f -o /dev/null || exit 1; \
-	done; echo "generated/c compiles clean (cc -std=c99, g++) with $(CWARN)"
+	done; echo "generated/c compiles clean (gcc and clang -std=c99, g++) with $(CWARN)"
 
 test: $(STAMP)
 	$(PY) -m pytest
