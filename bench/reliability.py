@@ -1,0 +1,104 @@
+"""Monte Carlo of blunder detection by Baarda's w-test (docs/reliability.md).
+
+Each trial simulates a block (phototri simulate, the paper's geometry, image noise only),
+puts one blunder of k sigma into a random image coordinate of a random row and adjusts
+it; the blunder counts as detected when some |w| exceeds the critical value, located when
+the largest |w| is on the blundered point, identified when it is the blundered coordinate
+itself. The same figures are given for the trials whose blundered coordinate has a
+redundancy number of at least 0.1 (the others are hardly checked by the block at all). Trials without a blunder give the false-alarm rate (any |w|
+above the critical value in the block) and the per-observation rate (to compare with the
+test's nominal alpha0).
+
+    .venv/bin/python bench/reliability.py --trials 200 --method bundle|developed --json OUT.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from phototri.runtime import pipeline
+from phototri.runtime.block import read_block
+from phototri.runtime.kernels import Kernels
+from phototri.runtime.reliability import CRITICAL_W, tested
+from phototri.runtime.simulate import simulate
+
+
+FIGURES = ("detected", "point_located", "identified")
+CONTROLLABLE_R = 0.1   # redundancy number of the blundered coordinate for it to count as checkable
+
+
+def block_for(seed: int, preset: str, tmp: Path):
+    d = tmp / f"{preset}-{seed}"
+    if not d.exists():
+        simulate(d, preset=preset, seed=seed, distortion_mm=0.0, smear_mm=0.0)
+    return read_block(d)
+
+
+def trial(seed: int, k_sigma: float | None, preset: str, method: str, kernels, tmp: Path) -> dict:
+    """One block; k_sigma None: no blunder."""
+    block = block_for(seed, preset, tmp)
+    rng = np.random.default_rng(10_000 + seed)
+    target = None
+    if k_sigma is not None:
+        i = int(rng.integers(len(block.observations)))
+        coord = "xy"[int(rng.integers(2))]
+        o = block.observations[i]
+        sign = 1.0 if rng.random() < 0.5 else -1.0
+        o2 = replace(o, **{coord: getattr(o, coord) + sign * k_sigma * (o.sx if coord == "x" else o.sy)})
+        obs = list(block.observations)
+        obs[i] = o2
+        block = replace(block, observations=obs, warnings=list(block.warnings))
+        target = (o.photo, o.point, o.model or "", coord)
+    res = pipeline.run(block, method=method, kernels=kernels)
+    rows = tested(res)
+    over = [t for t in rows if abs(t["w"]) > CRITICAL_W]
+    worst = max(rows, key=lambda t: abs(t["w"]))
+    key = (worst["photo"], worst["point"], worst["model"], worst["coordinate"])
+    r_target = next((t["r"] for t in rows if target and (t["photo"], t["point"], t["model"], t["coordinate"]) == target),
+                    0.0)  # not tested: no redundancy, or the point is in no model
+    return {"seed": seed, "k": k_sigma, "n": len(rows), "n_over": len(over), "r": r_target,
+            "detected": bool(over), "identified": bool(over) and key == target,
+            "point_located": bool(over) and target is not None and key[1] == target[1]}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--trials", type=int, default=100)
+    ap.add_argument("--sigmas", type=float, nargs="+", default=[10, 20, 30, 50])
+    ap.add_argument("--preset", default="paper-1")
+    ap.add_argument("--method", default="bundle", choices=["developed", "bundle"])
+    ap.add_argument("--json", help="write the figures here too")
+    args = ap.parse_args(argv)
+    kernels = Kernels()
+    out = {"preset": args.preset, "method": args.method, "trials": args.trials, "critical_value": CRITICAL_W,
+           "blunders": {}, "no_blunder": {}}
+    with tempfile.TemporaryDirectory() as t:
+        tmp = Path(t)
+        for k in args.sigmas:
+            rs = [trial(s, k, args.preset, args.method, kernels, tmp) for s in range(1, args.trials + 1)]
+            ok = [r for r in rs if r["r"] >= CONTROLLABLE_R]
+            fig = {f: sum(r[f] for r in rs) / len(rs) for f in FIGURES}
+            fig.update({f"{f}_if_r>={CONTROLLABLE_R}": sum(r[f] for r in ok) / max(len(ok), 1) for f in FIGURES})
+            fig["trials_r>=0.1"] = len(ok)
+            out["blunders"][str(k)] = fig
+            print(f"{k:g} sigma: " + ", ".join(f"{f} {v:.3g}" for f, v in out["blunders"][str(k)].items()),
+                  flush=True)
+        rs = [trial(s, None, args.preset, args.method, kernels, tmp) for s in range(1, args.trials + 1)]
+        out["no_blunder"] = {"blocks_with_a_false_alarm": sum(r["detected"] for r in rs) / len(rs),
+                             "per_observation": sum(r["n_over"] for r in rs) / sum(r["n"] for r in rs),
+                             "observations_per_block": sum(r["n"] for r in rs) / len(rs)}
+        print("no blunder: " + json.dumps(out["no_blunder"]), flush=True)
+    if args.json:
+        Path(args.json).write_text(json.dumps(out, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
