@@ -36,7 +36,7 @@ def _build(args) -> int:
 
 
 def _adjust(args) -> int:
-    from . import geojson, output, raw
+    from . import geojson, output, raw, snooping, validate
     from .block import BlockError
     from .developed import AdjustmentError
     from .relative_orientation import OrientationError
@@ -53,11 +53,18 @@ def _adjust(args) -> int:
         progress = say if sys.stderr.isatty() and not args.quiet else None
         block = raw.load(args.block, log=progress)  # read_block, after preparing raw measurements if any
         block.crs = geojson.crs_of(block)  # validated before any work: bad input writes nothing
+        validate.validate(block, args.method, args.snoop or args.robust)
         for w in block.warnings:
             say(f"warning: {w}")
-        res = pipeline.run(block, method=args.method, log=progress,
-                           full_correlation=True if args.correlation else None,
-                           link_rotations=args.link_rotations, efficient_triangulation=args.efficient_triangulation)
+
+        def adjust(b):
+            return pipeline.run(b, method=args.method, log=progress,
+                                full_correlation=True if args.correlation else None,
+                                link_rotations=args.link_rotations,
+                                efficient_triangulation=args.efficient_triangulation)
+
+        res = snooping.snoop(block, adjust) if args.snoop else snooping.robust(block, adjust) if args.robust \
+            else adjust(block)
         for w in res.warnings[len(block.warnings):]:
             say(f"warning: {w}")
         if progress:
@@ -67,7 +74,7 @@ def _adjust(args) -> int:
         for line in str(e).splitlines():
             print(f"phototri: {line}", file=sys.stderr)
         return 2
-    except (OrientationError, StartError, AdjustmentError) as e:
+    except (OrientationError, StartError, AdjustmentError, snooping.SnoopError) as e:
         print(f"phototri: {e}", file=sys.stderr)
         return 1
     if not args.quiet:
@@ -117,6 +124,13 @@ def main(argv=None) -> int:
     p.add_argument("--correlation", action="store_true",
                    help="write the full correlation matrix of the unknowns (default: only up to 1500 unknowns)")
     p.add_argument("--no-figures", action="store_true", help="skip OUT/figures/ (report.html then has none)")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--snoop", action="store_true",
+                   help="data snooping: remove the worst observation failing the w-test, re-adjust, repeat "
+                        "(developed and bundle)")
+    g.add_argument("--robust", action="store_true",
+                   help="the Danish method: down-weight observations failing the w-test, re-adjust, repeat "
+                        "(developed and bundle)")
     p.set_defaults(run=_adjust)
     p = sub.add_parser("prepare", help="turn raw measurements (comparator.csv, stereocomparator.csv) into a "
                                        "block with image_points.csv, for inspection")

@@ -48,7 +48,11 @@ class KKT:
         self.matrix = ca.DM(self.sparsity, nz)
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
-        x = self.solver.solve(self.matrix, ca.DM(rhs)).full()
+        """M^-1 rhs; a structurally or numerically singular M raises LinAlgError (the datum)."""
+        try:
+            x = self.solver.solve(self.matrix, ca.DM(rhs)).full()
+        except RuntimeError as e:  # CasADi reports a failed factorisation this way
+            raise np.linalg.LinAlgError(f"the bordered system is singular ({e})") from None
         return x
 
     def inverse_columns(self, columns: np.ndarray, chunk: int = 2000):

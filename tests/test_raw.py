@@ -166,7 +166,7 @@ def test_too_few_fiducials_and_a_bad_transformation_are_named(blocks, tmp_path):
     t.write_text(t.read_text().replace('"affine"', '"conformal"'))
     with pytest.raises(BlockError) as e:
         raw.prepare(d)
-    assert any(p.startswith("block.toml: interior.transformation: 'conformal'") for p in e.value.problems)
+    assert any(p.startswith("block.toml:interior.transformation: 'conformal'") for p in e.value.problems)
 
 
 def test_the_raw_example_prepares(tmp_path):

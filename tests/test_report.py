@@ -144,5 +144,5 @@ def test_a_crs_pyproj_does_not_know_is_refused_before_any_work(tmp_path):
     (d / "block.toml").write_text((d / "block.toml").read_text().replace(
         'axes = "east-north-up"', 'axes = "east-north-up"\ncrs = "EPSG:999999"'))
     r = subprocess.run([str(BIN), "adjust", str(d), "-o", str(tmp_path / "out")], capture_output=True, text=True)
-    assert r.returncode == 2 and r.stderr.startswith("phototri: block.toml: ground.crs: 'EPSG:999999'")
+    assert r.returncode == 2 and r.stderr.startswith("phototri: block.toml:ground.crs: 'EPSG:999999'")
     assert len(r.stderr.splitlines()) == 1 and not (tmp_path / "out").exists()
