@@ -29,9 +29,9 @@ def crs_of(block) -> str | None:
     try:
         crs = CRS.from_user_input(name) if isinstance(name, str) else None
     except CRSError as e:
-        raise BlockError([f"block.toml: ground.crs: {name!r} is not a coordinate reference system pyproj knows ({e})"])
+        raise BlockError([f"block.toml:ground.crs: {name!r} is not a coordinate reference system pyproj knows ({e})"])
     if crs is None or not crs.is_projected:
-        raise BlockError([f"block.toml: ground.crs: {name!r} (expected a projected CRS such as \"EPSG:32633\": "
+        raise BlockError([f"block.toml:ground.crs: {name!r} (expected a projected CRS such as \"EPSG:32633\": "
                           "ground coordinates in metres)"])
     return name
 
