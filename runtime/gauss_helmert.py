@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .linalg import KKT
+from .linalg import KKT, selected_inverse_blocktridiagonal
 
 
 @dataclass
@@ -104,6 +104,18 @@ class GaussHelmert:
         """Blocks of Q_uu for the given groups of unknown columns, the full Q_uu when asked,
         and the diagonal of Q_vv = S A^T Q_KK A S for the batches in ``qvv_batches``.
 
+        The blocks come from a selected inversion of the bordered matrix (gauss_helmert
+        cofactors_schur below: cost linear in the points); the full Q_uu, when asked
+        (small problems), from solving for the unknowns' columns."""
+        blocks, qvv, full_q = _cofactors_schur(self, batches, unknown_groups, qvv_batches, want_full)
+        if blocks is None:  # a structure the elimination does not cover: every column solved for
+            return self.cofactors_by_columns(batches, unknown_groups, want_full, qvv_batches)
+        return blocks, full_q, qvv
+
+    def cofactors_by_columns(self, batches: list[Batch], unknown_groups: dict, want_full: bool,
+                             qvv_batches: set[int]):
+        """cofactors() by solving the bordered system for every column asked (quadratic in
+        the block: kept as the reference for the tests and for other structures).
         One pass over the columns of the inverse: the unknowns' columns and the condition
         rows of the asked batches, a chunk at a time."""
         nc = self.n_cond
@@ -141,3 +153,215 @@ class GaussHelmert:
             SA = np.einsum("nij,nkj->nik", b.S, b.A)          # S A^T (n, m, k)
             qvv[i] = np.einsum("nik,nkl,nil->ni", SA, q, SA)  # diagonal of S A^T Q_KK A S
         return blocks, full_q, qvv
+
+
+def _cofactors_schur(gh: GaussHelmert, batches: list[Batch], unknown_groups: dict, qvv_batches: set[int],
+                     want_full: bool = False):
+    """The blocks of the inverse of the bordered matrix M = [[Q, B], [B^T, 0]] that
+    cofactors() needs, without solving for its columns.
+
+    The variables of M (correlates K and unknowns du) split into one cluster per point
+    (its three unknowns and the correlates of the condition groups that involve it) and the
+    rest ("camera": the other unknowns and the correlates of groups without a point). With
+    M = [[D, E], [E^T, C]], D block diagonal by point, the Schur complement
+    S = C - E^T D^-1 E is sparse (it couples neighbouring models and photos only) and
+    M^-1 = [[D^-1 + Y G Y^T, -Y G], [-G Y^T, G]] with G = S^-1, Y = D^-1 E. Only the
+    blocks of G between neighbours are needed; S is block tridiagonal in the levels of a
+    breadth-first search over its graph, and those blocks come from a selected inversion
+    (runtime/linalg.py). With want_full (small problems) the whole G is formed, densely,
+    and with it the full Q_uu. Returns Nones for a structure it does not cover (a
+    condition group involving two points, or no points at all)."""
+    nu, nc = gh.n_unknown, gh.n_cond
+    loc = np.full(nu, -1, dtype=np.int64)       # point of each unknown column, -1: camera
+    pstart = []
+    point_keys = [key for key in unknown_groups if key[0] == "point"]
+    for i, key in enumerate(point_keys):
+        cols = np.asarray(unknown_groups[key], dtype=np.int64)
+        if len(cols) != 3 or np.any(np.diff(cols) != 1) or np.any(loc[cols] >= 0):
+            return None, None, None
+        loc[cols] = i
+        pstart.append(cols[0])
+    if not point_keys:
+        return None, None, None
+    pstart = np.array(pstart, dtype=np.int64)
+    n_pt = len(point_keys)
+    cam_cols = np.flatnonzero(loc < 0)
+    cam_of_col = np.full(nu, -1, dtype=np.int64)
+    cam_of_col[cam_cols] = np.arange(len(cam_cols))
+    n_cam = len(cam_cols)
+
+    # classify every condition group: the point it involves, or a camera group
+    per_point = []   # (point, batch, group, mask pattern)
+    cam_groups = []  # (batch, group indices)
+    patterns = []
+    for bi, b in enumerate(batches):
+        L = loc[b.cols]
+        pmax = L.max(axis=1)
+        pmin = np.where(L >= 0, L, np.iinfo(np.int64).max).min(axis=1)
+        if np.any((pmax >= 0) & (pmin != pmax)):
+            return None, None, None
+        pat, pat_id = np.unique(L >= 0, axis=0, return_inverse=True)
+        patterns.append(pat)
+        g = np.flatnonzero(pmax >= 0)
+        per_point.append(np.stack([pmax[g], np.full(len(g), bi), g, pat_id.ravel()[g]], axis=1))
+        gc = np.flatnonzero(pmax < 0)
+        if len(gc):
+            cam_groups.append((bi, gc))
+    # camera indices of the correlates of camera groups
+    cam_row = {}
+    for bi, gc in cam_groups:
+        k = batches[bi].k
+        cam_row[bi] = (gc, n_cam + np.arange(len(gc) * k).reshape(len(gc), k))
+        n_cam += len(gc) * k
+
+    entries = np.concatenate(per_point) if per_point else np.zeros((0, 4), dtype=np.int64)
+    entries = entries[np.lexsort((entries[:, 2], entries[:, 1], entries[:, 0]))]
+    starts = np.searchsorted(entries[:, 0], np.arange(n_pt + 1))
+    if np.any(np.diff(starts) == 0):
+        return None, None  # a point in no condition
+    sigs: dict[tuple, list[int]] = {}
+    for p in range(n_pt):
+        e = entries[starts[p]:starts[p + 1]]
+        sigs.setdefault(tuple(e[:, 1].tolist()) + tuple(e[:, 3].tolist()), []).append(p)
+
+    S_r, S_c, S_v = [], [], []
+    clusters = []
+    for sig, pts in sigs.items():
+        pts = np.array(pts)
+        m = len(sig) // 2
+        kinds = [(sig[j], sig[m + j]) for j in range(m)]
+        e = np.stack([entries[starts[pts] + j] for j in range(m)], axis=1)  # (n_s, m, 4)
+        ks = [batches[bi].k for bi, _ in kinds]
+        nK = sum(ks)
+        sz = nK + 3
+        ns = len(pts)
+        D = np.zeros((ns, sz, sz))
+        Es, ccs, krow = [], [], []
+        off = 0
+        for j, (bi, pid) in enumerate(kinds):
+            b, g, k = batches[bi], e[:, j, 2], ks[j]
+            mask = patterns[bi][pid]
+            if b.A is not None:
+                D[:, off:off + k, off:off + k] = b.Q()[g] if b.n == len(g) else np.einsum(
+                    "nij,njk,nlk->nil", b.A[g], b.S[g], b.A[g])
+            Bg = b.B[g]                                     # (n_s, k, c)
+            lcols = b.cols[g][:, mask] - pstart[pts][:, None]  # (n_s, nl) in 0..2
+            for q in range(lcols.shape[1]):
+                rows = np.arange(k)
+                np.add.at(D, (np.arange(ns)[:, None], off + rows[None, :], nK + lcols[:, q:q + 1]),
+                          Bg[:, :, np.flatnonzero(mask)[q]])
+            E = np.zeros((ns, sz, int((~mask).sum())))
+            E[:, off:off + k, :] = Bg[:, :, ~mask]
+            Es.append(E)
+            ccs.append(cam_of_col[b.cols[g][:, ~mask]])
+            krow.append((bi, g, off, k))
+            off += k
+        D[:, nK:, :nK] = np.swapaxes(D[:, :nK, nK:], 1, 2)
+        E = np.concatenate(Es, axis=2)
+        cc = np.concatenate(ccs, axis=1)
+        Dinv = np.linalg.inv(D)
+        Y = Dinv @ E
+        T = -np.swapaxes(E, 1, 2) @ Y
+        nn = cc.shape[1]
+        S_r.append(np.repeat(cc, nn, axis=1).ravel())
+        S_c.append(np.tile(cc, (1, nn)).ravel())
+        S_v.append(T.ravel())
+        clusters.append((pts, Dinv, Y, cc, krow, nK))
+    for bi, gc in cam_groups:
+        b = batches[bi]
+        gc, rk = cam_row[bi]
+        cc = cam_of_col[b.cols[gc]]
+        k, c = b.k, b.cols.shape[1]
+        r = np.repeat(rk[:, :, None], c, axis=2)
+        cl = np.repeat(cc[:, None, :], k, axis=1)
+        S_r += [r.ravel(), cl.ravel()]
+        S_c += [cl.ravel(), r.ravel()]
+        S_v += [b.B[gc].ravel(), b.B[gc].ravel()]
+        if b.A is not None:
+            S_r.append(np.repeat(rk, k, axis=1).ravel())
+            S_c.append(np.tile(rk, (1, k)).ravel())
+            S_v.append(b.Q()[gc].ravel())
+    S_r, S_c, S_v = np.concatenate(S_r), np.concatenate(S_c), np.concatenate(S_v)
+
+    # supernodes: a camera group's correlates with the columns only it involves; other
+    # camera columns by their unknown group
+    sn = np.full(n_cam, -1, dtype=np.int64)
+    n_sn = 0
+    count = np.zeros(nu, dtype=np.int64)
+    for bi, _ in cam_groups:
+        gc, _ = cam_row[bi]
+        np.add.at(count, batches[bi].cols[gc].ravel(), 1)
+    for bi, _ in cam_groups:
+        gc, rk = cam_row[bi]
+        cols = batches[bi].cols[gc]
+        for j in range(len(gc)):
+            sn[rk[j]] = n_sn
+            own = cam_of_col[cols[j][count[cols[j]] == 1]]
+            sn[own[sn[own] < 0]] = n_sn
+            n_sn += 1
+    for key, cols in unknown_groups.items():
+        if key[0] == "point":
+            continue
+        ci = cam_of_col[np.asarray(cols, dtype=np.int64)]
+        ci = ci[(ci >= 0)]
+        ci = ci[sn[ci] < 0]
+        if len(ci):
+            sn[ci] = n_sn
+            n_sn += 1
+    free = np.flatnonzero(sn < 0)
+    sn[free] = n_sn + np.arange(len(free))
+    n_sn += len(free)
+
+    G = selected_inverse_blocktridiagonal(n_cam, S_r, S_c, S_v, sn, n_sn)
+    if G is None:
+        return None, None, None
+
+    blocks = {}
+    for key, cols in unknown_groups.items():
+        if key[0] == "point":
+            continue
+        ci = cam_of_col[np.asarray(cols, dtype=np.int64)]
+        blocks[key] = -G(ci[None, :], ci[None, :])[0]
+    qkk = {i: np.zeros((batches[i].n, batches[i].k, batches[i].k)) for i in qvv_batches}
+    for pts, Dinv, Y, cc, krow, nK in clusters:
+        X = Dinv + Y @ G(cc, cc) @ np.swapaxes(Y, 1, 2)
+        Xu = -X[:, nK:, nK:]
+        for p, x in zip(pts, Xu):
+            blocks[point_keys[p]] = x
+        for bi, g, off, k in krow:
+            if bi in qkk:
+                qkk[bi][g] = X[:, off:off + k, off:off + k]
+    for bi, _ in cam_groups:
+        if bi in qkk:
+            gc, rk = cam_row[bi]
+            qkk[bi][gc] = G(rk, rk)
+    qvv = {}
+    for i, q in qkk.items():
+        b = batches[i]
+        SA = np.einsum("nij,nkj->nik", b.S, b.A)
+        qvv[i] = np.einsum("nik,nkl,nil->ni", SA, q, SA)
+    full_q = None
+    if want_full:
+        Sd = np.zeros((n_cam, n_cam))
+        np.add.at(Sd, (S_r, S_c), S_v)
+        Gf = np.linalg.inv(Sd)
+        ncu = len(cam_cols)
+        # Q_uu = -(M^-1)_uu: camera -G, point-camera Y G, point-point -(D^-1 + Y G Y^T)
+        Z = np.zeros((3 * n_pt, n_cam))
+        dpp = np.zeros((n_pt, 3, 3))
+        for pts, Dinv, Y, cc, krow, nK in clusters:
+            r = 3 * pts[:, None, None] + np.arange(3)[None, :, None]
+            np.add.at(Z, (np.broadcast_to(r, Y[:, nK:, :].shape), np.broadcast_to(cc[:, None, :], Y[:, nK:, :].shape)),
+                      Y[:, nK:, :])
+            dpp[pts] = Dinv[:, nK:, nK:]
+        ZG = Z @ Gf
+        pcols = np.concatenate([np.asarray(unknown_groups[k], dtype=np.int64) for k in point_keys])
+        full_q = np.zeros((nu, nu))
+        full_q[np.ix_(cam_cols, cam_cols)] = -Gf[:ncu, :ncu]
+        full_q[np.ix_(pcols, cam_cols)] = ZG[:, :ncu]
+        full_q[np.ix_(cam_cols, pcols)] = ZG[:, :ncu].T
+        Qpp = -(ZG @ Z.T)
+        for p in range(n_pt):
+            Qpp[3 * p:3 * p + 3, 3 * p:3 * p + 3] -= dpp[p]
+        full_q[np.ix_(pcols, pcols)] = Qpp
+    return blocks, qvv, full_q

@@ -1,0 +1,43 @@
+"""The cofactors by elimination of the points and a selected inversion (gauss_helmert
+_cofactors_schur) against the reference that solves the bordered system for every column,
+for every method that yields cofactors, on a 2-strip block."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from phototri.runtime import gauss_helmert as GH
+from phototri.runtime import pipeline
+from phototri.runtime.block import read_block
+from phototri.runtime.simulate import simulate
+
+
+@pytest.fixture(scope="module")
+def block(tmp_path_factory):
+    d = tmp_path_factory.mktemp("cof") / "blk"
+    simulate(d, preset="paper-1", strips=2, models=3, seed=3)
+    return read_block(d)
+
+
+@pytest.mark.parametrize("method", ["developed", "classical", "bundle"])
+def test_schur_cofactors_equal_the_column_solves(block, method, monkeypatch):
+    seen = []
+    orig = GH.GaussHelmert.cofactors
+
+    def both(self, batches, groups, want_full, qvv):
+        fast = GH._cofactors_schur(self, batches, groups, qvv, True)
+        ref = self.cofactors_by_columns(batches, groups, True, qvv)
+        seen.append((fast, ref))
+        return orig(self, batches, groups, want_full, qvv)
+
+    monkeypatch.setattr(GH.GaussHelmert, "cofactors", both)
+    pipeline.run(block, method=method)
+    (fast, ref), = seen
+    assert fast[0] is not None and set(fast[0]) == set(ref[0])
+    for k, b in ref[0].items():
+        assert np.abs(fast[0][k] - b).max() <= 1e-7 * np.abs(b).max(), k
+    assert set(fast[1]) == set(ref[2])
+    for i, q in ref[2].items():
+        assert np.abs(fast[1][i] - q).max() <= 1e-7 * np.abs(q).max(), i
+    assert np.abs(fast[2] - ref[1]).max() <= 1e-7 * np.abs(ref[1]).max()  # the full Q_uu
