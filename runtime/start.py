@@ -14,6 +14,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import heapq
+
 import numpy as np
 
 from .models import StereoModel
@@ -73,42 +75,89 @@ def _join(models, coords):
     """Join all models into one frame: repeatedly merge the two groups of models that share
     the most points (at least 3, not on a line), so that a strip is joined through its tie
     points and projection centres first, and strips to each other through the points of
-    their side overlap. Returns each model's similarity into the frame, and the positions
-    of every point in it (one per model that has it)."""
+    their side overlap. Returns each model's similarity into the frame (the first model's),
+    and the positions of every point in it (one per model that has it).
+
+    The counts of shared points are kept up to date as groups merge (a heap of candidate
+    pairs) instead of being recounted between all groups every round, and positions are
+    kept in model coordinates (a merge updates the merged models' similarities only)."""
     identity = Similarity(np.eye(3), 1.0, np.zeros(3))
-    groups = [{"sims": {m.id: identity}, "pos": {k: [x] for k, x in coords[m.id].items()}} for m in models]
-    while len(groups) > 1:
-        where: dict[tuple, list[int]] = {}
-        for gi, g in enumerate(groups):
-            for k in g["pos"]:
-                where.setdefault(k, []).append(gi)
-        shared: dict[tuple[int, int], list] = {}
-        for k, gs in where.items():
-            for a in range(len(gs)):
-                for b in range(a + 1, len(gs)):
-                    shared.setdefault((gs[a], gs[b]), []).append(k)
-        best = None
-        for (a, b), keys in sorted(shared.items(), key=lambda kv: -len(kv[1])):
-            if len(keys) < 3:
+    n = len(models)
+    ids = [m.id for m in models]
+    sims = [{ids[i]: identity} for i in range(n)]          # per group: model -> similarity
+    members: list[dict] = [{k: [ids[i]] for k in coords[ids[i]]} for i in range(n)]  # key -> models
+    where: dict[tuple, set[int]] = {}
+    for gi in range(n):
+        for k in members[gi]:
+            where.setdefault(k, set()).add(gi)
+    rank = {k: i for i, k in enumerate(where)}  # keys in order of first appearance
+    shared: dict[tuple[int, int], set] = {}
+    for k, gs in where.items():
+        gs = sorted(gs)
+        for x in range(len(gs)):
+            for y in range(x + 1, len(gs)):
+                shared.setdefault((gs[x], gs[y]), set()).add(k)
+    heap = [(-len(v), a, b) for (a, b), v in shared.items()]
+    heapq.heapify(heap)
+    alive = n
+
+    def position(g, k):
+        return np.mean([sims[g][mid](coords[mid][k][None])[0] for mid in members[g][k]], axis=0)
+
+    while alive > 1:
+        best, rejected = None, []
+        while heap:
+            negc, a, b = heapq.heappop(heap)
+            keys = shared.get((a, b))
+            if keys is None or len(keys) != -negc:
+                continue  # stale
+            if -negc < 3:
+                heapq.heappush(heap, (negc, a, b))
                 break
-            src = np.array([np.mean(groups[b]["pos"][k], axis=0) for k in keys])
+            keys = sorted(keys, key=rank.__getitem__)
+            src = np.array([position(b, k) for k in keys])
             if np.linalg.matrix_rank(src - src.mean(0), tol=1e-9 * np.abs(src).max()) >= 2:
                 best = (a, b, keys, src)
                 break
+            rejected.append((negc, a, b))
+        for e in rejected:
+            heapq.heappush(heap, e)
         if best is None:
-            parts = [sorted(g["sims"]) for g in groups]
+            parts = [sorted(g) for g in sims if g]
             raise StartError("the block falls apart into parts that share fewer than 3 points (tie points or "
                              "projection centres): " + " | ".join(", ".join(p) for p in parts))
         a, b, keys, src = best
-        dst = np.array([np.mean(groups[a]["pos"][k], axis=0) for k in keys])
+        dst = np.array([position(a, k) for k in keys])
         s = fit_similarity(src, dst)
-        ga, gb = groups[a], groups[b]
-        for mid, sim in gb["sims"].items():
-            ga["sims"][mid] = sim.then(s)
-        for k, xs in gb["pos"].items():
-            ga["pos"].setdefault(k, []).extend(s(np.array(xs)))
-        del groups[b]
-    return groups[0]["sims"], groups[0]["pos"]
+        for mid, sim in sims[b].items():
+            sims[a][mid] = sim.then(s)
+        sims[b] = {}
+        del shared[(a, b)]
+        for k, ms in members[b].items():
+            members[a].setdefault(k, []).extend(ms)
+            gs = where[k]
+            gs.discard(b)
+            for h in gs:
+                if h == a:
+                    continue
+                old = shared.get((min(h, b), max(h, b)))
+                if old is not None:
+                    old.discard(k)
+                    if not old:
+                        del shared[(min(h, b), max(h, b))]
+                pair = (min(h, a), max(h, a))
+                sh = shared.setdefault(pair, set())
+                sh.add(k)
+                heapq.heappush(heap, (-len(sh), *pair))
+            gs.add(a)
+        members[b] = {}
+        alive -= 1
+    out = sims[0]
+    pos: dict[tuple, list] = {}
+    for mid in ids:
+        for k, x in coords[mid].items():
+            pos.setdefault(k, []).append(out[mid](x[None])[0])
+    return out, pos
 
 
 def starting_values(models: list[StereoModel], T: dict[str, np.ndarray],
