@@ -151,6 +151,8 @@ def run_child(method, d, tmp, timeout):
         subprocess.run([sys.executable, __file__, "--child", method, str(d), out], check=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         return {"total": float("nan"), "timeout": timeout}
+    except subprocess.CalledProcessError:  # e.g. the adjustment diverges: reported, not fatal
+        return {"total": float("nan"), "failed": True}
     return json.loads(Path(out).read_text())
 
 
