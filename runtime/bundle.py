@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .developed import AdjustmentError
-from .gauss_helmert import Batch, GaussHelmert
+from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows
 from .result import Adjusted, PhotoOrientation, Residual
 
 
@@ -124,12 +124,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     xy_obs = {ph: np.array([[o.x, o.y] for o in os_]) for ph, os_ in by_photo.items()}
     cov = {ph: np.array([[[o.sx**2, o.rho * o.sx * o.sy], [o.rho * o.sx * o.sy, o.sy**2]] for o in os_])
            for ph, os_ in by_photo.items()}
-    ctrl = []
-    for pid, g in sorted(control.items()):
-        if pid in point_col:
-            for axis, value in enumerate(g.xyz):
-                if value is not None:
-                    ctrl.append((point_col[pid] + axis, value, (g.sigma_z if axis == 2 else g.sigma_xy) ** 2))
+    ctrl = control_rows(control, point_col)
     photos_order = sorted(by_photo)
 
     def batches(u):
@@ -145,12 +140,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
             cols = np.array([list(range(c, c + 6)) + [point_col[o.point] + k for k in range(3)] for o in os_])
             out.append(Batch(cols, -J, xy_obs[ph] - pred, np.broadcast_to(np.eye(2), (n, 2, 2)).copy(), cov[ph]))
         if ctrl:
-            cols = np.array([[c] for c, _, _ in ctrl])
-            val = np.array([v for _, v, _ in ctrl])
-            var = np.array([v for _, _, v in ctrl])
-            n = len(val)
-            out.append(Batch(cols, np.ones((n, 1, 1)), (u[cols[:, 0]] - val)[:, None], -np.ones((n, 1, 1)),
-                             var.reshape(n, 1, 1)))
+            out.append(control_batch(ctrl, u))
         return out
 
     bs = batches(u)

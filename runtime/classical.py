@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from .developed import AdjustmentError
-from .gauss_helmert import Batch, GaussHelmert
+from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows
 from .models import model_points
 from .result import Adjusted, ModelElements
 
@@ -55,12 +55,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
         u[c:c + 3] = start.centres[p]
     observed = {m.id: np.vstack([model_points(m, m.obs, f, kernels)[0], np.zeros(3), m.ro.base]) for m in models}
     targets = {m.id: [point_col[p] for p in m.points] + [photo_col[m.left], photo_col[m.right]] for m in models}
-    control = []
-    for pid, g in sorted(block.control().items()):
-        if pid in point_col:
-            for axis, value in enumerate(g.xyz):
-                if value is not None:
-                    control.append((point_col[pid] + axis, value, (g.sigma_z if axis == 2 else g.sigma_xy) ** 2))
+    control = control_rows(block.control(), point_col)
 
     def batches(u):
         out = []
@@ -75,12 +70,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
             out.append(Batch(cols, -B, observed[m.id] - T_ao, np.broadcast_to(np.eye(3), (n, 3, 3)).copy(),
                              np.broadcast_to(sigma2 * np.eye(3), (n, 3, 3)).copy()))
         if control:
-            cols = np.array([[c] for c, _, _ in control])
-            obs = np.array([v for _, v, _ in control])
-            var = np.array([v for _, _, v in control])
-            n = len(obs)
-            out.append(Batch(cols, np.ones((n, 1, 1)), (u[cols[:, 0]] - obs)[:, None], -np.ones((n, 1, 1)),
-                             var.reshape(n, 1, 1)))
+            out.append(control_batch(control, u))
         return out
 
     bs = batches(u)

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .block import Block
-from .gauss_helmert import Batch, GaussHelmert
+from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows
 from .kernels import Kernels
 from .models import StereoModel, model_points
 from .start import Start
@@ -50,7 +50,7 @@ class Layout:
     model_col: dict[str, int]     # angles (3) then t (1)
     point_col: dict[str, int]
     n_unknown: int
-    control: list[tuple[str, int, float, float]]  # point, axis, observed value, variance
+    control: list[tuple[int, float, float]]  # column, observed value, variance (gauss_helmert.control_rows)
 
     def model_columns(self, m: StereoModel) -> list[int]:
         """The unknowns of eq 20 but the point's: X_H, Y_H, Z_H, the angles, t."""
@@ -74,15 +74,7 @@ def layout(models: list[StereoModel], control: dict) -> Layout:
             if p not in point_col:
                 point_col[p] = col
                 col += 3
-    ctrl = []
-    for pid, g in sorted(control.items()):
-        if pid not in point_col:
-            continue
-        for axis, value in enumerate(g.xyz):
-            if value is not None:
-                sigma = g.sigma_z if axis == 2 else g.sigma_xy
-                ctrl.append((pid, axis, value, sigma**2))
-    return Layout(photo_col, model_col, point_col, col, ctrl)
+    return Layout(photo_col, model_col, point_col, col, control_rows(control, point_col))
 
 
 @dataclass
@@ -145,12 +137,7 @@ def _batches(models, lay: Layout, u, lam, f, angles, kernels):
         batches.append(Batch(cols[:n], -B[:n], W, alpha, m.cov))
         batches.append(Batch(cols[n:], -B[n:], m.ro.base[None] - T_ao[n:]))
     if lay.control:
-        cols = np.array([[lay.point_col[p] + axis] for p, axis, _, _ in lay.control])
-        obs = np.array([v for _, _, v, _ in lay.control])
-        var = np.array([v for _, _, _, v in lay.control])
-        n = len(obs)
-        batches.append(Batch(cols, np.ones((n, 1, 1)), (u[cols[:, 0]] - obs)[:, None],
-                             -np.ones((n, 1, 1)), var.reshape(n, 1, 1)))
+        batches.append(control_batch(lay.control, u))
     return batches, point_batch, alphas
 
 

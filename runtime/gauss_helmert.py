@@ -45,6 +45,29 @@ class Batch:
         return np.einsum("nij,njk,nlk->nil", self.A, self.S, self.A)
 
 
+def control_rows(control: dict, point_col: dict[str, int]) -> list[tuple[int, float, float]]:
+    """(unknown column, observed value, variance) of every given control coordinate of a
+    point that has unknowns; sigma_xy for X and Y, sigma_z for Z, 0 for fixed."""
+    rows = []
+    for pid, g in sorted(control.items()):
+        if pid in point_col:
+            for axis, value in enumerate(g.xyz):
+                if value is not None:
+                    rows.append((point_col[pid] + axis, value, (g.sigma_z if axis == 2 else g.sigma_xy) ** 2))
+    return rows
+
+
+def control_batch(rows: list[tuple[int, float, float]], u: np.ndarray) -> Batch:
+    """Control coordinates as measurements of single unknowns: u_c - (value + v) = 0 with
+    v ~ (0, variance); a variance 0 (fixed control) makes it an exact constraint."""
+    cols = np.array([[c] for c, _, _ in rows])
+    value = np.array([v for _, v, _ in rows])
+    var = np.array([v for _, _, v in rows])
+    n = len(rows)
+    return Batch(cols, np.ones((n, 1, 1)), (u[cols[:, 0]] - value)[:, None], -np.ones((n, 1, 1)),
+                 var.reshape(n, 1, 1))
+
+
 class GaussHelmert:
     """The bordered system of a fixed structure of batches (the same shapes every iteration)."""
 

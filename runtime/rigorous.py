@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .developed import AdjustmentError, layout
-from .gauss_helmert import Batch, GaussHelmert
+from .gauss_helmert import Batch, GaussHelmert, control_batch
 from .relative_orientation import OrientationError
 from .result import Adjusted, ModelElements, Residual
 
@@ -195,12 +195,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None, link_r
             W = W + A @ (m.obs - lam[m.id]).ravel()
             batches.append(Batch(np.array([cols]), B[None], W[None], A[None], S[m.id][None]))
         if lay.control:
-            cols = np.array([[lay.point_col[p] + axis] for p, axis, _, _ in lay.control])
-            obs = np.array([v for _, _, v, _ in lay.control])
-            var = np.array([v for _, _, _, v in lay.control])
-            n = len(obs)
-            batches.append(Batch(cols, np.ones((n, 1, 1)), (u[cols[:, 0]] - obs)[:, None], -np.ones((n, 1, 1)),
-                                 var.reshape(n, 1, 1)))
+            batches.append(control_batch(lay.control, u))
         return batches, orients
 
     batches, orients = linearise(u, lam)
