@@ -51,10 +51,13 @@ def _hull(p: np.ndarray) -> np.ndarray:
     if len(pts) < 3:
         return np.array(pts)
 
+    def turn(o, a, b):  # z of (a - o) x (b - o): > 0 for a left turn
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
     def half(seq):
         h = []
         for q in seq:
-            while len(h) >= 2 and np.cross(np.subtract(h[-1], h[-2]), np.subtract(q, h[-2])) <= 0:
+            while len(h) >= 2 and turn(h[-2], h[-1], q) <= 0:
                 h.pop()
             h.append(q)
         return h[:-1]
