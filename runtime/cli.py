@@ -46,6 +46,9 @@ def _adjust(args) -> int:
         if not args.quiet:
             print(msg, file=sys.stderr)
 
+    if (args.link_rotations or args.efficient_triangulation) and args.method != "rigorous":
+        print("phototri: --link-rotations and --efficient-triangulation belong to --method rigorous", file=sys.stderr)
+        return 2
     try:
         out = Path(args.out)
         output.check_destination(out, Path(args.block))

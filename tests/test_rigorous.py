@@ -129,3 +129,9 @@ def test_sigma0_matches_theory_for_independent_and_for_copied_rows(tmp_path):
     assert 0.92 < np.mean(s0[False]) < 1.08
     assert 0.78 < np.mean(s0[True]) < 0.95
     assert np.mean(s0[True]) < np.mean(s0[False]) - 0.05
+
+
+def test_rigorous_options_with_another_method_are_refused(tmp_path):
+    r = subprocess.run([str(BIN), "adjust", str(ROOT / "examples" / "paper-1"), "-o", str(tmp_path / "out"),
+                        "--link-rotations"], capture_output=True, text=True)
+    assert r.returncode == 2 and "belong to --method rigorous" in r.stderr and not (tmp_path / "out").exists()
