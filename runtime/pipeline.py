@@ -99,6 +99,7 @@ def prepare(block: Block, kernels: Kernels, log=None, timings=None):
     t0 = time.perf_counter()
     start = starting_values(models, T, control)
     timings["starting_values"] = time.perf_counter() - t0
+    warnings += start.warnings
     return models, start, warnings
 
 

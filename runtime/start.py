@@ -12,7 +12,7 @@ Similarity convention, that of eq 19: ground = P_H + M0 @ model / t.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import heapq
 
@@ -61,6 +61,7 @@ class Start:
     t: dict[str, float]             # per model: model units per metre
     points: dict[str, np.ndarray]   # ground coordinates of every model point
     centres: dict[str, np.ndarray]  # ground coordinates of every photo in a model
+    warnings: list[str] = field(default_factory=list)  # common points left out of a join (gross errors?)
 
 
 def _model_coords(m: StereoModel, T: np.ndarray) -> dict[str, np.ndarray]:
@@ -71,7 +72,53 @@ def _model_coords(m: StereoModel, T: np.ndarray) -> dict[str, np.ndarray]:
     return coords
 
 
-def _join(models, coords):
+JOIN_RATIO = 10.0   # a common point's residual beyond this many times the RMS of the others ...
+JOIN_SIGMAS = 20.0  # ... and beyond this many sigmas of a model point's height at photo scale: a gross error
+
+
+def _key_name(k) -> str:
+    return f"point '{k[1]}'" if k[0] == "pt" else f"the projection centre of photo '{k[1]}'"
+
+
+def _model_sigma(models, coords) -> float:
+    """The sigma of a model point's height at photo scale [model units ~ mm]: the x-parallax's
+    sigma sqrt(2) sigma_mm magnified by f / b (f from the model points' depth)."""
+    sig, ratio = [], []
+    for m in models:
+        if len(m.cov):
+            sig.append(float(np.median(np.sqrt(np.abs(np.diagonal(m.cov, axis1=1, axis2=2))))))
+        depth = [-x[2] for k, x in coords[m.id].items() if k[0] == "pt"]
+        b = float(np.linalg.norm(m.ro.base)) if m.ro is not None else 0.0
+        if depth and b > 0:
+            ratio.append(float(np.median(depth)) / b)
+    if not sig or not ratio:
+        return float("inf")
+    return float(np.sqrt(2) * np.median(sig) * max(np.median(ratio), 1.0))
+
+
+def _check_join(s, keys, src, dst, limit):
+    """The common point whose residual after the similarity s is far above the others' (a
+    gross error in one model): refit without it. Returns (similarity, index or None, residual,
+    RMS of the others). Without such a point s is returned untouched."""
+    if len(keys) < 4:
+        return s, None, 0.0, 0.0
+    r = np.linalg.norm(s(src) - dst, axis=1)
+    i = int(np.argmax(r))
+    if not np.isfinite(r[i]) or r[i] <= limit:
+        return s, None, 0.0, 0.0
+    keep = [j for j in range(len(keys)) if j != i]
+    rest = src[keep]
+    if np.linalg.matrix_rank(rest - rest.mean(0), tol=1e-9 * np.abs(rest).max()) < 2:
+        return s, None, 0.0, 0.0
+    s2 = fit_similarity(rest, dst[keep])
+    r2 = np.linalg.norm(s2(src) - dst, axis=1)
+    rms = float(np.sqrt(np.mean(r2[keep] ** 2)))
+    if r2[i] > limit and r2[i] > JOIN_RATIO * rms:
+        return s2, i, float(r2[i]), rms
+    return s, None, 0.0, 0.0
+
+
+def _join(models, coords, warnings=None):
     """Join all models into one frame: repeatedly merge the two groups of models that share
     the most points (at least 3, not on a line), so that a strip is joined through its tie
     points and projection centres first, and strips to each other through the points of
@@ -97,6 +144,7 @@ def _join(models, coords):
         for x in range(len(gs)):
             for y in range(x + 1, len(gs)):
                 shared.setdefault((gs[x], gs[y]), set()).add(k)
+    limit = JOIN_SIGMAS * _model_sigma(models, coords)
     heap = [(-len(v), a, b) for (a, b), v in shared.items()]
     heapq.heapify(heap)
     alive = n
@@ -129,6 +177,15 @@ def _join(models, coords):
         a, b, keys, src = best
         dst = np.array([position(a, k) for k in keys])
         s = fit_similarity(src, dst)
+        s, bad, r_bad, rms = _check_join(s, keys, src, dst, limit)
+        if bad is not None and warnings is not None:
+            k = keys[bad]
+            warnings.append(
+                f"{_key_name(k)}: joining models {', '.join(members[b][k])} to models {', '.join(members[a][k])}, its "
+                f"position differs by {r_bad:.3f} mm at photo scale after the similarity, against "
+                f"{rms:.3f} mm RMS of the other {len(keys) - 1} common points (limit {limit:.3f} mm, "
+                f"{JOIN_SIGMAS:g} sigmas of a model point's height): a gross error in its image coordinates in one "
+                "of these models? left out of this join")
         for mid, sim in sims[b].items():
             sims[a][mid] = sim.then(s)
         sims[b] = {}
@@ -164,7 +221,8 @@ def starting_values(models: list[StereoModel], T: dict[str, np.ndarray],
                     control: dict[str, np.ndarray]) -> Start:
     """T: model coordinates per model; control: full (X, Y, Z) control points, internal frame."""
     coords = {m.id: _model_coords(m, T[m.id]) for m in models}
-    to_free, free = _join(models, coords)
+    warnings: list[str] = []
+    to_free, free = _join(models, coords, warnings)
 
     known = [p for p in control if ("pt", p) in free]
     if len(known) < 3:
@@ -176,7 +234,7 @@ def starting_values(models: list[StereoModel], T: dict[str, np.ndarray],
         raise StartError("too little control for the datum: the control points lie on a line")
     to_ground = fit_similarity(src, dst)
 
-    start = Start({}, {}, {}, {}, {})
+    start = Start({}, {}, {}, {}, {}, warnings)
     acc_pt: dict[str, list] = {}
     acc_ph: dict[str, list] = {}
     for m in models:
