@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import accuracy as acc_mod
-from . import reliability
+from . import geometry, reliability
 from .block import Block, to_input_axes
 from .corrections import correct
 from .developed import AdjustmentError, adjust
@@ -43,6 +43,7 @@ class Result:
     warnings: list[str]
     timings: dict[str, float] = field(default_factory=dict)
     reliability: dict = field(default_factory=dict)   # what --snoop / --robust removed or down-weighted
+    geometry: dict = field(default_factory=dict)      # conditioning of the unknowns (runtime/geometry.py)
 
     @property
     def angle_names(self):
@@ -96,6 +97,7 @@ def prepare(block: Block, kernels: Kernels, log=None, timings=None):
     t0 = time.perf_counter()
     T = {m.id: model_points(m, m.obs, block.camera.f_mm, kernels)[0] for m in models}
     timings["model_formation"] = time.perf_counter() - t0
+    warnings += geometry.ray_warnings(models, T, block.camera.f_mm)
     t0 = time.perf_counter()
     start = starting_values(models, T, control)
     timings["starting_values"] = time.perf_counter() - t0
@@ -130,8 +132,9 @@ def run(block: Block, method: str = "developed", kernels: Kernels | None = None,
     timings["adjustment"] = time.perf_counter() - t0
     warnings += adj.warnings
     if not adj.converged:
+        weak = [w for w in warnings if geometry.WEAK_RAYS in w]
         raise AdjustmentError(f"the adjustment did not converge in {block.options.max_iterations} iterations "
-                              "(options.max_iterations)")
+                              "(options.max_iterations)" + (f"; weak geometry: {weak[0]}" if weak else ""))
     z_centres = np.mean([ph.centre[2] for ph in adj.photos.values()])
     z_ground = np.mean([x[2] for x in adj.points.values()])
     if z_centres < z_ground:
@@ -141,8 +144,10 @@ def run(block: Block, method: str = "developed", kernels: Kernels | None = None,
                               f"\"{'east-north-up' if block.options.axes == 'north-east-up' else 'north-east-up'}\")")
     H = float(z_centres - z_ground)
     check = check_points(block, adj, H)
+    weak, conditioning = geometry.conditioning_warnings(adj)
+    warnings += weak
     return Result(block, method, models, start, adj, check, sigma0_test(adj.sigma0, adj.redundancy), H,
-                  warnings, timings)
+                  warnings, timings, geometry=conditioning)
 
 
 def developed(block, models, start, kernels, log, full_correlation) -> Adjusted:

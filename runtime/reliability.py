@@ -101,7 +101,8 @@ def report(res) -> dict:
     """The reliability section of report.json."""
     return {"w_test": w_test(res), "correlations_above": CORRELATION_LIMIT,
             "high_correlations": high_correlations(res),
-            "snooping": getattr(res, "reliability", {}) or {}}
+            "snooping": getattr(res, "reliability", {}) or {},
+            "conditioning": getattr(res, "geometry", {}) or {}}
 
 
 def report_md(rep: dict) -> list[str]:
@@ -127,6 +128,11 @@ def report_md(rep: dict) -> list[str]:
         L.append(f"- {s['method']}: {s['note']}")
         for e in s["entries"]:
             L.append(f"  - {e['why']}")
+    sysc = (rep.get("conditioning") or {}).get("system")
+    if sysc:
+        L.append(f"- condition number of the correlation matrix of the unknowns: {sysc['condition']:.2g} "
+                 f"(limit {sysc['limit']:.0e}" + (f"; {sysc['exact_dependencies']} exact dependencies of the method "
+                                                  "left out" if sysc["exact_dependencies"] else "") + ")")
     c = rep["high_correlations"]
     if c:
         L.append(f"- {len(c)} pairs of unknowns correlate with |rho| > {rep['correlations_above']}"

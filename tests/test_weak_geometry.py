@@ -4,13 +4,19 @@ unknowns (runtime/geometry.py). Simulated strips with fixed seeds."""
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 
-from phototri.runtime import pipeline
+from phototri.runtime import cli, geometry, pipeline
 from phototri.runtime.block import read_block
 from phototri.runtime.kernels import Kernels
+from phototri.runtime.models import build_models, model_points, orient_models
 from phototri.runtime.simulate import simulate
+
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "paper-1"
 
 
 @pytest.fixture(scope="module")
@@ -54,3 +60,96 @@ def test_chaining_names_a_blundered_tie_point_and_leaves_it_out(strip, tmp_path)
     assert "left out of this join" in w and start.warnings == [w]
     # left out, the blunder does not drag model p03-p04 along: its starting centre stays where the clean one is
     assert np.linalg.norm(start.centres["p05"] - clean.centres["p05"]) < 1.0
+
+
+def add_far_point(block, model, depth_m):
+    """A point `depth_m` below the middle of the model's base, projected exactly into both photos."""
+    import json
+    import sys
+    sys.path.insert(0, str(Path(__file__).parent))
+    from aerial import project
+
+    truth = json.loads((block / "truth.json").read_text())
+    left, right = truth["models"][model]
+    S = {p: np.array([truth["photos"][p][k] for k in "XYZ"]) for p in (left, right)}
+    P = 0.5 * (S[left] + S[right]) + np.array([40.0, 25.0, -depth_m])
+    rows = []
+    for p in (left, right):
+        xy = project("aok", P, S[p], np.array(truth["photos"][p]["angles"]), 350.0)
+        rows.append(f"{model},{p},far1,{float(xy[0]) + 0.01!r},{float(xy[1]) - 0.01!r}")
+    with open(block / "image_points.csv", "a") as fh:
+        fh.write("\n".join(rows) + "\n")
+
+
+def test_a_point_at_a_great_distance_warns_its_rays_and_its_conditioning(strip, tmp_path, capsys):
+    block = copy_block(strip, tmp_path / "b")
+    add_far_point(block, "p02-p03", 2e5)   # 200 km below: the rays meet at 0.03 degrees
+    assert cli.main(["adjust", str(block), "-o", str(tmp_path / "out"), "--no-figures"]) == 0
+    err = capsys.readouterr().err
+    ray = re.search(r"warning: model 'p02-p03': point 'far1': its two rays meet at (\S+) degrees \(below 1\)", err)
+    assert ray and 0.01 < float(ray.group(1)) < 0.05
+    cond = re.search(r"warning: point 'far1': badly determined, .* \(ratio (\d+), above 100; weakest direction "
+                     r"\([-+]0\.00, [-+]0\.00, \+1\.00\)", err)
+    assert cond and int(cond.group(1)) > 100
+    report = (tmp_path / "out" / "report.md").read_text()
+    assert "point 'far1': its two rays meet at" in report and "point 'far1': badly determined" in report
+    # only the far point is weak
+    assert len(re.findall(r"rays meet at|badly determined", err)) == 2
+
+
+def test_the_bundle_that_cannot_converge_on_it_says_why(strip, tmp_path, capsys):
+    block = copy_block(strip, tmp_path / "b")
+    add_far_point(block, "p02-p03", 2e5)
+    assert cli.main(["adjust", str(block), "-o", str(tmp_path / "out"), "--method", "bundle", "--no-figures"]) == 1
+    err = capsys.readouterr().err
+    assert "did not converge" in err and "weak geometry: model 'p02-p03': point 'far1': its two rays meet at" in err
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("where", ["parallel", "along the base"])
+def test_a_point_without_intersection_is_refused(where):
+    block = read_block(EXAMPLE)
+    kernels = Kernels()
+    models, _ = build_models(block)
+    orient_models(models, block, kernels)
+    m, f = models[1], block.camera.f_mm
+    T = {x.id: model_points(x, x.obs, f, kernels)[0] for x in models}
+    assert geometry.ray_warnings(models, T, f) == []
+    r = m.ro.M_right.T @ np.array([m.obs[3, 0], m.obs[3, 1], -f]) if where == "parallel" else m.ro.base
+    if where == "along the base":
+        m.obs[3, :2] = -f * r[:2] / r[2]
+        r = m.ro.M_right.T @ r
+    m.obs[3, 2:] = -f * r[:2] / r[2]
+    T[m.id] = model_points(m, m.obs, f, kernels)[0]
+    with pytest.raises(geometry.GeometryError) as e:
+        geometry.ray_warnings(models, T, f)
+    assert str(e.value).startswith(f"model '{m.id}': point '{m.points[3]}' has no intersection: its two rays are "
+                                   "parallel or along the base")
+
+
+def with_roles(src, dst, roles):
+    copy_block(src, dst)
+    p = dst / "ground_points.csv"
+    lines = p.read_text().splitlines()
+    for i, ln in enumerate(lines[1:], 1):
+        f = ln.split(",")
+        f[6] = roles.get(f[0], f[6])
+        lines[i] = ",".join(f)
+    p.write_text("\n".join(lines) + "\n")
+    return dst
+
+
+@pytest.mark.parametrize("method", ["developed", "bundle"])
+def test_almost_collinear_control_is_named_as_a_badly_conditioned_system(method, tmp_path):
+    """Full control c01, c03, c05 along one side of the strip and k06 55 m off their line
+    over 1.4 km: the block can almost roll about that line."""
+    block = with_roles(EXAMPLE, tmp_path / "b", {"c02": "check", "c04": "check", "c06": "check", "k06": "control"})
+    good = pipeline.run(read_block(EXAMPLE), method=method)
+    assert not [w for w in good.warnings if "badly" in w]
+    assert good.geometry["system"]["condition"] < geometry.MAX_CORRELATION_CONDITION
+    res = pipeline.run(read_block(block), method=method)
+    (w,) = [w for w in res.warnings if "badly" in w]
+    m = re.match(r"the normal system is badly conditioned: the correlation matrix of the unknowns has condition "
+                 r"number (\S+) \(above 1e\+06\); its weakest combination is mostly (.*)$", w)
+    assert m and float(m.group(1)) > geometry.MAX_CORRELATION_CONDITION
+    assert "omega" in m.group(2).split(",")[0]   # rolling about the line along the strip
