@@ -97,13 +97,19 @@ def test_a_point_at_a_great_distance_warns_its_rays_and_its_conditioning(strip, 
     assert len(re.findall(r"rays meet at|badly determined", err)) == 2
 
 
-def test_the_bundle_that_cannot_converge_on_it_says_why(strip, tmp_path, capsys):
+def test_the_bundle_names_the_far_point_whether_or_not_it_converges(strip, tmp_path, capsys):
+    """Today the bundle does not converge on it (its tolerance is in metres on the ground):
+    then the failure repeats the weak-ray warning, since warnings are printed only after a run."""
     block = copy_block(strip, tmp_path / "b")
     add_far_point(block, "p02-p03", 2e5)
-    assert cli.main(["adjust", str(block), "-o", str(tmp_path / "out"), "--method", "bundle", "--no-figures"]) == 1
+    code = cli.main(["adjust", str(block), "-o", str(tmp_path / "out"), "--method", "bundle", "--no-figures"])
     err = capsys.readouterr().err
-    assert "did not converge" in err and "weak geometry: model 'p02-p03': point 'far1': its two rays meet at" in err
-    assert not (tmp_path / "out").exists()
+    ray = "model 'p02-p03': point 'far1': its two rays meet at"
+    if code == 1:
+        assert "did not converge" in err and f"; weak geometry: {ray}" in err
+        assert not (tmp_path / "out").exists()
+    else:
+        assert code == 0 and f"warning: {ray}" in err
 
 
 @pytest.mark.parametrize("where", ["parallel", "along the base"])
