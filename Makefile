@@ -9,7 +9,7 @@ STAMP  := $(VENV)/.installed
 GEN    := $(PY) -m phototri.templates.render
 CWARN  := -Wall -Wextra -Wpedantic -Werror
 
-.PHONY: install generate check-generated check-c test demo embed clean
+.PHONY: install generate check-generated check-c test demo embed bench clean
 
 install: $(STAMP)
 
@@ -41,6 +41,18 @@ test: $(STAMP)
 # developed method and print the report.
 demo: $(STAMP)
 	$(VENV)/bin/phototri adjust examples/paper-1 -o build/demo-paper-1 --print-report
+
+# The benchmarks (docs/benchmarks.md): installs the optional peers (the bench extra) into
+# .venv, runs every script and writes their tables to build/bench/ as well as stdout.
+# Slow (tens of minutes); no test depends on it.
+BENCH_SIZES ?= 4,40,400,1600
+bench: $(STAMP)
+	$(VENV)/bin/pip install --quiet --disable-pip-version-check --no-build-isolation -e '.[bench]'
+	mkdir -p build/bench
+	$(PY) bench/kernels_c.py --reps 31 | tee build/bench/kernels_c.md
+	$(PY) bench/kernels_py.py | tee build/bench/kernels_py.md
+	$(PY) bench/adjust.py --sizes $(BENCH_SIZES) --reps 3 --ipopt-max 40 \
+	  --json build/bench/adjust.json | tee build/bench/adjust.md
 
 # The embedding example on the generated C kernels.
 embed:
