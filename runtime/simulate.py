@@ -43,6 +43,9 @@ Roles (only ground_points.csv carries them to the adjustment):
   (4-control preset) -- plus, in a block, the lattice points between strips at the first
   and last stations. For one strip that is the paper's layout: pairs across the strip at
   start, middle and end, or the four corners.
+  With ``control_every = K`` (blocks as real ones are controlled): the outer edge lines at
+  every K-th station and the last, every lattice line at the first and last stations, and,
+  with ``height_chains``, height-only control on the lines between strips at those stations.
 * tie: every other point in two or more models.
 * check: of the remaining single-model points, the preset's number per strip, picked
   evenly along the strips (by strip, then along-track position).
@@ -130,6 +133,8 @@ class Settings:
     axes: str
     angles: str
     shared_rows: bool
+    control_every: int | None = None   # None: the paper's layout (first, middle, last stations)
+    height_chains: bool = False        # with control_every: height control between strips too
 
     @property
     def scale(self) -> float:
@@ -167,6 +172,7 @@ class Point:
     models: list[Model]
     order: tuple               # (strip, along, across): for picking and numbering
     control: bool = False
+    height_only: bool = False  # a height control point (X, Y left empty in ground_points.csv)
     role: str = ""
     id: str = ""
 
@@ -211,16 +217,24 @@ class OutputExists(FileExistsError):
 
 def simulate(out_dir, preset="paper-1", seed=1, strips=None, models=None, noise_mm=None,
              distortion_mm=None, smear_mm=None, axes="east-north-up", angles="alpha-omega-kappa",
-             shared_rows=False, raw=None, fiducial_noise_mm=None) -> dict:
+             shared_rows=False, raw=None, fiducial_noise_mm=None, control_every=None,
+             height_chains=False) -> dict:
     """Write a simulated block to out_dir; return the truth (as written to truth.json).
 
     raw = "comparator" | "stereocomparator" writes raw readings instead of image_points.csv
     (runtime/simulate_raw.py), fiducials read with fiducial_noise_mm (default: noise_mm).
 
+    control_every = K puts full control on the block's perimeter instead of the paper's
+    layout: on the two outer edge lines at every K-th station (and the last), and on every
+    lattice line at the first and last stations; height_chains = True adds height control
+    on the lines between strips at the same stations (chains across the block, as in real
+    blocks). The default (None) keeps the paper's layout.
+
     None takes the preset's value (one strip of 4 models for every preset). Raises
     OutputExists for an existing non-empty out_dir, ValueError for bad settings.
     """
-    st = _settings(preset, seed, strips, models, noise_mm, distortion_mm, smear_mm, axes, angles, shared_rows)
+    st = _settings(preset, seed, strips, models, noise_mm, distortion_mm, smear_mm, axes, angles, shared_rows,
+                   control_every, height_chains)
     out = Path(out_dir)
     _refuse_nonempty(out)
     rng = np.random.default_rng(seed)
@@ -257,7 +271,8 @@ def _raw_files(rng, st, kind, rows, truth, files, fiducial_noise_mm):
 # ---------------------------------------------------------------- settings
 
 
-def _settings(preset, seed, strips, models, noise_mm, distortion_mm, smear_mm, axes, angles, shared_rows):
+def _settings(preset, seed, strips, models, noise_mm, distortion_mm, smear_mm, axes, angles, shared_rows,
+              control_every=None, height_chains=False):
     if preset not in PRESETS:
         raise ValueError(f"unknown preset {preset!r} (one of {', '.join(PRESETS)})")
     if axes not in AXES or angles not in ANGLES:
@@ -266,9 +281,14 @@ def _settings(preset, seed, strips, models, noise_mm, distortion_mm, smear_mm, a
     st = Settings(preset, int(seed), 1 if strips is None else int(strips), 4 if models is None else int(models), p,
                   p.noise_mm if noise_mm is None else float(noise_mm),
                   p.distortion_mm if distortion_mm is None else float(distortion_mm),
-                  p.smear_mm if smear_mm is None else float(smear_mm), axes, angles, bool(shared_rows))
+                  p.smear_mm if smear_mm is None else float(smear_mm), axes, angles, bool(shared_rows),
+                  None if control_every is None else int(control_every), bool(height_chains))
     if st.strips < 1 or st.models < 1:
         raise ValueError("strips and models must be at least 1")
+    if st.control_every is not None and st.control_every < 1:
+        raise ValueError("control_every must be at least 1")
+    if st.height_chains and st.control_every is None:
+        raise ValueError("height_chains needs control_every")
     if min(st.noise_mm, st.distortion_mm, st.smear_mm) < 0:
         raise ValueError("noise, distortion and smear must not be negative")
     return st
@@ -346,6 +366,8 @@ def _lines(st: Settings) -> list[tuple[float, tuple[int, ...], bool]]:
 
 def _control_stations(st: Settings) -> set[int]:
     ends = {0, st.models}
+    if st.control_every is not None:
+        return ends | set(range(0, st.models + 1, st.control_every))
     return ends | {st.models // 2} if st.paper.control == 6 else ends
 
 
@@ -357,8 +379,13 @@ def _lattice_points(st: Settings, block: Block) -> list[Point]:
             models = [block.models[(k, j)] for k in strips for j in (i - 1, i) if (k, j) in block.models]
             # between strips only the block's ends are controlled; the outer edges at every control station
             control = i in control_stations if outer else (len(strips) == 2 and i in (0, st.models))
+            height = False
+            if st.control_every is not None and not outer:
+                # the perimeter: every line at the block's ends; height chains between strips
+                control = i in (0, st.models)
+                height = st.height_chains and len(strips) == 2 and i in control_stations and not control
             points.append(Point(np.round(block.to_ground(i * st.base, v), 4), models,
-                                (strips[0], i * st.base, v), control))
+                                (strips[0], i * st.base, v), control or height, height))
     return points
 
 
@@ -486,10 +513,14 @@ def _files(st: Settings, block: Block, rows, truth: dict) -> dict[str, str]:
         image = ["model_id,photo_id,point_id,x_mm,y_mm"] + [f"{m},{ph},{pt},{x:.10f},{y:.10f}"
                                                              for m, ph, pt, x, y in rows]
     ground = ["point_id,X,Y,Z,sigma_xy,sigma_z,role"]
+    height_only = {p.id for p in block.points if p.height_only}
     for pid, role in truth["roles"].items():
         if role in ("control", "check"):
             x, y, z = truth["points"][pid]
-            ground.append(f"{pid},{x:.4f},{y:.4f},{z:.4f},0,0,{role}")
+            if pid in height_only:
+                ground.append(f"{pid},,,{z:.4f},,0,{role}")
+            else:
+                ground.append(f"{pid},{x:.4f},{y:.4f},{z:.4f},0,0,{role}")
     lines = {"photos.csv": photos, "models.csv": models, "image_points.csv": image, "ground_points.csv": ground}
     files = {"block.toml": toml}
     files.update({name: "\n".join(text) + "\n" for name, text in lines.items()})
@@ -570,13 +601,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--raw", choices=("comparator", "stereocomparator"),
                         help="write raw readings with fiducial marks, film shrinkage and the distortion's "
                              "calibration instead of image_points.csv")
+    parser.add_argument("--control-every", type=_positive_int, metavar="K",
+                        help="full control on the block's perimeter every K stations instead of the "
+                             "paper's layout (first, middle, last)")
+    parser.add_argument("--height-chains", action="store_true",
+                        help="with --control-every: height control between strips every K stations")
 
 
 def run(args) -> int:
     try:
         truth = simulate(args.out, args.preset, args.seed, args.strips, args.models, args.noise_mm,
                          args.distortion_mm, args.smear_mm, args.axes, args.angles, args.shared_rows,
-                         getattr(args, "raw", None))
+                         getattr(args, "raw", None), None, getattr(args, "control_every", None),
+                         getattr(args, "height_chains", False))
     except (OutputExists, ValueError) as e:
         print(f"phototri simulate: {e}", file=sys.stderr)
         return 2

@@ -252,6 +252,20 @@ def test_a_block_of_three_strips_is_tied_across_the_strips(tmp_path):
     assert between == 4
 
 
+
+def test_control_every_k_stations_on_the_perimeter_with_height_chains(tmp_path):
+    truth = simulate(tmp_path / "b", strips=3, models=8, seed=2, control_every=4, height_chains=True)
+    rows = [r for r in load(tmp_path / "b")["ground_points"] if r["role"] == "control"]
+    full = [r for r in rows if r["X"] and r["Y"]]
+    height = [r for r in rows if not r["X"] and not r["Y"]]
+    # 2 outer edge lines x stations 0, 4, 8; the 5 inner lines at stations 0 and 8; height
+    # on the 2 lines between strips at station 4
+    assert len(full) == 6 + 10 and len(height) == 2
+    assert all(float(r["Z"]) == pytest.approx(truth["points"][r["point_id"]][2], abs=1e-4) for r in height)
+    with pytest.raises(ValueError):
+        simulate(tmp_path / "c", strips=2, models=4, height_chains=True)
+
+
 # --- errors
 
 
