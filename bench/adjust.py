@@ -27,15 +27,26 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-SHAPES = {4: (1, 4), 40: (4, 10), 400: (10, 40), 1600: (20, 80)}  # strips x models per strip
+# strips x models per strip. From 400 models on (20 x 20 and 20 x 80), the perimeter
+# controlled every --control-every stations and height chains across the block (as real
+# blocks are controlled); the paper's layout (control at the first, middle and last
+# stations of each strip edge) leaves long strips uncontrolled in between. (40 x 40 was
+# tried: see docs/benchmarks.md.)
+SHAPES = {4: (1, 4), 40: (4, 10), 400: (20, 20), 1600: (20, 80)}
+PERIMETER_FROM = 400
 
 
-def block_dir(n: int, cache: Path) -> Path:
+def block_dir(n: int, cache: Path, control_every: int, height_chains: bool) -> Path:
     from phototri.runtime.simulate import simulate
     k, m = SHAPES[n]
-    d = cache / f"paper-1_{k}x{m}_seed1"
+    if n >= PERIMETER_FROM:
+        name = f"paper-1_{k}x{m}_seed1_every{control_every}{'h' if height_chains else ''}"
+        kw = {"control_every": control_every, "height_chains": height_chains}
+    else:
+        name, kw = f"paper-1_{k}x{m}_seed1", {}
+    d = cache / name
     if not d.exists():
-        simulate(d, preset="paper-1", strips=k, models=m, seed=1)
+        simulate(d, preset="paper-1", strips=k, models=m, seed=1, **kw)
     return d
 
 
@@ -77,11 +88,21 @@ def child(method: str, d: str, out: str) -> None:
                "solve": spent["solve"], "accuracy": spent["accuracy"],
                "assembly": tm["adjustment"] - spent["solve"] - spent["accuracy"],
                "n_points": len(res.points), "n_unknown": res.adjusted.n_unknowns,
+               "sigma0": res.adjusted.sigma0, "iterations": len(res.adjusted.history),
+               "converged": bool(res.adjusted.converged),
+               "max_error_m": max_error(d, res),
                "sigma_all": bool(all(np.all(np.isfinite(c)) for c in res.adjusted.point_cov.values()))}
         if method == "developed":
             np.save(out + ".points.npy", np.array([res.points[p] for p in sorted(res.points)]))
     rec["peak_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     Path(out).write_text(json.dumps(rec))
+
+
+def max_error(d, res):
+    """Largest coordinate difference of an adjusted point from the simulated truth [m]."""
+    import numpy as np
+    truth = json.loads((Path(d) / "truth.json").read_text())["points"]
+    return float(max(np.abs(np.asarray(res.points[p]) - truth[p]).max() for p in res.points))
 
 
 def ipopt(block, res):
@@ -166,6 +187,9 @@ def main():
     ap.add_argument("--cache", default=os.path.join(tempfile.gettempdir(), "phototri-bench-blocks"))
     ap.add_argument("--png", default=str(ROOT / "docs" / "benchmarks_adjust.png"))
     ap.add_argument("--json", default=None)
+    ap.add_argument("--control-every", type=int, default=4,
+                    help=f"perimeter control every K stations from {PERIMETER_FROM} models on")
+    ap.add_argument("--no-height-chains", action="store_true", help="perimeter control only")
     ap.add_argument("--child", nargs=3, metavar=("METHOD", "DIR", "OUT"))
     a = ap.parse_args()
     if a.child:
@@ -177,7 +201,7 @@ def main():
     table = {}
     with tempfile.TemporaryDirectory() as tmp:
         for n in sizes:
-            d = block_dir(n, cache)
+            d = block_dir(n, cache, a.control_every, not a.no_height_chains)
             todo = methods + (["ipopt"] if n <= a.ipopt_max else [])
             reps = a.reps if n < 400 else 1
             runs = {m: [] for m in todo}
@@ -185,7 +209,7 @@ def main():
                 for m in todo:
                     runs[m].append(run_child(m, d, tmp, a.timeout))
             for m in todo:
-                rec = {k: statistics.median([r[k] for r in runs[m]]) for k in runs[m][0]
+                rec = {k: statistics.median([r[k] for r in runs[m] if k in r]) for k in runs[m][0]
                        if isinstance(runs[m][0][k], (int, float)) and not isinstance(runs[m][0][k], bool)}
                 rec.update({k: v for k, v in runs[m][0].items() if isinstance(v, bool)})
                 table[(n, m)] = rec
@@ -195,15 +219,16 @@ def main():
 
 def report(table, sizes, methods, a):
     stages = ["relative_orientation", "model_formation", "starting_values", "assembly", "solve", "accuracy"]
-    print("\n| models | method | " + " | ".join(stages) + " | total [s] | peak [MB] |")
-    print("|---:|---|" + "---:|" * (len(stages) + 2))
+    print("\n| models | method | " + " | ".join(stages) + " | total [s] | peak [MB] | sigma0 | max error [m] |")
+    print("|---:|---|" + "---:|" * (len(stages) + 4))
     for n in sizes:
         for m in methods:
             r = table.get((n, m))
             if r is None:
                 continue
             cells = [f"{r.get(s, float('nan')):.3f}" for s in stages]
-            print(f"| {n} | {m} | " + " | ".join(cells) + f" | {r['total']:.2f} | {r.get('peak_mb', float('nan')):.0f} |")
+            print(f"| {n} | {m} | " + " | ".join(cells) + f" | {r['total']:.2f} | {r.get('peak_mb', float('nan')):.0f} | "
+                  f"{r.get('sigma0', float('nan')):.3f} | {r.get('max_error_m', float('nan')):.3f} |")
     print("\n| models | developed [s] | IPOPT [s] | developed / IPOPT | max point difference [m] |")
     print("|---:|---:|---:|---:|---:|")
     for n in sizes:
