@@ -115,6 +115,19 @@ def _unknowns(start: Start, lay: Layout, models, angles: str, kernels: Kernels) 
     return u
 
 
+def absolute_orientation(m: StereoModel, lay: Layout, u: np.ndarray, angles: str, kernels):
+    """Eq 19 for a model's points and its right projection centre, at the unknowns u:
+    the model coordinates (n + 1, 3) and B_i (eq 20, (n + 1, 3, 10))."""
+    mcols = lay.model_columns(m)
+    mc = lay.model_col[m.id]
+    P_G = np.array([u[lay.point_col[p]:lay.point_col[p] + 3] for p in m.points]
+                   + [u[lay.photo_col[m.right]:lay.photo_col[m.right] + 3]])
+    ao = dict(P_H=u[mcols[0]:mcols[0] + 3], angles=u[mc:mc + 3], t=u[mc + 3], P_G=P_G)
+    (T_ao,) = kernels.values(f"absolute_orientation_{angles}", **ao)
+    B = kernels.jacobian(f"absolute_orientation_{angles}", "T", ("P_H", "angles", "t", "P_G"), **ao)
+    return T_ao, B
+
+
 def _batches(models, lay: Layout, u, lam, f, angles, kernels):
     """The linearised conditions at (u, lam): per model its points and its right centre,
     then the control coordinates."""
@@ -123,12 +136,7 @@ def _batches(models, lay: Layout, u, lam, f, angles, kernels):
         T, alpha = model_points(m, lam[m.id], f, kernels)
         alphas[m.id] = alpha
         mcols = lay.model_columns(m)
-        mc = lay.model_col[m.id]
-        P_G = np.array([u[lay.point_col[p]:lay.point_col[p] + 3] for p in m.points]
-                       + [u[lay.photo_col[m.right]:lay.photo_col[m.right] + 3]])
-        ao = dict(P_H=u[mcols[0]:mcols[0] + 3], angles=u[mc:mc + 3], t=u[mc + 3], P_G=P_G)
-        (T_ao,) = kernels.values(f"absolute_orientation_{angles}", **ao)
-        B = kernels.jacobian(f"absolute_orientation_{angles}", "T", ("P_H", "angles", "t", "P_G"), **ao)
+        T_ao, B = absolute_orientation(m, lay, u, angles, kernels)
         cols = np.array([mcols + [c, c + 1, c + 2] for c in
                          [lay.point_col[p] for p in m.points] + [lay.photo_col[m.right]]])
         n = len(m.points)

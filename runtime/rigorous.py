@@ -39,7 +39,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .developed import AdjustmentError, layout
+from .developed import AdjustmentError, absolute_orientation, layout
 from .gauss_helmert import Batch, GaussHelmert, control_batch
 from .relative_orientation import OrientationError
 from .result import Adjusted, ModelElements, Residual
@@ -158,11 +158,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None, link_r
             # absolute orientation of the model's points and right centre (eq 19)
             mcols = lay.model_columns(m)
             mc = lay.model_col[m.id]
-            P_G = np.array([u[lay.point_col[p]:lay.point_col[p] + 3] for p in m.points]
-                           + [u[lay.photo_col[m.right]:lay.photo_col[m.right] + 3]])
-            ao = dict(P_H=u[mcols[0]:mcols[0] + 3], angles=u[mc:mc + 3], t=u[mc + 3], P_G=P_G)
-            (T_ao,) = kernels.values(f"absolute_orientation_{angles}", **ao)
-            B_ao = kernels.jacobian(f"absolute_orientation_{angles}", "T", ("P_H", "angles", "t", "P_G"), **ao)
+            T_ao, B_ao = absolute_orientation(m, lay, u, angles, kernels)
             targets = [lay.point_col[p] for p in m.points] + [lay.photo_col[m.right]]
             cols = list(mcols) + [c + k for c in targets for k in range(3)]
             W_rows = list(T) + [base]
