@@ -51,7 +51,7 @@ def main():
     kw = dict(obs=obs, f=np.array([f]), angles_left=al, angles_right=ar, base=base)
     obsT = ca.DM(obs.T)
 
-    def run_runtime():  # the runtime's own path: Kernels.values and Kernels.jacobian (external + map)
+    def run_runtime():  # the runtime's own path: Kernels.values and Kernels.jacobian (batched C entry points)
         return k.values("model_point_aok", **kw), k.jacobian("model_point_aok", "T", ("obs",), **kw)
 
     sx = [ca.SX.sym(nm, len(g)) for nm, g in zip(["obs", "f", "al", "ar", "base"], args)]
@@ -65,7 +65,7 @@ def main():
         return cmap(obsT, f, al, ar, base)
 
     runs = {"sympy.lambdify(cse=True)": run_lambdify, "generated numpy": run_numpy,
-            "runtime (casadi.external + map)": run_runtime, "CasADi SX Function.map": run_casadi_map}
+            "runtime (Kernels, batched C)": run_runtime, "CasADi SX Function.map": run_casadi_map}
     t = {k_: [] for k_ in runs}
     for _ in range(a.reps):
         for k_, fn in runs.items():

@@ -1,11 +1,17 @@
 """Evaluating the generated kernels from the runtime, batched over points.
 
-The runtime evaluates the generated C kernels through ``casadi.external`` on the
-compiled library (runtime/native.py), mapped over the points of a call with
-``Function.map``: per-point inputs are passed as columns, shared inputs (a model's
-rotation) once. The Jacobian blocks come from the external's ``jac_`` entry point, the
-generated derivatives. Where no C compiler is available, the generated numpy kernels do
-the same work, and a warning says so.
+Three routes to the same generated code, chosen once per Kernels object:
+
+* ``batch`` (the default): the generated batched C entry points ``phototri_<name>_batch``
+  of the compiled library (runtime/native.py), called through ctypes: per-point inputs as
+  n consecutive records, shared inputs (a model's rotation) once, so their sines and
+  cosines are computed once per call. A Jacobian the native function does not return
+  (every value w.r.t. every argument is not declared for every kernel) comes from the
+  ``casadi`` route.
+* ``casadi``: ``casadi.external`` on the same library, mapped over the points with
+  ``Function.map``; the Jacobian blocks from the external's ``jac_`` entry point.
+* ``numpy``: the generated numpy kernels, where no C compiler is available (with a
+  warning).
 
 Every call returns numpy arrays with a leading axis over the points:
 ``values(name, **args)`` the value outputs, ``jacobian(name, of, wrt, **args)`` the
@@ -26,15 +32,67 @@ from . import native
 class Kernels:
     def __init__(self, backend: str = "auto"):
         self.backend = backend
-        if backend in ("auto", "casadi"):
+        if backend in ("auto", "batch", "casadi"):
             try:
                 self.library = str(native.library_path())
-                self.backend = "casadi"
+                self.backend = "casadi" if backend == "casadi" else "batch"
             except native.BuildError as e:
-                if backend == "casadi":
+                if backend != "auto":
                     raise
                 warnings.warn(f"{e}; using the generated numpy kernels instead", RuntimeWarning, stacklevel=2)
                 self.backend = "numpy"
+
+    # -- the generated batched C entry points ----------------------------------------
+
+    @lru_cache(maxsize=None)
+    def _cdll(self):
+        import ctypes
+
+        return ctypes.CDLL(self.library)
+
+    @lru_cache(maxsize=None)
+    def _entry(self, name: str):
+        _, table, _ = KERNELS[name]
+        batched = any(pp for _, _, pp in table)
+        fn = getattr(self._cdll(), f"phototri_{name}_batch" if batched else f"phototri_{name}")
+        fn.restype = None
+        return fn, batched
+
+    def _native(self, name: str, args: dict, n: int) -> list[np.ndarray]:
+        """Every output of the native function (values and declared Jacobians), (n, *dims)."""
+        import ctypes
+
+        _, table, outs = KERNELS[name]
+        fn, batched = self._entry(name)
+        ins = []
+        for a, dims, per_point in table:
+            size = int(np.prod(dims)) if dims else 1
+            ins.append(np.ascontiguousarray(np.asarray(args[a], dtype=float).reshape((n, size) if per_point
+                                                                                     else (size,))))
+        res = [np.empty((n, int(np.prod(o[1])) if o[1] else 1)) for o in outs]
+        ptrs = [x.ctypes.data_as(ctypes.c_void_p) for x in ins + res]
+        if batched:
+            fn(ctypes.c_size_t(n), *ptrs)
+        else:
+            fn(*ptrs)
+        return [r.reshape((n,) + tuple(o[1])) for r, o in zip(res, outs)]
+
+    @staticmethod
+    @lru_cache(maxsize=None)
+    def _declared(name: str, of: str, wrt: tuple[str, ...]):
+        """(output index, column slice) of each wrt argument in the native Jacobian blocks, or None."""
+        _, table, outs = KERNELS[name]
+        sizes = {a: int(np.prod(d)) if d else 1 for a, d, _ in table}
+        where = []
+        for a in wrt:
+            for k, o in enumerate(outs):
+                if o[2] == of and a in o[3]:
+                    start = sum(sizes[b] for b in o[3][:o[3].index(a)])
+                    where.append((k, slice(start, start + sizes[a])))
+                    break
+            else:
+                return None
+        return tuple(where)
 
     # -- CasADi --------------------------------------------------------------------
 
@@ -66,6 +124,8 @@ class Kernels:
         """Value outputs of the kernel, each (n, *dims)."""
         module, table, outs = KERNELS[name]
         n = _count(table, args)
+        if self.backend == "batch":
+            return [r for r, o in zip(self._native(name, args, n), outs) if o[2] is None]
         if self.backend == "numpy":
             res = getattr(module, name)(*(_broadcast(args[a], dims, pp, n) for a, dims, pp in table))
             return [_leading(r, table) for r, o in zip(res, outs) if o[2] is None]
@@ -81,6 +141,11 @@ class Kernels:
         arg_names = [a for a, _, _ in table]
         values = [o for o in outs if o[2] is None]
         rows = int(np.prod(next(o[1] for o in values if o[0] == of)) or 1)
+        if self.backend == "batch":
+            where = self._declared(name, of, tuple(wrt))
+            if where is not None:
+                res = self._native(name, args, n)
+                return np.concatenate([res[k].reshape(n, rows, -1)[:, :, sl] for k, sl in where], axis=2)
         if self.backend == "numpy":
             blocks = getattr(module, name + "_jacobians")(*(_broadcast(args[a], d, pp, n) for a, d, pp in table))
             k0 = [o[0] for o in values].index(of) * len(table)

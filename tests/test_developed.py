@@ -387,16 +387,19 @@ def test_a_photo_in_two_models_reports_both_estimates(tmp_path):
 
 
 def test_numpy_kernels_give_the_same_adjustment_as_the_casadi_externals(tmp_path):
-    """Where no compiler is available the runtime falls back to the generated numpy kernels."""
+    """The three routes to the generated code (batched C entry points, casadi.external,
+    numpy where no compiler is available) give the same adjustment."""
     from phototri.runtime.kernels import Kernels
 
     d, _ = _block(tmp_path, preset="paper-2", seed=61)
     block = read_block(d)
     a = pipeline.run(block, kernels=Kernels("casadi"))
-    b = pipeline.run(block, kernels=Kernels("numpy"))
-    # the same iterations in another rounding: agreement far below the iteration tolerance (1e-4 m)
-    assert a.adjusted.sigma0 == pytest.approx(b.adjusted.sigma0, rel=1e-8)
-    assert max(np.abs(a.points[p] - b.points[p]).max() for p in a.points) < 1e-7
+    assert Kernels().backend == "batch"
+    for other in (Kernels("batch"), Kernels("numpy")):
+        b = pipeline.run(block, kernels=other)
+        # the same iterations in another rounding: agreement far below the iteration tolerance (1e-4 m)
+        assert a.adjusted.sigma0 == pytest.approx(b.adjusted.sigma0, rel=1e-8)
+        assert max(np.abs(a.points[p] - b.points[p]).max() for p in a.points) < 1e-7
 
 
 def test_no_compiler_falls_back_to_numpy_with_a_warning(tmp_path, monkeypatch):
