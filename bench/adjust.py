@@ -76,7 +76,6 @@ def child(method: str, d: str, out: str) -> None:
     t0 = time.perf_counter()
     if method == "ipopt":
         res = pipeline.run(block, method="developed", kernels=kernels, full_correlation=False)
-        t1 = time.perf_counter()
         diff, t_ipopt, ok = ipopt(block, res)
         rec = {"total": t_ipopt, "ipopt_vs_developed_max_m": diff, "success": ok,
                "developed_adjustment_s": res.timings["adjustment"]}

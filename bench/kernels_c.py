@@ -138,7 +138,7 @@ def peer_symforce(d, tmp: Path) -> str:
     nj = len(d["J"])
     lines += [f"  Eigen::Matrix<double, 3, 1> t; Eigen::Matrix<double, {nj}, 1> j;",
               f"  sym::SfKernel<double>({', '.join(call)}, &t, &j);",
-              f"  for (int i = 0; i < 3; i++) T[i] = t[i];", f"  for (int i = 0; i < {nj}; i++) J[i] = j[i];", "}"]
+              "  for (int i = 0; i < 3; i++) T[i] = t[i];", f"  for (int i = 0; i < {nj}; i++) J[i] = j[i];", "}"]
     return "\n".join(lines) + "\n", header.read_text()
 
 
@@ -155,7 +155,7 @@ template <int R, int C> ospan<R, C> make_output_span(double *x) { return {x}; }
 
 def peer_wrenfold(d) -> str:
     from wrenfold import code_generation as cg
-    from wrenfold import sym, type_annotations as ta
+    from wrenfold import type_annotations as ta
     from wrenfold.sympy_conversion import from_sympy
     names = [n for n, _, _ in d["args"]]
     ann = {n: ("ta.FloatScalar" if len(syms) == 1 else f"ta.Vector{len(syms)}") for n, syms, _ in d["args"]}

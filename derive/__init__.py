@@ -27,8 +27,3 @@ TITLES = {
     "collinearity": ("Collinearity (bundle method)", "not printed in the paper"),
     "strip_polynomial": ("Strip polynomial (partially dependent models)", "not printed in the paper"),
 }
-
-
-def all_kernels():
-    """Every kernel, grouped by family: {family: [Kernel, ...]}."""
-    return {name: module.kernels() for name, module in FAMILIES.items()}

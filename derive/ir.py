@@ -105,9 +105,6 @@ class Kernel:
     def wrt_symbols(self, names: Sequence[str]) -> list[sp.Symbol]:
         return [s for n in names for s in self.arg(n).symbols]
 
-    def column_labels(self, names: Sequence[str]) -> list[str]:
-        return [str(s) for s in self.wrt_symbols(names)]
-
     @property
     def batched(self) -> bool:
         return any(a.per_point for a in self.args)
@@ -428,6 +425,3 @@ def ops_text(ops: dict[str, int]) -> str:
     parts = [f"{ops[k]} {names[k]}" for k in OP_KINDS if ops.get(k)]
     return ", ".join(parts) if parts else "0"
 
-
-def total_ops(ops: dict[str, int]) -> int:
-    return sum(ops.values())

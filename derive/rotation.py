@@ -150,7 +150,6 @@ def angles_from_rotation_kernel(system: AngleSystem) -> Kernel:
     else:
         # m13 = sin p; m23 = -sin w cos p, m33 = cos w cos p; m12 = -cos p sin k, m11 = cos p cos k
         vals = (sp.atan2(-m[1, 2], m[2, 2]), sp.asin(m[0, 2]), sp.atan2(-m[0, 1], m[0, 0]))
-    angles = system.symbols()
     latex.update(system.latex_map())
     return Kernel(
         name=f"angles_from_rotation_{system.key}",

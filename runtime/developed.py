@@ -90,7 +90,6 @@ class Solution:
     u: np.ndarray
     lam: dict[str, np.ndarray]        # adjusted measurements per model (n, 4)
     v: dict[str, np.ndarray]          # corrections per model (n, 4)
-    v_control: np.ndarray             # corrections of the control coordinates
     gh: GaussHelmert
     batches: list[Batch]              # the last linearisation
     point_batch: dict[str, int]       # index of each model's point batch in batches
@@ -196,6 +195,5 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
             converged = True
             break
         prev_M = M
-    vc = gh.corrections(batches[-1], Ks[-1])[:, 0] if lay.control else np.zeros(0)
-    return Solution(lay, u, lam, {m.id: lam[m.id] - m.obs for m in models}, vc, gh, batches, point_batch,
+    return Solution(lay, u, lam, {m.id: lam[m.id] - m.obs for m in models}, gh, batches, point_batch,
                     history, converged, sigma0, gh.redundancy, omega)

@@ -194,7 +194,7 @@ def _cofactors_schur(gh: GaussHelmert, batches: list[Batch], unknown_groups: dic
     (runtime/linalg.py). With want_full (small problems) the whole G is formed, densely,
     and with it the full Q_uu. Returns Nones for a structure it does not cover (a
     condition group involving two points, or no points at all)."""
-    nu, nc = gh.n_unknown, gh.n_cond
+    nu = gh.n_unknown
     loc = np.full(nu, -1, dtype=np.int64)       # point of each unknown column, -1: camera
     pstart = []
     point_keys = [key for key in unknown_groups if key[0] == "point"]

@@ -98,9 +98,7 @@ class Kernels:
 
     @lru_cache(maxsize=None)
     def _external(self, name: str):
-        import casadi
-
-        f = casadi.external(f"phototri_{name}_casadi", self.library)
+        f = native.casadi_function(name, self.library)
         return f, f.jacobian()
 
     @lru_cache(maxsize=None)

@@ -11,7 +11,7 @@ For each kernel three programs are lowered (see derive/ir.py):
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import sympy as sp
 
@@ -29,7 +29,6 @@ class Lowered:
     values: ir.Program
     jacobian: ir.Program
     derivation: ir.Derivation
-    docs: dict = field(default_factory=dict)
 
     @property
     def name(self) -> str:

@@ -14,7 +14,6 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from aerial import rot_aok, rot_opk
 from phototri.runtime import pipeline
 from phototri.runtime.block import read_block, to_input_axes
 from phototri.runtime.simulate import simulate
