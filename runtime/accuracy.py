@@ -16,9 +16,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .developed import Solution
+from .gauss_helmert import correlation, wants_full
 from .models import StereoModel
 
-FULL_CORRELATION_LIMIT = 1500  # unknowns
 
 
 @dataclass
@@ -50,17 +50,14 @@ def unknown_labels(lay, angle_names: tuple[str, str, str]) -> list[str]:
 def estimate(sol: Solution, models: list[StereoModel], kernels, f: float, angle_names, full: bool | None = None):
     lay = sol.layout
     s2 = sol.sigma0**2 if np.isfinite(sol.sigma0) else 1.0
-    want_full = lay.n_unknown <= FULL_CORRELATION_LIMIT if full is None else full
+    want_full = wants_full(lay.n_unknown, full)
     groups = {("point", p): [c, c + 1, c + 2] for p, c in lay.point_col.items()}
     groups.update({("photo", p): [c, c + 1, c + 2] for p, c in lay.photo_col.items()})
     for m in models:
         groups[("model", m.id)] = lay.model_columns(m)
     blocks, full_q, qvv_b = sol.gh.cofactors(sol.batches, groups, want_full, set(sol.point_batch.values()))
     qvv = {m.id: qvv_b[sol.point_batch[m.id]] for m in models}
-    corr = None
-    if full_q is not None:
-        d = np.sqrt(np.maximum(np.diag(full_q), 1e-300))
-        corr = full_q / np.outer(d, d)
+    corr = correlation(full_q)
     cov = {k: s2 * b for k, b in blocks.items()}
     return Accuracy({k[1]: v for k, v in cov.items() if k[0] == "point"},
                     {k[1]: v for k, v in cov.items() if k[0] == "photo"},

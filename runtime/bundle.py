@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .developed import AdjustmentError
-from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows
+from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows, correlation, wants_full
 from .result import Adjusted, PhotoOrientation, Residual
 
 
@@ -171,7 +171,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
             break
     groups = {("point", p): [c, c + 1, c + 2] for p, c in point_col.items()}
     groups.update({("photo", p): list(range(c, c + 6)) for p, c in photo_col.items()})
-    want_full = n_unknown <= 1500 if full_correlation is None else full_correlation
+    want_full = wants_full(n_unknown, full_correlation)
     blocks, full_q, qvv = gh.cofactors(bs, groups, want_full, set(range(len(photos_order))))
     s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
     residuals = []
@@ -185,10 +185,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
         q = s2 * blocks[("photo", ph)]
         photos[ph] = PhotoOrientation(ph, u[c:c + 3].copy(), q[:3, :3], u[c + 3:c + 6].copy(),
                                       angles_sigma=np.sqrt(np.diag(q[3:, 3:])))
-    corr = None
-    if full_q is not None:
-        d = np.sqrt(np.maximum(np.diag(full_q), 1e-300))
-        corr = full_q / np.outer(d, d)
+    corr = correlation(full_q)
     names = ANGLE_NAMES[angles]
     labels = [""] * n_unknown
     for ph, c in photo_col.items():

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from .developed import AdjustmentError
-from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows
+from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows, correlation, wants_full
 from .models import model_points
 from .result import Adjusted, ModelElements
 
@@ -108,14 +108,11 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     groups = {("point", p): [c, c + 1, c + 2] for p, c in point_col.items()}
     groups.update({("photo", p): [c, c + 1, c + 2] for p, c in photo_col.items()})
     groups.update({("model", m.id): list(range(model_col[m.id], model_col[m.id] + 7)) for m in models})
-    want_full = n_unknown <= 1500 if full_correlation is None else full_correlation
+    want_full = wants_full(n_unknown, full_correlation)
     blocks, full_q, _ = gh.cofactors(bs, groups, want_full, set())
     s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
     cov = {k: s2 * b for k, b in blocks.items()}
-    corr = None
-    if full_q is not None:
-        d = np.sqrt(np.maximum(np.diag(full_q), 1e-300))
-        corr = full_q / np.outer(d, d)
+    corr = correlation(full_q)
     names = ANGLE_NAMES[angles]
     labels = [""] * n_unknown
     for m, c in model_col.items():

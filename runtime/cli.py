@@ -14,6 +14,7 @@ from pathlib import Path
 from .. import __version__
 from ..generated import C_DIR
 from . import pipeline
+from .gauss_helmert import FULL_CORRELATION_LIMIT
 
 
 def _kernels(args) -> int:
@@ -125,7 +126,8 @@ def main(argv=None) -> int:
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.add_argument("--print-report", action="store_true", help="print report.md when done")
     p.add_argument("--correlation", action="store_true",
-                   help="write the full correlation matrix of the unknowns (default: only up to 1500 unknowns)")
+                   help="write the full correlation matrix of the unknowns (default: only up to "
+                        f"{FULL_CORRELATION_LIMIT} unknowns)")
     p.add_argument("--no-figures", action="store_true", help="skip OUT/figures/ (report.html then has none)")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--snoop", action="store_true",

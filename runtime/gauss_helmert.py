@@ -45,6 +45,23 @@ class Batch:
         return np.einsum("nij,njk,nlk->nil", self.A, self.S, self.A)
 
 
+#: Up to this many unknowns the full correlation matrix is formed by default (it is dense).
+FULL_CORRELATION_LIMIT = 1500
+
+
+def wants_full(n_unknown: int, requested: bool | None) -> bool:
+    """Whether to form the full cofactor matrix: as requested, else only for small problems."""
+    return n_unknown <= FULL_CORRELATION_LIMIT if requested is None else requested
+
+
+def correlation(full_q: np.ndarray | None) -> np.ndarray | None:
+    """The normalized correlation matrix of a full cofactor matrix (None stays None)."""
+    if full_q is None:
+        return None
+    d = np.sqrt(np.maximum(np.diag(full_q), 1e-300))
+    return full_q / np.outer(d, d)
+
+
 def control_rows(control: dict, point_col: dict[str, int]) -> list[tuple[int, float, float]]:
     """(unknown column, observed value, variance) of every given control coordinate of a
     point that has unknowns; sigma_xy for X and Y, sigma_z for Z, 0 for fixed."""

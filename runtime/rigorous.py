@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .developed import AdjustmentError, absolute_orientation, layout
-from .gauss_helmert import Batch, GaussHelmert, control_batch
+from .gauss_helmert import Batch, GaussHelmert, control_batch, correlation, wants_full
 from .relative_orientation import OrientationError
 from .result import Adjusted, ModelElements, Residual
 
@@ -239,7 +239,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None, link_r
     groups.update({("photo", p): [c, c + 1, c + 2] for p, c in lay.photo_col.items()})
     for m in models:
         groups[("model", m.id)] = lay.model_columns(m)
-    want_full = lay.n_unknown <= 1500 if full_correlation is None else full_correlation
+    want_full = wants_full(lay.n_unknown, full_correlation)
     blocks, full_q, qvv = gh.cofactors(batches, groups, want_full, set(range(len(models))))
     s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
     cov = {k: s2 * b for k, b in blocks.items()}
@@ -251,10 +251,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None, link_r
             for side, photo in ((0, m.left), (1, m.right)):
                 sl = slice(2 * side, 2 * side + 2)
                 residuals.append(Residual(photo, p, m.id, v[j, sl], np.sqrt(np.maximum(q[j, sl], 0))))
-    corr = None
-    if full_q is not None:
-        d = np.sqrt(np.maximum(np.diag(full_q), 1e-300))
-        corr = full_q / np.outer(d, d)
+    corr = correlation(full_q)
 
     # exterior orientation: the models' rotations with their re-solved relative orientations
     right = {m.id: kernels.values(f"rotation_{angles}", angles=orients[m.id].rho[2:][None])[0][0] for m in models}
