@@ -57,8 +57,8 @@ def resection(xy: np.ndarray, P: np.ndarray, f: float, angles: str, kernels, ite
     a = a[0]
     for _ in range(iterations):
         args = dict(P_G=P, P_S=S, angles=a, interior=np.array([f, 0.0, 0.0]))
-        (pred,) = kernels.values(f"collinearity_{angles}", **args)
-        J = kernels.jacobian(f"collinearity_{angles}", "xy", ("P_S", "angles"), **args).reshape(-1, 6)
+        (pred,), (J,) = kernels.evaluate(f"collinearity_{angles}", (("xy", ("P_S", "angles")),), **args)
+        J = J.reshape(-1, 6)
         step, *_ = np.linalg.lstsq(J, (xy - pred).ravel(), rcond=None)
         S, a = S + step[:3], a + step[3:]
         if np.abs(step).max() < 1e-10:
@@ -134,8 +134,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
             os_ = by_photo[ph]
             P_G = np.array([u[point_col[o.point]:point_col[o.point] + 3] for o in os_])
             args = dict(P_G=P_G, P_S=u[c:c + 3], angles=u[c + 3:c + 6], interior=interior)
-            (pred,) = kernels.values(f"collinearity_{angles}", **args)
-            J = kernels.jacobian(f"collinearity_{angles}", "xy", ("P_S", "angles", "P_G"), **args)
+            (pred,), (J,) = kernels.evaluate(f"collinearity_{angles}", (("xy", ("P_S", "angles", "P_G")),), **args)
             n = len(os_)
             cols = np.array([list(range(c, c + 6)) + [point_col[o.point] + k for k in range(3)] for o in os_])
             out.append(Batch(cols, -J, xy_obs[ph] - pred, np.broadcast_to(np.eye(2), (n, 2, 2)).copy(), cov[ph]))

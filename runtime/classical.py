@@ -63,8 +63,8 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
             c = model_col[m.id]
             P_G = np.array([u[t:t + 3] for t in targets[m.id]])
             ao = dict(P_H=u[c:c + 3], angles=u[c + 3:c + 6], t=u[c + 6], P_G=P_G)
-            (T_ao,) = kernels.values(f"absolute_orientation_{angles}", **ao)
-            B = kernels.jacobian(f"absolute_orientation_{angles}", "T", ("P_H", "angles", "t", "P_G"), **ao)
+            (T_ao,), (B,) = kernels.evaluate(f"absolute_orientation_{angles}",
+                                             (("T", ("P_H", "angles", "t", "P_G")),), **ao)
             n = len(P_G)
             cols = np.array([list(range(c, c + 7)) + [t, t + 1, t + 2] for t in targets[m.id]])
             out.append(Batch(cols, -B, observed[m.id] - T_ao, np.broadcast_to(np.eye(3), (n, 3, 3)).copy(),

@@ -122,8 +122,8 @@ def absolute_orientation(m: StereoModel, lay: Layout, u: np.ndarray, angles: str
     P_G = np.array([u[lay.point_col[p]:lay.point_col[p] + 3] for p in m.points]
                    + [u[lay.photo_col[m.right]:lay.photo_col[m.right] + 3]])
     ao = dict(P_H=u[mcols[0]:mcols[0] + 3], angles=u[mc:mc + 3], t=u[mc + 3], P_G=P_G)
-    (T_ao,) = kernels.values(f"absolute_orientation_{angles}", **ao)
-    B = kernels.jacobian(f"absolute_orientation_{angles}", "T", ("P_H", "angles", "t", "P_G"), **ao)
+    (T_ao,), (B,) = kernels.evaluate(f"absolute_orientation_{angles}",
+                                     (("T", ("P_H", "angles", "t", "P_G")),), **ao)
     return T_ao, B
 
 

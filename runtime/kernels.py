@@ -132,6 +132,23 @@ class Kernels:
         res = [res] if not isinstance(res, (list, tuple)) else res
         return [r.full().T.reshape((n,) + tuple(o[1])) for r, o in zip(res, [o for o in outs if o[2] is None])]
 
+    def evaluate(self, name: str, jacobians: tuple[tuple[str, tuple[str, ...]], ...], **args):
+        """The value outputs and the Jacobian blocks (of, wrt) asked for, from one evaluation
+        where the backend allows it (the batched C entry points return values and the
+        declared Jacobians together)."""
+        _, table, outs = KERNELS[name]
+        if self.backend == "batch":
+            where = [self._declared(name, of, tuple(wrt)) for of, wrt in jacobians]
+            if all(w is not None for w in where):
+                n = _count(table, args)
+                res = self._native(name, args, n)
+                rows = {o[0]: int(np.prod(o[1])) if o[1] else 1 for o in outs if o[2] is None}
+                vals = [r for r, o in zip(res, outs) if o[2] is None]
+                jacs = [np.concatenate([res[k].reshape(n, rows[of], -1)[:, :, sl] for k, sl in w], axis=2)
+                        for (of, _), w in zip(jacobians, where)]
+                return vals, jacs
+        return self.values(name, **args), [self.jacobian(name, of, wrt, **args) for of, wrt in jacobians]
+
     def jacobian(self, name: str, of: str, wrt: tuple[str, ...], **args) -> np.ndarray:
         """d(of)/d(wrt args, columns concatenated), (n, rows, cols)."""
         module, table, outs = KERNELS[name]

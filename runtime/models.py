@@ -71,7 +71,6 @@ def orient_models(models: list[StereoModel], block: Block, kernels: Kernels) -> 
 def model_points(m: StereoModel, lam: np.ndarray, f: float, kernels: Kernels):
     """Model coordinates T (n, 3) and alpha_i = dT/dlambda (n, 3, 4) at measurements lam (eqs 13-16)."""
     args = dict(obs=lam, f=f, M_left=np.eye(3), M_right=m.ro.M_right, base=m.ro.base)
-    (T,) = kernels.values("model_point_rot", **args)
-    alpha = kernels.jacobian("model_point_rot", "T", ("obs",), **args)
+    (T,), (alpha,) = kernels.evaluate("model_point_rot", (("T", ("obs",)),), **args)
     return T, alpha
 

@@ -56,9 +56,8 @@ def orient(model: str, obs: np.ndarray, cov: np.ndarray, f: float, angles: str, 
     name = f"coplanarity_dependent_{angles}"
     for it in range(1, max_iterations + 1):
         args = dict(obs=lam, f=f, angles_right=rho[2:], bx=bx, byz=rho[:2])
-        (F,) = kernels.values(name, **args)
-        A = kernels.jacobian(name, "F", ("obs",), **args)[:, 0, :]
-        B = kernels.jacobian(name, "F", ("byz", "angles_right"), **args)[:, 0, :]
+        (F,), (A, B) = kernels.evaluate(name, (("F", ("obs",)), ("F", ("byz", "angles_right"))), **args)
+        A, B = A[:, 0, :], B[:, 0, :]
         w = F + np.einsum("ij,ij->i", A, obs - lam)
         q = np.einsum("ij,ijk,ik->i", A, cov, A)
         N = B.T @ (B / q[:, None])
@@ -75,11 +74,10 @@ def orient(model: str, obs: np.ndarray, cov: np.ndarray, f: float, angles: str, 
         raise OrientationError(f"model '{model}': relative orientation did not converge in {max_iterations} iterations")
     # residual y-parallax of each point: its misclosure in units of y' at the measured coordinates
     args = dict(obs=obs, f=f, angles_right=rho[2:], bx=bx, byz=rho[:2])
-    (F,) = kernels.values(name, **args)
-    A = kernels.jacobian(name, "F", ("obs",), **args)[:, 0, :]
+    (F,), (A, B_m) = kernels.evaluate(name, (("F", ("obs",)), ("F", ("byz", "angles_right"))), **args)
+    A, B_m = A[:, 0, :], B_m[:, 0, :]
     py = F / A[:, 3]
     # the misclosure's cofactor q - b N^-1 b^T: standardized, a gross error names its point
-    B_m = kernels.jacobian(name, "F", ("byz", "angles_right"), **args)[:, 0, :]
     q_m = np.einsum("ij,ijk,ik->i", A, cov, A)
     q_e = q_m - np.einsum("ij,jk,ik->i", B_m, np.linalg.inv(B_m.T @ (B_m / q_m[:, None])), B_m)
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -71,8 +71,8 @@ def orient(m, lam: np.ndarray, f: float, angles: str, kernels, rho0: np.ndarray,
     rho = rho0.copy()
     for _ in range(iterations):
         args = dict(obs=lam, f=f, angles_right=rho[2:], bx=bx, byz=rho[:2])
-        (F,) = kernels.values(name, **args)
-        b = kernels.jacobian(name, "F", ("byz", "angles_right"), **args)[:, 0, :]
+        (F,), (b,) = kernels.evaluate(name, (("F", ("byz", "angles_right")),), **args)
+        b = b[:, 0, :]
         N = b.T @ (b / q[:, None])
         step = -np.linalg.solve(N, b.T @ (F / q))
         rho = rho + step
@@ -82,12 +82,10 @@ def orient(m, lam: np.ndarray, f: float, angles: str, kernels, rho0: np.ndarray,
         raise OrientationError(f"model '{m.id}': the relative orientation did not converge at the adjusted "
                                "measurements")
     args = dict(obs=lam, f=f, angles_right=rho[2:], bx=bx, byz=rho[:2])
-    (F,) = kernels.values(name, **args)
-    a = kernels.jacobian(name, "F", ("obs",), **args)[:, 0, :]
-    b = kernels.jacobian(name, "F", ("byz", "angles_right"), **args)[:, 0, :]
+    (F,), (a, b) = kernels.evaluate(name, (("F", ("obs",)), ("F", ("byz", "angles_right"))), **args)
+    a, b = a[:, 0, :], b[:, 0, :]
     grad = f"coplanarity_dependent_gradient_{angles}"
-    Hrr = kernels.jacobian(grad, "G", ("byz", "angles_right"), **args)   # (n, 5, 5)
-    Hrl = kernels.jacobian(grad, "G", ("obs",), **args)                  # (n, 5, 4)
+    _, (Hrr, Hrl) = kernels.evaluate(grad, (("G", ("byz", "angles_right")), ("G", ("obs",))), **args)  # 5x5, 5x4
     dg_drho = np.einsum("ni,nj->ij", b / q[:, None], b) + np.einsum("n,nij->ij", F / q, Hrr)
     dg_dlam = (F / q)[:, None, None] * Hrl + np.einsum("ni,nj->nij", b / q[:, None], a)   # (n, 5, 4)
     drho = -np.linalg.solve(dg_drho, dg_dlam.transpose(1, 0, 2).reshape(5, -1)).reshape(5, len(lam), 4)
@@ -138,8 +136,8 @@ def solve(block, models, start, kernels, log=None, full_correlation=None, link_r
             else:
                 obs_t = obs
             margs = dict(obs=obs_t, f=f, angles_left=np.zeros(3), angles_right=r[2:], base=base)
-            (T,) = kernels.values(f"model_point_full_{angles}", **margs)
-            J = kernels.jacobian(f"model_point_full_{angles}", "T", ("obs", "angles_right", "base"), **margs)
+            (T,), (J,) = kernels.evaluate(f"model_point_full_{angles}", (("T", ("obs", "angles_right", "base")),),
+                                          **margs)
             J_obs, J_rho = J[:, :, :4], np.concatenate([J[:, :, 8:10], J[:, :, 4:7]], axis=2)  # by, bz, angles
             if efficient_triangulation:
                 SA = np.einsum("nij,nj->ni", m.cov, o.a) / q_now[:, None]         # S a^T / q  (n, 4)
