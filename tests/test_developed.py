@@ -198,8 +198,8 @@ def test_predicted_sigmas_and_sigma0_over_50_seeds(tmp_path):
     """paper-1 with image noise only (0.005 mm), seeds 1-50: the predicted sigma of the check
     points (a posteriori) agrees with the RMS of their errors within 25 % per axis. sigma0:
     the paper holds each relative orientation exact, so its errors are outside the stochastic
-    model and sigma0 comes out above 1; measured here at mean 1.40, sd 0.24 (range 0.93-2.08),
-    and asserted as that band."""
+    model and sigma0 comes out above 1; measured at mean 1.40, sd 0.24 (range 0.93-2.08) by
+    bench/sigma0.py over these seeds, and asserted as that band."""
     s0, err, sig = [], [], []
     for seed in range(1, 51):
         d, _ = _block(tmp_path, f"s{seed}", preset="paper-1", seed=seed, distortion_mm=0.0, smear_mm=0.0)

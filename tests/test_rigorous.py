@@ -115,10 +115,10 @@ def test_rigorous_from_the_command_line(tmp_path):
 
 
 def test_sigma0_matches_theory_for_independent_and_for_copied_rows(tmp_path):
-    """Image noise only, seeds 1-10: with every model measured on its own, sigma0 is 1 (0.997
-    measured over 20 seeds); with one row per photo copied into both of its models, the copies
-    are counted twice and sigma0 drops (0.87 over 20 seeds), as theory predicts for duplicated
-    rows."""
+    """Image noise only, seeds 1-10: with every model measured on its own, sigma0 is 1 (1.008
+    over 50 seeds, bench/sigma0.py); with one row per photo copied into both of its models,
+    the copies are counted twice and sigma0 drops (0.891 over 50 seeds), as theory predicts
+    for duplicated rows."""
     k = Kernels()
     s0 = {True: [], False: []}
     for seed in range(1, 11):
