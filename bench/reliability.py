@@ -1,13 +1,17 @@
-"""Monte Carlo of blunder detection by Baarda's w-test (docs/reliability.md).
+"""Monte Carlo of blunder detection by the outlier test (docs/reliability.md).
 
 Each trial simulates a block (phototri simulate, the paper's geometry, image noise only),
 puts one blunder of k sigma into a random image coordinate of a random row and adjusts
-it; the blunder counts as detected when some |w| exceeds the critical value, located when
-the largest |w| is on the blundered point, identified when it is the blundered coordinate
-itself. The same figures are given for the trials whose blundered coordinate has a
-redundancy number of at least 0.1 (the others are hardly checked by the block at all). Trials without a blunder give the false-alarm rate (any |w|
-above the critical value in the block) and the per-observation rate (to compare with the
-test's nominal alpha0).
+it; the blunder counts as detected when some test statistic exceeds the method's critical
+value (Baarda's w for the bundle, Pope's tau for the developed method), located when the
+largest one is on the blundered point, identified when it is the blundered coordinate
+itself. The same figures are given for the trials whose blunder the geometry can reveal:
+its minimal detectable bias delta0 sigma / sqrt(r) (Baarda; delta0 = 4.13 for alpha0 =
+0.001 and power 0.80) is at most the blunder, i.e. r >= (4.13 / k)^2. A coordinate with a
+smaller redundancy number r (the x-parallax of a point on two rays is its height) is
+not checked by the block, whatever the test. Trials without a blunder give the
+false-alarm rate (any statistic above the critical value in the block) and the
+per-observation rate (to compare with the test's nominal alpha0).
 
     .venv/bin/python bench/reliability.py --trials 200 --method bundle|developed --json OUT.json
 """
@@ -26,12 +30,17 @@ import numpy as np
 from phototri.runtime import pipeline
 from phototri.runtime.block import read_block
 from phototri.runtime.kernels import Kernels
-from phototri.runtime.reliability import CRITICAL_W, tested
+from phototri.runtime.reliability import critical_value, tested
 from phototri.runtime.simulate import simulate
 
 
 FIGURES = ("detected", "point_located", "identified")
-CONTROLLABLE_R = 0.1   # redundancy number of the blundered coordinate for it to count as checkable
+DELTA0 = 4.13   # Baarda's non-centrality for alpha0 = 0.001 and power 0.80
+
+
+def detectable(r: float, k_sigma: float) -> bool:
+    """The blunder is at least the coordinate's minimal detectable bias."""
+    return r > 0 and DELTA0 / np.sqrt(r) <= k_sigma
 
 
 def block_for(seed: int, preset: str, tmp: Path):
@@ -58,12 +67,13 @@ def trial(seed: int, k_sigma: float | None, preset: str, method: str, kernels, t
         target = (o.photo, o.point, o.model or "", coord)
     res = pipeline.run(block, method=method, kernels=kernels)
     rows = tested(res)
-    over = [t for t in rows if abs(t["w"]) > CRITICAL_W]
+    critical = critical_value(res.adjusted)
+    over = [t for t in rows if abs(t["w"]) > critical]
     worst = max(rows, key=lambda t: abs(t["w"]))
     key = (worst["photo"], worst["point"], worst["model"], worst["coordinate"])
     r_target = next((t["r"] for t in rows if target and (t["photo"], t["point"], t["model"], t["coordinate"]) == target),
                     0.0)  # not tested: no redundancy, or the point is in no model
-    return {"seed": seed, "k": k_sigma, "n": len(rows), "n_over": len(over), "r": r_target,
+    return {"seed": seed, "k": k_sigma, "n": len(rows), "n_over": len(over), "r": r_target, "critical": critical,
             "detected": bool(over), "identified": bool(over) and key == target,
             "point_located": bool(over) and target is not None and key[1] == target[1]}
 
@@ -73,24 +83,26 @@ def main(argv=None) -> int:
     ap.add_argument("--trials", type=int, default=100)
     ap.add_argument("--sigmas", type=float, nargs="+", default=[10, 20, 30, 50])
     ap.add_argument("--preset", default="paper-1")
-    ap.add_argument("--method", default="bundle", choices=["developed", "bundle"])
+    ap.add_argument("--method", default="bundle", choices=["developed", "bundle", "rigorous", "classical"])
     ap.add_argument("--json", help="write the figures here too")
     args = ap.parse_args(argv)
     kernels = Kernels()
-    out = {"preset": args.preset, "method": args.method, "trials": args.trials, "critical_value": CRITICAL_W,
+    out = {"preset": args.preset, "method": args.method, "trials": args.trials,
            "blunders": {}, "no_blunder": {}}
     with tempfile.TemporaryDirectory() as t:
         tmp = Path(t)
         for k in args.sigmas:
             rs = [trial(s, k, args.preset, args.method, kernels, tmp) for s in range(1, args.trials + 1)]
-            ok = [r for r in rs if r["r"] >= CONTROLLABLE_R]
+            ok = [r for r in rs if detectable(r["r"], k)]
             fig = {f: sum(r[f] for r in rs) / len(rs) for f in FIGURES}
-            fig.update({f"{f}_if_r>={CONTROLLABLE_R}": sum(r[f] for r in ok) / max(len(ok), 1) for f in FIGURES})
-            fig["trials_r>=0.1"] = len(ok)
+            fig.update({f"{f}_if_detectable": sum(r[f] for r in ok) / max(len(ok), 1) for f in FIGURES})
+            fig["detectable_trials"] = len(ok)
             out["blunders"][str(k)] = fig
             print(f"{k:g} sigma: " + ", ".join(f"{f} {v:.3g}" for f, v in out["blunders"][str(k)].items()),
                   flush=True)
         rs = [trial(s, None, args.preset, args.method, kernels, tmp) for s in range(1, args.trials + 1)]
+        out["test"] = "tau (Pope)" if args.method == "developed" else "w (Baarda)"
+        out["critical_values"] = sorted({r["critical"] for r in rs})
         out["no_blunder"] = {"blocks_with_a_false_alarm": sum(r["detected"] for r in rs) / len(rs),
                              "per_observation": sum(r["n_over"] for r in rs) / sum(r["n"] for r in rs),
                              "observations_per_block": sum(r["n"] for r in rs) / len(rs)}

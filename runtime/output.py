@@ -105,11 +105,12 @@ def files(res: Result, figures: bool = True) -> dict[str, str | bytes]:
                                   *[f"sigma_{a}0" for a in an], "sigma_t", "ro_y_parallax_rms_mm", "ro_iterations",
                                   "points"], rows)
 
+    critical = reliability.critical_value(adj)
     out["residuals.csv"] = _csv(["photo_id", "point_id", "model_id", "v_x_mm", "v_y_mm", "w_x", "w_y",
                                  "sigma_v_x_mm", "sigma_v_y_mm", "r_x", "r_y", "w_test_failed"],
                                 [[r.photo, r.point, r.model, *r.v, *r.w, *r.sigma_v,
                                   *(r.r if r.r is not None else ["", ""]),
-                                  reliability.failed_flag(r)]
+                                  reliability.failed_flag(r, critical)]
                                  for r in adj.residuals])
     if adj.correlation is not None:
         out["correlation.csv"] = _csv(["unknown", *adj.labels],

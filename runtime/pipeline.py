@@ -161,6 +161,8 @@ def developed(block, models, start, kernels, log, full_correlation) -> Adjusted:
         cols = lay.model_columns(m)
         elements[m.id] = ModelElements(sol.u[cols].copy(), np.sqrt(np.diag(acc.model_cov[m.id])))
     residuals = []
+    # Pope's tau-test (runtime/reliability.py): the residuals are tested against sigma0_hat
+    scale = sol.sigma0 if np.isfinite(sol.sigma0) and sol.sigma0 > 0 else 1.0
     for m in models:
         v, q = sol.v[m.id], acc.qvv[m.id]
         for i, p in enumerate(m.points):
@@ -168,7 +170,7 @@ def developed(block, models, start, kernels, log, full_correlation) -> Adjusted:
                 sl = slice(2 * side, 2 * side + 2)
                 q_ll = np.diagonal(m.cov[i])[sl]
                 residuals.append(Residual(photo, p, m.id, v[i, sl], np.sqrt(np.maximum(q[i, sl], 0)),
-                                          np.clip(q[i, sl] / q_ll, 0.0, 1.0)))
+                                          np.clip(q[i, sl] / q_ll, 0.0, 1.0), scale))
     return Adjusted(
         "developed", {p: sol.u[c:c + 3].copy() for p, c in lay.point_col.items()}, acc.point_cov,
         exterior_from_models(block, models, {m.id: sol.u[lay.model_col[m.id]:lay.model_col[m.id] + 3] for m in models},
@@ -176,7 +178,8 @@ def developed(block, models, start, kernels, log, full_correlation) -> Adjusted:
         elements, residuals, sol.sigma0, sol.redundancy, sol.gh.n_cond, lay.n_unknown,
         [{"M_x": it.M[0], "M_y": it.M[1], "M_z": it.M[2], "max_correction_m": it.max_du, "sigma0": it.sigma0}
          for it in sol.iterations],
-        sol.converged, sol.omega, acc.correlation, acc.labels, details=sol, point_cofactor=acc.point_cofactor)
+        sol.converged, sol.omega, acc.correlation, acc.labels, details=sol, point_cofactor=acc.point_cofactor,
+        outlier_test="tau")
 
 
 def exterior_from_models(block, models, model_angles, centres, centre_cov, kernels,

@@ -1,22 +1,41 @@
-"""Internal reliability: redundancy numbers, Baarda's w-test, high correlations, and the
-gross errors the relative orientation already shows.
+"""Internal reliability: redundancy numbers, Baarda's w-test or Pope's tau-test, high
+correlations, and the gross errors the relative orientation already shows.
 
 The w-test uses the a-priori variance factor (Baarda): w_i = v_i / sigma_v,i with
 sigma_v,i = sqrt(q_vv,i) from the cofactors of the corrections (in absolute units, the
 a-priori sigmas of the image coordinates), and r_i = q_vv,i / q_ll,i the redundancy
 number (0: the observation is not checked at all; 1: fully checked). An observation
 fails when |w_i| > CRITICAL_W, the two-sided normal quantile of ALPHA0.
+
+The developed method holds every relative orientation exact, so its a-priori cofactors
+leave out the orientation's own errors and its sigma0_hat is above 1 on clean data (about
+1.4 on paper-1): Baarda's test would flag 2 % of its clean coordinates. It uses Pope's
+tau-test instead (Adjusted.outlier_test == "tau"): tau_i = v_i / (sigma0_hat sigma_v,i),
+critical value from the tau distribution with the adjustment's redundancy (runtime/stats.py).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from .stats import tau_critical
+
 ALPHA0 = 0.001
 CRITICAL_W = 3.29      # two-sided normal quantile for ALPHA0 = 0.001
 MIN_REDUNDANCY = 0.01  # below this an observation is effectively unchecked: no w-test
 CORRELATION_LIMIT = 0.95
 MAX_LISTED = 20        # report.md lists at most this many rows of a kind (report.json has all)
+
+
+def critical_value(adj) -> float:
+    """The critical value of the method's outlier test at ALPHA0 (see the module's docstring)."""
+    if getattr(adj, "outlier_test", "w") == "tau":
+        return round(tau_critical(adj.redundancy, ALPHA0), 3)
+    return CRITICAL_W
+
+
+def test_name(adj) -> str:
+    return "tau-test (Pope)" if getattr(adj, "outlier_test", "w") == "tau" else "w-test (Baarda)"
 
 
 def failed_flag(r, critical: float = CRITICAL_W):
@@ -41,14 +60,16 @@ def tested(res) -> list[dict]:
     return out
 
 
-def w_test(res, critical: float = CRITICAL_W) -> dict:
-    """The w-test of every image coordinate; the failing ones, worst first."""
+def w_test(res, critical: float | None = None) -> dict:
+    """The outlier test of every image coordinate; the failing ones, worst first."""
+    critical = critical_value(res.adjusted) if critical is None else critical
     rows = tested(res)
     if not rows:
         return {"available": False}
     failed = sorted((t for t in rows if abs(t["w"]) > critical), key=lambda t: -abs(t["w"]))
     r = np.array([t["r"] for t in rows])
-    return {"available": True, "alpha0": ALPHA0, "critical_value": critical, "tested": len(rows),
+    return {"available": True, "test": test_name(res.adjusted), "alpha0": ALPHA0, "critical_value": critical,
+            "tested": len(rows),
             "redundancy_numbers": {"min": float(r.min()), "mean": float(r.mean())},
             "failed": failed}
 
@@ -110,7 +131,7 @@ def report_md(rep: dict) -> list[str]:
     L = ["## Reliability", ""]
     t = rep["w_test"]
     if t.get("available"):
-        L.append(f"- w-test (Baarda, alpha0 = {t['alpha0']}, critical value {t['critical_value']}) of "
+        L.append(f"- {t['test']}, alpha0 = {t['alpha0']}, critical value {t['critical_value']}, of "
                  f"{t['tested']} image coordinates; redundancy numbers min {t['redundancy_numbers']['min']:.2f}, "
                  f"mean {t['redundancy_numbers']['mean']:.2f}")
         if t["failed"]:

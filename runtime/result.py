@@ -36,12 +36,13 @@ class Residual:
     v: np.ndarray         # (v_x, v_y) [mm]
     sigma_v: np.ndarray   # from the cofactors Q_vv, a priori [mm]
     r: np.ndarray | None = None   # redundancy numbers q_vv / q_ll of x and y (runtime/reliability.py)
+    scale: float = 1.0            # variance factor of the outlier test: 1 (Baarda's w), sigma0_hat (Pope's tau)
 
     @property
     def w(self) -> np.ndarray:
-        """Standardized residuals; NaN where an observation has no redundancy."""
+        """The outlier test's statistic, v / (scale sigma_v); NaN where an observation has no redundancy."""
         with np.errstate(divide="ignore", invalid="ignore"):
-            return np.where(self.sigma_v > 1e-9, self.v / self.sigma_v, np.nan)
+            return np.where(self.sigma_v > 1e-9, self.v / (self.scale * self.sigma_v), np.nan)
 
 
 @dataclass
@@ -65,3 +66,6 @@ class Adjusted:
     details: object = None            # the method's own solution object (e.g. developed.Solution)
     warnings: list[str] = field(default_factory=list)
     point_cofactor: dict[str, np.ndarray] = field(default_factory=dict)  # covariance / sigma0^2 (a priori)
+    # "w": Baarda's w-test on the a-priori sigmas; "tau": Pope's tau-test on the residuals scaled
+    # by sigma0_hat, for a method whose a-priori stochastic model is known to be incomplete
+    outlier_test: str = "w"

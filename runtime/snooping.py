@@ -14,7 +14,7 @@ import math
 from dataclasses import replace
 
 from .block import Block, ImageObs
-from .reliability import CRITICAL_W, tested
+from .reliability import critical_value, tested
 
 MAX_REMOVED_SHARE = 0.1   # snooping stops after removing this share of the image rows
 DANISH_ITERATIONS = 10
@@ -47,19 +47,24 @@ def _locate(block: Block, photo: str, point: str, model: str) -> tuple[list[Imag
     raise SnoopError(f"no image row for photo '{photo}', point '{point}', model '{model}'")
 
 
+def _critical(res, critical):
+    """The given critical value, or that of the result's outlier test (w or tau)."""
+    return critical_value(res.adjusted) if critical is None else critical
+
+
 def _worst(res, critical):
     rows = [t for t in tested(res) if abs(t["w"]) > critical]
     return max(rows, key=lambda t: abs(t["w"])) if rows else None
 
 
-def snoop(block: Block, adjust, critical: float = CRITICAL_W):
+def snoop(block: Block, adjust, critical: float | None = None):
     """Remove the worst observation above the critical value and re-adjust, until none is
     left above it. adjust(block) -> pipeline.Result. The result's ``reliability`` lists
     every removal with its w."""
     limit = max(1, int(MAX_REMOVED_SHARE * len(block.observations)))
     entries = []
     res = adjust(block)
-    while (worst := _worst(res, critical)) is not None:
+    while (worst := _worst(res, c := _critical(res, critical))) is not None:
         if len(entries) >= limit:
             res.warnings.append(f"data snooping stopped after removing {limit} image rows "
                                 f"({MAX_REMOVED_SHARE:.0%}); observations still fail the w-test")
@@ -70,16 +75,17 @@ def snoop(block: Block, adjust, critical: float = CRITICAL_W):
                         "coordinate": worst["coordinate"], "w": worst["w"], "v_mm": worst["v_mm"],
                         "why": f"removed image_points.csv line {o.line} (photo '{o.photo}', point '{o.point}'"
                                + (f", model '{o.model}'" if o.model else "")
-                               + f"): |w| of {worst['coordinate']} = {abs(worst['w']):.2f} > {critical}, "
+                               + f"): |w| of {worst['coordinate']} = {abs(worst['w']):.2f} > {c}, "
                                  "the largest"})
         block = replace(block, observations=obs, warnings=list(block.warnings))
         res = adjust(block)
-    res.reliability = {"method": "data snooping", "critical_value": critical, "entries": entries,
-                       "note": f"{len(entries)} observations removed, one at a time, the worst |w| > {critical} first"}
+    c = _critical(res, critical)
+    res.reliability = {"method": "data snooping", "critical_value": c, "entries": entries,
+                       "note": f"{len(entries)} observations removed, one at a time, the worst |w| > {c} first"}
     return res
 
 
-def robust(block: Block, adjust, critical: float = CRITICAL_W):
+def robust(block: Block, adjust, critical: float | None = None):
     """The Danish method: after each adjustment, every image coordinate with |w| > c has its
     weight multiplied by exp(-|w| / c) (its sigma divided by the square root of that);
     repeat until no coordinate exceeds c or DANISH_ITERATIONS re-adjustments are done."""
@@ -87,6 +93,7 @@ def robust(block: Block, adjust, critical: float = CRITICAL_W):
     worst_w: dict[tuple, list[float]] = {}
     res = adjust(block)
     base = block
+    critical = _critical(res, critical)  # the first adjustment's, held for the whole reweighting
     for it in range(DANISH_ITERATIONS):
         over = [t for t in tested(res) if abs(t["w"]) > critical]
         if not over:

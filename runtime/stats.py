@@ -1,4 +1,5 @@
-"""The chi-square distribution, for the global test of sigma0 (no SciPy needed)."""
+"""The chi-square distribution, for the global test of sigma0, and Pope's tau distribution,
+for the outlier test with an estimated variance factor (no SciPy needed)."""
 
 from __future__ import annotations
 
@@ -65,3 +66,51 @@ def sigma0_test(sigma0: float, redundancy: int, alpha: float = 0.05) -> dict:
     lo, hi = chi2_quantile(alpha / 2, redundancy), chi2_quantile(1 - alpha / 2, redundancy)
     return {"alpha": alpha, "statistic": stat, "lower": lo, "upper": hi, "passed": bool(lo <= stat <= hi),
             "p_value": 2 * min(chi2_cdf(stat, redundancy), 1 - chi2_cdf(stat, redundancy))}
+
+
+def _betacf(a: float, b: float, x: float) -> float:
+    """Continued fraction of the regularized incomplete beta function (modified Lentz)."""
+    tiny = 1e-300
+    c, d = 1.0, 1.0 - (a + b) * x / (a + 1)
+    d = 1 / (tiny if abs(d) < tiny else d)
+    h = d
+    for m in range(1, 10000):
+        for num in (m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m)),
+                    -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1))):
+            d = 1 + num * d
+            d = 1 / (tiny if abs(d) < tiny else d)
+            c = 1 + num / c
+            c = tiny if abs(c) < tiny else c
+            h *= d * c
+        if abs(d * c - 1) < 1e-15:
+            break
+    return h
+
+
+def beta_cdf(x: float, a: float, b: float) -> float:
+    """Regularized incomplete beta I_x(a, b)."""
+    if x <= 0:
+        return 0.0
+    if x >= 1:
+        return 1.0
+    front = math.exp(math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x) + b * math.log1p(-x))
+    if x < (a + 1) / (a + b + 2):
+        return front * _betacf(a, b, x) / a
+    return 1.0 - front * _betacf(b, a, 1 - x) / b
+
+
+def tau_critical(redundancy: int, alpha: float) -> float:
+    """Two-sided critical value of Pope's tau test: tau_i = v_i / (sigma0_hat sqrt(q_vv,i)) with
+    sigma0_hat from the same adjustment (redundancy f) has tau^2 / f ~ Beta(1/2, (f - 1) / 2), so
+    |tau| <= sqrt(f); for large f it tends to the normal quantile."""
+    f = redundancy
+    if f < 2:
+        return float("inf")  # too little redundancy for the test
+    lo, hi = 0.0, math.sqrt(f)
+    for _ in range(200):
+        mid = (lo + hi) / 2
+        if 1 - beta_cdf(mid * mid / f, 0.5, (f - 1) / 2) > alpha:
+            lo = mid
+        else:
+            hi = mid
+    return (lo + hi) / 2

@@ -1,4 +1,4 @@
-"""Gross errors: redundancy numbers, the w-test, data snooping, the Danish method and the
+"""Gross errors: redundancy numbers, the w-test and the tau-test, data snooping, the Danish method and the
 relative orientation's early warning, on a simulated strip with one blunder (fixed seeds;
 the Monte Carlo is bench/reliability.py, docs/reliability.md)."""
 
@@ -13,8 +13,9 @@ import pytest
 
 from phototri.runtime import cli, pipeline
 from phototri.runtime.block import read_block
-from phototri.runtime.reliability import CRITICAL_W
+from phototri.runtime.reliability import CRITICAL_W, critical_value
 from phototri.runtime.reliability import tested as w_tested
+from phototri.runtime.stats import beta_cdf, tau_critical
 from phototri.runtime.simulate import simulate
 
 
@@ -99,7 +100,38 @@ def test_developed_w_test_names_a_blunder_on_a_tie_point(strip):
     obs[i] = replace(obs[i], x=obs[i].x + 40 * 0.005)
     res = pipeline.run(replace(b, observations=obs, warnings=[]), method="developed")
     worst = max(w_tested(res), key=lambda t: abs(t["w"]))
-    assert (worst["photo"], worst["point"]) == ("p02", "t02") and abs(worst["w"]) > CRITICAL_W
+    assert res.adjusted.outlier_test == "tau"
+    assert (worst["photo"], worst["point"]) == ("p02", "t02") and abs(worst["w"]) > critical_value(res.adjusted)
+
+
+@pytest.mark.parametrize("f, t", [(10, 4.781), (26, 3.725), (61, 3.460)])
+def test_tau_critical_value_follows_from_students_t(f, t):
+    """tau = sqrt(f) t / sqrt(f - 1 + t^2) with t ~ Student(f - 1): the tabulated two-sided
+    0.1 % points of t give the tau test's critical values, and large f gives the normal's."""
+    assert abs(tau_critical(f, 0.001) - np.sqrt(f) * t / np.sqrt(f - 1 + t * t)) < 2e-3
+    assert abs(tau_critical(10**6, 0.001) - CRITICAL_W) < 1e-3
+    x = 0.3  # I_x(2, 3) in closed form
+    assert abs(beta_cdf(x, 2, 3) - (1 - (1 - x) ** 4 - 4 * x * (1 - x) ** 3)) < 1e-14
+
+
+def test_developed_tau_test_keeps_its_false_alarms_near_the_nominal_level(tmp_path):
+    """On clean blocks the developed method's sigma0_hat is about 1.4 (the relative
+    orientations are held exact), so Baarda's w-test on its a-priori sigmas flags about 2 %
+    of the coordinates (20 times alpha0 = 0.1 %); Pope's tau-test, on sigma0_hat, does not.
+    Ten blocks of 66 tested coordinates: about 16 false alarms expected from the w-test, below 1
+    from the tau-test (docs/reliability.md has the 200-block figures)."""
+    n = tau_alarms = w_alarms = 0
+    for seed in range(1, 11):
+        d = tmp_path / f"b{seed}"
+        simulate(d, preset="paper-1", seed=seed, distortion_mm=0.0, smear_mm=0.0)
+        res = pipeline.run(read_block(d), method="developed")
+        rows = w_tested(res)
+        n += len(rows)
+        tau_alarms += sum(abs(t["w"]) > critical_value(res.adjusted) for t in rows)
+        w_alarms += sum(abs(t["w"]) * res.adjusted.sigma0 > CRITICAL_W for t in rows)
+    assert n > 500
+    assert w_alarms >= 8
+    assert tau_alarms <= 3
 
 
 def test_relative_orientation_names_a_y_parallax_blunder(strip):
