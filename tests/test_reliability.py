@@ -145,3 +145,25 @@ def test_relative_orientation_names_a_y_parallax_blunder(strip):
     assert len(hits) == 1 and f"model '{o.model}': point 'm02'" in hits[0]
     clean = pipeline.run(b, method="developed")
     assert not [w for w in clean.warnings if "after relative orientation" in w]
+
+
+def test_a_blunder_in_the_x_parallax_of_a_two_ray_point_is_invisible(strip):
+    """Why no test reaches 95 % over all random coordinates of the paper's geometry
+    (docs/reliability.md): the x coordinate of a point on two rays has a redundancy number
+    near 0. A 50 sigma blunder there moves the point's height by metres and leaves its own
+    residual where it was: the block absorbs it, whatever the test."""
+    b = read_block(strip)
+    rays = {}
+    for o in b.observations:
+        rays.setdefault(o.point, []).append(o)
+    p = next(p for p, os in sorted(rays.items()) if len(os) == 2 and p not in b.control())
+    i = b.observations.index(rays[p][0])
+    clean = pipeline.run(b, method="bundle")
+    obs = list(b.observations)
+    obs[i] = replace(obs[i], x=obs[i].x + 50 * 0.005)
+    bad = pipeline.run(replace(b, observations=obs, warnings=[]), method="bundle")
+    own = [next(r for r in res.adjusted.residuals if (r.photo, r.point) == (obs[i].photo, p))
+           for res in (clean, bad)]
+    assert own[0].r[0] < 1e-3
+    assert abs(own[1].v[0] - own[0].v[0]) < 0.01 * 50 * 0.005
+    assert abs(bad.adjusted.points[p][2] - clean.adjusted.points[p][2]) > 1.0
