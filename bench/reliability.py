@@ -30,7 +30,7 @@ import numpy as np
 from phototri.runtime import pipeline
 from phototri.runtime.block import read_block
 from phototri.runtime.kernels import Kernels
-from phototri.runtime.reliability import critical_value, tested
+from phototri.runtime.reliability import CRITICAL_W, critical_value, tested
 from phototri.runtime.simulate import simulate
 
 
@@ -73,9 +73,17 @@ def trial(seed: int, k_sigma: float | None, preset: str, method: str, kernels, t
     key = (worst["photo"], worst["point"], worst["model"], worst["coordinate"])
     r_target = next((t["r"] for t in rows if target and (t["photo"], t["point"], t["model"], t["coordinate"]) == target),
                     0.0)  # not tested: no redundancy, or the point is in no model
+    # The independent-model methods meet a y-parallax blunder first in the relative orientation
+    # (its own w-test on the y-parallaxes, reliability.orientation_warnings): a model's worst point
+    # above the critical value counts there, before the adjustment.
+    ro = [(float(np.nanmax(np.abs(m.ro.w_parallax))), m.points[int(np.nanargmax(np.abs(m.ro.w_parallax)))])
+          for m in res.models if getattr(m.ro, "w_parallax", None) is not None]
+    ro_over = [p for w, p in ro if w > CRITICAL_W]
+    located = bool(over) and target is not None and key[1] == target[1]
     return {"seed": seed, "k": k_sigma, "n": len(rows), "n_over": len(over), "r": r_target, "critical": critical,
-            "detected": bool(over), "identified": bool(over) and key == target,
-            "point_located": bool(over) and target is not None and key[1] == target[1]}
+            "detected": bool(over), "identified": bool(over) and key == target, "point_located": located,
+            "detected_by_either_stage": bool(over) or bool(ro_over),
+            "located_by_either_stage": located or (target is not None and target[1] in ro_over)}
 
 
 def main(argv=None) -> int:
@@ -97,6 +105,9 @@ def main(argv=None) -> int:
             fig = {f: sum(r[f] for r in rs) / len(rs) for f in FIGURES}
             fig.update({f"{f}_if_detectable": sum(r[f] for r in ok) / max(len(ok), 1) for f in FIGURES})
             fig["detectable_trials"] = len(ok)
+            if args.method == "developed":
+                fig.update({f: sum(r[f] for r in rs) / len(rs) for f in ("detected_by_either_stage",
+                                                                        "located_by_either_stage")})
             out["blunders"][str(k)] = fig
             print(f"{k:g} sigma: " + ", ".join(f"{f} {v:.3g}" for f, v in out["blunders"][str(k)].items()),
                   flush=True)
@@ -104,6 +115,8 @@ def main(argv=None) -> int:
         out["test"] = "tau (Pope)" if args.method == "developed" else "w (Baarda)"
         out["critical_values"] = sorted({r["critical"] for r in rs})
         out["no_blunder"] = {"blocks_with_a_false_alarm": sum(r["detected"] for r in rs) / len(rs),
+                             "blocks_with_a_false_alarm_either_stage":
+                                 sum(r["detected_by_either_stage"] for r in rs) / len(rs),
                              "per_observation": sum(r["n_over"] for r in rs) / sum(r["n"] for r in rs),
                              "observations_per_block": sum(r["n"] for r in rs) / len(rs)}
         print("no blunder: " + json.dumps(out["no_blunder"]), flush=True)
