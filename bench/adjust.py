@@ -393,8 +393,8 @@ def report(data):
             if q is None or r is None:
                 continue
             if "ok_runs" not in q or "ok_runs" not in r:
-                why = q.get("failed") or r.get("failed")
-                print(f"| {n} | {AGAINST[p]} | {p} | failed: {why[:120]} |" + " |" * 8)
+                who, why = (p, q["failed"]) if "ok_runs" not in q else (AGAINST[p], r["failed"])
+                print(f"| {n} | {AGAINST[p]} | {p} | {who} failed: {why[:120]} |" + " |" * 8)
                 continue
             print(f"| {n} | {AGAINST[p]} | {p} | {r['total']:.3f} / {q['total']:.3f} | {q['total'] / r['total']:.2f} | "
                   f"{r['adjustment']:.3f} / {q['adjustment']:.3f} | {q['adjustment'] / r['adjustment']:.2f} | "
@@ -439,7 +439,8 @@ def plot(data, png):
         ax.set_ylabel(label)
         ax.set_xticks(sizes, [str(n) for n in sizes])
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=7)
+    if axes[0].get_legend_handles_labels()[0]:
+        axes[0].legend(fontsize=7)
     fig.suptitle("phototri adjustment cost against block size (paper-1 geometry; medians; peers from the same start)",
                  fontsize=9)
     fig.tight_layout()
