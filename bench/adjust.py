@@ -172,7 +172,10 @@ def ipopt(block, models, start):
     """The developed adjustment as min V^T S^-1 V (+ the weighted control's) subject to
     eqs 13-15 and 19, in CasADi SX (as in tests/test_developed.py), solved by IPOPT from
     the same starting values; fixed control coordinates (all three, or Z alone) are
-    constants. Returns the adjusted points and {setup_s: formulation, solve_s: IPOPT}."""
+    constants. Returns the adjusted points and {setup_s: formulation, solve_s: IPOPT}.
+    Most of the setup is nlpsol's creation (CasADi's symbolic derivatives, nlpsol_s), not
+    the per-point Python loop: vectorising the loop over a model's points was tried and
+    left the setup time unchanged (40 models: 9.05 s against 9.44 s, 6.4 s of it nlpsol)."""
     import casadi as ca
     import numpy as np
     from phototri.generated.python.rotation import angles_from_rotation_aok
@@ -232,6 +235,7 @@ def ipopt(block, models, start):
             g.append(N * r1 - t * ca.mtimes(M0.T, point[p] - PH))
         g.append(b - t * ca.mtimes(M0.T, centre[m.right] - PH))
     xs = ca.vertcat(*sym)
+    t_nlp = time.perf_counter()
     solver = ca.nlpsol("s", "ipopt", {"x": xs, "f": obj, "g": ca.vertcat(*g)},
                        {"ipopt.print_level": 0, "print_time": False, "ipopt.tol": 1e-12,
                         "ipopt.constr_viol_tol": 1e-10, "ipopt.max_iter": 200})
@@ -241,7 +245,7 @@ def ipopt(block, models, start):
     values = ca.Function("points", [xs], [ca.horzcat(*[point[p] for p in names])])(sol["x"]).full().T
     stats = solver.stats()
     return ({p: values[i] + offset for i, p in enumerate(names)},
-            {"setup_s": t1 - t0, "solve_s": t2 - t1, "converged": bool(stats["success"]),
+            {"setup_s": t1 - t0, "solve_s": t2 - t1, "converged": bool(stats["success"]), "nlpsol_s": t1 - t_nlp,
              "iterations": int(stats.get("iter_count", -1))})
 
 
