@@ -51,8 +51,8 @@ def main():
     kw = dict(obs=obs, f=np.array([f]), angles_left=al, angles_right=ar, base=base)
     obsT = ca.DM(obs.T)
 
-    def run_runtime():  # the runtime's own path: Kernels.values and Kernels.jacobian (batched C entry points)
-        return k.values("model_point_aok", **kw), k.jacobian("model_point_aok", "T", ("obs",), **kw)
+    def run_runtime():  # the runtime's own path: values and alpha_i from one Kernels.evaluate call
+        return k.evaluate("model_point_aok", (("T", ("obs",)),), **kw)
 
     sx = [ca.SX.sym(nm, len(g)) for nm, g in zip(["obs", "f", "al", "ar", "base"], args)]
     conv = sp.lambdify(flat, T, modules=[{"sqrt": ca.sqrt, "sin": ca.sin, "cos": ca.cos, "Abs": ca.fabs}, "math"])
