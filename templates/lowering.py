@@ -153,9 +153,28 @@ def casadi_tables(low: Lowered) -> dict:
 
 @dataclass
 class PyBody:
-    loads: list[str]
-    assignments: list[str]
+    """Lines of a numpy function body.
+
+    A batched program (one with per-point arguments) is laid out for a loop over chunks
+    of points (``for s in chunks``): the shared loads and the hoisted assignments come
+    before the loop, the per-point loads, assignments and the stores inside it, indexed
+    by the chunk's slice ``s``. Otherwise everything is straight-line code over ``...``.
+    """
+
+    batch: bool
+    shared_loads: list[str]
+    point_loads: list[str]
+    hoisted: list[str]
+    per_point: list[str]
     blocks: list[dict]
+
+
+def _py_index(lead: str, dims: tuple[int, ...], j: int) -> str:
+    if dims == ():
+        return lead
+    if len(dims) == 1:
+        return f"{lead}, {j}"
+    return f"{lead}, {j // dims[1]}, {j % dims[1]}"
 
 
 def py_body(program: ir.Program) -> PyBody:
@@ -165,35 +184,29 @@ def py_body(program: ir.Program) -> PyBody:
     # A scalar group's only symbol may share the group's name: the argument is its value.
     pr = PyPrinter(names)
     used = _used(program)
-    loads = []
+    batch = any(a.per_point for a in program.args)
+    shared_loads, point_loads = [], []
     for a in program.args:
+        point = batch and a.per_point
         for j, s in enumerate(a.symbols):
             if s not in used:
                 continue
-            if a.dims == ():
+            if a.dims == () and not point:
                 src = a.name
-            elif len(a.dims) == 2:
-                src = f"{a.name}[..., {j // a.dims[1]}, {j % a.dims[1]}]"
             else:
-                src = f"{a.name}[..., {j}]"
-            loads.append(f"{names[s]} = {src}")
-    assigns = [f"{names[a.symbol]} = {pr.doprint(a.expr)}" for a in program.assignments]
+                src = f"{a.name}[{_py_index('s' if point else '...', a.dims, j)}]"
+            (point_loads if point else shared_loads).append(f"{names[s]} = {src}")
+    hoisted = [f"{names[a.symbol]} = {pr.doprint(a.expr)}" for a in program.assignments if a.shared or not batch]
+    per_point = [f"{names[a.symbol]} = {pr.doprint(a.expr)}" for a in program.assignments
+                 if batch and not a.shared]
     blocks = []
     for b in program.blocks:
-        stores = []
-        for j, e in enumerate(b.entries):
-            if e == 0:
-                continue
-            if b.numpy_dims == ():
-                idx = "..."
-            elif len(b.numpy_dims) == 1:
-                idx = f"..., {j}"
-            else:
-                idx = f"..., {j // b.numpy_dims[1]}, {j % b.numpy_dims[1]}"
-            stores.append(f"{b.name}[{idx}] = {pr.doprint(e)}")
+        stores = [f"{b.name}[{_py_index('s' if batch else '...', b.numpy_dims, j)}] = {pr.doprint(e)}"
+                  for j, e in enumerate(b.entries) if e != 0]
         blocks.append({"name": b.name, "dims": b.numpy_dims, "stores": stores, "doc": b.doc,
-                       "unit": b.unit, "rows": b.rows, "cols": b.cols})
-    return PyBody(loads, assigns, blocks)
+                       "unit": b.unit, "rows": b.rows, "cols": b.cols,
+                       "dense": all(e != 0 for e in b.entries)})
+    return PyBody(batch, shared_loads, point_loads, hoisted, per_point, blocks)
 
 
 # ----------------------------------------------------------------------------------

@@ -17,7 +17,8 @@ from sympy.printing.numpy import NumPyPrinter
 # <math.h> in C++ and GNU modes), the loop variables, C/C++ keywords we could meet.
 C_RESERVED = {"y0", "y1", "yn", "j0", "j1", "jn", "i", "n", "gamma", "exp", "log", "pow", "int",
               "double", "const", "this", "new", "delete", "register", "arg", "res", "iw", "w", "mem"}
-PY_RESERVED = set(keyword.kwlist) | {"np", "shape", "dtype", "sqrt", "sin", "cos", "arcsin", "arctan2"}
+PY_RESERVED = set(keyword.kwlist) | {"np", "shape", "dtype", "sqrt", "sin", "cos", "arcsin", "arctan2",
+                                     "n", "s", "chunks"}
 
 
 def local_names(symbols, params, reserved) -> dict[sp.Symbol, str]:

@@ -5,13 +5,14 @@ numpy kernels of the absolute_orientation family: Absolute (geodetic) orientatio
 Every function broadcasts over leading axes: an argument of size n has shape (..., n), a
 3x3 matrix (..., 3, 3), a scalar (...); outputs likewise, a Jacobian block of an output of
 size r w.r.t. c columns has shape (..., r, c). The dtype follows the inputs, so complex
-inputs give complex-step derivatives.
+inputs give complex-step derivatives. A kernel with per-point arguments evaluates the
+points in chunks (see _support.prepare_batch), after the work on the shared arguments.
 """
 
 import numpy as np
 from numpy import arcsin, arctan2, cos, sin, sqrt  # noqa: F401
 
-from ._support import prepare
+from ._support import prepare_batch
 
 
 def absolute_orientation_aok(P_H, angles, t, P_G):
@@ -32,8 +33,8 @@ def absolute_orientation_aok(P_H, angles, t, P_G):
         T: (..., 3) 3 values [model units]: model coordinates (X, Y, Z)
         B: (..., 3, 10) 3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
     """
-    (P_H, angles, t, P_G,), shape, dtype = prepare(
-        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'])
+    (P_H, angles, t, P_G,), shape, dtype, n, chunks = prepare_batch(
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'], [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -41,9 +42,6 @@ def absolute_orientation_aok(P_H, angles, t, P_G):
     omega_0 = angles[..., 1]
     kappa_0 = angles[..., 2]
     t_ = t
-    XG = P_G[..., 0]
-    YG = P_G[..., 1]
-    ZG = P_G[..., 2]
     t12 = cos(omega_0)
     t3 = sin(alpha_0)
     t4 = sin(kappa_0)
@@ -68,29 +66,15 @@ def absolute_orientation_aok(P_H, angles, t, P_G):
     t14 = t0*t1
     dc2_0_domega_0 = t12*t14
     dc3_0_domega_0 = -t0*t2
-    DX = XG - XH
-    DY = YG - YH
-    DZ = ZG - ZH
     t10 = t2*t9 + t8
     t6 = -t0*t1 + t2*t5
     t7 = -t6
-    u1 = DX*t7 + DY*t18 + DZ*t10
     t11 = -t10
-    du1_dalpha_0 = DX*t11 + DZ*t7
-    du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0
     t13 = -t2*t8 - t9
     t19 = t1*t12
     t15 = -t14*t2 + t5
     t20 = -t15
-    du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20
-    u2 = DX*t13 + DY*t19 + DZ*t20
-    du2_dalpha_0 = DX*t15 + DZ*t13
-    du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0
-    du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11
     t16 = -t12*t3
-    u3 = DX*t16 + DY*b3_0 + DZ*t17
-    du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16
-    du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0
     t21 = t_*t7
     t22 = t_*t18
     t23 = t_*t10
@@ -100,48 +84,68 @@ def absolute_orientation_aok(P_H, angles, t, P_G):
     t27 = t_*t16
     t28 = b3_0*t_
     t29 = t_*t17
-    T = np.zeros(shape + (3,), dtype)
-    T[..., 0] = t_*u1
-    T[..., 1] = t_*u2
-    T[..., 2] = t_*u3
-    B = np.zeros(shape + (3, 10), dtype)
-    B[..., 0, 0] = -t21
-    B[..., 0, 1] = -t22
-    B[..., 0, 2] = -t23
-    B[..., 0, 3] = du1_dalpha_0*t_
-    B[..., 0, 4] = du1_domega_0*t_
-    B[..., 0, 5] = du1_dkappa_0*t_
-    B[..., 0, 6] = u1
-    B[..., 0, 7] = t21
-    B[..., 0, 8] = t22
-    B[..., 0, 9] = t23
-    B[..., 1, 0] = -t24
-    B[..., 1, 1] = -t25
-    B[..., 1, 2] = -t26
-    B[..., 1, 3] = du2_dalpha_0*t_
-    B[..., 1, 4] = du2_domega_0*t_
-    B[..., 1, 5] = du2_dkappa_0*t_
-    B[..., 1, 6] = u2
-    B[..., 1, 7] = t24
-    B[..., 1, 8] = t25
-    B[..., 1, 9] = t26
-    B[..., 2, 0] = -t27
-    B[..., 2, 1] = -t28
-    B[..., 2, 2] = -t29
-    B[..., 2, 3] = du3_dalpha_0*t_
-    B[..., 2, 4] = du3_domega_0*t_
-    B[..., 2, 6] = u3
-    B[..., 2, 7] = t27
-    B[..., 2, 8] = t28
-    B[..., 2, 9] = t29
-    return T, B
+    T = np.empty((n,) + (3,), dtype)
+    B = np.zeros((n,) + (3, 10), dtype)
+    for s in chunks:
+        XG = P_G[s, 0]
+        YG = P_G[s, 1]
+        ZG = P_G[s, 2]
+        DX = XG - XH
+        DY = YG - YH
+        DZ = ZG - ZH
+        u1 = DX*t7 + DY*t18 + DZ*t10
+        du1_dalpha_0 = DX*t11 + DZ*t7
+        du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0
+        du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20
+        u2 = DX*t13 + DY*t19 + DZ*t20
+        du2_dalpha_0 = DX*t15 + DZ*t13
+        du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0
+        du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11
+        u3 = DX*t16 + DY*b3_0 + DZ*t17
+        du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16
+        du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0
+        T[s, 0] = t_*u1
+        T[s, 1] = t_*u2
+        T[s, 2] = t_*u3
+        B[s, 0, 0] = -t21
+        B[s, 0, 1] = -t22
+        B[s, 0, 2] = -t23
+        B[s, 0, 3] = du1_dalpha_0*t_
+        B[s, 0, 4] = du1_domega_0*t_
+        B[s, 0, 5] = du1_dkappa_0*t_
+        B[s, 0, 6] = u1
+        B[s, 0, 7] = t21
+        B[s, 0, 8] = t22
+        B[s, 0, 9] = t23
+        B[s, 1, 0] = -t24
+        B[s, 1, 1] = -t25
+        B[s, 1, 2] = -t26
+        B[s, 1, 3] = du2_dalpha_0*t_
+        B[s, 1, 4] = du2_domega_0*t_
+        B[s, 1, 5] = du2_dkappa_0*t_
+        B[s, 1, 6] = u2
+        B[s, 1, 7] = t24
+        B[s, 1, 8] = t25
+        B[s, 1, 9] = t26
+        B[s, 2, 0] = -t27
+        B[s, 2, 1] = -t28
+        B[s, 2, 2] = -t29
+        B[s, 2, 3] = du3_dalpha_0*t_
+        B[s, 2, 4] = du3_domega_0*t_
+        B[s, 2, 6] = u3
+        B[s, 2, 7] = t27
+        B[s, 2, 8] = t28
+        B[s, 2, 9] = t29
+    return T.reshape(shape + (3,)), B.reshape(shape + (3, 10))
+
+
 def absolute_orientation_aok_jacobians(P_H, angles, t, P_G):
     """Every output of absolute_orientation_aok w.r.t. every argument (the blocks of jac_phototri_absolute_orientation_aok_casadi).
 
     Returns jac_T_P_H, jac_T_angles, jac_T_t, jac_T_P_G, each (..., rows, cols).
     """
-    (P_H, angles, t, P_G,), shape, dtype = prepare(
-        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'])
+    (P_H, angles, t, P_G,), shape, dtype, n, chunks = prepare_batch(
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'], [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -149,9 +153,6 @@ def absolute_orientation_aok_jacobians(P_H, angles, t, P_G):
     omega_0 = angles[..., 1]
     kappa_0 = angles[..., 2]
     t_ = t
-    XG = P_G[..., 0]
-    YG = P_G[..., 1]
-    ZG = P_G[..., 2]
     t12 = cos(omega_0)
     t3 = sin(alpha_0)
     t4 = sin(kappa_0)
@@ -176,29 +177,15 @@ def absolute_orientation_aok_jacobians(P_H, angles, t, P_G):
     t14 = t0*t1
     dc2_0_domega_0 = t12*t14
     dc3_0_domega_0 = -t0*t2
-    DX = XG - XH
-    DY = YG - YH
-    DZ = ZG - ZH
     t10 = t2*t9 + t8
     t6 = -t0*t1 + t2*t5
     t7 = -t6
-    u1 = DX*t7 + DY*t18 + DZ*t10
     t11 = -t10
-    du1_dalpha_0 = DX*t11 + DZ*t7
-    du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0
     t13 = -t2*t8 - t9
     t19 = t1*t12
     t15 = -t14*t2 + t5
     t20 = -t15
-    du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20
-    u2 = DX*t13 + DY*t19 + DZ*t20
-    du2_dalpha_0 = DX*t15 + DZ*t13
-    du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0
-    du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11
     t16 = -t12*t3
-    u3 = DX*t16 + DY*b3_0 + DZ*t17
-    du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16
-    du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0
     t21 = t_*t7
     t22 = t_*t18
     t23 = t_*t10
@@ -208,40 +195,58 @@ def absolute_orientation_aok_jacobians(P_H, angles, t, P_G):
     t27 = t_*t16
     t28 = b3_0*t_
     t29 = t_*t17
-    jac_T_P_H = np.zeros(shape + (3, 3), dtype)
-    jac_T_P_H[..., 0, 0] = -t21
-    jac_T_P_H[..., 0, 1] = -t22
-    jac_T_P_H[..., 0, 2] = -t23
-    jac_T_P_H[..., 1, 0] = -t24
-    jac_T_P_H[..., 1, 1] = -t25
-    jac_T_P_H[..., 1, 2] = -t26
-    jac_T_P_H[..., 2, 0] = -t27
-    jac_T_P_H[..., 2, 1] = -t28
-    jac_T_P_H[..., 2, 2] = -t29
-    jac_T_angles = np.zeros(shape + (3, 3), dtype)
-    jac_T_angles[..., 0, 0] = du1_dalpha_0*t_
-    jac_T_angles[..., 0, 1] = du1_domega_0*t_
-    jac_T_angles[..., 0, 2] = du1_dkappa_0*t_
-    jac_T_angles[..., 1, 0] = du2_dalpha_0*t_
-    jac_T_angles[..., 1, 1] = du2_domega_0*t_
-    jac_T_angles[..., 1, 2] = du2_dkappa_0*t_
-    jac_T_angles[..., 2, 0] = du3_dalpha_0*t_
-    jac_T_angles[..., 2, 1] = du3_domega_0*t_
-    jac_T_t = np.zeros(shape + (3, 1), dtype)
-    jac_T_t[..., 0, 0] = u1
-    jac_T_t[..., 1, 0] = u2
-    jac_T_t[..., 2, 0] = u3
-    jac_T_P_G = np.zeros(shape + (3, 3), dtype)
-    jac_T_P_G[..., 0, 0] = t21
-    jac_T_P_G[..., 0, 1] = t22
-    jac_T_P_G[..., 0, 2] = t23
-    jac_T_P_G[..., 1, 0] = t24
-    jac_T_P_G[..., 1, 1] = t25
-    jac_T_P_G[..., 1, 2] = t26
-    jac_T_P_G[..., 2, 0] = t27
-    jac_T_P_G[..., 2, 1] = t28
-    jac_T_P_G[..., 2, 2] = t29
-    return jac_T_P_H, jac_T_angles, jac_T_t, jac_T_P_G
+    jac_T_P_H = np.empty((n,) + (3, 3), dtype)
+    jac_T_angles = np.zeros((n,) + (3, 3), dtype)
+    jac_T_t = np.empty((n,) + (3, 1), dtype)
+    jac_T_P_G = np.empty((n,) + (3, 3), dtype)
+    for s in chunks:
+        XG = P_G[s, 0]
+        YG = P_G[s, 1]
+        ZG = P_G[s, 2]
+        DX = XG - XH
+        DY = YG - YH
+        DZ = ZG - ZH
+        u1 = DX*t7 + DY*t18 + DZ*t10
+        du1_dalpha_0 = DX*t11 + DZ*t7
+        du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0
+        du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20
+        u2 = DX*t13 + DY*t19 + DZ*t20
+        du2_dalpha_0 = DX*t15 + DZ*t13
+        du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0
+        du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11
+        u3 = DX*t16 + DY*b3_0 + DZ*t17
+        du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16
+        du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0
+        jac_T_P_H[s, 0, 0] = -t21
+        jac_T_P_H[s, 0, 1] = -t22
+        jac_T_P_H[s, 0, 2] = -t23
+        jac_T_P_H[s, 1, 0] = -t24
+        jac_T_P_H[s, 1, 1] = -t25
+        jac_T_P_H[s, 1, 2] = -t26
+        jac_T_P_H[s, 2, 0] = -t27
+        jac_T_P_H[s, 2, 1] = -t28
+        jac_T_P_H[s, 2, 2] = -t29
+        jac_T_angles[s, 0, 0] = du1_dalpha_0*t_
+        jac_T_angles[s, 0, 1] = du1_domega_0*t_
+        jac_T_angles[s, 0, 2] = du1_dkappa_0*t_
+        jac_T_angles[s, 1, 0] = du2_dalpha_0*t_
+        jac_T_angles[s, 1, 1] = du2_domega_0*t_
+        jac_T_angles[s, 1, 2] = du2_dkappa_0*t_
+        jac_T_angles[s, 2, 0] = du3_dalpha_0*t_
+        jac_T_angles[s, 2, 1] = du3_domega_0*t_
+        jac_T_t[s, 0, 0] = u1
+        jac_T_t[s, 1, 0] = u2
+        jac_T_t[s, 2, 0] = u3
+        jac_T_P_G[s, 0, 0] = t21
+        jac_T_P_G[s, 0, 1] = t22
+        jac_T_P_G[s, 0, 2] = t23
+        jac_T_P_G[s, 1, 0] = t24
+        jac_T_P_G[s, 1, 1] = t25
+        jac_T_P_G[s, 1, 2] = t26
+        jac_T_P_G[s, 2, 0] = t27
+        jac_T_P_G[s, 2, 1] = t28
+        jac_T_P_G[s, 2, 2] = t29
+    return jac_T_P_H.reshape(shape + (3, 3)), jac_T_angles.reshape(shape + (3, 3)), jac_T_t.reshape(shape + (3, 1)), jac_T_P_G.reshape(shape + (3, 3))
 
 
 def ground_from_model_aok(P_H, angles, t, T):
@@ -261,8 +266,8 @@ def ground_from_model_aok(P_H, angles, t, T):
         P_G: (..., 3) 3 values [m]: ground coordinates (X_G, Y_G, Z_G)
         P_G_D_T: (..., 3, 3) 3x3 Jacobian, row-major: [3*i + j] = d P_G[i] / d col j; 3x3: dP_G/d(X, Y, Z)
     """
-    (P_H, angles, t, T,), shape, dtype = prepare(
-        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'])
+    (P_H, angles, t, T,), shape, dtype, n, chunks = prepare_batch(
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'], [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -270,9 +275,6 @@ def ground_from_model_aok(P_H, angles, t, T):
     omega_0 = angles[..., 1]
     kappa_0 = angles[..., 2]
     t_ = t
-    Xm = T[..., 0]
-    Ym = T[..., 1]
-    Zm = T[..., 2]
     t0 = cos(alpha_0)
     t1 = cos(kappa_0)
     t2 = sin(omega_0)
@@ -292,35 +294,38 @@ def ground_from_model_aok(P_H, angles, t, T):
     c2_0 = t0*t1*t2 - t5
     c3_0 = t0*t8
     t9 = (1.0/t_)
-    P_G = np.zeros(shape + (3,), dtype)
-    P_G[..., 0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0)
-    P_G[..., 1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0)
-    P_G[..., 2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0)
-    P_G_D_T = np.zeros(shape + (3, 3), dtype)
-    P_G_D_T[..., 0, 0] = a1_0*t9
-    P_G_D_T[..., 0, 1] = a2_0*t9
-    P_G_D_T[..., 0, 2] = a3_0*t9
-    P_G_D_T[..., 1, 0] = b1_0*t9
-    P_G_D_T[..., 1, 1] = b2_0*t9
-    P_G_D_T[..., 1, 2] = b3_0*t9
-    P_G_D_T[..., 2, 0] = c1_0*t9
-    P_G_D_T[..., 2, 1] = c2_0*t9
-    P_G_D_T[..., 2, 2] = c3_0*t9
-    return P_G, P_G_D_T
+    P_G = np.empty((n,) + (3,), dtype)
+    P_G_D_T = np.empty((n,) + (3, 3), dtype)
+    for s in chunks:
+        Xm = T[s, 0]
+        Ym = T[s, 1]
+        Zm = T[s, 2]
+        P_G[s, 0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0)
+        P_G[s, 1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0)
+        P_G[s, 2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0)
+        P_G_D_T[s, 0, 0] = a1_0*t9
+        P_G_D_T[s, 0, 1] = a2_0*t9
+        P_G_D_T[s, 0, 2] = a3_0*t9
+        P_G_D_T[s, 1, 0] = b1_0*t9
+        P_G_D_T[s, 1, 1] = b2_0*t9
+        P_G_D_T[s, 1, 2] = b3_0*t9
+        P_G_D_T[s, 2, 0] = c1_0*t9
+        P_G_D_T[s, 2, 1] = c2_0*t9
+        P_G_D_T[s, 2, 2] = c3_0*t9
+    return P_G.reshape(shape + (3,)), P_G_D_T.reshape(shape + (3, 3))
+
+
 def ground_from_model_aok_jacobians(P_H, angles, t, T):
     """Every output of ground_from_model_aok w.r.t. every argument (the blocks of jac_phototri_ground_from_model_aok_casadi).
 
     Returns jac_P_G_P_H, jac_P_G_angles, jac_P_G_t, jac_P_G_T, each (..., rows, cols).
     """
-    (P_H, angles, t, T,), shape, dtype = prepare(
-        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'])
+    (P_H, angles, t, T,), shape, dtype, n, chunks = prepare_batch(
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'], [False, False, False, True])
     alpha_0 = angles[..., 0]
     omega_0 = angles[..., 1]
     kappa_0 = angles[..., 2]
     t_ = t
-    Xm = T[..., 0]
-    Ym = T[..., 1]
-    Zm = T[..., 2]
     t12 = cos(omega_0)
     t3 = sin(alpha_0)
     t4 = sin(kappa_0)
@@ -355,38 +360,42 @@ def ground_from_model_aok_jacobians(P_H, angles, t, T):
     t19 = t1*t12
     t20 = -t15
     t21 = (1.0/t_)
-    t22 = Xm*t21
-    t23 = Ym*t21
-    t24 = Zm*t21
     t25 = (1.0/(t_*t_))
-    jac_P_G_P_H = np.zeros(shape + (3, 3), dtype)
-    jac_P_G_P_H[..., 0, 0] = 1
-    jac_P_G_P_H[..., 1, 1] = 1
-    jac_P_G_P_H[..., 2, 2] = 1
-    jac_P_G_angles = np.zeros(shape + (3, 3), dtype)
-    jac_P_G_angles[..., 0, 0] = da3_0_dalpha_0*t24 + t11*t22 + t15*t23
-    jac_P_G_angles[..., 0, 1] = da1_0_domega_0*t22 + da2_0_domega_0*t23 + da3_0_domega_0*t24
-    jac_P_G_angles[..., 0, 2] = t13*t22 + t23*t6
-    jac_P_G_angles[..., 1, 1] = db1_0_domega_0*t22 + db2_0_domega_0*t23 + db3_0_domega_0*t24
-    jac_P_G_angles[..., 1, 2] = db2_0_dkappa_0*t23 + t19*t22
-    jac_P_G_angles[..., 2, 0] = t13*t23 + t16*t24 + t22*t7
-    jac_P_G_angles[..., 2, 1] = dc1_0_domega_0*t22 + dc2_0_domega_0*t23 + dc3_0_domega_0*t24
-    jac_P_G_angles[..., 2, 2] = t11*t23 + t20*t22
-    jac_P_G_t = np.zeros(shape + (3, 1), dtype)
-    jac_P_G_t[..., 0, 0] = -t25*(Xm*t7 + Ym*t13 + Zm*t16)
-    jac_P_G_t[..., 1, 0] = -t25*(Xm*t18 + Ym*t19 + Zm*b3_0)
-    jac_P_G_t[..., 2, 0] = -t25*(Xm*t10 + Ym*t20 + Zm*t17)
-    jac_P_G_T = np.zeros(shape + (3, 3), dtype)
-    jac_P_G_T[..., 0, 0] = t21*t7
-    jac_P_G_T[..., 0, 1] = t13*t21
-    jac_P_G_T[..., 0, 2] = t16*t21
-    jac_P_G_T[..., 1, 0] = t18*t21
-    jac_P_G_T[..., 1, 1] = t19*t21
-    jac_P_G_T[..., 1, 2] = b3_0*t21
-    jac_P_G_T[..., 2, 0] = t10*t21
-    jac_P_G_T[..., 2, 1] = t20*t21
-    jac_P_G_T[..., 2, 2] = t17*t21
-    return jac_P_G_P_H, jac_P_G_angles, jac_P_G_t, jac_P_G_T
+    jac_P_G_P_H = np.zeros((n,) + (3, 3), dtype)
+    jac_P_G_angles = np.zeros((n,) + (3, 3), dtype)
+    jac_P_G_t = np.empty((n,) + (3, 1), dtype)
+    jac_P_G_T = np.empty((n,) + (3, 3), dtype)
+    for s in chunks:
+        Xm = T[s, 0]
+        Ym = T[s, 1]
+        Zm = T[s, 2]
+        t22 = Xm*t21
+        t23 = Ym*t21
+        t24 = Zm*t21
+        jac_P_G_P_H[s, 0, 0] = 1
+        jac_P_G_P_H[s, 1, 1] = 1
+        jac_P_G_P_H[s, 2, 2] = 1
+        jac_P_G_angles[s, 0, 0] = da3_0_dalpha_0*t24 + t11*t22 + t15*t23
+        jac_P_G_angles[s, 0, 1] = da1_0_domega_0*t22 + da2_0_domega_0*t23 + da3_0_domega_0*t24
+        jac_P_G_angles[s, 0, 2] = t13*t22 + t23*t6
+        jac_P_G_angles[s, 1, 1] = db1_0_domega_0*t22 + db2_0_domega_0*t23 + db3_0_domega_0*t24
+        jac_P_G_angles[s, 1, 2] = db2_0_dkappa_0*t23 + t19*t22
+        jac_P_G_angles[s, 2, 0] = t13*t23 + t16*t24 + t22*t7
+        jac_P_G_angles[s, 2, 1] = dc1_0_domega_0*t22 + dc2_0_domega_0*t23 + dc3_0_domega_0*t24
+        jac_P_G_angles[s, 2, 2] = t11*t23 + t20*t22
+        jac_P_G_t[s, 0, 0] = -t25*(Xm*t7 + Ym*t13 + Zm*t16)
+        jac_P_G_t[s, 1, 0] = -t25*(Xm*t18 + Ym*t19 + Zm*b3_0)
+        jac_P_G_t[s, 2, 0] = -t25*(Xm*t10 + Ym*t20 + Zm*t17)
+        jac_P_G_T[s, 0, 0] = t21*t7
+        jac_P_G_T[s, 0, 1] = t13*t21
+        jac_P_G_T[s, 0, 2] = t16*t21
+        jac_P_G_T[s, 1, 0] = t18*t21
+        jac_P_G_T[s, 1, 1] = t19*t21
+        jac_P_G_T[s, 1, 2] = b3_0*t21
+        jac_P_G_T[s, 2, 0] = t10*t21
+        jac_P_G_T[s, 2, 1] = t20*t21
+        jac_P_G_T[s, 2, 2] = t17*t21
+    return jac_P_G_P_H.reshape(shape + (3, 3)), jac_P_G_angles.reshape(shape + (3, 3)), jac_P_G_t.reshape(shape + (3, 1)), jac_P_G_T.reshape(shape + (3, 3))
 
 
 def absolute_orientation_opk(P_H, angles, t, P_G):
@@ -406,8 +415,8 @@ def absolute_orientation_opk(P_H, angles, t, P_G):
         T: (..., 3) 3 values [model units]: model coordinates (X, Y, Z)
         B: (..., 3, 10) 3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
     """
-    (P_H, angles, t, P_G,), shape, dtype = prepare(
-        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'])
+    (P_H, angles, t, P_G,), shape, dtype, n, chunks = prepare_batch(
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'], [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -415,9 +424,6 @@ def absolute_orientation_opk(P_H, angles, t, P_G):
     phi_0 = angles[..., 1]
     kappa_0 = angles[..., 2]
     t_ = t
-    XG = P_G[..., 0]
-    YG = P_G[..., 1]
-    ZG = P_G[..., 2]
     t0 = cos(kappa_0)
     t3 = sin(phi_0)
     t4 = t0*t3
@@ -442,25 +448,11 @@ def absolute_orientation_opk(P_H, angles, t, P_G):
     dc1_0_dphi_0 = -t2*t9
     dc2_0_dphi_0 = t6*t9
     dc3_0_dphi_0 = -t3*t9
-    DX = XG - XH
-    DY = YG - YH
-    DZ = ZG - ZH
     t12 = -t0*t3*t9 + t10*t5
-    u1 = DX*t2 + DY*t11 + DZ*t12
     t13 = -t12
-    du1_domega_0 = DY*t13 + DZ*t11
-    du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0
     t14 = t0*t9 - t10*t8
     t7 = -t6
-    du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15
-    u2 = DX*t7 + DY*t14 + DZ*t15
-    du2_domega_0 = DY*db2_0_domega_0 + DZ*t14
-    du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0
-    du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13
     t16 = -t1*t10
-    u3 = DX*t3 + DY*t16 + DZ*t17
-    du3_domega_0 = DY*db3_0_domega_0 + DZ*t16
-    du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0
     t18 = t_*t2
     t19 = t_*t11
     t20 = t_*t12
@@ -470,48 +462,68 @@ def absolute_orientation_opk(P_H, angles, t, P_G):
     t24 = t_*t3
     t25 = t_*t16
     t26 = t_*t17
-    T = np.zeros(shape + (3,), dtype)
-    T[..., 0] = t_*u1
-    T[..., 1] = t_*u2
-    T[..., 2] = t_*u3
-    B = np.zeros(shape + (3, 10), dtype)
-    B[..., 0, 0] = -t18
-    B[..., 0, 1] = -t19
-    B[..., 0, 2] = -t20
-    B[..., 0, 3] = du1_domega_0*t_
-    B[..., 0, 4] = du1_dphi_0*t_
-    B[..., 0, 5] = du1_dkappa_0*t_
-    B[..., 0, 6] = u1
-    B[..., 0, 7] = t18
-    B[..., 0, 8] = t19
-    B[..., 0, 9] = t20
-    B[..., 1, 0] = -t21
-    B[..., 1, 1] = -t22
-    B[..., 1, 2] = -t23
-    B[..., 1, 3] = du2_domega_0*t_
-    B[..., 1, 4] = du2_dphi_0*t_
-    B[..., 1, 5] = du2_dkappa_0*t_
-    B[..., 1, 6] = u2
-    B[..., 1, 7] = t21
-    B[..., 1, 8] = t22
-    B[..., 1, 9] = t23
-    B[..., 2, 0] = -t24
-    B[..., 2, 1] = -t25
-    B[..., 2, 2] = -t26
-    B[..., 2, 3] = du3_domega_0*t_
-    B[..., 2, 4] = du3_dphi_0*t_
-    B[..., 2, 6] = u3
-    B[..., 2, 7] = t24
-    B[..., 2, 8] = t25
-    B[..., 2, 9] = t26
-    return T, B
+    T = np.empty((n,) + (3,), dtype)
+    B = np.zeros((n,) + (3, 10), dtype)
+    for s in chunks:
+        XG = P_G[s, 0]
+        YG = P_G[s, 1]
+        ZG = P_G[s, 2]
+        DX = XG - XH
+        DY = YG - YH
+        DZ = ZG - ZH
+        u1 = DX*t2 + DY*t11 + DZ*t12
+        du1_domega_0 = DY*t13 + DZ*t11
+        du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0
+        du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15
+        u2 = DX*t7 + DY*t14 + DZ*t15
+        du2_domega_0 = DY*db2_0_domega_0 + DZ*t14
+        du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0
+        du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13
+        u3 = DX*t3 + DY*t16 + DZ*t17
+        du3_domega_0 = DY*db3_0_domega_0 + DZ*t16
+        du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0
+        T[s, 0] = t_*u1
+        T[s, 1] = t_*u2
+        T[s, 2] = t_*u3
+        B[s, 0, 0] = -t18
+        B[s, 0, 1] = -t19
+        B[s, 0, 2] = -t20
+        B[s, 0, 3] = du1_domega_0*t_
+        B[s, 0, 4] = du1_dphi_0*t_
+        B[s, 0, 5] = du1_dkappa_0*t_
+        B[s, 0, 6] = u1
+        B[s, 0, 7] = t18
+        B[s, 0, 8] = t19
+        B[s, 0, 9] = t20
+        B[s, 1, 0] = -t21
+        B[s, 1, 1] = -t22
+        B[s, 1, 2] = -t23
+        B[s, 1, 3] = du2_domega_0*t_
+        B[s, 1, 4] = du2_dphi_0*t_
+        B[s, 1, 5] = du2_dkappa_0*t_
+        B[s, 1, 6] = u2
+        B[s, 1, 7] = t21
+        B[s, 1, 8] = t22
+        B[s, 1, 9] = t23
+        B[s, 2, 0] = -t24
+        B[s, 2, 1] = -t25
+        B[s, 2, 2] = -t26
+        B[s, 2, 3] = du3_domega_0*t_
+        B[s, 2, 4] = du3_dphi_0*t_
+        B[s, 2, 6] = u3
+        B[s, 2, 7] = t24
+        B[s, 2, 8] = t25
+        B[s, 2, 9] = t26
+    return T.reshape(shape + (3,)), B.reshape(shape + (3, 10))
+
+
 def absolute_orientation_opk_jacobians(P_H, angles, t, P_G):
     """Every output of absolute_orientation_opk w.r.t. every argument (the blocks of jac_phototri_absolute_orientation_opk_casadi).
 
     Returns jac_T_P_H, jac_T_angles, jac_T_t, jac_T_P_G, each (..., rows, cols).
     """
-    (P_H, angles, t, P_G,), shape, dtype = prepare(
-        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'])
+    (P_H, angles, t, P_G,), shape, dtype, n, chunks = prepare_batch(
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'], [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -519,9 +531,6 @@ def absolute_orientation_opk_jacobians(P_H, angles, t, P_G):
     phi_0 = angles[..., 1]
     kappa_0 = angles[..., 2]
     t_ = t
-    XG = P_G[..., 0]
-    YG = P_G[..., 1]
-    ZG = P_G[..., 2]
     t0 = cos(kappa_0)
     t3 = sin(phi_0)
     t4 = t0*t3
@@ -546,25 +555,11 @@ def absolute_orientation_opk_jacobians(P_H, angles, t, P_G):
     dc1_0_dphi_0 = -t2*t9
     dc2_0_dphi_0 = t6*t9
     dc3_0_dphi_0 = -t3*t9
-    DX = XG - XH
-    DY = YG - YH
-    DZ = ZG - ZH
     t12 = -t0*t3*t9 + t10*t5
-    u1 = DX*t2 + DY*t11 + DZ*t12
     t13 = -t12
-    du1_domega_0 = DY*t13 + DZ*t11
-    du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0
     t14 = t0*t9 - t10*t8
     t7 = -t6
-    du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15
-    u2 = DX*t7 + DY*t14 + DZ*t15
-    du2_domega_0 = DY*db2_0_domega_0 + DZ*t14
-    du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0
-    du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13
     t16 = -t1*t10
-    u3 = DX*t3 + DY*t16 + DZ*t17
-    du3_domega_0 = DY*db3_0_domega_0 + DZ*t16
-    du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0
     t18 = t_*t2
     t19 = t_*t11
     t20 = t_*t12
@@ -574,40 +569,58 @@ def absolute_orientation_opk_jacobians(P_H, angles, t, P_G):
     t24 = t_*t3
     t25 = t_*t16
     t26 = t_*t17
-    jac_T_P_H = np.zeros(shape + (3, 3), dtype)
-    jac_T_P_H[..., 0, 0] = -t18
-    jac_T_P_H[..., 0, 1] = -t19
-    jac_T_P_H[..., 0, 2] = -t20
-    jac_T_P_H[..., 1, 0] = -t21
-    jac_T_P_H[..., 1, 1] = -t22
-    jac_T_P_H[..., 1, 2] = -t23
-    jac_T_P_H[..., 2, 0] = -t24
-    jac_T_P_H[..., 2, 1] = -t25
-    jac_T_P_H[..., 2, 2] = -t26
-    jac_T_angles = np.zeros(shape + (3, 3), dtype)
-    jac_T_angles[..., 0, 0] = du1_domega_0*t_
-    jac_T_angles[..., 0, 1] = du1_dphi_0*t_
-    jac_T_angles[..., 0, 2] = du1_dkappa_0*t_
-    jac_T_angles[..., 1, 0] = du2_domega_0*t_
-    jac_T_angles[..., 1, 1] = du2_dphi_0*t_
-    jac_T_angles[..., 1, 2] = du2_dkappa_0*t_
-    jac_T_angles[..., 2, 0] = du3_domega_0*t_
-    jac_T_angles[..., 2, 1] = du3_dphi_0*t_
-    jac_T_t = np.zeros(shape + (3, 1), dtype)
-    jac_T_t[..., 0, 0] = u1
-    jac_T_t[..., 1, 0] = u2
-    jac_T_t[..., 2, 0] = u3
-    jac_T_P_G = np.zeros(shape + (3, 3), dtype)
-    jac_T_P_G[..., 0, 0] = t18
-    jac_T_P_G[..., 0, 1] = t19
-    jac_T_P_G[..., 0, 2] = t20
-    jac_T_P_G[..., 1, 0] = t21
-    jac_T_P_G[..., 1, 1] = t22
-    jac_T_P_G[..., 1, 2] = t23
-    jac_T_P_G[..., 2, 0] = t24
-    jac_T_P_G[..., 2, 1] = t25
-    jac_T_P_G[..., 2, 2] = t26
-    return jac_T_P_H, jac_T_angles, jac_T_t, jac_T_P_G
+    jac_T_P_H = np.empty((n,) + (3, 3), dtype)
+    jac_T_angles = np.zeros((n,) + (3, 3), dtype)
+    jac_T_t = np.empty((n,) + (3, 1), dtype)
+    jac_T_P_G = np.empty((n,) + (3, 3), dtype)
+    for s in chunks:
+        XG = P_G[s, 0]
+        YG = P_G[s, 1]
+        ZG = P_G[s, 2]
+        DX = XG - XH
+        DY = YG - YH
+        DZ = ZG - ZH
+        u1 = DX*t2 + DY*t11 + DZ*t12
+        du1_domega_0 = DY*t13 + DZ*t11
+        du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0
+        du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15
+        u2 = DX*t7 + DY*t14 + DZ*t15
+        du2_domega_0 = DY*db2_0_domega_0 + DZ*t14
+        du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0
+        du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13
+        u3 = DX*t3 + DY*t16 + DZ*t17
+        du3_domega_0 = DY*db3_0_domega_0 + DZ*t16
+        du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0
+        jac_T_P_H[s, 0, 0] = -t18
+        jac_T_P_H[s, 0, 1] = -t19
+        jac_T_P_H[s, 0, 2] = -t20
+        jac_T_P_H[s, 1, 0] = -t21
+        jac_T_P_H[s, 1, 1] = -t22
+        jac_T_P_H[s, 1, 2] = -t23
+        jac_T_P_H[s, 2, 0] = -t24
+        jac_T_P_H[s, 2, 1] = -t25
+        jac_T_P_H[s, 2, 2] = -t26
+        jac_T_angles[s, 0, 0] = du1_domega_0*t_
+        jac_T_angles[s, 0, 1] = du1_dphi_0*t_
+        jac_T_angles[s, 0, 2] = du1_dkappa_0*t_
+        jac_T_angles[s, 1, 0] = du2_domega_0*t_
+        jac_T_angles[s, 1, 1] = du2_dphi_0*t_
+        jac_T_angles[s, 1, 2] = du2_dkappa_0*t_
+        jac_T_angles[s, 2, 0] = du3_domega_0*t_
+        jac_T_angles[s, 2, 1] = du3_dphi_0*t_
+        jac_T_t[s, 0, 0] = u1
+        jac_T_t[s, 1, 0] = u2
+        jac_T_t[s, 2, 0] = u3
+        jac_T_P_G[s, 0, 0] = t18
+        jac_T_P_G[s, 0, 1] = t19
+        jac_T_P_G[s, 0, 2] = t20
+        jac_T_P_G[s, 1, 0] = t21
+        jac_T_P_G[s, 1, 1] = t22
+        jac_T_P_G[s, 1, 2] = t23
+        jac_T_P_G[s, 2, 0] = t24
+        jac_T_P_G[s, 2, 1] = t25
+        jac_T_P_G[s, 2, 2] = t26
+    return jac_T_P_H.reshape(shape + (3, 3)), jac_T_angles.reshape(shape + (3, 3)), jac_T_t.reshape(shape + (3, 1)), jac_T_P_G.reshape(shape + (3, 3))
 
 
 def ground_from_model_opk(P_H, angles, t, T):
@@ -626,8 +639,8 @@ def ground_from_model_opk(P_H, angles, t, T):
         P_G: (..., 3) 3 values [m]: ground coordinates (X_G, Y_G, Z_G)
         P_G_D_T: (..., 3, 3) 3x3 Jacobian, row-major: [3*i + j] = d P_G[i] / d col j; 3x3: dP_G/d(X, Y, Z)
     """
-    (P_H, angles, t, T,), shape, dtype = prepare(
-        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'])
+    (P_H, angles, t, T,), shape, dtype, n, chunks = prepare_batch(
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'], [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -635,9 +648,6 @@ def ground_from_model_opk(P_H, angles, t, T):
     phi_0 = angles[..., 1]
     kappa_0 = angles[..., 2]
     t_ = t
-    Xm = T[..., 0]
-    Ym = T[..., 1]
-    Zm = T[..., 2]
     t0 = cos(kappa_0)
     t1 = cos(phi_0)
     a1_0 = t0*t1
@@ -656,35 +666,38 @@ def ground_from_model_opk(P_H, angles, t, T):
     c2_0 = t3*t5 + t7
     c3_0 = t1*t4
     t9 = (1.0/t_)
-    P_G = np.zeros(shape + (3,), dtype)
-    P_G[..., 0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*t3)
-    P_G[..., 1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0)
-    P_G[..., 2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0)
-    P_G_D_T = np.zeros(shape + (3, 3), dtype)
-    P_G_D_T[..., 0, 0] = a1_0*t9
-    P_G_D_T[..., 0, 1] = a2_0*t9
-    P_G_D_T[..., 0, 2] = t3*t9
-    P_G_D_T[..., 1, 0] = b1_0*t9
-    P_G_D_T[..., 1, 1] = b2_0*t9
-    P_G_D_T[..., 1, 2] = b3_0*t9
-    P_G_D_T[..., 2, 0] = c1_0*t9
-    P_G_D_T[..., 2, 1] = c2_0*t9
-    P_G_D_T[..., 2, 2] = c3_0*t9
-    return P_G, P_G_D_T
+    P_G = np.empty((n,) + (3,), dtype)
+    P_G_D_T = np.empty((n,) + (3, 3), dtype)
+    for s in chunks:
+        Xm = T[s, 0]
+        Ym = T[s, 1]
+        Zm = T[s, 2]
+        P_G[s, 0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*t3)
+        P_G[s, 1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0)
+        P_G[s, 2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0)
+        P_G_D_T[s, 0, 0] = a1_0*t9
+        P_G_D_T[s, 0, 1] = a2_0*t9
+        P_G_D_T[s, 0, 2] = t3*t9
+        P_G_D_T[s, 1, 0] = b1_0*t9
+        P_G_D_T[s, 1, 1] = b2_0*t9
+        P_G_D_T[s, 1, 2] = b3_0*t9
+        P_G_D_T[s, 2, 0] = c1_0*t9
+        P_G_D_T[s, 2, 1] = c2_0*t9
+        P_G_D_T[s, 2, 2] = c3_0*t9
+    return P_G.reshape(shape + (3,)), P_G_D_T.reshape(shape + (3, 3))
+
+
 def ground_from_model_opk_jacobians(P_H, angles, t, T):
     """Every output of ground_from_model_opk w.r.t. every argument (the blocks of jac_phototri_ground_from_model_opk_casadi).
 
     Returns jac_P_G_P_H, jac_P_G_angles, jac_P_G_t, jac_P_G_T, each (..., rows, cols).
     """
-    (P_H, angles, t, T,), shape, dtype = prepare(
-        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'])
+    (P_H, angles, t, T,), shape, dtype, n, chunks = prepare_batch(
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'], [False, False, False, True])
     omega_0 = angles[..., 0]
     phi_0 = angles[..., 1]
     kappa_0 = angles[..., 2]
     t_ = t
-    Xm = T[..., 0]
-    Ym = T[..., 1]
-    Zm = T[..., 2]
     t0 = cos(kappa_0)
     t3 = sin(phi_0)
     t4 = t0*t3
@@ -715,35 +728,39 @@ def ground_from_model_opk_jacobians(P_H, angles, t, T):
     t14 = t0*t9 - t10*t8
     t16 = -t1*t10
     t18 = (1.0/t_)
-    t19 = Xm*t18
-    t20 = Ym*t18
-    t21 = Zm*t18
     t22 = (1.0/(t_*t_))
-    jac_P_G_P_H = np.zeros(shape + (3, 3), dtype)
-    jac_P_G_P_H[..., 0, 0] = 1
-    jac_P_G_P_H[..., 1, 1] = 1
-    jac_P_G_P_H[..., 2, 2] = 1
-    jac_P_G_angles = np.zeros(shape + (3, 3), dtype)
-    jac_P_G_angles[..., 0, 1] = da1_0_dphi_0*t19 + t1*t21 + t20*t8
-    jac_P_G_angles[..., 0, 2] = da2_0_dkappa_0*t20 + t19*t7
-    jac_P_G_angles[..., 1, 0] = db2_0_domega_0*t20 + db3_0_domega_0*t21 + t13*t19
-    jac_P_G_angles[..., 1, 1] = db1_0_dphi_0*t19 + db2_0_dphi_0*t20 + db3_0_dphi_0*t21
-    jac_P_G_angles[..., 1, 2] = db2_0_dkappa_0*t20 + t14*t19
-    jac_P_G_angles[..., 2, 0] = t11*t19 + t14*t20 + t16*t21
-    jac_P_G_angles[..., 2, 1] = dc1_0_dphi_0*t19 + dc2_0_dphi_0*t20 + dc3_0_dphi_0*t21
-    jac_P_G_angles[..., 2, 2] = t13*t20 + t15*t19
-    jac_P_G_t = np.zeros(shape + (3, 1), dtype)
-    jac_P_G_t[..., 0, 0] = -t22*(Xm*t2 + Ym*t7 + Zm*t3)
-    jac_P_G_t[..., 1, 0] = -t22*(Xm*t11 + Ym*t14 + Zm*t16)
-    jac_P_G_t[..., 2, 0] = -t22*(Xm*t12 + Ym*t15 + Zm*t17)
-    jac_P_G_T = np.zeros(shape + (3, 3), dtype)
-    jac_P_G_T[..., 0, 0] = t18*t2
-    jac_P_G_T[..., 0, 1] = t18*t7
-    jac_P_G_T[..., 0, 2] = t18*t3
-    jac_P_G_T[..., 1, 0] = t11*t18
-    jac_P_G_T[..., 1, 1] = t14*t18
-    jac_P_G_T[..., 1, 2] = t16*t18
-    jac_P_G_T[..., 2, 0] = t12*t18
-    jac_P_G_T[..., 2, 1] = t15*t18
-    jac_P_G_T[..., 2, 2] = t17*t18
-    return jac_P_G_P_H, jac_P_G_angles, jac_P_G_t, jac_P_G_T
+    jac_P_G_P_H = np.zeros((n,) + (3, 3), dtype)
+    jac_P_G_angles = np.zeros((n,) + (3, 3), dtype)
+    jac_P_G_t = np.empty((n,) + (3, 1), dtype)
+    jac_P_G_T = np.empty((n,) + (3, 3), dtype)
+    for s in chunks:
+        Xm = T[s, 0]
+        Ym = T[s, 1]
+        Zm = T[s, 2]
+        t19 = Xm*t18
+        t20 = Ym*t18
+        t21 = Zm*t18
+        jac_P_G_P_H[s, 0, 0] = 1
+        jac_P_G_P_H[s, 1, 1] = 1
+        jac_P_G_P_H[s, 2, 2] = 1
+        jac_P_G_angles[s, 0, 1] = da1_0_dphi_0*t19 + t1*t21 + t20*t8
+        jac_P_G_angles[s, 0, 2] = da2_0_dkappa_0*t20 + t19*t7
+        jac_P_G_angles[s, 1, 0] = db2_0_domega_0*t20 + db3_0_domega_0*t21 + t13*t19
+        jac_P_G_angles[s, 1, 1] = db1_0_dphi_0*t19 + db2_0_dphi_0*t20 + db3_0_dphi_0*t21
+        jac_P_G_angles[s, 1, 2] = db2_0_dkappa_0*t20 + t14*t19
+        jac_P_G_angles[s, 2, 0] = t11*t19 + t14*t20 + t16*t21
+        jac_P_G_angles[s, 2, 1] = dc1_0_dphi_0*t19 + dc2_0_dphi_0*t20 + dc3_0_dphi_0*t21
+        jac_P_G_angles[s, 2, 2] = t13*t20 + t15*t19
+        jac_P_G_t[s, 0, 0] = -t22*(Xm*t2 + Ym*t7 + Zm*t3)
+        jac_P_G_t[s, 1, 0] = -t22*(Xm*t11 + Ym*t14 + Zm*t16)
+        jac_P_G_t[s, 2, 0] = -t22*(Xm*t12 + Ym*t15 + Zm*t17)
+        jac_P_G_T[s, 0, 0] = t18*t2
+        jac_P_G_T[s, 0, 1] = t18*t7
+        jac_P_G_T[s, 0, 2] = t18*t3
+        jac_P_G_T[s, 1, 0] = t11*t18
+        jac_P_G_T[s, 1, 1] = t14*t18
+        jac_P_G_T[s, 1, 2] = t16*t18
+        jac_P_G_T[s, 2, 0] = t12*t18
+        jac_P_G_T[s, 2, 1] = t15*t18
+        jac_P_G_T[s, 2, 2] = t17*t18
+    return jac_P_G_P_H.reshape(shape + (3, 3)), jac_P_G_angles.reshape(shape + (3, 3)), jac_P_G_t.reshape(shape + (3, 1)), jac_P_G_T.reshape(shape + (3, 3))

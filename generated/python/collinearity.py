@@ -5,13 +5,14 @@ numpy kernels of the collinearity family: Collinearity: image coordinates of a g
 Every function broadcasts over leading axes: an argument of size n has shape (..., n), a
 3x3 matrix (..., 3, 3), a scalar (...); outputs likewise, a Jacobian block of an output of
 size r w.r.t. c columns has shape (..., r, c). The dtype follows the inputs, so complex
-inputs give complex-step derivatives.
+inputs give complex-step derivatives. A kernel with per-point arguments evaluates the
+points in chunks (see _support.prepare_batch), after the work on the shared arguments.
 """
 
 import numpy as np
 from numpy import arcsin, arctan2, cos, sin, sqrt  # noqa: F401
 
-from ._support import prepare
+from ._support import prepare_batch
 
 
 def collinearity_aok(P_G, P_S, angles, interior):
@@ -33,11 +34,8 @@ def collinearity_aok(P_G, P_S, angles, interior):
         xy_D_exterior: (..., 2, 6) 2x6 Jacobian, row-major: [6*i + j] = d xy[i] / d col j; 2x6: columns X_S, Y_S, Z_S, then the three angles
         xy_D_interior: (..., 2, 3) 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns f, x0, y0
     """
-    (P_G, P_S, angles, interior,), shape, dtype = prepare(
-        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'])
-    XG = P_G[..., 0]
-    YG = P_G[..., 1]
-    ZG = P_G[..., 2]
+    (P_G, P_S, angles, interior,), shape, dtype, n, chunks = prepare_batch(
+        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'], [True, False, False, False])
     XS = P_S[..., 0]
     YS = P_S[..., 1]
     ZS = P_S[..., 2]
@@ -71,79 +69,82 @@ def collinearity_aok(P_G, P_S, angles, interior):
     t14 = t0*t1
     dc2_domega = t12*t14
     dc3_domega = -t0*t2
-    DX = XG - XS
-    DY = YG - YS
-    DZ = ZG - ZS
     t10 = t2*t9 + t8
     t6 = -t0*t1 + t2*t5
     t7 = -t6
-    u = DX*t7 + DY*t18 + DZ*t10
     t11 = -t10
-    du_dalpha = DX*t11 + DZ*t7
-    du_domega = DX*da1_domega + DY*db1_domega + DZ*dc1_domega
     t13 = -t2*t8 - t9
     t19 = t1*t12
     t15 = -t14*t2 + t5
     t20 = -t15
-    du_dkappa = DX*t13 + DY*t19 + DZ*t20
-    v = DX*t13 + DY*t19 + DZ*t20
-    dv_dalpha = DX*t15 + DZ*t13
-    dv_domega = DX*da2_domega + DY*db2_domega + DZ*dc2_domega
-    dv_dkappa = DX*t6 + DY*db2_dkappa + DZ*t11
     t16 = -t12*t3
-    w = DX*t16 + DY*b3 + DZ*t17
-    dw_dalpha = DX*da3_dalpha + DZ*t16
-    dw_domega = DX*da3_domega + DY*db3_domega + DZ*dc3_domega
-    t21 = (1.0/w)
-    t22 = t21*u
-    t23 = t21*v
-    t24 = f*t21
-    t25 = (1.0/(w*w))
-    t26 = -f*t16*t25*u + t24*t7
-    t27 = -b3*f*t25*u + t18*t24
-    t28 = -f*t17*t25*u + t10*t24
-    t29 = -f*t16*t25*v + t13*t24
-    t30 = -b3*f*t25*v + t19*t24
-    t31 = -f*t17*t25*v + t20*t24
-    xy = np.zeros(shape + (2,), dtype)
-    xy[..., 0] = -f*t22 + x0
-    xy[..., 1] = -f*t23 + y0
-    xy_D_ground = np.zeros(shape + (2, 3), dtype)
-    xy_D_ground[..., 0, 0] = -t26
-    xy_D_ground[..., 0, 1] = -t27
-    xy_D_ground[..., 0, 2] = -t28
-    xy_D_ground[..., 1, 0] = -t29
-    xy_D_ground[..., 1, 1] = -t30
-    xy_D_ground[..., 1, 2] = -t31
-    xy_D_exterior = np.zeros(shape + (2, 6), dtype)
-    xy_D_exterior[..., 0, 0] = t26
-    xy_D_exterior[..., 0, 1] = t27
-    xy_D_exterior[..., 0, 2] = t28
-    xy_D_exterior[..., 0, 3] = -du_dalpha*t24 + dw_dalpha*f*t25*u
-    xy_D_exterior[..., 0, 4] = -du_domega*t24 + dw_domega*f*t25*u
-    xy_D_exterior[..., 0, 5] = -du_dkappa*t24
-    xy_D_exterior[..., 1, 0] = t29
-    xy_D_exterior[..., 1, 1] = t30
-    xy_D_exterior[..., 1, 2] = t31
-    xy_D_exterior[..., 1, 3] = -dv_dalpha*t24 + dw_dalpha*f*t25*v
-    xy_D_exterior[..., 1, 4] = -dv_domega*t24 + dw_domega*f*t25*v
-    xy_D_exterior[..., 1, 5] = -dv_dkappa*t24
-    xy_D_interior = np.zeros(shape + (2, 3), dtype)
-    xy_D_interior[..., 0, 0] = -t22
-    xy_D_interior[..., 0, 1] = 1
-    xy_D_interior[..., 1, 0] = -t23
-    xy_D_interior[..., 1, 2] = 1
-    return xy, xy_D_ground, xy_D_exterior, xy_D_interior
+    xy = np.empty((n,) + (2,), dtype)
+    xy_D_ground = np.empty((n,) + (2, 3), dtype)
+    xy_D_exterior = np.empty((n,) + (2, 6), dtype)
+    xy_D_interior = np.zeros((n,) + (2, 3), dtype)
+    for s in chunks:
+        XG = P_G[s, 0]
+        YG = P_G[s, 1]
+        ZG = P_G[s, 2]
+        DX = XG - XS
+        DY = YG - YS
+        DZ = ZG - ZS
+        u = DX*t7 + DY*t18 + DZ*t10
+        du_dalpha = DX*t11 + DZ*t7
+        du_domega = DX*da1_domega + DY*db1_domega + DZ*dc1_domega
+        du_dkappa = DX*t13 + DY*t19 + DZ*t20
+        v = DX*t13 + DY*t19 + DZ*t20
+        dv_dalpha = DX*t15 + DZ*t13
+        dv_domega = DX*da2_domega + DY*db2_domega + DZ*dc2_domega
+        dv_dkappa = DX*t6 + DY*db2_dkappa + DZ*t11
+        w = DX*t16 + DY*b3 + DZ*t17
+        dw_dalpha = DX*da3_dalpha + DZ*t16
+        dw_domega = DX*da3_domega + DY*db3_domega + DZ*dc3_domega
+        t21 = (1.0/w)
+        t22 = t21*u
+        t23 = t21*v
+        t24 = f*t21
+        t25 = (1.0/(w*w))
+        t26 = -f*t16*t25*u + t24*t7
+        t27 = -b3*f*t25*u + t18*t24
+        t28 = -f*t17*t25*u + t10*t24
+        t29 = -f*t16*t25*v + t13*t24
+        t30 = -b3*f*t25*v + t19*t24
+        t31 = -f*t17*t25*v + t20*t24
+        xy[s, 0] = -f*t22 + x0
+        xy[s, 1] = -f*t23 + y0
+        xy_D_ground[s, 0, 0] = -t26
+        xy_D_ground[s, 0, 1] = -t27
+        xy_D_ground[s, 0, 2] = -t28
+        xy_D_ground[s, 1, 0] = -t29
+        xy_D_ground[s, 1, 1] = -t30
+        xy_D_ground[s, 1, 2] = -t31
+        xy_D_exterior[s, 0, 0] = t26
+        xy_D_exterior[s, 0, 1] = t27
+        xy_D_exterior[s, 0, 2] = t28
+        xy_D_exterior[s, 0, 3] = -du_dalpha*t24 + dw_dalpha*f*t25*u
+        xy_D_exterior[s, 0, 4] = -du_domega*t24 + dw_domega*f*t25*u
+        xy_D_exterior[s, 0, 5] = -du_dkappa*t24
+        xy_D_exterior[s, 1, 0] = t29
+        xy_D_exterior[s, 1, 1] = t30
+        xy_D_exterior[s, 1, 2] = t31
+        xy_D_exterior[s, 1, 3] = -dv_dalpha*t24 + dw_dalpha*f*t25*v
+        xy_D_exterior[s, 1, 4] = -dv_domega*t24 + dw_domega*f*t25*v
+        xy_D_exterior[s, 1, 5] = -dv_dkappa*t24
+        xy_D_interior[s, 0, 0] = -t22
+        xy_D_interior[s, 0, 1] = 1
+        xy_D_interior[s, 1, 0] = -t23
+        xy_D_interior[s, 1, 2] = 1
+    return xy.reshape(shape + (2,)), xy_D_ground.reshape(shape + (2, 3)), xy_D_exterior.reshape(shape + (2, 6)), xy_D_interior.reshape(shape + (2, 3))
+
+
 def collinearity_aok_jacobians(P_G, P_S, angles, interior):
     """Every output of collinearity_aok w.r.t. every argument (the blocks of jac_phototri_collinearity_aok_casadi).
 
     Returns jac_xy_P_G, jac_xy_P_S, jac_xy_angles, jac_xy_interior, each (..., rows, cols).
     """
-    (P_G, P_S, angles, interior,), shape, dtype = prepare(
-        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'])
-    XG = P_G[..., 0]
-    YG = P_G[..., 1]
-    ZG = P_G[..., 2]
+    (P_G, P_S, angles, interior,), shape, dtype, n, chunks = prepare_batch(
+        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'], [True, False, False, False])
     XS = P_S[..., 0]
     YS = P_S[..., 1]
     ZS = P_S[..., 2]
@@ -175,65 +176,69 @@ def collinearity_aok_jacobians(P_G, P_S, angles, interior):
     t14 = t0*t1
     dc2_domega = t12*t14
     dc3_domega = -t0*t2
-    DX = XG - XS
-    DY = YG - YS
-    DZ = ZG - ZS
     t10 = t2*t9 + t8
     t6 = -t0*t1 + t2*t5
     t7 = -t6
-    u = DX*t7 + DY*t18 + DZ*t10
     t11 = -t10
-    du_dalpha = DX*t11 + DZ*t7
-    du_domega = DX*da1_domega + DY*db1_domega + DZ*dc1_domega
     t13 = -t2*t8 - t9
     t19 = t1*t12
     t15 = -t14*t2 + t5
     t20 = -t15
-    du_dkappa = DX*t13 + DY*t19 + DZ*t20
-    v = DX*t13 + DY*t19 + DZ*t20
-    dv_dalpha = DX*t15 + DZ*t13
-    dv_domega = DX*da2_domega + DY*db2_domega + DZ*dc2_domega
-    dv_dkappa = DX*t6 + DY*db2_dkappa + DZ*t11
     t16 = -t12*t3
-    w = DX*t16 + DY*b3 + DZ*t17
-    dw_dalpha = DX*da3_dalpha + DZ*t16
-    dw_domega = DX*da3_domega + DY*db3_domega + DZ*dc3_domega
-    t21 = (1.0/w)
-    t22 = f*t21
-    t23 = (1.0/(w*w))
-    t24 = -f*t16*t23*u + t22*t7
-    t25 = -b3*f*t23*u + t18*t22
-    t26 = -f*t17*t23*u + t10*t22
-    t27 = -f*t16*t23*v + t13*t22
-    t28 = -b3*f*t23*v + t19*t22
-    t29 = -f*t17*t23*v + t20*t22
-    jac_xy_P_G = np.zeros(shape + (2, 3), dtype)
-    jac_xy_P_G[..., 0, 0] = -t24
-    jac_xy_P_G[..., 0, 1] = -t25
-    jac_xy_P_G[..., 0, 2] = -t26
-    jac_xy_P_G[..., 1, 0] = -t27
-    jac_xy_P_G[..., 1, 1] = -t28
-    jac_xy_P_G[..., 1, 2] = -t29
-    jac_xy_P_S = np.zeros(shape + (2, 3), dtype)
-    jac_xy_P_S[..., 0, 0] = t24
-    jac_xy_P_S[..., 0, 1] = t25
-    jac_xy_P_S[..., 0, 2] = t26
-    jac_xy_P_S[..., 1, 0] = t27
-    jac_xy_P_S[..., 1, 1] = t28
-    jac_xy_P_S[..., 1, 2] = t29
-    jac_xy_angles = np.zeros(shape + (2, 3), dtype)
-    jac_xy_angles[..., 0, 0] = -du_dalpha*t22 + dw_dalpha*f*t23*u
-    jac_xy_angles[..., 0, 1] = -du_domega*t22 + dw_domega*f*t23*u
-    jac_xy_angles[..., 0, 2] = -du_dkappa*t22
-    jac_xy_angles[..., 1, 0] = -dv_dalpha*t22 + dw_dalpha*f*t23*v
-    jac_xy_angles[..., 1, 1] = -dv_domega*t22 + dw_domega*f*t23*v
-    jac_xy_angles[..., 1, 2] = -dv_dkappa*t22
-    jac_xy_interior = np.zeros(shape + (2, 3), dtype)
-    jac_xy_interior[..., 0, 0] = -t21*u
-    jac_xy_interior[..., 0, 1] = 1
-    jac_xy_interior[..., 1, 0] = -t21*v
-    jac_xy_interior[..., 1, 2] = 1
-    return jac_xy_P_G, jac_xy_P_S, jac_xy_angles, jac_xy_interior
+    jac_xy_P_G = np.empty((n,) + (2, 3), dtype)
+    jac_xy_P_S = np.empty((n,) + (2, 3), dtype)
+    jac_xy_angles = np.empty((n,) + (2, 3), dtype)
+    jac_xy_interior = np.zeros((n,) + (2, 3), dtype)
+    for s in chunks:
+        XG = P_G[s, 0]
+        YG = P_G[s, 1]
+        ZG = P_G[s, 2]
+        DX = XG - XS
+        DY = YG - YS
+        DZ = ZG - ZS
+        u = DX*t7 + DY*t18 + DZ*t10
+        du_dalpha = DX*t11 + DZ*t7
+        du_domega = DX*da1_domega + DY*db1_domega + DZ*dc1_domega
+        du_dkappa = DX*t13 + DY*t19 + DZ*t20
+        v = DX*t13 + DY*t19 + DZ*t20
+        dv_dalpha = DX*t15 + DZ*t13
+        dv_domega = DX*da2_domega + DY*db2_domega + DZ*dc2_domega
+        dv_dkappa = DX*t6 + DY*db2_dkappa + DZ*t11
+        w = DX*t16 + DY*b3 + DZ*t17
+        dw_dalpha = DX*da3_dalpha + DZ*t16
+        dw_domega = DX*da3_domega + DY*db3_domega + DZ*dc3_domega
+        t21 = (1.0/w)
+        t22 = f*t21
+        t23 = (1.0/(w*w))
+        t24 = -f*t16*t23*u + t22*t7
+        t25 = -b3*f*t23*u + t18*t22
+        t26 = -f*t17*t23*u + t10*t22
+        t27 = -f*t16*t23*v + t13*t22
+        t28 = -b3*f*t23*v + t19*t22
+        t29 = -f*t17*t23*v + t20*t22
+        jac_xy_P_G[s, 0, 0] = -t24
+        jac_xy_P_G[s, 0, 1] = -t25
+        jac_xy_P_G[s, 0, 2] = -t26
+        jac_xy_P_G[s, 1, 0] = -t27
+        jac_xy_P_G[s, 1, 1] = -t28
+        jac_xy_P_G[s, 1, 2] = -t29
+        jac_xy_P_S[s, 0, 0] = t24
+        jac_xy_P_S[s, 0, 1] = t25
+        jac_xy_P_S[s, 0, 2] = t26
+        jac_xy_P_S[s, 1, 0] = t27
+        jac_xy_P_S[s, 1, 1] = t28
+        jac_xy_P_S[s, 1, 2] = t29
+        jac_xy_angles[s, 0, 0] = -du_dalpha*t22 + dw_dalpha*f*t23*u
+        jac_xy_angles[s, 0, 1] = -du_domega*t22 + dw_domega*f*t23*u
+        jac_xy_angles[s, 0, 2] = -du_dkappa*t22
+        jac_xy_angles[s, 1, 0] = -dv_dalpha*t22 + dw_dalpha*f*t23*v
+        jac_xy_angles[s, 1, 1] = -dv_domega*t22 + dw_domega*f*t23*v
+        jac_xy_angles[s, 1, 2] = -dv_dkappa*t22
+        jac_xy_interior[s, 0, 0] = -t21*u
+        jac_xy_interior[s, 0, 1] = 1
+        jac_xy_interior[s, 1, 0] = -t21*v
+        jac_xy_interior[s, 1, 2] = 1
+    return jac_xy_P_G.reshape(shape + (2, 3)), jac_xy_P_S.reshape(shape + (2, 3)), jac_xy_angles.reshape(shape + (2, 3)), jac_xy_interior.reshape(shape + (2, 3))
 
 
 def collinearity_opk(P_G, P_S, angles, interior):
@@ -254,11 +259,8 @@ def collinearity_opk(P_G, P_S, angles, interior):
         xy_D_exterior: (..., 2, 6) 2x6 Jacobian, row-major: [6*i + j] = d xy[i] / d col j; 2x6: columns X_S, Y_S, Z_S, then the three angles
         xy_D_interior: (..., 2, 3) 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns f, x0, y0
     """
-    (P_G, P_S, angles, interior,), shape, dtype = prepare(
-        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'])
-    XG = P_G[..., 0]
-    YG = P_G[..., 1]
-    ZG = P_G[..., 2]
+    (P_G, P_S, angles, interior,), shape, dtype, n, chunks = prepare_batch(
+        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'], [True, False, False, False])
     XS = P_S[..., 0]
     YS = P_S[..., 1]
     ZS = P_S[..., 2]
@@ -292,75 +294,78 @@ def collinearity_opk(P_G, P_S, angles, interior):
     dc1_dphi = -t2*t9
     dc2_dphi = t6*t9
     dc3_dphi = -t3*t9
-    DX = XG - XS
-    DY = YG - YS
-    DZ = ZG - ZS
     t12 = -t0*t3*t9 + t10*t5
-    u = DX*t2 + DY*t11 + DZ*t12
     t13 = -t12
-    du_domega = DY*t13 + DZ*t11
-    du_dphi = DX*da1_dphi + DY*db1_dphi + DZ*dc1_dphi
     t14 = t0*t9 - t10*t8
     t7 = -t6
-    du_dkappa = DX*t7 + DY*t14 + DZ*t15
-    v = DX*t7 + DY*t14 + DZ*t15
-    dv_domega = DY*db2_domega + DZ*t14
-    dv_dphi = DX*t8 + DY*db2_dphi + DZ*dc2_dphi
-    dv_dkappa = DX*da2_dkappa + DY*db2_dkappa + DZ*t13
     t16 = -t1*t10
-    w = DX*t3 + DY*t16 + DZ*t17
-    dw_domega = DY*db3_domega + DZ*t16
-    dw_dphi = DX*t1 + DY*db3_dphi + DZ*dc3_dphi
-    t18 = (1.0/w)
-    t19 = t18*u
-    t20 = t18*v
-    t21 = f*t18
-    t22 = (1.0/(w*w))
-    t23 = -f*t22*t3*u + t2*t21
-    t24 = -f*t16*t22*u + t11*t21
-    t25 = -f*t17*t22*u + t12*t21
-    t26 = -f*t22*t3*v + t21*t7
-    t27 = -f*t16*t22*v + t14*t21
-    t28 = -f*t17*t22*v + t15*t21
-    xy = np.zeros(shape + (2,), dtype)
-    xy[..., 0] = -f*t19 + x0
-    xy[..., 1] = -f*t20 + y0
-    xy_D_ground = np.zeros(shape + (2, 3), dtype)
-    xy_D_ground[..., 0, 0] = -t23
-    xy_D_ground[..., 0, 1] = -t24
-    xy_D_ground[..., 0, 2] = -t25
-    xy_D_ground[..., 1, 0] = -t26
-    xy_D_ground[..., 1, 1] = -t27
-    xy_D_ground[..., 1, 2] = -t28
-    xy_D_exterior = np.zeros(shape + (2, 6), dtype)
-    xy_D_exterior[..., 0, 0] = t23
-    xy_D_exterior[..., 0, 1] = t24
-    xy_D_exterior[..., 0, 2] = t25
-    xy_D_exterior[..., 0, 3] = -du_domega*t21 + dw_domega*f*t22*u
-    xy_D_exterior[..., 0, 4] = -du_dphi*t21 + dw_dphi*f*t22*u
-    xy_D_exterior[..., 0, 5] = -du_dkappa*t21
-    xy_D_exterior[..., 1, 0] = t26
-    xy_D_exterior[..., 1, 1] = t27
-    xy_D_exterior[..., 1, 2] = t28
-    xy_D_exterior[..., 1, 3] = -dv_domega*t21 + dw_domega*f*t22*v
-    xy_D_exterior[..., 1, 4] = -dv_dphi*t21 + dw_dphi*f*t22*v
-    xy_D_exterior[..., 1, 5] = -dv_dkappa*t21
-    xy_D_interior = np.zeros(shape + (2, 3), dtype)
-    xy_D_interior[..., 0, 0] = -t19
-    xy_D_interior[..., 0, 1] = 1
-    xy_D_interior[..., 1, 0] = -t20
-    xy_D_interior[..., 1, 2] = 1
-    return xy, xy_D_ground, xy_D_exterior, xy_D_interior
+    xy = np.empty((n,) + (2,), dtype)
+    xy_D_ground = np.empty((n,) + (2, 3), dtype)
+    xy_D_exterior = np.empty((n,) + (2, 6), dtype)
+    xy_D_interior = np.zeros((n,) + (2, 3), dtype)
+    for s in chunks:
+        XG = P_G[s, 0]
+        YG = P_G[s, 1]
+        ZG = P_G[s, 2]
+        DX = XG - XS
+        DY = YG - YS
+        DZ = ZG - ZS
+        u = DX*t2 + DY*t11 + DZ*t12
+        du_domega = DY*t13 + DZ*t11
+        du_dphi = DX*da1_dphi + DY*db1_dphi + DZ*dc1_dphi
+        du_dkappa = DX*t7 + DY*t14 + DZ*t15
+        v = DX*t7 + DY*t14 + DZ*t15
+        dv_domega = DY*db2_domega + DZ*t14
+        dv_dphi = DX*t8 + DY*db2_dphi + DZ*dc2_dphi
+        dv_dkappa = DX*da2_dkappa + DY*db2_dkappa + DZ*t13
+        w = DX*t3 + DY*t16 + DZ*t17
+        dw_domega = DY*db3_domega + DZ*t16
+        dw_dphi = DX*t1 + DY*db3_dphi + DZ*dc3_dphi
+        t18 = (1.0/w)
+        t19 = t18*u
+        t20 = t18*v
+        t21 = f*t18
+        t22 = (1.0/(w*w))
+        t23 = -f*t22*t3*u + t2*t21
+        t24 = -f*t16*t22*u + t11*t21
+        t25 = -f*t17*t22*u + t12*t21
+        t26 = -f*t22*t3*v + t21*t7
+        t27 = -f*t16*t22*v + t14*t21
+        t28 = -f*t17*t22*v + t15*t21
+        xy[s, 0] = -f*t19 + x0
+        xy[s, 1] = -f*t20 + y0
+        xy_D_ground[s, 0, 0] = -t23
+        xy_D_ground[s, 0, 1] = -t24
+        xy_D_ground[s, 0, 2] = -t25
+        xy_D_ground[s, 1, 0] = -t26
+        xy_D_ground[s, 1, 1] = -t27
+        xy_D_ground[s, 1, 2] = -t28
+        xy_D_exterior[s, 0, 0] = t23
+        xy_D_exterior[s, 0, 1] = t24
+        xy_D_exterior[s, 0, 2] = t25
+        xy_D_exterior[s, 0, 3] = -du_domega*t21 + dw_domega*f*t22*u
+        xy_D_exterior[s, 0, 4] = -du_dphi*t21 + dw_dphi*f*t22*u
+        xy_D_exterior[s, 0, 5] = -du_dkappa*t21
+        xy_D_exterior[s, 1, 0] = t26
+        xy_D_exterior[s, 1, 1] = t27
+        xy_D_exterior[s, 1, 2] = t28
+        xy_D_exterior[s, 1, 3] = -dv_domega*t21 + dw_domega*f*t22*v
+        xy_D_exterior[s, 1, 4] = -dv_dphi*t21 + dw_dphi*f*t22*v
+        xy_D_exterior[s, 1, 5] = -dv_dkappa*t21
+        xy_D_interior[s, 0, 0] = -t19
+        xy_D_interior[s, 0, 1] = 1
+        xy_D_interior[s, 1, 0] = -t20
+        xy_D_interior[s, 1, 2] = 1
+    return xy.reshape(shape + (2,)), xy_D_ground.reshape(shape + (2, 3)), xy_D_exterior.reshape(shape + (2, 6)), xy_D_interior.reshape(shape + (2, 3))
+
+
 def collinearity_opk_jacobians(P_G, P_S, angles, interior):
     """Every output of collinearity_opk w.r.t. every argument (the blocks of jac_phototri_collinearity_opk_casadi).
 
     Returns jac_xy_P_G, jac_xy_P_S, jac_xy_angles, jac_xy_interior, each (..., rows, cols).
     """
-    (P_G, P_S, angles, interior,), shape, dtype = prepare(
-        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'])
-    XG = P_G[..., 0]
-    YG = P_G[..., 1]
-    ZG = P_G[..., 2]
+    (P_G, P_S, angles, interior,), shape, dtype, n, chunks = prepare_batch(
+        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'], [True, False, False, False])
     XS = P_S[..., 0]
     YS = P_S[..., 1]
     ZS = P_S[..., 2]
@@ -392,58 +397,62 @@ def collinearity_opk_jacobians(P_G, P_S, angles, interior):
     dc1_dphi = -t2*t9
     dc2_dphi = t6*t9
     dc3_dphi = -t3*t9
-    DX = XG - XS
-    DY = YG - YS
-    DZ = ZG - ZS
     t12 = -t0*t3*t9 + t10*t5
-    u = DX*t2 + DY*t11 + DZ*t12
     t13 = -t12
-    du_domega = DY*t13 + DZ*t11
-    du_dphi = DX*da1_dphi + DY*db1_dphi + DZ*dc1_dphi
     t14 = t0*t9 - t10*t8
     t7 = -t6
-    du_dkappa = DX*t7 + DY*t14 + DZ*t15
-    v = DX*t7 + DY*t14 + DZ*t15
-    dv_domega = DY*db2_domega + DZ*t14
-    dv_dphi = DX*t8 + DY*db2_dphi + DZ*dc2_dphi
-    dv_dkappa = DX*da2_dkappa + DY*db2_dkappa + DZ*t13
     t16 = -t1*t10
-    w = DX*t3 + DY*t16 + DZ*t17
-    dw_domega = DY*db3_domega + DZ*t16
-    dw_dphi = DX*t1 + DY*db3_dphi + DZ*dc3_dphi
-    t18 = (1.0/w)
-    t19 = f*t18
-    t20 = (1.0/(w*w))
-    t21 = -f*t20*t3*u + t19*t2
-    t22 = -f*t16*t20*u + t11*t19
-    t23 = -f*t17*t20*u + t12*t19
-    t24 = -f*t20*t3*v + t19*t7
-    t25 = -f*t16*t20*v + t14*t19
-    t26 = -f*t17*t20*v + t15*t19
-    jac_xy_P_G = np.zeros(shape + (2, 3), dtype)
-    jac_xy_P_G[..., 0, 0] = -t21
-    jac_xy_P_G[..., 0, 1] = -t22
-    jac_xy_P_G[..., 0, 2] = -t23
-    jac_xy_P_G[..., 1, 0] = -t24
-    jac_xy_P_G[..., 1, 1] = -t25
-    jac_xy_P_G[..., 1, 2] = -t26
-    jac_xy_P_S = np.zeros(shape + (2, 3), dtype)
-    jac_xy_P_S[..., 0, 0] = t21
-    jac_xy_P_S[..., 0, 1] = t22
-    jac_xy_P_S[..., 0, 2] = t23
-    jac_xy_P_S[..., 1, 0] = t24
-    jac_xy_P_S[..., 1, 1] = t25
-    jac_xy_P_S[..., 1, 2] = t26
-    jac_xy_angles = np.zeros(shape + (2, 3), dtype)
-    jac_xy_angles[..., 0, 0] = -du_domega*t19 + dw_domega*f*t20*u
-    jac_xy_angles[..., 0, 1] = -du_dphi*t19 + dw_dphi*f*t20*u
-    jac_xy_angles[..., 0, 2] = -du_dkappa*t19
-    jac_xy_angles[..., 1, 0] = -dv_domega*t19 + dw_domega*f*t20*v
-    jac_xy_angles[..., 1, 1] = -dv_dphi*t19 + dw_dphi*f*t20*v
-    jac_xy_angles[..., 1, 2] = -dv_dkappa*t19
-    jac_xy_interior = np.zeros(shape + (2, 3), dtype)
-    jac_xy_interior[..., 0, 0] = -t18*u
-    jac_xy_interior[..., 0, 1] = 1
-    jac_xy_interior[..., 1, 0] = -t18*v
-    jac_xy_interior[..., 1, 2] = 1
-    return jac_xy_P_G, jac_xy_P_S, jac_xy_angles, jac_xy_interior
+    jac_xy_P_G = np.empty((n,) + (2, 3), dtype)
+    jac_xy_P_S = np.empty((n,) + (2, 3), dtype)
+    jac_xy_angles = np.empty((n,) + (2, 3), dtype)
+    jac_xy_interior = np.zeros((n,) + (2, 3), dtype)
+    for s in chunks:
+        XG = P_G[s, 0]
+        YG = P_G[s, 1]
+        ZG = P_G[s, 2]
+        DX = XG - XS
+        DY = YG - YS
+        DZ = ZG - ZS
+        u = DX*t2 + DY*t11 + DZ*t12
+        du_domega = DY*t13 + DZ*t11
+        du_dphi = DX*da1_dphi + DY*db1_dphi + DZ*dc1_dphi
+        du_dkappa = DX*t7 + DY*t14 + DZ*t15
+        v = DX*t7 + DY*t14 + DZ*t15
+        dv_domega = DY*db2_domega + DZ*t14
+        dv_dphi = DX*t8 + DY*db2_dphi + DZ*dc2_dphi
+        dv_dkappa = DX*da2_dkappa + DY*db2_dkappa + DZ*t13
+        w = DX*t3 + DY*t16 + DZ*t17
+        dw_domega = DY*db3_domega + DZ*t16
+        dw_dphi = DX*t1 + DY*db3_dphi + DZ*dc3_dphi
+        t18 = (1.0/w)
+        t19 = f*t18
+        t20 = (1.0/(w*w))
+        t21 = -f*t20*t3*u + t19*t2
+        t22 = -f*t16*t20*u + t11*t19
+        t23 = -f*t17*t20*u + t12*t19
+        t24 = -f*t20*t3*v + t19*t7
+        t25 = -f*t16*t20*v + t14*t19
+        t26 = -f*t17*t20*v + t15*t19
+        jac_xy_P_G[s, 0, 0] = -t21
+        jac_xy_P_G[s, 0, 1] = -t22
+        jac_xy_P_G[s, 0, 2] = -t23
+        jac_xy_P_G[s, 1, 0] = -t24
+        jac_xy_P_G[s, 1, 1] = -t25
+        jac_xy_P_G[s, 1, 2] = -t26
+        jac_xy_P_S[s, 0, 0] = t21
+        jac_xy_P_S[s, 0, 1] = t22
+        jac_xy_P_S[s, 0, 2] = t23
+        jac_xy_P_S[s, 1, 0] = t24
+        jac_xy_P_S[s, 1, 1] = t25
+        jac_xy_P_S[s, 1, 2] = t26
+        jac_xy_angles[s, 0, 0] = -du_domega*t19 + dw_domega*f*t20*u
+        jac_xy_angles[s, 0, 1] = -du_dphi*t19 + dw_dphi*f*t20*u
+        jac_xy_angles[s, 0, 2] = -du_dkappa*t19
+        jac_xy_angles[s, 1, 0] = -dv_domega*t19 + dw_domega*f*t20*v
+        jac_xy_angles[s, 1, 1] = -dv_dphi*t19 + dw_dphi*f*t20*v
+        jac_xy_angles[s, 1, 2] = -dv_dkappa*t19
+        jac_xy_interior[s, 0, 0] = -t18*u
+        jac_xy_interior[s, 0, 1] = 1
+        jac_xy_interior[s, 1, 0] = -t18*v
+        jac_xy_interior[s, 1, 2] = 1
+    return jac_xy_P_G.reshape(shape + (2, 3)), jac_xy_P_S.reshape(shape + (2, 3)), jac_xy_angles.reshape(shape + (2, 3)), jac_xy_interior.reshape(shape + (2, 3))

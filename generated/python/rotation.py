@@ -5,7 +5,8 @@ numpy kernels of the rotation family: Rotation matrices of a photo or a model: t
 Every function broadcasts over leading axes: an argument of size n has shape (..., n), a
 3x3 matrix (..., 3, 3), a scalar (...); outputs likewise, a Jacobian block of an output of
 size r w.r.t. c columns has shape (..., r, c). The dtype follows the inputs, so complex
-inputs give complex-step derivatives.
+inputs give complex-step derivatives. A kernel with per-point arguments evaluates the
+points in chunks (see _support.prepare_batch), after the work on the shared arguments.
 """
 
 import numpy as np
@@ -100,6 +101,8 @@ def rotation_aok(angles):
     M_D_angles[..., 8, 0] = t16
     M_D_angles[..., 8, 1] = dc3_domega
     return M, M_D_angles
+
+
 def rotation_aok_jacobians(angles):
     """Every output of rotation_aok w.r.t. every argument (the blocks of jac_phototri_rotation_aok_casadi).
 
@@ -195,6 +198,8 @@ def angles_from_rotation_aok(M):
     angles[..., 1] = -arcsin(b3)
     angles[..., 2] = arctan2(b1, b2)
     return angles,
+
+
 def angles_from_rotation_aok_jacobians(M):
     """Every output of angles_from_rotation_aok w.r.t. every argument (the blocks of jac_phototri_angles_from_rotation_aok_casadi).
 
@@ -300,6 +305,8 @@ def rotation_opk(angles):
     M_D_angles[..., 8, 0] = t16
     M_D_angles[..., 8, 1] = dc3_dphi
     return M, M_D_angles
+
+
 def rotation_opk_jacobians(angles):
     """Every output of rotation_opk w.r.t. every argument (the blocks of jac_phototri_rotation_opk_casadi).
 
@@ -391,6 +398,8 @@ def angles_from_rotation_opk(M):
     angles[..., 1] = arcsin(a3)
     angles[..., 2] = arctan2(-a2, a1)
     return angles,
+
+
 def angles_from_rotation_opk_jacobians(M):
     """Every output of angles_from_rotation_opk w.r.t. every argument (the blocks of jac_phototri_angles_from_rotation_opk_casadi).
 
