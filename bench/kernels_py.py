@@ -1,6 +1,8 @@
 """Model point + alpha_i for 10^6 points from numpy arrays, in Python: the generated numpy
-kernel against sympy.lambdify(..., cse=True) with numpy broadcasting (the same SymPy
-definition) and CasADi's Function.map of the generated C (casadi.external).
+kernel (phototri.generated.python) against sympy.lambdify(..., cse=True) with numpy
+broadcasting (the same SymPy definition, the shared arguments as broadcast scalars), the
+runtime's own path (one Kernels.evaluate call: the batched C entry point) and CasADi's
+Function.map of an SX function of the same definition.
 
     .venv/bin/python bench/kernels_py.py [--n 1000000] [--reps 7]
 
@@ -63,6 +65,14 @@ def main():
 
     def run_casadi_map():
         return cmap(obsT, f, al, ar, base)
+
+    # Every path computes the same values and alpha_i (checked once, outside the timing).
+    lam_out = np.broadcast_arrays(*lam(obs[:, 0], obs[:, 1], obs[:, 2], obs[:, 3], f, *al, *ar, *base))
+    want = np.stack(lam_out[:3], axis=1), np.stack(lam_out[3:], axis=1).reshape(n, 3, 4)
+    (vals,), (jac,) = run_runtime()
+    for label, got in (("generated numpy", run_numpy()), ("runtime", (vals, jac))):
+        err = max(float(np.abs(g - r).max() / np.abs(r).max()) for g, r in zip(got, want))
+        assert err < 1e-12, f"{label} differs from lambdify by {err:.1e}"
 
     runs = {"sympy.lambdify(cse=True)": run_lambdify, "generated numpy": run_numpy,
             "runtime (Kernels, batched C)": run_runtime, "CasADi SX Function.map": run_casadi_map}
