@@ -33,9 +33,10 @@ def _worst(a, b):
     """Largest |a - b| relative to the largest magnitude of its column (value: of the whole
     output), the scale tests/test_c_kernels.py uses."""
     a, b = np.asarray(a), np.asarray(b)
-    a2, b2 = a.reshape(len(a), -1, a.shape[-1] if a.ndim > 2 else 1), b.reshape(len(b), -1, b.shape[-1] if b.ndim > 2 else 1)
-    scale = np.maximum(np.abs(a2), np.abs(a2).max(axis=1, keepdims=True))
-    return float((np.abs(a2 - b2) / np.maximum(scale, 1e-300)).max())
+    shape = (len(a), -1, a.shape[-1] if a.ndim > 2 else 1)  # (n, rows, cols)
+    a, b = a.reshape(shape), b.reshape(shape)
+    scale = np.maximum(np.abs(a), np.abs(a).max(axis=1, keepdims=True))
+    return float((np.abs(a - b) / np.maximum(scale, 1e-300)).max())
 
 
 @pytest.mark.parametrize("kernel", BATCHED)

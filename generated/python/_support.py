@@ -3,6 +3,8 @@
 Argument handling shared by the generated numpy kernels.
 """
 
+import math
+
 import numpy as np
 
 # Points per chunk of a batched kernel: a chunk's temporaries (some tens of arrays of
@@ -37,7 +39,7 @@ def prepare_batch(values, dims, names, per_point):
     one chunk, as the hoisted values then differ from point to point.
     """
     arrays, shape, dtype = prepare(values, dims, names)
-    n = int(np.prod(shape, dtype=np.int64))
+    n = math.prod(shape)
     one_model = all(a.ndim == len(d) for a, d, pp in zip(arrays, dims, per_point) if not pp)
     flat = [np.broadcast_to(a, shape + d).reshape((n,) + d) if pp or not one_model else a
             for a, d, pp in zip(arrays, dims, per_point)]

@@ -34,7 +34,8 @@ def absolute_orientation_aok(P_H, angles, t, P_G):
         B: (..., 3, 10) 3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
     """
     (P_H, angles, t, P_G,), shape, dtype, n, chunks = prepare_batch(
-        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'], [False, False, False, True])
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'],
+        [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -145,7 +146,8 @@ def absolute_orientation_aok_jacobians(P_H, angles, t, P_G):
     Returns jac_T_P_H, jac_T_angles, jac_T_t, jac_T_P_G, each (..., rows, cols).
     """
     (P_H, angles, t, P_G,), shape, dtype, n, chunks = prepare_batch(
-        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'], [False, False, False, True])
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'],
+        [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -267,7 +269,8 @@ def ground_from_model_aok(P_H, angles, t, T):
         P_G_D_T: (..., 3, 3) 3x3 Jacobian, row-major: [3*i + j] = d P_G[i] / d col j; 3x3: dP_G/d(X, Y, Z)
     """
     (P_H, angles, t, T,), shape, dtype, n, chunks = prepare_batch(
-        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'], [False, False, False, True])
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'],
+        [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -321,7 +324,8 @@ def ground_from_model_aok_jacobians(P_H, angles, t, T):
     Returns jac_P_G_P_H, jac_P_G_angles, jac_P_G_t, jac_P_G_T, each (..., rows, cols).
     """
     (P_H, angles, t, T,), shape, dtype, n, chunks = prepare_batch(
-        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'], [False, False, False, True])
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'],
+        [False, False, False, True])
     alpha_0 = angles[..., 0]
     omega_0 = angles[..., 1]
     kappa_0 = angles[..., 2]
@@ -416,7 +420,8 @@ def absolute_orientation_opk(P_H, angles, t, P_G):
         B: (..., 3, 10) 3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
     """
     (P_H, angles, t, P_G,), shape, dtype, n, chunks = prepare_batch(
-        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'], [False, False, False, True])
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'],
+        [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -523,7 +528,8 @@ def absolute_orientation_opk_jacobians(P_H, angles, t, P_G):
     Returns jac_T_P_H, jac_T_angles, jac_T_t, jac_T_P_G, each (..., rows, cols).
     """
     (P_H, angles, t, P_G,), shape, dtype, n, chunks = prepare_batch(
-        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'], [False, False, False, True])
+        (P_H, angles, t, P_G,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'P_G'],
+        [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -640,7 +646,8 @@ def ground_from_model_opk(P_H, angles, t, T):
         P_G_D_T: (..., 3, 3) 3x3 Jacobian, row-major: [3*i + j] = d P_G[i] / d col j; 3x3: dP_G/d(X, Y, Z)
     """
     (P_H, angles, t, T,), shape, dtype, n, chunks = prepare_batch(
-        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'], [False, False, False, True])
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'],
+        [False, False, False, True])
     XH = P_H[..., 0]
     YH = P_H[..., 1]
     ZH = P_H[..., 2]
@@ -693,7 +700,8 @@ def ground_from_model_opk_jacobians(P_H, angles, t, T):
     Returns jac_P_G_P_H, jac_P_G_angles, jac_P_G_t, jac_P_G_T, each (..., rows, cols).
     """
     (P_H, angles, t, T,), shape, dtype, n, chunks = prepare_batch(
-        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'], [False, False, False, True])
+        (P_H, angles, t, T,), ((3,), (3,), (), (3,)), ['P_H', 'angles', 't', 'T'],
+        [False, False, False, True])
     omega_0 = angles[..., 0]
     phi_0 = angles[..., 1]
     kappa_0 = angles[..., 2]

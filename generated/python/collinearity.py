@@ -35,7 +35,8 @@ def collinearity_aok(P_G, P_S, angles, interior):
         xy_D_interior: (..., 2, 3) 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns f, x0, y0
     """
     (P_G, P_S, angles, interior,), shape, dtype, n, chunks = prepare_batch(
-        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'], [True, False, False, False])
+        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'],
+        [True, False, False, False])
     XS = P_S[..., 0]
     YS = P_S[..., 1]
     ZS = P_S[..., 2]
@@ -144,7 +145,8 @@ def collinearity_aok_jacobians(P_G, P_S, angles, interior):
     Returns jac_xy_P_G, jac_xy_P_S, jac_xy_angles, jac_xy_interior, each (..., rows, cols).
     """
     (P_G, P_S, angles, interior,), shape, dtype, n, chunks = prepare_batch(
-        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'], [True, False, False, False])
+        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'],
+        [True, False, False, False])
     XS = P_S[..., 0]
     YS = P_S[..., 1]
     ZS = P_S[..., 2]
@@ -260,7 +262,8 @@ def collinearity_opk(P_G, P_S, angles, interior):
         xy_D_interior: (..., 2, 3) 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns f, x0, y0
     """
     (P_G, P_S, angles, interior,), shape, dtype, n, chunks = prepare_batch(
-        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'], [True, False, False, False])
+        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'],
+        [True, False, False, False])
     XS = P_S[..., 0]
     YS = P_S[..., 1]
     ZS = P_S[..., 2]
@@ -365,7 +368,8 @@ def collinearity_opk_jacobians(P_G, P_S, angles, interior):
     Returns jac_xy_P_G, jac_xy_P_S, jac_xy_angles, jac_xy_interior, each (..., rows, cols).
     """
     (P_G, P_S, angles, interior,), shape, dtype, n, chunks = prepare_batch(
-        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'], [True, False, False, False])
+        (P_G, P_S, angles, interior,), ((3,), (3,), (3,), (3,)), ['P_G', 'P_S', 'angles', 'interior'],
+        [True, False, False, False])
     XS = P_S[..., 0]
     YS = P_S[..., 1]
     ZS = P_S[..., 2]

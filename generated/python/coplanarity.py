@@ -35,7 +35,8 @@ def coplanarity_independent_aok(obs, f, angles_left, angles_right, bx):
         F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
     """
     (obs, f, angles_left, angles_right, bx,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -147,7 +148,8 @@ def coplanarity_independent_aok_jacobians(obs, f, angles_left, angles_right, bx)
     Returns jac_F_obs, jac_F_f, jac_F_angles_left, jac_F_angles_right, jac_F_bx, each (..., rows, cols).
     """
     (obs, f, angles_left, angles_right, bx,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -276,7 +278,8 @@ def coplanarity_dependent_aok(obs, f, angles_right, bx, byz):
         F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
     """
     (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'], [True, False, False, False, False])
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     alpha_r = angles_right[..., 0]
     omega_r = angles_right[..., 1]
@@ -361,7 +364,8 @@ def coplanarity_dependent_aok_jacobians(obs, f, angles_right, bx, byz):
     Returns jac_F_obs, jac_F_f, jac_F_angles_right, jac_F_bx, jac_F_byz, each (..., rows, cols).
     """
     (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'], [True, False, False, False, False])
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     alpha_r = angles_right[..., 0]
     omega_r = angles_right[..., 1]
@@ -463,7 +467,8 @@ def coplanarity_dependent_gradient_aok(obs, f, angles_right, bx, byz):
         G_D_obs: (..., 5, 4) 5x4 Jacobian, row-major: [4*i + j] = d G[i] / d col j; 5x4: columns x, y, x', y'
     """
     (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'], [True, False, False, False, False])
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     alpha_r = angles_right[..., 0]
     omega_r = angles_right[..., 1]
@@ -622,7 +627,8 @@ def coplanarity_dependent_gradient_aok_jacobians(obs, f, angles_right, bx, byz):
     Returns jac_G_obs, jac_G_f, jac_G_angles_right, jac_G_bx, jac_G_byz, each (..., rows, cols).
     """
     (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'], [True, False, False, False, False])
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     alpha_r = angles_right[..., 0]
     omega_r = angles_right[..., 1]
@@ -799,7 +805,8 @@ def coplanarity_independent_opk(obs, f, angles_left, angles_right, bx):
         F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
     """
     (obs, f, angles_left, angles_right, bx,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -907,7 +914,8 @@ def coplanarity_independent_opk_jacobians(obs, f, angles_left, angles_right, bx)
     Returns jac_F_obs, jac_F_f, jac_F_angles_left, jac_F_angles_right, jac_F_bx, each (..., rows, cols).
     """
     (obs, f, angles_left, angles_right, bx,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -1031,7 +1039,8 @@ def coplanarity_dependent_opk(obs, f, angles_right, bx, byz):
         F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
     """
     (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'], [True, False, False, False, False])
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     omega_r = angles_right[..., 0]
     phi_r = angles_right[..., 1]
@@ -1112,7 +1121,8 @@ def coplanarity_dependent_opk_jacobians(obs, f, angles_right, bx, byz):
     Returns jac_F_obs, jac_F_f, jac_F_angles_right, jac_F_bx, jac_F_byz, each (..., rows, cols).
     """
     (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'], [True, False, False, False, False])
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     omega_r = angles_right[..., 0]
     phi_r = angles_right[..., 1]
@@ -1209,7 +1219,8 @@ def coplanarity_dependent_gradient_opk(obs, f, angles_right, bx, byz):
         G_D_obs: (..., 5, 4) 5x4 Jacobian, row-major: [4*i + j] = d G[i] / d col j; 5x4: columns x, y, x', y'
     """
     (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'], [True, False, False, False, False])
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     omega_r = angles_right[..., 0]
     phi_r = angles_right[..., 1]
@@ -1364,7 +1375,8 @@ def coplanarity_dependent_gradient_opk_jacobians(obs, f, angles_right, bx, byz):
     Returns jac_G_obs, jac_G_f, jac_G_angles_right, jac_G_bx, jac_G_byz, each (..., rows, cols).
     """
     (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'], [True, False, False, False, False])
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     omega_r = angles_right[..., 0]
     phi_r = angles_right[..., 1]

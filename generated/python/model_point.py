@@ -35,7 +35,8 @@ def model_point_aok(obs, f, angles_left, angles_right, base):
         T_D_obs: (..., 3, 4) 3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -156,7 +157,8 @@ def model_point_aok_jacobians(obs, f, angles_left, angles_right, base):
     Returns jac_T_obs, jac_T_f, jac_T_angles_left, jac_T_angles_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -413,7 +415,8 @@ def model_point_full_aok(obs, f, angles_left, angles_right, base):
         T_D_all: (..., 3, 13) 3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -646,7 +649,8 @@ def model_point_full_aok_jacobians(obs, f, angles_left, angles_right, base):
     Returns jac_T_obs, jac_T_f, jac_T_angles_left, jac_T_angles_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -903,7 +907,8 @@ def model_point_opk(obs, f, angles_left, angles_right, base):
         T_D_obs: (..., 3, 4) 3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -1022,7 +1027,8 @@ def model_point_opk_jacobians(obs, f, angles_left, angles_right, base):
     Returns jac_T_obs, jac_T_f, jac_T_angles_left, jac_T_angles_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -1271,7 +1277,8 @@ def model_point_full_opk(obs, f, angles_left, angles_right, base):
         T_D_all: (..., 3, 13) 3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -1496,7 +1503,8 @@ def model_point_full_opk_jacobians(obs, f, angles_left, angles_right, base):
     Returns jac_T_obs, jac_T_f, jac_T_angles_left, jac_T_angles_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -1745,7 +1753,8 @@ def model_point_rot(obs, f, M_left, M_right, base):
         T_D_obs: (..., 3, 4) 3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
     """
     (obs, f, M_left, M_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'], [True, False, False, False, False])
+        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     a1_l = M_left[..., 0, 0]
     a2_l = M_left[..., 0, 1]
@@ -1842,7 +1851,8 @@ def model_point_rot_jacobians(obs, f, M_left, M_right, base):
     Returns jac_T_obs, jac_T_f, jac_T_M_left, jac_T_M_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, M_left, M_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'], [True, False, False, False, False])
+        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     a1_l = M_left[..., 0, 0]
     a2_l = M_left[..., 0, 1]
@@ -2110,7 +2120,8 @@ def model_point_rot_full(obs, f, M_left, M_right, base):
         T_D_all: (..., 3, 25) 3x25 Jacobian, row-major: [25*i + j] = d T[i] / d col j; 3x25: columns x, y, x', y', the nine elements of M_left (row-major), the nine of M_right, X0, Y0, Z0
     """
     (obs, f, M_left, M_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'], [True, False, False, False, False])
+        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     a1_l = M_left[..., 0, 0]
     a2_l = M_left[..., 0, 1]
@@ -2351,7 +2362,8 @@ def model_point_rot_full_jacobians(obs, f, M_left, M_right, base):
     Returns jac_T_obs, jac_T_f, jac_T_M_left, jac_T_M_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, M_left, M_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'], [True, False, False, False, False])
+        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     a1_l = M_left[..., 0, 0]
     a2_l = M_left[..., 0, 1]
@@ -2617,7 +2629,8 @@ def model_point_aok_closest(obs, f, angles_left, angles_right, base):
         T_D_obs: (..., 3, 4) 3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -2738,7 +2751,8 @@ def model_point_aok_closest_jacobians(obs, f, angles_left, angles_right, base):
     Returns jac_T_obs, jac_T_f, jac_T_angles_left, jac_T_angles_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -2993,7 +3007,8 @@ def model_point_full_aok_closest(obs, f, angles_left, angles_right, base):
         T_D_all: (..., 3, 13) 3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -3223,7 +3238,8 @@ def model_point_full_aok_closest_jacobians(obs, f, angles_left, angles_right, ba
     Returns jac_T_obs, jac_T_f, jac_T_angles_left, jac_T_angles_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -3477,7 +3493,8 @@ def model_point_opk_closest(obs, f, angles_left, angles_right, base):
         T_D_obs: (..., 3, 4) 3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -3596,7 +3613,8 @@ def model_point_opk_closest_jacobians(obs, f, angles_left, angles_right, base):
     Returns jac_T_obs, jac_T_f, jac_T_angles_left, jac_T_angles_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -3842,7 +3860,8 @@ def model_point_full_opk_closest(obs, f, angles_left, angles_right, base):
         T_D_all: (..., 3, 13) 3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -4064,7 +4083,8 @@ def model_point_full_opk_closest_jacobians(obs, f, angles_left, angles_right, ba
     Returns jac_T_obs, jac_T_f, jac_T_angles_left, jac_T_angles_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, angles_left, angles_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'], [True, False, False, False, False])
+        (obs, f, angles_left, angles_right, base,), ((4,), (), (3,), (3,), (3,)), ['obs', 'f', 'angles_left', 'angles_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -4310,7 +4330,8 @@ def model_point_rot_closest(obs, f, M_left, M_right, base):
         T_D_obs: (..., 3, 4) 3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
     """
     (obs, f, M_left, M_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'], [True, False, False, False, False])
+        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     a1_l = M_left[..., 0, 0]
     a2_l = M_left[..., 0, 1]
@@ -4407,7 +4428,8 @@ def model_point_rot_closest_jacobians(obs, f, M_left, M_right, base):
     Returns jac_T_obs, jac_T_f, jac_T_M_left, jac_T_M_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, M_left, M_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'], [True, False, False, False, False])
+        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     a1_l = M_left[..., 0, 0]
     a2_l = M_left[..., 0, 1]
@@ -4672,7 +4694,8 @@ def model_point_rot_full_closest(obs, f, M_left, M_right, base):
         T_D_all: (..., 3, 25) 3x25 Jacobian, row-major: [25*i + j] = d T[i] / d col j; 3x25: columns x, y, x', y', the nine elements of M_left (row-major), the nine of M_right, X0, Y0, Z0
     """
     (obs, f, M_left, M_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'], [True, False, False, False, False])
+        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     a1_l = M_left[..., 0, 0]
     a2_l = M_left[..., 0, 1]
@@ -4910,7 +4933,8 @@ def model_point_rot_full_closest_jacobians(obs, f, M_left, M_right, base):
     Returns jac_T_obs, jac_T_f, jac_T_M_left, jac_T_M_right, jac_T_base, each (..., rows, cols).
     """
     (obs, f, M_left, M_right, base,), shape, dtype, n, chunks = prepare_batch(
-        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'], [True, False, False, False, False])
+        (obs, f, M_left, M_right, base,), ((4,), (), (3, 3), (3, 3), (3,)), ['obs', 'f', 'M_left', 'M_right', 'base'],
+        [True, False, False, False, False])
     f_ = f
     a1_l = M_left[..., 0, 0]
     a2_l = M_left[..., 0, 1]

@@ -32,7 +32,8 @@ def strip_polynomial(p, coef):
         P_D_p: (..., 3, 3) 3x3 Jacobian, row-major: [3*i + j] = d P[i] / d col j; 3x3: columns x, y, z
     """
     (p, coef,), shape, dtype, n, chunks = prepare_batch(
-        (p, coef,), ((3,), (11,)), ['p', 'coef'], [True, False])
+        (p, coef,), ((3,), (11,)), ['p', 'coef'],
+        [True, False])
     a0 = coef[..., 0]
     b0 = coef[..., 1]
     a1 = coef[..., 2]
@@ -94,7 +95,8 @@ def strip_polynomial_jacobians(p, coef):
     Returns jac_P_p, jac_P_coef, each (..., rows, cols).
     """
     (p, coef,), shape, dtype, n, chunks = prepare_batch(
-        (p, coef,), ((3,), (11,)), ['p', 'coef'], [True, False])
+        (p, coef,), ((3,), (11,)), ['p', 'coef'],
+        [True, False])
     a1 = coef[..., 2]
     a2 = coef[..., 3]
     a3 = coef[..., 4]
