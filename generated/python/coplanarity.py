@@ -5,13 +5,14 @@ numpy kernels of the coplanarity family: Coplanarity condition of one stereo pai
 Every function broadcasts over leading axes: an argument of size n has shape (..., n), a
 3x3 matrix (..., 3, 3), a scalar (...); outputs likewise, a Jacobian block of an output of
 size r w.r.t. c columns has shape (..., r, c). The dtype follows the inputs, so complex
-inputs give complex-step derivatives.
+inputs give complex-step derivatives. A kernel with per-point arguments evaluates the
+points in chunks (see _support.prepare_batch), after the work on the shared arguments.
 """
 
 import numpy as np
 from numpy import arcsin, arctan2, cos, sin, sqrt  # noqa: F401
 
-from ._support import prepare
+from ._support import prepare_batch
 
 
 def coplanarity_independent_aok(obs, f, angles_left, angles_right, bx):
@@ -33,12 +34,9 @@ def coplanarity_independent_aok(obs, f, angles_left, angles_right, bx):
         F_D_angles: (..., 1, 6) 1x6 Jacobian, row-major: [6*i + j] = d F[i] / d col j; 1x6: columns the left angles, then the right angles
         F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
     """
-    (obs, f, angles_left, angles_right, bx,), shape, dtype = prepare(
-        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_left, angles_right, bx,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -80,9 +78,6 @@ def coplanarity_independent_aok(obs, f, angles_left, angles_right, bx):
     dc2_r_domega_r = t33*t35
     dc3_r_domega_r = -t21*t23
     t19 = t1*t12
-    Y1 = -b3_l*f_ + t18*x + t19*y
-    dY1_domega_l = db1_l_domega_l*x + db2_l_domega_l*y - db3_l_domega_l*f_
-    dY1_dkappa_l = db2_l_dkappa_l*y + t19*x
     t3 = sin(alpha_l)
     t8 = t1*t3
     t10 = t2*t9 + t8
@@ -90,19 +85,12 @@ def coplanarity_independent_aok(obs, f, angles_left, angles_right, bx):
     t5 = t3*t4
     t15 = -t14*t2 + t5
     t20 = -t15
-    Z1 = -f_*t17 + t10*x + t20*y
     t13 = -t2*t8 - t9
     t16 = -t12*t3
     t6 = -t0*t1 + t2*t5
     t7 = -t6
-    dZ1_dalpha_l = -f_*t16 + t13*y + t7*x
-    dZ1_domega_l = dc1_l_domega_l*x + dc2_l_domega_l*y - dc3_l_domega_l*f_
     t11 = -t10
-    dZ1_dkappa_l = t11*y + t20*x
     t40 = t22*t33
-    Y2 = -b3_r*f_ + t39*xr + t40*yr
-    dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
-    dY2_dkappa_r = db2_r_dkappa_r*yr + t40*xr
     t24 = sin(alpha_r)
     t29 = t22*t24
     t31 = t23*t30 + t29
@@ -110,44 +98,58 @@ def coplanarity_independent_aok(obs, f, angles_left, angles_right, bx):
     t26 = t24*t25
     t36 = -t23*t35 + t26
     t41 = -t36
-    Z2 = -f_*t38 + t31*xr + t41*yr
     t27 = -t21*t22 + t23*t26
     t28 = -t27
     t34 = -t23*t29 - t30
     t37 = -t24*t33
-    dZ2_dalpha_r = -f_*t37 + t28*xr + t34*yr
-    dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
     t32 = -t31
-    dZ2_dkappa_r = t32*yr + t41*xr
-    t42 = Y2*bx_
-    t43 = Y1*bx_
-    t44 = Z1*bx_
-    F = np.zeros(shape + (), dtype)
-    F[...] = bx_*(Y1*Z2 - Y2*Z1)
-    F_D_angles = np.zeros(shape + (1, 6), dtype)
-    F_D_angles[..., 0, 0] = -dZ1_dalpha_l*t42
-    F_D_angles[..., 0, 1] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t42
-    F_D_angles[..., 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t42
-    F_D_angles[..., 0, 3] = dZ2_dalpha_r*t43
-    F_D_angles[..., 0, 4] = -dY2_domega_r*t44 + dZ2_domega_r*t43
-    F_D_angles[..., 0, 5] = -dY2_dkappa_r*t44 + dZ2_dkappa_r*t43
-    F_D_obs = np.zeros(shape + (1, 4), dtype)
-    F_D_obs[..., 0, 0] = Z2*bx_*t18 - t10*t42
-    F_D_obs[..., 0, 1] = Z2*bx_*t19 - t20*t42
-    F_D_obs[..., 0, 2] = t31*t43 - t39*t44
-    F_D_obs[..., 0, 3] = -t40*t44 + t41*t43
-    return F, F_D_angles, F_D_obs
+    F = np.empty((n,) + (), dtype)
+    F_D_angles = np.empty((n,) + (1, 6), dtype)
+    F_D_obs = np.empty((n,) + (1, 4), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        Y1 = -b3_l*f_ + t18*x + t19*y
+        dY1_domega_l = db1_l_domega_l*x + db2_l_domega_l*y - db3_l_domega_l*f_
+        dY1_dkappa_l = db2_l_dkappa_l*y + t19*x
+        Z1 = -f_*t17 + t10*x + t20*y
+        dZ1_dalpha_l = -f_*t16 + t13*y + t7*x
+        dZ1_domega_l = dc1_l_domega_l*x + dc2_l_domega_l*y - dc3_l_domega_l*f_
+        dZ1_dkappa_l = t11*y + t20*x
+        Y2 = -b3_r*f_ + t39*xr + t40*yr
+        dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
+        dY2_dkappa_r = db2_r_dkappa_r*yr + t40*xr
+        Z2 = -f_*t38 + t31*xr + t41*yr
+        dZ2_dalpha_r = -f_*t37 + t28*xr + t34*yr
+        dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
+        dZ2_dkappa_r = t32*yr + t41*xr
+        t42 = Y2*bx_
+        t43 = Y1*bx_
+        t44 = Z1*bx_
+        F[s] = bx_*(Y1*Z2 - Y2*Z1)
+        F_D_angles[s, 0, 0] = -dZ1_dalpha_l*t42
+        F_D_angles[s, 0, 1] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t42
+        F_D_angles[s, 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t42
+        F_D_angles[s, 0, 3] = dZ2_dalpha_r*t43
+        F_D_angles[s, 0, 4] = -dY2_domega_r*t44 + dZ2_domega_r*t43
+        F_D_angles[s, 0, 5] = -dY2_dkappa_r*t44 + dZ2_dkappa_r*t43
+        F_D_obs[s, 0, 0] = Z2*bx_*t18 - t10*t42
+        F_D_obs[s, 0, 1] = Z2*bx_*t19 - t20*t42
+        F_D_obs[s, 0, 2] = t31*t43 - t39*t44
+        F_D_obs[s, 0, 3] = -t40*t44 + t41*t43
+    return F.reshape(shape + ()), F_D_angles.reshape(shape + (1, 6)), F_D_obs.reshape(shape + (1, 4))
+
+
 def coplanarity_independent_aok_jacobians(obs, f, angles_left, angles_right, bx):
     """Every output of coplanarity_independent_aok w.r.t. every argument (the blocks of jac_phototri_coplanarity_independent_aok_casadi).
 
     Returns jac_F_obs, jac_F_f, jac_F_angles_left, jac_F_angles_right, jac_F_bx, each (..., rows, cols).
     """
-    (obs, f, angles_left, angles_right, bx,), shape, dtype = prepare(
-        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_left, angles_right, bx,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'],
+        [True, False, False, False, False])
     f_ = f
     alpha_l = angles_left[..., 0]
     omega_l = angles_left[..., 1]
@@ -189,9 +191,6 @@ def coplanarity_independent_aok_jacobians(obs, f, angles_left, angles_right, bx)
     dc2_r_domega_r = t33*t35
     dc3_r_domega_r = -t21*t23
     t19 = t1*t12
-    Y1 = -b3_l*f_ + t18*x + t19*y
-    dY1_domega_l = db1_l_domega_l*x + db2_l_domega_l*y - db3_l_domega_l*f_
-    dY1_dkappa_l = db2_l_dkappa_l*y + t19*x
     t3 = sin(alpha_l)
     t8 = t1*t3
     t10 = t2*t9 + t8
@@ -199,19 +198,12 @@ def coplanarity_independent_aok_jacobians(obs, f, angles_left, angles_right, bx)
     t5 = t3*t4
     t15 = -t14*t2 + t5
     t20 = -t15
-    Z1 = -f_*t17 + t10*x + t20*y
     t13 = -t2*t8 - t9
     t16 = -t12*t3
     t6 = -t0*t1 + t2*t5
     t7 = -t6
-    dZ1_dalpha_l = -f_*t16 + t13*y + t7*x
-    dZ1_domega_l = dc1_l_domega_l*x + dc2_l_domega_l*y - dc3_l_domega_l*f_
     t11 = -t10
-    dZ1_dkappa_l = t11*y + t20*x
     t40 = t22*t33
-    Y2 = -b3_r*f_ + t39*xr + t40*yr
-    dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
-    dY2_dkappa_r = db2_r_dkappa_r*yr + t40*xr
     t24 = sin(alpha_r)
     t29 = t22*t24
     t31 = t23*t30 + t29
@@ -219,36 +211,51 @@ def coplanarity_independent_aok_jacobians(obs, f, angles_left, angles_right, bx)
     t26 = t24*t25
     t36 = -t23*t35 + t26
     t41 = -t36
-    Z2 = -f_*t38 + t31*xr + t41*yr
     t27 = -t21*t22 + t23*t26
     t28 = -t27
     t34 = -t23*t29 - t30
     t37 = -t24*t33
-    dZ2_dalpha_r = -f_*t37 + t28*xr + t34*yr
-    dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
     t32 = -t31
-    dZ2_dkappa_r = t32*yr + t41*xr
-    t42 = Y2*bx_
-    t43 = Y1*bx_
-    t44 = Z1*bx_
-    jac_F_obs = np.zeros(shape + (1, 4), dtype)
-    jac_F_obs[..., 0, 0] = Z2*bx_*t18 - t10*t42
-    jac_F_obs[..., 0, 1] = Z2*bx_*t19 - t20*t42
-    jac_F_obs[..., 0, 2] = t31*t43 - t39*t44
-    jac_F_obs[..., 0, 3] = -t40*t44 + t41*t43
-    jac_F_f = np.zeros(shape + (1, 1), dtype)
-    jac_F_f[..., 0, 0] = Y2*bx_*t17 + Z1*b3_r*bx_ - Z2*b3_l*bx_ - t38*t43
-    jac_F_angles_left = np.zeros(shape + (1, 3), dtype)
-    jac_F_angles_left[..., 0, 0] = -dZ1_dalpha_l*t42
-    jac_F_angles_left[..., 0, 1] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t42
-    jac_F_angles_left[..., 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t42
-    jac_F_angles_right = np.zeros(shape + (1, 3), dtype)
-    jac_F_angles_right[..., 0, 0] = dZ2_dalpha_r*t43
-    jac_F_angles_right[..., 0, 1] = -dY2_domega_r*t44 + dZ2_domega_r*t43
-    jac_F_angles_right[..., 0, 2] = -dY2_dkappa_r*t44 + dZ2_dkappa_r*t43
-    jac_F_bx = np.zeros(shape + (1, 1), dtype)
-    jac_F_bx[..., 0, 0] = Y1*Z2 - Y2*Z1
-    return jac_F_obs, jac_F_f, jac_F_angles_left, jac_F_angles_right, jac_F_bx
+    jac_F_obs = np.empty((n,) + (1, 4), dtype)
+    jac_F_f = np.empty((n,) + (1, 1), dtype)
+    jac_F_angles_left = np.empty((n,) + (1, 3), dtype)
+    jac_F_angles_right = np.empty((n,) + (1, 3), dtype)
+    jac_F_bx = np.empty((n,) + (1, 1), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        Y1 = -b3_l*f_ + t18*x + t19*y
+        dY1_domega_l = db1_l_domega_l*x + db2_l_domega_l*y - db3_l_domega_l*f_
+        dY1_dkappa_l = db2_l_dkappa_l*y + t19*x
+        Z1 = -f_*t17 + t10*x + t20*y
+        dZ1_dalpha_l = -f_*t16 + t13*y + t7*x
+        dZ1_domega_l = dc1_l_domega_l*x + dc2_l_domega_l*y - dc3_l_domega_l*f_
+        dZ1_dkappa_l = t11*y + t20*x
+        Y2 = -b3_r*f_ + t39*xr + t40*yr
+        dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
+        dY2_dkappa_r = db2_r_dkappa_r*yr + t40*xr
+        Z2 = -f_*t38 + t31*xr + t41*yr
+        dZ2_dalpha_r = -f_*t37 + t28*xr + t34*yr
+        dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
+        dZ2_dkappa_r = t32*yr + t41*xr
+        t42 = Y2*bx_
+        t43 = Y1*bx_
+        t44 = Z1*bx_
+        jac_F_obs[s, 0, 0] = Z2*bx_*t18 - t10*t42
+        jac_F_obs[s, 0, 1] = Z2*bx_*t19 - t20*t42
+        jac_F_obs[s, 0, 2] = t31*t43 - t39*t44
+        jac_F_obs[s, 0, 3] = -t40*t44 + t41*t43
+        jac_F_f[s, 0, 0] = Y2*bx_*t17 + Z1*b3_r*bx_ - Z2*b3_l*bx_ - t38*t43
+        jac_F_angles_left[s, 0, 0] = -dZ1_dalpha_l*t42
+        jac_F_angles_left[s, 0, 1] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t42
+        jac_F_angles_left[s, 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t42
+        jac_F_angles_right[s, 0, 0] = dZ2_dalpha_r*t43
+        jac_F_angles_right[s, 0, 1] = -dY2_domega_r*t44 + dZ2_domega_r*t43
+        jac_F_angles_right[s, 0, 2] = -dY2_dkappa_r*t44 + dZ2_dkappa_r*t43
+        jac_F_bx[s, 0, 0] = Y1*Z2 - Y2*Z1
+    return jac_F_obs.reshape(shape + (1, 4)), jac_F_f.reshape(shape + (1, 1)), jac_F_angles_left.reshape(shape + (1, 3)), jac_F_angles_right.reshape(shape + (1, 3)), jac_F_bx.reshape(shape + (1, 1))
 
 
 def coplanarity_dependent_aok(obs, f, angles_right, bx, byz):
@@ -270,12 +277,9 @@ def coplanarity_dependent_aok(obs, f, angles_right, bx, byz):
         F_D_orientation: (..., 1, 5) 1x5 Jacobian, row-major: [5*i + j] = d F[i] / d col j; 1x5: columns by, bz, then the right angles
         F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
     """
-    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     alpha_r = angles_right[..., 0]
     omega_r = angles_right[..., 1]
@@ -312,52 +316,56 @@ def coplanarity_dependent_aok(obs, f, angles_right, bx, byz):
     t16 = -t12*t3
     t6 = -t0*t1 + t2*t5
     t7 = -t6
-    X2 = -f_*t16 + t13*yr + t7*xr
     t10 = t2*t9 + t8
     t11 = -t10
     t15 = -t14*t2 + t5
-    dX2_dalpha_r = -da3_r_dalpha_r*f_ + t11*xr + t15*yr
-    dX2_domega_r = da1_r_domega_r*xr + da2_r_domega_r*yr - da3_r_domega_r*f_
-    dX2_dkappa_r = t13*xr + t6*yr
     t19 = t1*t12
-    Y2 = -b3_r*f_ + t18*xr + t19*yr
-    dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
-    dY2_dkappa_r = db2_r_dkappa_r*yr + t19*xr
     t20 = -t15
-    Z2 = -f_*t17 + t10*xr + t20*yr
-    dZ2_dalpha_r = -f_*t16 + t13*yr + t7*xr
-    dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
-    dZ2_dkappa_r = t11*yr + t20*xr
-    t21 = X2*Z1 - Z2*x
-    t22 = -X2*y + Y2*x
-    t23 = Z1*by - bz*y
-    t24 = bx_*y - by*x
-    t25 = -Z1*bx_ + bz*x
-    F = np.zeros(shape + (), dtype)
-    F[...] = bx_*(-Y2*Z1 + Z2*y) + by*t21 + bz*t22
-    F_D_orientation = np.zeros(shape + (1, 5), dtype)
-    F_D_orientation[..., 0, 0] = t21
-    F_D_orientation[..., 0, 1] = t22
-    F_D_orientation[..., 0, 2] = dX2_dalpha_r*t23 + dZ2_dalpha_r*t24
-    F_D_orientation[..., 0, 3] = dX2_domega_r*t23 + dY2_domega_r*t25 + dZ2_domega_r*t24
-    F_D_orientation[..., 0, 4] = dX2_dkappa_r*t23 + dY2_dkappa_r*t25 + dZ2_dkappa_r*t24
-    F_D_obs = np.zeros(shape + (1, 4), dtype)
-    F_D_obs[..., 0, 0] = Y2*bz - Z2*by
-    F_D_obs[..., 0, 1] = -X2*bz + Z2*bx_
-    F_D_obs[..., 0, 2] = t10*t24 + t18*t25 + t23*t7
-    F_D_obs[..., 0, 3] = t13*t23 + t19*t25 + t20*t24
-    return F, F_D_orientation, F_D_obs
+    F = np.empty((n,) + (), dtype)
+    F_D_orientation = np.empty((n,) + (1, 5), dtype)
+    F_D_obs = np.empty((n,) + (1, 4), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        X2 = -f_*t16 + t13*yr + t7*xr
+        dX2_dalpha_r = -da3_r_dalpha_r*f_ + t11*xr + t15*yr
+        dX2_domega_r = da1_r_domega_r*xr + da2_r_domega_r*yr - da3_r_domega_r*f_
+        dX2_dkappa_r = t13*xr + t6*yr
+        Y2 = -b3_r*f_ + t18*xr + t19*yr
+        dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
+        dY2_dkappa_r = db2_r_dkappa_r*yr + t19*xr
+        Z2 = -f_*t17 + t10*xr + t20*yr
+        dZ2_dalpha_r = -f_*t16 + t13*yr + t7*xr
+        dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
+        dZ2_dkappa_r = t11*yr + t20*xr
+        t21 = X2*Z1 - Z2*x
+        t22 = -X2*y + Y2*x
+        t23 = Z1*by - bz*y
+        t24 = bx_*y - by*x
+        t25 = -Z1*bx_ + bz*x
+        F[s] = bx_*(-Y2*Z1 + Z2*y) + by*t21 + bz*t22
+        F_D_orientation[s, 0, 0] = t21
+        F_D_orientation[s, 0, 1] = t22
+        F_D_orientation[s, 0, 2] = dX2_dalpha_r*t23 + dZ2_dalpha_r*t24
+        F_D_orientation[s, 0, 3] = dX2_domega_r*t23 + dY2_domega_r*t25 + dZ2_domega_r*t24
+        F_D_orientation[s, 0, 4] = dX2_dkappa_r*t23 + dY2_dkappa_r*t25 + dZ2_dkappa_r*t24
+        F_D_obs[s, 0, 0] = Y2*bz - Z2*by
+        F_D_obs[s, 0, 1] = -X2*bz + Z2*bx_
+        F_D_obs[s, 0, 2] = t10*t24 + t18*t25 + t23*t7
+        F_D_obs[s, 0, 3] = t13*t23 + t19*t25 + t20*t24
+    return F.reshape(shape + ()), F_D_orientation.reshape(shape + (1, 5)), F_D_obs.reshape(shape + (1, 4))
+
+
 def coplanarity_dependent_aok_jacobians(obs, f, angles_right, bx, byz):
     """Every output of coplanarity_dependent_aok w.r.t. every argument (the blocks of jac_phototri_coplanarity_dependent_aok_casadi).
 
     Returns jac_F_obs, jac_F_f, jac_F_angles_right, jac_F_bx, jac_F_byz, each (..., rows, cols).
     """
-    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     alpha_r = angles_right[..., 0]
     omega_r = angles_right[..., 1]
@@ -394,42 +402,47 @@ def coplanarity_dependent_aok_jacobians(obs, f, angles_right, bx, byz):
     t16 = -t12*t3
     t6 = -t0*t1 + t2*t5
     t7 = -t6
-    X2 = -f_*t16 + t13*yr + t7*xr
     t10 = t2*t9 + t8
     t11 = -t10
     t15 = -t14*t2 + t5
-    dX2_dalpha_r = -da3_r_dalpha_r*f_ + t11*xr + t15*yr
-    dX2_domega_r = da1_r_domega_r*xr + da2_r_domega_r*yr - da3_r_domega_r*f_
-    dX2_dkappa_r = t13*xr + t6*yr
     t19 = t1*t12
-    Y2 = -b3_r*f_ + t18*xr + t19*yr
-    dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
-    dY2_dkappa_r = db2_r_dkappa_r*yr + t19*xr
     t20 = -t15
-    Z2 = -f_*t17 + t10*xr + t20*yr
-    dZ2_dalpha_r = -f_*t16 + t13*yr + t7*xr
-    dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
-    dZ2_dkappa_r = t11*yr + t20*xr
-    t21 = Z1*by - bz*y
-    t22 = -Z1*bx_ + bz*x
-    t23 = bx_*y - by*x
-    jac_F_obs = np.zeros(shape + (1, 4), dtype)
-    jac_F_obs[..., 0, 0] = Y2*bz - Z2*by
-    jac_F_obs[..., 0, 1] = -X2*bz + Z2*bx_
-    jac_F_obs[..., 0, 2] = t10*t23 + t18*t22 + t21*t7
-    jac_F_obs[..., 0, 3] = t13*t21 + t19*t22 + t20*t23
-    jac_F_f = np.zeros(shape + (1, 1), dtype)
-    jac_F_f[..., 0, 0] = -X2*by + Y2*bx_ - b3_r*t22 - t16*t21 - t17*t23
-    jac_F_angles_right = np.zeros(shape + (1, 3), dtype)
-    jac_F_angles_right[..., 0, 0] = dX2_dalpha_r*t21 + dZ2_dalpha_r*t23
-    jac_F_angles_right[..., 0, 1] = dX2_domega_r*t21 + dY2_domega_r*t22 + dZ2_domega_r*t23
-    jac_F_angles_right[..., 0, 2] = dX2_dkappa_r*t21 + dY2_dkappa_r*t22 + dZ2_dkappa_r*t23
-    jac_F_bx = np.zeros(shape + (1, 1), dtype)
-    jac_F_bx[..., 0, 0] = -Y2*Z1 + Z2*y
-    jac_F_byz = np.zeros(shape + (1, 2), dtype)
-    jac_F_byz[..., 0, 0] = X2*Z1 - Z2*x
-    jac_F_byz[..., 0, 1] = -X2*y + Y2*x
-    return jac_F_obs, jac_F_f, jac_F_angles_right, jac_F_bx, jac_F_byz
+    jac_F_obs = np.empty((n,) + (1, 4), dtype)
+    jac_F_f = np.empty((n,) + (1, 1), dtype)
+    jac_F_angles_right = np.empty((n,) + (1, 3), dtype)
+    jac_F_bx = np.empty((n,) + (1, 1), dtype)
+    jac_F_byz = np.empty((n,) + (1, 2), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        X2 = -f_*t16 + t13*yr + t7*xr
+        dX2_dalpha_r = -da3_r_dalpha_r*f_ + t11*xr + t15*yr
+        dX2_domega_r = da1_r_domega_r*xr + da2_r_domega_r*yr - da3_r_domega_r*f_
+        dX2_dkappa_r = t13*xr + t6*yr
+        Y2 = -b3_r*f_ + t18*xr + t19*yr
+        dY2_domega_r = db1_r_domega_r*xr + db2_r_domega_r*yr - db3_r_domega_r*f_
+        dY2_dkappa_r = db2_r_dkappa_r*yr + t19*xr
+        Z2 = -f_*t17 + t10*xr + t20*yr
+        dZ2_dalpha_r = -f_*t16 + t13*yr + t7*xr
+        dZ2_domega_r = dc1_r_domega_r*xr + dc2_r_domega_r*yr - dc3_r_domega_r*f_
+        dZ2_dkappa_r = t11*yr + t20*xr
+        t21 = Z1*by - bz*y
+        t22 = -Z1*bx_ + bz*x
+        t23 = bx_*y - by*x
+        jac_F_obs[s, 0, 0] = Y2*bz - Z2*by
+        jac_F_obs[s, 0, 1] = -X2*bz + Z2*bx_
+        jac_F_obs[s, 0, 2] = t10*t23 + t18*t22 + t21*t7
+        jac_F_obs[s, 0, 3] = t13*t21 + t19*t22 + t20*t23
+        jac_F_f[s, 0, 0] = -X2*by + Y2*bx_ - b3_r*t22 - t16*t21 - t17*t23
+        jac_F_angles_right[s, 0, 0] = dX2_dalpha_r*t21 + dZ2_dalpha_r*t23
+        jac_F_angles_right[s, 0, 1] = dX2_domega_r*t21 + dY2_domega_r*t22 + dZ2_domega_r*t23
+        jac_F_angles_right[s, 0, 2] = dX2_dkappa_r*t21 + dY2_dkappa_r*t22 + dZ2_dkappa_r*t23
+        jac_F_bx[s, 0, 0] = -Y2*Z1 + Z2*y
+        jac_F_byz[s, 0, 0] = X2*Z1 - Z2*x
+        jac_F_byz[s, 0, 1] = -X2*y + Y2*x
+    return jac_F_obs.reshape(shape + (1, 4)), jac_F_f.reshape(shape + (1, 1)), jac_F_angles_right.reshape(shape + (1, 3)), jac_F_bx.reshape(shape + (1, 1)), jac_F_byz.reshape(shape + (1, 2))
 
 
 def coplanarity_dependent_gradient_aok(obs, f, angles_right, bx, byz):
@@ -453,12 +466,9 @@ def coplanarity_dependent_gradient_aok(obs, f, angles_right, bx, byz):
         G_D_orientation: (..., 5, 5) 5x5 Jacobian, row-major: [5*i + j] = d G[i] / d col j; 5x5: columns by, bz, then the right angles
         G_D_obs: (..., 5, 4) 5x4 Jacobian, row-major: [4*i + j] = d G[i] / d col j; 5x4: columns x, y, x', y'
     """
-    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     alpha_r = angles_right[..., 0]
     omega_r = angles_right[..., 1]
@@ -487,24 +497,17 @@ def coplanarity_dependent_gradient_aok(obs, f, angles_right, bx, byz):
     t6 = t2*t5
     t7 = -t0*t1 + t6
     t8 = -t7
-    X2 = -f_*t29 + t19*yr + t8*xr
-    ddX2_dalpha_r_dalpha_r = -f_*t28 + t18*yr + t7*xr
     t20 = t10*t14
     t21 = -t20
     t22 = t0*t1
     t26 = t14*t22
     t27 = -t26
     t33 = t0*t2
-    ddX2_dalpha_r_domega_r = -f_*t33 + t21*xr + t27*yr
     t12 = t11 + t9
     t23 = -t2*t22
     t24 = t23 + t5
-    ddX2_dalpha_r_dkappa_r = t12*yr + t24*xr
-    ddX2_domega_r_dalpha_r = -f_*t33 + t21*xr + t27*yr
-    ddX2_domega_r_domega_r = -f_*t28 + t17*yr + t6*xr
     t15 = t14*t5
     t25 = -t14*t9
-    ddX2_domega_r_dkappa_r = t15*yr + t25*xr
     t13 = -t12
     t16 = -t15
     t30 = t0*t14
@@ -520,101 +523,112 @@ def coplanarity_dependent_gradient_aok(obs, f, angles_right, bx, byz):
     t41 = -t14
     t42 = -t24
     t43 = -t33
-    t44 = -f_*t31 + t13*xr + t24*yr
-    t45 = -f_*t32 + t16*xr + t25*yr
-    t46 = t19*xr + t7*yr
-    t47 = -f_*t41 + t36*xr + t39*yr
-    t48 = t37*xr + t38*yr
-    t49 = -f_*t29 + t19*yr + t8*xr
-    t50 = -f_*t43 + t20*xr + t26*yr
-    t51 = t13*yr + t42*xr
-    t52 = Z1*by - bz*y
-    t53 = bx_*y - by*x
-    t54 = -Z1*bx_ + bz*x
-    t55 = Z1*t44 - t49*x
-    t56 = Z1*t45 - t50*x
-    t57 = Z1*t46 - t51*x
-    t58 = -t44*y
-    t59 = -t45*y + t47*x
-    t60 = -t46*y + t48*x
-    ddX2_dkappa_r_dalpha_r = t12*yr + t24*xr
-    ddX2_dkappa_r_domega_r = t15*yr + t25*xr
-    ddX2_dkappa_r_dkappa_r = t18*yr + t7*xr
-    Y2 = -b3_r*f_ + t34*xr + t37*yr
-    ddY2_domega_r_domega_r = -f_*t2 + t38*xr + t40*yr
-    ddY2_domega_r_dkappa_r = t35*yr + t39*xr
-    ddY2_dkappa_r_domega_r = t35*yr + t39*xr
-    ddY2_dkappa_r_dkappa_r = t38*xr + t40*yr
-    Z2 = -f_*t30 + t12*xr + t42*yr
-    ddZ2_dalpha_r_dalpha_r = -f_*t31 + t13*xr + t24*yr
-    ddZ2_dalpha_r_domega_r = -f_*t32 + t16*xr + t25*yr
-    ddZ2_dalpha_r_dkappa_r = t19*xr + t7*yr
-    ddZ2_domega_r_dalpha_r = -f_*t32 + t16*xr + t25*yr
-    ddZ2_domega_r_domega_r = ddc1_r_domega_r_domega_r*xr - f_*t31 + t23*yr
-    ddZ2_domega_r_dkappa_r = t21*yr + t26*xr
-    ddZ2_dkappa_r_dalpha_r = t19*xr + t7*yr
-    ddZ2_dkappa_r_domega_r = t21*yr + t26*xr
-    ddZ2_dkappa_r_dkappa_r = t13*xr + t24*yr
-    G = np.zeros(shape + (5,), dtype)
-    G[..., 0] = X2*Z1 - Z2*x
-    G[..., 1] = -X2*y + Y2*x
-    G[..., 2] = t44*t52 + t49*t53
-    G[..., 3] = t45*t52 + t47*t54 + t50*t53
-    G[..., 4] = t46*t52 + t48*t54 + t51*t53
-    G_D_orientation = np.zeros(shape + (5, 5), dtype)
-    G_D_orientation[..., 0, 2] = t55
-    G_D_orientation[..., 0, 3] = t56
-    G_D_orientation[..., 0, 4] = t57
-    G_D_orientation[..., 1, 2] = t58
-    G_D_orientation[..., 1, 3] = t59
-    G_D_orientation[..., 1, 4] = t60
-    G_D_orientation[..., 2, 0] = t55
-    G_D_orientation[..., 2, 1] = t58
-    G_D_orientation[..., 2, 2] = ddX2_dalpha_r_dalpha_r*t52 + ddZ2_dalpha_r_dalpha_r*t53
-    G_D_orientation[..., 2, 3] = ddX2_dalpha_r_domega_r*t52 + ddZ2_dalpha_r_domega_r*t53
-    G_D_orientation[..., 2, 4] = ddX2_dalpha_r_dkappa_r*t52 + ddZ2_dalpha_r_dkappa_r*t53
-    G_D_orientation[..., 3, 0] = t56
-    G_D_orientation[..., 3, 1] = t59
-    G_D_orientation[..., 3, 2] = ddX2_domega_r_dalpha_r*t52 + ddZ2_domega_r_dalpha_r*t53
-    G_D_orientation[..., 3, 3] = ddX2_domega_r_domega_r*t52 + ddY2_domega_r_domega_r*t54 + ddZ2_domega_r_domega_r*t53
-    G_D_orientation[..., 3, 4] = ddX2_domega_r_dkappa_r*t52 + ddY2_domega_r_dkappa_r*t54 + ddZ2_domega_r_dkappa_r*t53
-    G_D_orientation[..., 4, 0] = t57
-    G_D_orientation[..., 4, 1] = t60
-    G_D_orientation[..., 4, 2] = ddX2_dkappa_r_dalpha_r*t52 + ddZ2_dkappa_r_dalpha_r*t53
-    G_D_orientation[..., 4, 3] = ddX2_dkappa_r_domega_r*t52 + ddY2_dkappa_r_domega_r*t54 + ddZ2_dkappa_r_domega_r*t53
-    G_D_orientation[..., 4, 4] = ddX2_dkappa_r_dkappa_r*t52 + ddY2_dkappa_r_dkappa_r*t54 + ddZ2_dkappa_r_dkappa_r*t53
-    G_D_obs = np.zeros(shape + (5, 4), dtype)
-    G_D_obs[..., 0, 0] = -Z2
-    G_D_obs[..., 0, 2] = Z1*t8 - t12*x
-    G_D_obs[..., 0, 3] = Z1*t19 - t42*x
-    G_D_obs[..., 1, 0] = Y2
-    G_D_obs[..., 1, 1] = -X2
-    G_D_obs[..., 1, 2] = t34*x - t8*y
-    G_D_obs[..., 1, 3] = -t19*y + t37*x
-    G_D_obs[..., 2, 0] = -by*t49
-    G_D_obs[..., 2, 1] = bx_*t49 - bz*t44
-    G_D_obs[..., 2, 2] = t13*t52 + t53*t8
-    G_D_obs[..., 2, 3] = t19*t53 + t24*t52
-    G_D_obs[..., 3, 0] = -by*t50 + bz*t47
-    G_D_obs[..., 3, 1] = bx_*t50 - bz*t45
-    G_D_obs[..., 3, 2] = t16*t52 + t20*t53 + t36*t54
-    G_D_obs[..., 3, 3] = t25*t52 + t26*t53 + t39*t54
-    G_D_obs[..., 4, 0] = -by*t51 + bz*t48
-    G_D_obs[..., 4, 1] = bx_*t51 - bz*t46
-    G_D_obs[..., 4, 2] = t19*t52 + t37*t54 + t42*t53
-    G_D_obs[..., 4, 3] = t13*t53 + t38*t54 + t52*t7
-    return G, G_D_orientation, G_D_obs
+    G = np.empty((n,) + (5,), dtype)
+    G_D_orientation = np.zeros((n,) + (5, 5), dtype)
+    G_D_obs = np.zeros((n,) + (5, 4), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        X2 = -f_*t29 + t19*yr + t8*xr
+        ddX2_dalpha_r_dalpha_r = -f_*t28 + t18*yr + t7*xr
+        ddX2_dalpha_r_domega_r = -f_*t33 + t21*xr + t27*yr
+        ddX2_dalpha_r_dkappa_r = t12*yr + t24*xr
+        ddX2_domega_r_dalpha_r = -f_*t33 + t21*xr + t27*yr
+        ddX2_domega_r_domega_r = -f_*t28 + t17*yr + t6*xr
+        ddX2_domega_r_dkappa_r = t15*yr + t25*xr
+        t44 = -f_*t31 + t13*xr + t24*yr
+        t45 = -f_*t32 + t16*xr + t25*yr
+        t46 = t19*xr + t7*yr
+        t47 = -f_*t41 + t36*xr + t39*yr
+        t48 = t37*xr + t38*yr
+        t49 = -f_*t29 + t19*yr + t8*xr
+        t50 = -f_*t43 + t20*xr + t26*yr
+        t51 = t13*yr + t42*xr
+        t52 = Z1*by - bz*y
+        t53 = bx_*y - by*x
+        t54 = -Z1*bx_ + bz*x
+        t55 = Z1*t44 - t49*x
+        t56 = Z1*t45 - t50*x
+        t57 = Z1*t46 - t51*x
+        t58 = -t44*y
+        t59 = -t45*y + t47*x
+        t60 = -t46*y + t48*x
+        ddX2_dkappa_r_dalpha_r = t12*yr + t24*xr
+        ddX2_dkappa_r_domega_r = t15*yr + t25*xr
+        ddX2_dkappa_r_dkappa_r = t18*yr + t7*xr
+        Y2 = -b3_r*f_ + t34*xr + t37*yr
+        ddY2_domega_r_domega_r = -f_*t2 + t38*xr + t40*yr
+        ddY2_domega_r_dkappa_r = t35*yr + t39*xr
+        ddY2_dkappa_r_domega_r = t35*yr + t39*xr
+        ddY2_dkappa_r_dkappa_r = t38*xr + t40*yr
+        Z2 = -f_*t30 + t12*xr + t42*yr
+        ddZ2_dalpha_r_dalpha_r = -f_*t31 + t13*xr + t24*yr
+        ddZ2_dalpha_r_domega_r = -f_*t32 + t16*xr + t25*yr
+        ddZ2_dalpha_r_dkappa_r = t19*xr + t7*yr
+        ddZ2_domega_r_dalpha_r = -f_*t32 + t16*xr + t25*yr
+        ddZ2_domega_r_domega_r = ddc1_r_domega_r_domega_r*xr - f_*t31 + t23*yr
+        ddZ2_domega_r_dkappa_r = t21*yr + t26*xr
+        ddZ2_dkappa_r_dalpha_r = t19*xr + t7*yr
+        ddZ2_dkappa_r_domega_r = t21*yr + t26*xr
+        ddZ2_dkappa_r_dkappa_r = t13*xr + t24*yr
+        G[s, 0] = X2*Z1 - Z2*x
+        G[s, 1] = -X2*y + Y2*x
+        G[s, 2] = t44*t52 + t49*t53
+        G[s, 3] = t45*t52 + t47*t54 + t50*t53
+        G[s, 4] = t46*t52 + t48*t54 + t51*t53
+        G_D_orientation[s, 0, 2] = t55
+        G_D_orientation[s, 0, 3] = t56
+        G_D_orientation[s, 0, 4] = t57
+        G_D_orientation[s, 1, 2] = t58
+        G_D_orientation[s, 1, 3] = t59
+        G_D_orientation[s, 1, 4] = t60
+        G_D_orientation[s, 2, 0] = t55
+        G_D_orientation[s, 2, 1] = t58
+        G_D_orientation[s, 2, 2] = ddX2_dalpha_r_dalpha_r*t52 + ddZ2_dalpha_r_dalpha_r*t53
+        G_D_orientation[s, 2, 3] = ddX2_dalpha_r_domega_r*t52 + ddZ2_dalpha_r_domega_r*t53
+        G_D_orientation[s, 2, 4] = ddX2_dalpha_r_dkappa_r*t52 + ddZ2_dalpha_r_dkappa_r*t53
+        G_D_orientation[s, 3, 0] = t56
+        G_D_orientation[s, 3, 1] = t59
+        G_D_orientation[s, 3, 2] = ddX2_domega_r_dalpha_r*t52 + ddZ2_domega_r_dalpha_r*t53
+        G_D_orientation[s, 3, 3] = ddX2_domega_r_domega_r*t52 + ddY2_domega_r_domega_r*t54 + ddZ2_domega_r_domega_r*t53
+        G_D_orientation[s, 3, 4] = ddX2_domega_r_dkappa_r*t52 + ddY2_domega_r_dkappa_r*t54 + ddZ2_domega_r_dkappa_r*t53
+        G_D_orientation[s, 4, 0] = t57
+        G_D_orientation[s, 4, 1] = t60
+        G_D_orientation[s, 4, 2] = ddX2_dkappa_r_dalpha_r*t52 + ddZ2_dkappa_r_dalpha_r*t53
+        G_D_orientation[s, 4, 3] = ddX2_dkappa_r_domega_r*t52 + ddY2_dkappa_r_domega_r*t54 + ddZ2_dkappa_r_domega_r*t53
+        G_D_orientation[s, 4, 4] = ddX2_dkappa_r_dkappa_r*t52 + ddY2_dkappa_r_dkappa_r*t54 + ddZ2_dkappa_r_dkappa_r*t53
+        G_D_obs[s, 0, 0] = -Z2
+        G_D_obs[s, 0, 2] = Z1*t8 - t12*x
+        G_D_obs[s, 0, 3] = Z1*t19 - t42*x
+        G_D_obs[s, 1, 0] = Y2
+        G_D_obs[s, 1, 1] = -X2
+        G_D_obs[s, 1, 2] = t34*x - t8*y
+        G_D_obs[s, 1, 3] = -t19*y + t37*x
+        G_D_obs[s, 2, 0] = -by*t49
+        G_D_obs[s, 2, 1] = bx_*t49 - bz*t44
+        G_D_obs[s, 2, 2] = t13*t52 + t53*t8
+        G_D_obs[s, 2, 3] = t19*t53 + t24*t52
+        G_D_obs[s, 3, 0] = -by*t50 + bz*t47
+        G_D_obs[s, 3, 1] = bx_*t50 - bz*t45
+        G_D_obs[s, 3, 2] = t16*t52 + t20*t53 + t36*t54
+        G_D_obs[s, 3, 3] = t25*t52 + t26*t53 + t39*t54
+        G_D_obs[s, 4, 0] = -by*t51 + bz*t48
+        G_D_obs[s, 4, 1] = bx_*t51 - bz*t46
+        G_D_obs[s, 4, 2] = t19*t52 + t37*t54 + t42*t53
+        G_D_obs[s, 4, 3] = t13*t53 + t38*t54 + t52*t7
+    return G.reshape(shape + (5,)), G_D_orientation.reshape(shape + (5, 5)), G_D_obs.reshape(shape + (5, 4))
+
+
 def coplanarity_dependent_gradient_aok_jacobians(obs, f, angles_right, bx, byz):
     """Every output of coplanarity_dependent_gradient_aok w.r.t. every argument (the blocks of jac_phototri_coplanarity_dependent_gradient_aok_casadi).
 
     Returns jac_G_obs, jac_G_f, jac_G_angles_right, jac_G_bx, jac_G_byz, each (..., rows, cols).
     """
-    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     alpha_r = angles_right[..., 0]
     omega_r = angles_right[..., 1]
@@ -643,24 +657,17 @@ def coplanarity_dependent_gradient_aok_jacobians(obs, f, angles_right, bx, byz):
     t6 = t2*t5
     t7 = -t0*t1 + t6
     t8 = -t7
-    X2 = -f_*t29 + t19*yr + t8*xr
-    ddX2_dalpha_r_dalpha_r = -f_*t28 + t18*yr + t7*xr
     t20 = t10*t14
     t21 = -t20
     t22 = t0*t1
     t26 = t14*t22
     t27 = -t26
     t33 = t0*t2
-    ddX2_dalpha_r_domega_r = -f_*t33 + t21*xr + t27*yr
     t12 = t11 + t9
     t23 = -t2*t22
     t24 = t23 + t5
-    ddX2_dalpha_r_dkappa_r = t12*yr + t24*xr
-    ddX2_domega_r_dalpha_r = -f_*t33 + t21*xr + t27*yr
-    ddX2_domega_r_domega_r = -f_*t28 + t17*yr + t6*xr
     t15 = t14*t5
     t25 = -t14*t9
-    ddX2_domega_r_dkappa_r = t15*yr + t25*xr
     t13 = -t12
     t16 = -t15
     t30 = t0*t14
@@ -676,95 +683,107 @@ def coplanarity_dependent_gradient_aok_jacobians(obs, f, angles_right, bx, byz):
     t41 = -t14
     t42 = -t24
     t43 = -t33
-    t44 = -f_*t31 + t13*xr + t24*yr
-    t45 = -f_*t32 + t16*xr + t25*yr
-    t46 = t19*xr + t7*yr
-    t47 = -f_*t41 + t36*xr + t39*yr
-    t48 = t37*xr + t38*yr
-    t49 = -f_*t29 + t19*yr + t8*xr
-    t50 = -f_*t43 + t20*xr + t26*yr
-    t51 = t13*yr + t42*xr
-    t52 = Z1*by - bz*y
-    t53 = bx_*y - by*x
-    t54 = -Z1*bx_ + bz*x
-    t55 = Z1*t44 - t49*x
-    t56 = Z1*t45 - t50*x
-    t57 = Z1*t46 - t51*x
-    t58 = -t44*y
-    t59 = -t45*y + t47*x
-    t60 = -t46*y + t48*x
-    ddX2_dkappa_r_dalpha_r = t12*yr + t24*xr
-    ddX2_dkappa_r_domega_r = t15*yr + t25*xr
-    ddX2_dkappa_r_dkappa_r = t18*yr + t7*xr
-    Y2 = -b3_r*f_ + t34*xr + t37*yr
-    ddY2_domega_r_domega_r = -f_*t2 + t38*xr + t40*yr
-    ddY2_domega_r_dkappa_r = t35*yr + t39*xr
-    ddY2_dkappa_r_domega_r = t35*yr + t39*xr
-    ddY2_dkappa_r_dkappa_r = t38*xr + t40*yr
-    Z2 = -f_*t30 + t12*xr + t42*yr
-    ddZ2_dalpha_r_dalpha_r = -f_*t31 + t13*xr + t24*yr
-    ddZ2_dalpha_r_domega_r = -f_*t32 + t16*xr + t25*yr
-    ddZ2_dalpha_r_dkappa_r = t19*xr + t7*yr
-    ddZ2_domega_r_dalpha_r = -f_*t32 + t16*xr + t25*yr
-    ddZ2_domega_r_domega_r = ddc1_r_domega_r_domega_r*xr - f_*t31 + t23*yr
-    ddZ2_domega_r_dkappa_r = t21*yr + t26*xr
-    ddZ2_dkappa_r_dalpha_r = t19*xr + t7*yr
-    ddZ2_dkappa_r_domega_r = t21*yr + t26*xr
-    ddZ2_dkappa_r_dkappa_r = t13*xr + t24*yr
-    jac_G_obs = np.zeros(shape + (5, 4), dtype)
-    jac_G_obs[..., 0, 0] = -Z2
-    jac_G_obs[..., 0, 2] = Z1*t8 - t12*x
-    jac_G_obs[..., 0, 3] = Z1*t19 - t42*x
-    jac_G_obs[..., 1, 0] = Y2
-    jac_G_obs[..., 1, 1] = -X2
-    jac_G_obs[..., 1, 2] = t34*x - t8*y
-    jac_G_obs[..., 1, 3] = -t19*y + t37*x
-    jac_G_obs[..., 2, 0] = -by*t49
-    jac_G_obs[..., 2, 1] = bx_*t49 - bz*t44
-    jac_G_obs[..., 2, 2] = t13*t52 + t53*t8
-    jac_G_obs[..., 2, 3] = t19*t53 + t24*t52
-    jac_G_obs[..., 3, 0] = -by*t50 + bz*t47
-    jac_G_obs[..., 3, 1] = bx_*t50 - bz*t45
-    jac_G_obs[..., 3, 2] = t16*t52 + t20*t53 + t36*t54
-    jac_G_obs[..., 3, 3] = t25*t52 + t26*t53 + t39*t54
-    jac_G_obs[..., 4, 0] = -by*t51 + bz*t48
-    jac_G_obs[..., 4, 1] = bx_*t51 - bz*t46
-    jac_G_obs[..., 4, 2] = t19*t52 + t37*t54 + t42*t53
-    jac_G_obs[..., 4, 3] = t13*t53 + t38*t54 + t52*t7
-    jac_G_f = np.zeros(shape + (5, 1), dtype)
-    jac_G_f[..., 0, 0] = -X2 - Z1*t29 + t30*x
-    jac_G_f[..., 1, 0] = -b3_r*x + t29*y
-    jac_G_f[..., 2, 0] = -by*t44 - t29*t53 - t31*t52
-    jac_G_f[..., 3, 0] = bx_*t47 - by*t45 - t32*t52 - t41*t54 - t43*t53
-    jac_G_f[..., 4, 0] = bx_*t48 - by*t46
-    jac_G_angles_right = np.zeros(shape + (5, 3), dtype)
-    jac_G_angles_right[..., 0, 0] = t55
-    jac_G_angles_right[..., 0, 1] = t56
-    jac_G_angles_right[..., 0, 2] = t57
-    jac_G_angles_right[..., 1, 0] = t58
-    jac_G_angles_right[..., 1, 1] = t59
-    jac_G_angles_right[..., 1, 2] = t60
-    jac_G_angles_right[..., 2, 0] = ddX2_dalpha_r_dalpha_r*t52 + ddZ2_dalpha_r_dalpha_r*t53
-    jac_G_angles_right[..., 2, 1] = ddX2_dalpha_r_domega_r*t52 + ddZ2_dalpha_r_domega_r*t53
-    jac_G_angles_right[..., 2, 2] = ddX2_dalpha_r_dkappa_r*t52 + ddZ2_dalpha_r_dkappa_r*t53
-    jac_G_angles_right[..., 3, 0] = ddX2_domega_r_dalpha_r*t52 + ddZ2_domega_r_dalpha_r*t53
-    jac_G_angles_right[..., 3, 1] = ddX2_domega_r_domega_r*t52 + ddY2_domega_r_domega_r*t54 + ddZ2_domega_r_domega_r*t53
-    jac_G_angles_right[..., 3, 2] = ddX2_domega_r_dkappa_r*t52 + ddY2_domega_r_dkappa_r*t54 + ddZ2_domega_r_dkappa_r*t53
-    jac_G_angles_right[..., 4, 0] = ddX2_dkappa_r_dalpha_r*t52 + ddZ2_dkappa_r_dalpha_r*t53
-    jac_G_angles_right[..., 4, 1] = ddX2_dkappa_r_domega_r*t52 + ddY2_dkappa_r_domega_r*t54 + ddZ2_dkappa_r_domega_r*t53
-    jac_G_angles_right[..., 4, 2] = ddX2_dkappa_r_dkappa_r*t52 + ddY2_dkappa_r_dkappa_r*t54 + ddZ2_dkappa_r_dkappa_r*t53
-    jac_G_bx = np.zeros(shape + (5, 1), dtype)
-    jac_G_bx[..., 2, 0] = t49*y
-    jac_G_bx[..., 3, 0] = -Z1*t47 + t50*y
-    jac_G_bx[..., 4, 0] = -Z1*t48 + t51*y
-    jac_G_byz = np.zeros(shape + (5, 2), dtype)
-    jac_G_byz[..., 2, 0] = t55
-    jac_G_byz[..., 2, 1] = t58
-    jac_G_byz[..., 3, 0] = t56
-    jac_G_byz[..., 3, 1] = t59
-    jac_G_byz[..., 4, 0] = t57
-    jac_G_byz[..., 4, 1] = t60
-    return jac_G_obs, jac_G_f, jac_G_angles_right, jac_G_bx, jac_G_byz
+    jac_G_obs = np.zeros((n,) + (5, 4), dtype)
+    jac_G_f = np.empty((n,) + (5, 1), dtype)
+    jac_G_angles_right = np.empty((n,) + (5, 3), dtype)
+    jac_G_bx = np.zeros((n,) + (5, 1), dtype)
+    jac_G_byz = np.zeros((n,) + (5, 2), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        X2 = -f_*t29 + t19*yr + t8*xr
+        ddX2_dalpha_r_dalpha_r = -f_*t28 + t18*yr + t7*xr
+        ddX2_dalpha_r_domega_r = -f_*t33 + t21*xr + t27*yr
+        ddX2_dalpha_r_dkappa_r = t12*yr + t24*xr
+        ddX2_domega_r_dalpha_r = -f_*t33 + t21*xr + t27*yr
+        ddX2_domega_r_domega_r = -f_*t28 + t17*yr + t6*xr
+        ddX2_domega_r_dkappa_r = t15*yr + t25*xr
+        t44 = -f_*t31 + t13*xr + t24*yr
+        t45 = -f_*t32 + t16*xr + t25*yr
+        t46 = t19*xr + t7*yr
+        t47 = -f_*t41 + t36*xr + t39*yr
+        t48 = t37*xr + t38*yr
+        t49 = -f_*t29 + t19*yr + t8*xr
+        t50 = -f_*t43 + t20*xr + t26*yr
+        t51 = t13*yr + t42*xr
+        t52 = Z1*by - bz*y
+        t53 = bx_*y - by*x
+        t54 = -Z1*bx_ + bz*x
+        t55 = Z1*t44 - t49*x
+        t56 = Z1*t45 - t50*x
+        t57 = Z1*t46 - t51*x
+        t58 = -t44*y
+        t59 = -t45*y + t47*x
+        t60 = -t46*y + t48*x
+        ddX2_dkappa_r_dalpha_r = t12*yr + t24*xr
+        ddX2_dkappa_r_domega_r = t15*yr + t25*xr
+        ddX2_dkappa_r_dkappa_r = t18*yr + t7*xr
+        Y2 = -b3_r*f_ + t34*xr + t37*yr
+        ddY2_domega_r_domega_r = -f_*t2 + t38*xr + t40*yr
+        ddY2_domega_r_dkappa_r = t35*yr + t39*xr
+        ddY2_dkappa_r_domega_r = t35*yr + t39*xr
+        ddY2_dkappa_r_dkappa_r = t38*xr + t40*yr
+        Z2 = -f_*t30 + t12*xr + t42*yr
+        ddZ2_dalpha_r_dalpha_r = -f_*t31 + t13*xr + t24*yr
+        ddZ2_dalpha_r_domega_r = -f_*t32 + t16*xr + t25*yr
+        ddZ2_dalpha_r_dkappa_r = t19*xr + t7*yr
+        ddZ2_domega_r_dalpha_r = -f_*t32 + t16*xr + t25*yr
+        ddZ2_domega_r_domega_r = ddc1_r_domega_r_domega_r*xr - f_*t31 + t23*yr
+        ddZ2_domega_r_dkappa_r = t21*yr + t26*xr
+        ddZ2_dkappa_r_dalpha_r = t19*xr + t7*yr
+        ddZ2_dkappa_r_domega_r = t21*yr + t26*xr
+        ddZ2_dkappa_r_dkappa_r = t13*xr + t24*yr
+        jac_G_obs[s, 0, 0] = -Z2
+        jac_G_obs[s, 0, 2] = Z1*t8 - t12*x
+        jac_G_obs[s, 0, 3] = Z1*t19 - t42*x
+        jac_G_obs[s, 1, 0] = Y2
+        jac_G_obs[s, 1, 1] = -X2
+        jac_G_obs[s, 1, 2] = t34*x - t8*y
+        jac_G_obs[s, 1, 3] = -t19*y + t37*x
+        jac_G_obs[s, 2, 0] = -by*t49
+        jac_G_obs[s, 2, 1] = bx_*t49 - bz*t44
+        jac_G_obs[s, 2, 2] = t13*t52 + t53*t8
+        jac_G_obs[s, 2, 3] = t19*t53 + t24*t52
+        jac_G_obs[s, 3, 0] = -by*t50 + bz*t47
+        jac_G_obs[s, 3, 1] = bx_*t50 - bz*t45
+        jac_G_obs[s, 3, 2] = t16*t52 + t20*t53 + t36*t54
+        jac_G_obs[s, 3, 3] = t25*t52 + t26*t53 + t39*t54
+        jac_G_obs[s, 4, 0] = -by*t51 + bz*t48
+        jac_G_obs[s, 4, 1] = bx_*t51 - bz*t46
+        jac_G_obs[s, 4, 2] = t19*t52 + t37*t54 + t42*t53
+        jac_G_obs[s, 4, 3] = t13*t53 + t38*t54 + t52*t7
+        jac_G_f[s, 0, 0] = -X2 - Z1*t29 + t30*x
+        jac_G_f[s, 1, 0] = -b3_r*x + t29*y
+        jac_G_f[s, 2, 0] = -by*t44 - t29*t53 - t31*t52
+        jac_G_f[s, 3, 0] = bx_*t47 - by*t45 - t32*t52 - t41*t54 - t43*t53
+        jac_G_f[s, 4, 0] = bx_*t48 - by*t46
+        jac_G_angles_right[s, 0, 0] = t55
+        jac_G_angles_right[s, 0, 1] = t56
+        jac_G_angles_right[s, 0, 2] = t57
+        jac_G_angles_right[s, 1, 0] = t58
+        jac_G_angles_right[s, 1, 1] = t59
+        jac_G_angles_right[s, 1, 2] = t60
+        jac_G_angles_right[s, 2, 0] = ddX2_dalpha_r_dalpha_r*t52 + ddZ2_dalpha_r_dalpha_r*t53
+        jac_G_angles_right[s, 2, 1] = ddX2_dalpha_r_domega_r*t52 + ddZ2_dalpha_r_domega_r*t53
+        jac_G_angles_right[s, 2, 2] = ddX2_dalpha_r_dkappa_r*t52 + ddZ2_dalpha_r_dkappa_r*t53
+        jac_G_angles_right[s, 3, 0] = ddX2_domega_r_dalpha_r*t52 + ddZ2_domega_r_dalpha_r*t53
+        jac_G_angles_right[s, 3, 1] = ddX2_domega_r_domega_r*t52 + ddY2_domega_r_domega_r*t54 + ddZ2_domega_r_domega_r*t53
+        jac_G_angles_right[s, 3, 2] = ddX2_domega_r_dkappa_r*t52 + ddY2_domega_r_dkappa_r*t54 + ddZ2_domega_r_dkappa_r*t53
+        jac_G_angles_right[s, 4, 0] = ddX2_dkappa_r_dalpha_r*t52 + ddZ2_dkappa_r_dalpha_r*t53
+        jac_G_angles_right[s, 4, 1] = ddX2_dkappa_r_domega_r*t52 + ddY2_dkappa_r_domega_r*t54 + ddZ2_dkappa_r_domega_r*t53
+        jac_G_angles_right[s, 4, 2] = ddX2_dkappa_r_dkappa_r*t52 + ddY2_dkappa_r_dkappa_r*t54 + ddZ2_dkappa_r_dkappa_r*t53
+        jac_G_bx[s, 2, 0] = t49*y
+        jac_G_bx[s, 3, 0] = -Z1*t47 + t50*y
+        jac_G_bx[s, 4, 0] = -Z1*t48 + t51*y
+        jac_G_byz[s, 2, 0] = t55
+        jac_G_byz[s, 2, 1] = t58
+        jac_G_byz[s, 3, 0] = t56
+        jac_G_byz[s, 3, 1] = t59
+        jac_G_byz[s, 4, 0] = t57
+        jac_G_byz[s, 4, 1] = t60
+    return jac_G_obs.reshape(shape + (5, 4)), jac_G_f.reshape(shape + (5, 1)), jac_G_angles_right.reshape(shape + (5, 3)), jac_G_bx.reshape(shape + (5, 1)), jac_G_byz.reshape(shape + (5, 2))
 
 
 def coplanarity_independent_opk(obs, f, angles_left, angles_right, bx):
@@ -785,12 +804,9 @@ def coplanarity_independent_opk(obs, f, angles_left, angles_right, bx):
         F_D_angles: (..., 1, 6) 1x6 Jacobian, row-major: [6*i + j] = d F[i] / d col j; 1x6: columns the left angles, then the right angles
         F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
     """
-    (obs, f, angles_left, angles_right, bx,), shape, dtype = prepare(
-        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_left, angles_right, bx,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -845,57 +861,61 @@ def coplanarity_independent_opk(obs, f, angles_left, angles_right, bx):
     dc3_r_dphi_r = -t21*t27
     t14 = t0*t9 - t10*t8
     t16 = -t1*t10
-    Y1 = -f_*t16 + t11*x + t14*y
     t12 = -t0*t3*t9 + t10*t5
     t13 = -t12
-    dY1_domega_l = db2_l_domega_l*y - db3_l_domega_l*f_ + t13*x
-    dY1_dphi_l = db1_l_dphi_l*x + db2_l_dphi_l*y - db3_l_dphi_l*f_
-    dY1_dkappa_l = db2_l_dkappa_l*y + t14*x
-    Z1 = -f_*t17 + t12*x + t15*y
-    dZ1_domega_l = -f_*t16 + t11*x + t14*y
-    dZ1_dphi_l = dc1_l_dphi_l*x + dc2_l_dphi_l*y - dc3_l_dphi_l*f_
-    dZ1_dkappa_l = t13*y + t15*x
     t32 = t18*t27 - t26*t28
     t34 = -t19*t28
-    Y2 = -f_*t34 + t29*xr + t32*yr
     t30 = -t18*t21*t27 + t23*t28
     t31 = -t30
-    dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t31*xr
-    dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
-    dY2_dkappa_r = db2_r_dkappa_r*yr + t32*xr
-    Z2 = -f_*t35 + t30*xr + t33*yr
-    dZ2_domega_r = -f_*t34 + t29*xr + t32*yr
-    dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
-    dZ2_dkappa_r = t31*yr + t33*xr
-    t36 = Y2*bx_
-    t37 = Y1*bx_
-    t38 = Z1*bx_
-    F = np.zeros(shape + (), dtype)
-    F[...] = bx_*(Y1*Z2 - Y2*Z1)
-    F_D_angles = np.zeros(shape + (1, 6), dtype)
-    F_D_angles[..., 0, 0] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t36
-    F_D_angles[..., 0, 1] = Z2*bx_*dY1_dphi_l - dZ1_dphi_l*t36
-    F_D_angles[..., 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t36
-    F_D_angles[..., 0, 3] = -dY2_domega_r*t38 + dZ2_domega_r*t37
-    F_D_angles[..., 0, 4] = -dY2_dphi_r*t38 + dZ2_dphi_r*t37
-    F_D_angles[..., 0, 5] = -dY2_dkappa_r*t38 + dZ2_dkappa_r*t37
-    F_D_obs = np.zeros(shape + (1, 4), dtype)
-    F_D_obs[..., 0, 0] = Z2*bx_*t11 - t12*t36
-    F_D_obs[..., 0, 1] = Z2*bx_*t14 - t15*t36
-    F_D_obs[..., 0, 2] = -t29*t38 + t30*t37
-    F_D_obs[..., 0, 3] = -t32*t38 + t33*t37
-    return F, F_D_angles, F_D_obs
+    F = np.empty((n,) + (), dtype)
+    F_D_angles = np.empty((n,) + (1, 6), dtype)
+    F_D_obs = np.empty((n,) + (1, 4), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        Y1 = -f_*t16 + t11*x + t14*y
+        dY1_domega_l = db2_l_domega_l*y - db3_l_domega_l*f_ + t13*x
+        dY1_dphi_l = db1_l_dphi_l*x + db2_l_dphi_l*y - db3_l_dphi_l*f_
+        dY1_dkappa_l = db2_l_dkappa_l*y + t14*x
+        Z1 = -f_*t17 + t12*x + t15*y
+        dZ1_domega_l = -f_*t16 + t11*x + t14*y
+        dZ1_dphi_l = dc1_l_dphi_l*x + dc2_l_dphi_l*y - dc3_l_dphi_l*f_
+        dZ1_dkappa_l = t13*y + t15*x
+        Y2 = -f_*t34 + t29*xr + t32*yr
+        dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t31*xr
+        dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
+        dY2_dkappa_r = db2_r_dkappa_r*yr + t32*xr
+        Z2 = -f_*t35 + t30*xr + t33*yr
+        dZ2_domega_r = -f_*t34 + t29*xr + t32*yr
+        dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
+        dZ2_dkappa_r = t31*yr + t33*xr
+        t36 = Y2*bx_
+        t37 = Y1*bx_
+        t38 = Z1*bx_
+        F[s] = bx_*(Y1*Z2 - Y2*Z1)
+        F_D_angles[s, 0, 0] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t36
+        F_D_angles[s, 0, 1] = Z2*bx_*dY1_dphi_l - dZ1_dphi_l*t36
+        F_D_angles[s, 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t36
+        F_D_angles[s, 0, 3] = -dY2_domega_r*t38 + dZ2_domega_r*t37
+        F_D_angles[s, 0, 4] = -dY2_dphi_r*t38 + dZ2_dphi_r*t37
+        F_D_angles[s, 0, 5] = -dY2_dkappa_r*t38 + dZ2_dkappa_r*t37
+        F_D_obs[s, 0, 0] = Z2*bx_*t11 - t12*t36
+        F_D_obs[s, 0, 1] = Z2*bx_*t14 - t15*t36
+        F_D_obs[s, 0, 2] = -t29*t38 + t30*t37
+        F_D_obs[s, 0, 3] = -t32*t38 + t33*t37
+    return F.reshape(shape + ()), F_D_angles.reshape(shape + (1, 6)), F_D_obs.reshape(shape + (1, 4))
+
+
 def coplanarity_independent_opk_jacobians(obs, f, angles_left, angles_right, bx):
     """Every output of coplanarity_independent_opk w.r.t. every argument (the blocks of jac_phototri_coplanarity_independent_opk_casadi).
 
     Returns jac_F_obs, jac_F_f, jac_F_angles_left, jac_F_angles_right, jac_F_bx, each (..., rows, cols).
     """
-    (obs, f, angles_left, angles_right, bx,), shape, dtype = prepare(
-        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_left, angles_right, bx,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_left, angles_right, bx,), ((4,), (), (3,), (3,), ()), ['obs', 'f', 'angles_left', 'angles_right', 'bx'],
+        [True, False, False, False, False])
     f_ = f
     omega_l = angles_left[..., 0]
     phi_l = angles_left[..., 1]
@@ -950,49 +970,54 @@ def coplanarity_independent_opk_jacobians(obs, f, angles_left, angles_right, bx)
     dc3_r_dphi_r = -t21*t27
     t14 = t0*t9 - t10*t8
     t16 = -t1*t10
-    Y1 = -f_*t16 + t11*x + t14*y
     t12 = -t0*t3*t9 + t10*t5
     t13 = -t12
-    dY1_domega_l = db2_l_domega_l*y - db3_l_domega_l*f_ + t13*x
-    dY1_dphi_l = db1_l_dphi_l*x + db2_l_dphi_l*y - db3_l_dphi_l*f_
-    dY1_dkappa_l = db2_l_dkappa_l*y + t14*x
-    Z1 = -f_*t17 + t12*x + t15*y
-    dZ1_domega_l = -f_*t16 + t11*x + t14*y
-    dZ1_dphi_l = dc1_l_dphi_l*x + dc2_l_dphi_l*y - dc3_l_dphi_l*f_
-    dZ1_dkappa_l = t13*y + t15*x
     t32 = t18*t27 - t26*t28
     t34 = -t19*t28
-    Y2 = -f_*t34 + t29*xr + t32*yr
     t30 = -t18*t21*t27 + t23*t28
     t31 = -t30
-    dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t31*xr
-    dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
-    dY2_dkappa_r = db2_r_dkappa_r*yr + t32*xr
-    Z2 = -f_*t35 + t30*xr + t33*yr
-    dZ2_domega_r = -f_*t34 + t29*xr + t32*yr
-    dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
-    dZ2_dkappa_r = t31*yr + t33*xr
-    t36 = Y2*bx_
-    t37 = Y1*bx_
-    t38 = Z1*bx_
-    jac_F_obs = np.zeros(shape + (1, 4), dtype)
-    jac_F_obs[..., 0, 0] = Z2*bx_*t11 - t12*t36
-    jac_F_obs[..., 0, 1] = Z2*bx_*t14 - t15*t36
-    jac_F_obs[..., 0, 2] = -t29*t38 + t30*t37
-    jac_F_obs[..., 0, 3] = -t32*t38 + t33*t37
-    jac_F_f = np.zeros(shape + (1, 1), dtype)
-    jac_F_f[..., 0, 0] = Y2*bx_*t17 + Z1*bx_*t34 - Z2*bx_*t16 - t35*t37
-    jac_F_angles_left = np.zeros(shape + (1, 3), dtype)
-    jac_F_angles_left[..., 0, 0] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t36
-    jac_F_angles_left[..., 0, 1] = Z2*bx_*dY1_dphi_l - dZ1_dphi_l*t36
-    jac_F_angles_left[..., 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t36
-    jac_F_angles_right = np.zeros(shape + (1, 3), dtype)
-    jac_F_angles_right[..., 0, 0] = -dY2_domega_r*t38 + dZ2_domega_r*t37
-    jac_F_angles_right[..., 0, 1] = -dY2_dphi_r*t38 + dZ2_dphi_r*t37
-    jac_F_angles_right[..., 0, 2] = -dY2_dkappa_r*t38 + dZ2_dkappa_r*t37
-    jac_F_bx = np.zeros(shape + (1, 1), dtype)
-    jac_F_bx[..., 0, 0] = Y1*Z2 - Y2*Z1
-    return jac_F_obs, jac_F_f, jac_F_angles_left, jac_F_angles_right, jac_F_bx
+    jac_F_obs = np.empty((n,) + (1, 4), dtype)
+    jac_F_f = np.empty((n,) + (1, 1), dtype)
+    jac_F_angles_left = np.empty((n,) + (1, 3), dtype)
+    jac_F_angles_right = np.empty((n,) + (1, 3), dtype)
+    jac_F_bx = np.empty((n,) + (1, 1), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        Y1 = -f_*t16 + t11*x + t14*y
+        dY1_domega_l = db2_l_domega_l*y - db3_l_domega_l*f_ + t13*x
+        dY1_dphi_l = db1_l_dphi_l*x + db2_l_dphi_l*y - db3_l_dphi_l*f_
+        dY1_dkappa_l = db2_l_dkappa_l*y + t14*x
+        Z1 = -f_*t17 + t12*x + t15*y
+        dZ1_domega_l = -f_*t16 + t11*x + t14*y
+        dZ1_dphi_l = dc1_l_dphi_l*x + dc2_l_dphi_l*y - dc3_l_dphi_l*f_
+        dZ1_dkappa_l = t13*y + t15*x
+        Y2 = -f_*t34 + t29*xr + t32*yr
+        dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t31*xr
+        dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
+        dY2_dkappa_r = db2_r_dkappa_r*yr + t32*xr
+        Z2 = -f_*t35 + t30*xr + t33*yr
+        dZ2_domega_r = -f_*t34 + t29*xr + t32*yr
+        dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
+        dZ2_dkappa_r = t31*yr + t33*xr
+        t36 = Y2*bx_
+        t37 = Y1*bx_
+        t38 = Z1*bx_
+        jac_F_obs[s, 0, 0] = Z2*bx_*t11 - t12*t36
+        jac_F_obs[s, 0, 1] = Z2*bx_*t14 - t15*t36
+        jac_F_obs[s, 0, 2] = -t29*t38 + t30*t37
+        jac_F_obs[s, 0, 3] = -t32*t38 + t33*t37
+        jac_F_f[s, 0, 0] = Y2*bx_*t17 + Z1*bx_*t34 - Z2*bx_*t16 - t35*t37
+        jac_F_angles_left[s, 0, 0] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t36
+        jac_F_angles_left[s, 0, 1] = Z2*bx_*dY1_dphi_l - dZ1_dphi_l*t36
+        jac_F_angles_left[s, 0, 2] = Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t36
+        jac_F_angles_right[s, 0, 0] = -dY2_domega_r*t38 + dZ2_domega_r*t37
+        jac_F_angles_right[s, 0, 1] = -dY2_dphi_r*t38 + dZ2_dphi_r*t37
+        jac_F_angles_right[s, 0, 2] = -dY2_dkappa_r*t38 + dZ2_dkappa_r*t37
+        jac_F_bx[s, 0, 0] = Y1*Z2 - Y2*Z1
+    return jac_F_obs.reshape(shape + (1, 4)), jac_F_f.reshape(shape + (1, 1)), jac_F_angles_left.reshape(shape + (1, 3)), jac_F_angles_right.reshape(shape + (1, 3)), jac_F_bx.reshape(shape + (1, 1))
 
 
 def coplanarity_dependent_opk(obs, f, angles_right, bx, byz):
@@ -1013,12 +1038,9 @@ def coplanarity_dependent_opk(obs, f, angles_right, bx, byz):
         F_D_orientation: (..., 1, 5) 1x5 Jacobian, row-major: [5*i + j] = d F[i] / d col j; 1x5: columns by, bz, then the right angles
         F_D_obs: (..., 1, 4) 1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
     """
-    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     omega_r = angles_right[..., 0]
     phi_r = angles_right[..., 1]
@@ -1052,51 +1074,55 @@ def coplanarity_dependent_opk(obs, f, angles_right, bx, byz):
     dc3_r_dphi_r = -t3*t9
     Z1 = -f_
     t7 = -t6
-    X2 = -f_*t3 + t2*xr + t7*yr
-    dX2_dphi_r = da1_r_dphi_r*xr - f_*t1 + t8*yr
-    dX2_dkappa_r = da2_r_dkappa_r*yr + t7*xr
     t14 = t0*t9 - t10*t8
     t16 = -t1*t10
-    Y2 = -f_*t16 + t11*xr + t14*yr
     t12 = -t0*t3*t9 + t10*t5
     t13 = -t12
-    dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t13*xr
-    dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
-    dY2_dkappa_r = db2_r_dkappa_r*yr + t14*xr
-    Z2 = -f_*t17 + t12*xr + t15*yr
-    dZ2_domega_r = -f_*t16 + t11*xr + t14*yr
-    dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
-    dZ2_dkappa_r = t13*yr + t15*xr
-    t18 = X2*Z1 - Z2*x
-    t19 = -X2*y + Y2*x
-    t20 = -Z1*bx_ + bz*x
-    t21 = bx_*y - by*x
-    t22 = Z1*by - bz*y
-    F = np.zeros(shape + (), dtype)
-    F[...] = bx_*(-Y2*Z1 + Z2*y) + by*t18 + bz*t19
-    F_D_orientation = np.zeros(shape + (1, 5), dtype)
-    F_D_orientation[..., 0, 0] = t18
-    F_D_orientation[..., 0, 1] = t19
-    F_D_orientation[..., 0, 2] = dY2_domega_r*t20 + dZ2_domega_r*t21
-    F_D_orientation[..., 0, 3] = dX2_dphi_r*t22 + dY2_dphi_r*t20 + dZ2_dphi_r*t21
-    F_D_orientation[..., 0, 4] = dX2_dkappa_r*t22 + dY2_dkappa_r*t20 + dZ2_dkappa_r*t21
-    F_D_obs = np.zeros(shape + (1, 4), dtype)
-    F_D_obs[..., 0, 0] = Y2*bz - Z2*by
-    F_D_obs[..., 0, 1] = -X2*bz + Z2*bx_
-    F_D_obs[..., 0, 2] = t11*t20 + t12*t21 + t2*t22
-    F_D_obs[..., 0, 3] = t14*t20 + t15*t21 + t22*t7
-    return F, F_D_orientation, F_D_obs
+    F = np.empty((n,) + (), dtype)
+    F_D_orientation = np.empty((n,) + (1, 5), dtype)
+    F_D_obs = np.empty((n,) + (1, 4), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        X2 = -f_*t3 + t2*xr + t7*yr
+        dX2_dphi_r = da1_r_dphi_r*xr - f_*t1 + t8*yr
+        dX2_dkappa_r = da2_r_dkappa_r*yr + t7*xr
+        Y2 = -f_*t16 + t11*xr + t14*yr
+        dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t13*xr
+        dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
+        dY2_dkappa_r = db2_r_dkappa_r*yr + t14*xr
+        Z2 = -f_*t17 + t12*xr + t15*yr
+        dZ2_domega_r = -f_*t16 + t11*xr + t14*yr
+        dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
+        dZ2_dkappa_r = t13*yr + t15*xr
+        t18 = X2*Z1 - Z2*x
+        t19 = -X2*y + Y2*x
+        t20 = -Z1*bx_ + bz*x
+        t21 = bx_*y - by*x
+        t22 = Z1*by - bz*y
+        F[s] = bx_*(-Y2*Z1 + Z2*y) + by*t18 + bz*t19
+        F_D_orientation[s, 0, 0] = t18
+        F_D_orientation[s, 0, 1] = t19
+        F_D_orientation[s, 0, 2] = dY2_domega_r*t20 + dZ2_domega_r*t21
+        F_D_orientation[s, 0, 3] = dX2_dphi_r*t22 + dY2_dphi_r*t20 + dZ2_dphi_r*t21
+        F_D_orientation[s, 0, 4] = dX2_dkappa_r*t22 + dY2_dkappa_r*t20 + dZ2_dkappa_r*t21
+        F_D_obs[s, 0, 0] = Y2*bz - Z2*by
+        F_D_obs[s, 0, 1] = -X2*bz + Z2*bx_
+        F_D_obs[s, 0, 2] = t11*t20 + t12*t21 + t2*t22
+        F_D_obs[s, 0, 3] = t14*t20 + t15*t21 + t22*t7
+    return F.reshape(shape + ()), F_D_orientation.reshape(shape + (1, 5)), F_D_obs.reshape(shape + (1, 4))
+
+
 def coplanarity_dependent_opk_jacobians(obs, f, angles_right, bx, byz):
     """Every output of coplanarity_dependent_opk w.r.t. every argument (the blocks of jac_phototri_coplanarity_dependent_opk_casadi).
 
     Returns jac_F_obs, jac_F_f, jac_F_angles_right, jac_F_bx, jac_F_byz, each (..., rows, cols).
     """
-    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     omega_r = angles_right[..., 0]
     phi_r = angles_right[..., 1]
@@ -1130,41 +1156,46 @@ def coplanarity_dependent_opk_jacobians(obs, f, angles_right, bx, byz):
     dc3_r_dphi_r = -t3*t9
     Z1 = -f_
     t7 = -t6
-    X2 = -f_*t3 + t2*xr + t7*yr
-    dX2_dphi_r = da1_r_dphi_r*xr - f_*t1 + t8*yr
-    dX2_dkappa_r = da2_r_dkappa_r*yr + t7*xr
     t14 = t0*t9 - t10*t8
     t16 = -t1*t10
-    Y2 = -f_*t16 + t11*xr + t14*yr
     t12 = -t0*t3*t9 + t10*t5
     t13 = -t12
-    dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t13*xr
-    dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
-    dY2_dkappa_r = db2_r_dkappa_r*yr + t14*xr
-    Z2 = -f_*t17 + t12*xr + t15*yr
-    dZ2_domega_r = -f_*t16 + t11*xr + t14*yr
-    dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
-    dZ2_dkappa_r = t13*yr + t15*xr
-    t18 = Z1*by - bz*y
-    t19 = -Z1*bx_ + bz*x
-    t20 = bx_*y - by*x
-    jac_F_obs = np.zeros(shape + (1, 4), dtype)
-    jac_F_obs[..., 0, 0] = Y2*bz - Z2*by
-    jac_F_obs[..., 0, 1] = -X2*bz + Z2*bx_
-    jac_F_obs[..., 0, 2] = t11*t19 + t12*t20 + t18*t2
-    jac_F_obs[..., 0, 3] = t14*t19 + t15*t20 + t18*t7
-    jac_F_f = np.zeros(shape + (1, 1), dtype)
-    jac_F_f[..., 0, 0] = -X2*by + Y2*bx_ - t16*t19 - t17*t20 - t18*t3
-    jac_F_angles_right = np.zeros(shape + (1, 3), dtype)
-    jac_F_angles_right[..., 0, 0] = dY2_domega_r*t19 + dZ2_domega_r*t20
-    jac_F_angles_right[..., 0, 1] = dX2_dphi_r*t18 + dY2_dphi_r*t19 + dZ2_dphi_r*t20
-    jac_F_angles_right[..., 0, 2] = dX2_dkappa_r*t18 + dY2_dkappa_r*t19 + dZ2_dkappa_r*t20
-    jac_F_bx = np.zeros(shape + (1, 1), dtype)
-    jac_F_bx[..., 0, 0] = -Y2*Z1 + Z2*y
-    jac_F_byz = np.zeros(shape + (1, 2), dtype)
-    jac_F_byz[..., 0, 0] = X2*Z1 - Z2*x
-    jac_F_byz[..., 0, 1] = -X2*y + Y2*x
-    return jac_F_obs, jac_F_f, jac_F_angles_right, jac_F_bx, jac_F_byz
+    jac_F_obs = np.empty((n,) + (1, 4), dtype)
+    jac_F_f = np.empty((n,) + (1, 1), dtype)
+    jac_F_angles_right = np.empty((n,) + (1, 3), dtype)
+    jac_F_bx = np.empty((n,) + (1, 1), dtype)
+    jac_F_byz = np.empty((n,) + (1, 2), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        X2 = -f_*t3 + t2*xr + t7*yr
+        dX2_dphi_r = da1_r_dphi_r*xr - f_*t1 + t8*yr
+        dX2_dkappa_r = da2_r_dkappa_r*yr + t7*xr
+        Y2 = -f_*t16 + t11*xr + t14*yr
+        dY2_domega_r = db2_r_domega_r*yr - db3_r_domega_r*f_ + t13*xr
+        dY2_dphi_r = db1_r_dphi_r*xr + db2_r_dphi_r*yr - db3_r_dphi_r*f_
+        dY2_dkappa_r = db2_r_dkappa_r*yr + t14*xr
+        Z2 = -f_*t17 + t12*xr + t15*yr
+        dZ2_domega_r = -f_*t16 + t11*xr + t14*yr
+        dZ2_dphi_r = dc1_r_dphi_r*xr + dc2_r_dphi_r*yr - dc3_r_dphi_r*f_
+        dZ2_dkappa_r = t13*yr + t15*xr
+        t18 = Z1*by - bz*y
+        t19 = -Z1*bx_ + bz*x
+        t20 = bx_*y - by*x
+        jac_F_obs[s, 0, 0] = Y2*bz - Z2*by
+        jac_F_obs[s, 0, 1] = -X2*bz + Z2*bx_
+        jac_F_obs[s, 0, 2] = t11*t19 + t12*t20 + t18*t2
+        jac_F_obs[s, 0, 3] = t14*t19 + t15*t20 + t18*t7
+        jac_F_f[s, 0, 0] = -X2*by + Y2*bx_ - t16*t19 - t17*t20 - t18*t3
+        jac_F_angles_right[s, 0, 0] = dY2_domega_r*t19 + dZ2_domega_r*t20
+        jac_F_angles_right[s, 0, 1] = dX2_dphi_r*t18 + dY2_dphi_r*t19 + dZ2_dphi_r*t20
+        jac_F_angles_right[s, 0, 2] = dX2_dkappa_r*t18 + dY2_dkappa_r*t19 + dZ2_dkappa_r*t20
+        jac_F_bx[s, 0, 0] = -Y2*Z1 + Z2*y
+        jac_F_byz[s, 0, 0] = X2*Z1 - Z2*x
+        jac_F_byz[s, 0, 1] = -X2*y + Y2*x
+    return jac_F_obs.reshape(shape + (1, 4)), jac_F_f.reshape(shape + (1, 1)), jac_F_angles_right.reshape(shape + (1, 3)), jac_F_bx.reshape(shape + (1, 1)), jac_F_byz.reshape(shape + (1, 2))
 
 
 def coplanarity_dependent_gradient_opk(obs, f, angles_right, bx, byz):
@@ -1187,12 +1218,9 @@ def coplanarity_dependent_gradient_opk(obs, f, angles_right, bx, byz):
         G_D_orientation: (..., 5, 5) 5x5 Jacobian, row-major: [5*i + j] = d G[i] / d col j; 5x5: columns by, bz, then the right angles
         G_D_obs: (..., 5, 4) 5x4 Jacobian, row-major: [4*i + j] = d G[i] / d col j; 5x4: columns x, y, x', y'
     """
-    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     omega_r = angles_right[..., 0]
     phi_r = angles_right[..., 1]
@@ -1218,19 +1246,13 @@ def coplanarity_dependent_gradient_opk(obs, f, angles_right, bx, byz):
     t2 = t0*t1
     t7 = t1*t6
     t8 = -t7
-    X2 = -f_*t3 + t2*xr + t8*yr
     t9 = -t2
-    ddX2_dphi_r_dphi_r = -dda3_r_dphi_r_dphi_r*f_ + t7*yr + t9*xr
-    ddX2_dphi_r_dkappa_r = t10*xr + t4*yr
-    ddX2_dkappa_r_dphi_r = t10*xr + t4*yr
-    ddX2_dkappa_r_dkappa_r = t7*yr + t9*xr
     t14 = t11*t6 + t13
     t18 = t10*t12
     t19 = -t0*t11 + t18
     t20 = -t19
     t30 = t1*t12
     t31 = -t30
-    Y2 = -f_*t31 + t14*xr + t20*yr
     t5 = -t4
     t15 = -t0*t11*t3 + t12*t6
     t16 = -t15
@@ -1249,102 +1271,112 @@ def coplanarity_dependent_gradient_opk(obs, f, angles_right, bx, byz):
     t35 = t11*t3
     t36 = -t22
     t37 = -t35
-    t38 = -f_*t1 + t10*yr + t5*xr
-    t39 = t8*xr + t9*yr
-    t40 = -f_*t33 + t16*xr + t25*yr
-    t41 = -f_*t34 + t17*xr + t26*yr
-    t42 = t20*xr + t21*yr
-    t43 = -f_*t31 + t14*xr + t20*yr
-    t44 = -f_*t37 + t27*yr + t36*xr
-    t45 = t16*yr + t24*xr
-    t46 = -Z1*bx_ + bz*x
-    t47 = bx_*y - by*x
-    t48 = Z1*by - bz*y
-    t49 = -t43*x
-    t50 = Z1*t38 - t44*x
-    t51 = Z1*t39 - t45*x
-    t52 = t40*x
-    t53 = -t38*y + t41*x
-    t54 = -t39*y + t42*x
-    ddY2_domega_r_domega_r = -f_*t30 + t19*yr + t21*xr
-    ddY2_domega_r_dphi_r = -f_*t35 + t22*xr + t28*yr
-    ddY2_domega_r_dkappa_r = t15*yr + t25*xr
-    ddY2_dphi_r_domega_r = -f_*t35 + t22*xr + t28*yr
-    ddY2_dphi_r_dphi_r = ddb1_r_dphi_r_dphi_r*xr - f_*t30 + t18*yr
-    ddY2_dphi_r_dkappa_r = t26*xr + t29*yr
-    ddY2_dkappa_r_domega_r = t15*yr + t25*xr
-    ddY2_dkappa_r_dphi_r = t26*xr + t29*yr
-    ddY2_dkappa_r_dkappa_r = t19*yr + t21*xr
-    Z2 = -f_*t32 + t15*xr + t24*yr
-    ddZ2_domega_r_domega_r = -f_*t33 + t16*xr + t25*yr
-    ddZ2_domega_r_dphi_r = -f_*t34 + t17*xr + t26*yr
-    ddZ2_domega_r_dkappa_r = t20*xr + t21*yr
-    ddZ2_dphi_r_domega_r = -f_*t34 + t17*xr + t26*yr
-    ddZ2_dphi_r_dphi_r = ddc1_r_dphi_r_dphi_r*xr + ddc2_r_dphi_r_dphi_r*yr - f_*t33
-    ddZ2_dphi_r_dkappa_r = t22*yr + t27*xr
-    ddZ2_dkappa_r_domega_r = t20*xr + t21*yr
-    ddZ2_dkappa_r_dphi_r = t22*yr + t27*xr
-    ddZ2_dkappa_r_dkappa_r = t16*xr + t25*yr
-    G = np.zeros(shape + (5,), dtype)
-    G[..., 0] = X2*Z1 - Z2*x
-    G[..., 1] = -X2*y + Y2*x
-    G[..., 2] = t40*t46 + t43*t47
-    G[..., 3] = t38*t48 + t41*t46 + t44*t47
-    G[..., 4] = t39*t48 + t42*t46 + t45*t47
-    G_D_orientation = np.zeros(shape + (5, 5), dtype)
-    G_D_orientation[..., 0, 2] = t49
-    G_D_orientation[..., 0, 3] = t50
-    G_D_orientation[..., 0, 4] = t51
-    G_D_orientation[..., 1, 2] = t52
-    G_D_orientation[..., 1, 3] = t53
-    G_D_orientation[..., 1, 4] = t54
-    G_D_orientation[..., 2, 0] = t49
-    G_D_orientation[..., 2, 1] = t52
-    G_D_orientation[..., 2, 2] = ddY2_domega_r_domega_r*t46 + ddZ2_domega_r_domega_r*t47
-    G_D_orientation[..., 2, 3] = ddY2_domega_r_dphi_r*t46 + ddZ2_domega_r_dphi_r*t47
-    G_D_orientation[..., 2, 4] = ddY2_domega_r_dkappa_r*t46 + ddZ2_domega_r_dkappa_r*t47
-    G_D_orientation[..., 3, 0] = t50
-    G_D_orientation[..., 3, 1] = t53
-    G_D_orientation[..., 3, 2] = ddY2_dphi_r_domega_r*t46 + ddZ2_dphi_r_domega_r*t47
-    G_D_orientation[..., 3, 3] = ddX2_dphi_r_dphi_r*t48 + ddY2_dphi_r_dphi_r*t46 + ddZ2_dphi_r_dphi_r*t47
-    G_D_orientation[..., 3, 4] = ddX2_dphi_r_dkappa_r*t48 + ddY2_dphi_r_dkappa_r*t46 + ddZ2_dphi_r_dkappa_r*t47
-    G_D_orientation[..., 4, 0] = t51
-    G_D_orientation[..., 4, 1] = t54
-    G_D_orientation[..., 4, 2] = ddY2_dkappa_r_domega_r*t46 + ddZ2_dkappa_r_domega_r*t47
-    G_D_orientation[..., 4, 3] = ddX2_dkappa_r_dphi_r*t48 + ddY2_dkappa_r_dphi_r*t46 + ddZ2_dkappa_r_dphi_r*t47
-    G_D_orientation[..., 4, 4] = ddX2_dkappa_r_dkappa_r*t48 + ddY2_dkappa_r_dkappa_r*t46 + ddZ2_dkappa_r_dkappa_r*t47
-    G_D_obs = np.zeros(shape + (5, 4), dtype)
-    G_D_obs[..., 0, 0] = -Z2
-    G_D_obs[..., 0, 2] = Z1*t2 - t15*x
-    G_D_obs[..., 0, 3] = Z1*t8 - t24*x
-    G_D_obs[..., 1, 0] = Y2
-    G_D_obs[..., 1, 1] = -X2
-    G_D_obs[..., 1, 2] = t14*x - t2*y
-    G_D_obs[..., 1, 3] = t20*x - t8*y
-    G_D_obs[..., 2, 0] = -by*t43 + bz*t40
-    G_D_obs[..., 2, 1] = bx_*t43
-    G_D_obs[..., 2, 2] = t14*t47 + t16*t46
-    G_D_obs[..., 2, 3] = t20*t47 + t25*t46
-    G_D_obs[..., 3, 0] = -by*t44 + bz*t41
-    G_D_obs[..., 3, 1] = bx_*t44 - bz*t38
-    G_D_obs[..., 3, 2] = t17*t46 + t36*t47 + t48*t5
-    G_D_obs[..., 3, 3] = t10*t48 + t26*t46 + t27*t47
-    G_D_obs[..., 4, 0] = -by*t45 + bz*t42
-    G_D_obs[..., 4, 1] = bx_*t45 - bz*t39
-    G_D_obs[..., 4, 2] = t20*t46 + t24*t47 + t48*t8
-    G_D_obs[..., 4, 3] = t16*t47 + t21*t46 + t48*t9
-    return G, G_D_orientation, G_D_obs
+    G = np.empty((n,) + (5,), dtype)
+    G_D_orientation = np.zeros((n,) + (5, 5), dtype)
+    G_D_obs = np.zeros((n,) + (5, 4), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        X2 = -f_*t3 + t2*xr + t8*yr
+        ddX2_dphi_r_dphi_r = -dda3_r_dphi_r_dphi_r*f_ + t7*yr + t9*xr
+        ddX2_dphi_r_dkappa_r = t10*xr + t4*yr
+        ddX2_dkappa_r_dphi_r = t10*xr + t4*yr
+        ddX2_dkappa_r_dkappa_r = t7*yr + t9*xr
+        Y2 = -f_*t31 + t14*xr + t20*yr
+        t38 = -f_*t1 + t10*yr + t5*xr
+        t39 = t8*xr + t9*yr
+        t40 = -f_*t33 + t16*xr + t25*yr
+        t41 = -f_*t34 + t17*xr + t26*yr
+        t42 = t20*xr + t21*yr
+        t43 = -f_*t31 + t14*xr + t20*yr
+        t44 = -f_*t37 + t27*yr + t36*xr
+        t45 = t16*yr + t24*xr
+        t46 = -Z1*bx_ + bz*x
+        t47 = bx_*y - by*x
+        t48 = Z1*by - bz*y
+        t49 = -t43*x
+        t50 = Z1*t38 - t44*x
+        t51 = Z1*t39 - t45*x
+        t52 = t40*x
+        t53 = -t38*y + t41*x
+        t54 = -t39*y + t42*x
+        ddY2_domega_r_domega_r = -f_*t30 + t19*yr + t21*xr
+        ddY2_domega_r_dphi_r = -f_*t35 + t22*xr + t28*yr
+        ddY2_domega_r_dkappa_r = t15*yr + t25*xr
+        ddY2_dphi_r_domega_r = -f_*t35 + t22*xr + t28*yr
+        ddY2_dphi_r_dphi_r = ddb1_r_dphi_r_dphi_r*xr - f_*t30 + t18*yr
+        ddY2_dphi_r_dkappa_r = t26*xr + t29*yr
+        ddY2_dkappa_r_domega_r = t15*yr + t25*xr
+        ddY2_dkappa_r_dphi_r = t26*xr + t29*yr
+        ddY2_dkappa_r_dkappa_r = t19*yr + t21*xr
+        Z2 = -f_*t32 + t15*xr + t24*yr
+        ddZ2_domega_r_domega_r = -f_*t33 + t16*xr + t25*yr
+        ddZ2_domega_r_dphi_r = -f_*t34 + t17*xr + t26*yr
+        ddZ2_domega_r_dkappa_r = t20*xr + t21*yr
+        ddZ2_dphi_r_domega_r = -f_*t34 + t17*xr + t26*yr
+        ddZ2_dphi_r_dphi_r = ddc1_r_dphi_r_dphi_r*xr + ddc2_r_dphi_r_dphi_r*yr - f_*t33
+        ddZ2_dphi_r_dkappa_r = t22*yr + t27*xr
+        ddZ2_dkappa_r_domega_r = t20*xr + t21*yr
+        ddZ2_dkappa_r_dphi_r = t22*yr + t27*xr
+        ddZ2_dkappa_r_dkappa_r = t16*xr + t25*yr
+        G[s, 0] = X2*Z1 - Z2*x
+        G[s, 1] = -X2*y + Y2*x
+        G[s, 2] = t40*t46 + t43*t47
+        G[s, 3] = t38*t48 + t41*t46 + t44*t47
+        G[s, 4] = t39*t48 + t42*t46 + t45*t47
+        G_D_orientation[s, 0, 2] = t49
+        G_D_orientation[s, 0, 3] = t50
+        G_D_orientation[s, 0, 4] = t51
+        G_D_orientation[s, 1, 2] = t52
+        G_D_orientation[s, 1, 3] = t53
+        G_D_orientation[s, 1, 4] = t54
+        G_D_orientation[s, 2, 0] = t49
+        G_D_orientation[s, 2, 1] = t52
+        G_D_orientation[s, 2, 2] = ddY2_domega_r_domega_r*t46 + ddZ2_domega_r_domega_r*t47
+        G_D_orientation[s, 2, 3] = ddY2_domega_r_dphi_r*t46 + ddZ2_domega_r_dphi_r*t47
+        G_D_orientation[s, 2, 4] = ddY2_domega_r_dkappa_r*t46 + ddZ2_domega_r_dkappa_r*t47
+        G_D_orientation[s, 3, 0] = t50
+        G_D_orientation[s, 3, 1] = t53
+        G_D_orientation[s, 3, 2] = ddY2_dphi_r_domega_r*t46 + ddZ2_dphi_r_domega_r*t47
+        G_D_orientation[s, 3, 3] = ddX2_dphi_r_dphi_r*t48 + ddY2_dphi_r_dphi_r*t46 + ddZ2_dphi_r_dphi_r*t47
+        G_D_orientation[s, 3, 4] = ddX2_dphi_r_dkappa_r*t48 + ddY2_dphi_r_dkappa_r*t46 + ddZ2_dphi_r_dkappa_r*t47
+        G_D_orientation[s, 4, 0] = t51
+        G_D_orientation[s, 4, 1] = t54
+        G_D_orientation[s, 4, 2] = ddY2_dkappa_r_domega_r*t46 + ddZ2_dkappa_r_domega_r*t47
+        G_D_orientation[s, 4, 3] = ddX2_dkappa_r_dphi_r*t48 + ddY2_dkappa_r_dphi_r*t46 + ddZ2_dkappa_r_dphi_r*t47
+        G_D_orientation[s, 4, 4] = ddX2_dkappa_r_dkappa_r*t48 + ddY2_dkappa_r_dkappa_r*t46 + ddZ2_dkappa_r_dkappa_r*t47
+        G_D_obs[s, 0, 0] = -Z2
+        G_D_obs[s, 0, 2] = Z1*t2 - t15*x
+        G_D_obs[s, 0, 3] = Z1*t8 - t24*x
+        G_D_obs[s, 1, 0] = Y2
+        G_D_obs[s, 1, 1] = -X2
+        G_D_obs[s, 1, 2] = t14*x - t2*y
+        G_D_obs[s, 1, 3] = t20*x - t8*y
+        G_D_obs[s, 2, 0] = -by*t43 + bz*t40
+        G_D_obs[s, 2, 1] = bx_*t43
+        G_D_obs[s, 2, 2] = t14*t47 + t16*t46
+        G_D_obs[s, 2, 3] = t20*t47 + t25*t46
+        G_D_obs[s, 3, 0] = -by*t44 + bz*t41
+        G_D_obs[s, 3, 1] = bx_*t44 - bz*t38
+        G_D_obs[s, 3, 2] = t17*t46 + t36*t47 + t48*t5
+        G_D_obs[s, 3, 3] = t10*t48 + t26*t46 + t27*t47
+        G_D_obs[s, 4, 0] = -by*t45 + bz*t42
+        G_D_obs[s, 4, 1] = bx_*t45 - bz*t39
+        G_D_obs[s, 4, 2] = t20*t46 + t24*t47 + t48*t8
+        G_D_obs[s, 4, 3] = t16*t47 + t21*t46 + t48*t9
+    return G.reshape(shape + (5,)), G_D_orientation.reshape(shape + (5, 5)), G_D_obs.reshape(shape + (5, 4))
+
+
 def coplanarity_dependent_gradient_opk_jacobians(obs, f, angles_right, bx, byz):
     """Every output of coplanarity_dependent_gradient_opk w.r.t. every argument (the blocks of jac_phototri_coplanarity_dependent_gradient_opk_casadi).
 
     Returns jac_G_obs, jac_G_f, jac_G_angles_right, jac_G_bx, jac_G_byz, each (..., rows, cols).
     """
-    (obs, f, angles_right, bx, byz,), shape, dtype = prepare(
-        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'])
-    x = obs[..., 0]
-    y = obs[..., 1]
-    xr = obs[..., 2]
-    yr = obs[..., 3]
+    (obs, f, angles_right, bx, byz,), shape, dtype, n, chunks = prepare_batch(
+        (obs, f, angles_right, bx, byz,), ((4,), (), (3,), (), (2,)), ['obs', 'f', 'angles_right', 'bx', 'byz'],
+        [True, False, False, False, False])
     f_ = f
     omega_r = angles_right[..., 0]
     phi_r = angles_right[..., 1]
@@ -1370,19 +1402,13 @@ def coplanarity_dependent_gradient_opk_jacobians(obs, f, angles_right, bx, byz):
     t2 = t0*t1
     t7 = t1*t6
     t8 = -t7
-    X2 = -f_*t3 + t2*xr + t8*yr
     t9 = -t2
-    ddX2_dphi_r_dphi_r = -dda3_r_dphi_r_dphi_r*f_ + t7*yr + t9*xr
-    ddX2_dphi_r_dkappa_r = t10*xr + t4*yr
-    ddX2_dkappa_r_dphi_r = t10*xr + t4*yr
-    ddX2_dkappa_r_dkappa_r = t7*yr + t9*xr
     t14 = t11*t6 + t13
     t18 = t10*t12
     t19 = -t0*t11 + t18
     t20 = -t19
     t30 = t1*t12
     t31 = -t30
-    Y2 = -f_*t31 + t14*xr + t20*yr
     t5 = -t4
     t15 = -t0*t11*t3 + t12*t6
     t16 = -t15
@@ -1401,93 +1427,104 @@ def coplanarity_dependent_gradient_opk_jacobians(obs, f, angles_right, bx, byz):
     t35 = t11*t3
     t36 = -t22
     t37 = -t35
-    t38 = -f_*t1 + t10*yr + t5*xr
-    t39 = t8*xr + t9*yr
-    t40 = -f_*t33 + t16*xr + t25*yr
-    t41 = -f_*t34 + t17*xr + t26*yr
-    t42 = t20*xr + t21*yr
-    t43 = -f_*t31 + t14*xr + t20*yr
-    t44 = -f_*t37 + t27*yr + t36*xr
-    t45 = t16*yr + t24*xr
-    t46 = -Z1*bx_ + bz*x
-    t47 = bx_*y - by*x
-    t48 = Z1*by - bz*y
-    t49 = -t43*x
-    t50 = Z1*t38 - t44*x
-    t51 = Z1*t39 - t45*x
-    t52 = t40*x
-    t53 = -t38*y + t41*x
-    t54 = -t39*y + t42*x
-    ddY2_domega_r_domega_r = -f_*t30 + t19*yr + t21*xr
-    ddY2_domega_r_dphi_r = -f_*t35 + t22*xr + t28*yr
-    ddY2_domega_r_dkappa_r = t15*yr + t25*xr
-    ddY2_dphi_r_domega_r = -f_*t35 + t22*xr + t28*yr
-    ddY2_dphi_r_dphi_r = ddb1_r_dphi_r_dphi_r*xr - f_*t30 + t18*yr
-    ddY2_dphi_r_dkappa_r = t26*xr + t29*yr
-    ddY2_dkappa_r_domega_r = t15*yr + t25*xr
-    ddY2_dkappa_r_dphi_r = t26*xr + t29*yr
-    ddY2_dkappa_r_dkappa_r = t19*yr + t21*xr
-    Z2 = -f_*t32 + t15*xr + t24*yr
-    ddZ2_domega_r_domega_r = -f_*t33 + t16*xr + t25*yr
-    ddZ2_domega_r_dphi_r = -f_*t34 + t17*xr + t26*yr
-    ddZ2_domega_r_dkappa_r = t20*xr + t21*yr
-    ddZ2_dphi_r_domega_r = -f_*t34 + t17*xr + t26*yr
-    ddZ2_dphi_r_dphi_r = ddc1_r_dphi_r_dphi_r*xr + ddc2_r_dphi_r_dphi_r*yr - f_*t33
-    ddZ2_dphi_r_dkappa_r = t22*yr + t27*xr
-    ddZ2_dkappa_r_domega_r = t20*xr + t21*yr
-    ddZ2_dkappa_r_dphi_r = t22*yr + t27*xr
-    ddZ2_dkappa_r_dkappa_r = t16*xr + t25*yr
-    jac_G_obs = np.zeros(shape + (5, 4), dtype)
-    jac_G_obs[..., 0, 0] = -Z2
-    jac_G_obs[..., 0, 2] = Z1*t2 - t15*x
-    jac_G_obs[..., 0, 3] = Z1*t8 - t24*x
-    jac_G_obs[..., 1, 0] = Y2
-    jac_G_obs[..., 1, 1] = -X2
-    jac_G_obs[..., 1, 2] = t14*x - t2*y
-    jac_G_obs[..., 1, 3] = t20*x - t8*y
-    jac_G_obs[..., 2, 0] = -by*t43 + bz*t40
-    jac_G_obs[..., 2, 1] = bx_*t43
-    jac_G_obs[..., 2, 2] = t14*t47 + t16*t46
-    jac_G_obs[..., 2, 3] = t20*t47 + t25*t46
-    jac_G_obs[..., 3, 0] = -by*t44 + bz*t41
-    jac_G_obs[..., 3, 1] = bx_*t44 - bz*t38
-    jac_G_obs[..., 3, 2] = t17*t46 + t36*t47 + t48*t5
-    jac_G_obs[..., 3, 3] = t10*t48 + t26*t46 + t27*t47
-    jac_G_obs[..., 4, 0] = -by*t45 + bz*t42
-    jac_G_obs[..., 4, 1] = bx_*t45 - bz*t39
-    jac_G_obs[..., 4, 2] = t20*t46 + t24*t47 + t48*t8
-    jac_G_obs[..., 4, 3] = t16*t47 + t21*t46 + t48*t9
-    jac_G_f = np.zeros(shape + (5, 1), dtype)
-    jac_G_f[..., 0, 0] = -X2 - Z1*t3 + t32*x
-    jac_G_f[..., 1, 0] = t3*y - t31*x
-    jac_G_f[..., 2, 0] = bx_*t40 - t31*t47 - t33*t46
-    jac_G_f[..., 3, 0] = bx_*t41 - by*t38 - t1*t48 - t34*t46 - t37*t47
-    jac_G_f[..., 4, 0] = bx_*t42 - by*t39
-    jac_G_angles_right = np.zeros(shape + (5, 3), dtype)
-    jac_G_angles_right[..., 0, 0] = t49
-    jac_G_angles_right[..., 0, 1] = t50
-    jac_G_angles_right[..., 0, 2] = t51
-    jac_G_angles_right[..., 1, 0] = t52
-    jac_G_angles_right[..., 1, 1] = t53
-    jac_G_angles_right[..., 1, 2] = t54
-    jac_G_angles_right[..., 2, 0] = ddY2_domega_r_domega_r*t46 + ddZ2_domega_r_domega_r*t47
-    jac_G_angles_right[..., 2, 1] = ddY2_domega_r_dphi_r*t46 + ddZ2_domega_r_dphi_r*t47
-    jac_G_angles_right[..., 2, 2] = ddY2_domega_r_dkappa_r*t46 + ddZ2_domega_r_dkappa_r*t47
-    jac_G_angles_right[..., 3, 0] = ddY2_dphi_r_domega_r*t46 + ddZ2_dphi_r_domega_r*t47
-    jac_G_angles_right[..., 3, 1] = ddX2_dphi_r_dphi_r*t48 + ddY2_dphi_r_dphi_r*t46 + ddZ2_dphi_r_dphi_r*t47
-    jac_G_angles_right[..., 3, 2] = ddX2_dphi_r_dkappa_r*t48 + ddY2_dphi_r_dkappa_r*t46 + ddZ2_dphi_r_dkappa_r*t47
-    jac_G_angles_right[..., 4, 0] = ddY2_dkappa_r_domega_r*t46 + ddZ2_dkappa_r_domega_r*t47
-    jac_G_angles_right[..., 4, 1] = ddX2_dkappa_r_dphi_r*t48 + ddY2_dkappa_r_dphi_r*t46 + ddZ2_dkappa_r_dphi_r*t47
-    jac_G_angles_right[..., 4, 2] = ddX2_dkappa_r_dkappa_r*t48 + ddY2_dkappa_r_dkappa_r*t46 + ddZ2_dkappa_r_dkappa_r*t47
-    jac_G_bx = np.zeros(shape + (5, 1), dtype)
-    jac_G_bx[..., 2, 0] = -Z1*t40 + t43*y
-    jac_G_bx[..., 3, 0] = -Z1*t41 + t44*y
-    jac_G_bx[..., 4, 0] = -Z1*t42 + t45*y
-    jac_G_byz = np.zeros(shape + (5, 2), dtype)
-    jac_G_byz[..., 2, 0] = t49
-    jac_G_byz[..., 2, 1] = t52
-    jac_G_byz[..., 3, 0] = t50
-    jac_G_byz[..., 3, 1] = t53
-    jac_G_byz[..., 4, 0] = t51
-    jac_G_byz[..., 4, 1] = t54
-    return jac_G_obs, jac_G_f, jac_G_angles_right, jac_G_bx, jac_G_byz
+    jac_G_obs = np.zeros((n,) + (5, 4), dtype)
+    jac_G_f = np.empty((n,) + (5, 1), dtype)
+    jac_G_angles_right = np.empty((n,) + (5, 3), dtype)
+    jac_G_bx = np.zeros((n,) + (5, 1), dtype)
+    jac_G_byz = np.zeros((n,) + (5, 2), dtype)
+    for s in chunks:
+        x = obs[s, 0]
+        y = obs[s, 1]
+        xr = obs[s, 2]
+        yr = obs[s, 3]
+        X2 = -f_*t3 + t2*xr + t8*yr
+        ddX2_dphi_r_dphi_r = -dda3_r_dphi_r_dphi_r*f_ + t7*yr + t9*xr
+        ddX2_dphi_r_dkappa_r = t10*xr + t4*yr
+        ddX2_dkappa_r_dphi_r = t10*xr + t4*yr
+        ddX2_dkappa_r_dkappa_r = t7*yr + t9*xr
+        Y2 = -f_*t31 + t14*xr + t20*yr
+        t38 = -f_*t1 + t10*yr + t5*xr
+        t39 = t8*xr + t9*yr
+        t40 = -f_*t33 + t16*xr + t25*yr
+        t41 = -f_*t34 + t17*xr + t26*yr
+        t42 = t20*xr + t21*yr
+        t43 = -f_*t31 + t14*xr + t20*yr
+        t44 = -f_*t37 + t27*yr + t36*xr
+        t45 = t16*yr + t24*xr
+        t46 = -Z1*bx_ + bz*x
+        t47 = bx_*y - by*x
+        t48 = Z1*by - bz*y
+        t49 = -t43*x
+        t50 = Z1*t38 - t44*x
+        t51 = Z1*t39 - t45*x
+        t52 = t40*x
+        t53 = -t38*y + t41*x
+        t54 = -t39*y + t42*x
+        ddY2_domega_r_domega_r = -f_*t30 + t19*yr + t21*xr
+        ddY2_domega_r_dphi_r = -f_*t35 + t22*xr + t28*yr
+        ddY2_domega_r_dkappa_r = t15*yr + t25*xr
+        ddY2_dphi_r_domega_r = -f_*t35 + t22*xr + t28*yr
+        ddY2_dphi_r_dphi_r = ddb1_r_dphi_r_dphi_r*xr - f_*t30 + t18*yr
+        ddY2_dphi_r_dkappa_r = t26*xr + t29*yr
+        ddY2_dkappa_r_domega_r = t15*yr + t25*xr
+        ddY2_dkappa_r_dphi_r = t26*xr + t29*yr
+        ddY2_dkappa_r_dkappa_r = t19*yr + t21*xr
+        Z2 = -f_*t32 + t15*xr + t24*yr
+        ddZ2_domega_r_domega_r = -f_*t33 + t16*xr + t25*yr
+        ddZ2_domega_r_dphi_r = -f_*t34 + t17*xr + t26*yr
+        ddZ2_domega_r_dkappa_r = t20*xr + t21*yr
+        ddZ2_dphi_r_domega_r = -f_*t34 + t17*xr + t26*yr
+        ddZ2_dphi_r_dphi_r = ddc1_r_dphi_r_dphi_r*xr + ddc2_r_dphi_r_dphi_r*yr - f_*t33
+        ddZ2_dphi_r_dkappa_r = t22*yr + t27*xr
+        ddZ2_dkappa_r_domega_r = t20*xr + t21*yr
+        ddZ2_dkappa_r_dphi_r = t22*yr + t27*xr
+        ddZ2_dkappa_r_dkappa_r = t16*xr + t25*yr
+        jac_G_obs[s, 0, 0] = -Z2
+        jac_G_obs[s, 0, 2] = Z1*t2 - t15*x
+        jac_G_obs[s, 0, 3] = Z1*t8 - t24*x
+        jac_G_obs[s, 1, 0] = Y2
+        jac_G_obs[s, 1, 1] = -X2
+        jac_G_obs[s, 1, 2] = t14*x - t2*y
+        jac_G_obs[s, 1, 3] = t20*x - t8*y
+        jac_G_obs[s, 2, 0] = -by*t43 + bz*t40
+        jac_G_obs[s, 2, 1] = bx_*t43
+        jac_G_obs[s, 2, 2] = t14*t47 + t16*t46
+        jac_G_obs[s, 2, 3] = t20*t47 + t25*t46
+        jac_G_obs[s, 3, 0] = -by*t44 + bz*t41
+        jac_G_obs[s, 3, 1] = bx_*t44 - bz*t38
+        jac_G_obs[s, 3, 2] = t17*t46 + t36*t47 + t48*t5
+        jac_G_obs[s, 3, 3] = t10*t48 + t26*t46 + t27*t47
+        jac_G_obs[s, 4, 0] = -by*t45 + bz*t42
+        jac_G_obs[s, 4, 1] = bx_*t45 - bz*t39
+        jac_G_obs[s, 4, 2] = t20*t46 + t24*t47 + t48*t8
+        jac_G_obs[s, 4, 3] = t16*t47 + t21*t46 + t48*t9
+        jac_G_f[s, 0, 0] = -X2 - Z1*t3 + t32*x
+        jac_G_f[s, 1, 0] = t3*y - t31*x
+        jac_G_f[s, 2, 0] = bx_*t40 - t31*t47 - t33*t46
+        jac_G_f[s, 3, 0] = bx_*t41 - by*t38 - t1*t48 - t34*t46 - t37*t47
+        jac_G_f[s, 4, 0] = bx_*t42 - by*t39
+        jac_G_angles_right[s, 0, 0] = t49
+        jac_G_angles_right[s, 0, 1] = t50
+        jac_G_angles_right[s, 0, 2] = t51
+        jac_G_angles_right[s, 1, 0] = t52
+        jac_G_angles_right[s, 1, 1] = t53
+        jac_G_angles_right[s, 1, 2] = t54
+        jac_G_angles_right[s, 2, 0] = ddY2_domega_r_domega_r*t46 + ddZ2_domega_r_domega_r*t47
+        jac_G_angles_right[s, 2, 1] = ddY2_domega_r_dphi_r*t46 + ddZ2_domega_r_dphi_r*t47
+        jac_G_angles_right[s, 2, 2] = ddY2_domega_r_dkappa_r*t46 + ddZ2_domega_r_dkappa_r*t47
+        jac_G_angles_right[s, 3, 0] = ddY2_dphi_r_domega_r*t46 + ddZ2_dphi_r_domega_r*t47
+        jac_G_angles_right[s, 3, 1] = ddX2_dphi_r_dphi_r*t48 + ddY2_dphi_r_dphi_r*t46 + ddZ2_dphi_r_dphi_r*t47
+        jac_G_angles_right[s, 3, 2] = ddX2_dphi_r_dkappa_r*t48 + ddY2_dphi_r_dkappa_r*t46 + ddZ2_dphi_r_dkappa_r*t47
+        jac_G_angles_right[s, 4, 0] = ddY2_dkappa_r_domega_r*t46 + ddZ2_dkappa_r_domega_r*t47
+        jac_G_angles_right[s, 4, 1] = ddX2_dkappa_r_dphi_r*t48 + ddY2_dkappa_r_dphi_r*t46 + ddZ2_dkappa_r_dphi_r*t47
+        jac_G_angles_right[s, 4, 2] = ddX2_dkappa_r_dkappa_r*t48 + ddY2_dkappa_r_dkappa_r*t46 + ddZ2_dkappa_r_dkappa_r*t47
+        jac_G_bx[s, 2, 0] = -Z1*t40 + t43*y
+        jac_G_bx[s, 3, 0] = -Z1*t41 + t44*y
+        jac_G_bx[s, 4, 0] = -Z1*t42 + t45*y
+        jac_G_byz[s, 2, 0] = t49
+        jac_G_byz[s, 2, 1] = t52
+        jac_G_byz[s, 3, 0] = t50
+        jac_G_byz[s, 3, 1] = t53
+        jac_G_byz[s, 4, 0] = t51
+        jac_G_byz[s, 4, 1] = t54
+    return jac_G_obs.reshape(shape + (5, 4)), jac_G_f.reshape(shape + (5, 1)), jac_G_angles_right.reshape(shape + (5, 3)), jac_G_bx.reshape(shape + (5, 1)), jac_G_byz.reshape(shape + (5, 2))
