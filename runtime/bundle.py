@@ -143,7 +143,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
         return out
 
     bs = batches(u)
-    gh = GaussHelmert(bs, n_unknown)
+    gh = GaussHelmert(bs, n_unknown, points=list(point_col.values()))
     if gh.redundancy < 0:
         raise AdjustmentError("too little control for the datum")
     history, converged = [], False

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .linalg import KKT, selected_inverse_blocktridiagonal
+from .schur import NotCovered, PointSchur
 
 
 @dataclass
@@ -88,7 +89,14 @@ def control_batch(rows: list[tuple[int, float, float]], u: np.ndarray) -> Batch:
 class GaussHelmert:
     """The bordered system of a fixed structure of batches (the same shapes every iteration)."""
 
-    def __init__(self, batches: list[Batch], n_unknown: int):
+    #: "schur" (eliminate the points, runtime/schur.py) where the structure allows, or "qr"
+    #: (the general sparse QR of the whole bordered matrix, runtime/linalg.py)
+    solver = "schur"
+
+    def __init__(self, batches: list[Batch], n_unknown: int, points=None, solver: str | None = None):
+        """points: the first column of every ground point's three unknowns (the clusters
+        the Schur route eliminates); without them, or for a structure it does not cover,
+        the sparse QR."""
         self.n_unknown = n_unknown
         self.offsets = []
         row = 0
@@ -96,28 +104,62 @@ class GaussHelmert:
             self.offsets.append(row)
             row += b.n * b.k
         self.n_cond = row
-        rows, cols = [], []
-        for b, r0 in zip(batches, self.offsets):
-            r = r0 + np.arange(b.n * b.k).reshape(b.n, b.k)
-            if b.A is not None:  # Q block of each group
-                rows.append(np.repeat(r, b.k, axis=1).ravel())
-                cols.append(np.tile(r, (1, b.k)).ravel())
-            rows.append(np.repeat(r[:, :, None], b.cols.shape[1], axis=2).ravel())
-            cols.append((self.n_cond + np.repeat(b.cols[:, None, :], b.k, axis=1)).ravel())
-        self.kkt = KKT(self.n_cond, n_unknown, np.concatenate(rows), np.concatenate(cols))
         self.redundancy = self.n_cond - n_unknown
+        self._cols = [b.cols for b in batches]
+        self._shapes = [(b.n, b.k, b.A is not None) for b in batches]
+        self._kkt = None
+        self.schur = None
+        if (solver or self.solver) == "schur" and points is not None and len(points):
+            try:
+                self.schur = PointSchur(batches, n_unknown, self.offsets, self.n_cond, points)
+            except NotCovered:
+                self.schur = None
+        self._factored = None  # the batches the Schur factorisation belongs to
 
-    def solve(self, batches: list[Batch]):
-        """du and the correlates K of every batch (n, k)."""
-        flat, W = [], np.zeros(self.n_cond)
-        for b, r0 in zip(batches, self.offsets):  # the order of the sparsity built above
+    @property
+    def kkt(self) -> KKT:
+        """The sparse QR of the whole bordered matrix, built when first needed."""
+        if self._kkt is None:
+            rows, cols = [], []
+            for (n, k, has_a), bc, r0 in zip(self._shapes, self._cols, self.offsets):
+                r = r0 + np.arange(n * k).reshape(n, k)
+                if has_a:  # Q block of each group
+                    rows.append(np.repeat(r, k, axis=1).ravel())
+                    cols.append(np.tile(r, (1, k)).ravel())
+                rows.append(np.repeat(r[:, :, None], bc.shape[1], axis=2).ravel())
+                cols.append((self.n_cond + np.repeat(bc[:, None, :], k, axis=1)).ravel())
+            self._kkt = KKT(self.n_cond, self.n_unknown, np.concatenate(rows), np.concatenate(cols))
+        return self._kkt
+
+    def _set_kkt(self, batches: list[Batch]) -> None:
+        flat = []
+        for b in batches:  # the order of the sparsity built in kkt
             Q = b.Q()
             if Q is not None:
                 flat.append(Q.ravel())
             flat.append(b.B.ravel())
-            W[r0:r0 + b.n * b.k] = b.W.ravel()
         self.kkt.set(np.concatenate(flat))
-        x = self.kkt.solve(np.concatenate([-W, np.zeros(self.n_unknown)]))[:, 0]
+
+    def solve(self, batches: list[Batch]):
+        """du and the correlates K of every batch (n, k)."""
+        W = np.zeros(self.n_cond)
+        for b, r0 in zip(batches, self.offsets):
+            W[r0:r0 + b.n * b.k] = b.W.ravel()
+        rhs = np.concatenate([-W, np.zeros(self.n_unknown)])
+        x = None
+        if self.schur is not None:
+            try:
+                self.schur.factor(batches)
+                self._factored = batches
+                x = self.schur.solve(rhs)
+            except np.linalg.LinAlgError:
+                # a singular cluster or level: a singular system, or an ordering the
+                # elimination without pivoting across levels cannot take; the QR decides
+                self._factored = None
+                x = None
+        if x is None or not np.all(np.isfinite(x)):
+            self._set_kkt(batches)
+            x = self.kkt.solve(rhs[:, None])[:, 0]
         if not np.all(np.isfinite(x)):
             raise np.linalg.LinAlgError("singular")
         K = [x[r0:r0 + b.n * b.k].reshape(b.n, b.k) for b, r0 in zip(batches, self.offsets)]
@@ -147,7 +189,19 @@ class GaussHelmert:
         The blocks come from a selected inversion of the bordered matrix (gauss_helmert
         cofactors_schur below: cost linear in the points); the full Q_uu, when asked
         (small problems), from solving for the unknowns' columns."""
-        blocks, qvv, full_q = _cofactors_schur(self, batches, unknown_groups, qvv_batches, want_full)
+        blocks = None
+        if self.schur is not None:
+            try:
+                if self._factored is not batches:
+                    self.schur.factor(batches)
+                    self._factored = batches
+                got = self.schur.cofactors(batches, unknown_groups, qvv_batches, want_full)
+            except np.linalg.LinAlgError:
+                got = None
+            if got is not None:
+                blocks, qvv, full_q = got
+        if blocks is None:
+            blocks, qvv, full_q = _cofactors_schur(self, batches, unknown_groups, qvv_batches, want_full)
         if blocks is None:  # a structure the elimination does not cover: every column solved for
             return self.cofactors_by_columns(batches, unknown_groups, want_full, qvv_batches)
         return blocks, full_q, qvv
@@ -158,6 +212,7 @@ class GaussHelmert:
         the block: kept as the reference for the tests and for other structures).
         One pass over the columns of the inverse: the unknowns' columns and the condition
         rows of the asked batches, a chunk at a time."""
+        self._set_kkt(batches)
         nc = self.n_cond
         owner: dict[int, list] = {}
         for key, cols in unknown_groups.items():

@@ -18,6 +18,9 @@ needed, a chunk at a time.
 
 from __future__ import annotations
 
+from contextlib import contextmanager
+from functools import lru_cache
+
 import casadi as ca
 import numpy as np
 
@@ -171,3 +174,171 @@ def selected_inverse_blocktridiagonal(n: int, rows, cols, vals, supernode, n_sn)
         return flat[off[lx] + pos[x] * width[lx] + col]
 
     return g
+
+
+def levels_of(rows, cols, supernode, n_sn):
+    """The breadth-first level (_levels) of every variable of a sparse symmetric matrix
+    given by its entries' rows and cols, the variables grouped into supernodes (a
+    supernode's variables share a level); None if an entry joins levels that are not
+    neighbours (cannot happen for levels of this graph, kept as a guard)."""
+    rows, cols = np.asarray(rows), np.asarray(cols)
+    sa, sb = supernode[rows], supernode[cols]
+    keep = sa != sb
+    code = np.unique(sa[keep] * n_sn + sb[keep])
+    a, b = code // n_sn, code % n_sn
+    level = _levels(n_sn, np.concatenate([a, b]), np.concatenate([b, a]))[supernode]
+    if np.any(np.abs(level[rows] - level[cols]) > 1):
+        return None
+    return level
+
+
+#: A level whose equilibrated 1-norm condition exceeds this counts as singular. The
+#: blocks mix units (metres, radians, correlates per mm^2), hence the scaling; regular
+#: 400-model blocks of all three methods reach 1e7..6e8, a block without datum 3e19.
+SINGULAR_CONDITION = 1e15
+
+
+def _scaled_condition(S: np.ndarray, Sinv: np.ndarray) -> float:
+    """cond_1 of R^-1/2 S R^-1/2, R the rows' largest magnitudes (S symmetric), from the
+    inverse already at hand: O(n^2)."""
+    r = np.abs(S).max(axis=1)
+    s = 1.0 / np.sqrt(np.where(r > 0, r, 1.0))
+    a = np.abs(S * s[:, None] * s[None, :]).sum(axis=0).max()
+    b = np.abs(Sinv / s[:, None] / s[None, :]).sum(axis=0).max()
+    return float(a * b)
+
+
+class BlockTridiagonal:
+    """A sparse symmetric (possibly indefinite) matrix, block tridiagonal in the given
+    levels, with a fixed pattern (entries' rows and cols; duplicates add up): where each
+    entry lands in the dense level blocks is worked out once, each factor() only sums the
+    values into place (the pattern of an adjustment is the same in every iteration).
+
+    factor() runs the forward elimination Sigma_i = D_i - U_{i-1}^T Sigma_{i-1}^-1 U_{i-1}
+    (dense LU with partial pivoting for each level: indefinite levels are fine);
+    solve() the block forward and back substitution; selected_inverse() the backward
+    recursion G_{i,i+1} = -Sigma_i^-1 U_i G_{i+1,i+1}, G_ii = Sigma_i^-1 - G_{i,i+1} U_i^T
+    Sigma_i^-1 for the entries of the inverse between the same or neighbouring levels.
+    Cost: the sum of the cubes of the level sizes."""
+
+    def __init__(self, level, supernode, rows, cols):
+        rows, cols = np.asarray(rows), np.asarray(cols)
+        n = len(level)
+        self.level = level
+        order = np.lexsort((np.arange(n), supernode, level))
+        n_lev = int(level.max()) + 1
+        size = np.bincount(level, minlength=n_lev)
+        first = np.concatenate([[0], np.cumsum(size)])
+        pos = np.empty(n, dtype=np.int64)
+        pos[order] = np.arange(n) - first[level[order]]
+        self.n_lev, self.size, self.pos = n_lev, size, pos
+        self.members = [order[first[i]:first[i + 1]] for i in range(n_lev)]
+        nxt = np.concatenate([size[1:], [0]])
+        d_off = np.concatenate([[0], np.cumsum(size * size + size * nxt)])[:-1]
+        u_off = d_off + size * size
+        self.d_off, self.u_off, self.total = d_off, u_off, int((size * size + size * nxt).sum())
+        lr, lc = level[rows], level[cols]
+        self.sel = lc >= lr
+        lr, r, c = lr[self.sel], pos[rows[self.sel]], pos[cols[self.sel]]
+        self.place = np.where(lc[self.sel] == lr, d_off[lr] + r * size[lr] + c,
+                              u_off[lr] + r * nxt[lr] + c)
+        self.Sinv = None
+
+    def factor(self, vals) -> None:
+        """Raises LinAlgError for a singular level (a singular matrix, or an ordering that
+        meets a singular leading block: the caller falls back to a pivoting sparse solver)."""
+        buf = np.bincount(self.place, weights=np.asarray(vals)[self.sel], minlength=self.total)
+        size = self.size
+        self.U = [buf[self.u_off[i]:self.u_off[i] + size[i] * size[i + 1]].reshape(size[i], size[i + 1])
+                  for i in range(self.n_lev - 1)]
+        self.Sinv, self.W = [], []  # W_i = Sigma_i^-1 U_i
+        for i in range(self.n_lev):
+            Di = buf[self.d_off[i]:self.d_off[i] + size[i] * size[i]].reshape(size[i], size[i])
+            Si = Di if i == 0 else Di - self.U[i - 1].T @ self.W[i - 1]
+            Sinv = np.linalg.inv(Si)
+            if not np.all(np.isfinite(Sinv)) or _scaled_condition(Si, Sinv) > SINGULAR_CONDITION:
+                raise np.linalg.LinAlgError("singular level")
+            self.Sinv.append(Sinv)
+            if i + 1 < self.n_lev:
+                self.W.append(Sinv @ self.U[i])
+
+    def solve(self, r: np.ndarray) -> np.ndarray:
+        z = []
+        for i in range(self.n_lev):
+            ri = r[self.members[i]]
+            z.append(ri if i == 0 else ri - self.W[i - 1].T @ z[i - 1])
+        x = np.empty_like(r)
+        xn = None
+        for i in range(self.n_lev - 1, -1, -1):
+            xi = self.Sinv[i] @ z[i]
+            if xn is not None:
+                xi = xi - self.W[i] @ xn
+            x[self.members[i]] = xi
+            xn = xi
+        return x
+
+    def selected_inverse(self):
+        """g(a, b): entries (m, na, nb) of the inverse for index arrays (m, na), (m, nb)
+        whose variables lie in the same or neighbouring levels."""
+        n_lev, size, level, pos = self.n_lev, self.size, self.level, self.pos
+        Gd = [None] * n_lev
+        Go = [None] * max(n_lev - 1, 0)
+        Gd[-1] = self.Sinv[-1]
+        for i in range(n_lev - 2, -1, -1):
+            Go[i] = -self.W[i] @ Gd[i + 1]
+            Gd[i] = self.Sinv[i] - Go[i] @ self.W[i].T
+        width = size + np.concatenate([size[1:], [0]])
+        flat = np.concatenate([np.hstack([Gd[i]] + ([Go[i]] if i < n_lev - 1 else [])).ravel()
+                               for i in range(n_lev)])
+        off = np.concatenate([[0], np.cumsum(size * width)])
+
+        def g(ia, ib):
+            ia, ib = np.broadcast_arrays(np.asarray(ia)[:, :, None], np.asarray(ib)[:, None, :])
+            swap = level[ia] > level[ib]
+            x, y = np.where(swap, ib, ia), np.where(swap, ia, ib)
+            lx = level[x]
+            col = np.where(level[y] == lx, pos[y], size[lx] + pos[y])
+            return flat[off[lx] + pos[x] * width[lx] + col]
+
+        return g
+
+
+@lru_cache(maxsize=None)
+def _openblas():
+    """(get, set) of the thread count of the OpenBLAS that numpy's wheel bundles, or None
+    (another BLAS, or not found: then nothing is changed)."""
+    import ctypes
+    from pathlib import Path
+
+    libs = sorted((Path(np.__file__).resolve().parent.parent / "numpy.libs").glob("*openblas*.so*"))
+    for path in libs:
+        try:
+            lib = ctypes.CDLL(str(path))
+        except OSError:
+            continue
+        for get, set_ in (("scipy_openblas_get_num_threads64_", "scipy_openblas_set_num_threads64_"),
+                          ("openblas_get_num_threads64_", "openblas_set_num_threads64_"),
+                          ("openblas_get_num_threads", "openblas_set_num_threads")):
+            if hasattr(lib, get) and hasattr(lib, set_):
+                g, s = getattr(lib, get), getattr(lib, set_)
+                g.restype, s.restype, s.argtypes = ctypes.c_int, None, [ctypes.c_int]
+                return g, s
+    return None
+
+
+@contextmanager
+def single_threaded_blas():
+    """BLAS on one thread for the block elimination: its dense blocks are a few hundred
+    wide, where threads gain little, and on a busy machine OpenBLAS's spinning threads
+    made the 400-model elimination ten times slower (2 s -> 25 s, measured)."""
+    lib = _openblas()
+    if lib is None:
+        yield
+        return
+    get, set_ = lib
+    old = get()
+    set_(1)
+    try:
+        yield
+    finally:
+        set_(old)

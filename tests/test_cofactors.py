@@ -1,6 +1,7 @@
 """The cofactors by elimination of the points and a selected inversion (gauss_helmert
-_cofactors_schur) against the reference that solves the bordered system for every column,
-for every method that yields cofactors, on a 2-strip block."""
+_cofactors_schur, and the route the adjustments take, schur.PointSchur.cofactors, from
+the factorisation of the last solve) against the reference that solves the bordered
+system for every column, for every method that yields cofactors, on a 2-strip block."""
 
 from __future__ import annotations
 
@@ -26,14 +27,23 @@ def test_schur_cofactors_equal_the_column_solves(block, method, monkeypatch):
     orig = GH.GaussHelmert.cofactors
 
     def both(self, batches, groups, want_full, qvv):
+        assert self.schur is not None
         fast = GH._cofactors_schur(self, batches, groups, qvv, True)
+        self.schur.factor(batches)
+        schur = self.schur.cofactors(batches, groups, qvv, True)
         ref = self.cofactors_by_columns(batches, groups, True, qvv)
         seen.append((fast, ref))
+        seen.append((schur, ref))
         return orig(self, batches, groups, want_full, qvv)
 
     monkeypatch.setattr(GH.GaussHelmert, "cofactors", both)
     pipeline.run(block, method=method)
-    (fast, ref), = seen
+    assert len(seen) == 2
+    for fast, ref in seen:
+        _compare(fast, ref)
+
+
+def _compare(fast, ref):
     assert fast[0] is not None and set(fast[0]) == set(ref[0])
     for k, b in ref[0].items():
         assert np.abs(fast[0][k] - b).max() <= 1e-7 * np.abs(b).max(), k

@@ -1,0 +1,122 @@
+"""The solve by eliminating the points (runtime/schur.py) against the sparse QR of the whole
+bordered matrix, for every method that uses it, on a 2-strip block; the block
+elimination by levels (linalg.BlockTridiagonal) against dense numpy; a system without
+datum still found singular."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from phototri.runtime import developed, pipeline
+from phototri.runtime import gauss_helmert as GH
+from phototri.runtime.block import read_block
+from phototri.runtime.kernels import Kernels
+from phototri.runtime.linalg import BlockTridiagonal, levels_of
+from phototri.runtime.schur import PointSchur
+from phototri.runtime.simulate import simulate
+
+
+@pytest.fixture(scope="module")
+def block(tmp_path_factory):
+    d = tmp_path_factory.mktemp("schur") / "blk"
+    simulate(d, preset="paper-1", strips=2, models=3, seed=3)
+    return read_block(d)
+
+
+@pytest.mark.parametrize("method", ["developed", "classical", "bundle"])
+def test_schur_solve_equals_the_dense_solve(block, method, monkeypatch):
+    """Both routes against LU of the dense bordered matrix (small block), to round-off: the
+    classical system has condition 2.5e8, where the QR itself differs from the dense LU by
+    1e-8 of the largest component."""
+    seen = []
+    orig = GH.GaussHelmert.solve
+
+    def both(self, batches):
+        assert self.schur is not None  # the route under test is taken
+        du, K = orig(self, batches)
+        self._set_kkt(batches)
+        M = np.array(self.kkt.matrix.full())
+        W = np.concatenate([b.W.ravel() for b in batches])
+        rhs = np.concatenate([-W, np.zeros(self.n_unknown)])
+        seen.append((np.concatenate([k.ravel() for k in K] + [du]), self.kkt.solve(rhs[:, None])[:, 0],
+                     np.linalg.solve(M, rhs)))
+        return du, K
+
+    monkeypatch.setattr(GH.GaussHelmert, "solve", both)
+    pipeline.run(block, method=method)
+    assert len(seen) >= 2
+    for fast, qr, dense in seen:
+        scale = np.abs(dense).max()
+        assert np.abs(fast - dense).max() <= 1e-7 * scale
+        assert np.abs(qr - dense).max() <= 1e-7 * scale
+
+
+def _developed_batches(block, with_control=True):
+    k = Kernels()
+    models, start, _ = pipeline.prepare(block, k)
+    lay = developed.layout(models, block.control())
+    u = developed._unknowns(start, lay, models, block.options.angles, k)
+    lam = {m.id: m.obs.copy() for m in models}
+    bs, _, _ = developed._batches(models, lay, u, lam, block.camera.f_mm, block.options.angles, k)
+    return (bs if with_control else bs[:-1]), lay
+
+
+def test_a_system_without_datum_is_singular(block):
+    bs, lay = _developed_batches(block, with_control=False)
+    gh = GH.GaussHelmert(bs, lay.n_unknown, points=list(lay.point_col.values()))
+    assert gh.schur is not None
+    with pytest.raises(np.linalg.LinAlgError):  # the elimination itself sees it ...
+        gh.schur.factor(bs)
+    with pytest.raises(np.linalg.LinAlgError):  # ... and so does the solve as a whole
+        gh.solve(bs)
+    full, lay = _developed_batches(block)
+    gh = GH.GaussHelmert(full, lay.n_unknown, points=list(lay.point_col.values()))
+    gh.schur.factor(full)  # with its control: regular
+
+
+def test_a_structure_it_does_not_cover_keeps_the_qr(block):
+    bs, lay = _developed_batches(block)
+    gh = GH.GaussHelmert(bs, lay.n_unknown)  # no points given
+    assert gh.schur is None
+    du, _ = gh.solve(bs)
+    ref = GH.GaussHelmert(bs, lay.n_unknown, points=list(lay.point_col.values()))
+    du2, _ = ref.solve(bs)
+    assert ref.schur is not None
+    assert np.abs(du - du2).max() <= 1e-8 * np.abs(du).max()
+
+
+def test_block_tridiagonal_against_dense():
+    rng = np.random.default_rng(4)
+    n = 60
+    band = np.abs(np.arange(n)[:, None] - np.arange(n)[None, :]) <= 4
+    A = rng.normal(size=(n, n)) * band
+    A = A + A.T
+    A[np.arange(0, n, 7), np.arange(0, n, 7)] = 0.0  # zero diagonal entries: indefinite
+    r, c = np.nonzero(band)
+    sn = np.arange(n) // 3
+    level = levels_of(r, c, sn, sn.max() + 1)
+    assert level is not None and level.max() > 3
+    bt = BlockTridiagonal(level, sn, r, c)
+    bt.factor(A[r, c])
+    b = rng.normal(size=n)
+    assert np.abs(bt.solve(b) - np.linalg.solve(A, b)).max() <= 1e-9 * np.abs(np.linalg.solve(A, b)).max()
+    G = bt.selected_inverse()
+    Ainv = np.linalg.inv(A)
+    near = np.abs(level[:, None] - level[None, :]) <= 1
+    ia, ib = np.nonzero(near)
+    got = G(ia[:, None], ib[:, None])[:, 0, 0]
+    assert np.abs(got - Ainv[ia, ib]).max() <= 1e-9 * np.abs(Ainv).max()
+
+
+def test_point_schur_solve_is_the_inverse_applied(block):
+    bs, lay = _developed_batches(block)
+    gh = GH.GaussHelmert(bs, lay.n_unknown, points=list(lay.point_col.values()))
+    ps = gh.schur
+    assert isinstance(ps, PointSchur)
+    ps.factor(bs)
+    gh._set_kkt(bs)
+    rng = np.random.default_rng(1)
+    rhs = rng.normal(size=gh.n_cond + gh.n_unknown)
+    ref = gh.kkt.solve(rhs[:, None])[:, 0]
+    assert np.abs(ps.solve(rhs) - ref).max() <= 1e-8 * np.abs(ref).max()
