@@ -52,30 +52,37 @@ class Kernels:
 
     @lru_cache(maxsize=None)
     def _entry(self, name: str):
-        _, table, _ = KERNELS[name]
-        batched = any(pp for _, _, pp in table)
-        fn = getattr(self._cdll(), f"phototri_{name}_batch" if batched else f"phototri_{name}")
-        fn.restype = None
-        return fn, batched
-
-    def _native(self, name: str, args: dict, n: int) -> list[np.ndarray]:
-        """Every output of the native function (values and declared Jacobians), (n, *dims)."""
+        """The native function with its argument types declared (plain addresses are passed:
+        a call costs microseconds, which matters for the thousands of small calls of an
+        adjustment), whether it is batched, the inputs' (name, size, per point) and the
+        outputs' sizes and shapes."""
         import ctypes
 
         _, table, outs = KERNELS[name]
-        fn, batched = self._entry(name)
-        ins = []
-        for a, dims, per_point in table:
-            size = int(np.prod(dims)) if dims else 1
-            ins.append(np.ascontiguousarray(np.asarray(args[a], dtype=float).reshape((n, size) if per_point
-                                                                                     else (size,))))
-        res = [np.empty((n, int(np.prod(o[1])) if o[1] else 1)) for o in outs]
-        ptrs = [x.ctypes.data_as(ctypes.c_void_p) for x in ins + res]
+        batched = any(pp for _, _, pp in table)
+        fn = getattr(self._cdll(), f"phototri_{name}_batch" if batched else f"phototri_{name}")
+        fn.restype = None
+        fn.argtypes = ([ctypes.c_size_t] if batched else []) + [ctypes.c_void_p] * (len(table) + len(outs))
+        ins = tuple((a, int(np.prod(dims)) if dims else 1, pp) for a, dims, pp in table)
+        out = tuple((int(np.prod(o[1])) if o[1] else 1, tuple(o[1])) for o in outs)
+        return fn, batched, ins, out
+
+    def _native(self, name: str, args: dict, n: int) -> list[np.ndarray]:
+        """Every output of the native function (values and declared Jacobians), (n, *dims)."""
+        fn, batched, ins, outs = self._entry(name)
+        keep = []
+        for a, size, per_point in ins:
+            x = np.ascontiguousarray(args[a], dtype=float)
+            if x.size != (n * size if per_point else size):
+                raise ValueError(f"{name}: argument {a} has {x.size} values, expected {n * size if per_point else size}")
+            keep.append(x)
+        res = [np.empty((n, size)) for size, _ in outs]
+        ptrs = [x.ctypes.data for x in keep] + [r.ctypes.data for r in res]
         if batched:
-            fn(ctypes.c_size_t(n), *ptrs)
+            fn(n, *ptrs)
         else:
             fn(*ptrs)
-        return [r.reshape((n,) + tuple(o[1])) for r, o in zip(res, outs)]
+        return [r.reshape((n,) + shape) for r, (_, shape) in zip(res, outs)]
 
     @staticmethod
     @lru_cache(maxsize=None)
@@ -141,13 +148,61 @@ class Kernels:
             where = [self._declared(name, of, tuple(wrt)) for of, wrt in jacobians]
             if all(w is not None for w in where):
                 n = _count(table, args)
-                res = self._native(name, args, n)
-                rows = {o[0]: int(np.prod(o[1])) if o[1] else 1 for o in outs if o[2] is None}
-                vals = [r for r, o in zip(res, outs) if o[2] is None]
-                jacs = [np.concatenate([res[k].reshape(n, rows[of], -1)[:, :, sl] for k, sl in w], axis=2)
-                        for (of, _), w in zip(jacobians, where)]
-                return vals, jacs
+                return _pick(outs, self._native(name, args, n), jacobians, where, n)
         return self.values(name, **args), [self.jacobian(name, of, wrt, **args) for of, wrt in jacobians]
+
+    def evaluate_segments(self, name: str, jacobians, counts, **args):
+        """evaluate() for many calls at once (the models of a block, each with its own
+        rotation): segment s has counts[s] points; per-point arguments hold the rows of
+        all segments one after another, shared arguments one row per segment. Returns
+        the values and Jacobians stacked over all points (a kernel without per-point
+        inputs: one row per segment). The batched C route calls the entry point per
+        segment on offsets into one buffer, so a segment costs a C call, not a Python
+        round of array conversions."""
+        counts = np.asarray(counts, dtype=np.int64)
+        _, table, outs = KERNELS[name]
+        n_seg = len(counts)
+        where = [self._declared(name, of, tuple(wrt)) for of, wrt in jacobians] if self.backend == "batch" else None
+        if where is not None and all(w is not None for w in where):
+            fn, batched, ins, outsz = self._entry(name)
+            rows = counts if batched else np.ones(n_seg, dtype=np.int64)
+            N = int(rows.sum())
+            base, step = [], []
+            keep = []
+            for a, size, pp in ins:
+                x = np.ascontiguousarray(args[a], dtype=float)
+                one = not pp and x.size == size  # a shared argument common to every segment
+                if x.size != (N if pp else n_seg) * size and not one:
+                    raise ValueError(f"{name}: argument {a} has {x.size} values, expected {(N if pp else n_seg) * size}")
+                keep.append(x)
+                base.append(x.ctypes.data)
+                step.append((0 if one else 8 * size, pp))
+            res = [np.empty((N, size)) for size, _ in outsz]
+            base += [r.ctypes.data for r in res]
+            step += [(8 * size, True) for size, _ in outsz]
+            start = np.concatenate([[0], np.cumsum(rows)[:-1]]).tolist()
+            for s_, (p0, c) in enumerate(zip(start, counts.tolist())):
+                ptrs = [b + (p0 if pp else s_) * st for b, (st, pp) in zip(base, step)]
+                if batched:
+                    fn(c, *ptrs)
+                else:
+                    fn(*ptrs)
+            res = [r.reshape((N,) + shape) for r, (_, shape) in zip(res, outsz)]
+            return _pick(outs, res, jacobians, where, N)
+        # the other routes: one evaluate() per segment
+        pp_of = {a: pp for a, _, pp in table}
+        batched = any(pp_of.values())
+        start = np.concatenate([[0], np.cumsum(counts)])
+        parts = []
+        for s_ in range(n_seg):
+            seg = {a: (np.asarray(x)[start[s_]:start[s_ + 1]] if pp_of[a] else
+                       np.asarray(x) if _one_row(name, a, x) else np.asarray(x)[s_]) for a, x in args.items()}
+            parts.append(self.evaluate(name, jacobians, **seg))
+        if not batched:
+            parts = [([np.asarray(v)[:1] for v in vs], [np.asarray(j)[:1] for j in js]) for vs, js in parts]
+        vals = [np.concatenate([p[0][i] for p in parts]) for i in range(len(parts[0][0]))]
+        jacs = [np.concatenate([p[1][i] for p in parts]) for i in range(len(jacobians))]
+        return vals, jacs
 
     def jacobian(self, name: str, of: str, wrt: tuple[str, ...], **args) -> np.ndarray:
         """d(of)/d(wrt args, columns concatenated), (n, rows, cols)."""
@@ -176,6 +231,21 @@ class Kernels:
             blk = res[k0 + arg_names.index(a)].full()  # rows x (cols * n), point-major blocks
             picked.append(blk.reshape(rows, n, -1).transpose(1, 0, 2))
         return np.concatenate(picked, axis=2)
+
+
+def _pick(outs, res, jacobians, where, n):
+    """The value outputs and the asked Jacobian blocks out of a native call's outputs."""
+    rows = {o[0]: int(np.prod(o[1])) if o[1] else 1 for o in outs if o[2] is None}
+    vals = [r for r, o in zip(res, outs) if o[2] is None]
+    jacs = [np.concatenate([res[k].reshape(n, rows[of], -1)[:, :, sl] for k, sl in w], axis=2)
+            for (of, _), w in zip(jacobians, where)]
+    return vals, jacs
+
+
+def _one_row(name, a, x) -> bool:
+    """Whether shared argument a of kernel name is given once for every segment."""
+    dims = next(d for b, d, _ in KERNELS[name][1] if b == a)
+    return np.asarray(x).size == (int(np.prod(dims)) if dims else 1)
 
 
 def _count(table, args) -> int:
