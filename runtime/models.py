@@ -15,7 +15,7 @@ import numpy as np
 
 from .block import Block, natural_key
 from .kernels import Kernels
-from .relative_orientation import RelativeOrientation, orient
+from .relative_orientation import RelativeOrientation, orient_all
 
 
 @dataclass
@@ -64,8 +64,9 @@ def build_models(block: Block) -> tuple[list[StereoModel], list[str]]:
 
 
 def orient_models(models: list[StereoModel], block: Block, kernels: Kernels) -> None:
-    for m in models:
-        m.ro = orient(m.id, m.obs, m.cov, block.camera.f_mm, block.options.angles, kernels)
+    ros = orient_all([(m.id, m.obs, m.cov) for m in models], block.camera.f_mm, block.options.angles, kernels)
+    for m, ro in zip(models, ros):
+        m.ro = ro
 
 
 def model_points(m: StereoModel, lam: np.ndarray, f: float, kernels: Kernels):
