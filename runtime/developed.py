@@ -104,10 +104,11 @@ def _unknowns(start: Start, lay: Layout, models, angles: str, kernels: Kernels) 
     u = np.zeros(lay.n_unknown)
     for p, c in lay.photo_col.items():
         u[c:c + 3] = start.centres[p]
-    for m in models:
+    (a,), _ = kernels.evaluate_segments(f"angles_from_rotation_{angles}", (), np.ones(len(models)),
+                                        M=np.array([start.M0[m.id] for m in models]))
+    for m, am in zip(models, a):
         c = lay.model_col[m.id]
-        (a,) = kernels.values(f"angles_from_rotation_{angles}", M=start.M0[m.id][None])
-        u[c:c + 3] = a[0]
+        u[c:c + 3] = am
         u[c + 3] = start.t[m.id]
     for p, c in lay.point_col.items():
         u[c:c + 3] = start.points[p]
@@ -127,22 +128,61 @@ def absolute_orientation(m: StereoModel, lay: Layout, u: np.ndarray, angles: str
     return T_ao, B
 
 
-def _batches(models, lay: Layout, u, lam, f, angles, kernels):
+class _Stack:
+    """The models' points one after another (model j's rows first[j]:first[j + 1]), and
+    the index arrays of their unknowns: the linearisation and the corrections of all
+    models then take one kernel call each (Kernels.evaluate_segments) instead of a
+    Python round per model."""
+
+    def __init__(self, models, lay: Layout):
+        self.counts = np.array([len(m.points) for m in models], dtype=np.int64)
+        self.first = np.concatenate([[0], np.cumsum(self.counts)])
+        self.seg = np.repeat(np.arange(len(models)), self.counts)
+        self.obs = np.concatenate([m.obs for m in models]).reshape(-1, 4)
+        self.cov = np.concatenate([m.cov for m in models]).reshape(-1, 4, 4)
+        self.M_right = np.array([m.ro.M_right for m in models])
+        self.base = np.array([m.ro.base for m in models])
+        three = np.arange(3)
+        self.mcols = np.array([lay.model_columns(m) for m in models], dtype=np.int64)  # (M, 7)
+        self.point_cols = np.array([lay.point_col[p] for m in models for p in m.points], dtype=np.int64)
+        # absolute orientation: per model its points, then its right projection centre
+        ao = []
+        for m in models:
+            ao += [lay.point_col[p] for p in m.points] + [lay.photo_col[m.right]]
+        self.ao_cols = np.array(ao, dtype=np.int64)[:, None] + three        # (N + M, 3)
+        self.ao_counts = self.counts + 1
+        ao_first = np.concatenate([[0], np.cumsum(self.ao_counts)])
+        self.centre_row = ao_first[1:] - 1
+        self.is_point = np.ones(len(ao), dtype=bool)
+        self.is_point[self.centre_row] = False
+        self.cols = np.concatenate([self.mcols[np.repeat(np.arange(len(models)), self.ao_counts)], self.ao_cols],
+                                   axis=1)  # (N + M, 10)
+        self.ao_first = ao_first
+
+
+def _batches(models, lay: Layout, u, lam, f, angles, kernels, st: _Stack | None = None):
     """The linearised conditions at (u, lam): per model its points and its right centre,
-    then the control coordinates."""
+    then the control coordinates. lam: the adjusted measurements of all models' points
+    stacked as in st (or a dict per model)."""
+    st = st or _Stack(models, lay)
+    if isinstance(lam, dict):
+        lam = np.concatenate([lam[m.id] for m in models]).reshape(-1, 4)
+    (T,), (alpha,) = kernels.evaluate_segments("model_point_rot", (("T", ("obs",)),), st.counts, obs=lam, f=f,
+                                               M_left=np.eye(3), M_right=st.M_right, base=st.base)
+    mc = st.mcols[:, 3]
+    (T_ao,), (B,) = kernels.evaluate_segments(
+        f"absolute_orientation_{angles}", (("T", ("P_H", "angles", "t", "P_G")),), st.ao_counts,
+        P_H=u[st.mcols[:, :3]], angles=u[st.mcols[:, 3:6]], t=u[mc + 3], P_G=u[st.ao_cols])
+    W = T + np.einsum("nij,nj->ni", alpha, st.obs - lam) - T_ao[st.is_point]
+    B = -B
     batches, point_batch, alphas = [], {}, {}
-    for m in models:
-        T, alpha = model_points(m, lam[m.id], f, kernels)
-        alphas[m.id] = alpha
-        mcols = lay.model_columns(m)
-        T_ao, B = absolute_orientation(m, lay, u, angles, kernels)
-        cols = np.array([mcols + [c, c + 1, c + 2] for c in
-                         [lay.point_col[p] for p in m.points] + [lay.photo_col[m.right]]])
-        n = len(m.points)
-        W = T + np.einsum("nij,nj->ni", alpha, m.obs - lam[m.id]) - T_ao[:n]
+    for j, m in enumerate(models):
+        a, b = st.first[j], st.first[j + 1]
+        r0, rc = st.ao_first[j], st.centre_row[j]
+        alphas[m.id] = alpha[a:b]
         point_batch[m.id] = len(batches)
-        batches.append(Batch(cols[:n], -B[:n], W, alpha, m.cov))
-        batches.append(Batch(cols[n:], -B[n:], m.ro.base[None] - T_ao[n:]))
+        batches.append(Batch(st.cols[r0:rc], B[r0:rc], W[a:b], alpha[a:b], st.cov[a:b]))
+        batches.append(Batch(st.cols[rc:rc + 1], B[rc:rc + 1], st.base[j][None] - T_ao[rc:rc + 1]))
     if lay.control:
         batches.append(control_batch(lay.control, u))
     return batches, point_batch, alphas
@@ -153,37 +193,37 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
     f = block.camera.f_mm
     lay = layout(models, block.control())
     u = _unknowns(start, lay, models, angles, kernels)
-    lam = {m.id: m.obs.copy() for m in models}
-    batches, point_batch, alphas = _batches(models, lay, u, lam, f, angles, kernels)
-    gh = GaussHelmert(batches, lay.n_unknown)
+    st = _Stack(models, lay)
+    lam = st.obs.copy()
+    batches, point_batch, alphas = _batches(models, lay, u, lam, f, angles, kernels, st)
+    gh = GaussHelmert(batches, lay.n_unknown, points=list(lay.point_col.values()))
     if gh.redundancy < 0:
         raise AdjustmentError(f"the adjustment has {gh.n_cond} conditions for {lay.n_unknown} unknowns: "
                               "too little control for the datum")
     history: list[Iteration] = []
     prev_M = None
     converged = False
+    point_unknowns = (np.array(list(lay.point_col.values()), dtype=np.int64)[:, None] + np.arange(3)).ravel()
+    pb = [point_batch[m.id] for m in models]
     for it in range(1, block.options.max_iterations + 1):
         if it > 1:
-            batches, point_batch, alphas = _batches(models, lay, u, lam, f, angles, kernels)
+            batches, point_batch, alphas = _batches(models, lay, u, lam, f, angles, kernels, st)
         try:
             du, Ks = gh.solve(batches)
         except np.linalg.LinAlgError:
             raise AdjustmentError("the normal equations are singular: the datum is not fixed (too little control, "
                                   "or a part of the block not connected to it)") from None
         u = u + du
-        corr = []
-        for m in models:
-            i = point_batch[m.id]
-            v = gh.corrections(batches[i], Ks[i])
-            lam[m.id] = m.obs + v
-            mc = lay.model_col[m.id]
-            M0 = kernels.values(f"rotation_{angles}", angles=u[mc:mc + 3][None])[0][0]
-            corr.append(np.einsum("ij,nj->ni", M0, np.einsum("nij,nj->ni", alphas[m.id], v)) / u[mc + 3])
+        alpha = np.concatenate([batches[i].A for i in pb])
+        v = np.einsum("nkj,nik,ni->nj", st.cov, alpha, np.concatenate([Ks[i] for i in pb]))  # S A^T K
+        lam = st.obs + v
+        mc = st.mcols[:, 3]
+        (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), np.ones(len(models)), angles=u[st.mcols[:, 3:6]])
+        corr = np.einsum("nij,nj->ni", M0[st.seg], np.einsum("nij,nj->ni", alpha, v)) / u[mc + 3][st.seg][:, None]
         omega = gh.omega(batches, Ks)
-        corr = np.vstack(corr)
         M = tuple(float(x) for x in np.sqrt(np.mean(corr**2, axis=0)))
         sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
-        max_du = float(np.abs(du[[c + k for c in lay.point_col.values() for k in range(3)]]).max())
+        max_du = float(np.abs(du[point_unknowns]).max())
         history.append(Iteration(M, max_du, sigma0))
         if log:
             log(f"iteration {it}: M_x {M[0]:.4f} M_y {M[1]:.4f} M_z {M[2]:.4f} m, max correction {max_du:.3g} m, "
@@ -195,5 +235,6 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
             converged = True
             break
         prev_M = M
-    return Solution(lay, u, lam, {m.id: lam[m.id] - m.obs for m in models}, gh, batches, point_batch,
+    lam_d = {m.id: lam[st.first[j]:st.first[j + 1]].copy() for j, m in enumerate(models)}
+    return Solution(lay, u, lam_d, {m.id: lam_d[m.id] - m.obs for m in models}, gh, batches, point_batch,
                     history, converged, sigma0, gh.redundancy, omega)
