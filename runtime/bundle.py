@@ -127,17 +127,23 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     ctrl = control_rows(control, point_col)
     photos_order = sorted(by_photo)
 
+    # every photo's observations stacked, so that the linearisation is one kernel call
+    counts = np.array([len(by_photo[ph]) for ph in photos_order], dtype=np.int64)
+    first = np.concatenate([[0], np.cumsum(counts)])
+    pcols = np.array([point_col[o.point] for ph in photos_order for o in by_photo[ph]], dtype=np.int64)[:, None] \
+        + np.arange(3)
+    phcols = np.array([photo_col[ph] for ph in photos_order], dtype=np.int64)[:, None] + np.arange(6)
+    cols_all = np.concatenate([np.repeat(phcols, counts, axis=0), pcols], axis=1)
+    xy_all = np.concatenate([xy_obs[ph] for ph in photos_order]).reshape(-1, 2)
+    cov_all = np.concatenate([cov[ph] for ph in photos_order]).reshape(-1, 2, 2)
+    eye = np.broadcast_to(np.eye(2), (len(xy_all), 2, 2)).copy()
+
     def batches(u):
-        out = []
-        for ph in photos_order:
-            c = photo_col[ph]
-            os_ = by_photo[ph]
-            P_G = np.array([u[point_col[o.point]:point_col[o.point] + 3] for o in os_])
-            args = dict(P_G=P_G, P_S=u[c:c + 3], angles=u[c + 3:c + 6], interior=interior)
-            (pred,), (J,) = kernels.evaluate(f"collinearity_{angles}", (("xy", ("P_S", "angles", "P_G")),), **args)
-            n = len(os_)
-            cols = np.array([list(range(c, c + 6)) + [point_col[o.point] + k for k in range(3)] for o in os_])
-            out.append(Batch(cols, -J, xy_obs[ph] - pred, np.broadcast_to(np.eye(2), (n, 2, 2)).copy(), cov[ph]))
+        (pred,), (J,) = kernels.evaluate_segments(f"collinearity_{angles}", (("xy", ("P_S", "angles", "P_G")),), counts,
+                                                  P_G=u[pcols], P_S=u[phcols[:, :3]], angles=u[phcols[:, 3:6]],
+                                                  interior=interior)
+        W = xy_all - pred
+        out = [Batch(cols_all[a:b], -J[a:b], W[a:b], eye[a:b], cov_all[a:b]) for a, b in zip(first[:-1], first[1:])]
         if ctrl:
             out.append(control_batch(ctrl, u))
         return out

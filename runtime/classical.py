@@ -54,27 +54,33 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     for p, c in photo_col.items():
         u[c:c + 3] = start.centres[p]
     observed = {m.id: np.vstack([model_points(m, m.obs, f, kernels)[0], np.zeros(3), m.ro.base]) for m in models}
-    targets = {m.id: [point_col[p] for p in m.points] + [photo_col[m.left], photo_col[m.right]] for m in models}
     control = control_rows(block.control(), point_col)
+    # every model's targets (its points, then both projection centres) stacked, so that the
+    # linearisation of all models is one kernel call
+    counts = np.array([len(m.points) + 2 for m in models], dtype=np.int64)
+    first = np.concatenate([[0], np.cumsum(counts)])
+    tcols = np.array([c for m in models for c in [point_col[p] for p in m.points] + [photo_col[m.left], photo_col[m.right]]],
+                     dtype=np.int64)[:, None] + np.arange(3)
+    mcols = np.array([model_col[m.id] for m in models], dtype=np.int64)[:, None] + np.arange(7)
+    cols_all = np.concatenate([np.repeat(mcols, counts, axis=0), tcols], axis=1)
+    obs_all = np.concatenate([observed[m.id] for m in models])
+    eye = np.broadcast_to(np.eye(3), (len(obs_all), 3, 3)).copy()
+    S_all = np.broadcast_to(sigma2 * np.eye(3), (len(obs_all), 3, 3)).copy()
 
     def batches(u):
-        out = []
-        for m in models:
-            c = model_col[m.id]
-            P_G = np.array([u[t:t + 3] for t in targets[m.id]])
-            ao = dict(P_H=u[c:c + 3], angles=u[c + 3:c + 6], t=u[c + 6], P_G=P_G)
-            (T_ao,), (B,) = kernels.evaluate(f"absolute_orientation_{angles}",
-                                             (("T", ("P_H", "angles", "t", "P_G")),), **ao)
-            n = len(P_G)
-            cols = np.array([list(range(c, c + 7)) + [t, t + 1, t + 2] for t in targets[m.id]])
-            out.append(Batch(cols, -B, observed[m.id] - T_ao, np.broadcast_to(np.eye(3), (n, 3, 3)).copy(),
-                             np.broadcast_to(sigma2 * np.eye(3), (n, 3, 3)).copy()))
+        (T_ao,), (B,) = kernels.evaluate_segments(
+            f"absolute_orientation_{angles}", (("T", ("P_H", "angles", "t", "P_G")),), counts,
+            P_H=u[mcols[:, :3]], angles=u[mcols[:, 3:6]], t=u[mcols[:, 6]], P_G=u[tcols])
+        W = obs_all - T_ao
+        out = [Batch(cols_all[a:b], -B[a:b], W[a:b], eye[a:b], S_all[a:b]) for a, b in zip(first[:-1], first[1:])]
         if control:
             out.append(control_batch(control, u))
         return out
 
     bs = batches(u)
-    gh = GaussHelmert(bs, n_unknown, points=list(point_col.values()))
+    # the projection centres, like the points, are three unknowns each that only their own
+    # conditions (and the model's elements) involve: both are eliminated as clusters
+    gh = GaussHelmert(bs, n_unknown, points=list(point_col.values()) + list(photo_col.values()))
     if gh.redundancy < 0:
         raise AdjustmentError("too little control for the datum")
     history, converged, prev = [], False, None
@@ -87,13 +93,12 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
         except np.linalg.LinAlgError:
             raise AdjustmentError("the normal equations are singular: the datum is not fixed") from None
         u = u + du
-        resid = []
-        for m, b, K in zip(models, bs, Ks):
-            c = model_col[m.id]
-            M0 = kernels.values(f"rotation_{angles}", angles=u[c + 3:c + 6][None])[0][0]
-            resid.append(gh.corrections(b, K) @ M0.T / u[c + 6])  # model-coordinate residuals in metres
+        (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), np.ones(len(models)), angles=u[mcols[:, 3:6]])
+        v = np.concatenate([gh.corrections(b, K) for b, K in zip(bs, Ks[:len(models)])])
+        seg = np.repeat(np.arange(len(models)), counts)
+        resid = np.einsum("nij,nj->ni", M0[seg], v) / u[mcols[:, 6]][seg][:, None]  # model-coordinate residuals in m
         omega = gh.omega(bs, Ks)
-        M = tuple(float(x) for x in np.sqrt(np.mean(np.vstack(resid) ** 2, axis=0)))
+        M = tuple(float(x) for x in np.sqrt(np.mean(resid ** 2, axis=0)))
         sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
         max_du = float(np.abs(du[point_cols]).max())
         history.append({"M_x": M[0], "M_y": M[1], "M_z": M[2], "max_correction_m": max_du, "sigma0": sigma0})
