@@ -8,7 +8,8 @@ with A_g (k x m) the partials w.r.t. the group's own m measurements (None: a gro
 without measurements, such as a projection centre or fixed control), S_g their
 covariance, B_g (k x c) the partials w.r.t. the c unknowns in ``cols``, W_g the
 misclosure. Minimising sum v_g^T S_g^-1 v_g (eq 6) gives the bordered system of eq 9
-with Q_g = A_g S_g A_g^T (eq 10), solved in runtime/linalg.py; then v_g = S_g A_g^T K_g
+with Q_g = A_g S_g A_g^T (eq 10), solved by eliminating the points (runtime/schur.py)
+where the structure allows, else by sparse QR (runtime/linalg.py); then v_g = S_g A_g^T K_g
 and v^T S^-1 v = sum K_g^T Q_g K_g (no inverse of S needed, so a variance 0 is allowed).
 
 The methods (developed, classical, bundle) differ only in the batches they build.

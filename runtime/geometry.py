@@ -76,14 +76,20 @@ def ray_warnings(models, T: dict[str, np.ndarray], f: float, min_angle: float = 
 def point_conditioning(adj, max_ratio: float = MAX_POINT_SIGMA_RATIO) -> list[dict]:
     """Points whose covariance is nearly singular: largest over smallest principal sigma."""
     out = []
-    for p, cov in adj.point_cov.items():
-        cov = np.asarray(cov, dtype=float)
-        if not np.all(np.isfinite(cov)) or np.any(np.diag(cov) <= 0):
-            continue  # fixed (control with sigma 0) or not estimated
-        lam, vec = np.linalg.eigh(0.5 * (cov + cov.T))
+    if not adj.point_cov:
+        return out
+    names = list(adj.point_cov)
+    covs = np.array([np.asarray(adj.point_cov[p], dtype=float) for p in names]).reshape(-1, 3, 3)
+    # fixed (control with sigma 0) or not estimated: left out
+    ok = np.all(np.isfinite(covs), axis=(1, 2)) & np.all(np.diagonal(covs, axis1=1, axis2=2) > 0, axis=1)
+    idx = np.flatnonzero(ok)
+    if len(idx) == 0:
+        return out
+    lam_all, vec_all = np.linalg.eigh(0.5 * (covs[idx] + np.swapaxes(covs[idx], 1, 2)))  # all points at once
+    for i, lam, vec in zip(idx.tolist(), lam_all, vec_all):
         ratio = float(np.sqrt(lam[-1] / lam[0])) if lam[0] > 0 else None  # None: singular
         if ratio is None or ratio > max_ratio:
-            out.append({"point": p, "sigma_ratio": ratio, "sigma_max_m": float(np.sqrt(max(lam[-1], 0))),
+            out.append({"point": names[i], "sigma_ratio": ratio, "sigma_max_m": float(np.sqrt(max(lam[-1], 0))),
                         "sigma_min_m": float(np.sqrt(max(lam[0], 0))), "direction": vec[:, -1].tolist()})
     return sorted(out, key=lambda d: -(d["sigma_ratio"] or np.inf))
 

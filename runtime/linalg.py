@@ -1,4 +1,7 @@
-"""The sparse bordered (KKT) system of the Gauss-Helmert adjustment, on CasADi.
+"""The sparse bordered (KKT) system of the Gauss-Helmert adjustment: the general route on
+CasADi's sparse QR (below), and the dense block elimination by levels that the route
+through the points' elimination (runtime/schur.py, what the developed, classical and
+bundle adjustments take) factors its reduced system with.
 
 Eq 9 as one symmetric indefinite system,
 
