@@ -274,14 +274,30 @@ def lower(kernel: Kernel, name: str, blocks: list[Block], stages: list[tuple[sp.
     for s, e in zip(stage_syms, reduced[: len(stage_syms)]):
         defs[s] = e
     outs = reduced[len(stage_syms):]
-    # Inline definitions that are just another symbol or a number.
+    # Inline definitions that are another symbol, its negative or a number (a sign change is
+    # free inside a sum), and merge definitions that inlining made identical (a partial
+    # equal to a value stage, as du1/dkappa = u2 of a rotation): each such pass can expose
+    # more, so repeat to a fixed point.
+    rank0 = {s: i for i, s in enumerate(stage_syms)}
     while True:
-        alias = {s: e for s, e in defs.items() if e.is_Atom}
+        alias = {s: e for s, e in defs.items() if _is_atom(e)}
+        first: dict[sp.Expr, sp.Symbol] = {}
+        for s in sorted(defs, key=lambda z: (rank0.get(z, len(rank0)), _temp_index(z), str(z))):
+            if s in alias:
+                continue
+            if defs[s] in first:
+                alias[s] = first[defs[s]]
+            else:
+                first[defs[s]] = s
         if not alias:
             break
-        for s, e in alias.items():
-            while e in alias:
-                e = alias[e]
+        for s in list(alias):
+            e = alias[s]
+            while True:
+                e2 = e.xreplace(alias)
+                if e2 == e:
+                    break
+                e = e2
             alias[s] = e
             del defs[s]
         defs = {s: e.xreplace(alias) for s, e in defs.items()}
@@ -327,6 +343,47 @@ def lower(kernel: Kernel, name: str, blocks: list[Block], stages: list[tuple[sp.
     ]
     ops = count_ops([a.expr for a in assignments] + list(outs))
     return Program(name, kernel.args, assignments, new_blocks, ops)
+
+
+def hoist_shared(program: Program) -> Program:
+    """The batch form of a program: the parts of per-point sums and products that depend
+    on shared inputs alone (the -f a3 of X1 = a1 x + a2 y - f a3) become shared
+    assignments, computed once per batch instead of once per point.
+
+    Only the grouping of terms changes (a sum's shared terms are added first), so the
+    batch results may differ from the single-point function's in the last bits.
+    """
+    per_point_args = {s for a in program.args if a.per_point for s in a.symbols}
+    point_dep = per_point_args | {a.symbol for a in program.assignments if not a.shared}
+    taken = {str(s) for a in program.args for s in a.symbols} | {str(a.symbol) for a in program.assignments}
+    names = (sp.Symbol(f"h{k}") for k in range(10**6) if f"h{k}" not in taken)
+    made: dict[sp.Expr, sp.Symbol] = {}
+    new: list[Assignment] = []
+
+    def shared(e: sp.Expr) -> bool:
+        return not (e.free_symbols & point_dep)
+
+    def split(e: sp.Expr) -> sp.Expr:
+        if e.is_Atom or shared(e):
+            return e
+        args = [split(a) for a in e.args]
+        if e.is_Add or e.is_Mul:
+            sh = [a for a in args if shared(a) and not a.is_Number]
+            if len(sh) >= 2 or (sh and not _is_atom(sh[0])):
+                part = e.func(*sh)
+                if part not in made:
+                    made[part] = next(names)
+                    new.append(Assignment(made[part], part, True))
+                return e.func(made[part], *[a for a in args if not (shared(a) and not a.is_Number)])
+        return e.func(*args)
+
+    assignments = [a if a.shared else Assignment(a.symbol, split(a.expr), False) for a in program.assignments]
+    blocks = [Block(b.name, tuple(split(e) for e in b.entries), b.rows, b.cols, b.unit, b.doc, b.numpy_dims)
+              for b in program.blocks]
+    shared_part = [a for a in assignments if a.shared] + new
+    assignments = shared_part + [a for a in assignments if not a.shared]
+    ops = count_ops([a.expr for a in assignments] + [e for b in blocks for e in b.entries])
+    return Program(program.name, program.args, assignments, blocks, ops)
 
 
 def _temp_index(s: sp.Symbol) -> int:

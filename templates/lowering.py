@@ -63,12 +63,84 @@ def _used(program: ir.Program) -> set[sp.Symbol]:
 
 
 @dataclass
+class Roots:
+    """The batch loop in chunks of points, where the per-point work takes square roots:
+    one pass forms the roots' arguments, one takes the roots, one does the rest.
+
+    gcc keeps sqrt's errno path (a library call for a negative argument) in a loop unless
+    -fno-math-errno is given, for the whole translation unit only, and a loop with the
+    call is not vectorised. The root pass keeps the calls in a loop of its own, so the
+    two others vectorise; the first pass repeats the work the arguments need (the rays
+    and their cross products) rather than storing it. Every value is the same expression
+    as in the plain loop, so the results are bit-identical.
+    """
+
+    arrays: list[str]       # one chunk array per root
+    arg_loads: list[str]    # pass 1: the per-point loads and assignments the arguments need
+    arg_work: list[str]
+    arg_stores: list[str]   # "<array>[j] = <argument>;"
+    point_loads: list[str]  # pass 3
+    root_loads: list[str]   # "const double <root> = <array>[j];"
+    per_point: list[str]
+    stores: list[str]
+
+
+@dataclass
 class CBody:
     shared_loads: list[str]
     point_loads: list[str]
     hoisted: list[str]
     per_point: list[str]
     stores: list[str]
+    roots: Roots | None = None
+
+
+def _root_bases(exprs) -> list[sp.Expr]:
+    """Bases of the square roots the C printer emits (half-integer powers up to 8), in order."""
+    out: list[sp.Expr] = []
+    for e in exprs:
+        for node in sp.preorder_traversal(e):
+            if node.is_Pow and node.exp.is_Rational and node.exp.q == 2 and abs(node.exp) <= 8:
+                if node.base not in out:
+                    out.append(node.base)
+    return out
+
+
+def _roots(program: ir.Program, names: dict, point_syms: set, load_line: dict, stores_of) -> Roots | None:
+    per_point = [a for a in program.assignments if not a.shared]
+    point_dep = set(point_syms) | {a.symbol for a in per_point}
+    exprs = [a.expr for a in per_point] + [e for b in program.blocks for e in b.entries]
+    bases = [b for b in _root_bases(exprs) if b.free_symbols & point_dep]
+    if not bases or any(_root_bases([b]) for b in bases):
+        return None  # no roots, or roots of roots: the plain loop
+    defs = {a.symbol: a for a in per_point}
+    need: set = set()
+    stack = [s for b in bases for s in b.free_symbols]
+    while stack:
+        x = stack.pop()
+        if x in need:
+            continue
+        need.add(x)
+        if x in defs:
+            stack.extend(defs[x].expr.free_symbols)
+    if _root_bases([defs[x].expr for x in need if x in defs]):
+        return None
+    taken = set(names.values())
+    arrays = [next(f"{stem}{k}" for stem in ("root", "root_", "root__") if f"{stem}{k}" not in taken)
+              for k in range(len(bases))]
+    roots = {b: f"{arr}_j" for b, arr in zip(bases, arrays)}
+    plain = CPrinter(names)
+    pr = CPrinter(names, roots)
+    return Roots(
+        arrays=arrays,
+        arg_loads=[load_line[x] for x in load_line if x in need],
+        arg_work=[f"const double {names[a.symbol]} = {plain.doprint(a.expr)};" for a in per_point if a.symbol in need],
+        arg_stores=[f"{arr}[j] = {plain.doprint(b)};" for b, arr in zip(bases, arrays)],
+        point_loads=list(load_line.values()),
+        root_loads=[f"const double {roots[b]} = {arr}[j];" for b, arr in zip(bases, arrays)],
+        per_point=[f"const double {names[a.symbol]} = {pr.doprint(a.expr)};" for a in per_point],
+        stores=stores_of(pr),
+    )
 
 
 def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CBody:
@@ -103,17 +175,29 @@ def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CB
         per_point = hoisted + per_point
         hoisted = []
     stores = []
+    if casadi is None:
+        def stores_of(printer):
+            return [f"{b.name}[{f'{b.size}*i + ' if batch else ''}{j}] = {printer.doprint(e)};"
+                    for b in program.blocks for j, e in enumerate(b.entries)]
+        stores = stores_of(pr)
+        roots = None
+        if batch:
+            load_line = {}
+            for a in program.args:
+                if a.per_point:
+                    for j, s in enumerate(a.symbols):
+                        if s in used:
+                            load_line[s] = f"const double {names[s]} = {a.name}[{a.size}*i + {j}];"
+            roots = _roots(program, names, {s for a in program.args if a.per_point for s in a.symbols},
+                           load_line, stores_of)
+        return CBody(shared_loads, point_loads, hoisted, per_point, stores, roots)
     for k, b in enumerate(program.blocks):
-        if casadi is None:
-            off = f"{b.size}*i + " if batch else ""
-            stores += [f"{b.name}[{off}{j}] = {pr.doprint(e)};" for j, e in enumerate(b.entries)]
-        else:
-            entries = b.entries if casadi == "values" else [b.entries[idx] for idx in ccs_order(b)]
-            if not entries:
-                continue
-            stores.append(f"if (res[{k}]) {{")
-            stores += [f"  res[{k}][{j}] = {pr.doprint(e)};" for j, e in enumerate(entries)]
-            stores.append("}")
+        entries = b.entries if casadi == "values" else [b.entries[idx] for idx in ccs_order(b)]
+        if not entries:
+            continue
+        stores.append(f"if (res[{k}]) {{")
+        stores += [f"  res[{k}][{j}] = {pr.doprint(e)};" for j, e in enumerate(entries)]
+        stores.append("}")
     return CBody(shared_loads, point_loads, hoisted, per_point, stores)
 
 

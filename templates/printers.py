@@ -15,7 +15,7 @@ from sympy.printing.numpy import NumPyPrinter
 
 # Names a generated local must not take: libm's Bessel functions (declared by glibc's
 # <math.h> in C++ and GNU modes), the loop variables, C/C++ keywords we could meet.
-C_RESERVED = {"y0", "y1", "yn", "j0", "j1", "jn", "i", "n", "gamma", "exp", "log", "pow", "int",
+C_RESERVED = {"y0", "y1", "yn", "j0", "j1", "jn", "i", "n", "j", "m", "i0", "gamma", "exp", "log", "pow", "int",
               "double", "const", "this", "new", "delete", "register", "arg", "res", "iw", "w", "mem"}
 PY_RESERVED = set(keyword.kwlist) | {"np", "shape", "dtype", "sqrt", "sin", "cos", "arcsin", "arctan2"}
 
@@ -32,14 +32,15 @@ def local_names(symbols, params, reserved) -> dict[sp.Symbol, str]:
     return out
 
 
-def _power_parts(base_str: str, p: sp.Rational, sqrt_fn: str) -> str | None:
-    """x**p for integer or half-integer p as products, one division and one sqrt."""
+def _power_parts(base_str: str, p: sp.Rational, sqrt_fn: str, root: str | None = None) -> str | None:
+    """x**p for integer or half-integer p as products, one division and one sqrt
+    (``root``: the name holding sqrt(x), computed elsewhere)."""
     if not p.is_Rational or p.q not in (1, 2) or abs(p) > 8:
         return None
     k = abs(p.p) // p.q if p.q == 1 else abs(p.p) // 2
     factors = [base_str] * k
     if p.q == 2:
-        factors.append(f"{sqrt_fn}({base_str})")
+        factors.append(root or f"{sqrt_fn}({base_str})")
     prod = "*".join(factors) if factors else "1"
     if len(factors) > 1:
         prod = f"({prod})"
@@ -47,16 +48,20 @@ def _power_parts(base_str: str, p: sp.Rational, sqrt_fn: str) -> str | None:
 
 
 class CPrinter(C99CodePrinter):
-    def __init__(self, names: dict[sp.Symbol, str]):
+    """``roots``: {base: C name} of square roots computed elsewhere (the batch loops' root
+    pass); sqrt(base) prints as the name, the rest of the power as without it."""
+
+    def __init__(self, names: dict[sp.Symbol, str], roots: dict[sp.Expr, str] | None = None):
         super().__init__()
         self._names = names
+        self._roots = roots or {}
 
     def _print_Symbol(self, expr):
         return self._names.get(expr, str(expr))
 
     def _print_Pow(self, expr):
         b, p = expr.args
-        out = _power_parts(self.parenthesize(b, 100), p, "sqrt")
+        out = _power_parts(self.parenthesize(b, 100), p, "sqrt", self._roots.get(b))
         return out if out is not None else super()._print_Pow(expr)
 
     def _print_Rational(self, expr):

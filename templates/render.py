@@ -63,15 +63,16 @@ def _wrap(text: str) -> list[str]:
 def kernel_view(low: lowering.Lowered) -> dict:
     k = low.kernel
     native = low.native
+    batch = ir.hoist_shared(native)
     bodies = {
         "native": lowering.c_body(native, batch=False),
-        "batch": lowering.c_body(native, batch=True),
+        "batch": lowering.c_body(batch, batch=True),
         "values": lowering.c_body(low.values, batch=False, casadi="values"),
         "jacobian": lowering.c_body(low.jacobian, batch=False, casadi="jacobian"),
     }
     blocks = [dict(name=b.name, size=b.size, rows=b.rows, cols=b.cols, layout=_layout(b, k))
               for b in native.blocks]
-    per_point = [a.expr for a in native.assignments if not a.shared] + [e for b in native.blocks for e in b.entries]
+    per_point = [a.expr for a in batch.assignments if not a.shared] + [e for b in batch.blocks for e in b.entries]
     py = {"native": lowering.py_body(native), "jacobian": lowering.py_body(low.jacobian)}
     for blk, b in zip(py["native"].blocks, native.blocks):
         blk["layout"] = f"{_dims_text(b.numpy_dims)} " + _layout(b, k)

@@ -69,3 +69,47 @@ def test_exported_symbols_are_prefixed(c_library):
     assert len(names) > 100
     bad = [n for n in names if not n.startswith(("phototri_", "jac_phototri_")) and n not in ("_init", "_fini")]
     assert not bad, bad
+
+
+def _has_avx() -> bool:
+    try:
+        return " avx " in " " + open("/proc/cpuinfo").read().replace("\n", " ") + " "
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not _has_avx(), reason="needs a CPU with AVX")
+def test_chunked_batch_loop_is_bit_identical_to_the_plain_loop(c_library, tmp_path):
+    """With AVX the batch functions that take square roots run in chunks (roots in a pass of
+    their own, so the rest vectorises); the values must be those of the plain loop, bit for
+    bit, over a point count that is not a multiple of the chunk (a partial last chunk)."""
+    from phototri.generated import C_DIR
+
+    lib = tmp_path / "libk_avx.so"
+    cmd = ["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O3", "-mavx2", "-fPIC", "-shared",
+           "-I", str(C_DIR), *map(str, sorted(C_DIR.glob("*.c"))), "-o", str(lib), "-lm"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    avx = ctypes.CDLL(str(lib))
+    plain = ctypes.CDLL(str(c_library))
+    chunked = [k for k in kernel_names() if any(p for _, _, p in KERNELS[k][1])
+               and "root0[j] = sqrt" in _batch_source(k)]
+    assert len(chunked) >= 4
+    for kernel in chunked:
+        args = inputs(kernel, 200, np.random.default_rng(6))
+        shared = {a: np.broadcast_to(np.asarray(args[a])[0], np.shape(args[a]))
+                  for a, _, per_point in KERNELS[kernel][1] if not per_point}
+        args = {**args, **shared}
+        for a, b in zip(CKernel(avx, kernel).call_batch(args), CKernel(plain, kernel).call_batch(args)):
+            assert np.array_equal(a, b), kernel
+
+
+def _batch_source(kernel: str) -> str:
+    from phototri.generated import C_DIR
+
+    for p in C_DIR.glob("*.c"):
+        text = p.read_text()
+        start = text.find(f"void phototri_{kernel}_batch(")
+        if start >= 0:
+            return text[start:text.find("\n}\n", start)]
+    return ""

@@ -3,6 +3,9 @@
 
 #include <math.h>
 
+/* Points per chunk of a batch loop that takes square roots (see the batch functions). */
+#define PHOTOTRI_CHUNK 64
+
 /* ---------------------------------------------------------------------------------- */
 /**
  * phototri_absolute_orientation_aok: Model coordinates of a ground point and B_i (eqs 19-20), alpha-omega-kappa angles.
@@ -20,7 +23,7 @@
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
- * Operations: 26 add/sub, 71 mul, 6 sin/cos/atan
+ * Operations: 24 add/sub, 68 mul, 6 sin/cos/atan
  */
 void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
   /* inputs */
@@ -43,57 +46,49 @@ void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, cons
   const double t1 = cos(kappa_0);
   const double t8 = t1*t3;
   const double da2_0_domega_0 = -t12*t8;
-  const double t0 = cos(alpha_0);
-  const double t17 = t0*t12;
-  const double da3_0_dalpha_0 = -t17;
   const double t2 = sin(omega_0);
   const double da3_0_domega_0 = t2*t3;
   const double db1_0_domega_0 = -t2*t4;
   const double db2_0_domega_0 = -t1*t2;
-  const double t18 = t12*t4;
-  const double db2_0_dkappa_0 = -t18;
-  const double b3_0 = -t2;
-  const double db3_0_domega_0 = -t12;
+  const double t0 = cos(alpha_0);
   const double t9 = t0*t4;
   const double dc1_0_domega_0 = t12*t9;
   const double t14 = t0*t1;
   const double dc2_0_domega_0 = t12*t14;
   const double dc3_0_domega_0 = -t0*t2;
   const double t10 = t2*t9 + t8;
+  const double t18 = t12*t4;
   const double t6 = -t0*t1 + t2*t5;
-  const double t7 = -t6;
-  const double t11 = -t10;
   const double t13 = -t2*t8 - t9;
-  const double t19 = t1*t12;
   const double t15 = -t14*t2 + t5;
-  const double t20 = -t15;
+  const double t19 = t1*t12;
   const double t16 = -t12*t3;
-  const double t21 = t_*t7;
+  const double t17 = t0*t12;
+  const double t21 = -t_*t6;
   const double t22 = t_*t18;
   const double t23 = t_*t10;
   const double t24 = t_*t13;
   const double t25 = t_*t19;
-  const double t26 = t_*t20;
+  const double t26 = -t_*t15;
   const double t27 = t_*t16;
-  const double t28 = b3_0*t_;
+  const double t28 = -t_*t2;
   const double t29 = t_*t17;
   const double DX = XG - XH;
   const double DY = YG - YH;
   const double DZ = ZG - ZH;
-  const double u1 = DX*t7 + DY*t18 + DZ*t10;
-  const double du1_dalpha_0 = DX*t11 + DZ*t7;
+  const double u1 = -DX*t6 + DY*t18 + DZ*t10;
+  const double du1_dalpha_0 = -DX*t10 - DZ*t6;
   const double du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0;
-  const double du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20;
-  const double u2 = DX*t13 + DY*t19 + DZ*t20;
+  const double du1_dkappa_0 = DX*t13 + DY*t19 - DZ*t15;
   const double du2_dalpha_0 = DX*t15 + DZ*t13;
   const double du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0;
-  const double du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11;
-  const double u3 = DX*t16 + DY*b3_0 + DZ*t17;
-  const double du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16;
-  const double du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0;
+  const double du2_dkappa_0 = DX*t6 - DY*t18 - DZ*t10;
+  const double u3 = DX*t16 - DY*t2 + DZ*t17;
+  const double du3_dalpha_0 = -DX*t17 + DZ*t16;
+  const double du3_domega_0 = DX*da3_0_domega_0 - DY*t12 + DZ*dc3_0_domega_0;
   /* outputs */
   T[0] = t_*u1;
-  T[1] = t_*u2;
+  T[1] = du1_dkappa_0*t_;
   T[2] = t_*u3;
   B[0] = -t21;
   B[1] = -t22;
@@ -111,7 +106,7 @@ void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, cons
   B[13] = du2_dalpha_0*t_;
   B[14] = du2_domega_0*t_;
   B[15] = du2_dkappa_0*t_;
-  B[16] = u2;
+  B[16] = du1_dkappa_0;
   B[17] = t24;
   B[18] = t25;
   B[19] = t26;
@@ -145,39 +140,32 @@ void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RE
   const double t1 = cos(kappa_0);
   const double t8 = t1*t3;
   const double da2_0_domega_0 = -t12*t8;
-  const double t0 = cos(alpha_0);
-  const double t17 = t0*t12;
-  const double da3_0_dalpha_0 = -t17;
   const double t2 = sin(omega_0);
   const double da3_0_domega_0 = t2*t3;
   const double db1_0_domega_0 = -t2*t4;
   const double db2_0_domega_0 = -t1*t2;
-  const double t18 = t12*t4;
-  const double db2_0_dkappa_0 = -t18;
-  const double b3_0 = -t2;
-  const double db3_0_domega_0 = -t12;
+  const double t0 = cos(alpha_0);
   const double t9 = t0*t4;
   const double dc1_0_domega_0 = t12*t9;
   const double t14 = t0*t1;
   const double dc2_0_domega_0 = t12*t14;
   const double dc3_0_domega_0 = -t0*t2;
   const double t10 = t2*t9 + t8;
+  const double t18 = t12*t4;
   const double t6 = -t0*t1 + t2*t5;
-  const double t7 = -t6;
-  const double t11 = -t10;
   const double t13 = -t2*t8 - t9;
-  const double t19 = t1*t12;
   const double t15 = -t14*t2 + t5;
-  const double t20 = -t15;
+  const double t19 = t1*t12;
   const double t16 = -t12*t3;
-  const double t21 = t_*t7;
+  const double t17 = t0*t12;
+  const double t21 = -t_*t6;
   const double t22 = t_*t18;
   const double t23 = t_*t10;
   const double t24 = t_*t13;
   const double t25 = t_*t19;
-  const double t26 = t_*t20;
+  const double t26 = -t_*t15;
   const double t27 = t_*t16;
-  const double t28 = b3_0*t_;
+  const double t28 = -t_*t2;
   const double t29 = t_*t17;
   for (i = 0; i < n; ++i) {
     const double XG = P_G[3*i + 0];
@@ -186,19 +174,18 @@ void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RE
     const double DX = XG - XH;
     const double DY = YG - YH;
     const double DZ = ZG - ZH;
-    const double u1 = DX*t7 + DY*t18 + DZ*t10;
-    const double du1_dalpha_0 = DX*t11 + DZ*t7;
+    const double u1 = -DX*t6 + DY*t18 + DZ*t10;
+    const double du1_dalpha_0 = -DX*t10 - DZ*t6;
     const double du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0;
-    const double du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20;
-    const double u2 = DX*t13 + DY*t19 + DZ*t20;
+    const double du1_dkappa_0 = DX*t13 + DY*t19 - DZ*t15;
     const double du2_dalpha_0 = DX*t15 + DZ*t13;
     const double du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0;
-    const double du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11;
-    const double u3 = DX*t16 + DY*b3_0 + DZ*t17;
-    const double du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16;
-    const double du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0;
+    const double du2_dkappa_0 = DX*t6 - DY*t18 - DZ*t10;
+    const double u3 = DX*t16 - DY*t2 + DZ*t17;
+    const double du3_dalpha_0 = -DX*t17 + DZ*t16;
+    const double du3_domega_0 = DX*da3_0_domega_0 - DY*t12 + DZ*dc3_0_domega_0;
     T[3*i + 0] = t_*u1;
-    T[3*i + 1] = t_*u2;
+    T[3*i + 1] = du1_dkappa_0*t_;
     T[3*i + 2] = t_*u3;
     B[30*i + 0] = -t21;
     B[30*i + 1] = -t22;
@@ -216,7 +203,7 @@ void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RE
     B[30*i + 13] = du2_dalpha_0*t_;
     B[30*i + 14] = du2_domega_0*t_;
     B[30*i + 15] = du2_dkappa_0*t_;
-    B[30*i + 16] = u2;
+    B[30*i + 16] = du1_dkappa_0;
     B[30*i + 17] = t24;
     B[30*i + 18] = t25;
     B[30*i + 19] = t26;
@@ -267,7 +254,6 @@ int phototri_absolute_orientation_aok_casadi(const double **arg, double **res, l
   const double a3_0 = -t3*t8;
   const double b1_0 = t4*t8;
   const double b2_0 = t1*t8;
-  const double b3_0 = -t2;
   const double c1_0 = t2*t6 + t7;
   const double c2_0 = t0*t1*t2 - t5;
   const double c3_0 = t0*t8;
@@ -276,7 +262,7 @@ int phototri_absolute_orientation_aok_casadi(const double **arg, double **res, l
   const double DZ = ZG - ZH;
   const double u1 = DX*a1_0 + DY*b1_0 + DZ*c1_0;
   const double u2 = DX*a2_0 + DY*b2_0 + DZ*c2_0;
-  const double u3 = DX*a3_0 + DY*b3_0 + DZ*c3_0;
+  const double u3 = DX*a3_0 - DY*t2 + DZ*c3_0;
   if (res[0]) {
     res[0][0] = t_*u1;
     res[0][1] = t_*u2;
@@ -362,54 +348,46 @@ int jac_phototri_absolute_orientation_aok_casadi(const double **arg, double **re
   const double t1 = cos(kappa_0);
   const double t8 = t1*t3;
   const double da2_0_domega_0 = -t12*t8;
-  const double t0 = cos(alpha_0);
-  const double t17 = t0*t12;
-  const double da3_0_dalpha_0 = -t17;
   const double t2 = sin(omega_0);
   const double da3_0_domega_0 = t2*t3;
   const double db1_0_domega_0 = -t2*t4;
   const double db2_0_domega_0 = -t1*t2;
-  const double t18 = t12*t4;
-  const double db2_0_dkappa_0 = -t18;
-  const double b3_0 = -t2;
-  const double db3_0_domega_0 = -t12;
+  const double t0 = cos(alpha_0);
   const double t9 = t0*t4;
   const double dc1_0_domega_0 = t12*t9;
   const double t14 = t0*t1;
   const double dc2_0_domega_0 = t12*t14;
   const double dc3_0_domega_0 = -t0*t2;
   const double t10 = t2*t9 + t8;
+  const double t18 = t12*t4;
   const double t6 = -t0*t1 + t2*t5;
-  const double t7 = -t6;
-  const double t11 = -t10;
   const double t13 = -t2*t8 - t9;
-  const double t19 = t1*t12;
   const double t15 = -t14*t2 + t5;
-  const double t20 = -t15;
+  const double t19 = t1*t12;
   const double t16 = -t12*t3;
-  const double t21 = t_*t7;
+  const double t17 = t0*t12;
+  const double t21 = -t_*t6;
   const double t22 = t_*t18;
   const double t23 = t_*t10;
   const double t24 = t_*t13;
   const double t25 = t_*t19;
-  const double t26 = t_*t20;
+  const double t26 = -t_*t15;
   const double t27 = t_*t16;
-  const double t28 = b3_0*t_;
+  const double t28 = -t_*t2;
   const double t29 = t_*t17;
   const double DX = XG - XH;
   const double DY = YG - YH;
   const double DZ = ZG - ZH;
-  const double u1 = DX*t7 + DY*t18 + DZ*t10;
-  const double du1_dalpha_0 = DX*t11 + DZ*t7;
+  const double u1 = -DX*t6 + DY*t18 + DZ*t10;
+  const double du1_dalpha_0 = -DX*t10 - DZ*t6;
   const double du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0;
-  const double du1_dkappa_0 = DX*t13 + DY*t19 + DZ*t20;
-  const double u2 = DX*t13 + DY*t19 + DZ*t20;
+  const double du1_dkappa_0 = DX*t13 + DY*t19 - DZ*t15;
   const double du2_dalpha_0 = DX*t15 + DZ*t13;
   const double du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0;
-  const double du2_dkappa_0 = DX*t6 + DY*db2_0_dkappa_0 + DZ*t11;
-  const double u3 = DX*t16 + DY*b3_0 + DZ*t17;
-  const double du3_dalpha_0 = DX*da3_0_dalpha_0 + DZ*t16;
-  const double du3_domega_0 = DX*da3_0_domega_0 + DY*db3_0_domega_0 + DZ*dc3_0_domega_0;
+  const double du2_dkappa_0 = DX*t6 - DY*t18 - DZ*t10;
+  const double u3 = DX*t16 - DY*t2 + DZ*t17;
+  const double du3_dalpha_0 = -DX*t17 + DZ*t16;
+  const double du3_domega_0 = DX*da3_0_domega_0 - DY*t12 + DZ*dc3_0_domega_0;
   if (res[0]) {
     res[0][0] = -t21;
     res[0][1] = -t24;
@@ -433,7 +411,7 @@ int jac_phototri_absolute_orientation_aok_casadi(const double **arg, double **re
   }
   if (res[2]) {
     res[2][0] = u1;
-    res[2][1] = u2;
+    res[2][1] = du1_dkappa_0;
     res[2][2] = u3;
   }
   if (res[3]) {
@@ -549,21 +527,20 @@ void phototri_ground_from_model_aok(const double *PHOTOTRI_RESTRICT P_H, const d
   const double a3_0 = -t3*t8;
   const double b1_0 = t4*t8;
   const double b2_0 = t1*t8;
-  const double b3_0 = -t2;
   const double c1_0 = t2*t6 + t7;
   const double c2_0 = t0*t1*t2 - t5;
   const double c3_0 = t0*t8;
   const double t9 = (1.0/t_);
   /* outputs */
   P_G[0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0);
-  P_G[1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0);
+  P_G[1] = YH + t9*(Xm*b1_0 + Ym*b2_0 - Zm*t2);
   P_G[2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
   P_G_D_T[0] = a1_0*t9;
   P_G_D_T[1] = a2_0*t9;
   P_G_D_T[2] = a3_0*t9;
   P_G_D_T[3] = b1_0*t9;
   P_G_D_T[4] = b2_0*t9;
-  P_G_D_T[5] = b3_0*t9;
+  P_G_D_T[5] = -t2*t9;
   P_G_D_T[6] = c1_0*t9;
   P_G_D_T[7] = c2_0*t9;
   P_G_D_T[8] = c3_0*t9;
@@ -593,7 +570,6 @@ void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTR
   const double a3_0 = -t3*t8;
   const double b1_0 = t4*t8;
   const double b2_0 = t1*t8;
-  const double b3_0 = -t2;
   const double c1_0 = t2*t6 + t7;
   const double c2_0 = t0*t1*t2 - t5;
   const double c3_0 = t0*t8;
@@ -603,14 +579,14 @@ void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTR
     const double Ym = T[3*i + 1];
     const double Zm = T[3*i + 2];
     P_G[3*i + 0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0);
-    P_G[3*i + 1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0);
+    P_G[3*i + 1] = YH + t9*(Xm*b1_0 + Ym*b2_0 - Zm*t2);
     P_G[3*i + 2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
     P_G_D_T[9*i + 0] = a1_0*t9;
     P_G_D_T[9*i + 1] = a2_0*t9;
     P_G_D_T[9*i + 2] = a3_0*t9;
     P_G_D_T[9*i + 3] = b1_0*t9;
     P_G_D_T[9*i + 4] = b2_0*t9;
-    P_G_D_T[9*i + 5] = b3_0*t9;
+    P_G_D_T[9*i + 5] = -t2*t9;
     P_G_D_T[9*i + 6] = c1_0*t9;
     P_G_D_T[9*i + 7] = c2_0*t9;
     P_G_D_T[9*i + 8] = c3_0*t9;
@@ -651,14 +627,13 @@ int phototri_ground_from_model_aok_casadi(const double **arg, double **res, long
   const double a3_0 = -t3*t8;
   const double b1_0 = t4*t8;
   const double b2_0 = t1*t8;
-  const double b3_0 = -t2;
   const double c1_0 = t2*t6 + t7;
   const double c2_0 = t0*t1*t2 - t5;
   const double c3_0 = t0*t8;
   const double t9 = (1.0/t_);
   if (res[0]) {
     res[0][0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0);
-    res[0][1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0);
+    res[0][1] = YH + t9*(Xm*b1_0 + Ym*b2_0 - Zm*t2);
     res[0][2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
   }
   return 0;
@@ -738,31 +713,24 @@ int jac_phototri_ground_from_model_aok_casadi(const double **arg, double **res, 
   const double t1 = cos(kappa_0);
   const double t8 = t1*t3;
   const double da2_0_domega_0 = -t12*t8;
-  const double t0 = cos(alpha_0);
-  const double t17 = t0*t12;
-  const double da3_0_dalpha_0 = -t17;
   const double t2 = sin(omega_0);
   const double da3_0_domega_0 = t2*t3;
   const double db1_0_domega_0 = -t2*t4;
   const double db2_0_domega_0 = -t1*t2;
-  const double t18 = t12*t4;
-  const double db2_0_dkappa_0 = -t18;
-  const double b3_0 = -t2;
-  const double db3_0_domega_0 = -t12;
+  const double t0 = cos(alpha_0);
   const double t9 = t0*t4;
   const double dc1_0_domega_0 = t12*t9;
   const double t14 = t0*t1;
   const double dc2_0_domega_0 = t12*t14;
   const double dc3_0_domega_0 = -t0*t2;
   const double t6 = -t0*t1 + t2*t5;
-  const double t7 = -t6;
   const double t10 = t2*t9 + t8;
-  const double t11 = -t10;
   const double t13 = -t2*t8 - t9;
   const double t15 = -t14*t2 + t5;
   const double t16 = -t12*t3;
+  const double t17 = t0*t12;
+  const double t18 = t12*t4;
   const double t19 = t1*t12;
-  const double t20 = -t15;
   const double t21 = (1.0/t_);
   const double t25 = (1.0/(t_*t_));
   const double t22 = Xm*t21;
@@ -774,29 +742,29 @@ int jac_phototri_ground_from_model_aok_casadi(const double **arg, double **res, 
     res[0][2] = 1;
   }
   if (res[1]) {
-    res[1][0] = da3_0_dalpha_0*t24 + t11*t22 + t15*t23;
-    res[1][1] = t13*t23 + t16*t24 + t22*t7;
+    res[1][0] = -t10*t22 + t15*t23 - t17*t24;
+    res[1][1] = t13*t23 + t16*t24 - t22*t6;
     res[1][2] = da1_0_domega_0*t22 + da2_0_domega_0*t23 + da3_0_domega_0*t24;
-    res[1][3] = db1_0_domega_0*t22 + db2_0_domega_0*t23 + db3_0_domega_0*t24;
+    res[1][3] = db1_0_domega_0*t22 + db2_0_domega_0*t23 - t12*t24;
     res[1][4] = dc1_0_domega_0*t22 + dc2_0_domega_0*t23 + dc3_0_domega_0*t24;
     res[1][5] = t13*t22 + t23*t6;
-    res[1][6] = db2_0_dkappa_0*t23 + t19*t22;
-    res[1][7] = t11*t23 + t20*t22;
+    res[1][6] = -t18*t23 + t19*t22;
+    res[1][7] = -t10*t23 - t15*t22;
   }
   if (res[2]) {
-    res[2][0] = -t25*(Xm*t7 + Ym*t13 + Zm*t16);
-    res[2][1] = -t25*(Xm*t18 + Ym*t19 + Zm*b3_0);
-    res[2][2] = -t25*(Xm*t10 + Ym*t20 + Zm*t17);
+    res[2][0] = -t25*(-Xm*t6 + Ym*t13 + Zm*t16);
+    res[2][1] = -t25*(Xm*t18 + Ym*t19 - Zm*t2);
+    res[2][2] = -t25*(Xm*t10 - Ym*t15 + Zm*t17);
   }
   if (res[3]) {
-    res[3][0] = t21*t7;
+    res[3][0] = -t21*t6;
     res[3][1] = t18*t21;
     res[3][2] = t10*t21;
     res[3][3] = t13*t21;
     res[3][4] = t19*t21;
-    res[3][5] = t20*t21;
+    res[3][5] = -t15*t21;
     res[3][6] = t16*t21;
-    res[3][7] = b3_0*t21;
+    res[3][7] = -t2*t21;
     res[3][8] = t17*t21;
   }
   return 0;
@@ -872,7 +840,7 @@ int jac_phototri_ground_from_model_aok_casadi_work(long long int *sz_arg, long l
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
- * Operations: 26 add/sub, 71 mul, 6 sin/cos/atan
+ * Operations: 24 add/sub, 68 mul, 6 sin/cos/atan
  */
 void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
   /* inputs */
@@ -887,39 +855,32 @@ void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, cons
   const double YG = P_G[1];
   const double ZG = P_G[2];
   /* intermediate terms */
+  const double t10 = sin(omega_0);
   const double t0 = cos(kappa_0);
-  const double t3 = sin(phi_0);
-  const double t4 = t0*t3;
-  const double da1_0_dphi_0 = -t4;
   const double t1 = cos(phi_0);
   const double t2 = t0*t1;
-  const double da2_0_dkappa_0 = -t2;
-  const double t10 = sin(omega_0);
   const double db1_0_dphi_0 = t10*t2;
   const double t5 = sin(kappa_0);
-  const double t8 = t3*t5;
-  const double t9 = cos(omega_0);
-  const double t15 = t0*t10 + t8*t9;
-  const double db2_0_domega_0 = -t15;
   const double t6 = t1*t5;
   const double db2_0_dphi_0 = -t10*t6;
-  const double t11 = t10*t4 + t5*t9;
-  const double db2_0_dkappa_0 = -t11;
-  const double t17 = t1*t9;
-  const double db3_0_domega_0 = -t17;
+  const double t3 = sin(phi_0);
   const double db3_0_dphi_0 = t10*t3;
+  const double t9 = cos(omega_0);
   const double dc1_0_dphi_0 = -t2*t9;
   const double dc2_0_dphi_0 = t6*t9;
   const double dc3_0_dphi_0 = -t3*t9;
+  const double t4 = t0*t3;
+  const double t11 = t10*t4 + t5*t9;
   const double t12 = -t0*t3*t9 + t10*t5;
-  const double t13 = -t12;
+  const double t8 = t3*t5;
   const double t14 = t0*t9 - t10*t8;
-  const double t7 = -t6;
+  const double t15 = t0*t10 + t8*t9;
   const double t16 = -t1*t10;
+  const double t17 = t1*t9;
   const double t18 = t_*t2;
   const double t19 = t_*t11;
   const double t20 = t_*t12;
-  const double t21 = t_*t7;
+  const double t21 = -t_*t6;
   const double t22 = t_*t14;
   const double t23 = t_*t15;
   const double t24 = t_*t3;
@@ -929,19 +890,18 @@ void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, cons
   const double DY = YG - YH;
   const double DZ = ZG - ZH;
   const double u1 = DX*t2 + DY*t11 + DZ*t12;
-  const double du1_domega_0 = DY*t13 + DZ*t11;
-  const double du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0;
-  const double du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15;
-  const double u2 = DX*t7 + DY*t14 + DZ*t15;
-  const double du2_domega_0 = DY*db2_0_domega_0 + DZ*t14;
+  const double du1_domega_0 = -DY*t12 + DZ*t11;
+  const double du1_dphi_0 = -DX*t4 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0;
+  const double du1_dkappa_0 = -DX*t6 + DY*t14 + DZ*t15;
+  const double du2_domega_0 = -DY*t15 + DZ*t14;
   const double du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0;
-  const double du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13;
+  const double du2_dkappa_0 = -DX*t2 - DY*t11 - DZ*t12;
   const double u3 = DX*t3 + DY*t16 + DZ*t17;
-  const double du3_domega_0 = DY*db3_0_domega_0 + DZ*t16;
+  const double du3_domega_0 = -DY*t17 + DZ*t16;
   const double du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0;
   /* outputs */
   T[0] = t_*u1;
-  T[1] = t_*u2;
+  T[1] = du1_dkappa_0*t_;
   T[2] = t_*u3;
   B[0] = -t18;
   B[1] = -t19;
@@ -959,7 +919,7 @@ void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, cons
   B[13] = du2_domega_0*t_;
   B[14] = du2_dphi_0*t_;
   B[15] = du2_dkappa_0*t_;
-  B[16] = u2;
+  B[16] = du1_dkappa_0;
   B[17] = t21;
   B[18] = t22;
   B[19] = t23;
@@ -985,39 +945,32 @@ void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RE
   const double phi_0 = angles[1];
   const double kappa_0 = angles[2];
   const double t_ = t[0];
+  const double t10 = sin(omega_0);
   const double t0 = cos(kappa_0);
-  const double t3 = sin(phi_0);
-  const double t4 = t0*t3;
-  const double da1_0_dphi_0 = -t4;
   const double t1 = cos(phi_0);
   const double t2 = t0*t1;
-  const double da2_0_dkappa_0 = -t2;
-  const double t10 = sin(omega_0);
   const double db1_0_dphi_0 = t10*t2;
   const double t5 = sin(kappa_0);
-  const double t8 = t3*t5;
-  const double t9 = cos(omega_0);
-  const double t15 = t0*t10 + t8*t9;
-  const double db2_0_domega_0 = -t15;
   const double t6 = t1*t5;
   const double db2_0_dphi_0 = -t10*t6;
-  const double t11 = t10*t4 + t5*t9;
-  const double db2_0_dkappa_0 = -t11;
-  const double t17 = t1*t9;
-  const double db3_0_domega_0 = -t17;
+  const double t3 = sin(phi_0);
   const double db3_0_dphi_0 = t10*t3;
+  const double t9 = cos(omega_0);
   const double dc1_0_dphi_0 = -t2*t9;
   const double dc2_0_dphi_0 = t6*t9;
   const double dc3_0_dphi_0 = -t3*t9;
+  const double t4 = t0*t3;
+  const double t11 = t10*t4 + t5*t9;
   const double t12 = -t0*t3*t9 + t10*t5;
-  const double t13 = -t12;
+  const double t8 = t3*t5;
   const double t14 = t0*t9 - t10*t8;
-  const double t7 = -t6;
+  const double t15 = t0*t10 + t8*t9;
   const double t16 = -t1*t10;
+  const double t17 = t1*t9;
   const double t18 = t_*t2;
   const double t19 = t_*t11;
   const double t20 = t_*t12;
-  const double t21 = t_*t7;
+  const double t21 = -t_*t6;
   const double t22 = t_*t14;
   const double t23 = t_*t15;
   const double t24 = t_*t3;
@@ -1031,18 +984,17 @@ void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RE
     const double DY = YG - YH;
     const double DZ = ZG - ZH;
     const double u1 = DX*t2 + DY*t11 + DZ*t12;
-    const double du1_domega_0 = DY*t13 + DZ*t11;
-    const double du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0;
-    const double du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15;
-    const double u2 = DX*t7 + DY*t14 + DZ*t15;
-    const double du2_domega_0 = DY*db2_0_domega_0 + DZ*t14;
+    const double du1_domega_0 = -DY*t12 + DZ*t11;
+    const double du1_dphi_0 = -DX*t4 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0;
+    const double du1_dkappa_0 = -DX*t6 + DY*t14 + DZ*t15;
+    const double du2_domega_0 = -DY*t15 + DZ*t14;
     const double du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0;
-    const double du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13;
+    const double du2_dkappa_0 = -DX*t2 - DY*t11 - DZ*t12;
     const double u3 = DX*t3 + DY*t16 + DZ*t17;
-    const double du3_domega_0 = DY*db3_0_domega_0 + DZ*t16;
+    const double du3_domega_0 = -DY*t17 + DZ*t16;
     const double du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0;
     T[3*i + 0] = t_*u1;
-    T[3*i + 1] = t_*u2;
+    T[3*i + 1] = du1_dkappa_0*t_;
     T[3*i + 2] = t_*u3;
     B[30*i + 0] = -t18;
     B[30*i + 1] = -t19;
@@ -1060,7 +1012,7 @@ void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RE
     B[30*i + 13] = du2_domega_0*t_;
     B[30*i + 14] = du2_dphi_0*t_;
     B[30*i + 15] = du2_dkappa_0*t_;
-    B[30*i + 16] = u2;
+    B[30*i + 16] = du1_dkappa_0;
     B[30*i + 17] = t21;
     B[30*i + 18] = t22;
     B[30*i + 19] = t23;
@@ -1197,39 +1149,32 @@ int jac_phototri_absolute_orientation_opk_casadi(const double **arg, double **re
   const double XG = arg[3] ? arg[3][0] : 0.0;
   const double YG = arg[3] ? arg[3][1] : 0.0;
   const double ZG = arg[3] ? arg[3][2] : 0.0;
+  const double t10 = sin(omega_0);
   const double t0 = cos(kappa_0);
-  const double t3 = sin(phi_0);
-  const double t4 = t0*t3;
-  const double da1_0_dphi_0 = -t4;
   const double t1 = cos(phi_0);
   const double t2 = t0*t1;
-  const double da2_0_dkappa_0 = -t2;
-  const double t10 = sin(omega_0);
   const double db1_0_dphi_0 = t10*t2;
   const double t5 = sin(kappa_0);
-  const double t8 = t3*t5;
-  const double t9 = cos(omega_0);
-  const double t15 = t0*t10 + t8*t9;
-  const double db2_0_domega_0 = -t15;
   const double t6 = t1*t5;
   const double db2_0_dphi_0 = -t10*t6;
-  const double t11 = t10*t4 + t5*t9;
-  const double db2_0_dkappa_0 = -t11;
-  const double t17 = t1*t9;
-  const double db3_0_domega_0 = -t17;
+  const double t3 = sin(phi_0);
   const double db3_0_dphi_0 = t10*t3;
+  const double t9 = cos(omega_0);
   const double dc1_0_dphi_0 = -t2*t9;
   const double dc2_0_dphi_0 = t6*t9;
   const double dc3_0_dphi_0 = -t3*t9;
+  const double t4 = t0*t3;
+  const double t11 = t10*t4 + t5*t9;
   const double t12 = -t0*t3*t9 + t10*t5;
-  const double t13 = -t12;
+  const double t8 = t3*t5;
   const double t14 = t0*t9 - t10*t8;
-  const double t7 = -t6;
+  const double t15 = t0*t10 + t8*t9;
   const double t16 = -t1*t10;
+  const double t17 = t1*t9;
   const double t18 = t_*t2;
   const double t19 = t_*t11;
   const double t20 = t_*t12;
-  const double t21 = t_*t7;
+  const double t21 = -t_*t6;
   const double t22 = t_*t14;
   const double t23 = t_*t15;
   const double t24 = t_*t3;
@@ -1239,15 +1184,14 @@ int jac_phototri_absolute_orientation_opk_casadi(const double **arg, double **re
   const double DY = YG - YH;
   const double DZ = ZG - ZH;
   const double u1 = DX*t2 + DY*t11 + DZ*t12;
-  const double du1_domega_0 = DY*t13 + DZ*t11;
-  const double du1_dphi_0 = DX*da1_0_dphi_0 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0;
-  const double du1_dkappa_0 = DX*t7 + DY*t14 + DZ*t15;
-  const double u2 = DX*t7 + DY*t14 + DZ*t15;
-  const double du2_domega_0 = DY*db2_0_domega_0 + DZ*t14;
+  const double du1_domega_0 = -DY*t12 + DZ*t11;
+  const double du1_dphi_0 = -DX*t4 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0;
+  const double du1_dkappa_0 = -DX*t6 + DY*t14 + DZ*t15;
+  const double du2_domega_0 = -DY*t15 + DZ*t14;
   const double du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0;
-  const double du2_dkappa_0 = DX*da2_0_dkappa_0 + DY*db2_0_dkappa_0 + DZ*t13;
+  const double du2_dkappa_0 = -DX*t2 - DY*t11 - DZ*t12;
   const double u3 = DX*t3 + DY*t16 + DZ*t17;
-  const double du3_domega_0 = DY*db3_0_domega_0 + DZ*t16;
+  const double du3_domega_0 = -DY*t17 + DZ*t16;
   const double du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0;
   if (res[0]) {
     res[0][0] = -t18;
@@ -1272,7 +1216,7 @@ int jac_phototri_absolute_orientation_opk_casadi(const double **arg, double **re
   }
   if (res[2]) {
     res[2][0] = u1;
-    res[2][1] = u2;
+    res[2][1] = du1_dkappa_0;
     res[2][2] = u3;
   }
   if (res[3]) {
@@ -1565,35 +1509,28 @@ int jac_phototri_ground_from_model_opk_casadi(const double **arg, double **res, 
   const double Xm = arg[3] ? arg[3][0] : 0.0;
   const double Ym = arg[3] ? arg[3][1] : 0.0;
   const double Zm = arg[3] ? arg[3][2] : 0.0;
+  const double t10 = sin(omega_0);
   const double t0 = cos(kappa_0);
-  const double t3 = sin(phi_0);
-  const double t4 = t0*t3;
-  const double da1_0_dphi_0 = -t4;
   const double t1 = cos(phi_0);
   const double t2 = t0*t1;
-  const double da2_0_dkappa_0 = -t2;
-  const double t10 = sin(omega_0);
   const double db1_0_dphi_0 = t10*t2;
   const double t5 = sin(kappa_0);
-  const double t8 = t3*t5;
-  const double t9 = cos(omega_0);
-  const double t15 = t0*t10 + t8*t9;
-  const double db2_0_domega_0 = -t15;
   const double t6 = t1*t5;
   const double db2_0_dphi_0 = -t10*t6;
-  const double t11 = t10*t4 + t5*t9;
-  const double db2_0_dkappa_0 = -t11;
-  const double t17 = t1*t9;
-  const double db3_0_domega_0 = -t17;
+  const double t3 = sin(phi_0);
   const double db3_0_dphi_0 = t10*t3;
+  const double t9 = cos(omega_0);
   const double dc1_0_dphi_0 = -t2*t9;
   const double dc2_0_dphi_0 = t6*t9;
   const double dc3_0_dphi_0 = -t3*t9;
-  const double t7 = -t6;
+  const double t4 = t0*t3;
+  const double t8 = t3*t5;
+  const double t11 = t10*t4 + t5*t9;
   const double t12 = -t0*t3*t9 + t10*t5;
-  const double t13 = -t12;
   const double t14 = t0*t9 - t10*t8;
+  const double t15 = t0*t10 + t8*t9;
   const double t16 = -t1*t10;
+  const double t17 = t1*t9;
   const double t18 = (1.0/t_);
   const double t22 = (1.0/(t_*t_));
   const double t19 = Xm*t18;
@@ -1605,17 +1542,17 @@ int jac_phototri_ground_from_model_opk_casadi(const double **arg, double **res, 
     res[0][2] = 1;
   }
   if (res[1]) {
-    res[1][0] = db2_0_domega_0*t20 + db3_0_domega_0*t21 + t13*t19;
+    res[1][0] = -t12*t19 - t15*t20 - t17*t21;
     res[1][1] = t11*t19 + t14*t20 + t16*t21;
-    res[1][2] = da1_0_dphi_0*t19 + t1*t21 + t20*t8;
+    res[1][2] = t1*t21 - t19*t4 + t20*t8;
     res[1][3] = db1_0_dphi_0*t19 + db2_0_dphi_0*t20 + db3_0_dphi_0*t21;
     res[1][4] = dc1_0_dphi_0*t19 + dc2_0_dphi_0*t20 + dc3_0_dphi_0*t21;
-    res[1][5] = da2_0_dkappa_0*t20 + t19*t7;
-    res[1][6] = db2_0_dkappa_0*t20 + t14*t19;
-    res[1][7] = t13*t20 + t15*t19;
+    res[1][5] = -t19*t6 - t2*t20;
+    res[1][6] = -t11*t20 + t14*t19;
+    res[1][7] = -t12*t20 + t15*t19;
   }
   if (res[2]) {
-    res[2][0] = -t22*(Xm*t2 + Ym*t7 + Zm*t3);
+    res[2][0] = -t22*(Xm*t2 - Ym*t6 + Zm*t3);
     res[2][1] = -t22*(Xm*t11 + Ym*t14 + Zm*t16);
     res[2][2] = -t22*(Xm*t12 + Ym*t15 + Zm*t17);
   }
@@ -1623,7 +1560,7 @@ int jac_phototri_ground_from_model_opk_casadi(const double **arg, double **res, 
     res[3][0] = t18*t2;
     res[3][1] = t11*t18;
     res[3][2] = t12*t18;
-    res[3][3] = t18*t7;
+    res[3][3] = -t18*t6;
     res[3][4] = t14*t18;
     res[3][5] = t15*t18;
     res[3][6] = t18*t3;

@@ -38,13 +38,13 @@ extern "C" {
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
- * Operations: 26 add/sub, 71 mul, 6 sin/cos/atan
+ * Operations: 24 add/sub, 68 mul, 6 sin/cos/atan
  */
 void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
 /* phototri_absolute_orientation_aok over n points: per-point inputs (P_G) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 22 add/sub, 41 mul. */
+ * shared by all n points and their work is done once. Operations per point: 20 add/sub, 38 mul. */
 void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
 /* CasADi external entry points (load with casadi.external("phototri_absolute_orientation_aok_casadi", path)):
@@ -143,13 +143,13 @@ int jac_phototri_ground_from_model_aok_casadi_work(long long int *sz_arg, long l
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
- * Operations: 26 add/sub, 71 mul, 6 sin/cos/atan
+ * Operations: 24 add/sub, 68 mul, 6 sin/cos/atan
  */
 void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
 /* phototri_absolute_orientation_opk over n points: per-point inputs (P_G) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 22 add/sub, 41 mul. */
+ * shared by all n points and their work is done once. Operations per point: 20 add/sub, 38 mul. */
 void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
 /* CasADi external entry points (load with casadi.external("phototri_absolute_orientation_opk_casadi", path)):

@@ -39,13 +39,13 @@ extern "C" {
  *   xy_D_ground[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns X_G, Y_G, Z_G
  *   xy_D_exterior[12] 2x6 Jacobian, row-major: [6*i + j] = d xy[i] / d col j; 2x6: columns X_S, Y_S, Z_S, then the three angles
  *   xy_D_interior[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns f, x0, y0
- * Operations: 38 add/sub, 99 mul, 2 div, 6 sin/cos/atan
+ * Operations: 36 add/sub, 96 mul, 2 div, 6 sin/cos/atan
  */
 void phototri_collinearity_aok(const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
 
 /* phototri_collinearity_aok over n points: per-point inputs (P_G) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 34 add/sub, 78 mul, 2 div. */
+ * shared by all n points and their work is done once. Operations per point: 32 add/sub, 69 mul, 2 div. */
 void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
 
 /* CasADi external entry points (load with casadi.external("phototri_collinearity_aok_casadi", path)):
@@ -92,13 +92,13 @@ int jac_phototri_collinearity_aok_casadi_work(long long int *sz_arg, long long i
  *   xy_D_ground[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns X_G, Y_G, Z_G
  *   xy_D_exterior[12] 2x6 Jacobian, row-major: [6*i + j] = d xy[i] / d col j; 2x6: columns X_S, Y_S, Z_S, then the three angles
  *   xy_D_interior[6] 2x3 Jacobian, row-major: [3*i + j] = d xy[i] / d col j; 2x3: columns f, x0, y0
- * Operations: 38 add/sub, 99 mul, 2 div, 6 sin/cos/atan
+ * Operations: 36 add/sub, 96 mul, 2 div, 6 sin/cos/atan
  */
 void phototri_collinearity_opk(const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
 
 /* phototri_collinearity_opk over n points: per-point inputs (P_G) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 34 add/sub, 78 mul, 2 div. */
+ * shared by all n points and their work is done once. Operations per point: 32 add/sub, 69 mul, 2 div. */
 void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
 
 /* CasADi external entry points (load with casadi.external("phototri_collinearity_opk_casadi", path)):

@@ -45,7 +45,7 @@ void phototri_coplanarity_independent_aok(const double *PHOTOTRI_RESTRICT obs, c
 
 /* phototri_coplanarity_independent_aok over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 33 add/sub, 66 mul. */
+ * shared by all n points and their work is done once. Operations per point: 33 add/sub, 54 mul. */
 void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_independent_aok_casadi", path)):
@@ -94,13 +94,13 @@ int jac_phototri_coplanarity_independent_aok_casadi_work(long long int *sz_arg, 
  *   F[1]           1 values [model units * mm^2]: coplanarity misclosure b . (r1 x r2)
  *   F_D_orientation[5] 1x5 Jacobian, row-major: [5*i + j] = d F[i] / d col j; 1x5: columns by, bz, then the right angles
  *   F_D_obs[4]     1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
- * Operations: 42 add/sub, 84 mul, 6 sin/cos/atan
+ * Operations: 40 add/sub, 81 mul, 6 sin/cos/atan
  */
 void phototri_coplanarity_dependent_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
 
 /* phototri_coplanarity_dependent_aok over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 38 add/sub, 63 mul. */
+ * shared by all n points and their work is done once. Operations per point: 36 add/sub, 51 mul. */
 void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_aok_casadi", path)):
@@ -151,13 +151,13 @@ int jac_phototri_coplanarity_dependent_aok_casadi_work(long long int *sz_arg, lo
  *   G[5]           5 values [model units * mm^2 per unit of (by, bz, angles)]: dF/d(by, bz, angles_right)
  *   G_D_orientation[25] 5x5 Jacobian, row-major: [5*i + j] = d G[i] / d col j; 5x5: columns by, bz, then the right angles
  *   G_D_obs[20]    5x4 Jacobian, row-major: [4*i + j] = d G[i] / d col j; 5x4: columns x, y, x', y'
- * Operations: 101 add/sub, 190 mul, 6 sin/cos/atan
+ * Operations: 85 add/sub, 163 mul, 6 sin/cos/atan
  */
 void phototri_coplanarity_dependent_gradient_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
 
 /* phototri_coplanarity_dependent_gradient_aok over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 97 add/sub, 169 mul. */
+ * shared by all n points and their work is done once. Operations per point: 81 add/sub, 126 mul. */
 void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_gradient_aok_casadi", path)):
@@ -205,13 +205,13 @@ int jac_phototri_coplanarity_dependent_gradient_aok_casadi_work(long long int *s
  *   F[1]           1 values [model units * mm^2]: coplanarity misclosure b . (r1 x r2)
  *   F_D_angles[6]  1x6 Jacobian, row-major: [6*i + j] = d F[i] / d col j; 1x6: columns the left angles, then the right angles
  *   F_D_obs[4]     1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
- * Operations: 47 add/sub, 117 mul, 12 sin/cos/atan
+ * Operations: 43 add/sub, 111 mul, 12 sin/cos/atan
  */
 void phototri_coplanarity_independent_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
 
 /* phototri_coplanarity_independent_opk over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 39 add/sub, 75 mul. */
+ * shared by all n points and their work is done once. Operations per point: 35 add/sub, 57 mul. */
 void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_independent_opk_casadi", path)):
@@ -259,13 +259,13 @@ int jac_phototri_coplanarity_independent_opk_casadi_work(long long int *sz_arg, 
  *   F[1]           1 values [model units * mm^2]: coplanarity misclosure b . (r1 x r2)
  *   F_D_orientation[5] 1x5 Jacobian, row-major: [5*i + j] = d F[i] / d col j; 1x5: columns by, bz, then the right angles
  *   F_D_obs[4]     1x4 Jacobian, row-major: [4*i + j] = d F[i] / d col j; 1x4: columns x, y, x', y'
- * Operations: 42 add/sub, 84 mul, 6 sin/cos/atan
+ * Operations: 40 add/sub, 81 mul, 6 sin/cos/atan
  */
 void phototri_coplanarity_dependent_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
 
 /* phototri_coplanarity_dependent_opk over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 38 add/sub, 63 mul. */
+ * shared by all n points and their work is done once. Operations per point: 36 add/sub, 51 mul. */
 void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_opk_casadi", path)):
@@ -315,13 +315,13 @@ int jac_phototri_coplanarity_dependent_opk_casadi_work(long long int *sz_arg, lo
  *   G[5]           5 values [model units * mm^2 per unit of (by, bz, angles)]: dF/d(by, bz, angles_right)
  *   G_D_orientation[25] 5x5 Jacobian, row-major: [5*i + j] = d G[i] / d col j; 5x5: columns by, bz, then the right angles
  *   G_D_obs[20]    5x4 Jacobian, row-major: [4*i + j] = d G[i] / d col j; 5x4: columns x, y, x', y'
- * Operations: 100 add/sub, 190 mul, 6 sin/cos/atan
+ * Operations: 84 add/sub, 163 mul, 6 sin/cos/atan
  */
 void phototri_coplanarity_dependent_gradient_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
 
 /* phototri_coplanarity_dependent_gradient_opk over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 96 add/sub, 168 mul. */
+ * shared by all n points and their work is done once. Operations per point: 80 add/sub, 125 mul. */
 void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_gradient_opk_casadi", path)):

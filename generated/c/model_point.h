@@ -45,7 +45,7 @@ void phototri_model_point_aok(const double *PHOTOTRI_RESTRICT obs, const double 
 
 /* phototri_model_point_aok over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 54 add/sub, 115 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 54 add/sub, 109 mul, 3 div, 2 sqrt. */
 void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_aok_casadi", path)):
@@ -94,13 +94,13 @@ int jac_phototri_model_point_aok_casadi_work(long long int *sz_arg, long long in
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 147 add/sub, 351 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 143 add/sub, 345 mul, 3 div, 2 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_full_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_aok over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 133 add/sub, 297 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 129 add/sub, 277 mul, 3 div, 2 sqrt. */
 void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_aok_casadi", path)):
@@ -155,7 +155,7 @@ void phototri_model_point_opk(const double *PHOTOTRI_RESTRICT obs, const double 
 
 /* phototri_model_point_opk over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 54 add/sub, 115 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 54 add/sub, 109 mul, 3 div, 2 sqrt. */
 void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_opk_casadi", path)):
@@ -204,13 +204,13 @@ int jac_phototri_model_point_opk_casadi_work(long long int *sz_arg, long long in
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 147 add/sub, 351 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 143 add/sub, 345 mul, 3 div, 2 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_full_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_opk over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 133 add/sub, 297 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 129 add/sub, 277 mul, 3 div, 2 sqrt. */
 void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_opk_casadi", path)):
@@ -265,7 +265,7 @@ void phototri_model_point_rot(const double *PHOTOTRI_RESTRICT obs, const double 
 
 /* phototri_model_point_rot over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 54 add/sub, 115 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 54 add/sub, 109 mul, 3 div, 2 sqrt. */
 void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_casadi", path)):
@@ -323,7 +323,7 @@ void phototri_model_point_rot_full(const double *PHOTOTRI_RESTRICT obs, const do
 
 /* phototri_model_point_rot_full over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 102 add/sub, 307 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 102 add/sub, 301 mul, 3 div, 2 sqrt. */
 void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_full_casadi", path)):
@@ -379,7 +379,7 @@ void phototri_model_point_aok_closest(const double *PHOTOTRI_RESTRICT obs, const
 
 /* phototri_model_point_aok_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 57 add/sub, 110 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 57 add/sub, 104 mul, 1 div. */
 void phototri_model_point_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_aok_closest_casadi", path)):
@@ -429,13 +429,13 @@ int jac_phototri_model_point_aok_closest_casadi_work(long long int *sz_arg, long
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 150 add/sub, 323 mul, 1 div, 12 sin/cos/atan
+ * Operations: 146 add/sub, 317 mul, 1 div, 12 sin/cos/atan
  */
 void phototri_model_point_full_aok_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_aok_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 136 add/sub, 269 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 132 add/sub, 249 mul, 1 div. */
 void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_aok_closest_casadi", path)):
@@ -490,7 +490,7 @@ void phototri_model_point_opk_closest(const double *PHOTOTRI_RESTRICT obs, const
 
 /* phototri_model_point_opk_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 57 add/sub, 110 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 57 add/sub, 104 mul, 1 div. */
 void phototri_model_point_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_opk_closest_casadi", path)):
@@ -539,13 +539,13 @@ int jac_phototri_model_point_opk_closest_casadi_work(long long int *sz_arg, long
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 150 add/sub, 323 mul, 1 div, 12 sin/cos/atan
+ * Operations: 146 add/sub, 317 mul, 1 div, 12 sin/cos/atan
  */
 void phototri_model_point_full_opk_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_opk_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 136 add/sub, 269 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 132 add/sub, 249 mul, 1 div. */
 void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_opk_closest_casadi", path)):
@@ -600,7 +600,7 @@ void phototri_model_point_rot_closest(const double *PHOTOTRI_RESTRICT obs, const
 
 /* phototri_model_point_rot_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 57 add/sub, 110 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 57 add/sub, 104 mul, 1 div. */
 void phototri_model_point_rot_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_closest_casadi", path)):
@@ -658,7 +658,7 @@ void phototri_model_point_rot_full_closest(const double *PHOTOTRI_RESTRICT obs, 
 
 /* phototri_model_point_rot_full_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 105 add/sub, 261 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 105 add/sub, 255 mul, 1 div. */
 void phototri_model_point_rot_full_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_full_closest_casadi", path)):

@@ -3,6 +3,9 @@
 
 #include <math.h>
 
+/* Points per chunk of a batch loop that takes square roots (see the batch functions). */
+#define PHOTOTRI_CHUNK 64
+
 /* ---------------------------------------------------------------------------------- */
 /**
  * phototri_strip_polynomial: Second-degree (conformal planimetric, quadratic height) correction of strip coordinates.
