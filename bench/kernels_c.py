@@ -14,8 +14,8 @@ points (per point figure). Every peer is compiled with the same flags (-O2; -O3
 and called through one function pointer per evaluation, void fn(const double **in, double
 *T, double *J), over the same inputs; the outputs fold into a printed checksum, and the
 values and Jacobians of every peer are compared with phototri's before timing. "hot": 4096
-points that stay in cache, cycled; "stream": 10^6 distinct points. Figures: median ns per
-evaluation over --reps repetitions, interleaved peer by peer, and the ratio to the best peer
+points that stay in cache, cycled; "stream": 10^6 distinct points. Figures: median CPU ns
+(the thread's CPU clock, so that other load on the machine does not count) per evaluation over --reps repetitions, interleaved peer by peer, and the ratio to the best peer
 (for function 4: to the best peer's function 1).
 """
 
@@ -185,7 +185,9 @@ HARNESS = r"""
 #include "rotation.h"
 typedef void (*fn_t)(const double **, double *, double *);
 %(decls)s
-static double now(void) { struct timespec t; clock_gettime(CLOCK_MONOTONIC, &t); return t.tv_sec + 1e-9 * t.tv_nsec; }
+/* CPU time of this thread: the machine is shared, and time the harness spends descheduled
+ * is no one's cost (wall time made the ratios swing by 30%% between runs). */
+static double now(void) { struct timespec t; clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t); return t.tv_sec + 1e-9 * t.tv_nsec; }
 static int cmp(const void *a, const void *b) { double x = *(const double *)a, y = *(const double *)b; return (x > y) - (x < y); }
 enum { NARG = %(narg)d, PP = %(pp)d, NT = 3, NJ = %(nj)d, NPEER = %(npeer)d, PERMODEL = %(permodel)d };
 static const int size[NARG] = {%(sizes)s};
