@@ -20,6 +20,7 @@ block d(of)/d(wrt...) with shape (n, rows, cols).
 
 from __future__ import annotations
 
+import os
 import warnings
 from functools import lru_cache
 
@@ -59,22 +60,41 @@ class Kernels:
         return fn, batched
 
     def _native(self, name: str, args: dict, n: int) -> list[np.ndarray]:
-        """Every output of the native function (values and declared Jacobians), (n, *dims)."""
+        """Every output of the native function (values and declared Jacobians), (n, *dims).
+
+        Inputs that are already C-contiguous float64 are passed as they are (no copy). A
+        batch of at least THREAD_MIN points is split into one contiguous range of points per
+        thread: ctypes releases the GIL during the call, and every point's result is the same
+        expression of its own inputs whichever call computes it, so the split results are
+        bit-identical to one call over all points.
+        """
         import ctypes
 
         _, table, outs = KERNELS[name]
         fn, batched = self._entry(name)
-        ins = []
+        ins, strides = [], []
         for a, dims, per_point in table:
             size = int(np.prod(dims)) if dims else 1
-            ins.append(np.ascontiguousarray(np.asarray(args[a], dtype=float).reshape((n, size) if per_point
-                                                                                     else (size,))))
+            x = np.ascontiguousarray(args[a], dtype=np.float64).reshape((n, size) if per_point else (size,))
+            ins.append(x)
+            strides.append(8 * size if per_point else 0)
         res = [np.empty((n, int(np.prod(o[1])) if o[1] else 1)) for o in outs]
-        ptrs = [x.ctypes.data_as(ctypes.c_void_p) for x in ins + res]
-        if batched:
-            fn(ctypes.c_size_t(n), *ptrs)
+        addrs = [x.ctypes.data for x in ins + res]
+        strides += [8 * r.shape[1] for r in res]
+        if not batched:
+            fn(*(ctypes.c_void_p(p) for p in addrs))
         else:
-            fn(*ptrs)
+            parts = _threads(n)
+            bounds = [n * k // parts for k in range(parts + 1)]
+
+            def run(lo: int, hi: int) -> None:
+                fn(ctypes.c_size_t(hi - lo), *(ctypes.c_void_p(p + lo * s) for p, s in zip(addrs, strides)))
+
+            if parts == 1:
+                run(0, n)
+            else:
+                for f in [_pool().submit(run, lo, hi) for lo, hi in zip(bounds[:-1], bounds[1:])]:
+                    f.result()
         return [r.reshape((n,) + tuple(o[1])) for r, o in zip(res, outs)]
 
     @staticmethod
@@ -144,8 +164,7 @@ class Kernels:
                 res = self._native(name, args, n)
                 rows = {o[0]: int(np.prod(o[1])) if o[1] else 1 for o in outs if o[2] is None}
                 vals = [r for r, o in zip(res, outs) if o[2] is None]
-                jacs = [np.concatenate([res[k].reshape(n, rows[of], -1)[:, :, sl] for k, sl in w], axis=2)
-                        for (of, _), w in zip(jacobians, where)]
+                jacs = [_columns_of(res, n, rows[of], w) for (of, _), w in zip(jacobians, where)]
                 return vals, jacs
         return self.values(name, **args), [self.jacobian(name, of, wrt, **args) for of, wrt in jacobians]
 
@@ -159,8 +178,7 @@ class Kernels:
         if self.backend == "batch":
             where = self._declared(name, of, tuple(wrt))
             if where is not None:
-                res = self._native(name, args, n)
-                return np.concatenate([res[k].reshape(n, rows, -1)[:, :, sl] for k, sl in where], axis=2)
+                return _columns_of(self._native(name, args, n), n, rows, where)
         if self.backend == "numpy":
             blocks = getattr(module, name + "_jacobians")(*(_broadcast(args[a], d, pp, n) for a, d, pp in table))
             k0 = [o[0] for o in values].index(of) * len(table)
@@ -176,6 +194,38 @@ class Kernels:
             blk = res[k0 + arg_names.index(a)].full()  # rows x (cols * n), point-major blocks
             picked.append(blk.reshape(rows, n, -1).transpose(1, 0, 2))
         return np.concatenate(picked, axis=2)
+
+
+#: Points from which a batched call is split over threads: below, starting the threads costs
+#: more than the second core gains (a thread round trip is tens of microseconds, a point a
+#: few tens of nanoseconds).
+THREAD_MIN = 20_000
+
+
+def _threads(n: int) -> int:
+    if n < THREAD_MIN:
+        return 1
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        cores = os.cpu_count() or 1
+    return max(1, min(cores, n // (THREAD_MIN // 2)))
+
+
+@lru_cache(maxsize=None)
+def _pool():
+    from concurrent.futures import ThreadPoolExecutor
+
+    return ThreadPoolExecutor(thread_name_prefix="phototri-kernels")
+
+
+def _columns_of(res, n: int, rows: int, where) -> np.ndarray:
+    """The Jacobian columns (output index, column slice)... of the native outputs, (n, rows, cols):
+    a view when they are one whole block (the common case), else a copy."""
+    blocks = [res[k].reshape(n, rows, -1) for k, _ in where]
+    if len(where) == 1 and where[0][1] == slice(0, blocks[0].shape[2]):
+        return blocks[0]
+    return np.concatenate([b[:, :, sl] for b, (_, sl) in zip(blocks, where)], axis=2)
 
 
 def _count(table, args) -> int:

@@ -1,0 +1,50 @@
+"""The runtime's batched C path split over threads: the same bits as one call."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from aerial import inputs
+from kernel_calls import KERNELS
+from phototri.runtime import kernels as K
+
+
+@pytest.mark.parametrize("kernel", ["model_point_aok", "model_point_rot", "absolute_orientation_aok",
+                                    "collinearity_aok"])
+def test_threaded_batch_is_bit_identical(kernel, monkeypatch):
+    if kernel not in KERNELS:
+        pytest.skip(f"no kernel {kernel}")
+    k = K.Kernels("batch")
+    n = 3001
+    args = inputs(kernel, n, np.random.default_rng(8))
+    shared = {a: np.asarray(args[a])[0] for a, _, per_point in KERNELS[kernel][1] if not per_point}
+    args = {**args, **shared}
+    monkeypatch.setattr(K, "THREAD_MIN", 10**9)
+    one = k._native(kernel, args, n)
+    monkeypatch.setattr(K, "THREAD_MIN", 100)
+    monkeypatch.setattr(K, "_threads", lambda m: 3)  # uneven parts, more than the cores
+    split = k._native(kernel, args, n)
+    for a, b in zip(one, split):
+        assert np.array_equal(a, b)
+
+
+def test_contiguous_inputs_are_not_copied(monkeypatch):
+    """An input that is already C-contiguous float64 goes to C as it is."""
+    k = K.Kernels("batch")
+    n = 50
+    args = inputs("model_point_rot", n, np.random.default_rng(9))
+    args = {a: (np.ascontiguousarray(args[a], dtype=np.float64) if per_point else np.asarray(args[a])[0])
+            for a, _, per_point in KERNELS["model_point_rot"][1]}
+    seen = []
+    real = np.ascontiguousarray
+
+    def spy(x, dtype=None):
+        out = real(x, dtype=dtype)
+        if isinstance(x, np.ndarray) and x.ndim:
+            seen.append(np.shares_memory(out, x))
+        return out
+
+    monkeypatch.setattr(K.np, "ascontiguousarray", spy)
+    k._native("model_point_rot", args, n)
+    assert seen and all(seen)
