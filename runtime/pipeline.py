@@ -58,6 +58,11 @@ class Result:
         return self.adjusted.photos
 
 
+def start_control(block: Block) -> dict[str, np.ndarray]:
+    """The control for the starting values: (X, Y, Z) per point, NaN where not given."""
+    return {k: np.array(g.xyz, dtype=float) for k, g in block.control().items()}
+
+
 def prepare(block: Block, kernels: Kernels, log=None, timings=None):
     """Models, their relative orientation and model points, and the starting values."""
     timings = {} if timings is None else timings
@@ -76,7 +81,7 @@ def prepare(block: Block, kernels: Kernels, log=None, timings=None):
                         "a row as its own measurement (eq 18); a row shared between models would make the developed "
                         "adjustment degenerate")
     orient_models(models, block, kernels)
-    control = {k: np.array(g.xyz) for k, g in block.control().items() if None not in g.xyz}
+    control = start_control(block)
     if block.options.earth_curvature or block.options.refraction:
         # the corrections need the flying height: take it from a first set of starting values
         T0 = {m.id: model_points(m, m.obs, block.camera.f_mm, kernels)[0] for m in models}

@@ -2,10 +2,14 @@
 
 No approximate projection centres and no flight direction are assumed. The models are
 first joined into one free frame, the first model's, one at a time through their common
-points (tie points and the shared projection centre) by closed-form similarities; the
-joined block is then brought onto the control points by one more similarity. Each
-model's seven elements follow from the two similarities; every point's ground
-coordinates are the mean over the models that contain it.
+points (tie points and the shared projection centre) by closed-form similarities: this
+checks that the block hangs together and names gross errors in the chaining, and one
+more similarity onto the full control points tells which way is up. The joined frame is
+not used further: along long strips the chained similarities drift (kilometres at 80
+models a strip). Each model's seven elements come instead from an adjustment of
+independent models against all the control (_adjust_models): a linear planimetric step
+that needs no starting value, then the spatial similarities linearised about it. Every
+point's ground coordinates are the mean over the models that contain it.
 
 Similarity convention, that of eq 19: ground = P_H + M0 @ model / t.
 """
@@ -16,6 +20,7 @@ from dataclasses import dataclass, field
 
 import heapq
 
+import casadi as ca
 import numpy as np
 
 from .models import StereoModel
@@ -118,21 +123,24 @@ def _check_join(s, keys, src, dst, limit):
     return s, None, 0.0, 0.0
 
 
-def _join(models, coords, warnings=None):
+def _join(models, coords, warnings=None, left_out=None):
     """Join all models into one frame: repeatedly merge the two groups of models that share
     the most points (at least 3, not on a line), so that a strip is joined through its tie
     points and projection centres first, and strips to each other through the points of
-    their side overlap. Returns each model's similarity into the frame (the first model's),
-    and the positions of every point in it (one per model that has it).
+    their side overlap. Returns each model's similarity into the frame (the first model's).
+    A common point left out of a join as a gross error is added to left_out[model] for the
+    models on the joined side.
 
     The counts of shared points are kept up to date as groups merge (a heap of candidate
-    pairs) instead of being recounted between all groups every round, and positions are
-    kept in model coordinates (a merge updates the merged models' similarities only)."""
+    pairs) instead of being recounted between all groups every round, and so is the sum of
+    every point's positions in its group's frame (a merge transforms the merged group's sums:
+    the similarity is affine)."""
     identity = Similarity(np.eye(3), 1.0, np.zeros(3))
     n = len(models)
     ids = [m.id for m in models]
     sims = [{ids[i]: identity} for i in range(n)]          # per group: model -> similarity
     members: list[dict] = [{k: [ids[i]] for k in coords[ids[i]]} for i in range(n)]  # key -> models
+    sums: list[dict] = [dict(coords[ids[i]]) for i in range(n)]  # key -> sum of its positions in the group's frame
     where: dict[tuple, set[int]] = {}
     for gi in range(n):
         for k in members[gi]:
@@ -149,8 +157,8 @@ def _join(models, coords, warnings=None):
     heapq.heapify(heap)
     alive = n
 
-    def position(g, k):
-        return np.mean([sims[g][mid](coords[mid][k][None])[0] for mid in members[g][k]], axis=0)
+    def positions(g, keys):
+        return np.array([sums[g][k] for k in keys]) / np.array([len(members[g][k]) for k in keys])[:, None]
 
     while alive > 1:
         best, rejected = None, []
@@ -163,7 +171,7 @@ def _join(models, coords, warnings=None):
                 heapq.heappush(heap, (negc, a, b))
                 break
             keys = sorted(keys, key=rank.__getitem__)
-            src = np.array([position(b, k) for k in keys])
+            src = positions(b, keys)
             if np.linalg.matrix_rank(src - src.mean(0), tol=1e-9 * np.abs(src).max()) >= 2:
                 best = (a, b, keys, src)
                 break
@@ -175,7 +183,7 @@ def _join(models, coords, warnings=None):
             raise StartError("the block falls apart into parts that share fewer than 3 points (tie points or "
                              "projection centres): " + " | ".join(", ".join(p) for p in parts))
         a, b, keys, src = best
-        dst = np.array([position(a, k) for k in keys])
+        dst = positions(a, keys)
         s = fit_similarity(src, dst)
         s, bad, r_bad, rms = _check_join(s, keys, src, dst, limit)
         if bad is not None and warnings is not None:
@@ -186,10 +194,20 @@ def _join(models, coords, warnings=None):
                 f"{rms:.3f} mm RMS of the other {len(keys) - 1} common points (limit {limit:.3f} mm, "
                 f"{JOIN_SIGMAS:g} sigmas of a model point's height): a gross error in its image coordinates in one "
                 "of these models? left out of this join")
+        if bad is not None and left_out is not None:
+            for mid in members[b][keys[bad]]:
+                left_out.setdefault(mid, set()).add(keys[bad])
         for mid, sim in sims[b].items():
             sims[a][mid] = sim.then(s)
         sims[b] = {}
         del shared[(a, b)]
+        kb = list(sums[b])
+        count = np.array([len(members[b][k]) for k in kb], dtype=float)
+        moved = count[:, None] * s.shift + s.scale * (np.array([sums[b][k] for k in kb]) @ s.R.T)
+        sa = sums[a]
+        for k, x in zip(kb, moved):
+            sa[k] = sa[k] + x if k in sa else x
+        sums[b] = {}
         for k, ms in members[b].items():
             members[a].setdefault(k, []).extend(ms)
             gs = where[k]
@@ -209,41 +227,241 @@ def _join(models, coords, warnings=None):
             gs.add(a)
         members[b] = {}
         alive -= 1
-    out = sims[0]
-    pos: dict[tuple, list] = {}
-    for mid in ids:
-        for k, x in coords[mid].items():
-            pos.setdefault(k, []).append(out[mid](x[None])[0])
-    return out, pos
+    return sims[0]
+
+
+def _rotation(w: np.ndarray) -> np.ndarray:
+    """Rotation matrices (n, 3, 3) of rotation vectors w (n, 3) (Rodrigues)."""
+    th = np.linalg.norm(w, axis=1)
+    k = w / np.where(th > 0, th, 1.0)[:, None]
+    K = np.zeros((len(w), 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -k[:, 2], k[:, 1], -k[:, 0]
+    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = k[:, 2], -k[:, 1], k[:, 0]
+    return np.eye(3) + np.sin(th)[:, None, None] * K + (1 - np.cos(th))[:, None, None] * (K @ K)
+
+
+def _kappa(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Rotations (n, 3, 3) about the vertical by atan2(b, a)."""
+    r = np.hypot(a, b)
+    R = np.zeros((len(a), 3, 3))
+    R[:, 0, 0] = R[:, 1, 1] = a / r
+    R[:, 1, 0], R[:, 0, 1] = b / r, -b / r
+    R[:, 2, 2] = 1.0
+    return R
+
+
+class _Reduced:
+    """Least squares of independent models with the points eliminated.
+
+    Scalar observation rows r = a . p_m + c - X_u, one per model and coordinate of each of
+    its points (tie points and projection centres): p_m the model's n_par parameters, X_u
+    a point's unknown ground coordinate, or a given one (control, held fixed). With equal
+    weights each X_u is the mean of its rows' a . p_m + c, so eliminating them leaves the
+    models' parameters alone: S p = g with S = sum a a^T - sum_u (sum_{i in u} a_i)
+    (sum_{j in u} a_j)^T / n_u, sparse and positive definite, a block for every pair of
+    models that share a point (a few thousand unknowns for a thousand models, where
+    the points would add tens of thousands). The rows' structure is the same at every
+    iteration, so the pattern and the symbolic factorisation are made once."""
+
+    def __init__(self, model: np.ndarray, unknown: np.ndarray, n_models: int, n_par: int):
+        self.model, self.unknown, self.n_models, self.n_par = model, unknown, n_models, n_par
+        free = np.flatnonzero(unknown >= 0)
+        u = unknown[free]
+        self.n_u = int(u.max()) + 1 if len(u) else 1  # one unused slot keeps the indexing simple
+        self.count = np.bincount(u, minlength=self.n_u)
+        order = free[np.argsort(u, kind="stable")]
+        start = np.concatenate([[0], np.cumsum(self.count)])
+        rep = self.count[unknown[order]]
+        # every ordered pair (i, j) of free rows of one unknown, weight -1/n_u; then every row with itself, weight 1
+        i = np.repeat(order, rep)
+        j = order[start[unknown[i]] + np.arange(len(i)) - np.repeat(np.cumsum(rep) - rep, rep)]
+        self.i = np.concatenate([i, np.arange(len(unknown))])
+        self.j = np.concatenate([j, np.arange(len(unknown))])
+        self.w = np.concatenate([-1.0 / self.count[unknown[i]], np.ones(len(unknown))])
+        # blocks (model row bm, model column bn), sorted by column then row: the column-major
+        # order of a matrix whose every block is dense n_par x n_par
+        blocks, self.block = np.unique(model[self.j] * n_models + model[self.i], return_inverse=True)
+        bn, bm = blocks // n_models, blocks % n_models
+        per_col = np.bincount(bn, minlength=n_models)
+        first = np.concatenate([[0], np.cumsum(per_col)])
+        rank = np.arange(len(blocks)) - first[bn]
+        colind = np.concatenate([[0], np.cumsum(np.repeat(per_col * n_par, n_par))])
+        # nonzero index of block entry (r, c): column bn*n_par + c, after rank earlier blocks' n_par rows
+        r_, c_ = np.meshgrid(np.arange(n_par), np.arange(n_par), indexing="ij")
+        self.nz_index = (colind[bn[:, None, None] * n_par + c_] + rank[:, None, None] * n_par + r_).ravel()
+        col_rows = np.empty(colind[-1], dtype=np.int64)
+        col_rows[self.nz_index] = (bm[:, None, None] * n_par + r_).ravel()
+        n = n_models * n_par
+        self.sparsity = ca.Sparsity(n, n, colind.tolist(), col_rows.tolist())
+        self.n_blocks = len(blocks)
+        self.solver = ca.Linsol("independent_models", "ldl", self.sparsity)
+
+    def solve(self, a: np.ndarray, c: np.ndarray, value: np.ndarray):
+        """a (rows, n_par), c (rows,), value (rows,): the given coordinate of a fixed row.
+        Returns the parameters (n_models, n_par)."""
+        n_par, unknown, nn = self.n_par, self.unknown, self.n_par * self.n_par
+        prod = (self.w[:, None] * a[self.i])[:, :, None] * a[self.j][:, None, :]
+        S = np.bincount((self.block[:, None] * nn + np.arange(nn)).ravel(), weights=prod.ravel(),
+                        minlength=self.n_blocks * nn)
+        nz = np.empty(len(S))
+        nz[self.nz_index] = S
+        free = unknown >= 0
+        uf = np.where(free, unknown, 0)
+        mean_c = np.bincount(unknown[free], weights=c[free], minlength=self.n_u) / np.maximum(self.count, 1)
+        resid = np.where(free, c - mean_c[uf], c - value)
+        g = np.stack([np.bincount(self.model, weights=-a[:, k] * resid, minlength=self.n_models)
+                      for k in range(n_par)], 1)
+        try:
+            p = self.solver.solve(ca.DM(self.sparsity, nz), ca.DM(g.ravel())).full().reshape(self.n_models, n_par)
+        except RuntimeError as e:
+            raise StartError(f"the adjustment of the models for the starting values is singular ({e})") from None
+        if not np.all(np.isfinite(p)):
+            raise StartError("the adjustment of the models for the starting values is singular")
+        return p
+
+
+ITERATIONS = 5          # of the spatial adjustment, at most, ...
+REMAINDER = 1e-3        # ... until the last correction's second-order terms move no point of a model by more than
+                        # this fraction of the model's extent (about 1 m at H = 1700 m: well inside the methods' reach)
+
+
+def _adjust_models(models, rm, keys, xs, control, left_out, up: float):
+    """Each model's similarity (R, s, shift: ground = shift + s R x, arrays over the models)
+    from an adjustment of independent models against all the control. rm, keys, xs: per
+    point of a model (its projection centres included) the model's index, the point's key
+    and its model coordinates.
+
+    1. planimetry: X = a x - b y + c, Y = b x + a y + d per model on the model coordinates
+       as the photos level them (the model frame is the left photo's camera frame, near
+       vertical), the points' X, Y unknown, planimetric control fixed. Linear for any
+       kappa and scale, so it needs no starting value and nothing accumulates along a strip.
+    2. space: the seven elements of every model linearised about the current ones (a small
+       rotation, scale and shift), the points' X, Y, Z unknown, every given control
+       coordinate fixed (height-only and planimetric-only control too), iterated
+       (Gauss-Newton). Only the photos' tilts are left to linearise: for near-vertical
+       photos one iteration. Height and planimetry in one system because along a strip
+       the tilt is carried by the shared projection centre's planimetric position: the
+       models of a strip share 3 tie points on a line across the strip and that centre above
+       them, so a height-only step (the classical alternation) would see no tilt there and
+       converge slowly (measured: by factors of 0.5-0.7 a round on a 20 x 80 block).
+
+    up = -1 turns every model upside down first: the control is mirrored against the
+    models (wrong ground axes), and the adjustment then finds the mirrored solution, which
+    the pipeline names after adjusting (projection centres below the terrain)."""
+    key_index: dict = {}
+    ids = [m.id for m in models]
+    # a common point the join left out (a gross error?) joins nothing here either
+    rk = np.array([key_index.setdefault((k, ids[mi]) if k in left_out.get(ids[mi], ()) else k, len(key_index))
+                   for mi, k in zip(rm.tolist(), keys)])
+    n_keys, n_models = len(key_index), len(models)
+    given = np.full((n_keys, 3), np.nan)
+    for kk, i in key_index.items():
+        k = kk[0] if isinstance(kk[0], tuple) else kk
+        if k[0] == "pt" and k[1] in control:
+            given[i] = control[k[1]]
+    ref = np.nanmean(given, axis=0)  # numbers of the size of the block, not of the coordinate system
+    given -= ref
+    # a point of one model only and no control tells nothing: left out
+    keep = (np.bincount(rk, minlength=n_keys) > 1)[rk] | np.isfinite(given[rk]).any(1)
+    n_rows = np.bincount(rm, minlength=n_models)
+    centroid = np.stack([np.bincount(rm, weights=xs[:, k], minlength=n_models) for k in range(3)], 1) / n_rows[:, None]
+    rm, rk, dx = rm[keep], rk[keep], (xs - centroid[rm])[keep]
+    counts = np.bincount(rm, minlength=n_models)
+
+    def rows(axes):
+        """Per row and axis the unknown's index (-1: a given coordinate) and the given value."""
+        g = given[rk][:, axes]
+        fixed = np.isfinite(g)
+        code = np.where(fixed, -1, rk[:, None] * 3 + np.asarray(axes))
+        _, inv = np.unique(code, return_inverse=True)
+        inv = inv.reshape(code.shape) - int(fixed.any())
+        return np.where(fixed, -1, inv).ravel(), np.where(fixed, g, 0.0).ravel()
+
+    def extent(d):
+        return np.sqrt(np.bincount(rm, weights=(d ** 2).sum(1), minlength=n_models) / counts)
+
+    # 1. planimetry
+    level = np.diag([1.0, up, up])
+    d = dx @ level.T
+    h = extent(d[:, :2])
+    u, v = d[:, 0] / h[rm], d[:, 1] / h[rm]
+    one, zero = np.ones_like(u), np.zeros_like(u)
+    a = np.stack([np.stack([u, -v, one, zero], 1), np.stack([v, u, zero, one], 1)], 1).reshape(-1, 4)
+    unknown, value = rows([0, 1])
+    p = _Reduced(np.repeat(rm, 2), unknown, n_models, 4).solve(a, np.zeros(len(a)), value)
+    R = _kappa(p[:, 0], p[:, 1]) @ level
+    scale = np.hypot(p[:, 0], p[:, 1]) / h
+    t = np.column_stack([p[:, 2], p[:, 3], np.zeros(n_models)])
+
+    # 2. space
+    unknown, value = rows([0, 1, 2])
+    red = _Reduced(np.repeat(rm, 3), unknown, n_models, 7)
+    for _ in range(ITERATIONS):
+        d = scale[rm, None] * np.einsum("nij,nj->ni", R[rm], dx)
+        h = extent(d)
+        e = d / h[rm, None]
+        a = np.zeros((len(rm), 3, 7))
+        # rows X, Y, Z of  w x e + ds e + dt,  w and ds scaled by the model's extent h
+        a[:, 0, 1], a[:, 0, 2] = e[:, 2], -e[:, 1]
+        a[:, 1, 0], a[:, 1, 2] = -e[:, 2], e[:, 0]
+        a[:, 2, 0], a[:, 2, 1] = e[:, 1], -e[:, 0]
+        a[:, :, 3] = e
+        a[:, :, 4:] = np.eye(3)
+        p = red.solve(a.reshape(-1, 7), (t[rm] + d).ravel(), value)
+        w, ds = p[:, :3] / h[:, None], p[:, 3] / h
+        R = _rotation(w) @ R
+        scale = scale * (1 + ds)
+        t = t + p[:, 4:]
+        # what the linearisation left out: second order in the rotation and the scale
+        w2 = np.linalg.norm(w, axis=1)
+        if np.max(0.5 * w2 ** 2 + w2 * np.abs(ds) + 0.5 * ds ** 2) < REMAINDER:
+            break
+    return R, scale, t + ref - scale[:, None] * np.einsum("nij,nj->ni", R, centroid)
 
 
 def starting_values(models: list[StereoModel], T: dict[str, np.ndarray],
                     control: dict[str, np.ndarray]) -> Start:
-    """T: model coordinates per model; control: full (X, Y, Z) control points, internal frame."""
+    """T: model coordinates per model; control: control points, internal frame, (X, Y, Z)
+    with NaN for a coordinate not given (height-only or planimetric-only control)."""
     coords = {m.id: _model_coords(m, T[m.id]) for m in models}
     warnings: list[str] = []
-    to_free, free = _join(models, coords, warnings)
+    left_out: dict[str, set] = {}
+    to_free = _join(models, coords, warnings, left_out)
 
-    known = [p for p in control if ("pt", p) in free]
+    seen: dict[str, list] = {}
+    for m in models:
+        for p in m.points:
+            if p in control and np.all(np.isfinite(control[p])):
+                seen.setdefault(p, []).append(to_free[m.id](coords[m.id][("pt", p)][None])[0])
+    known = [p for p in control if p in seen]
     if len(known) < 3:
         raise StartError(f"too little control for the datum: {len(known)} point(s) with X, Y and Z are measured "
                          "in the models; the starting values need at least 3 not on a line")
-    src = np.array([np.mean(free[("pt", p)], axis=0) for p in known])
+    src = np.array([np.mean(seen[p], axis=0) for p in known])
     dst = np.array([control[p] for p in known])
     if np.linalg.matrix_rank(dst - dst.mean(0), tol=1e-6 * np.abs(dst - dst.mean(0)).max()) < 2:
         raise StartError("too little control for the datum: the control points lie on a line")
     to_ground = fit_similarity(src, dst)
+    # The joined block only tells which way is up (mirrored ground axes turn it over): its
+    # similarities drift along long strips (kilometres at 80 models a strip, H = 1700 m) and
+    # the models are placed by the adjustment instead.
+    up = 1.0 if np.median([(to_ground.R @ to_free[m.id].R)[2, 2] for m in models]) > 0 else -1.0
+    keys = [k for m in models for k in coords[m.id]]
+    rm = np.repeat(np.arange(len(models)), [len(coords[m.id]) for m in models])
+    xs = np.array([x for m in models for x in coords[m.id].values()])
+    R, scale, shift = _adjust_models(models, rm, keys, xs, control, left_out, up)
 
     start = Start({}, {}, {}, {}, {}, warnings)
-    acc_pt: dict[str, list] = {}
-    acc_ph: dict[str, list] = {}
-    for m in models:
-        s = to_free[m.id].then(to_ground)
-        start.P_H[m.id] = s.shift.copy()
-        start.M0[m.id] = s.R.copy()
-        start.t[m.id] = 1.0 / s.scale
-        for (kind, key), x in coords[m.id].items():
-            (acc_pt if kind == "pt" else acc_ph).setdefault(key, []).append(s(x[None])[0])
-    start.points = {k: np.mean(v, axis=0) for k, v in acc_pt.items()}
-    start.centres = {k: np.mean(v, axis=0) for k, v in acc_ph.items()}
+    for i, m in enumerate(models):
+        start.P_H[m.id] = shift[i]
+        start.M0[m.id] = R[i]
+        start.t[m.id] = 1.0 / float(scale[i])
+    # every point's position: the mean over the models that have it
+    ground = shift[rm] + scale[rm, None] * np.einsum("nij,nj->ni", R[rm], xs)
+    index: dict = {}
+    ki = np.array([index.setdefault(k, len(index)) for k in keys])
+    n = np.bincount(ki, minlength=len(index))
+    mean = np.stack([np.bincount(ki, weights=ground[:, c], minlength=len(index)) for c in range(3)], 1) / n[:, None]
+    for (kind, key), i in index.items():
+        (start.points if kind == "pt" else start.centres)[key] = mean[i]
     return start
