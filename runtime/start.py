@@ -85,17 +85,28 @@ def _key_name(k) -> str:
     return f"point '{k[1]}'" if k[0] == "pt" else f"the projection centre of photo '{k[1]}'"
 
 
+def _medians(values: list[np.ndarray]) -> np.ndarray:
+    """np.median of each of the (non-empty) arrays, in one sort."""
+    if not values:
+        return np.zeros(0)
+    n = np.array([len(v) for v in values])
+    flat = np.concatenate(values)
+    v = flat[np.lexsort((flat, np.repeat(np.arange(len(values)), n)))]
+    first = np.cumsum(n) - n
+    return 0.5 * (v[first + (n - 1) // 2] + v[first + n // 2])
+
+
 def _model_sigma(models, coords) -> float:
     """The sigma of a model point's height at photo scale [model units ~ mm]: the x-parallax's
     sigma sqrt(2) sigma_mm magnified by f / b (f from the model points' depth)."""
-    sig, ratio = [], []
+    sig = list(_medians([np.sqrt(np.abs(np.diagonal(m.cov, axis1=1, axis2=2))).ravel() for m in models if len(m.cov)]))
+    depth, base = [], []
     for m in models:
-        if len(m.cov):
-            sig.append(float(np.median(np.sqrt(np.abs(np.diagonal(m.cov, axis1=1, axis2=2))))))
-        depth = [-x[2] for k, x in coords[m.id].items() if k[0] == "pt"]
         b = float(np.linalg.norm(m.ro.base)) if m.ro is not None else 0.0
-        if depth and b > 0:
-            ratio.append(float(np.median(depth)) / b)
+        if b > 0 and any(k[0] == "pt" for k in coords[m.id]):
+            depth.append(np.array([-x[2] for k, x in coords[m.id].items() if k[0] == "pt"]))
+            base.append(b)
+    ratio = list(_medians(depth) / np.array(base)) if depth else []
     if not sig or not ratio:
         return float("inf")
     return float(np.sqrt(2) * np.median(sig) * max(np.median(ratio), 1.0))
@@ -272,39 +283,61 @@ class _Reduced:
         order = free[np.argsort(u, kind="stable")]
         start = np.concatenate([[0], np.cumsum(self.count)])
         rep = self.count[unknown[order]]
-        # every ordered pair (i, j) of free rows of one unknown, weight -1/n_u; then every row with itself, weight 1
+        # every pair i < j of free rows of one unknown (weight -1/n_u), oriented so that i's
+        # model comes first: an upper block, its mirror the lower one. An unknown has one row
+        # per model, so no pair falls on the diagonal.
         i = np.repeat(order, rep)
         j = order[start[unknown[i]] + np.arange(len(i)) - np.repeat(np.cumsum(rep) - rep, rep)]
-        self.i = np.concatenate([i, np.arange(len(unknown))])
-        self.j = np.concatenate([j, np.arange(len(unknown))])
-        self.w = np.concatenate([-1.0 / self.count[unknown[i]], np.ones(len(unknown))])
-        # blocks (model row bm, model column bn), sorted by column then row: the column-major
-        # order of a matrix whose every block is dense n_par x n_par
-        blocks, self.block = np.unique(model[self.j] * n_models + model[self.i], return_inverse=True)
-        bn, bm = blocks // n_models, blocks % n_models
-        per_col = np.bincount(bn, minlength=n_models)
-        first = np.concatenate([[0], np.cumsum(per_col)])
-        rank = np.arange(len(blocks)) - first[bn]
+        i, j = i[i < j], j[i < j]
+        swap = model[i] > model[j]
+        self.i, self.j = np.where(swap, j, i), np.where(swap, i, j)
+        self.w = -1.0 / self.count[unknown[self.i]]
+        # each row with itself: weight 1 - 1/n_u (free) or 1 (fixed)
+        self.w_diag = np.where(unknown >= 0, 1.0 - 1.0 / self.count[np.maximum(unknown, 0)], 1.0)
+        M = n_models
+        upper, self.upper = np.unique(model[self.i] * M + model[self.j], return_inverse=True)  # row * M + col
+        diag, self.diag = np.unique(model, return_inverse=True)
+        um, un = upper // M, upper % M
+        # every block (row bm, column bn) of the symmetric pattern, sorted by column then row:
+        # the column-major order of a matrix whose blocks are dense n_par x n_par
+        blocks = np.unique(np.concatenate([un * M + um, um * M + un, diag * M + diag]))
+        bn, bm = blocks // M, blocks % M
+        per_col = np.bincount(bn, minlength=M)
+        rank = np.arange(len(blocks)) - (np.cumsum(per_col) - per_col)[bn]
         colind = np.concatenate([[0], np.cumsum(np.repeat(per_col * n_par, n_par))])
-        # nonzero index of block entry (r, c): column bn*n_par + c, after rank earlier blocks' n_par rows
         r_, c_ = np.meshgrid(np.arange(n_par), np.arange(n_par), indexing="ij")
-        self.nz_index = (colind[bn[:, None, None] * n_par + c_] + rank[:, None, None] * n_par + r_).ravel()
+
+        def nz(row, col):
+            """Nonzero index of entry (r, c) of block (row, col), per block and (r, c)."""
+            b = np.searchsorted(blocks, col * M + row)
+            return colind[col[:, None, None] * n_par + c_] + rank[b][:, None, None] * n_par + r_
+
+        self.nz_upper = nz(um, un).ravel()
+        self.nz_lower = nz(un, um).transpose(0, 2, 1).ravel()  # entry (r, c) of the upper block's mirror
+        self.nz_diag = nz(diag, diag).ravel()
         col_rows = np.empty(colind[-1], dtype=np.int64)
-        col_rows[self.nz_index] = (bm[:, None, None] * n_par + r_).ravel()
-        n = n_models * n_par
+        col_rows[nz(bm, bn).ravel()] = (bm[:, None, None] * n_par + r_).ravel()
+        n = M * n_par
         self.sparsity = ca.Sparsity(n, n, colind.tolist(), col_rows.tolist())
-        self.n_blocks = len(blocks)
+        self.n_upper, self.n_diag = len(upper), len(diag)
         self.solver = ca.Linsol("independent_models", "ldl", self.sparsity)
+
+    def _sum(self, w, x, y, block, n_blocks):
+        """sum of w x y^T per block."""
+        nn = self.n_par * self.n_par
+        prod = (w[:, None] * x)[:, :, None] * y[:, None, :]
+        return np.bincount((block[:, None] * nn + np.arange(nn)).ravel(), weights=prod.ravel(),
+                           minlength=n_blocks * nn)
 
     def solve(self, a: np.ndarray, c: np.ndarray, value: np.ndarray):
         """a (rows, n_par), c (rows,), value (rows,): the given coordinate of a fixed row.
         Returns the parameters (n_models, n_par)."""
-        n_par, unknown, nn = self.n_par, self.unknown, self.n_par * self.n_par
-        prod = (self.w[:, None] * a[self.i])[:, :, None] * a[self.j][:, None, :]
-        S = np.bincount((self.block[:, None] * nn + np.arange(nn)).ravel(), weights=prod.ravel(),
-                        minlength=self.n_blocks * nn)
-        nz = np.empty(len(S))
-        nz[self.nz_index] = S
+        n_par, unknown = self.n_par, self.unknown
+        nz = np.empty(self.sparsity.nnz())
+        U = self._sum(self.w, a[self.i], a[self.j], self.upper, self.n_upper)
+        nz[self.nz_upper] = U
+        nz[self.nz_lower] = U
+        nz[self.nz_diag] = self._sum(self.w_diag, a, a, self.diag, self.n_diag)
         free = unknown >= 0
         uf = np.where(free, unknown, 0)
         mean_c = np.bincount(unknown[free], weights=c[free], minlength=self.n_u) / np.maximum(self.count, 1)
