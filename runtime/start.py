@@ -293,7 +293,7 @@ class _Reduced:
         self.i, self.j = np.where(swap, j, i), np.where(swap, i, j)
         self.w = -1.0 / self.count[unknown[self.i]]
         # each row with itself: weight 1 - 1/n_u (free) or 1 (fixed)
-        self.w_diag = np.where(unknown >= 0, 1.0 - 1.0 / self.count[np.maximum(unknown, 0)], 1.0)
+        self.w_diag = np.where(unknown >= 0, 1.0 - 1.0 / np.maximum(self.count, 1)[np.maximum(unknown, 0)], 1.0)
         M = n_models
         upper, self.upper = np.unique(model[self.i] * M + model[self.j], return_inverse=True)  # row * M + col
         diag, self.diag = np.unique(model, return_inverse=True)
