@@ -139,8 +139,8 @@ def _join(models, coords, warnings=None, left_out=None):
     the most points (at least 3, not on a line), so that a strip is joined through its tie
     points and projection centres first, and strips to each other through the points of
     their side overlap. Returns each model's similarity into the frame (the first model's).
-    A common point left out of a join as a gross error is added to left_out[model] for the
-    models on the joined side.
+    A common point left out of a join as a gross error is entered in left_out[model][key]
+    for the models on the joined side, with the first of them as the side's name.
 
     The counts of shared points are kept up to date as groups merge (a heap of candidate
     pairs) instead of being recounted between all groups every round, and so is the sum of
@@ -206,8 +206,9 @@ def _join(models, coords, warnings=None, left_out=None):
                 f"{JOIN_SIGMAS:g} sigmas of a model point's height): a gross error in its image coordinates in one "
                 "of these models? left out of this join")
         if bad is not None and left_out is not None:
-            for mid in members[b][keys[bad]]:
-                left_out.setdefault(mid, set()).add(keys[bad])
+            side = members[b][keys[bad]]
+            for mid in side:
+                left_out.setdefault(mid, {})[keys[bad]] = side[0]
         for mid, sim in sims[b].items():
             sims[a][mid] = sim.then(s)
         sims[b] = {}
@@ -383,9 +384,9 @@ def _adjust_models(models, rm, keys, xs, control, left_out, up: float):
     the pipeline names after adjusting (projection centres below the terrain)."""
     key_index: dict = {}
     ids = [m.id for m in models]
-    # a common point the join left out (a gross error?) joins nothing here either
-    rk = np.array([key_index.setdefault((k, ids[mi]) if k in left_out.get(ids[mi], ()) else k, len(key_index))
-                   for mi, k in zip(rm.tolist(), keys)])
+    # a common point the join left out (a gross error?) is two points here: one per side of that join
+    rk = np.array([key_index.setdefault((k, left_out[ids[mi]][k]) if k in left_out.get(ids[mi], ()) else k,
+                                        len(key_index)) for mi, k in zip(rm.tolist(), keys)])
     n_keys, n_models = len(key_index), len(models)
     given = np.full((n_keys, 3), np.nan)
     for kk, i in key_index.items():
@@ -458,7 +459,7 @@ def starting_values(models: list[StereoModel], T: dict[str, np.ndarray],
     with NaN for a coordinate not given (height-only or planimetric-only control)."""
     coords = {m.id: _model_coords(m, T[m.id]) for m in models}
     warnings: list[str] = []
-    left_out: dict[str, set] = {}
+    left_out: dict[str, dict] = {}
     to_free = _join(models, coords, warnings, left_out)
 
     seen: dict[str, list] = {}
