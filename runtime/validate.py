@@ -107,7 +107,9 @@ def validate(block: Block, method: str = "developed", reweighting: bool = False)
     elif len(full) < 3:
         problems.add("ground_points.csv", None, None, f"too little control for the starting values: {len(full)} "
                      "control points with X, Y and Z are measured in the models (expected at least 3 not on a line)")
-    elif _on_a_line(np.array([g.xyz[:2] for g in height])):
+    elif all(g.planimetric for g in height) and _on_a_line(np.array([g.xyz[:2] for g in height])):
+        # judged only when every height point has X, Y: height-only points (height chains) have no
+        # position before the adjustment
         problems.add("ground_points.csv", None, None, "the height control points lie on a line (expected at least "
                      "3 not on a line, or the block can roll about it)")
     if block.models and not short:

@@ -109,3 +109,22 @@ def test_starting_values_along_a_40_model_strip_are_within_metres_of_the_truth(l
     e = np.array([np.abs(st.points[p] - truth["points"][p]).max() for p in st.points])
     c = np.array([np.abs(st.centres[p] - [truth["photos"][p][k] for k in "XYZ"]).max() for p in st.centres])
     assert np.median(e) < 1.0 and e.max() < 3.0 and c.max() < 10.0
+
+
+def test_a_block_with_height_chains_is_adjusted_from_the_command_line(tmp_path):
+    """Height-only control (chains between the strips) passes validation, enters the
+    starting values and the adjustment (the check whether the height control lies on a
+    line used to fail on a point without X, Y)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    d = tmp_path / "block"
+    simulate(d, preset="paper-1", strips=2, models=8, seed=2, control_every=4, height_chains=True)
+    rows = (d / "ground_points.csv").read_text().splitlines()
+    assert any(",,," in r and r.endswith(",control") for r in rows)  # height-only control points
+    bin_ = Path(sys.executable).parent / "phototri"
+    r = subprocess.run([str(bin_), "adjust", str(d), "-o", str(tmp_path / "out"), "--no-figures", "--quiet"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert json.loads((tmp_path / "out" / "report.json").read_text())["converged"]
