@@ -376,8 +376,9 @@ def _adjust_models(models, rm, keys, xs, control, left_out, up: float):
        photos one iteration. Height and planimetry in one system because along a strip
        the tilt is carried by the shared projection centre's planimetric position: the
        models of a strip share 3 tie points on a line across the strip and that centre above
-       them, so a height-only step (the classical alternation) would see no tilt there and
-       converge slowly (measured: by factors of 0.5-0.7 a round on a 20 x 80 block).
+       them, so a height-only step (the classical alternation with planimetry) sees no tilt
+       there; alternated, the corrections shrank only by factors of 0.45-0.66 a round on a
+       20 x 80 block (measured), where the joint system needs one iteration.
 
     up = -1 turns every model upside down first: the control is mirrored against the
     models (wrong ground axes), and the adjustment then finds the mirrored solution, which
