@@ -175,7 +175,7 @@ def ipopt(block, models, start):
     constants. Returns the adjusted points and {setup_s: formulation, solve_s: IPOPT}.
     Most of the setup is nlpsol's creation (CasADi's symbolic derivatives, nlpsol_s), not
     the per-point Python loop: vectorising the loop over a model's points was tried and
-    left the setup time unchanged (40 models: 9.05 s against 9.44 s, 6.4 s of it nlpsol)."""
+    left the setup time unchanged (so the loop stays, the clearer of the two)."""
     import casadi as ca
     import numpy as np
     from phototri.generated.python.rotation import angles_from_rotation_aok

@@ -260,6 +260,10 @@ def colmap_bundle(pb: BundleProblem, tol: float = 1e-12, threads: int = -1) -> t
         for k, j in enumerate(pb.obs_point[idx]):
             tracks[j].add_element(i + 1, k)
     heights = pb.height_only
+    partly = pb.fixed.any(axis=1) & ~pb.fixed.all(axis=1)
+    partly[heights] = False
+    if partly.any():  # COLMAP would leave such a point free where phototri holds it
+        raise ValueError("COLMAP peer: control fixed in X and Y only (or one of them) has no counterpart here")
     if len(heights):
         hcam = pycolmap.Camera(camera_id=2, model="PINHOLE", width=FRAME_PX, height=FRAME_PX,
                                params=[HEIGHT_FX_PX, HEIGHT_FY_PX, FRAME_PX / 2, FRAME_PX / 2])

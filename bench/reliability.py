@@ -30,7 +30,7 @@ import numpy as np
 from phototri.runtime import pipeline
 from phototri.runtime.block import read_block
 from phototri.runtime.kernels import Kernels
-from phototri.runtime.reliability import CRITICAL_W, critical_value, tested
+from phototri.runtime.reliability import CRITICAL_W, critical_value, test_name, tested
 from phototri.runtime.simulate import simulate
 
 
@@ -81,6 +81,7 @@ def trial(seed: int, k_sigma: float | None, preset: str, method: str, kernels, t
     ro_over = [p for w, p in ro if w > CRITICAL_W]
     located = bool(over) and target is not None and key[1] == target[1]
     return {"seed": seed, "k": k_sigma, "n": len(rows), "n_over": len(over), "r": r_target, "critical": critical,
+            "test": test_name(res.adjusted),
             "detected": bool(over), "identified": bool(over) and key == target, "point_located": located,
             "detected_by_either_stage": bool(over) or bool(ro_over),
             "located_by_either_stage": located or (target is not None and target[1] in ro_over)}
@@ -91,7 +92,7 @@ def main(argv=None) -> int:
     ap.add_argument("--trials", type=int, default=100)
     ap.add_argument("--sigmas", type=float, nargs="+", default=[10, 20, 30, 50])
     ap.add_argument("--preset", default="paper-1")
-    ap.add_argument("--method", default="bundle", choices=["developed", "bundle", "rigorous", "classical"])
+    ap.add_argument("--method", default="bundle", choices=["developed", "bundle"])
     ap.add_argument("--json", help="write the figures here too")
     args = ap.parse_args(argv)
     kernels = Kernels()
@@ -112,7 +113,7 @@ def main(argv=None) -> int:
             print(f"{k:g} sigma: " + ", ".join(f"{f} {v:.3g}" for f, v in out["blunders"][str(k)].items()),
                   flush=True)
         rs = [trial(s, None, args.preset, args.method, kernels, tmp) for s in range(1, args.trials + 1)]
-        out["test"] = "tau (Pope)" if args.method == "developed" else "w (Baarda)"
+        out["test"] = sorted({r["test"] for r in rs})
         out["critical_values"] = sorted({r["critical"] for r in rs})
         out["no_blunder"] = {"blocks_with_a_false_alarm": sum(r["detected"] for r in rs) / len(rs),
                              "blocks_with_a_false_alarm_either_stage":

@@ -34,7 +34,7 @@ import numpy as np
 from .block import Block
 from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows
 from .kernels import Kernels
-from .models import StereoModel, model_points
+from .models import StereoModel
 from .start import Start
 
 
@@ -144,7 +144,6 @@ class _Stack:
         self.base = np.array([m.ro.base for m in models])
         three = np.arange(3)
         self.mcols = np.array([lay.model_columns(m) for m in models], dtype=np.int64)  # (M, 7)
-        self.point_cols = np.array([lay.point_col[p] for m in models for p in m.points], dtype=np.int64)
         # absolute orientation: per model its points, then its right projection centre
         ao = []
         for m in models:

@@ -90,11 +90,7 @@ def control_batch(rows: list[tuple[int, float, float]], u: np.ndarray) -> Batch:
 class GaussHelmert:
     """The bordered system of a fixed structure of batches (the same shapes every iteration)."""
 
-    #: "schur" (eliminate the points, runtime/schur.py) where the structure allows, or "qr"
-    #: (the general sparse QR of the whole bordered matrix, runtime/linalg.py)
-    solver = "schur"
-
-    def __init__(self, batches: list[Batch], n_unknown: int, points=None, solver: str | None = None):
+    def __init__(self, batches: list[Batch], n_unknown: int, points=None):
         """points: the first column of every ground point's three unknowns (the clusters
         the Schur route eliminates); without them, or for a structure it does not cover,
         the sparse QR."""
@@ -110,7 +106,7 @@ class GaussHelmert:
         self._shapes = [(b.n, b.k, b.A is not None) for b in batches]
         self._kkt = None
         self.schur = None
-        if (solver or self.solver) == "schur" and points is not None and len(points):
+        if points is not None and len(points):
             try:
                 self.schur = PointSchur(batches, n_unknown, self.offsets, self.n_cond, points)
             except NotCovered:
@@ -159,6 +155,7 @@ class GaussHelmert:
                 self._factored = None
                 x = None
         if x is None or not np.all(np.isfinite(x)):
+            self._factored = None  # the cofactors must not reuse a factorisation the solve did not trust
             self._set_kkt(batches)
             x = self.kkt.solve(rhs[:, None])[:, 0]
         if not np.all(np.isfinite(x)):
@@ -187,9 +184,10 @@ class GaussHelmert:
         """Blocks of Q_uu for the given groups of unknown columns, the full Q_uu when asked,
         and the diagonal of Q_vv = S A^T Q_KK A S for the batches in ``qvv_batches``.
 
-        The blocks come from a selected inversion of the bordered matrix (gauss_helmert
-        cofactors_schur below: cost linear in the points); the full Q_uu, when asked
-        (small problems), from solving for the unknowns' columns."""
+        The blocks come from the solve's own point elimination (runtime/schur.py,
+        PointSchur.cofactors), or where that does not apply from a selected inversion of the
+        bordered matrix (_cofactors_schur below); both cost linear in the points. The full
+        Q_uu, when asked (small problems), from solving for the unknowns' columns."""
         blocks = None
         if self.schur is not None:
             try:
@@ -314,7 +312,7 @@ def _cofactors_schur(gh: GaussHelmert, batches: list[Batch], unknown_groups: dic
     entries = entries[np.lexsort((entries[:, 2], entries[:, 1], entries[:, 0]))]
     starts = np.searchsorted(entries[:, 0], np.arange(n_pt + 1))
     if np.any(np.diff(starts) == 0):
-        return None, None  # a point in no condition
+        return None, None, None  # a point in no condition
     sigs: dict[tuple, list[int]] = {}
     for p in range(n_pt):
         e = entries[starts[p]:starts[p + 1]]

@@ -100,8 +100,7 @@ class Kernels:
             if parts == 1:
                 run(0, n)
             else:
-                for f in [_pool().submit(run, lo, hi) for lo, hi in zip(bounds[:-1], bounds[1:])]:
-                    f.result()
+                _run_all([(run, lo, hi) for lo, hi in zip(bounds[:-1], bounds[1:])])
         return [r.reshape((n,) + shape) for r, (_, shape) in zip(res, outs)]
 
     @staticmethod
@@ -201,15 +200,30 @@ class Kernels:
             base += [r.ctypes.data for r in res]
             step += [(8 * size, True) for size, _ in outsz]
             start = np.concatenate([[0], np.cumsum(rows)[:-1]]).tolist()
-            for s_, (p0, c) in enumerate(zip(start, counts.tolist())):
-                ptrs = [b + (p0 if pp else s_) * st for b, (st, pp) in zip(base, step)]
-                if batched:
-                    fn(c, *ptrs)
-                else:
-                    fn(*ptrs)
+
+            def run(lo: int, hi: int) -> None:
+                for s_, (p0, c) in enumerate(zip(start[lo:hi], counts[lo:hi].tolist()), lo):
+                    ptrs = [b + (p0 if pp else s_) * st for b, (st, pp) in zip(base, step)]
+                    if batched:
+                        fn(c, *ptrs)
+                    else:
+                        fn(*ptrs)
+
+            # contiguous groups of segments per thread, cut where the points are shared out evenly
+            parts = min(_threads(N), n_seg)
+            if parts <= 1:
+                run(0, n_seg)
+            else:
+                cum = np.cumsum(rows)
+                cuts = [0] + [int(np.searchsorted(cum, N * k / parts)) + 1 for k in range(1, parts)] + [n_seg]
+                cuts = sorted(set(min(c, n_seg) for c in cuts))
+                _run_all([(run, lo, hi) for lo, hi in zip(cuts[:-1], cuts[1:])])
             res = [r.reshape((N,) + shape) for r, (_, shape) in zip(res, outsz)]
             return _pick(outs, res, jacobians, where, N)
         # the other routes: one evaluate() per segment
+        if n_seg == 0:
+            return ([np.zeros((0,) + tuple(o[1])) for o in outs if o[2] is None],
+                    [np.zeros((0, 0, 0)) for _ in jacobians])
         pp_of = {a: pp for a, _, pp in table}
         batched = any(pp_of.values())
         start = np.concatenate([[0], np.cumsum(counts)])
@@ -280,6 +294,19 @@ def _threads(n: int) -> int:
     except AttributeError:  # not on Linux
         cores = os.cpu_count() or 1
     return max(1, min(cores, n // (THREAD_MIN // 2)))
+
+
+def _run_all(calls) -> None:
+    """Run fn(lo, hi) for every (fn, lo, hi) on the pool and wait for all of them, also when one
+    fails: the workers write into buffers the caller owns and frees on return."""
+    import concurrent.futures as cf
+
+    futures = [_pool().submit(fn, lo, hi) for fn, lo, hi in calls]
+    try:
+        for f in futures:
+            f.result()
+    finally:
+        cf.wait(futures)
 
 
 @lru_cache(maxsize=None)

@@ -197,8 +197,9 @@ def levels_of(rows, cols, supernode, n_sn):
 
 
 #: A level whose equilibrated 1-norm condition exceeds this counts as singular. The
-#: blocks mix units (metres, radians, correlates per mm^2), hence the scaling; regular
-#: 400-model blocks of all three methods reach 1e7..6e8, a block without datum 3e19.
+#: blocks mix units (metres, radians, correlates per mm^2), hence the scaling. The limit
+#: leaves orders of magnitude on both sides: regular 400-model blocks of all three methods
+#: stay many orders below it, a block without datum far above (tests/test_schur.py).
 SINGULAR_CONDITION = 1e15
 
 

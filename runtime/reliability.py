@@ -68,7 +68,8 @@ def w_test(res, critical: float | None = None) -> dict:
         return {"available": False}
     failed = sorted((t for t in rows if abs(t["w"]) > critical), key=lambda t: -abs(t["w"]))
     r = np.array([t["r"] for t in rows])
-    return {"available": True, "test": test_name(res.adjusted), "alpha0": ALPHA0, "critical_value": critical,
+    return {"available": True, "test": test_name(res.adjusted), "alpha0": ALPHA0,
+            "critical_value": critical if np.isfinite(critical) else None,  # None: too little redundancy
             "tested": len(rows),
             "redundancy_numbers": {"min": float(r.min()), "mean": float(r.mean())},
             "failed": failed}

@@ -14,7 +14,7 @@ import math
 from dataclasses import replace
 
 from .block import Block, ImageObs
-from .reliability import critical_value, tested
+from .reliability import critical_value, test_name, tested
 
 MAX_REMOVED_SHARE = 0.1   # snooping stops after removing this share of the image rows
 DANISH_ITERATIONS = 10
@@ -67,7 +67,7 @@ def snoop(block: Block, adjust, critical: float | None = None):
     while (worst := _worst(res, c := _critical(res, critical))) is not None:
         if len(entries) >= limit:
             res.warnings.append(f"data snooping stopped after removing {limit} image rows "
-                                f"({MAX_REMOVED_SHARE:.0%}); observations still fail the w-test")
+                                f"({MAX_REMOVED_SHARE:.0%}); observations still fail the {test_name(res.adjusted)}")
             break
         obs, i = _locate(block, worst["photo"], worst["point"], worst["model"])
         o = obs.pop(i)

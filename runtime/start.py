@@ -6,7 +6,7 @@ points (tie points and the shared projection centre) by closed-form similarities
 checks that the block hangs together and names gross errors in the chaining, and one
 more similarity onto the full control points tells which way is up. The joined frame is
 not used further: along long strips the chained similarities drift (kilometres at 80
-models a strip). Each model's seven elements come instead from an adjustment of
+models a strip: bench/start_error.py). Each model's seven elements come instead from an adjustment of
 independent models against all the control (_adjust_models): a linear planimetric step
 that needs no starting value, then the spatial similarities linearised about it. Every
 point's ground coordinates are the mean over the models that contain it.
@@ -377,8 +377,9 @@ def _adjust_models(models, rm, keys, xs, control, left_out, up: float):
        the tilt is carried by the shared projection centre's planimetric position: the
        models of a strip share 3 tie points on a line across the strip and that centre above
        them, so a height-only step (the classical alternation with planimetry) sees no tilt
-       there; alternated, the corrections shrank only by factors of 0.45-0.66 a round on a
-       20 x 80 block (measured), where the joint system needs one iteration.
+       there; alternated, the corrections shrink slowly from round to round (a factor of about
+       0.5 a round on a 20 x 80 block, measured while this was written), where the joint
+       system needs one iteration.
 
     up = -1 turns every model upside down first: the control is mirrored against the
     models (wrong ground axes), and the adjustment then finds the mirrored solution, which
@@ -478,7 +479,7 @@ def starting_values(models: list[StereoModel], T: dict[str, np.ndarray],
         raise StartError("too little control for the datum: the control points lie on a line")
     to_ground = fit_similarity(src, dst)
     # The joined block only tells which way is up (mirrored ground axes turn it over): its
-    # similarities drift along long strips (kilometres at 80 models a strip, H = 1700 m) and
+    # similarities drift along long strips (kilometres at 80 models a strip, H = 1700 m: bench/start_error.py) and
     # the models are placed by the adjustment instead.
     up = 1.0 if np.median([(to_ground.R @ to_free[m.id].R)[2, 2] for m in models]) > 0 else -1.0
     keys = [k for m in models for k in coords[m.id]]

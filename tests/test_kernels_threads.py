@@ -22,11 +22,31 @@ def test_threaded_batch_is_bit_identical(kernel, monkeypatch):
     args = {**args, **shared}
     monkeypatch.setattr(K, "THREAD_MIN", 10**9)
     one = k._native(kernel, args, n)
-    monkeypatch.setattr(K, "THREAD_MIN", 100)
     monkeypatch.setattr(K, "_threads", lambda m: 3)  # uneven parts, more than the cores
     split = k._native(kernel, args, n)
     for a, b in zip(one, split):
         assert np.array_equal(a, b)
+
+
+def test_threaded_segments_are_bit_identical(monkeypatch):
+    """evaluate_segments (the adjustments' stacked calls, one rotation per model) split into
+    groups of whole segments per thread: the same bits as one thread."""
+    kernel = "model_point_rot"
+    k = K.Kernels("batch")
+    counts = [7, 1, 300, 12, 0, 45, 90]
+    n = sum(counts)
+    args = inputs(kernel, n, np.random.default_rng(10))
+    per = {a: pp for a, _, pp in KERNELS[kernel][1]}
+    seg = {a: (np.asarray(args[a]) if per[a] else np.asarray(args[a])[:len(counts)]) for a in per}
+    jac = ((KERNELS[kernel][2][0][0], (next(a for a in per if per[a]),)),)
+    monkeypatch.setattr(K, "_threads", lambda m: 1)
+    one = k.evaluate_segments(kernel, jac, counts, **seg)
+    monkeypatch.setattr(K, "_threads", lambda m: 3)
+    split = k.evaluate_segments(kernel, jac, counts, **seg)
+    for a, b in zip(one[0] + one[1], split[0] + split[1]):
+        assert np.array_equal(a, b)
+    single = k.evaluate(kernel, jac, **{a: (np.asarray(x)[:7] if per[a] else np.asarray(x)[0]) for a, x in seg.items()})
+    assert np.array_equal(single[0][0], one[0][0][:7])
 
 
 def test_contiguous_inputs_are_not_copied(monkeypatch):

@@ -1,7 +1,7 @@
 """The generated numpy kernels' batched path: with the shared arguments given once (one
 model, as the runtime's numpy backend passes them), a batched kernel hoists the work on
 them and evaluates the points in chunks of _support.CHUNK. That path against the C batch
-(which hoists the same work), against the numpy kernel evaluated in one piece (every
+(which hoists its shared work by its own rule, ir.hoist_shared), against the numpy kernel evaluated in one piece (every
 argument per point), and with several leading axes.
 
 The other tests mostly give every argument a leading axis, which takes the one-chunk path.
