@@ -85,6 +85,26 @@ class Jacobian:
 
 
 @dataclass
+class Form:
+    """How a stage is evaluated, when the chain rule through its definition costs more.
+
+    The kernel's stage keeps its definition (the documents print it, the benchmarks' peers
+    get it); the emitted code computes the value as ``value`` through the named
+    ``helpers`` (stages placed before it), and its derivatives from ``partials``: the
+    partial derivatives of the stage as a function of the listed symbols (earlier stages
+    or arguments), which must be complete -- the stage depends on nothing else. The
+    chain rule then goes through them instead of through the definition, with the
+    ``partial_helpers`` (named quantities the partials share, placed after the stage)
+    computed once. Neither helpers nor partials are differentiated further.
+    """
+
+    helpers: list[tuple[sp.Symbol, sp.Expr]] = field(default_factory=list)
+    value: sp.Expr | None = None
+    partials: dict[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    partial_helpers: list[tuple[sp.Symbol, sp.Expr]] = field(default_factory=list)
+
+
+@dataclass
 class Kernel:
     name: str
     family: str
@@ -95,6 +115,20 @@ class Kernel:
     outputs: list[Output]
     jacobians: list[Jacobian] = field(default_factory=list)
     latex: dict[sp.Symbol, str] = field(default_factory=dict)
+    forms: dict[sp.Symbol, Form] = field(default_factory=dict)
+
+    def written_stages(self) -> list[tuple[sp.Symbol, sp.Expr]]:
+        """The value stages as the code computes them: each stage with a Form replaced by
+        its helpers and its evaluated value."""
+        out = []
+        for s, e in self.stages:
+            form = self.forms.get(s)
+            if form is None:
+                out.append((s, e))
+            else:
+                out.extend(form.helpers)
+                out.append((s, e if form.value is None else form.value))
+        return out
 
     def arg(self, name: str) -> Arg:
         return next(a for a in self.args if a.name == name)
@@ -130,9 +164,11 @@ class Derivation:
     stages: list[tuple[sp.Symbol, sp.Expr]]
     d: dict[sp.Symbol, dict[sp.Symbol, sp.Expr]]
     derivative_symbols: dict[sp.Symbol, tuple[sp.Symbol, sp.Symbol]]
+    underived: set[sp.Symbol] = field(default_factory=set)  # stages nothing differentiates
 
     def total(self, expr: sp.Expr, v: sp.Symbol) -> sp.Expr:
         """d(expr)/dv, with the stage symbols of expr depending on v through the chain rule."""
+        assert not (expr.free_symbols & self.underived), expr.free_symbols & self.underived
         out = sp.diff(expr, v)
         for s in sorted(expr.free_symbols & self.d.keys(), key=str):
             dv = self.d[s].get(v)
@@ -149,20 +185,66 @@ def derive(kernel: Kernel, wrt: Sequence[sp.Symbol]) -> Derivation:
     stages: list[tuple[sp.Symbol, sp.Expr]] = []
     names: dict[sp.Symbol, tuple[sp.Symbol, sp.Symbol]] = {}
     deriv = Derivation(stages, d, names)
+    arg_syms = {a for g in kernel.args for a in g.symbols}
+
+    def through(k: sp.Symbol, v: sp.Symbol) -> sp.Expr:
+        """dk/dv for a symbol a Form's partials are taken w.r.t."""
+        if k in arg_syms:
+            return sp.Integer(1 if k == v else 0)
+        return d[k].get(v, sp.Integer(0))
+
+    # With Forms, a stage needs derivatives when an output, a Form's partials (as a key) or
+    # a stage without a Form that needs them depends on it; the others (the cross products
+    # a Form of N replaces, the elements of M under rays with a Form) get none. (Without
+    # Forms every stage is differentiated, as before: dead partials are dropped by lower(),
+    # but they take part in its CSE, so dropping them here would change the code.)
+    needed = {x for o in kernel.outputs for e in o.exprs for x in e.free_symbols}
+    if not kernel.forms:
+        needed |= {s for s, _ in kernel.stages}
+    for f in kernel.forms.values():
+        needed |= set(f.partials)
+    for s, e in reversed(kernel.stages):
+        if s in needed and s not in kernel.forms:
+            needed |= e.free_symbols
     for s, e in kernel.stages:
+        form = kernel.forms.get(s)
+        if form is not None:
+            stages.extend(form.helpers)
+            e = e if form.value is None else form.value
         stages.append((s, e))
         row: dict[sp.Symbol, sp.Expr] = {}
+        if s not in needed:
+            deriv.underived.add(s)
+            d[s] = row
+            continue
+        partials: dict[sp.Symbol, sp.Expr] = {}
+        if form is not None:
+            keys = [k for k in form.partials if any(through(k, v) != 0 for v in wrt)]
+            if keys:
+                stages.extend(form.partial_helpers)
+            for k in keys:
+                pk = form.partials[k]
+                if not _is_atom(pk):
+                    ps = sp.Symbol(f"d{s}_d{k}")
+                    names[ps] = (s, k)
+                    stages.append((ps, pk))
+                    pk = ps
+                partials[k] = pk
         for v in wrt:
-            dv = deriv.total(e, v)
+            if form is None:
+                dv = deriv.total(e, v)
+            else:
+                dv = sum((pk * through(k, v) for k, pk in partials.items()), sp.Integer(0))
             if dv == 0:
                 continue
             # A partial of sqrt(u) is printed as 1/(2N) when N = sqrt(u) is a stage.
-            if not e.is_Atom:
+            if not e.is_Atom and form is None:
                 dv = dv.subs(e, s)
             if _is_atom(dv):
                 row[v] = dv
             else:
                 ds = sp.Symbol(f"d{s}_d{v}")
+                assert ds not in names, ds
                 names[ds] = (s, v)
                 stages.append((ds, dv))
                 row[v] = ds

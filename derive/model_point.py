@@ -28,13 +28,18 @@ The paper's N is never smaller than |N_c|, has no sign (a point behind the camer
 comes out in front) and differs from |N_c| in the second order of the y-parallax. The
 ``closest`` kernels use N_c: the foot, on the left ray, of the shortest segment
 between the rays. Units of T are those of the base.
+
+The code evaluates N and the partials in equivalent forms with fewer operations (one
+square root and one division; the partials of N w.r.t. the rays as cross products
+shared by all columns; a ray's partial w.r.t. an angle as axis x ray): see
+_point_stages. The stages printed first are the definitions.
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
-from .ir import Arg, Jacobian, Kernel, Output
+from .ir import Arg, Form, Jacobian, Kernel, Output
 from .rotation import SYSTEMS, AngleSystem, matrix_arg, rotation_stages
 
 X, Y, XR, YR, F = sp.symbols("x y xr yr f", real=True)
@@ -56,8 +61,25 @@ SCALES = {
 }
 
 
-def _point_stages(ml: sp.Matrix, mr: sp.Matrix, scale: str):
-    """Stages from the rotation elements to T; returns (stages, T exprs, latex)."""
+def _point_stages(ml: sp.Matrix, mr: sp.Matrix, scale: str, angles=None):
+    """Stages from the rotation elements to T; returns (stages, T exprs, latex, forms).
+
+    The stages are the definition; the forms (ir.Form) say how the code evaluates N and
+    the partials of N and of the rays, with fewer operations than the chain rule through
+    the definition:
+
+    * N of the paper, sqrt(V/U) with U = u.u, V = v.v: one square root s = sqrt(U V) and
+      one division w = 1/(s U), shared by N = U V w = V/s and its partials, where
+      1/s = U w and N/U = V w;
+    * the partials of u.u and v.v as triple products: u.(dr1 x r2) = dr1.(r2 x u), so
+      dN/dr1 = q x r2 with q = (N/U) u, dN/dr2 = p x b + r1 x q with p = v/s, and
+      dN/db = r2 x p -- one cross product per ray for all the columns;
+    * for ``closest``, N = (u.v) w with w = 1/U: dN/dr1 = r2 x h, dN/dr2 = k x b + h x r1,
+      dN/db = r2 x k, with k = w u and h = w v - 2 N k;
+    * with ``angles`` = (system, left angles, right angles), the partials of a ray
+      r = M p w.r.t. an angle as e x r, e the angle's axis (AngleSystem.axes), instead of
+      the chain rule through the nine elements of M.
+    """
     r1s = sp.symbols("X1 Y1 Z1", real=True)
     r2s = sp.symbols("X2 Y2 Z2", real=True)
     # u = r1 x r2 and v = b x r2 (c and d would clash with the paper's c1..c3 of M).
@@ -70,17 +92,48 @@ def _point_stages(ml: sp.Matrix, mr: sp.Matrix, scale: str):
     c = R1.cross(R2)
     d = B.cross(R2)
     C, D = sp.Matrix(cs), sp.Matrix(ds)
-    if scale == "paper":
-        n_expr = sp.sqrt((D.dot(D)) / (C.dot(C)))
-    else:
-        n_expr = D.dot(C) / C.dot(C)
-    stages = (list(zip(r1s, r1)) + list(zip(r2s, r2)) + list(zip(cs, c)) + list(zip(ds, d))
-              + [(Ns, n_expr)])
+    uu, vv, sq, w = sp.symbols("U V s w", real=True)
     latex = {r1s[0]: "X'_1", r1s[1]: "Y'_1", r1s[2]: "Z'_1",
              r2s[0]: "X'_2", r2s[1]: "Y'_2", r2s[2]: "Z'_2",
              cs[0]: "u_1", cs[1]: "u_2", cs[2]: "u_3", ds[0]: "v_1", ds[1]: "v_2", ds[2]: "v_3",
-             Ns: "N"}
-    return stages, tuple(Ns * s for s in r1s), latex
+             Ns: "N", uu: "U", vv: "V", sq: "s", w: "w"}
+    if scale == "paper":
+        n_expr = sp.sqrt((D.dot(D)) / (C.dot(C)))
+        ps = sp.symbols("p1 p2 p3", real=True)
+        qs = sp.symbols("q1 q2 q3", real=True)
+        P, Q = sp.Matrix(ps), sp.Matrix(qs)
+        helpers = [(uu, C.dot(C)), (vv, D.dot(D)), (sq, sp.sqrt(uu * vv)), (w, 1 / (sq * uu))]
+        value = uu * vv * w
+        partial_helpers = ([(p, uu * w * v) for p, v in zip(ps, ds)]
+                           + [(q, vv * w * u) for q, u in zip(qs, cs)])
+        g1, g2, gb = Q.cross(R2), P.cross(B) + R1.cross(Q), R2.cross(P)
+        latex.update({s_: f"{n}_{i + 1}" for n, group in (("p", ps), ("q", qs)) for i, s_ in enumerate(group)})
+    else:
+        n_expr = D.dot(C) / C.dot(C)
+        hs = sp.symbols("h1 h2 h3", real=True)
+        ks = sp.symbols("k1 k2 k3", real=True)
+        H, K = sp.Matrix(hs), sp.Matrix(ks)
+        helpers = [(uu, C.dot(C)), (w, 1 / uu)]
+        value = D.dot(C) * w
+        partial_helpers = ([(k, w * u) for k, u in zip(ks, cs)]
+                           + [(h, w * v - 2 * Ns * k) for h, v, k in zip(hs, ds, ks)])
+        g1, g2, gb = R2.cross(H), K.cross(B) + H.cross(R1), R2.cross(K)
+        latex.update({s_: f"{n}_{i + 1}" for n, group in (("h", hs), ("k", ks)) for i, s_ in enumerate(group)})
+    partials = dict(zip(r1s, g1))
+    partials.update(zip(r2s, g2))
+    partials.update(zip(BASE, gb))
+    forms = {Ns: Form(helpers=helpers, value=value, partials=partials, partial_helpers=partial_helpers)}
+    if angles is not None:
+        system, al, ar = angles
+        for rs, R, m, (p1, p2, p3), ang in ((r1s, R1, ml, (X, Y, F), al), (r2s, R2, mr, (XR, YR, F), ar)):
+            turned = [e.cross(R) for e in system.axes(ang, m)]
+            for i, s_ in enumerate(rs):
+                part = {p1: m[i, 0], p2: m[i, 1], p3: -m[i, 2]}
+                part.update({a: t[i] for a, t in zip(ang, turned)})
+                forms[s_] = Form(partials=part)
+    stages = (list(zip(r1s, r1)) + list(zip(r2s, r2)) + list(zip(cs, c)) + list(zip(ds, d))
+              + [(Ns, n_expr)])
+    return stages, tuple(Ns * s for s in r1s), latex, forms
 
 
 def _doc(scale: str) -> str:
@@ -99,7 +152,7 @@ def angles_kernel(system: AngleSystem, scale: str, full: bool) -> Kernel:
              f"right photo's angles ({', '.join(system.angles)}) in the model frame")
     sl, ml, lat_l = rotation_stages(system, al.symbols, "_l", "L")
     sr, mr, lat_r = rotation_stages(system, ar.symbols, "_r", "R")
-    stages, t, latex = _point_stages(ml, mr, scale)
+    stages, t, latex, forms = _point_stages(ml, mr, scale, (system, al.symbols, ar.symbols))
     latex.update(LATEX)
     latex.update(lat_l)
     latex.update(lat_r)
@@ -125,6 +178,7 @@ def angles_kernel(system: AngleSystem, scale: str, full: bool) -> Kernel:
         outputs=[Output("T", t, "model units", "model coordinates (X, Y, Z)")],
         jacobians=[jac],
         latex=latex,
+        forms=forms,
     )
 
 
@@ -137,7 +191,7 @@ def rotation_form_kernel(scale: str, full: bool = False) -> Kernel:
     """
     al, ml, lat_l = matrix_arg("M_left", "_l", "left photo's rotation matrix in the model frame,", "L")
     ar, mr, lat_r = matrix_arg("M_right", "_r", "right photo's rotation matrix in the model frame,", "R")
-    stages, t, latex = _point_stages(ml, mr, scale)
+    stages, t, latex, forms = _point_stages(ml, mr, scale)
     latex.update(LATEX)
     latex.update(lat_l)
     latex.update(lat_r)
@@ -168,6 +222,7 @@ def rotation_form_kernel(scale: str, full: bool = False) -> Kernel:
         outputs=[Output("T", t, "model units", "model coordinates (X, Y, Z)")],
         jacobians=[jac],
         latex=latex,
+        forms=forms,
     )
 
 

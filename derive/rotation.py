@@ -53,6 +53,20 @@ class AngleSystem:
     def matrix(self, angles) -> sp.Matrix:
         return MATRICES[self.key](*angles)
 
+    def axes(self, angles, m: sp.Matrix) -> list[sp.Matrix]:
+        """The axis e_k of each angle in the object frame: dM/d(angle_k) = [e_k]x M, so the
+        derivative of a rotated vector M p is e_k x (M p). ``m`` holds M's elements.
+
+        aok: M = R_y(alpha) R_x(omega) R_z(kappa) with R_y(alpha) a negative rotation
+        about Y: e_alpha = (0, -1, 0), e_omega = R_y(alpha) (1, 0, 0), e_kappa = M (0, 0, 1);
+        opk: e_omega = (1, 0, 0), e_phi = R_x(omega) (0, 1, 0), e_kappa = M (0, 0, 1).
+        """
+        if self.key == "aok":
+            a = angles[0]
+            return [sp.Matrix([0, -1, 0]), sp.Matrix([sp.cos(a), 0, sp.sin(a)]), m[:, 2]]
+        w = angles[0]
+        return [sp.Matrix([1, 0, 0]), sp.Matrix([0, sp.cos(w), sp.sin(w)]), m[:, 2]]
+
 
 def _r_x(w):
     c, s = sp.cos(w), sp.sin(w)

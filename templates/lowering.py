@@ -42,7 +42,7 @@ class Lowered:
 def lower_kernel(kernel: ir.Kernel, module: str) -> Lowered:
     blocks, deriv = ir.native_blocks(kernel)
     native = ir.lower(kernel, kernel.name, blocks, deriv.stages)
-    values = ir.lower(kernel, kernel.name + "_values", ir.value_blocks(kernel), kernel.stages)
+    values = ir.lower(kernel, kernel.name + "_values", ir.value_blocks(kernel), kernel.written_stages())
     full = ir.derive(kernel, [s for a in kernel.args for s in a.symbols])
     jac = ir.lower(kernel, kernel.name + "_jacobians", ir.full_jacobian_blocks(kernel), full.stages)
     return Lowered(kernel, module, native, values, jac, deriv)
@@ -316,7 +316,10 @@ def doc_view(low: Lowered) -> dict:
 
     value_stages = [(tex(s), tex(e)) for s, e in k.stages]
     value_set = {s for s, _ in k.stages}
-    partials = [(tex(s), tex(e)) for s, e in low.derivation.stages if s not in value_set]
+    # A stage with a Form (derive/ir.py) is listed again among the partials, as evaluated.
+    defined = dict(k.stages)
+    partials = [(tex(s), tex(e)) for s, e in low.derivation.stages
+                if s not in value_set or e != defined[s]]
     outputs = []
     for o in k.outputs:
         outputs.append({"name": o.name, "unit": o.unit, "doc": o.doc,
@@ -334,4 +337,4 @@ def doc_view(low: Lowered) -> dict:
         jacobians.append({"name": j.name, "doc": j.doc, "rows": o.size, "cols": len(cols),
                           "columns": [names.get(v, tex(v)) for v in cols], "entries": rows})
     return {"value_stages": value_stages, "partials": partials, "outputs": outputs,
-            "jacobians": jacobians, "args": [(a, [names.get(s, tex(s)) for s in a.symbols]) for a in k.args]}
+            "jacobians": jacobians, "forms": bool(k.forms), "args": [(a, [names.get(s, tex(s)) for s in a.symbols]) for a in k.args]}

@@ -39,13 +39,13 @@ extern "C" {
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 68 add/sub, 153 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 56 add/sub, 124 mul, 1 div, 1 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* phototri_model_point_aok over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 54 add/sub, 109 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 48 add/sub, 92 mul, 1 div, 1 sqrt. */
 void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_aok_casadi", path)):
@@ -94,13 +94,13 @@ int jac_phototri_model_point_aok_casadi_work(long long int *sz_arg, long long in
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 143 add/sub, 345 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 85 add/sub, 199 mul, 1 div, 1 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_full_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_aok over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 129 add/sub, 277 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 77 add/sub, 167 mul, 1 div, 1 sqrt. */
 void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_aok_casadi", path)):
@@ -149,13 +149,13 @@ int jac_phototri_model_point_full_aok_casadi_work(long long int *sz_arg, long lo
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 68 add/sub, 153 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 56 add/sub, 124 mul, 1 div, 1 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* phototri_model_point_opk over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 54 add/sub, 109 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 48 add/sub, 92 mul, 1 div, 1 sqrt. */
 void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_opk_casadi", path)):
@@ -204,13 +204,13 @@ int jac_phototri_model_point_opk_casadi_work(long long int *sz_arg, long long in
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 143 add/sub, 345 mul, 3 div, 2 sqrt, 12 sin/cos/atan
+ * Operations: 85 add/sub, 199 mul, 1 div, 1 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_full_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_opk over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 129 add/sub, 277 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 77 add/sub, 167 mul, 1 div, 1 sqrt. */
 void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_opk_casadi", path)):
@@ -259,13 +259,13 @@ int jac_phototri_model_point_full_opk_casadi_work(long long int *sz_arg, long lo
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 60 add/sub, 127 mul, 3 div, 2 sqrt
+ * Operations: 48 add/sub, 98 mul, 1 div, 1 sqrt
  */
 void phototri_model_point_rot(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* phototri_model_point_rot over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 54 add/sub, 109 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 48 add/sub, 92 mul, 1 div, 1 sqrt. */
 void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_casadi", path)):
@@ -317,13 +317,13 @@ int jac_phototri_model_point_rot_casadi_work(long long int *sz_arg, long long in
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[75]    3x25 Jacobian, row-major: [25*i + j] = d T[i] / d col j; 3x25: columns x, y, x', y', the nine elements of M_left (row-major), the nine of M_right, X0, Y0, Z0
- * Operations: 108 add/sub, 322 mul, 3 div, 2 sqrt
+ * Operations: 60 add/sub, 188 mul, 1 div, 1 sqrt
  */
 void phototri_model_point_rot_full(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_rot_full over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 102 add/sub, 301 mul, 3 div, 2 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 60 add/sub, 182 mul, 1 div, 1 sqrt. */
 void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_full_casadi", path)):
@@ -373,13 +373,13 @@ int jac_phototri_model_point_rot_full_casadi_work(long long int *sz_arg, long lo
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 71 add/sub, 148 mul, 1 div, 12 sin/cos/atan
+ * Operations: 59 add/sub, 124 mul, 1 div, 12 sin/cos/atan
  */
 void phototri_model_point_aok_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* phototri_model_point_aok_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 57 add/sub, 104 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 51 add/sub, 92 mul, 1 div. */
 void phototri_model_point_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_aok_closest_casadi", path)):
@@ -429,13 +429,13 @@ int jac_phototri_model_point_aok_closest_casadi_work(long long int *sz_arg, long
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 146 add/sub, 317 mul, 1 div, 12 sin/cos/atan
+ * Operations: 88 add/sub, 199 mul, 1 div, 12 sin/cos/atan
  */
 void phototri_model_point_full_aok_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_aok_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 132 add/sub, 249 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 80 add/sub, 167 mul, 1 div. */
 void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_aok_closest_casadi", path)):
@@ -484,13 +484,13 @@ int jac_phototri_model_point_full_aok_closest_casadi_work(long long int *sz_arg,
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 71 add/sub, 148 mul, 1 div, 12 sin/cos/atan
+ * Operations: 59 add/sub, 124 mul, 1 div, 12 sin/cos/atan
  */
 void phototri_model_point_opk_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* phototri_model_point_opk_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 57 add/sub, 104 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 51 add/sub, 92 mul, 1 div. */
 void phototri_model_point_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_opk_closest_casadi", path)):
@@ -539,13 +539,13 @@ int jac_phototri_model_point_opk_closest_casadi_work(long long int *sz_arg, long
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 146 add/sub, 317 mul, 1 div, 12 sin/cos/atan
+ * Operations: 88 add/sub, 199 mul, 1 div, 12 sin/cos/atan
  */
 void phototri_model_point_full_opk_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_opk_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 132 add/sub, 249 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 80 add/sub, 167 mul, 1 div. */
 void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_opk_closest_casadi", path)):
@@ -594,13 +594,13 @@ int jac_phototri_model_point_full_opk_closest_casadi_work(long long int *sz_arg,
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_obs[12]    3x4 Jacobian, row-major: [4*i + j] = d T[i] / d col j; 3x4: alpha_i of eq 16, columns x, y, x', y'
- * Operations: 63 add/sub, 122 mul, 1 div
+ * Operations: 51 add/sub, 98 mul, 1 div
  */
 void phototri_model_point_rot_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* phototri_model_point_rot_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 57 add/sub, 104 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 51 add/sub, 92 mul, 1 div. */
 void phototri_model_point_rot_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_closest_casadi", path)):
@@ -652,13 +652,13 @@ int jac_phototri_model_point_rot_closest_casadi_work(long long int *sz_arg, long
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[75]    3x25 Jacobian, row-major: [25*i + j] = d T[i] / d col j; 3x25: columns x, y, x', y', the nine elements of M_left (row-major), the nine of M_right, X0, Y0, Z0
- * Operations: 111 add/sub, 276 mul, 1 div
+ * Operations: 63 add/sub, 188 mul, 1 div
  */
 void phototri_model_point_rot_full_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_rot_full_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 105 add/sub, 255 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 63 add/sub, 182 mul, 1 div. */
 void phototri_model_point_rot_full_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_full_closest_casadi", path)):
