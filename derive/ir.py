@@ -165,6 +165,7 @@ class Derivation:
     d: dict[sp.Symbol, dict[sp.Symbol, sp.Expr]]
     derivative_symbols: dict[sp.Symbol, tuple[sp.Symbol, sp.Symbol]]
     underived: set[sp.Symbol] = field(default_factory=set)  # stages nothing differentiates
+    held: dict[sp.Symbol, list[sp.Symbol]] = field(default_factory=dict)  # partial -> what is held fixed
 
     def total(self, expr: sp.Expr, v: sp.Symbol) -> sp.Expr:
         """d(expr)/dv, with the stage symbols of expr depending on v through the chain rule."""
@@ -225,8 +226,14 @@ def derive(kernel: Kernel, wrt: Sequence[sp.Symbol]) -> Derivation:
             for k in keys:
                 pk = form.partials[k]
                 if not _is_atom(pk):
-                    ps = sp.Symbol(f"d{s}_d{k}")
+                    # A partial w.r.t. an argument that other keys depend on too (N's partial
+                    # w.r.t. f through the right ray, with the left ray held) is not the
+                    # total derivative: it gets a name of its own.
+                    held = [k2 for k2 in keys if k2 != k and through(k2, k) != 0]
+                    ps = sp.Symbol(f"d{s}_d{k}" + ("_held" if held else ""))
                     names[ps] = (s, k)
+                    if held:
+                        deriv.held[ps] = held
                     stages.append((ps, pk))
                     pk = ps
                 partials[k] = pk

@@ -120,12 +120,24 @@ def _point_stages(ml: sp.Matrix, mr: sp.Matrix, scale: str, angles=None):
         g1, g2, gb = R2.cross(H), K.cross(B) + H.cross(R1), R2.cross(K)
         latex.update({s_: f"{n}_{i + 1}" for n, group in (("h", hs), ("k", ks)) for i, s_ in enumerate(group)})
     partials = dict(zip(r1s, g1))
-    partials.update(zip(r2s, g2))
     partials.update(zip(BASE, gb))
+    if angles is None:
+        partials.update(zip(r2s, g2))
+    else:
+        # N as a function of r1, b and what r2 is made of (x', y', f, the right angles):
+        # with n = dN/dr2 (named), dN/dangle = n . (e x r2) = e . g, g = r2 x n once.
+        system, al, ar = angles
+        ns = sp.symbols("nX2 nY2 nZ2", real=True)
+        gs = sp.symbols("g1 g2 g3", real=True)
+        Nn, G = sp.Matrix(ns), sp.Matrix(gs)
+        partial_helpers += list(zip(ns, g2)) + list(zip(gs, R2.cross(Nn)))
+        partials.update({XR: Nn.dot(mr[:, 0]), YR: Nn.dot(mr[:, 1]), F: -Nn.dot(mr[:, 2])})
+        partials.update({a: e.dot(G) for a, e in zip(ar, system.axes(ar, mr))})
+        latex.update({n_: rf"\frac{{\partial N}}{{\partial {latex[r]}}}" for n_, r in zip(ns, r2s)})
+        latex.update({g_: f"g_{i + 1}" for i, g_ in enumerate(gs)})
     forms = {Ns: Form(helpers=helpers, value=value, partials=partials, partial_helpers=partial_helpers)}
     if angles is not None:
-        system, al, ar = angles
-        for rs, R, m, (p1, p2, p3), ang in ((r1s, R1, ml, (X, Y, F), al), (r2s, R2, mr, (XR, YR, F), ar)):
+        for rs, R, m, (p1, p2, p3), ang in ((r1s, R1, ml, (X, Y, F), al),):
             turned = [e.cross(R) for e in system.axes(ang, m)]
             for i, s_ in enumerate(rs):
                 part = {p1: m[i, 0], p2: m[i, 1], p3: -m[i, 2]}

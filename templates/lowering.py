@@ -304,6 +304,9 @@ def latex_names(low: Lowered) -> dict[sp.Symbol, str]:
         names.setdefault(s, sp.latex(s))
     for ds, (s, v) in low.derivation.derivative_symbols.items():
         names[ds] = rf"\frac{{\partial {names.get(s, sp.latex(s))}}}{{\partial {names.get(v, sp.latex(v))}}}"
+        if ds in low.derivation.held:
+            fixed = ", ".join(names.get(h, sp.latex(h)) for h in low.derivation.held[ds])
+            names[ds] = rf"\left.{names[ds]}\right|_{{{fixed}}}"
     return names
 
 

@@ -94,13 +94,13 @@ int jac_phototri_model_point_aok_casadi_work(long long int *sz_arg, long long in
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 85 add/sub, 199 mul, 1 div, 1 sqrt, 12 sin/cos/atan
+ * Operations: 82 add/sub, 192 mul, 1 div, 1 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_full_aok(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_aok over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 77 add/sub, 167 mul, 1 div, 1 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 74 add/sub, 160 mul, 1 div, 1 sqrt. */
 void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_aok_casadi", path)):
@@ -204,13 +204,13 @@ int jac_phototri_model_point_opk_casadi_work(long long int *sz_arg, long long in
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 85 add/sub, 199 mul, 1 div, 1 sqrt, 12 sin/cos/atan
+ * Operations: 82 add/sub, 192 mul, 1 div, 1 sqrt, 12 sin/cos/atan
  */
 void phototri_model_point_full_opk(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_opk over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 77 add/sub, 167 mul, 1 div, 1 sqrt. */
+ * shared by all n points and their work is done once. Operations per point: 74 add/sub, 160 mul, 1 div, 1 sqrt. */
 void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_opk_casadi", path)):
@@ -429,13 +429,13 @@ int jac_phototri_model_point_aok_closest_casadi_work(long long int *sz_arg, long
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 88 add/sub, 199 mul, 1 div, 12 sin/cos/atan
+ * Operations: 85 add/sub, 192 mul, 1 div, 12 sin/cos/atan
  */
 void phototri_model_point_full_aok_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_aok_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 80 add/sub, 167 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 77 add/sub, 160 mul, 1 div. */
 void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_aok_closest_casadi", path)):
@@ -539,13 +539,13 @@ int jac_phototri_model_point_opk_closest_casadi_work(long long int *sz_arg, long
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   T_D_all[39]    3x13 Jacobian, row-major: [13*i + j] = d T[i] / d col j; 3x13: columns x, y, x', y', the left angles, the right angles, X0, Y0, Z0
- * Operations: 88 add/sub, 199 mul, 1 div, 12 sin/cos/atan
+ * Operations: 85 add/sub, 192 mul, 1 div, 12 sin/cos/atan
  */
 void phototri_model_point_full_opk_closest(const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* phototri_model_point_full_opk_closest over n points: per-point inputs (obs) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 80 add/sub, 167 mul, 1 div. */
+ * shared by all n points and their work is done once. Operations per point: 77 add/sub, 160 mul, 1 div. */
 void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_opk_closest_casadi", path)):
