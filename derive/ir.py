@@ -221,8 +221,12 @@ def derive(kernel: Kernel, wrt: Sequence[sp.Symbol]) -> Derivation:
         partials: dict[sp.Symbol, sp.Expr] = {}
         if form is not None:
             keys = [k for k in form.partials if any(through(k, v) != 0 for v in wrt)]
-            if keys:
-                stages.extend(form.partial_helpers)
+            # The partial helpers these partials use (directly or through one another).
+            used = {x for k in keys for x in form.partials[k].free_symbols}
+            for h, he in reversed(form.partial_helpers):
+                if h in used:
+                    used |= he.free_symbols
+            stages.extend((h, he) for h, he in form.partial_helpers if h in used)
             for k in keys:
                 pk = form.partials[k]
                 if not _is_atom(pk):
