@@ -68,11 +68,11 @@ def _point_stages(ml: sp.Matrix, mr: sp.Matrix, scale: str, angles=None):
     the partials of N and of the rays, with fewer operations than the chain rule through
     the definition:
 
-    * N of the paper, sqrt(V/U) with U = u.u, V = v.v: one square root s = sqrt(U V) and
-      one division w = 1/(s U), shared by N = U V w = V/s and its partials, where
-      1/s = U w and N/U = V w;
+    * N of the paper, sqrt(V/U) with U = u.u, V = v.v: one square root s = sqrt(P) and
+      one division r = 1/P of P = U V, side by side (neither waits for the other), shared
+      by N = V w = V/s and its partials, where w = s r = 1/s and m = V r = 1/U;
     * the partials of u.u and v.v as triple products: u.(dr1 x r2) = dr1.(r2 x u), so
-      dN/dr1 = q x r2 with q = (N/U) u, dN/dr2 = p x b + r1 x q with p = v/s, and
+      dN/dr1 = q x r2 with q = N m u = (N/U) u, dN/dr2 = p x b + r1 x q with p = v/s, and
       dN/db = r2 x p -- one cross product per ray for all the columns;
     * for ``closest``, N = (u.v) w with w = 1/U: dN/dr1 = r2 x h, dN/dr2 = k x b + h x r1,
       dN/db = r2 x k, with k = w u and h = w v - 2 N k;
@@ -102,10 +102,13 @@ def _point_stages(ml: sp.Matrix, mr: sp.Matrix, scale: str, angles=None):
         ps = sp.symbols("p1 p2 p3", real=True)
         qs = sp.symbols("q1 q2 q3", real=True)
         P, Q = sp.Matrix(ps), sp.Matrix(qs)
-        helpers = [(uu, C.dot(C)), (vv, D.dot(D)), (sq, sp.sqrt(uu * vv)), (w, 1 / (sq * uu))]
-        value = uu * vv * w
-        partial_helpers = ([(p, uu * w * v) for p, v in zip(ps, ds)]
-                           + [(q, vv * w * u) for q, u in zip(qs, cs)])
+        uv, rr, mm = sp.symbols("P r m", real=True)
+        latex.update({uv: "P", rr: "r", mm: "m"})
+        helpers = [(uu, C.dot(C)), (vv, D.dot(D)), (uv, uu * vv), (sq, sp.sqrt(uv)), (rr, 1 / uv),
+                   (w, sq * rr)]
+        value = vv * w
+        partial_helpers = ([(mm, vv * rr)] + [(p, w * v) for p, v in zip(ps, ds)]
+                           + [(q, Ns * mm * u) for q, u in zip(qs, cs)])
         g1, g2, gb = Q.cross(R2), P.cross(B) + R1.cross(Q), R2.cross(P)
         latex.update({s_: f"{n}_{i + 1}" for n, group in (("p", ps), ("q", qs)) for i, s_ in enumerate(group)})
     else:
