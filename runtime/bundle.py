@@ -86,15 +86,17 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     warnings = []
     obs = [o for o in block.observations]
     rays: dict[str, set] = {}
+    obs_of: dict[str, list] = {}
     for o in obs:
         rays.setdefault(o.point, set()).add(o.photo)
+        obs_of.setdefault(o.photo, []).append(o)
     photo_angles = {}
     for photo in sorted(block.photos):
         if photo in rot:
             (a,) = kernels.values(f"angles_from_rotation_{angles}", M=rot[photo][None])
             photo_angles[photo] = a[0]
     for photo in sorted(set(block.photos) - set(photo_angles)):
-        mine = [o for o in obs if o.photo == photo and o.point in points]
+        mine = [o for o in obs_of.get(photo, ()) if o.point in points]
         if len(mine) < 4:
             warnings.append(f"photo '{photo}' is in no model and sees only {len(mine)} points with starting values; "
                             "left out of the bundle")
@@ -121,29 +123,30 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     by_photo: dict[str, list] = {}
     for o in use:
         by_photo.setdefault(o.photo, []).append(o)
-    xy_obs = {ph: np.array([[o.x, o.y] for o in os_]) for ph, os_ in by_photo.items()}
-    cov = {ph: np.array([[[o.sx**2, o.rho * o.sx * o.sy], [o.rho * o.sx * o.sy, o.sy**2]] for o in os_])
-           for ph, os_ in by_photo.items()}
     ctrl = control_rows(control, point_col)
     photos_order = sorted(by_photo)
 
     # every photo's observations stacked, so that the linearisation is one kernel call
+    stacked = [o for ph in photos_order for o in by_photo[ph]]
     counts = np.array([len(by_photo[ph]) for ph in photos_order], dtype=np.int64)
-    first = np.concatenate([[0], np.cumsum(counts)])
-    pcols = np.array([point_col[o.point] for ph in photos_order for o in by_photo[ph]], dtype=np.int64)[:, None] \
-        + np.arange(3)
+    pcols = np.array([point_col[o.point] for o in stacked], dtype=np.int64).reshape(-1, 1) + np.arange(3)
     phcols = np.array([photo_col[ph] for ph in photos_order], dtype=np.int64)[:, None] + np.arange(6)
     cols_all = np.concatenate([np.repeat(phcols, counts, axis=0), pcols], axis=1)
-    xy_all = np.concatenate([xy_obs[ph] for ph in photos_order]).reshape(-1, 2)
-    cov_all = np.concatenate([cov[ph] for ph in photos_order]).reshape(-1, 2, 2)
+    meas = np.array([(o.x, o.y, o.sx, o.sy, o.rho) for o in stacked], dtype=float).reshape(-1, 5)
+    xy_all = meas[:, :2].copy()
+    sx, sy, rho = meas[:, 2], meas[:, 3], meas[:, 4]
+    cov_all = np.empty((len(stacked), 2, 2))
+    cov_all[:, 0, 0], cov_all[:, 1, 1] = sx**2, sy**2
+    cov_all[:, 0, 1] = cov_all[:, 1, 0] = rho * sx * sy
     eye = np.broadcast_to(np.eye(2), (len(xy_all), 2, 2)).copy()
 
     def batches(u):
+        # one batch of all image observations (photo by photo): the same rows of the
+        # bordered system as a batch per photo, without the per-photo bookkeeping
         (pred,), (J,) = kernels.evaluate_segments(f"collinearity_{angles}", (("xy", ("P_S", "angles", "P_G")),), counts,
                                                   P_G=u[pcols], P_S=u[phcols[:, :3]], angles=u[phcols[:, 3:6]],
                                                   interior=interior)
-        W = xy_all - pred
-        out = [Batch(cols_all[a:b], -J[a:b], W[a:b], eye[a:b], cov_all[a:b]) for a, b in zip(first[:-1], first[1:])]
+        out = [Batch(cols_all, -J, xy_all - pred, eye, cov_all)]
         if ctrl:
             out.append(control_batch(ctrl, u))
         return out
@@ -165,7 +168,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
         omega = gh.omega(bs, Ks)
         sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
         max_du = float(np.abs(du[point_cols]).max())
-        v_all = np.vstack([gh.corrections(b, K) for b, K in zip(bs[:len(photos_order)], Ks)])
+        v_all = gh.corrections(bs[0], Ks[0])
         M = tuple(float(x) for x in np.sqrt(np.mean(v_all**2, axis=0))) + (0.0,)
         history.append({"M_x": M[0], "M_y": M[1], "M_z": 0.0, "max_correction_m": max_du, "sigma0": sigma0,
                         "note": "M_x, M_y: RMS image corrections [mm]"})
@@ -177,14 +180,12 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     groups = {("point", p): [c, c + 1, c + 2] for p, c in point_col.items()}
     groups.update({("photo", p): list(range(c, c + 6)) for p, c in photo_col.items()})
     want_full = wants_full(n_unknown, full_correlation)
-    blocks, full_q, qvv = gh.cofactors(bs, groups, want_full, set(range(len(photos_order))))
+    blocks, full_q, qvv = gh.cofactors(bs, groups, want_full, {0})
     s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
-    residuals = []
-    for i, ph in enumerate(photos_order):
-        v = gh.corrections(bs[i], Ks[i])
-        for o, vi, qi, si in zip(by_photo[ph], v, qvv[i], cov[ph]):
-            residuals.append(Residual(ph, o.point, o.model or "", vi, np.sqrt(np.maximum(qi, 0)),
-                                      np.clip(qi / np.diagonal(si), 0.0, 1.0)))
+    v = gh.corrections(bs[0], Ks[0])
+    sigma_v = np.sqrt(np.maximum(qvv[0], 0))
+    r = np.clip(qvv[0] / np.diagonal(cov_all, axis1=1, axis2=2), 0.0, 1.0)
+    residuals = [Residual(o.photo, o.point, o.model or "", vi, si, ri) for o, vi, si, ri in zip(stacked, v, sigma_v, r)]
     photos = {}
     for ph, c in photo_col.items():
         q = s2 * blocks[("photo", ph)]

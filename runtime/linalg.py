@@ -75,34 +75,44 @@ def _levels(n_sn: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Breadth-first levels of a graph on n_sn nodes (edges a-b), from a pseudo-peripheral
     node of each connected part, the parts one after another: an edge joins nodes of the
     same or of neighbouring levels."""
-    order = np.argsort(a, kind="stable")
+    order = np.argsort(a)  # the levels do not depend on the order of a node's neighbours
     nbr = b[order]
     ptr = np.searchsorted(a[order], np.arange(n_sn + 1))
 
     def bfs(start):
-        level = {start: 0}
-        front = [start]
-        while front:
-            nxt = []
-            for u in front:
-                for w in nbr[ptr[u]:ptr[u + 1]].tolist():
-                    if w not in level:
-                        level[w] = level[u] + 1
-                        nxt.append(w)
-            if not nxt:
-                return level, front
-            front = nxt
-        return level, front
+        """The distance of every node reached from start (-1: not reached) and the last front,
+        a whole front at a time."""
+        dist = np.full(n_sn, -1, dtype=np.int64)
+        dist[start] = 0
+        front = np.array([start], dtype=np.int64)
+        d = 0
+        while True:
+            lo, hi = ptr[front], ptr[front + 1]
+            cnt = hi - lo
+            total = int(cnt.sum())
+            if total:
+                ends = np.cumsum(cnt)
+                new = np.zeros(n_sn, dtype=bool)
+                new[nbr[np.arange(total) - np.repeat(ends - cnt - lo, cnt)]] = True
+                new &= dist < 0
+                w = np.flatnonzero(new)
+            else:
+                w = front[:0]
+            if not len(w):
+                return dist, front
+            d += 1
+            dist[w] = d
+            front = w
 
     lev = np.full(n_sn, -1, dtype=np.int64)
     base = 0
     for s in range(n_sn):
         if lev[s] >= 0:
             continue
-        level, last = bfs(s)
-        level, _ = bfs(min(last))  # from a far node: fewer, wider-balanced levels
-        idx = np.fromiter(level.keys(), dtype=np.int64, count=len(level))
-        val = np.fromiter(level.values(), dtype=np.int64, count=len(level))
+        _, last = bfs(s)
+        dist, _ = bfs(int(last.min()))  # from a far node: fewer, wider-balanced levels
+        idx = np.flatnonzero(dist >= 0)
+        val = dist[idx]
         lev[idx] = base + val
         base += int(val.max()) + 1
     return lev
@@ -185,15 +195,18 @@ def levels_of(rows, cols, supernode, n_sn):
     supernode's variables share a level); None if an entry joins levels that are not
     neighbours (cannot happen for levels of this graph, kept as a guard)."""
     rows, cols = np.asarray(rows), np.asarray(cols)
-    sa, sb = supernode[rows], supernode[cols]
-    keep = sa != sb
-    code = np.sort(sa[keep] * n_sn + sb[keep])  # sort and drop repeats: np.unique hashes, 5x slower here
+    code = supernode[rows] * n_sn
+    code += supernode[cols]
+    code.sort()  # sort and drop repeats: np.unique hashes, 5x slower here
     code = code[np.concatenate([[True], code[1:] != code[:-1]])] if len(code) else code
     a, b = code // n_sn, code % n_sn
-    level = _levels(n_sn, np.concatenate([a, b]), np.concatenate([b, a]))[supernode]
-    if np.any(np.abs(level[rows] - level[cols]) > 1):
+    keep = a != b  # the edges between supernodes (dropped after the repeats: fewer to look at)
+    a, b = a[keep], b[keep]
+    lev_sn = _levels(n_sn, np.concatenate([a, b]), np.concatenate([b, a]))
+    # every entry's pair of supernodes is one of (a, b) or a supernode with itself (same level)
+    if np.any(np.abs(lev_sn[a] - lev_sn[b]) > 1):
         return None
-    return level
+    return lev_sn[supernode]
 
 
 #: A level whose equilibrated 1-norm condition exceeds this counts as singular. The
@@ -244,9 +257,11 @@ class BlockTridiagonal:
         self.d_off, self.u_off, self.total = d_off, u_off, int((size * size + size * nxt).sum())
         lr, lc = level[rows], level[cols]
         self.sel = lc >= lr
-        lr, r, c = lr[self.sel], pos[rows[self.sel]], pos[cols[self.sel]]
-        self.place = np.where(lc[self.sel] == lr, d_off[lr] + r * size[lr] + c,
-                              u_off[lr] + r * nxt[lr] + c)
+        # an entry's place: its row variable's start of row in the D or the U block, plus its column
+        row_d, row_u = d_off[level] + pos * size[level], u_off[level] + pos * nxt[level]
+        rs = rows[self.sel]
+        self.place = np.where(lc[self.sel] == lr[self.sel], row_d[rs], row_u[rs])
+        self.place += pos[cols[self.sel]]
         self.Sinv = None
 
     def factor(self, vals) -> None:
