@@ -48,15 +48,20 @@ class Similarity:
 
 def fit_similarity(source: np.ndarray, target: np.ndarray) -> Similarity:
     """Least-squares similarity (Umeyama 1991) with a proper rotation (det R = +1)."""
-    ms, mt = source.mean(0), target.mean(0)
+    n = len(source)
+    ms, mt = source.sum(0) / n, target.sum(0) / n  # .mean(0), without its checks
     a, b = source - ms, target - mt
     U, S, Vt = np.linalg.svd(b.T @ a)
-    d = np.sign(np.linalg.det(U @ Vt))
-    D = np.diag([1.0, 1.0, d])
-    R = U @ D @ Vt
+    d = float(np.sign(np.linalg.det(U @ Vt)))
+    R = (U * np.array([1.0, 1.0, d])) @ Vt  # U diag(1, 1, d) Vt
     var = (a * a).sum()
-    scale = float(np.trace(np.diag(S) @ D) / var)
+    scale = float((S[0] + S[1] + d * S[2]) / var)  # trace(diag(S) diag(1, 1, d))
     return Similarity(R, scale, mt - scale * R @ ms)
+
+
+def _rank_below_2(x: np.ndarray, tol: float) -> bool:
+    """np.linalg.matrix_rank(x, tol) < 2, x (n, 3), without matrix_rank's checks."""
+    return int(np.count_nonzero(np.linalg.svd(x, compute_uv=False) > tol)) < 2
 
 
 @dataclass
@@ -122,9 +127,9 @@ def _check_join(s, keys, src, dst, limit):
     i = int(np.argmax(r))
     if not np.isfinite(r[i]) or r[i] <= limit:
         return s, None, 0.0, 0.0
-    keep = [j for j in range(len(keys)) if j != i]
+    keep = np.arange(len(keys)) != i
     rest = src[keep]
-    if np.linalg.matrix_rank(rest - rest.mean(0), tol=1e-9 * np.abs(rest).max()) < 2:
+    if _rank_below_2(rest - rest.sum(0) / len(rest), 1e-9 * np.abs(rest).max()):
         return s, None, 0.0, 0.0
     s2 = fit_similarity(rest, dst[keep])
     r2 = np.linalg.norm(s2(src) - dst, axis=1)
@@ -183,7 +188,7 @@ def _join(models, coords, warnings=None, left_out=None):
                 break
             keys = sorted(keys, key=rank.__getitem__)
             src = positions(b, keys)
-            if np.linalg.matrix_rank(src - src.mean(0), tol=1e-9 * np.abs(src).max()) >= 2:
+            if not _rank_below_2(src - src.sum(0) / len(src), 1e-9 * np.abs(src).max()):
                 best = (a, b, keys, src)
                 break
             rejected.append((negc, a, b))
@@ -220,23 +225,36 @@ def _join(models, coords, warnings=None, left_out=None):
         for k, x in zip(kb, moved):
             sa[k] = sa[k] + x if k in sa else x
         sums[b] = {}
+        # a pair's count only grows in a merge: one heap entry per pair touched, at its new count
+        # (the entries for the counts on the way would be stale by the end of the merge)
+        touched = set()
+        ma = members[a]
         for k, ms in members[b].items():
-            members[a].setdefault(k, []).extend(ms)
+            if k in ma:
+                ma[k].extend(ms)
+            else:
+                ma[k] = ms
             gs = where[k]
             gs.discard(b)
             for h in gs:
                 if h == a:
                     continue
-                old = shared.get((min(h, b), max(h, b)))
+                hb = (h, b) if h < b else (b, h)
+                old = shared.get(hb)
                 if old is not None:
                     old.discard(k)
                     if not old:
-                        del shared[(min(h, b), max(h, b))]
-                pair = (min(h, a), max(h, a))
-                sh = shared.setdefault(pair, set())
-                sh.add(k)
-                heapq.heappush(heap, (-len(sh), *pair))
+                        del shared[hb]
+                pair = (h, a) if h < a else (a, h)
+                sh = shared.get(pair)
+                if sh is None:
+                    shared[pair] = {k}
+                else:
+                    sh.add(k)
+                touched.add(pair)
             gs.add(a)
+        for pair in touched:
+            heapq.heappush(heap, (-len(shared[pair]), *pair))
         members[b] = {}
         alive -= 1
     return sims[0]
@@ -346,7 +364,8 @@ class _Reduced:
         g = np.stack([np.bincount(self.model, weights=-a[:, k] * resid, minlength=self.n_models)
                       for k in range(n_par)], 1)
         try:
-            p = self.solver.solve(ca.DM(self.sparsity, nz), ca.DM(g.ravel())).full().reshape(self.n_models, n_par)
+            # (a DM from a list is made faster than from an array, the same numbers)
+            p = self.solver.solve(ca.DM(self.sparsity, nz.tolist()), ca.DM(g.ravel())).full().reshape(self.n_models, n_par)
         except RuntimeError as e:
             raise StartError(f"the adjustment of the models for the starting values is singular ({e})") from None
         if not np.all(np.isfinite(p)):
