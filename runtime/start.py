@@ -334,10 +334,10 @@ class _Reduced:
         self.nz_upper = nz(um, un).ravel()
         self.nz_lower = nz(un, um).transpose(0, 2, 1).ravel()  # entry (r, c) of the upper block's mirror
         self.nz_diag = nz(diag, diag).ravel()
-        col_rows = np.empty(colind[-1], dtype=np.int64)
-        col_rows[nz(bm, bn).ravel()] = (bm[:, None, None] * n_par + r_).ravel()
-        n = M * n_par
-        self.sparsity = ca.Sparsity(n, n, colind.tolist(), col_rows.tolist())
+        # the block pattern times a dense n_par x n_par block: the same pattern (and nonzero order) as
+        # Sparsity(n, n, colind, rows) with rows those of nz(bm, bn), without passing its lists
+        self.sparsity = ca.kron(ca.Sparsity.triplet(M, M, bm.tolist(), bn.tolist()), ca.Sparsity.dense(n_par, n_par))
+        assert self.sparsity.nnz() == colind[-1]
         self.n_upper, self.n_diag = len(upper), len(diag)
         self.solver = ca.Linsol("independent_models", "ldl", self.sparsity)
 
