@@ -406,7 +406,7 @@ def _cofactors_schur(gh: GaussHelmert, batches: list[Batch], unknown_groups: dic
     sn[free] = n_sn + np.arange(len(free))
     n_sn += len(free)
 
-    G = selected_inverse_blocktridiagonal(n_cam, S_r, S_c, S_v, sn, n_sn)
+    G = selected_inverse_blocktridiagonal(S_r, S_c, S_v, sn, n_sn)
     if G is None:
         return None, None, None
 

@@ -118,75 +118,22 @@ def _levels(n_sn: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return lev
 
 
-def selected_inverse_blocktridiagonal(n: int, rows, cols, vals, supernode, n_sn):
+def selected_inverse_blocktridiagonal(rows, cols, vals, supernode, n_sn):
     """Blocks of the inverse G of a sparse symmetric (possibly indefinite) matrix given by
     triplets (duplicates add up): the entries of G between variables of the same or of
-    neighbouring breadth-first levels of the supernode graph.
-
-    Ordered by levels the matrix is block tridiagonal; the forward elimination
-    Sigma_i = D_i - U_{i-1}^T Sigma_{i-1}^-1 U_{i-1} and the backward recursion
-    G_{i,i+1} = -Sigma_i^-1 U_i G_{i+1,i+1}, G_ii = Sigma_i^-1 - G_{i,i+1} U_i^T Sigma_i^-1
-    cost the sum of the cubes of the level sizes: linear in a block of fixed width, and no
-    matrix of the problem's size is formed. Returns a function g(a, b) of index arrays
-    (m, na), (m, nb) giving the (m, na, nb) entries, or None if a diagonal block is singular."""
-    rows, cols, vals = (np.asarray(x) for x in (rows, cols, vals))
-    sa, sb = supernode[rows], supernode[cols]
-    keep = sa != sb
-    code = np.unique(sa[keep] * n_sn + sb[keep])
-    a, b = code // n_sn, code % n_sn
-    lev_sn = _levels(n_sn, np.concatenate([a, b]), np.concatenate([b, a]))
-    level = lev_sn[supernode]
-    order = np.lexsort((np.arange(n), supernode, level))
-    n_lev = int(level.max()) + 1
-    size = np.bincount(level, minlength=n_lev)
-    first = np.concatenate([[0], np.cumsum(size)])
-    pos = np.empty(n, dtype=np.int64)
-    pos[order] = np.arange(n) - first[level[order]]
-    lr, lc = level[rows], level[cols]
-    if np.any(np.abs(lr - lc) > 1):
+    neighbouring breadth-first levels of the supernode graph (levels_of, BlockTridiagonal).
+    Returns a function g(a, b) of index arrays (m, na), (m, nb) giving the (m, na, nb)
+    entries, or None if the levels do not make the matrix block tridiagonal or a level is
+    singular."""
+    level = levels_of(rows, cols, supernode, n_sn)
+    if level is None:
         return None
-    sel = lc >= lr
-    lr, r, c, v, same = lr[sel], pos[rows[sel]], pos[cols[sel]], vals[sel], (lc[sel] == lr[sel])
-    srt = np.argsort(lr, kind="stable")
-    lr, r, c, v, same = lr[srt], r[srt], c[srt], v[srt], same[srt]
-    bnd = np.searchsorted(lr, np.arange(n_lev + 1))
-    Dd, Uu = [], []
-    for i in range(n_lev):
-        s_ = slice(bnd[i], bnd[i + 1])
-        Di = np.zeros((size[i], size[i]))
-        m = same[s_]
-        np.add.at(Di, (r[s_][m], c[s_][m]), v[s_][m])
-        Dd.append(Di)
-        if i + 1 < n_lev:
-            Ui = np.zeros((size[i], size[i + 1]))
-            np.add.at(Ui, (r[s_][~m], c[s_][~m]), v[s_][~m])
-            Uu.append(Ui)
-    Sinv = []
+    bt = BlockTridiagonal(level, supernode, rows, cols)
     try:
-        for i in range(n_lev):
-            Si = Dd[i] if i == 0 else Dd[i] - Uu[i - 1].T @ (Sinv[i - 1] @ Uu[i - 1])
-            Sinv.append(np.linalg.inv(Si))
+        bt.factor(vals)
     except np.linalg.LinAlgError:
         return None
-    Gd = [None] * n_lev
-    Go = [None] * max(n_lev - 1, 0)
-    Gd[-1] = Sinv[-1]
-    for i in range(n_lev - 2, -1, -1):
-        Go[i] = -Sinv[i] @ Uu[i] @ Gd[i + 1]
-        Gd[i] = Sinv[i] - Go[i] @ (Uu[i].T @ Sinv[i])
-    width = size + np.concatenate([size[1:], [0]])
-    flat = np.concatenate([np.hstack([Gd[i]] + ([Go[i]] if i < n_lev - 1 else [])).ravel() for i in range(n_lev)])
-    off = np.concatenate([[0], np.cumsum(size * width)])
-
-    def g(ia, ib):
-        ia, ib = np.broadcast_arrays(np.asarray(ia)[:, :, None], np.asarray(ib)[:, None, :])
-        swap = level[ia] > level[ib]
-        x, y = np.where(swap, ib, ia), np.where(swap, ia, ib)
-        lx = level[x]
-        col = np.where(level[y] == lx, pos[y], size[lx] + pos[y])
-        return flat[off[lx] + pos[x] * width[lx] + col]
-
-    return g
+    return bt.selected_inverse()
 
 
 def levels_of(rows, cols, supernode, n_sn):
