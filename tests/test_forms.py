@@ -13,6 +13,13 @@ from phototri import derive
 KERNELS = [k for m in derive.FAMILIES.values() for k in m.kernels() if k.forms]
 
 
+def _rotation(v):
+    """Rodrigues: the rotation by |v| about v (no SciPy at test time: it is a bench extra)."""
+    t = np.linalg.norm(v)
+    K = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]]) / t
+    return np.eye(3) + np.sin(t) * K + (1 - np.cos(t)) * K @ K
+
+
 def _point(kernel, rng):
     """Numbers for every argument: image coordinates in mm, small angles, a base along X."""
     vals = {}
@@ -25,8 +32,7 @@ def _point(kernel, rng):
         elif a.name == "base":
             vals.update(zip(a.symbols, (100.0, rng.normal(0, 3), rng.normal(0, 3))))
         elif a.shape == (3, 3):
-            from scipy.spatial.transform import Rotation
-            m = Rotation.from_rotvec(rng.normal(0, 0.05, 3)).as_matrix()
+            m = _rotation(rng.normal(0, 0.05, 3))
             vals.update(zip(a.symbols, m.ravel()))
         else:
             vals.update(zip(a.symbols, rng.normal(0, 0.05, a.size)))
