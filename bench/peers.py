@@ -48,36 +48,12 @@ class BundleProblem:
 def bundle_problem(block, models, start, kernels) -> BundleProblem:
     """The bundle method's problem as runtime/bundle.py sets it up (same selection of
     observations and the same starting values), in flat arrays."""
-    from phototri.runtime.bundle import resection
+    from phototri.runtime.bundle import starts
 
     angles = block.options.angles
     cam = block.camera
     control = block.control()
-    fixed_pts = {p for p, g in control.items() if None not in g.xyz and g.sigma_xy == 0 and g.sigma_z == 0}
-    rot = {}
-    for m in models:
-        for photo, R in ((m.left, np.eye(3)), (m.right, m.ro.M_right)):
-            rot.setdefault(photo, start.M0[m.id] @ R)
-    centres, points = dict(start.centres), dict(start.points)
-    for p in fixed_pts:
-        points.setdefault(p, np.array(control[p].xyz))
-    obs = list(block.observations)
-    rays: dict[str, set] = {}
-    for o in obs:
-        rays.setdefault(o.point, set()).add(o.photo)
-    photo_angles = {}
-    for photo in sorted(block.photos):
-        if photo in rot:
-            (a,) = kernels.values(f"angles_from_rotation_{angles}", M=rot[photo][None])
-            photo_angles[photo] = a[0]
-    for photo in sorted(set(block.photos) - set(photo_angles)):
-        mine = [o for o in obs if o.photo == photo and o.point in points]
-        if len(mine) >= 4:
-            xy = np.array([[o.x - cam.x0_mm, o.y - cam.y0_mm] for o in mine])
-            centres[photo], photo_angles[photo] = resection(xy, np.array([points[o.point] for o in mine]),
-                                                            cam.f_mm, angles, kernels)
-    use = [o for o in obs if o.photo in photo_angles and o.point in points
-           and (len(rays[o.point]) >= 2 or o.point in fixed_pts)]
+    fixed_pts, centres, points, photo_angles, use, _ = starts(block, models, start, kernels)
     photos = sorted({o.photo for o in use})
     pts = sorted({o.point for o in use})
     offset = np.round(np.mean([points[p] for p in pts], axis=0))

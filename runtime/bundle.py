@@ -66,12 +66,14 @@ def resection(xy: np.ndarray, P: np.ndarray, f: float, angles: str, kernels, ite
     return S, a
 
 
-def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adjusted:
-    from .pipeline import ANGLE_NAMES
-
+def starts(block, models, start, kernels):
+    """What the bundle adjusts and from where: the fixed control points, the starting
+    centres, points and angles of the photos (from the models; a photo in no model by
+    resection on at least 4 points with starting values), the image observations used (a
+    point on two rays at least, or fixed control) and the warnings for the photos left out.
+    bench/peers.py poses its peers' problem from the same selection."""
     angles = block.options.angles
     cam = block.camera
-    interior = np.array([cam.f_mm, cam.x0_mm, cam.y0_mm])
     control = block.control()
     fixed = {p for p, g in control.items() if None not in g.xyz and g.sigma_xy == 0 and g.sigma_z == 0}
     # starting values of the photos from the models
@@ -84,7 +86,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     for p in fixed:
         points.setdefault(p, np.array(control[p].xyz))
     warnings = []
-    obs = [o for o in block.observations]
+    obs = list(block.observations)
     rays: dict[str, set] = {}
     obs_of: dict[str, list] = {}
     for o in obs:
@@ -102,10 +104,21 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
                             "left out of the bundle")
             continue
         xy = np.array([[o.x - cam.x0_mm, o.y - cam.y0_mm] for o in mine])
-        S, a = resection(xy, np.array([points[o.point] for o in mine]), cam.f_mm, angles, kernels)
-        centres[photo], photo_angles[photo] = S, a
+        centres[photo], photo_angles[photo] = resection(xy, np.array([points[o.point] for o in mine]), cam.f_mm,
+                                                        angles, kernels)
     use = [o for o in obs if o.photo in photo_angles and o.point in points
            and (len(rays[o.point]) >= 2 or o.point in fixed)]
+    return fixed, centres, points, photo_angles, use, warnings
+
+
+def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adjusted:
+    from .pipeline import ANGLE_NAMES
+
+    angles = block.options.angles
+    cam = block.camera
+    interior = np.array([cam.f_mm, cam.x0_mm, cam.y0_mm])
+    control = block.control()
+    fixed, centres, points, photo_angles, use, warnings = starts(block, models, start, kernels)
     col = 0
     photo_col, point_col = {}, {}
     for photo in sorted({o.photo for o in use}):
