@@ -396,9 +396,8 @@ def _adjust_models(models, rm, keys, xs, control, left_out, up: float):
        the tilt is carried by the shared projection centre's planimetric position: the
        models of a strip share 3 tie points on a line across the strip and that centre above
        them, so a height-only step (the classical alternation with planimetry) sees no tilt
-       there; alternated, the corrections shrink slowly from round to round (a factor of about
-       0.5 a round on a 20 x 80 block, measured while this was written), where the joint
-       system needs one iteration.
+       there; alternated, the corrections shrink only slowly from round to round, where the
+       joint system needs one iteration.
 
     up = -1 turns every model upside down first: the control is mirrored against the
     models (wrong ground axes), and the adjustment then finds the mirrored solution, which
