@@ -75,7 +75,7 @@ def test_a_system_without_datum_is_singular(block):
     gh.schur.factor(full)  # with its control: regular
 
 
-def test_a_structure_it_does_not_cover_keeps_the_qr(block):
+def test_without_points_the_qr_solves_and_agrees_with_the_elimination(block):
     bs, lay = _developed_batches(block)
     gh = GH.GaussHelmert(bs, lay.n_unknown)  # no points given
     assert gh.schur is None
