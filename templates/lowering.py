@@ -93,6 +93,50 @@ class CBody:
     per_point: list[str]
     stores: list[str]
     roots: Roots | None = None
+    sincos: bool = False  # calls phototri_sincos4 (the family's file must define it)
+
+
+def _trig_args(exprs) -> list[sp.Expr]:
+    """Arguments of the sines and cosines in exprs, in order of appearance."""
+    out: list[sp.Expr] = []
+    for e in exprs:
+        for node in sp.preorder_traversal(e):
+            if isinstance(node, (sp.sin, sp.cos)) and node.args[0] not in out:
+                out.append(node.args[0])
+    return out
+
+
+def _sincos_lines(seq, stores, point_exprs, inputs: set, names: dict) -> tuple[int, list[str], dict] | None:
+    """Where and how the sines and cosines of a body are taken by phototri_sincos4.
+
+    ``seq``: the assignments in the order they are printed; ``stores``: the output
+    expressions after them; ``point_exprs``: work in a batch loop, where no angle may be
+    (the call is made once, before it). Returns (index in seq to insert at, the lines,
+    {argument: (sines' array, cosines' array, lane)}), or None when the body keeps libm's calls: no trigonometry, an
+    angle that is per point, or an argument not yet defined where its first use is.
+    """
+    if _trig_args(point_exprs):
+        return None
+    args = _trig_args([a.expr for a in seq] + list(stores))
+    if not args or any(_trig_args([x]) for x in args):
+        return None
+    first = next((i for i, a in enumerate(seq) if _trig_args([a.expr])), len(seq))
+    known = set(inputs) | {a.symbol for a in seq[:first]}
+    if any(not x.free_symbols <= known for x in args):
+        return None
+    taken = set(names.values())
+    s_name, c_name = (next(n for n in (stem, stem + "_", stem + "__") if n not in taken)
+                      for stem in ("sincos_s", "sincos_c"))
+    lanes = 4 * ((len(args) + 3) // 4)
+    pr = CPrinter(names)
+    values = [pr.doprint(x) for x in args] + ["0.0"] * (lanes - len(args))
+    lines = ["#if defined(PHOTOTRI_VECTOR_TRIG)", f"double {s_name}[{lanes}], {c_name}[{lanes}];"]
+    for g in range(0, lanes, 4):
+        off = f" + {g}" if g else ""
+        lines.append(f"phototri_sincos4({', '.join(values[g:g + 4])}, {s_name}{off}, {c_name}{off});")
+    lines.append("#endif")
+    lanes_of = {x: (s_name, c_name, k) for k, x in enumerate(args)}
+    return first, lines, lanes_of
 
 
 def _root_bases(exprs) -> list[sp.Expr]:
@@ -154,8 +198,16 @@ def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CB
     params = [a.name for a in program.args] + [b.name for b in program.blocks]
     syms = [s for a in program.args for s in a.symbols] + [a.symbol for a in program.assignments]
     names = local_names(syms, params, C_RESERVED)
-    pr = CPrinter(names)
     used = _used(program)
+    inputs = {s for a in program.args for s in a.symbols}
+    shared_seq = [a for a in program.assignments if a.shared]
+    point_seq = [a for a in program.assignments if not a.shared]
+    all_stores = [e for b in program.blocks for e in b.entries]
+    if batch:
+        plan = _sincos_lines(shared_seq, [], [a.expr for a in point_seq] + all_stores, inputs, names)
+    else:
+        plan = _sincos_lines(shared_seq + point_seq, all_stores, [], inputs, names)
+    pr = CPrinter(names, trig=plan[2] if plan else None)
     shared_loads, point_loads = [], []
     for k, a in enumerate(program.args):
         for j, s in enumerate(a.symbols):
@@ -169,11 +221,15 @@ def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CB
                 src = f"{a.name}[{j}]"
             (point_loads if (batch and a.per_point) else shared_loads).append(
                 f"const double {names[s]} = {src};")
-    hoisted = [f"const double {names[a.symbol]} = {pr.doprint(a.expr)};" for a in program.assignments if a.shared]
-    per_point = [f"const double {names[a.symbol]} = {pr.doprint(a.expr)};" for a in program.assignments if not a.shared]
+    hoisted = [f"const double {names[a.symbol]} = {pr.doprint(a.expr)};" for a in shared_seq]
+    per_point = [f"const double {names[a.symbol]} = {pr.doprint(a.expr)};" for a in point_seq]
     if not batch:
         per_point = hoisted + per_point
         hoisted = []
+    if plan:
+        at, lines, _ = plan
+        target = hoisted if batch else per_point
+        target[at:at] = lines
     stores = []
     if casadi is None:
         def stores_of(printer):
@@ -190,7 +246,7 @@ def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CB
                             load_line[s] = f"const double {names[s]} = {a.name}[{a.size}*i + {j}];"
             roots = _roots(program, names, {s for a in program.args if a.per_point for s in a.symbols},
                            load_line, stores_of)
-        return CBody(shared_loads, point_loads, hoisted, per_point, stores, roots)
+        return CBody(shared_loads, point_loads, hoisted, per_point, stores, roots, bool(plan))
     for k, b in enumerate(program.blocks):
         entries = b.entries if casadi == "values" else [b.entries[idx] for idx in ccs_order(b)]
         if not entries:
@@ -198,7 +254,7 @@ def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CB
         stores.append(f"if (res[{k}]) {{")
         stores += [f"  res[{k}][{j}] = {pr.doprint(e)};" for j, e in enumerate(entries)]
         stores.append("}")
-    return CBody(shared_loads, point_loads, hoisted, per_point, stores)
+    return CBody(shared_loads, point_loads, hoisted, per_point, stores, sincos=bool(plan))
 
 
 def ccs_order(block: ir.Block) -> list[int]:

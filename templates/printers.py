@@ -50,12 +50,29 @@ def _power_parts(base_str: str, p: sp.Rational, sqrt_fn: str, root: str | None =
 
 class CPrinter(C99CodePrinter):
     """``roots``: {base: C name} of square roots computed elsewhere (the batch loops' root
-    pass); sqrt(base) prints as the name, the rest of the power as without it."""
+    pass); sqrt(base) prints as the name, the rest of the power as without it.
+    ``trig``: {argument: (sines' array, cosines' array, lane)} of the sines and cosines
+    phototri_sincos4 takes where the target has wide vectors (templates/lowering.py); they
+    print as PHOTOTRI_TRIG(array, lane, libm call), which is one or the other
+    (templates/c/sincos.c.jinja). The others print as libm calls."""
 
-    def __init__(self, names: dict[sp.Symbol, str], roots: dict[sp.Expr, str] | None = None):
+    def __init__(self, names: dict[sp.Symbol, str], roots: dict[sp.Expr, str] | None = None,
+                 trig: dict[sp.Expr, tuple[str, str, int]] | None = None):
         super().__init__()
         self._names = names
         self._roots = roots or {}
+        self._trig = trig or {}
+
+    def _trig_lane(self, expr, which: int):
+        call = self._print_Function(expr)
+        lanes = self._trig.get(expr.args[0])
+        return f"PHOTOTRI_TRIG({lanes[which]}, {lanes[2]}, {call})" if lanes else call
+
+    def _print_sin(self, expr):
+        return self._trig_lane(expr, 0)
+
+    def _print_cos(self, expr):
+        return self._trig_lane(expr, 1)
 
     def _print_Symbol(self, expr):
         return self._names.get(expr, str(expr))

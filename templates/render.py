@@ -23,7 +23,7 @@ import jinja2
 import sympy
 
 from .. import derive
-from ..derive import ir
+from ..derive import ir, trig
 from . import lowering
 
 HERE = Path(__file__).resolve().parent
@@ -35,7 +35,7 @@ def banner(module: str, template: str) -> str:
 
 
 def _env() -> jinja2.Environment:
-    return jinja2.Environment(
+    env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(str(HERE)),
         undefined=jinja2.StrictUndefined,
         trim_blocks=True,
@@ -43,6 +43,8 @@ def _env() -> jinja2.Environment:
         keep_trailing_newline=True,
         autoescape=False,
     )
+    env.filters["c_double"] = lambda v: repr(float(v))  # round-trips: the C constant is the double
+    return env
 
 
 def _dims_text(dims) -> str:
@@ -89,6 +91,7 @@ def kernel_view(low: lowering.Lowered) -> dict:
         point_args=[a.name for a in k.args if a.per_point],
         blocks=blocks, ops=native.ops_text(), ops_counts=native.ops,
         batch_ops=ir.ops_text(ir.count_ops(per_point)),
+        sincos=any(b.sincos for b in bodies.values()),
         tables=tables, casadi_doc_lines=_wrap(casadi_doc), bodies=_Attr(bodies), py=_Attr(py),
         doc_view=lowering.doc_view(low),
     )
@@ -138,6 +141,7 @@ def render_all() -> dict[str, str]:
         summary = (module.__doc__ or "").strip().splitlines()[0]
         title, eqs = derive.TITLES[family]
         ctx = dict(family=family, kernels=views, family_summary=summary, title=title, eqs=eqs,
+                   sincos=trig.sincos() if any(v["sincos"] for v in views) else None,
                    module_doc=textwrap.dedent((module.__doc__ or "").strip()))
         for rel, tpl in ((f"c/{family}.h", "c/family.h.jinja"), (f"c/{family}.c", "c/family.c.jinja"),
                          (f"docs/{family}.md", "docs/family.md.jinja")):

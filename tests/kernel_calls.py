@@ -18,6 +18,14 @@ def record(check: str, value: float, where: str) -> None:
         LEDGER[check] = (float(value), where)
 
 
+def has_avx() -> bool:
+    """Whether this CPU runs AVX code (the generated C's vectorised paths)."""
+    try:
+        return " avx " in " " + open("/proc/cpuinfo").read().replace("\n", " ") + " "
+    except OSError:
+        return False
+
+
 def kernel_names():
     return sorted(KERNELS)
 

@@ -18,10 +18,26 @@ import numpy as np
 import pytest
 
 from aerial import inputs
-from kernel_calls import KERNELS, CKernel, call, kernel_names, record
+from kernel_calls import KERNELS, CKernel, call, has_avx, kernel_names, record
 
 N = 1000
 BOUND = 1e-12
+
+
+# Compiled for AVX, the C kernels take their sines and cosines from phototri_sincos4
+# (derive/trig.py; within 1.5 ulp of the true values, tests/test_trig.py), elsewhere from
+# libm, as numpy does. Where an output cancels (a coplanarity residual F near zero, a
+# Jacobian entry that is a difference of large products), one ulp in a cosine moves it by
+# far more than 1e-12 of itself. The comparison is of the arithmetic the two backends
+# print, so against the AVX build the numpy kernel is called with the C's sines and cosines.
+def call_with_c_trig(name: str, args: dict, c_sincos):
+    module = KERNELS[name][0]
+    saved = module.sin, module.cos
+    module.sin, module.cos = (lambda x: c_sincos(x)[0]), (lambda x: c_sincos(x)[1])
+    try:
+        return call(name, args)
+    finally:
+        module.sin, module.cos = saved
 
 
 def _compare(name, c_out, py_out, label):
@@ -38,27 +54,35 @@ def _compare(name, c_out, py_out, label):
     record(f"C vs Python ({label})", worst, name)
 
 
-@pytest.fixture(scope="module", params=["c99", "cxx"])
-def lib(request, c_library, cxx_library):
-    return request.param, ctypes.CDLL(str(c_library if request.param == "c99" else cxx_library))
+@pytest.fixture(scope="module", params=["c99", "cxx", "avx"])
+def lib(request):
+    fixture = {"c99": "c_library", "cxx": "cxx_library", "avx": "avx_library"}[request.param]
+    return request.param, ctypes.CDLL(str(request.getfixturevalue(fixture)))
+
+
+def _reference(kernel, args, label, request):
+    if label == "avx":
+        return call_with_c_trig(kernel, args, request.getfixturevalue("c_sincos"))
+    return call(kernel, args)
 
 
 @pytest.mark.parametrize("kernel", kernel_names())
-def test_single_point_function_matches_numpy(kernel, lib):
+def test_single_point_function_matches_numpy(kernel, lib, request):
     label, dll = lib
     args = inputs(kernel, N, np.random.default_rng(3))
-    _compare(kernel, CKernel(dll, kernel).call_each(args), call(kernel, args), label)
+    _compare(kernel, CKernel(dll, kernel).call_each(args), _reference(kernel, args, label, request), label)
 
 
 @pytest.mark.parametrize("kernel", [k for k in kernel_names() if any(p for _, _, p in KERNELS[k][1])])
-def test_batched_function_matches_numpy(kernel, lib):
+def test_batched_function_matches_numpy(kernel, lib, request):
     """The batch takes the shared inputs (a model's rotations, a photo's orientation) once."""
     label, dll = lib
     args = inputs(kernel, N, np.random.default_rng(4))
     shared = {a: np.broadcast_to(np.asarray(args[a])[0], np.shape(args[a]))
               for a, _, per_point in KERNELS[kernel][1] if not per_point}
     args = {**args, **shared}
-    _compare(kernel, CKernel(dll, kernel).call_batch(args), call(kernel, args), label + " batch")
+    _compare(kernel, CKernel(dll, kernel).call_batch(args), _reference(kernel, args, label, request),
+             label + " batch")
 
 
 def test_exported_symbols_are_prefixed(c_library):
@@ -71,14 +95,7 @@ def test_exported_symbols_are_prefixed(c_library):
     assert not bad, bad
 
 
-def _has_avx() -> bool:
-    try:
-        return " avx " in " " + open("/proc/cpuinfo").read().replace("\n", " ") + " "
-    except OSError:
-        return False
-
-
-@pytest.mark.skipif(not _has_avx(), reason="needs a CPU with AVX")
+@pytest.mark.skipif(not has_avx(), reason="needs a CPU with AVX")
 def test_chunked_batch_loop_is_bit_identical_to_the_plain_loop(c_library, tmp_path):
     """With AVX the batch functions that take square roots run in chunks (roots in a pass of
     their own, so the rest vectorises); the values must be those of the plain loop, bit for
@@ -86,7 +103,9 @@ def test_chunked_batch_loop_is_bit_identical_to_the_plain_loop(c_library, tmp_pa
     from phototri.generated import C_DIR
 
     lib = tmp_path / "libk_avx.so"
-    cmd = ["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O3", "-mavx2", "-fPIC", "-shared",
+    # libm's sines and cosines, as in the plain build: the loops are compared, not the trig
+    cmd = ["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O3", "-mavx2", "-DPHOTOTRI_LIBM_TRIG",
+           "-fPIC", "-shared",
            "-I", str(C_DIR), *map(str, sorted(C_DIR.glob("*.c"))), "-o", str(lib), "-lm"]
     r = subprocess.run(cmd, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr

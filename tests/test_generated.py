@@ -76,10 +76,16 @@ def test_no_file_but_the_manifest_names_a_tool_version():
 
 
 def _printed_ops(lines):
-    """Operators in printed C assignments, counted on the text (independently of derive/ir.py)."""
+    """Operators in printed C assignments, counted on the text (independently of derive/ir.py).
+    A sine or cosine counts once, as its libm call (PHOTOTRI_TRIG(lanes, k, sin(x)) holds
+    both; the vectorised phototri_sincos4 lines before it are not assignments)."""
     ops = dict.fromkeys(("add", "mul", "div", "sqrt", "trig", "other"), 0)
     for line in lines:
+        if "=" not in line:
+            assert line.startswith(("#if", "#endif", "double sincos_", "phototri_sincos4(")), line
+            continue
         rhs = line.split("=", 1)[1].rstrip(";")
+        rhs = re.sub(r"PHOTOTRI_TRIG\(\w+, \d+, ", "(", rhs)
         rhs = re.sub(r"\(\d+\.\d*/\d+\.\d*\)", "K", rhs)  # a rational constant, (1.0/2.0)
         rhs = re.sub(r"(?<![\w.])\d+\.?\d*(?:[eE][+-]?\d+)?", "K", rhs)  # numbers, with exponents
         ops["mul"] += rhs.count("*")

@@ -6,6 +6,66 @@
 /* Points per chunk of a batch loop that takes square roots (see the batch functions). */
 #define PHOTOTRI_CHUNK 64
 
+#ifndef PHOTOTRI_SINCOS4_DEFINED
+#define PHOTOTRI_SINCOS4_DEFINED
+/* The kernels' sines and cosines; see derive/trig.py. Where the target has 256-bit
+ * vectors (AVX) and the compiler GNU C's vector extensions, phototri_sincos4 takes four
+ * angles in one vector: reduction r = x - k pi/2 (pi/2 in three parts, the first two of
+ * 33 bits, so k P1 and k P2 are exact; k rounded by the sum with 1.5 * 2^52, round to
+ * nearest assumed), sin r and cos r by degree-5 polynomials in r^2 on |r| <= pi/4, the
+ * quadrant selected by products with 0 and 1 (exact); within 1.5 ulp (tests/test_trig.py);
+ * |x| > 1024.0 rad, NaN and infinity by libm. PHOTOTRI_TRIG(lanes, k, call) is then
+ * lane k; elsewhere, under -ffast-math (which may reassociate the reduction) or with
+ * PHOTOTRI_LIBM_TRIG defined, it is the libm call, in the code's own order (without wide
+ * vectors, libm's sincos was measured faster than the polynomial in two-lane vectors). */
+#if defined(__AVX__) && (defined(__GNUC__) || defined(__clang__)) && !defined(__FAST_MATH__) && !defined(PHOTOTRI_LIBM_TRIG)
+#define PHOTOTRI_VECTOR_TRIG 1
+#define PHOTOTRI_TRIG(lanes, k, call) ((lanes)[k])
+typedef double phototri_v4 __attribute__((vector_size(32)));
+
+__attribute__((always_inline))
+static inline void phototri_sincos4(double x0, double x1, double x2, double x3, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
+  const phototri_v4 x = {x0, x1, x2, x3};
+  const phototri_v4 k = (x*0.6366197723675814 + 6755399441055744.0) - 6755399441055744.0;
+  /* the quadrant: m = k - 4 round(k/4) in {-2, ..., 2}; odd = [|m| = 1], two = [|m| = 2] */
+  const phototri_v4 m = k - 4.0*((k*0.25 + 6755399441055744.0) - 6755399441055744.0);
+  const phototri_v4 mm = m*m;
+  const phototri_v4 odd = mm*(4.0 - mm)*(1.0/3.0);
+  const phototri_v4 two = mm*(mm - 1.0)*(1.0/12.0);
+  const phototri_v4 sin_sign = 1.0 - 2.0*(two + odd*(1.0 - m)*0.5);
+  const phototri_v4 cos_sign = 1.0 - 2.0*(two + odd*(1.0 + m)*0.5);
+  /* y and w exact; r1 = y - w rounded, e its rounding error (exact: Fast2Sum, or y - w
+   * exact by Sterbenz); the third part and e added once, at the end */
+  const phototri_v4 y = x - k*1.5707963267341256;
+  const phototri_v4 w = k*6.077100506303966e-11;
+  const phototri_v4 r1 = y - w;
+  const phototri_v4 e = (y - r1) - w;
+  const phototri_v4 r = r1 + (e - k*2.0222662487959506e-21);
+  const phototri_v4 z = r*r;
+  const phototri_v4 z2 = z*z;
+  const phototri_v4 z4 = z2*z2;
+  const phototri_v4 sr = r + r*z*((-0.16666666666666666 + z*0.008333333333330948) + z2*(-0.00019841269836758574 + z*2.755731610255244e-06) + z4*(-2.5051131845003624e-08 + z*1.5918129294866608e-10));
+  /* 1 - z/2 rounded, its rounding error recovered exactly and added with the rest */
+  const phototri_v4 hz = 0.5*z;
+  const phototri_v4 one_hz = 1.0 - hz;
+  const phototri_v4 cr = one_hz + (((1.0 - one_hz) - hz) + z2*((0.041666666666666664 + z*-0.0013888888888887398) + z2*(2.480158729876569e-05 + z*-2.7557317271729793e-07) + z4*(2.08761462684032e-09 + z*-1.1382632425521717e-11)));
+  const phototri_v4 sv = sin_sign*(sr*(1.0 - odd) + cr*odd);
+  const phototri_v4 cv = cos_sign*(cr*(1.0 - odd) + sr*odd);
+  int j;
+  for (j = 0; j < 4; ++j) {
+    s[j] = sv[j];
+    c[j] = cv[j];
+    if (!(fabs(x[j]) <= 1024.0)) {
+      s[j] = sin(x[j]);
+      c[j] = cos(x[j]);
+    }
+  }
+}
+#else
+#define PHOTOTRI_TRIG(lanes, k, call) (call)
+#endif
+#endif
+
 /* ---------------------------------------------------------------------------------- */
 /**
  * phototri_coplanarity_independent_aok: Coplanarity condition, independent pair (base along X, angles of both photos), alpha-omega-kappa.
@@ -41,31 +101,36 @@ void phototri_coplanarity_independent_aok(const double *PHOTOTRI_RESTRICT obs, c
   const double kappa_r = angles_right[2];
   const double bx_ = bx[0];
   /* intermediate terms */
-  const double t2 = sin(omega_l);
-  const double t4 = sin(kappa_l);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[8], sincos_c[8];
+  phototri_sincos4(omega_l, kappa_l, alpha_l, omega_r, sincos_s, sincos_c);
+  phototri_sincos4(kappa_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #endif
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_l));
   const double db1_l_domega_l = -t2*t4;
-  const double t1 = cos(kappa_l);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
   const double db2_l_domega_l = -t1*t2;
-  const double t12 = cos(omega_l);
-  const double t0 = cos(alpha_l);
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_l));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 2, cos(alpha_l));
   const double t9 = t0*t4;
   const double dc1_l_domega_l = t12*t9;
   const double t14 = t0*t1;
   const double dc2_l_domega_l = t12*t14;
   const double dc3_l_domega_l = -t0*t2;
-  const double t23 = sin(omega_r);
-  const double t25 = sin(kappa_r);
+  const double t23 = PHOTOTRI_TRIG(sincos_s, 3, sin(omega_r));
+  const double t25 = PHOTOTRI_TRIG(sincos_s, 4, sin(kappa_r));
   const double db1_r_domega_r = -t23*t25;
-  const double t22 = cos(kappa_r);
+  const double t22 = PHOTOTRI_TRIG(sincos_c, 4, cos(kappa_r));
   const double db2_r_domega_r = -t22*t23;
-  const double t21 = cos(alpha_r);
+  const double t21 = PHOTOTRI_TRIG(sincos_c, 5, cos(alpha_r));
   const double t30 = t21*t25;
-  const double t33 = cos(omega_r);
+  const double t33 = PHOTOTRI_TRIG(sincos_c, 3, cos(omega_r));
   const double dc1_r_domega_r = t30*t33;
   const double t35 = t21*t22;
   const double dc2_r_domega_r = t33*t35;
   const double dc3_r_domega_r = -t21*t23;
-  const double t3 = sin(alpha_l);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(alpha_l));
   const double t8 = t1*t3;
   const double t13 = -t2*t8 - t9;
   const double t16 = -t12*t3;
@@ -76,7 +141,7 @@ void phototri_coplanarity_independent_aok(const double *PHOTOTRI_RESTRICT obs, c
   const double t10 = t2*t9 + t8;
   const double t15 = -t14*t2 + t5;
   const double t17 = t0*t12;
-  const double t24 = sin(alpha_r);
+  const double t24 = PHOTOTRI_TRIG(sincos_s, 5, sin(alpha_r));
   const double t26 = t24*t25;
   const double t27 = -t21*t22 + t23*t26;
   const double t29 = t22*t24;
@@ -129,31 +194,36 @@ void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI
   const double omega_r = angles_right[1];
   const double kappa_r = angles_right[2];
   const double bx_ = bx[0];
-  const double t2 = sin(omega_l);
-  const double t4 = sin(kappa_l);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[8], sincos_c[8];
+  phototri_sincos4(omega_l, kappa_l, alpha_l, omega_r, sincos_s, sincos_c);
+  phototri_sincos4(kappa_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #endif
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_l));
   const double db1_l_domega_l = -t2*t4;
-  const double t1 = cos(kappa_l);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
   const double db2_l_domega_l = -t1*t2;
-  const double t12 = cos(omega_l);
-  const double t0 = cos(alpha_l);
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_l));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 2, cos(alpha_l));
   const double t9 = t0*t4;
   const double dc1_l_domega_l = t12*t9;
   const double t14 = t0*t1;
   const double dc2_l_domega_l = t12*t14;
   const double dc3_l_domega_l = -t0*t2;
-  const double t23 = sin(omega_r);
-  const double t25 = sin(kappa_r);
+  const double t23 = PHOTOTRI_TRIG(sincos_s, 3, sin(omega_r));
+  const double t25 = PHOTOTRI_TRIG(sincos_s, 4, sin(kappa_r));
   const double db1_r_domega_r = -t23*t25;
-  const double t22 = cos(kappa_r);
+  const double t22 = PHOTOTRI_TRIG(sincos_c, 4, cos(kappa_r));
   const double db2_r_domega_r = -t22*t23;
-  const double t21 = cos(alpha_r);
+  const double t21 = PHOTOTRI_TRIG(sincos_c, 5, cos(alpha_r));
   const double t30 = t21*t25;
-  const double t33 = cos(omega_r);
+  const double t33 = PHOTOTRI_TRIG(sincos_c, 3, cos(omega_r));
   const double dc1_r_domega_r = t30*t33;
   const double t35 = t21*t22;
   const double dc2_r_domega_r = t33*t35;
   const double dc3_r_domega_r = -t21*t23;
-  const double t3 = sin(alpha_l);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(alpha_l));
   const double t8 = t1*t3;
   const double t13 = -t2*t8 - t9;
   const double t16 = -t12*t3;
@@ -164,7 +234,7 @@ void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI
   const double t10 = t2*t9 + t8;
   const double t15 = -t14*t2 + t5;
   const double t17 = t0*t12;
-  const double t24 = sin(alpha_r);
+  const double t24 = PHOTOTRI_TRIG(sincos_s, 5, sin(alpha_r));
   const double t26 = t24*t25;
   const double t27 = -t21*t22 + t23*t26;
   const double t29 = t22*t24;
@@ -246,29 +316,34 @@ int phototri_coplanarity_independent_aok_casadi(const double **arg, double **res
   const double omega_r = arg[3] ? arg[3][1] : 0.0;
   const double kappa_r = arg[3] ? arg[3][2] : 0.0;
   const double bx_ = arg[4] ? arg[4][0] : 0.0;
-  const double t4 = sin(kappa_l);
-  const double t8 = cos(omega_l);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[8], sincos_c[8];
+  phototri_sincos4(kappa_l, omega_l, alpha_l, kappa_r, sincos_s, sincos_c);
+  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #endif
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 0, sin(kappa_l));
+  const double t8 = PHOTOTRI_TRIG(sincos_c, 1, cos(omega_l));
   const double b1_l = t4*t8;
-  const double t1 = cos(kappa_l);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double b2_l = t1*t8;
-  const double t2 = sin(omega_l);
-  const double t0 = cos(alpha_l);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 1, sin(omega_l));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 2, cos(alpha_l));
   const double t6 = t0*t4;
-  const double t3 = sin(alpha_l);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(alpha_l));
   const double t7 = t1*t3;
   const double c1_l = t2*t6 + t7;
   const double t5 = t3*t4;
   const double c2_l = t0*t1*t2 - t5;
   const double c3_l = t0*t8;
-  const double t13 = sin(kappa_r);
-  const double t17 = cos(omega_r);
+  const double t13 = PHOTOTRI_TRIG(sincos_s, 3, sin(kappa_r));
+  const double t17 = PHOTOTRI_TRIG(sincos_c, 4, cos(omega_r));
   const double b1_r = t13*t17;
-  const double t10 = cos(kappa_r);
+  const double t10 = PHOTOTRI_TRIG(sincos_c, 3, cos(kappa_r));
   const double b2_r = t10*t17;
-  const double t11 = sin(omega_r);
-  const double t9 = cos(alpha_r);
+  const double t11 = PHOTOTRI_TRIG(sincos_s, 4, sin(omega_r));
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 5, cos(alpha_r));
   const double t15 = t13*t9;
-  const double t12 = sin(alpha_r);
+  const double t12 = PHOTOTRI_TRIG(sincos_s, 5, sin(alpha_r));
   const double t16 = t10*t12;
   const double c1_r = t11*t15 + t16;
   const double t14 = t12*t13;
@@ -359,31 +434,36 @@ int jac_phototri_coplanarity_independent_aok_casadi(const double **arg, double *
   const double omega_r = arg[3] ? arg[3][1] : 0.0;
   const double kappa_r = arg[3] ? arg[3][2] : 0.0;
   const double bx_ = arg[4] ? arg[4][0] : 0.0;
-  const double t2 = sin(omega_l);
-  const double t4 = sin(kappa_l);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[8], sincos_c[8];
+  phototri_sincos4(omega_l, kappa_l, alpha_l, omega_r, sincos_s, sincos_c);
+  phototri_sincos4(kappa_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #endif
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_l));
   const double db1_l_domega_l = -t2*t4;
-  const double t1 = cos(kappa_l);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
   const double db2_l_domega_l = -t1*t2;
-  const double t12 = cos(omega_l);
-  const double t0 = cos(alpha_l);
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_l));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 2, cos(alpha_l));
   const double t9 = t0*t4;
   const double dc1_l_domega_l = t12*t9;
   const double t14 = t0*t1;
   const double dc2_l_domega_l = t12*t14;
   const double dc3_l_domega_l = -t0*t2;
-  const double t23 = sin(omega_r);
-  const double t25 = sin(kappa_r);
+  const double t23 = PHOTOTRI_TRIG(sincos_s, 3, sin(omega_r));
+  const double t25 = PHOTOTRI_TRIG(sincos_s, 4, sin(kappa_r));
   const double db1_r_domega_r = -t23*t25;
-  const double t22 = cos(kappa_r);
+  const double t22 = PHOTOTRI_TRIG(sincos_c, 4, cos(kappa_r));
   const double db2_r_domega_r = -t22*t23;
-  const double t21 = cos(alpha_r);
+  const double t21 = PHOTOTRI_TRIG(sincos_c, 5, cos(alpha_r));
   const double t30 = t21*t25;
-  const double t33 = cos(omega_r);
+  const double t33 = PHOTOTRI_TRIG(sincos_c, 3, cos(omega_r));
   const double dc1_r_domega_r = t30*t33;
   const double t35 = t21*t22;
   const double dc2_r_domega_r = t33*t35;
   const double dc3_r_domega_r = -t21*t23;
-  const double t3 = sin(alpha_l);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(alpha_l));
   const double t8 = t1*t3;
   const double t13 = -t2*t8 - t9;
   const double t16 = -t12*t3;
@@ -394,7 +474,7 @@ int jac_phototri_coplanarity_independent_aok_casadi(const double **arg, double *
   const double t10 = t2*t9 + t8;
   const double t15 = -t14*t2 + t5;
   const double t17 = t0*t12;
-  const double t24 = sin(alpha_r);
+  const double t24 = PHOTOTRI_TRIG(sincos_s, 5, sin(alpha_r));
   const double t26 = t24*t25;
   const double t27 = -t21*t22 + t23*t26;
   const double t29 = t22*t24;
@@ -539,19 +619,23 @@ void phototri_coplanarity_dependent_aok(const double *PHOTOTRI_RESTRICT obs, con
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  const double t12 = cos(omega_r);
-  const double t3 = sin(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(omega_r, alpha_r, kappa_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = cos(kappa_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = sin(omega_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = cos(alpha_r);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -603,19 +687,23 @@ void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_R
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  const double t12 = cos(omega_r);
-  const double t3 = sin(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(omega_r, alpha_r, kappa_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = cos(kappa_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = sin(omega_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = cos(alpha_r);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -693,17 +781,21 @@ int phototri_coplanarity_dependent_aok_casadi(const double **arg, double **res, 
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t0 = cos(alpha_r);
-  const double t1 = cos(kappa_r);
-  const double t2 = sin(omega_r);
-  const double t3 = sin(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(alpha_r, kappa_r, omega_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t5 = t3*t4;
   const double a1_r = t0*t1 - t2*t5;
   const double t6 = t0*t4;
   const double t7 = t1*t3;
   const double a2_r = -t2*t7 - t6;
-  const double t8 = cos(omega_r);
+  const double t8 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
   const double a3_r = -t3*t8;
   const double b1_r = t4*t8;
   const double b2_r = t1*t8;
@@ -793,19 +885,23 @@ int jac_phototri_coplanarity_dependent_aok_casadi(const double **arg, double **r
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t12 = cos(omega_r);
-  const double t3 = sin(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(omega_r, alpha_r, kappa_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = cos(kappa_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = sin(omega_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = cos(alpha_r);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -950,16 +1046,20 @@ void phototri_coplanarity_dependent_gradient_aok(const double *PHOTOTRI_RESTRICT
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  const double t0 = cos(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(alpha_r, kappa_r, omega_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t10 = t0*t4;
-  const double t2 = sin(omega_r);
-  const double t1 = cos(kappa_r);
-  const double t3 = sin(alpha_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
   const double t9 = t1*t3;
   const double t17 = t2*t9;
   const double t18 = t10 + t17;
-  const double t14 = cos(omega_r);
+  const double t14 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
   const double t28 = t14*t3;
   const double t5 = t3*t4;
   const double t6 = t2*t5;
@@ -1074,16 +1174,20 @@ void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *P
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  const double t0 = cos(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(alpha_r, kappa_r, omega_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t10 = t0*t4;
-  const double t2 = sin(omega_r);
-  const double t1 = cos(kappa_r);
-  const double t3 = sin(alpha_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
   const double t9 = t1*t3;
   const double t17 = t2*t9;
   const double t18 = t10 + t17;
-  const double t14 = cos(omega_r);
+  const double t14 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
   const double t28 = t14*t3;
   const double t5 = t3*t4;
   const double t6 = t2*t5;
@@ -1229,19 +1333,23 @@ int phototri_coplanarity_dependent_gradient_aok_casadi(const double **arg, doubl
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t12 = cos(omega_r);
-  const double t3 = sin(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(omega_r, alpha_r, kappa_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = cos(kappa_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = sin(omega_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = cos(alpha_r);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -1352,16 +1460,20 @@ int jac_phototri_coplanarity_dependent_gradient_aok_casadi(const double **arg, d
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t0 = cos(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(alpha_r, kappa_r, omega_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t10 = t0*t4;
-  const double t2 = sin(omega_r);
-  const double t1 = cos(kappa_r);
-  const double t3 = sin(alpha_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
   const double t9 = t1*t3;
   const double t17 = t2*t9;
   const double t18 = t10 + t17;
-  const double t14 = cos(omega_r);
+  const double t14 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
   const double t28 = t14*t3;
   const double t5 = t3*t4;
   const double t6 = t2*t5;
@@ -1566,31 +1678,36 @@ void phototri_coplanarity_independent_opk(const double *PHOTOTRI_RESTRICT obs, c
   const double kappa_r = angles_right[2];
   const double bx_ = bx[0];
   /* intermediate terms */
-  const double t10 = sin(omega_l);
-  const double t0 = cos(kappa_l);
-  const double t1 = cos(phi_l);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[8], sincos_c[8];
+  phototri_sincos4(omega_l, kappa_l, phi_l, kappa_r, sincos_s, sincos_c);
+  phototri_sincos4(phi_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_l));
   const double t2 = t0*t1;
   const double db1_l_dphi_l = t10*t2;
-  const double t5 = sin(kappa_l);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_l));
   const double t6 = t1*t5;
   const double db2_l_dphi_l = -t10*t6;
-  const double t3 = sin(phi_l);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_l));
   const double db3_l_dphi_l = t10*t3;
-  const double t9 = cos(omega_l);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_l));
   const double dc1_l_dphi_l = -t2*t9;
   const double dc2_l_dphi_l = t6*t9;
   const double dc3_l_dphi_l = -t3*t9;
-  const double t18 = cos(kappa_r);
-  const double t19 = cos(phi_r);
+  const double t18 = PHOTOTRI_TRIG(sincos_c, 3, cos(kappa_r));
+  const double t19 = PHOTOTRI_TRIG(sincos_c, 4, cos(phi_r));
   const double t20 = t18*t19;
-  const double t28 = sin(omega_r);
+  const double t28 = PHOTOTRI_TRIG(sincos_s, 5, sin(omega_r));
   const double db1_r_dphi_r = t20*t28;
-  const double t23 = sin(kappa_r);
+  const double t23 = PHOTOTRI_TRIG(sincos_s, 3, sin(kappa_r));
   const double t24 = t19*t23;
   const double db2_r_dphi_r = -t24*t28;
-  const double t21 = sin(phi_r);
+  const double t21 = PHOTOTRI_TRIG(sincos_s, 4, sin(phi_r));
   const double db3_r_dphi_r = t21*t28;
-  const double t27 = cos(omega_r);
+  const double t27 = PHOTOTRI_TRIG(sincos_c, 5, cos(omega_r));
   const double dc1_r_dphi_r = -t20*t27;
   const double dc2_r_dphi_r = t24*t27;
   const double dc3_r_dphi_r = -t21*t27;
@@ -1652,31 +1769,36 @@ void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI
   const double phi_r = angles_right[1];
   const double kappa_r = angles_right[2];
   const double bx_ = bx[0];
-  const double t10 = sin(omega_l);
-  const double t0 = cos(kappa_l);
-  const double t1 = cos(phi_l);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[8], sincos_c[8];
+  phototri_sincos4(omega_l, kappa_l, phi_l, kappa_r, sincos_s, sincos_c);
+  phototri_sincos4(phi_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_l));
   const double t2 = t0*t1;
   const double db1_l_dphi_l = t10*t2;
-  const double t5 = sin(kappa_l);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_l));
   const double t6 = t1*t5;
   const double db2_l_dphi_l = -t10*t6;
-  const double t3 = sin(phi_l);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_l));
   const double db3_l_dphi_l = t10*t3;
-  const double t9 = cos(omega_l);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_l));
   const double dc1_l_dphi_l = -t2*t9;
   const double dc2_l_dphi_l = t6*t9;
   const double dc3_l_dphi_l = -t3*t9;
-  const double t18 = cos(kappa_r);
-  const double t19 = cos(phi_r);
+  const double t18 = PHOTOTRI_TRIG(sincos_c, 3, cos(kappa_r));
+  const double t19 = PHOTOTRI_TRIG(sincos_c, 4, cos(phi_r));
   const double t20 = t18*t19;
-  const double t28 = sin(omega_r);
+  const double t28 = PHOTOTRI_TRIG(sincos_s, 5, sin(omega_r));
   const double db1_r_dphi_r = t20*t28;
-  const double t23 = sin(kappa_r);
+  const double t23 = PHOTOTRI_TRIG(sincos_s, 3, sin(kappa_r));
   const double t24 = t19*t23;
   const double db2_r_dphi_r = -t24*t28;
-  const double t21 = sin(phi_r);
+  const double t21 = PHOTOTRI_TRIG(sincos_s, 4, sin(phi_r));
   const double db3_r_dphi_r = t21*t28;
-  const double t27 = cos(omega_r);
+  const double t27 = PHOTOTRI_TRIG(sincos_c, 5, cos(omega_r));
   const double dc1_r_dphi_r = -t20*t27;
   const double dc2_r_dphi_r = t24*t27;
   const double dc3_r_dphi_r = -t21*t27;
@@ -1767,32 +1889,37 @@ int phototri_coplanarity_independent_opk_casadi(const double **arg, double **res
   const double phi_r = arg[3] ? arg[3][1] : 0.0;
   const double kappa_r = arg[3] ? arg[3][2] : 0.0;
   const double bx_ = arg[4] ? arg[4][0] : 0.0;
-  const double t3 = sin(phi_l);
-  const double t2 = sin(kappa_l);
-  const double t4 = cos(omega_l);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[8], sincos_c[8];
+  phototri_sincos4(phi_l, kappa_l, omega_l, phi_r, sincos_s, sincos_c);
+  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #endif
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(phi_l));
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_l));
+  const double t4 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_l));
   const double t5 = t2*t4;
-  const double t0 = cos(kappa_l);
-  const double t6 = sin(omega_l);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_l));
   const double t7 = t0*t6;
   const double b1_l = t3*t7 + t5;
   const double t8 = t2*t6;
   const double b2_l = t0*t4 - t3*t8;
-  const double t1 = cos(phi_l);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 0, cos(phi_l));
   const double b3_l = -t1*t6;
   const double c1_l = -t0*t3*t4 + t8;
   const double c2_l = t3*t5 + t7;
   const double c3_l = t1*t4;
-  const double t12 = sin(phi_r);
-  const double t11 = sin(kappa_r);
-  const double t13 = cos(omega_r);
+  const double t12 = PHOTOTRI_TRIG(sincos_s, 3, sin(phi_r));
+  const double t11 = PHOTOTRI_TRIG(sincos_s, 4, sin(kappa_r));
+  const double t13 = PHOTOTRI_TRIG(sincos_c, 5, cos(omega_r));
   const double t14 = t11*t13;
-  const double t15 = sin(omega_r);
-  const double t9 = cos(kappa_r);
+  const double t15 = PHOTOTRI_TRIG(sincos_s, 5, sin(omega_r));
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 4, cos(kappa_r));
   const double t16 = t15*t9;
   const double b1_r = t12*t16 + t14;
   const double t17 = t11*t15;
   const double b2_r = -t12*t17 + t13*t9;
-  const double t10 = cos(phi_r);
+  const double t10 = PHOTOTRI_TRIG(sincos_c, 3, cos(phi_r));
   const double b3_r = -t10*t15;
   const double c1_r = -t12*t13*t9 + t17;
   const double c2_r = t12*t14 + t16;
@@ -1882,31 +2009,36 @@ int jac_phototri_coplanarity_independent_opk_casadi(const double **arg, double *
   const double phi_r = arg[3] ? arg[3][1] : 0.0;
   const double kappa_r = arg[3] ? arg[3][2] : 0.0;
   const double bx_ = arg[4] ? arg[4][0] : 0.0;
-  const double t10 = sin(omega_l);
-  const double t0 = cos(kappa_l);
-  const double t1 = cos(phi_l);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[8], sincos_c[8];
+  phototri_sincos4(omega_l, kappa_l, phi_l, kappa_r, sincos_s, sincos_c);
+  phototri_sincos4(phi_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_l));
   const double t2 = t0*t1;
   const double db1_l_dphi_l = t10*t2;
-  const double t5 = sin(kappa_l);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_l));
   const double t6 = t1*t5;
   const double db2_l_dphi_l = -t10*t6;
-  const double t3 = sin(phi_l);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_l));
   const double db3_l_dphi_l = t10*t3;
-  const double t9 = cos(omega_l);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_l));
   const double dc1_l_dphi_l = -t2*t9;
   const double dc2_l_dphi_l = t6*t9;
   const double dc3_l_dphi_l = -t3*t9;
-  const double t18 = cos(kappa_r);
-  const double t19 = cos(phi_r);
+  const double t18 = PHOTOTRI_TRIG(sincos_c, 3, cos(kappa_r));
+  const double t19 = PHOTOTRI_TRIG(sincos_c, 4, cos(phi_r));
   const double t20 = t18*t19;
-  const double t28 = sin(omega_r);
+  const double t28 = PHOTOTRI_TRIG(sincos_s, 5, sin(omega_r));
   const double db1_r_dphi_r = t20*t28;
-  const double t23 = sin(kappa_r);
+  const double t23 = PHOTOTRI_TRIG(sincos_s, 3, sin(kappa_r));
   const double t24 = t19*t23;
   const double db2_r_dphi_r = -t24*t28;
-  const double t21 = sin(phi_r);
+  const double t21 = PHOTOTRI_TRIG(sincos_s, 4, sin(phi_r));
   const double db3_r_dphi_r = t21*t28;
-  const double t27 = cos(omega_r);
+  const double t27 = PHOTOTRI_TRIG(sincos_c, 5, cos(omega_r));
   const double dc1_r_dphi_r = -t20*t27;
   const double dc2_r_dphi_r = t24*t27;
   const double dc3_r_dphi_r = -t21*t27;
@@ -2059,17 +2191,21 @@ void phototri_coplanarity_dependent_opk(const double *PHOTOTRI_RESTRICT obs, con
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  const double t10 = sin(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t1 = cos(phi_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = sin(kappa_r);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = sin(phi_r);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = cos(omega_r);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -2119,17 +2255,21 @@ void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_R
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  const double t10 = sin(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t1 = cos(phi_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = sin(kappa_r);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = sin(phi_r);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = cos(omega_r);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -2205,15 +2345,19 @@ int phototri_coplanarity_dependent_opk_casadi(const double **arg, double **res, 
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t0 = cos(kappa_r);
-  const double t1 = cos(phi_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(kappa_r, phi_r, omega_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_r));
   const double a1_r = t0*t1;
-  const double t2 = sin(kappa_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(kappa_r));
   const double a2_r = -t1*t2;
-  const double t3 = sin(phi_r);
-  const double t4 = cos(omega_r);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(phi_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
   const double t5 = t2*t4;
-  const double t6 = sin(omega_r);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
   const double t7 = t0*t6;
   const double b1_r = t3*t7 + t5;
   const double t8 = t2*t6;
@@ -2305,17 +2449,21 @@ int jac_phototri_coplanarity_dependent_opk_casadi(const double **arg, double **r
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t10 = sin(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t1 = cos(phi_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = sin(kappa_r);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = sin(phi_r);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = cos(omega_r);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -2457,17 +2605,21 @@ void phototri_coplanarity_dependent_gradient_opk(const double *PHOTOTRI_RESTRICT
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  const double t11 = cos(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t3 = sin(phi_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t11 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double t4 = t0*t3;
   const double ddc1_r_dphi_r_dphi_r = t11*t4;
-  const double t1 = cos(phi_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
-  const double t6 = sin(kappa_r);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t7 = t1*t6;
   const double t10 = t3*t6;
-  const double t12 = sin(omega_r);
+  const double t12 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double t13 = t12*t4;
   const double t14 = t11*t6 + t13;
   const double t18 = t10*t12;
@@ -2577,17 +2729,21 @@ void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *P
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  const double t11 = cos(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t3 = sin(phi_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t11 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double t4 = t0*t3;
   const double ddc1_r_dphi_r_dphi_r = t11*t4;
-  const double t1 = cos(phi_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
-  const double t6 = sin(kappa_r);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t7 = t1*t6;
   const double t10 = t3*t6;
-  const double t12 = sin(omega_r);
+  const double t12 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double t13 = t12*t4;
   const double t14 = t11*t6 + t13;
   const double t18 = t10*t12;
@@ -2728,17 +2884,21 @@ int phototri_coplanarity_dependent_gradient_opk_casadi(const double **arg, doubl
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t10 = sin(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t1 = cos(phi_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = sin(kappa_r);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = sin(phi_r);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = cos(omega_r);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -2847,17 +3007,21 @@ int jac_phototri_coplanarity_dependent_gradient_opk_casadi(const double **arg, d
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t11 = cos(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t3 = sin(phi_r);
+  #if defined(PHOTOTRI_VECTOR_TRIG)
+  double sincos_s[4], sincos_c[4];
+  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
+  #endif
+  const double t11 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double t4 = t0*t3;
   const double ddc1_r_dphi_r_dphi_r = t11*t4;
-  const double t1 = cos(phi_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
-  const double t6 = sin(kappa_r);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t7 = t1*t6;
   const double t10 = t3*t6;
-  const double t12 = sin(omega_r);
+  const double t12 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double t13 = t12*t4;
   const double t14 = t11*t6 + t13;
   const double t18 = t10*t12;

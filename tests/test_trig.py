@@ -1,0 +1,83 @@
+"""The generated C's vectorised sine and cosine (phototri_sincos4, derive/trig.py) against
+mpmath.
+
+Compiled for AVX, the kernels take every angle's sine and cosine from it, so its error is
+their error in the trigonometry: asserted here at 1.5 ulp of the true value over the
+angles a photo has, over the whole polynomial range (|x| <= derive.trig.BOUND), and at the
+doubles nearest the multiples of pi/2 (where the reduction cancels most). Beyond the
+bound, and for NaN and infinities, it hands over to libm, which the test checks by bit
+equality with numpy (numpy's sin and cos are libm's here).
+"""
+
+from __future__ import annotations
+
+import math
+
+import mpmath
+import numpy as np
+import pytest
+
+from phototri.derive import trig
+
+ULP_BOUND = 1.5
+
+
+def _ulps(x: np.ndarray, got: np.ndarray, fn) -> np.ndarray:
+    """|got - fn(x)| in units of the last place of the true value (mpmath, 40 digits)."""
+    out = np.empty(len(x))
+    with mpmath.workdps(40):
+        for k, (v, g) in enumerate(zip(x, got)):
+            true = fn(mpmath.mpf(float(v)))
+            out[k] = float(abs(mpmath.mpf(float(g)) - true)) / np.spacing(abs(float(true)))
+    return out
+
+
+@pytest.mark.parametrize("lo, hi", [(-0.8, 0.8), (-7.0, 7.0), (-trig.BOUND, trig.BOUND)])
+def test_within_one_and_a_half_ulp(c_sincos, lo, hi):
+    assert c_sincos.vector  # the polynomial, not libm, is what is measured
+    x = np.random.default_rng(11).uniform(lo, hi, 4000)
+    s, c = c_sincos(x)
+    assert _ulps(x, s, mpmath.sin).max() <= ULP_BOUND
+    assert _ulps(x, c, mpmath.cos).max() <= ULP_BOUND
+
+
+def test_near_the_multiples_of_half_pi(c_sincos):
+    """The doubles on either side of k pi/2, k up to the bound: the reduced argument is a
+    few ulp of pi/2 there, and the cancellation in x - k pi/2 is at its worst."""
+    with mpmath.workdps(40):
+        centres = [float(k * mpmath.pi / 2) for k in range(1, int(trig.BOUND / (math.pi / 2)) + 1)]
+    x = np.array([v for c0 in centres for v in (np.nextafter(c0, -np.inf), c0, np.nextafter(c0, np.inf))])
+    x = np.concatenate([x, -x])
+    s, c = c_sincos(x)
+    assert _ulps(x, s, mpmath.sin).max() <= ULP_BOUND
+    assert _ulps(x, c, mpmath.cos).max() <= ULP_BOUND
+
+
+def test_exact_values_and_the_hand_over_to_libm(c_sincos):
+    s, c = c_sincos(np.array([0.0, -0.0]))
+    assert list(s) == [0.0, 0.0] and list(c) == [1.0, 1.0]
+    big = np.array([trig.BOUND * 1.0000001, -2e5, 1e300, math.inf, -math.inf, math.nan])
+    s, c = c_sincos(big)
+    np.testing.assert_array_equal(s, np.sin(big))
+    np.testing.assert_array_equal(c, np.cos(big))
+    # just inside the bound the polynomial path is taken, and is still accurate
+    inside = np.array([trig.BOUND, -trig.BOUND, np.nextafter(trig.BOUND, 0.0)])
+    s, c = c_sincos(inside)
+    assert _ulps(inside, s, mpmath.sin).max() <= ULP_BOUND
+    assert _ulps(inside, c, mpmath.cos).max() <= ULP_BOUND
+
+
+def test_derived_constants():
+    """pi/2 in three parts, the first two of 33 significant bits (so that k P1 and k P2 are
+    exact for |k| < 2**20); their sum is pi/2 to far below a double's precision; and the
+    polynomials' own error is well under an ulp (the rest is the C's rounding)."""
+    p1, p2, p3 = trig.pio2_split()
+    for p in (p1, p2):
+        m, _ = math.frexp(p)
+        assert (m * 2 ** 33).is_integer()
+    with mpmath.workdps(60):
+        rest = abs(mpmath.mpf(p1) + mpmath.mpf(p2) + mpmath.mpf(p3) - mpmath.pi / 2)
+    assert rest < 2.0 ** -53 * p3
+    assert trig.BOUND * 2 / math.pi < 2 ** 20
+    err_sin, err_cos = trig.polynomial_error(500)
+    assert err_sin < 0.25 * 2.0 ** -53 and err_cos < 0.25 * 2.0 ** -53
