@@ -58,8 +58,9 @@ def test_exact_values_and_the_hand_over_to_libm(c_sincos):
     assert list(s) == [0.0, 0.0] and list(c) == [1.0, 1.0]
     big = np.array([trig.BOUND * 1.0000001, -2e5, 1e300, math.inf, -math.inf, math.nan])
     s, c = c_sincos(big)
-    np.testing.assert_array_equal(s, np.sin(big))
-    np.testing.assert_array_equal(c, np.cos(big))
+    with np.errstate(invalid="ignore"):  # sin(inf) is NaN, as libm's
+        np.testing.assert_array_equal(s, np.sin(big))
+        np.testing.assert_array_equal(c, np.cos(big))
     # just inside the bound the polynomial path is taken, and is still accurate
     inside = np.array([trig.BOUND, -trig.BOUND, np.nextafter(trig.BOUND, 0.0)])
     s, c = c_sincos(inside)
