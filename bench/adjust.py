@@ -1,8 +1,8 @@
 """The adjustment as the block grows: wall time per stage and peak memory, by method, and
 the peers in the same run.
 
-    .venv/bin/python bench/adjust.py [--sizes 4,40,400,1600] [--reps 3] [--ipopt-max 400]
-        [--peers ipopt,scipy,colmap] [--json out.json] [--png docs/benchmarks_adjust.png]
+    .venv/bin/python bench/adjust.py [--sizes 4,40,400,1600] [--reps 3] [--reps-large 3]
+        [--ipopt-max 400] [--peers ipopt,scipy,colmap] [--json out.json] [--png docs/benchmarks_adjust.png]
     .venv/bin/python bench/adjust.py --plot out.json [--png ...]     # the figure alone
 
 Peers (bench-only dependencies, the bench extra), each from phototri's own starting values
@@ -57,6 +57,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 # tried: see docs/benchmarks.md.)
 SHAPES = {4: (1, 4), 40: (4, 10), 400: (20, 20), 1600: (20, 80)}
 PERIMETER_FROM = 400
+LARGE = 400  # from here on --reps-large repetitions instead of --reps
 # peer -> the phototri method that solves the same problem
 AGAINST = {"ipopt": "developed", "scipy": "bundle", "scipy-jac": "bundle", "colmap": "bundle"}
 # the issue's targets: phototri's speed-up over the peer on the adjustment stage
@@ -302,7 +303,10 @@ def main():
     ap.add_argument("--methods", default="developed,classical,bundle")
     ap.add_argument("--peers", default="ipopt,scipy,colmap",
                     help="comma list of ipopt, scipy, scipy-jac, colmap (empty: none)")
-    ap.add_argument("--reps", type=int, default=3, help="repetitions at sizes below 400 (one above)")
+    ap.add_argument("--reps", type=int, default=3, help=f"repetitions at sizes below {LARGE}")
+    ap.add_argument("--reps-large", type=int, default=3,
+                    help=f"repetitions from {LARGE} models on (each a minute or more with the peers; the "
+                         "400 -> 1600 growth is a ratio of medians, so one run each would make it a ratio of noise)")
     ap.add_argument("--ipopt-max", type=int, default=400, help="largest block given to IPOPT")
     ap.add_argument("--scipy-max", type=int, default=1600, help="largest block given to scipy")
     ap.add_argument("--timeout", type=float, default=900)
@@ -336,7 +340,7 @@ def main():
             todo = methods + [p for p in peer_list if n <= limit.get(p, n)]
             # a peer runs only beside the phototri method it is compared with
             todo = [m for m in todo if m not in AGAINST or AGAINST[m] in methods]
-            reps = a.reps if n < 400 else 1
+            reps = a.reps if n < LARGE else a.reps_large
             runs = {m: [] for m in todo}
             for _ in range(reps):  # interleaved
                 this = {m: run_child(m, d, tmp, a.timeout) for m in todo}
@@ -348,7 +352,7 @@ def main():
             for m in todo:
                 table[(n, m)] = median_record(runs[m])
                 print(f"# {n} models {m}: {json.dumps(table[(n, m)])}", flush=True)
-    data = {"sizes": sizes, "methods": methods, "peers": peer_list, "reps": a.reps,
+    data = {"sizes": sizes, "methods": methods, "peers": peer_list, "reps": a.reps, "reps_large": a.reps_large,
             "table": {f"{n} {m}": r for (n, m), r in table.items()}}
     if a.json:
         Path(a.json).parent.mkdir(parents=True, exist_ok=True)
