@@ -71,33 +71,43 @@ class KKT:
             yield idx, self.solve(rhs)
 
 
-def _levels(n_sn: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Breadth-first levels of a graph on n_sn nodes (edges a-b), from a pseudo-peripheral
-    node of each connected part, the parts one after another: an edge joins nodes of the
-    same or of neighbouring levels."""
-    order = np.argsort(a)  # the levels do not depend on the order of a node's neighbours
-    nbr = b[order]
-    ptr = np.searchsorted(a[order], np.arange(n_sn + 1))
+def _gather(ptr: np.ndarray, val: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """val[ptr[i]:ptr[i + 1]] for every i in idx, concatenated (CSR rows)."""
+    lo, cnt = ptr[idx], ptr[idx + 1] - ptr[idx]
+    ends = np.cumsum(cnt)
+    return val[np.arange(int(ends[-1]) if len(ends) else 0) - np.repeat(ends - cnt - lo, cnt)]
+
+
+def _levels(n_sn: int, node: np.ndarray, edge: np.ndarray) -> np.ndarray:
+    """Breadth-first levels of a graph on n_sn nodes whose edges are cliques ("hyperedges":
+    incidences node i in edge[i]; an ordinary edge is a clique of two), from a
+    pseudo-peripheral node of each connected part, the parts one after another: every
+    clique's nodes lie in the same or in neighbouring levels. Cliques, because a point
+    couples all of its photos' variables: its tens of members stand for the hundreds of
+    pairs between them."""
+    n_edge = int(edge.max()) + 1 if len(edge) else 0
+    order = np.argsort(node, kind="stable")
+    edges_of, nptr = edge[order], np.searchsorted(node[order], np.arange(n_sn + 1))
+    order = np.argsort(edge, kind="stable")
+    nodes_of, eptr = node[order], np.searchsorted(edge[order], np.arange(n_edge + 1))
 
     def bfs(start):
         """The distance of every node reached from start (-1: not reached) and the last front,
-        a whole front at a time."""
+        a whole front at a time; each clique is expanded once, by the first front to meet it."""
         dist = np.full(n_sn, -1, dtype=np.int64)
         dist[start] = 0
+        done = np.zeros(n_edge, dtype=bool)
         front = np.array([start], dtype=np.int64)
         d = 0
         while True:
-            lo, hi = ptr[front], ptr[front + 1]
-            cnt = hi - lo
-            total = int(cnt.sum())
-            if total:
-                ends = np.cumsum(cnt)
-                new = np.zeros(n_sn, dtype=bool)
-                new[nbr[np.arange(total) - np.repeat(ends - cnt - lo, cnt)]] = True
-                new &= dist < 0
-                w = np.flatnonzero(new)
-            else:
-                w = front[:0]
+            met = np.zeros(n_edge, dtype=bool)
+            met[_gather(nptr, edges_of, front)] = True
+            met &= ~done
+            done |= met
+            new = np.zeros(n_sn, dtype=bool)
+            new[_gather(eptr, nodes_of, np.flatnonzero(met))] = True
+            new &= dist < 0
+            w = np.flatnonzero(new)
             if not len(w):
                 return dist, front
             d += 1
@@ -141,6 +151,13 @@ def levels_of(rows, cols, supernode, n_sn):
     given by its entries' rows and cols, the variables grouped into supernodes (a
     supernode's variables share a level); None if an entry joins levels that are not
     neighbours (cannot happen for levels of this graph, kept as a guard)."""
+    return levels_of_cliques([], rows, cols, supernode, n_sn)
+
+
+def levels_of_cliques(cliques, rows, cols, supernode, n_sn):
+    """levels_of for a matrix whose entries are, besides rows and cols, every pair of
+    variables within a row of each of the cliques ((m, c) arrays of variables): the
+    same levels, found from the cliques' m c members instead of their m c^2 entries."""
     rows, cols = np.asarray(rows), np.asarray(cols)
     code = supernode[rows] * n_sn
     code += supernode[cols]
@@ -149,10 +166,20 @@ def levels_of(rows, cols, supernode, n_sn):
     a, b = code // n_sn, code % n_sn
     keep = a != b  # the edges between supernodes (dropped after the repeats: fewer to look at)
     a, b = a[keep], b[keep]
-    lev_sn = _levels(n_sn, np.concatenate([a, b]), np.concatenate([b, a]))
-    # every entry's pair of supernodes is one of (a, b) or a supernode with itself (same level)
+    node, edge = [a, b], [np.arange(len(a))] * 2
+    n_edge = len(a)
+    members = [supernode[c] for c in cliques]
+    for m in members:
+        node.append(m.ravel())
+        edge.append(np.repeat(n_edge + np.arange(m.shape[0]), m.shape[1]))
+        n_edge += m.shape[0]
+    lev_sn = _levels(n_sn, np.concatenate(node), np.concatenate(edge))
     if np.any(np.abs(lev_sn[a] - lev_sn[b]) > 1):
         return None
+    for m in members:
+        lm = lev_sn[m]
+        if np.any(lm.max(axis=1) - lm.min(axis=1) > 1):
+            return None
     return lev_sn[supernode]
 
 

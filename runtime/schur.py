@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .linalg import BlockTridiagonal, levels_of, single_threaded_blas
+from .linalg import BlockTridiagonal, levels_of_cliques, single_threaded_blas
 
 
 class NotCovered(Exception):
@@ -158,6 +158,7 @@ class PointSchur:
             S_c.append(np.tile(cc, (1, nn)).ravel())
             self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn, cc=cc,
                                       fidx=np.concatenate(fidx, axis=1)))
+        n_clique_entries = sum(len(r) for r in S_r)  # a cluster's entries: every pair of its cc
         for fi, gc, rk in self.cam_groups:
             f = fams[fi]
             cc = cam_of_col[f["cols"][gc]]
@@ -190,7 +191,8 @@ class PointSchur:
         free = np.flatnonzero(sn < 0)
         sn[free] = n_sn + np.arange(len(free))
         n_sn += len(free)
-        level = levels_of(self.S_r, self.S_c, sn, n_sn)
+        level = levels_of_cliques([cl["cc"] for cl in self.clusters], self.S_r[n_clique_entries:],
+                                  self.S_c[n_clique_entries:], sn, n_sn)
         if level is None:
             raise NotCovered("S is not block tridiagonal in its levels")
         self.bt = BlockTridiagonal(level, sn, self.S_r, self.S_c)

@@ -12,7 +12,7 @@ from phototri.runtime import developed, pipeline
 from phototri.runtime import gauss_helmert as GH
 from phototri.runtime.block import read_block
 from phototri.runtime.kernels import Kernels
-from phototri.runtime.linalg import BlockTridiagonal, levels_of
+from phototri.runtime.linalg import BlockTridiagonal, levels_of, levels_of_cliques
 from phototri.runtime.schur import PointSchur
 from phototri.runtime.simulate import simulate
 
@@ -120,3 +120,24 @@ def test_point_schur_solve_is_the_inverse_applied(block):
     rhs = rng.normal(size=gh.n_cond + gh.n_unknown)
     ref = gh.kkt.solve(rhs[:, None])[:, 0]
     assert np.abs(ps.solve(rhs) - ref).max() <= 1e-8 * np.abs(ref).max()
+
+
+def test_levels_from_cliques_are_those_of_their_pairs():
+    """The point elimination's levels from each point's members (levels_of_cliques) against
+    levels_of on every pair of them, written out; with a few entries outside the cliques
+    and supernodes of several variables."""
+    rng = np.random.default_rng(7)
+    n = 300
+    sn = np.arange(n) // 2
+    # a long chain of overlapping cliques of 3-5 variables, some far apart only linked by pairs
+    cliques = [np.sort(rng.choice(np.arange(max(0, i - 8), min(n, i + 8)), size=(20, w)), axis=1)
+               for i, w in ((30, 3), (120, 4), (200, 5))]
+    cliques.append(np.stack([np.arange(0, n - 4, 2) + k for k in range(4)], axis=1))
+    r = rng.integers(0, n - 3, 40)
+    c = r + rng.integers(0, 3, 40)
+    pr = np.concatenate([np.repeat(q, q.shape[1], axis=1).ravel() for q in cliques] + [r, c])
+    pc = np.concatenate([np.tile(q, (1, q.shape[1])).ravel() for q in cliques] + [c, r])
+    ref = levels_of(pr, pc, sn, sn.max() + 1)
+    got = levels_of_cliques(cliques, np.concatenate([r, c]), np.concatenate([c, r]), sn, sn.max() + 1)
+    assert ref is not None and ref.max() > 10
+    assert np.array_equal(got, ref)
