@@ -213,8 +213,9 @@ class BlockTridiagonal:
     Sigma_i^-1 for the entries of the inverse between the same or neighbouring levels.
     Cost: the sum of the cubes of the level sizes."""
 
-    def __init__(self, level, supernode, rows, cols):
-        rows, cols = np.asarray(rows), np.asarray(cols)
+    def __init__(self, level, supernode, rows=None, cols=None):
+        """rows, cols: the pattern; without them the caller places its entries itself
+        (places) and passes them placed (factor_placed)."""
         n = len(level)
         self.level = level
         order = np.lexsort((np.arange(n), supernode, level))
@@ -229,19 +230,30 @@ class BlockTridiagonal:
         d_off = np.concatenate([[0], np.cumsum(size * size + size * nxt)])[:-1]
         u_off = d_off + size * size
         self.d_off, self.u_off, self.total = d_off, u_off, int((size * size + size * nxt).sum())
-        lr, lc = level[rows], level[cols]
-        self.sel = lc >= lr
-        # an entry's place: its row variable's start of row in the D or the U block, plus its column
-        row_d, row_u = d_off[level] + pos * size[level], u_off[level] + pos * nxt[level]
-        rs = rows[self.sel]
-        self.place = np.where(lc[self.sel] == lr[self.sel], row_d[rs], row_u[rs])
-        self.place += pos[cols[self.sel]]
+        # a variable's start of row in its level's D and U block
+        self.row_d, self.row_u = d_off[level] + pos * size[level], u_off[level] + pos * nxt[level]
+        if rows is not None:
+            self.sel, self.place = self.places(np.asarray(rows), np.asarray(cols))
         self.Sinv = None
+
+    def places(self, rows, cols):
+        """(sel, place): which of the entries (rows, cols) -- index arrays that broadcast
+        against each other, e.g. (m, c, 1) and (m, 1, c) for all pairs within each row of an
+        (m, c) array, without writing the pairs out -- the factorisation reads (those in
+        a D block or an upper U block), and where in the level blocks each of those lands."""
+        lr, lc = self.level[rows], self.level[cols]
+        sel = lc >= lr
+        place = np.where(lc == lr, self.row_d[rows], self.row_u[rows]) + self.pos[cols]
+        return sel, place[sel]
 
     def factor(self, vals) -> None:
         """Raises LinAlgError for a singular level (a singular matrix, or an ordering that
         meets a singular leading block: the caller falls back to a pivoting sparse solver)."""
-        buf = np.bincount(self.place, weights=np.asarray(vals)[self.sel], minlength=self.total)
+        self.factor_placed(self.place, np.asarray(vals)[self.sel])
+
+    def factor_placed(self, place, vals) -> None:
+        """factor() from the values the factorisation reads, each at its place (places)."""
+        buf = np.bincount(place, weights=vals, minlength=self.total)
         size = self.size
         self.U = [buf[self.u_off[i]:self.u_off[i] + size[i] * size[i + 1]].reshape(size[i], size[i + 1])
                   for i in range(self.n_lev - 1)]

@@ -119,7 +119,6 @@ class PointSchur:
             for u_i, row in enumerate(uniq):
                 sigs[tuple(row.tolist())] = pts_m[inv.ravel() == u_i]
 
-        S_r, S_c = [], []
         self.clusters = []
         for sig, pts in sigs.items():
             m = len(sig) // 2
@@ -154,11 +153,11 @@ class PointSchur:
             fidx.append(n_cond + pstart[pts][:, None] + np.arange(3))
             cc = np.concatenate(ccs, axis=1)
             nn = cc.shape[1]
-            S_r.append(np.repeat(cc, nn, axis=1).ravel())
-            S_c.append(np.tile(cc, (1, nn)).ravel())
             self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn, cc=cc,
                                       fidx=np.concatenate(fidx, axis=1)))
-        n_clique_entries = sum(len(r) for r in S_r)  # a cluster's entries: every pair of its cc
+        # the entries of S: every pair within a cluster's cc (not written out: millions), and
+        # those of the camera groups
+        S_r, S_c = [], []
         for fi, gc, rk in self.cam_groups:
             f = fams[fi]
             cc = cam_of_col[f["cols"][gc]]
@@ -170,7 +169,8 @@ class PointSchur:
             if f["has_a"]:
                 S_r.append(np.repeat(rk, k, axis=1).ravel())
                 S_c.append(np.tile(rk, (1, k)).ravel())
-        self.S_r, self.S_c = np.concatenate(S_r), np.concatenate(S_c)
+        none = [np.zeros(0, dtype=np.int64)]
+        self.cam_r, self.cam_c = np.concatenate(S_r + none), np.concatenate(S_c + none)
 
         # supernodes: a camera group's correlates with the columns only it involves (a
         # projection centre's conditions and the centre they alone fix: together a regular
@@ -191,11 +191,18 @@ class PointSchur:
         free = np.flatnonzero(sn < 0)
         sn[free] = n_sn + np.arange(len(free))
         n_sn += len(free)
-        level = levels_of_cliques([cl["cc"] for cl in self.clusters], self.S_r[n_clique_entries:],
-                                  self.S_c[n_clique_entries:], sn, n_sn)
+        level = levels_of_cliques([cl["cc"] for cl in self.clusters], self.cam_r, self.cam_c, sn, n_sn)
         if level is None:
             raise NotCovered("S is not block tridiagonal in its levels")
-        self.bt = BlockTridiagonal(level, sn, self.S_r, self.S_c)
+        self.bt = BlockTridiagonal(level, sn)
+        # where the factorisation reads each cluster's entries (T of _factor, (ns, nn, nn)) and
+        # the camera groups'; the values are gathered in this order every iteration
+        places = []
+        for cl in self.clusters:
+            cl["sel"], pl = self.bt.places(cl["cc"][:, :, None], cl["cc"][:, None, :])
+            places.append(pl)
+        self.cam_sel, pl = self.bt.places(self.cam_r, self.cam_c)
+        self.place = np.concatenate(places + [pl])
         self.ready = False
 
     # -- per iteration --------------------------------------------------------------
@@ -213,8 +220,9 @@ class PointSchur:
                 fQ.append(np.einsum("nij,njk,nlk->nil", A, Sg, A))
             else:
                 fQ.append(None)
-        S_v = []
-        self.Dinv, self.Y = [], []
+        vals = np.empty(len(self.place))
+        at = 0
+        self.Dinv, self.Y, self.T = [], [], []
         for cl in self.clusters:
             ns, sz, nK = cl["ns"], cl["sz"], cl["nK"]
             D = np.zeros(ns * sz * sz)
@@ -229,16 +237,22 @@ class PointSchur:
             D[:, nK:, :nK] = np.swapaxes(D[:, :nK, nK:], 1, 2)
             Dinv = np.linalg.inv(D)
             Y = Dinv @ E
-            S_v.append((-np.swapaxes(E, 1, 2) @ Y).ravel())
+            T = -np.swapaxes(E, 1, 2) @ Y
+            n = np.count_nonzero(cl["sel"])
+            np.compress(cl["sel"].ravel(), T.ravel(), out=vals[at:at + n])
+            at += n
             self.Dinv.append(Dinv)
             self.Y.append(Y)
+            self.T.append(T)
+        cam_v = []
         for fi, gc, rk in self.cam_groups:
             Bc = fB[fi][gc].ravel()
-            S_v += [Bc, Bc]
+            cam_v += [Bc, Bc]
             if fQ[fi] is not None:
-                S_v.append(fQ[fi][gc].ravel())
-        self.S_v = np.concatenate(S_v)
-        self.bt.factor(self.S_v)
+                cam_v.append(fQ[fi][gc].ravel())
+        self.cam_v = np.concatenate(cam_v) if cam_v else np.zeros(0)
+        vals[at:] = self.cam_v[self.cam_sel]
+        self.bt.factor_placed(self.place, vals)
         self.ready = True
 
     def _solve(self, rhs: np.ndarray) -> np.ndarray:
@@ -313,7 +327,9 @@ class PointSchur:
         """The whole Q_uu, densely (small problems only)."""
         nu, n_cam, n_pt = self.nu, self.n_cam, self.n_pt
         Sd = np.zeros((n_cam, n_cam))
-        np.add.at(Sd, (self.S_r, self.S_c), self.S_v)
+        np.add.at(Sd, (self.cam_r, self.cam_c), self.cam_v)
+        for cl, T in zip(self.clusters, self.T):
+            np.add.at(Sd, (cl["cc"][:, :, None], cl["cc"][:, None, :]), T)
         Gf = np.linalg.inv(Sd)
         ncu = len(self.cam_cols)
         # Q_uu = -(M^-1)_uu: camera -G, point-camera Y G, point-point -(D^-1 + Y G Y^T)
