@@ -20,9 +20,9 @@ from dataclasses import dataclass, field
 
 import heapq
 
-import casadi as ca
 import numpy as np
 
+from .linalg import BlockTridiagonal, levels_of, single_threaded_blas
 from .models import StereoModel
 
 
@@ -291,7 +291,7 @@ class _Reduced:
     (sum_{j in u} a_j)^T / n_u, sparse and positive definite, a block for every pair of
     models that share a point (a few thousand unknowns for a thousand models, where
     the points would add tens of thousands). The rows' structure is the same at every
-    iteration, so the pattern and the symbolic factorisation are made once."""
+    iteration, so the pattern, its levels and where each entry lands are made once."""
 
     def __init__(self, model: np.ndarray, unknown: np.ndarray, n_models: int, n_par: int):
         self.model, self.unknown, self.n_models, self.n_par = model, unknown, n_models, n_par
@@ -317,29 +317,20 @@ class _Reduced:
         upper, self.upper = np.unique(model[self.i] * M + model[self.j], return_inverse=True)  # row * M + col
         diag, self.diag = np.unique(model, return_inverse=True)
         um, un = upper // M, upper % M
-        # every block (row bm, column bn) of the symmetric pattern, sorted by column then row:
-        # the column-major order of a matrix whose blocks are dense n_par x n_par
-        blocks = np.unique(np.concatenate([un * M + um, um * M + un, diag * M + diag]))
-        bn, bm = blocks // M, blocks % M
-        per_col = np.bincount(bn, minlength=M)
-        rank = np.arange(len(blocks)) - (np.cumsum(per_col) - per_col)[bn]
-        colind = np.concatenate([[0], np.cumsum(np.repeat(per_col * n_par, n_par))])
-        r_, c_ = np.meshgrid(np.arange(n_par), np.arange(n_par), indexing="ij")
-
-        def nz(row, col):
-            """Nonzero index of entry (r, c) of block (row, col), per block and (r, c)."""
-            b = np.searchsorted(blocks, col * M + row)
-            return colind[col[:, None, None] * n_par + c_] + rank[b][:, None, None] * n_par + r_
-
-        self.nz_upper = nz(um, un).ravel()
-        self.nz_lower = nz(un, um).transpose(0, 2, 1).ravel()  # entry (r, c) of the upper block's mirror
-        self.nz_diag = nz(diag, diag).ravel()
-        # the block pattern times a dense n_par x n_par block: the same pattern (and nonzero order) as
-        # Sparsity(n, n, colind, rows) with rows those of nz(bm, bn), without passing its lists
-        self.sparsity = ca.kron(ca.Sparsity.triplet(M, M, bm.tolist(), bn.tolist()), ca.Sparsity.dense(n_par, n_par))
-        assert self.sparsity.nnz() == colind[-1]
         self.n_upper, self.n_diag = len(upper), len(diag)
-        self.solver = ca.Linsol("independent_models", "ldl", self.sparsity)
+        # the entries of every block (r, c), in _sum's order: the upper blocks, their mirrors,
+        # the diagonal blocks; eliminated level by level (linalg.BlockTridiagonal, the
+        # levels of the models' graph: a few strips of models wide, so that the cost grows
+        # with the block, where CasADi's sparse LDL with its AMD ordering grew 8x from 400
+        # to 1600 models)
+        r_, c_ = np.divmod(np.arange(n_par * n_par), n_par)
+        rows_u, cols_u = um[:, None] * n_par + r_, un[:, None] * n_par + c_
+        rows_d, cols_d = diag[:, None] * n_par + r_, diag[:, None] * n_par + c_
+        rows = np.concatenate([rows_u.ravel(), cols_u.ravel(), rows_d.ravel()])
+        cols = np.concatenate([cols_u.ravel(), rows_u.ravel(), cols_d.ravel()])
+        lev = levels_of(np.concatenate([um, un]), np.concatenate([un, um]), np.arange(M), M)
+        sn = np.repeat(np.arange(M), n_par)
+        self.bt = BlockTridiagonal(np.repeat(lev, n_par), sn, rows, cols)
 
     def _sum(self, w, x, y, block, n_blocks):
         """sum of w x y^T per block."""
@@ -352,11 +343,8 @@ class _Reduced:
         """a (rows, n_par), c (rows,), value (rows,): the given coordinate of a fixed row.
         Returns the parameters (n_models, n_par)."""
         n_par, unknown = self.n_par, self.unknown
-        nz = np.empty(self.sparsity.nnz())
         U = self._sum(self.w, a[self.i], a[self.j], self.upper, self.n_upper)
-        nz[self.nz_upper] = U
-        nz[self.nz_lower] = U
-        nz[self.nz_diag] = self._sum(self.w_diag, a, a, self.diag, self.n_diag)
+        vals = np.concatenate([U, U, self._sum(self.w_diag, a, a, self.diag, self.n_diag)])
         free = unknown >= 0
         uf = np.where(free, unknown, 0)
         mean_c = np.bincount(unknown[free], weights=c[free], minlength=self.n_u) / np.maximum(self.count, 1)
@@ -364,9 +352,10 @@ class _Reduced:
         g = np.stack([np.bincount(self.model, weights=-a[:, k] * resid, minlength=self.n_models)
                       for k in range(n_par)], 1)
         try:
-            # (a DM from a list is made faster than from an array, the same numbers)
-            p = self.solver.solve(ca.DM(self.sparsity, nz.tolist()), ca.DM(g.ravel())).full().reshape(self.n_models, n_par)
-        except RuntimeError as e:
+            with single_threaded_blas():
+                self.bt.factor(vals)
+                p = self.bt.solve(g.ravel()).reshape(self.n_models, n_par)
+        except np.linalg.LinAlgError as e:
             raise StartError(f"the adjustment of the models for the starting values is singular ({e})") from None
         if not np.all(np.isfinite(p)):
             raise StartError("the adjustment of the models for the starting values is singular")
