@@ -298,13 +298,18 @@ class BlockTridiagonal:
                                for i in range(n_lev)])
         off = np.concatenate([[0], np.cumsum(size * width)])
 
+        # an entry (x, y) with level[x] <= level[y] is at row_of[x] + pos[y] in flat, plus
+        # size[level[x]] when y is in the next level; per variable once, so that g does only
+        # a few operations on its (m, na, nb) entries (millions, for the clusters' blocks)
+        row_of = off[level] + pos * width[level]
+        row_next = row_of + size[level]
+
         def g(ia, ib):
-            ia, ib = np.broadcast_arrays(np.asarray(ia)[:, :, None], np.asarray(ib)[:, None, :])
-            swap = level[ia] > level[ib]
-            x, y = np.where(swap, ib, ia), np.where(swap, ia, ib)
-            lx = level[x]
-            col = np.where(level[y] == lx, pos[y], size[lx] + pos[y])
-            return flat[off[lx] + pos[x] * width[lx] + col]
+            ia, ib = np.asarray(ia), np.asarray(ib)
+            la, lb = level[ia][:, :, None], level[ib][:, None, :]
+            pa, pb = pos[ia][:, :, None], pos[ib][:, None, :]
+            a_first = np.where(la == lb, row_of[ia][:, :, None] + pb, row_next[ia][:, :, None] + pb)
+            return flat[np.where(la <= lb, a_first, row_next[ib][:, None, :] + pa)]
 
         return g
 

@@ -295,7 +295,14 @@ class PointSchur:
             else:
                 return None
         G = bt.selected_inverse()
-        blocks = {key: -G(ci[None, :], ci[None, :])[0] for key, ci in cam_idx.items()}
+        blocks = {}
+        by_len: dict[int, list] = {}  # one call of G for all groups of a length (a photo's 6, a model's 7)
+        for key, ci in cam_idx.items():
+            by_len.setdefault(len(ci), []).append(key)
+        for keys in by_len.values():
+            ci = np.stack([cam_idx[key] for key in keys])
+            for key, b in zip(keys, -G(ci, ci)):
+                blocks[key] = b
         fam_of = {bi: (fi, j) for fi, f in enumerate(self.fams) for j, bi in enumerate(f["members"])}
         qfams = {fam_of[i][0] for i in qvv_batches}
         qkk = {fi: np.zeros((len(self.fams[fi]["rows"]), self.fams[fi]["k"], self.fams[fi]["k"])) for fi in qfams}
