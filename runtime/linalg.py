@@ -233,27 +233,27 @@ class BlockTridiagonal:
         # a variable's start of row in its level's D and U block
         self.row_d, self.row_u = d_off[level] + pos * size[level], u_off[level] + pos * nxt[level]
         if rows is not None:
-            self.sel, self.place = self.places(np.asarray(rows), np.asarray(cols))
+            self.place = self.places(np.asarray(rows), np.asarray(cols))
         self.Sinv = None
 
     def places(self, rows, cols):
-        """(sel, place): which of the entries (rows, cols) -- index arrays that broadcast
-        against each other, e.g. (m, c, 1) and (m, 1, c) for all pairs within each row of an
-        (m, c) array, without writing the pairs out -- the factorisation reads (those in
-        a D block or an upper U block), and where in the level blocks each of those lands."""
+        """Where in the level blocks each entry (rows, cols) lands -- index arrays that
+        broadcast against each other, e.g. (m, c, 1) and (m, 1, c) for all pairs within
+        each row of an (m, c) array, without writing the pairs out. An entry below the
+        block diagonal (the mirror of one in a U block) is not read: it goes to the slot
+        self.total, past the blocks (cheaper than selecting the others every iteration)."""
         lr, lc = self.level[rows], self.level[cols]
-        sel = lc >= lr
         place = np.where(lc == lr, self.row_d[rows], self.row_u[rows]) + self.pos[cols]
-        return sel, place[sel]
+        return np.where(lc >= lr, place, self.total)
 
     def factor(self, vals) -> None:
         """Raises LinAlgError for a singular level (a singular matrix, or an ordering that
         meets a singular leading block: the caller falls back to a pivoting sparse solver)."""
-        self.factor_placed(self.place, np.asarray(vals)[self.sel])
+        self.factor_placed(self.place, np.asarray(vals))
 
     def factor_placed(self, place, vals) -> None:
-        """factor() from the values the factorisation reads, each at its place (places)."""
-        buf = np.bincount(place, weights=vals, minlength=self.total)
+        """factor() from values placed by places() (flat, of one length)."""
+        buf = np.bincount(place.ravel(), weights=vals, minlength=self.total + 1)
         size = self.size
         self.U = [buf[self.u_off[i]:self.u_off[i] + size[i] * size[i + 1]].reshape(size[i], size[i + 1])
                   for i in range(self.n_lev - 1)]

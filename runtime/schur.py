@@ -195,14 +195,10 @@ class PointSchur:
         if level is None:
             raise NotCovered("S is not block tridiagonal in its levels")
         self.bt = BlockTridiagonal(level, sn)
-        # where the factorisation reads each cluster's entries (T of _factor, (ns, nn, nn)) and
-        # the camera groups'; the values are gathered in this order every iteration
-        places = []
-        for cl in self.clusters:
-            cl["sel"], pl = self.bt.places(cl["cc"][:, :, None], cl["cc"][:, None, :])
-            places.append(pl)
-        self.cam_sel, pl = self.bt.places(self.cam_r, self.cam_c)
-        self.place = np.concatenate(places + [pl])
+        # where each cluster's entries (T of _factor, (ns, nn, nn)) and the camera groups' land
+        # in the level blocks, in the order _factor writes their values
+        self.place = np.concatenate([self.bt.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()
+                                     for cl in self.clusters] + [self.bt.places(self.cam_r, self.cam_c)])
         self.ready = False
 
     # -- per iteration --------------------------------------------------------------
@@ -237,10 +233,12 @@ class PointSchur:
             D[:, nK:, :nK] = np.swapaxes(D[:, :nK, nK:], 1, 2)
             Dinv = np.linalg.inv(D)
             Y = Dinv @ E
-            T = -np.swapaxes(E, 1, 2) @ Y
-            n = np.count_nonzero(cl["sel"])
-            np.compress(cl["sel"].ravel(), T.ravel(), out=vals[at:at + n])
-            at += n
+            # T = -E^T Y written in place into vals: no copy of its millions of entries
+            nn = cl["nn"]
+            T = vals[at:at + ns * nn * nn].reshape(ns, nn, nn)
+            np.matmul(np.swapaxes(E, 1, 2), Y, out=T)
+            np.negative(T, out=T)
+            at += T.size
             self.Dinv.append(Dinv)
             self.Y.append(Y)
             self.T.append(T)
@@ -251,7 +249,7 @@ class PointSchur:
             if fQ[fi] is not None:
                 cam_v.append(fQ[fi][gc].ravel())
         self.cam_v = np.concatenate(cam_v) if cam_v else np.zeros(0)
-        vals[at:] = self.cam_v[self.cam_sel]
+        vals[at:] = self.cam_v
         self.bt.factor_placed(self.place, vals)
         self.ready = True
 
