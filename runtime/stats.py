@@ -51,6 +51,8 @@ def chi2_quantile(p: float, dof: int) -> float:
         hi *= 2
     for _ in range(200):
         mid = (lo + hi) / 2
+        if mid == lo or mid == hi:  # adjacent floats: no further step changes lo or hi (cdf(lo) < p <= cdf(hi))
+            break
         if chi2_cdf(mid, dof) < p:
             lo = mid
         else:
