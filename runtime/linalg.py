@@ -78,13 +78,14 @@ def _gather(ptr: np.ndarray, val: np.ndarray, idx: np.ndarray) -> np.ndarray:
     return val[np.arange(int(ends[-1]) if len(ends) else 0) - np.repeat(ends - cnt - lo, cnt)]
 
 
-def _levels(n_sn: int, node: np.ndarray, edge: np.ndarray) -> np.ndarray:
+def _levels(n_sn: int, node: np.ndarray, edge: np.ndarray, from_front: bool = False) -> np.ndarray:
     """Breadth-first levels of a graph on n_sn nodes whose edges are cliques ("hyperedges":
     incidences node i in edge[i]; an ordinary edge is a clique of two), from a
-    pseudo-peripheral node of each connected part, the parts one after another: every
-    clique's nodes lie in the same or in neighbouring levels. Cliques, because a point
-    couples all of its photos' variables: its tens of members stand for the hundreds of
-    pairs between them."""
+    pseudo-peripheral node of each connected part (from_front: from the whole far front,
+    the last level of a search from the part's first node), the parts one after another:
+    every clique's nodes lie in the same or in neighbouring levels. Cliques, because a
+    point couples all of its photos' variables: its tens of members stand for the hundreds
+    of pairs between them."""
     n_edge = int(edge.max()) + 1 if len(edge) else 0
     order = np.argsort(node, kind="stable")
     edges_of, nptr = edge[order], np.searchsorted(node[order], np.arange(n_sn + 1))
@@ -97,7 +98,7 @@ def _levels(n_sn: int, node: np.ndarray, edge: np.ndarray) -> np.ndarray:
         dist = np.full(n_sn, -1, dtype=np.int64)
         dist[start] = 0
         done = np.zeros(n_edge, dtype=bool)
-        front = np.array([start], dtype=np.int64)
+        front = np.atleast_1d(np.asarray(start, dtype=np.int64))
         d = 0
         while True:
             met = np.zeros(n_edge, dtype=bool)
@@ -120,7 +121,7 @@ def _levels(n_sn: int, node: np.ndarray, edge: np.ndarray) -> np.ndarray:
         if lev[s] >= 0:
             continue
         _, last = bfs(s)
-        dist, _ = bfs(int(last.min()))  # from a far node: fewer, wider-balanced levels
+        dist, _ = bfs(last if from_front else int(last.min()))  # from far: fewer, wider-balanced levels
         idx = np.flatnonzero(dist >= 0)
         val = dist[idx]
         lev[idx] = base + val
@@ -154,10 +155,19 @@ def levels_of(rows, cols, supernode, n_sn):
     return levels_of_cliques([], rows, cols, supernode, n_sn)
 
 
-def levels_of_cliques(cliques, rows, cols, supernode, n_sn):
+def levels_of_cliques(cliques, rows, cols, supernode, n_sn, from_front: bool = False):
     """levels_of for a matrix whose entries are, besides rows and cols, every pair of
     variables within a row of each of the cliques ((m, c) arrays of variables): the
-    same levels, found from the cliques' m c members instead of their m c^2 entries."""
+    same levels, found from the cliques' m c members instead of their m c^2 entries.
+
+    from_front: the levels grown from the whole far front of each part instead of from
+    one node of it. A block's far end is a row of photos across its strips; grown from a
+    corner the levels sweep the block diagonally, wider in the middle (the 400-model
+    bundle: largest level 444 variables, the sum of the cubes of the level sizes -- the
+    elimination's cost -- 2.6e8; from the front 354 and 1.8e8, at 1600 models 7.0e8 and
+    5.6e8). Only for a definite matrix: a leading level of many supernodes of an
+    indefinite one can be singular where a single supernode is not (seen on the 6-model
+    classical block), and the elimination does not pivot across levels."""
     rows, cols = np.asarray(rows), np.asarray(cols)
     code = supernode[rows] * n_sn
     code += supernode[cols]
@@ -173,7 +183,7 @@ def levels_of_cliques(cliques, rows, cols, supernode, n_sn):
         node.append(m.ravel())
         edge.append(np.repeat(n_edge + np.arange(m.shape[0]), m.shape[1]))
         n_edge += m.shape[0]
-    lev_sn = _levels(n_sn, np.concatenate(node), np.concatenate(edge))
+    lev_sn = _levels(n_sn, np.concatenate(node), np.concatenate(edge), from_front)
     if np.any(np.abs(lev_sn[a] - lev_sn[b]) > 1):
         return None
     for m in members:

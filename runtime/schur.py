@@ -191,7 +191,12 @@ class PointSchur:
         free = np.flatnonzero(sn < 0)
         sn[free] = n_sn + np.arange(len(free))
         n_sn += len(free)
-        level = levels_of_cliques([cl["cc"] for cl in self.clusters], self.cam_r, self.cam_c, sn, n_sn)
+        # without camera groups (the bundle, the classical method) S is minus the reduced
+        # normal matrix, definite, so that the levels may start from a whole front
+        # (levels_of_cliques); the developed method's projection-centre conditions make it
+        # indefinite
+        level = levels_of_cliques([cl["cc"] for cl in self.clusters], self.cam_r, self.cam_c, sn, n_sn,
+                                  from_front=not self.cam_groups)
         if level is None:
             raise NotCovered("S is not block tridiagonal in its levels")
         self.bt = BlockTridiagonal(level, sn)

@@ -141,3 +141,25 @@ def test_levels_from_cliques_are_those_of_their_pairs():
     got = levels_of_cliques(cliques, np.concatenate([r, c]), np.concatenate([c, r]), sn, sn.max() + 1)
     assert ref is not None and ref.max() > 10
     assert np.array_equal(got, ref)
+
+
+def test_levels_from_the_far_front_are_the_columns_of_a_long_grid():
+    """A 5 x 40 grid, every node coupled to its 8 neighbours: grown from a corner the levels
+    widen to 9 nodes before they become the grid's columns; from the far front (the whole
+    last column, from_front) every level is a column of 5."""
+    rows, cols = 5, 40
+    node = np.arange(rows * cols).reshape(rows, cols)
+    a, b = [], []
+    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+        r0, r1 = max(0, -dr), rows - max(0, dr)
+        c0, c1 = max(0, -dc), cols - max(0, dc)
+        a.append(node[r0:r1, c0:c1].ravel())
+        b.append(node[r0 + dr:r1 + dr, c0 + dc:c1 + dc].ravel())
+    a, b = np.concatenate(a), np.concatenate(b)
+    r, c = np.concatenate([a, b]), np.concatenate([b, a])
+    sn = np.arange(rows * cols)
+    corner = np.bincount(levels_of_cliques([], r, c, sn, len(sn)))
+    front = levels_of_cliques([], r, c, sn, len(sn), from_front=True)
+    assert corner.max() == 9
+    assert np.array_equal(np.bincount(front), np.full(cols, rows))
+    assert all(len(set(front[node[:, j]])) == 1 for j in range(cols))
