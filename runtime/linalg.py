@@ -165,9 +165,11 @@ def levels_of_cliques(cliques, rows, cols, supernode, n_sn, from_front: bool = F
     corner the levels sweep the block diagonally, wider in the middle (the 400-model
     bundle: largest level 444 variables, the sum of the cubes of the level sizes -- the
     elimination's cost -- 2.6e8; from the front 354 and 1.8e8, at 1600 models 7.0e8 and
-    5.6e8). Only for a definite matrix: a leading level of many supernodes of an
-    indefinite one can be singular where a single supernode is not (seen on the 6-model
-    classical block), and the elimination does not pivot across levels."""
+    5.6e8). Only for a definite matrix, whose leading blocks are all regular: in an
+    indefinite one a leading level of many supernodes can be singular where a single
+    supernode is not (seen: gauss_helmert._cofactors_schur's matrix of a 6-model classical
+    block, its first level's eigenvalues +-0.21), and the elimination does not pivot
+    across levels."""
     rows, cols = np.asarray(rows), np.asarray(cols)
     code = supernode[rows] * n_sn
     code += supernode[cols]
