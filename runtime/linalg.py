@@ -71,33 +71,44 @@ class KKT:
             yield idx, self.solve(rhs)
 
 
-def _levels(n_sn: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Breadth-first levels of a graph on n_sn nodes (edges a-b), from a pseudo-peripheral
-    node of each connected part, the parts one after another: an edge joins nodes of the
-    same or of neighbouring levels."""
-    order = np.argsort(a)  # the levels do not depend on the order of a node's neighbours
-    nbr = b[order]
-    ptr = np.searchsorted(a[order], np.arange(n_sn + 1))
+def _gather(ptr: np.ndarray, val: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """val[ptr[i]:ptr[i + 1]] for every i in idx, concatenated (CSR rows)."""
+    lo, cnt = ptr[idx], ptr[idx + 1] - ptr[idx]
+    ends = np.cumsum(cnt)
+    return val[np.arange(int(ends[-1]) if len(ends) else 0) - np.repeat(ends - cnt - lo, cnt)]
+
+
+def _levels(n_sn: int, node: np.ndarray, edge: np.ndarray, from_front: bool = False) -> np.ndarray:
+    """Breadth-first levels of a graph on n_sn nodes whose edges are cliques ("hyperedges":
+    incidences node i in edge[i]; an ordinary edge is a clique of two), from a
+    pseudo-peripheral node of each connected part (from_front: from the whole far front,
+    the last level of a search from the part's first node), the parts one after another:
+    every clique's nodes lie in the same or in neighbouring levels. Cliques, because a
+    point couples all of its photos' variables: its tens of members stand for the hundreds
+    of pairs between them."""
+    n_edge = int(edge.max()) + 1 if len(edge) else 0
+    order = np.argsort(node, kind="stable")
+    edges_of, nptr = edge[order], np.searchsorted(node[order], np.arange(n_sn + 1))
+    order = np.argsort(edge, kind="stable")
+    nodes_of, eptr = node[order], np.searchsorted(edge[order], np.arange(n_edge + 1))
 
     def bfs(start):
         """The distance of every node reached from start (-1: not reached) and the last front,
-        a whole front at a time."""
+        a whole front at a time; each clique is expanded once, by the first front to meet it."""
         dist = np.full(n_sn, -1, dtype=np.int64)
         dist[start] = 0
-        front = np.array([start], dtype=np.int64)
+        done = np.zeros(n_edge, dtype=bool)
+        front = np.atleast_1d(np.asarray(start, dtype=np.int64))
         d = 0
         while True:
-            lo, hi = ptr[front], ptr[front + 1]
-            cnt = hi - lo
-            total = int(cnt.sum())
-            if total:
-                ends = np.cumsum(cnt)
-                new = np.zeros(n_sn, dtype=bool)
-                new[nbr[np.arange(total) - np.repeat(ends - cnt - lo, cnt)]] = True
-                new &= dist < 0
-                w = np.flatnonzero(new)
-            else:
-                w = front[:0]
+            met = np.zeros(n_edge, dtype=bool)
+            met[_gather(nptr, edges_of, front)] = True
+            met &= ~done
+            done |= met
+            new = np.zeros(n_sn, dtype=bool)
+            new[_gather(eptr, nodes_of, np.flatnonzero(met))] = True
+            new &= dist < 0
+            w = np.flatnonzero(new)
             if not len(w):
                 return dist, front
             d += 1
@@ -110,7 +121,7 @@ def _levels(n_sn: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         if lev[s] >= 0:
             continue
         _, last = bfs(s)
-        dist, _ = bfs(int(last.min()))  # from a far node: fewer, wider-balanced levels
+        dist, _ = bfs(last if from_front else int(last.min()))  # from far: fewer, wider-balanced levels
         idx = np.flatnonzero(dist >= 0)
         val = dist[idx]
         lev[idx] = base + val
@@ -141,6 +152,24 @@ def levels_of(rows, cols, supernode, n_sn):
     given by its entries' rows and cols, the variables grouped into supernodes (a
     supernode's variables share a level); None if an entry joins levels that are not
     neighbours (cannot happen for levels of this graph, kept as a guard)."""
+    return levels_of_cliques([], rows, cols, supernode, n_sn)
+
+
+def levels_of_cliques(cliques, rows, cols, supernode, n_sn, from_front: bool = False):
+    """levels_of for a matrix whose entries are, besides rows and cols, every pair of
+    variables within a row of each of the cliques ((m, c) arrays of variables): the
+    same levels, found from the cliques' m c members instead of their m c^2 entries.
+
+    from_front: the levels grown from the whole far front of each part instead of from
+    one node of it. A block's far end is a row of photos across its strips; grown from a
+    corner the levels sweep the block diagonally, wider in the middle (the 400-model
+    bundle: largest level 444 variables, the sum of the cubes of the level sizes -- the
+    elimination's cost -- 2.6e8; from the front 354 and 1.8e8, at 1600 models 7.0e8 and
+    5.6e8). Only for a definite matrix, whose leading blocks are all regular: in an
+    indefinite one a leading level of many supernodes can be singular where a single
+    supernode is not (seen: gauss_helmert._cofactors_schur's matrix of a 6-model classical
+    block, its first level's eigenvalues +-0.21), and the elimination does not pivot
+    across levels."""
     rows, cols = np.asarray(rows), np.asarray(cols)
     code = supernode[rows] * n_sn
     code += supernode[cols]
@@ -149,10 +178,20 @@ def levels_of(rows, cols, supernode, n_sn):
     a, b = code // n_sn, code % n_sn
     keep = a != b  # the edges between supernodes (dropped after the repeats: fewer to look at)
     a, b = a[keep], b[keep]
-    lev_sn = _levels(n_sn, np.concatenate([a, b]), np.concatenate([b, a]))
-    # every entry's pair of supernodes is one of (a, b) or a supernode with itself (same level)
+    node, edge = [a, b], [np.arange(len(a))] * 2
+    n_edge = len(a)
+    members = [supernode[c] for c in cliques]
+    for m in members:
+        node.append(m.ravel())
+        edge.append(np.repeat(n_edge + np.arange(m.shape[0]), m.shape[1]))
+        n_edge += m.shape[0]
+    lev_sn = _levels(n_sn, np.concatenate(node), np.concatenate(edge), from_front)
     if np.any(np.abs(lev_sn[a] - lev_sn[b]) > 1):
         return None
+    for m in members:
+        lm = lev_sn[m]
+        if np.any(lm.max(axis=1) - lm.min(axis=1) > 1):
+            return None
     return lev_sn[supernode]
 
 
@@ -186,8 +225,9 @@ class BlockTridiagonal:
     Sigma_i^-1 for the entries of the inverse between the same or neighbouring levels.
     Cost: the sum of the cubes of the level sizes."""
 
-    def __init__(self, level, supernode, rows, cols):
-        rows, cols = np.asarray(rows), np.asarray(cols)
+    def __init__(self, level, supernode, rows=None, cols=None):
+        """rows, cols: the pattern; without them the caller places its entries itself
+        (places) and passes them placed (factor_placed)."""
         n = len(level)
         self.level = level
         order = np.lexsort((np.arange(n), supernode, level))
@@ -202,19 +242,30 @@ class BlockTridiagonal:
         d_off = np.concatenate([[0], np.cumsum(size * size + size * nxt)])[:-1]
         u_off = d_off + size * size
         self.d_off, self.u_off, self.total = d_off, u_off, int((size * size + size * nxt).sum())
-        lr, lc = level[rows], level[cols]
-        self.sel = lc >= lr
-        # an entry's place: its row variable's start of row in the D or the U block, plus its column
-        row_d, row_u = d_off[level] + pos * size[level], u_off[level] + pos * nxt[level]
-        rs = rows[self.sel]
-        self.place = np.where(lc[self.sel] == lr[self.sel], row_d[rs], row_u[rs])
-        self.place += pos[cols[self.sel]]
+        # a variable's start of row in its level's D and U block
+        self.row_d, self.row_u = d_off[level] + pos * size[level], u_off[level] + pos * nxt[level]
+        if rows is not None:
+            self.place = self.places(np.asarray(rows), np.asarray(cols))
         self.Sinv = None
+
+    def places(self, rows, cols):
+        """Where in the level blocks each entry (rows, cols) lands -- index arrays that
+        broadcast against each other, e.g. (m, c, 1) and (m, 1, c) for all pairs within
+        each row of an (m, c) array, without writing the pairs out. An entry below the
+        block diagonal (the mirror of one in a U block) is not read: it goes to the slot
+        self.total, past the blocks (cheaper than selecting the others every iteration)."""
+        lr, lc = self.level[rows], self.level[cols]
+        place = np.where(lc == lr, self.row_d[rows], self.row_u[rows]) + self.pos[cols]
+        return np.where(lc >= lr, place, self.total)
 
     def factor(self, vals) -> None:
         """Raises LinAlgError for a singular level (a singular matrix, or an ordering that
         meets a singular leading block: the caller falls back to a pivoting sparse solver)."""
-        buf = np.bincount(self.place, weights=np.asarray(vals)[self.sel], minlength=self.total)
+        self.factor_placed(self.place, np.asarray(vals))
+
+    def factor_placed(self, place, vals) -> None:
+        """factor() from values placed by places() (flat, of one length)."""
+        buf = np.bincount(place.ravel(), weights=vals, minlength=self.total + 1)
         size = self.size
         self.U = [buf[self.u_off[i]:self.u_off[i] + size[i] * size[i + 1]].reshape(size[i], size[i + 1])
                   for i in range(self.n_lev - 1)]
@@ -259,13 +310,18 @@ class BlockTridiagonal:
                                for i in range(n_lev)])
         off = np.concatenate([[0], np.cumsum(size * width)])
 
+        # an entry (x, y) with level[x] <= level[y] is at row_of[x] + pos[y] in flat, plus
+        # size[level[x]] when y is in the next level; per variable once, so that g does only
+        # a few operations on its (m, na, nb) entries (millions, for the clusters' blocks)
+        row_of = off[level] + pos * width[level]
+        row_next = row_of + size[level]
+
         def g(ia, ib):
-            ia, ib = np.broadcast_arrays(np.asarray(ia)[:, :, None], np.asarray(ib)[:, None, :])
-            swap = level[ia] > level[ib]
-            x, y = np.where(swap, ib, ia), np.where(swap, ia, ib)
-            lx = level[x]
-            col = np.where(level[y] == lx, pos[y], size[lx] + pos[y])
-            return flat[off[lx] + pos[x] * width[lx] + col]
+            ia, ib = np.asarray(ia), np.asarray(ib)
+            la, lb = level[ia][:, :, None], level[ib][:, None, :]
+            pa, pb = pos[ia][:, :, None], pos[ib][:, None, :]
+            a_first = np.where(la == lb, row_of[ia][:, :, None] + pb, row_next[ia][:, :, None] + pb)
+            return flat[np.where(la <= lb, a_first, row_next[ib][:, None, :] + pa)]
 
         return g
 

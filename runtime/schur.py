@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .linalg import BlockTridiagonal, levels_of, single_threaded_blas
+from .linalg import BlockTridiagonal, levels_of_cliques, single_threaded_blas
 
 
 class NotCovered(Exception):
@@ -119,7 +119,6 @@ class PointSchur:
             for u_i, row in enumerate(uniq):
                 sigs[tuple(row.tolist())] = pts_m[inv.ravel() == u_i]
 
-        S_r, S_c = [], []
         self.clusters = []
         for sig, pts in sigs.items():
             m = len(sig) // 2
@@ -154,10 +153,11 @@ class PointSchur:
             fidx.append(n_cond + pstart[pts][:, None] + np.arange(3))
             cc = np.concatenate(ccs, axis=1)
             nn = cc.shape[1]
-            S_r.append(np.repeat(cc, nn, axis=1).ravel())
-            S_c.append(np.tile(cc, (1, nn)).ravel())
             self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn, cc=cc,
                                       fidx=np.concatenate(fidx, axis=1)))
+        # the entries of S: every pair within a cluster's cc (not written out: millions), and
+        # those of the camera groups
+        S_r, S_c = [], []
         for fi, gc, rk in self.cam_groups:
             f = fams[fi]
             cc = cam_of_col[f["cols"][gc]]
@@ -169,7 +169,8 @@ class PointSchur:
             if f["has_a"]:
                 S_r.append(np.repeat(rk, k, axis=1).ravel())
                 S_c.append(np.tile(rk, (1, k)).ravel())
-        self.S_r, self.S_c = np.concatenate(S_r), np.concatenate(S_c)
+        none = [np.zeros(0, dtype=np.int64)]
+        self.cam_r, self.cam_c = np.concatenate(S_r + none), np.concatenate(S_c + none)
 
         # supernodes: a camera group's correlates with the columns only it involves (a
         # projection centre's conditions and the centre they alone fix: together a regular
@@ -190,10 +191,19 @@ class PointSchur:
         free = np.flatnonzero(sn < 0)
         sn[free] = n_sn + np.arange(len(free))
         n_sn += len(free)
-        level = levels_of(self.S_r, self.S_c, sn, n_sn)
+        # without camera groups (the bundle, the classical method) S is minus the reduced
+        # normal matrix, definite, so that the levels may start from a whole front
+        # (levels_of_cliques); the developed method's projection-centre conditions make it
+        # indefinite
+        level = levels_of_cliques([cl["cc"] for cl in self.clusters], self.cam_r, self.cam_c, sn, n_sn,
+                                  from_front=not self.cam_groups)
         if level is None:
             raise NotCovered("S is not block tridiagonal in its levels")
-        self.bt = BlockTridiagonal(level, sn, self.S_r, self.S_c)
+        self.bt = BlockTridiagonal(level, sn)
+        # where each cluster's entries (T of _factor, (ns, nn, nn)) and the camera groups' land
+        # in the level blocks, in the order _factor writes their values
+        self.place = np.concatenate([self.bt.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()
+                                     for cl in self.clusters] + [self.bt.places(self.cam_r, self.cam_c)])
         self.ready = False
 
     # -- per iteration --------------------------------------------------------------
@@ -211,8 +221,9 @@ class PointSchur:
                 fQ.append(np.einsum("nij,njk,nlk->nil", A, Sg, A))
             else:
                 fQ.append(None)
-        S_v = []
-        self.Dinv, self.Y = [], []
+        vals = np.empty(len(self.place))
+        at = 0
+        self.Dinv, self.Y, self.T = [], [], []
         for cl in self.clusters:
             ns, sz, nK = cl["ns"], cl["sz"], cl["nK"]
             D = np.zeros(ns * sz * sz)
@@ -227,16 +238,24 @@ class PointSchur:
             D[:, nK:, :nK] = np.swapaxes(D[:, :nK, nK:], 1, 2)
             Dinv = np.linalg.inv(D)
             Y = Dinv @ E
-            S_v.append((-np.swapaxes(E, 1, 2) @ Y).ravel())
+            # T = -E^T Y written in place into vals: no copy of its millions of entries
+            nn = cl["nn"]
+            T = vals[at:at + ns * nn * nn].reshape(ns, nn, nn)
+            np.matmul(np.swapaxes(E, 1, 2), Y, out=T)
+            np.negative(T, out=T)
+            at += T.size
             self.Dinv.append(Dinv)
             self.Y.append(Y)
+            self.T.append(T)
+        cam_v = []
         for fi, gc, rk in self.cam_groups:
             Bc = fB[fi][gc].ravel()
-            S_v += [Bc, Bc]
+            cam_v += [Bc, Bc]
             if fQ[fi] is not None:
-                S_v.append(fQ[fi][gc].ravel())
-        self.S_v = np.concatenate(S_v)
-        self.bt.factor(self.S_v)
+                cam_v.append(fQ[fi][gc].ravel())
+        self.cam_v = np.concatenate(cam_v) if cam_v else np.zeros(0)
+        vals[at:] = self.cam_v
+        self.bt.factor_placed(self.place, vals)
         self.ready = True
 
     def _solve(self, rhs: np.ndarray) -> np.ndarray:
@@ -279,7 +298,14 @@ class PointSchur:
             else:
                 return None
         G = bt.selected_inverse()
-        blocks = {key: -G(ci[None, :], ci[None, :])[0] for key, ci in cam_idx.items()}
+        blocks = {}
+        by_len: dict[int, list] = {}  # one call of G for all groups of a length (a photo's 6, a model's 7)
+        for key, ci in cam_idx.items():
+            by_len.setdefault(len(ci), []).append(key)
+        for keys in by_len.values():
+            ci = np.stack([cam_idx[key] for key in keys])
+            for key, b in zip(keys, -G(ci, ci)):
+                blocks[key] = b
         fam_of = {bi: (fi, j) for fi, f in enumerate(self.fams) for j, bi in enumerate(f["members"])}
         qfams = {fam_of[i][0] for i in qvv_batches}
         qkk = {fi: np.zeros((len(self.fams[fi]["rows"]), self.fams[fi]["k"], self.fams[fi]["k"])) for fi in qfams}
@@ -311,7 +337,9 @@ class PointSchur:
         """The whole Q_uu, densely (small problems only)."""
         nu, n_cam, n_pt = self.nu, self.n_cam, self.n_pt
         Sd = np.zeros((n_cam, n_cam))
-        np.add.at(Sd, (self.S_r, self.S_c), self.S_v)
+        np.add.at(Sd, (self.cam_r, self.cam_c), self.cam_v)
+        for cl, T in zip(self.clusters, self.T):
+            np.add.at(Sd, (cl["cc"][:, :, None], cl["cc"][:, None, :]), T)
         Gf = np.linalg.inv(Sd)
         ncu = len(self.cam_cols)
         # Q_uu = -(M^-1)_uu: camera -G, point-camera Y G, point-point -(D^-1 + Y G Y^T)

@@ -12,7 +12,7 @@ from phototri.runtime import developed, pipeline
 from phototri.runtime import gauss_helmert as GH
 from phototri.runtime.block import read_block
 from phototri.runtime.kernels import Kernels
-from phototri.runtime.linalg import BlockTridiagonal, levels_of
+from phototri.runtime.linalg import BlockTridiagonal, levels_of, levels_of_cliques
 from phototri.runtime.schur import PointSchur
 from phototri.runtime.simulate import simulate
 
@@ -120,3 +120,46 @@ def test_point_schur_solve_is_the_inverse_applied(block):
     rhs = rng.normal(size=gh.n_cond + gh.n_unknown)
     ref = gh.kkt.solve(rhs[:, None])[:, 0]
     assert np.abs(ps.solve(rhs) - ref).max() <= 1e-8 * np.abs(ref).max()
+
+
+def test_levels_from_cliques_are_those_of_their_pairs():
+    """The point elimination's levels from each point's members (levels_of_cliques) against
+    levels_of on every pair of them, written out; with a few entries outside the cliques
+    and supernodes of several variables."""
+    rng = np.random.default_rng(7)
+    n = 300
+    sn = np.arange(n) // 2
+    # a long chain of overlapping cliques of 3-5 variables, some far apart only linked by pairs
+    cliques = [np.sort(rng.choice(np.arange(max(0, i - 8), min(n, i + 8)), size=(20, w)), axis=1)
+               for i, w in ((30, 3), (120, 4), (200, 5))]
+    cliques.append(np.stack([np.arange(0, n - 4, 2) + k for k in range(4)], axis=1))
+    r = rng.integers(0, n - 3, 40)
+    c = r + rng.integers(0, 3, 40)
+    pr = np.concatenate([np.repeat(q, q.shape[1], axis=1).ravel() for q in cliques] + [r, c])
+    pc = np.concatenate([np.tile(q, (1, q.shape[1])).ravel() for q in cliques] + [c, r])
+    ref = levels_of(pr, pc, sn, sn.max() + 1)
+    got = levels_of_cliques(cliques, np.concatenate([r, c]), np.concatenate([c, r]), sn, sn.max() + 1)
+    assert ref is not None and ref.max() > 10
+    assert np.array_equal(got, ref)
+
+
+def test_levels_from_the_far_front_are_the_columns_of_a_long_grid():
+    """A 5 x 40 grid, every node coupled to its 8 neighbours: grown from a corner the levels
+    widen to 9 nodes before they become the grid's columns; from the far front (the whole
+    last column, from_front) every level is a column of 5."""
+    rows, cols = 5, 40
+    node = np.arange(rows * cols).reshape(rows, cols)
+    a, b = [], []
+    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+        r0, r1 = max(0, -dr), rows - max(0, dr)
+        c0, c1 = max(0, -dc), cols - max(0, dc)
+        a.append(node[r0:r1, c0:c1].ravel())
+        b.append(node[r0 + dr:r1 + dr, c0 + dc:c1 + dc].ravel())
+    a, b = np.concatenate(a), np.concatenate(b)
+    r, c = np.concatenate([a, b]), np.concatenate([b, a])
+    sn = np.arange(rows * cols)
+    corner = np.bincount(levels_of_cliques([], r, c, sn, len(sn)))
+    front = levels_of_cliques([], r, c, sn, len(sn), from_front=True)
+    assert corner.max() == 9
+    assert np.array_equal(np.bincount(front), np.full(cols, rows))
+    assert all(len(set(front[node[:, j]])) == 1 for j in range(cols))
