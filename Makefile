@@ -35,7 +35,7 @@ check-c:
 	  gcc -std=c99 -mavx $(CWARN) -c $$f -o /dev/null || exit 1; \
 	  clang -std=c99 -mavx $(CWARN) -c $$f -o /dev/null || exit 1; \
 	  g++ -x c++ -mavx $(CWARN) -c $$f -o /dev/null || exit 1; \
-	done; echo "generated/c compiles clean (gcc and clang -std=c99, g++; also with -mavx, the chunked batch loops) with $(CWARN)"
+	done; echo "generated/c compiles clean (gcc and clang -std=c99, g++; also with -mavx) with $(CWARN)"
 
 test: $(STAMP)
 	$(PY) -m pytest

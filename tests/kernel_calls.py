@@ -73,13 +73,15 @@ class CKernel:
             self.single(*ptrs)
         return outs
 
-    def call_batch(self, args: dict) -> list[np.ndarray]:
-        """The batched function: per-point arrays of n records, shared inputs from case 0."""
-        n = len(next(iter(args.values())))
+    def call_batch(self, args: dict, n: int | None = None) -> list[np.ndarray]:
+        """The batched function: per-point arrays of n records (the first n, n=0 allowed, if
+        given), shared inputs from case 0."""
+        cases = len(next(iter(args.values())))
+        n = cases if n is None else n
         ins = []
         for a, _, per_point in self.args:
-            x = np.asarray(args[a], dtype=np.float64).reshape(n, -1)
-            ins.append(np.ascontiguousarray(x if per_point else x[0]))
+            x = np.asarray(args[a], dtype=np.float64).reshape(cases, -1)
+            ins.append(np.ascontiguousarray(x[:n] if per_point else x[0]))
         outs = [np.zeros((n, self._size(d))) for _, d, *_ in self.outs]
         ptrs = [x.ctypes.data_as(ctypes.c_void_p) for x in ins + outs]
         self.batch(ctypes.c_size_t(n), *ptrs)

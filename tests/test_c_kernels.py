@@ -12,6 +12,7 @@ in each column, and entries that are zero up to rounding do not blow the bound u
 from __future__ import annotations
 
 import ctypes
+import platform
 import subprocess
 
 import numpy as np
@@ -95,32 +96,72 @@ def test_exported_symbols_are_prefixed(c_library):
     assert not bad, bad
 
 
-@pytest.mark.skipif(not has_avx(), reason="needs a CPU with AVX")
-def test_chunked_batch_loop_is_bit_identical_to_the_plain_loop(c_library, tmp_path):
-    """With AVX the batch functions that take square roots run in chunks (roots in a pass of
-    their own, so the rest vectorises); the values must be those of the plain loop, bit for
-    bit, over a point count that is not a multiple of the chunk (a partial last chunk)."""
+BATCHED = [k for k in kernel_names() if any(p for _, _, p in KERNELS[k][1])]
+# Point counts around the batch loops' widths: none, one, odd, a whole chunk and one short of
+# it (PHOTOTRI_CHUNK = 64), whole chunks and a partial remainder.
+SIZES = (0, 1, 2, 3, 63, 64, 65, 131)
+# The batch loops' paths (templates/c/family.c.jinja), each compiled where the target has it:
+# the default build at -O2 (x86-64: SSE2, the chunked path), the chunks disabled (the plain
+# loop, the path of a compiler without vectors), and with AVX at -O3, there with libm's sines
+# and cosines, as in the others: the loops are compared, not the trigonometry.
+BUILDS = {
+    "O2": ["-O2"],
+    "O2 plain loop": ["-O2", "-DPHOTOTRI_NO_CHUNKS"],
+    "O3 avx2": ["-O3", "-mavx2", "-DPHOTOTRI_LIBM_TRIG"],
+}
+
+
+@pytest.fixture(scope="module")
+def builds(tmp_path_factory):
     from phototri.generated import C_DIR
 
-    lib = tmp_path / "libk_avx.so"
-    # libm's sines and cosines, as in the plain build: the loops are compared, not the trig
-    cmd = ["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O3", "-mavx2", "-DPHOTOTRI_LIBM_TRIG",
-           "-fPIC", "-shared",
-           "-I", str(C_DIR), *map(str, sorted(C_DIR.glob("*.c"))), "-o", str(lib), "-lm"]
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
-    avx = ctypes.CDLL(str(lib))
-    plain = ctypes.CDLL(str(c_library))
-    chunked = [k for k in kernel_names() if any(p for _, _, p in KERNELS[k][1])
-               and "root0[j] = sqrt" in _batch_source(k)]
-    assert len(chunked) >= 4
-    for kernel in chunked:
-        args = inputs(kernel, 200, np.random.default_rng(6))
-        shared = {a: np.broadcast_to(np.asarray(args[a])[0], np.shape(args[a]))
-                  for a, _, per_point in KERNELS[kernel][1] if not per_point}
-        args = {**args, **shared}
-        for a, b in zip(CKernel(avx, kernel).call_batch(args), CKernel(plain, kernel).call_batch(args)):
-            assert np.array_equal(a, b), kernel
+    out = {}
+    for label, flags in BUILDS.items():
+        if "avx" in label and not has_avx():
+            continue
+        lib = tmp_path_factory.mktemp("build") / "libk.so"
+        cmd = ["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", *flags, "-fPIC", "-shared",
+               "-I", str(C_DIR), *map(str, sorted(C_DIR.glob("*.c"))), "-o", str(lib), "-lm"]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        out[label] = ctypes.CDLL(str(lib))
+    return out
+
+
+@pytest.mark.parametrize("kernel", BATCHED)
+def test_every_batch_path_is_bit_identical_to_the_plain_loop(kernel, builds):
+    """Every path of the batch loop (the chunks and the points after the last whole chunk)
+    gives the plain loop's values bit for bit: the same expressions, and no contraction
+    into fused multiply-adds at -std=c99. Against the single-point function the batch
+    agrees to rounding, not bit for bit: it works the shared inputs into its per-point
+    products (ir.hoist_shared) in another association; test_batched_function_matches_numpy
+    checks the batch, and through this test every path, against the numpy kernels."""
+    args = inputs(kernel, max(SIZES), np.random.default_rng(6))
+    plain = CKernel(builds["O2 plain loop"], kernel)
+    for label, dll in builds.items():
+        k = CKernel(dll, kernel)
+        for n in SIZES:
+            for blk, a, b in zip(KERNELS[kernel][2], k.call_batch(args, n), plain.call_batch(args, n)):
+                assert a.shape == b.shape == (n, a.shape[1]) and np.array_equal(a, b), \
+                    f"{label}, n={n}: {kernel}.{blk[0]}"
+
+
+def _packed_multiplies(lib: str, function: str) -> int:
+    """Packed double multiplies (SSE2/AVX mulpd) in a function's machine code."""
+    out = subprocess.run(["objdump", "-d", "--no-show-raw-insn", f"--disassemble={function}", lib],
+                         capture_output=True, text=True, check=True).stdout
+    return sum("mulpd" in line for line in out.splitlines())
+
+
+@pytest.mark.skipif(platform.machine() != "x86_64", reason="reads x86-64 machine code")
+def test_the_default_build_runs_the_vectorised_path(builds):
+    """What test_every_batch_path_is_bit_identical_to_the_plain_loop checks at -O2 is the
+    vectorised path: the default build's batch loop multiplies packed doubles, the
+    plain-loop build's (next to) none."""
+    libs = {label: dll._name for label, dll in builds.items()}
+    fn = "phototri_model_point_rot_batch"
+    fast, plain = _packed_multiplies(libs["O2"], fn), _packed_multiplies(libs["O2 plain loop"], fn)
+    assert fast >= 40 and plain < fast / 4, (fast, plain)
 
 
 def _batch_source(kernel: str) -> str:

@@ -24,9 +24,12 @@ from kernel_calls import CKernel, kernel_names
 dll = ctypes.CDLL(sys.argv[1])
 report = {}
 for name in kernel_names():
-    args = inputs(name, 20, np.random.default_rng(5))
+    # 67 points: a whole chunk of the batch loops (64) and the points after it
+    args = inputs(name, 67, np.random.default_rng(5))
     k = CKernel(dll, name)
     outs = k.call_each(args) + (k.call_batch(args) if k.batch is not None else [])
+    if k.batch is not None:
+        k.call_batch(args, 0)
     res = {"vectors": all(np.all(np.isfinite(o)) for o in outs)}
     for label, value in (("zero", 0.0), ("huge", 1e300), ("nan", float("nan"))):
         bad = {k: np.full(np.shape(v), value) for k, v in args.items()}

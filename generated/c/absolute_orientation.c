@@ -187,7 +187,7 @@ void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, cons
 }
 
 void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double XH = P_H[0];
   const double YH = P_H[1];
@@ -235,7 +235,7 @@ void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RE
   const double t27 = t_*t16;
   const double t28 = -t_*t2;
   const double t29 = t_*t17;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double XG = P_G[3*i + 0];
     const double YG = P_G[3*i + 1];
     const double ZG = P_G[3*i + 2];
@@ -627,7 +627,7 @@ void phototri_ground_from_model_aok(const double *PHOTOTRI_RESTRICT P_H, const d
 }
 
 void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double XH = P_H[0];
   const double YH = P_H[1];
@@ -658,7 +658,7 @@ void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTR
   const double c2_0 = t0*t1*t2 - t5;
   const double c3_0 = t0*t8;
   const double t9 = (1.0/t_);
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double Xm = T[3*i + 0];
     const double Ym = T[3*i + 1];
     const double Zm = T[3*i + 2];
@@ -1032,7 +1032,7 @@ void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, cons
 }
 
 void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double XH = P_H[0];
   const double YH = P_H[1];
@@ -1076,7 +1076,7 @@ void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RE
   const double t24 = t_*t3;
   const double t25 = t_*t16;
   const double t26 = t_*t17;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double XG = P_G[3*i + 0];
     const double YG = P_G[3*i + 1];
     const double ZG = P_G[3*i + 2];
@@ -1463,7 +1463,7 @@ void phototri_ground_from_model_opk(const double *PHOTOTRI_RESTRICT P_H, const d
 }
 
 void phototri_ground_from_model_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double XH = P_H[0];
   const double YH = P_H[1];
@@ -1494,7 +1494,7 @@ void phototri_ground_from_model_opk_batch(size_t n, const double *PHOTOTRI_RESTR
   const double c2_0 = t3*t5 + t7;
   const double c3_0 = t1*t4;
   const double t9 = (1.0/t_);
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double Xm = T[3*i + 0];
     const double Ym = T[3*i + 1];
     const double Zm = T[3*i + 2];

@@ -185,7 +185,7 @@ void phototri_collinearity_aok(const double *PHOTOTRI_RESTRICT P_G, const double
 }
 
 void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double XS = P_S[0];
   const double YS = P_S[1];
@@ -229,7 +229,7 @@ void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P
   const double h0 = f*t16;
   const double h1 = f*t2;
   const double h2 = f*t17;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double XG = P_G[3*i + 0];
     const double YG = P_G[3*i + 1];
     const double ZG = P_G[3*i + 2];
@@ -665,7 +665,7 @@ void phototri_collinearity_opk(const double *PHOTOTRI_RESTRICT P_G, const double
 }
 
 void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double XS = P_S[0];
   const double YS = P_S[1];
@@ -705,7 +705,7 @@ void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P
   const double h0 = f*t3;
   const double h1 = f*t16;
   const double h2 = f*t17;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double XG = P_G[3*i + 0];
     const double YG = P_G[3*i + 1];
     const double ZG = P_G[3*i + 2];

@@ -184,7 +184,7 @@ void phototri_coplanarity_independent_aok(const double *PHOTOTRI_RESTRICT obs, c
 }
 
 void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double alpha_l = angles_left[0];
@@ -257,7 +257,7 @@ void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI
   const double h9 = -dc3_r_domega_r*f_;
   const double h10 = bx_*t18;
   const double h11 = bx_*t19;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -678,7 +678,7 @@ void phototri_coplanarity_dependent_aok(const double *PHOTOTRI_RESTRICT obs, con
 }
 
 void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double alpha_r = angles_right[0];
@@ -726,7 +726,7 @@ void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_R
   const double h6 = -dc3_r_domega_r*f_;
   const double h7 = -by*f_;
   const double h8 = bx_*f_;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -1165,7 +1165,7 @@ void phototri_coplanarity_dependent_gradient_aok(const double *PHOTOTRI_RESTRICT
 }
 
 void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double alpha_r = angles_right[0];
@@ -1222,7 +1222,7 @@ void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *P
   const double h11 = -f_*t30;
   const double h12 = f_*t7;
   const double h13 = f_*t18;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -1759,7 +1759,7 @@ void phototri_coplanarity_independent_opk(const double *PHOTOTRI_RESTRICT obs, c
 }
 
 void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double omega_l = angles_left[0];
@@ -1830,7 +1830,7 @@ void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI
   const double h9 = -dc3_r_dphi_r*f_;
   const double h10 = bx_*t11;
   const double h11 = bx_*t14;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -2246,7 +2246,7 @@ void phototri_coplanarity_dependent_opk(const double *PHOTOTRI_RESTRICT obs, con
 }
 
 void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double omega_r = angles_right[0];
@@ -2290,7 +2290,7 @@ void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_R
   const double h6 = -dc3_r_dphi_r*f_;
   const double h7 = bx_*f_;
   const double h8 = -by*f_;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -2720,7 +2720,7 @@ void phototri_coplanarity_dependent_gradient_opk(const double *PHOTOTRI_RESTRICT
 }
 
 void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double omega_r = angles_right[0];
@@ -2773,7 +2773,7 @@ void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *P
   const double h11 = -f_*t32;
   const double h12 = -f_*t2;
   const double h13 = f_*t7;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];

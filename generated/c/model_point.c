@@ -198,7 +198,7 @@ void phototri_model_point_aok(const double *PHOTOTRI_RESTRICT obs, const double 
 }
 
 void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double alpha_l = angles_left[0];
@@ -255,16 +255,17 @@ void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
   const double h3 = -a3_r*f_;
   const double h4 = f_*t11;
   const double h5 = -c3_r*f_;
-#if defined(__AVX__)
-  /* Where the target has wide vectors: in chunks, the square roots in a pass of their own,
-   * so that the compiler can vectorise the other two passes (sqrt's errno path is a
-   * library call, and a loop with a call is not vectorised). The same expressions as the
-   * plain loop below: bit-identical results. */
-  size_t i0, j, m;
+#if (defined(__SSE2__) || defined(__AVX__)) && !defined(PHOTOTRI_NO_CHUNKS)
+  /* Where the target has vectors: whole chunks of PHOTOTRI_CHUNK points, the square roots
+   * in a pass of their own, so that the compiler can vectorise the other two passes
+   * (sqrt's errno path is a library call, and a loop with a call is not vectorised). The
+   * passes have a constant trip count, which gcc's -O2 (very cheap) cost model needs; the
+   * points after the last whole chunk go through the plain loop below. The same
+   * expressions as the plain loop: bit-identical results. */
+  size_t j;
   double root0[PHOTOTRI_CHUNK];
-  for (i0 = 0; i0 < n; i0 += m) {
-    m = n - i0 < PHOTOTRI_CHUNK ? n - i0 : PHOTOTRI_CHUNK;
-    for (j = 0; j < m; ++j) {
+  for (i0 = 0; n - i0 >= PHOTOTRI_CHUNK; i0 += PHOTOTRI_CHUNK) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -287,10 +288,10 @@ void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
       const double P = U*V;
       root0[j] = P;
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       root0[j] = sqrt(root0[j]);
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -351,8 +352,8 @@ void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
       T_D_obs[12*i + 11] = Z1*dN_dyr;
     }
   }
-#else
-  for (i = 0; i < n; ++i) {
+#endif
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -410,7 +411,6 @@ void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
     T_D_obs[12*i + 10] = Z1*dN_dxr;
     T_D_obs[12*i + 11] = Z1*dN_dyr;
   }
-#endif
 }
 
 static const long long int phototri_model_point_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
@@ -967,7 +967,7 @@ void phototri_model_point_full_aok(const double *PHOTOTRI_RESTRICT obs, const do
 }
 
 void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double alpha_l = angles_left[0];
@@ -1024,16 +1024,17 @@ void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRI
   const double h3 = -a3_r*f_;
   const double h4 = f_*t11;
   const double h5 = -c3_r*f_;
-#if defined(__AVX__)
-  /* Where the target has wide vectors: in chunks, the square roots in a pass of their own,
-   * so that the compiler can vectorise the other two passes (sqrt's errno path is a
-   * library call, and a loop with a call is not vectorised). The same expressions as the
-   * plain loop below: bit-identical results. */
-  size_t i0, j, m;
+#if (defined(__SSE2__) || defined(__AVX__)) && !defined(PHOTOTRI_NO_CHUNKS)
+  /* Where the target has vectors: whole chunks of PHOTOTRI_CHUNK points, the square roots
+   * in a pass of their own, so that the compiler can vectorise the other two passes
+   * (sqrt's errno path is a library call, and a loop with a call is not vectorised). The
+   * passes have a constant trip count, which gcc's -O2 (very cheap) cost model needs; the
+   * points after the last whole chunk go through the plain loop below. The same
+   * expressions as the plain loop: bit-identical results. */
+  size_t j;
   double root0[PHOTOTRI_CHUNK];
-  for (i0 = 0; i0 < n; i0 += m) {
-    m = n - i0 < PHOTOTRI_CHUNK ? n - i0 : PHOTOTRI_CHUNK;
-    for (j = 0; j < m; ++j) {
+  for (i0 = 0; n - i0 >= PHOTOTRI_CHUNK; i0 += PHOTOTRI_CHUNK) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -1056,10 +1057,10 @@ void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRI
       const double P = U*V;
       root0[j] = P;
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       root0[j] = sqrt(root0[j]);
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -1166,8 +1167,8 @@ void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRI
       T_D_all[39*i + 38] = Z1*dN_dbz;
     }
   }
-#else
-  for (i = 0; i < n; ++i) {
+#endif
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -1271,7 +1272,6 @@ void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRI
     T_D_all[39*i + 37] = Z1*dN_dby;
     T_D_all[39*i + 38] = Z1*dN_dbz;
   }
-#endif
 }
 
 static const long long int phototri_model_point_full_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
@@ -1782,7 +1782,7 @@ void phototri_model_point_opk(const double *PHOTOTRI_RESTRICT obs, const double 
 }
 
 void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double omega_l = angles_left[0];
@@ -1839,16 +1839,17 @@ void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
   const double h3 = -f_*t12;
   const double h4 = -b3_r*f_;
   const double h5 = -c3_r*f_;
-#if defined(__AVX__)
-  /* Where the target has wide vectors: in chunks, the square roots in a pass of their own,
-   * so that the compiler can vectorise the other two passes (sqrt's errno path is a
-   * library call, and a loop with a call is not vectorised). The same expressions as the
-   * plain loop below: bit-identical results. */
-  size_t i0, j, m;
+#if (defined(__SSE2__) || defined(__AVX__)) && !defined(PHOTOTRI_NO_CHUNKS)
+  /* Where the target has vectors: whole chunks of PHOTOTRI_CHUNK points, the square roots
+   * in a pass of their own, so that the compiler can vectorise the other two passes
+   * (sqrt's errno path is a library call, and a loop with a call is not vectorised). The
+   * passes have a constant trip count, which gcc's -O2 (very cheap) cost model needs; the
+   * points after the last whole chunk go through the plain loop below. The same
+   * expressions as the plain loop: bit-identical results. */
+  size_t j;
   double root0[PHOTOTRI_CHUNK];
-  for (i0 = 0; i0 < n; i0 += m) {
-    m = n - i0 < PHOTOTRI_CHUNK ? n - i0 : PHOTOTRI_CHUNK;
-    for (j = 0; j < m; ++j) {
+  for (i0 = 0; n - i0 >= PHOTOTRI_CHUNK; i0 += PHOTOTRI_CHUNK) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -1871,10 +1872,10 @@ void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
       const double P = U*V;
       root0[j] = P;
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       root0[j] = sqrt(root0[j]);
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -1935,8 +1936,8 @@ void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
       T_D_obs[12*i + 11] = Z1*dN_dyr;
     }
   }
-#else
-  for (i = 0; i < n; ++i) {
+#endif
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -1994,7 +1995,6 @@ void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
     T_D_obs[12*i + 10] = Z1*dN_dxr;
     T_D_obs[12*i + 11] = Z1*dN_dyr;
   }
-#endif
 }
 
 static const long long int phototri_model_point_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
@@ -2551,7 +2551,7 @@ void phototri_model_point_full_opk(const double *PHOTOTRI_RESTRICT obs, const do
 }
 
 void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double omega_l = angles_left[0];
@@ -2608,16 +2608,17 @@ void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRI
   const double h3 = -f_*t12;
   const double h4 = -b3_r*f_;
   const double h5 = -c3_r*f_;
-#if defined(__AVX__)
-  /* Where the target has wide vectors: in chunks, the square roots in a pass of their own,
-   * so that the compiler can vectorise the other two passes (sqrt's errno path is a
-   * library call, and a loop with a call is not vectorised). The same expressions as the
-   * plain loop below: bit-identical results. */
-  size_t i0, j, m;
+#if (defined(__SSE2__) || defined(__AVX__)) && !defined(PHOTOTRI_NO_CHUNKS)
+  /* Where the target has vectors: whole chunks of PHOTOTRI_CHUNK points, the square roots
+   * in a pass of their own, so that the compiler can vectorise the other two passes
+   * (sqrt's errno path is a library call, and a loop with a call is not vectorised). The
+   * passes have a constant trip count, which gcc's -O2 (very cheap) cost model needs; the
+   * points after the last whole chunk go through the plain loop below. The same
+   * expressions as the plain loop: bit-identical results. */
+  size_t j;
   double root0[PHOTOTRI_CHUNK];
-  for (i0 = 0; i0 < n; i0 += m) {
-    m = n - i0 < PHOTOTRI_CHUNK ? n - i0 : PHOTOTRI_CHUNK;
-    for (j = 0; j < m; ++j) {
+  for (i0 = 0; n - i0 >= PHOTOTRI_CHUNK; i0 += PHOTOTRI_CHUNK) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -2640,10 +2641,10 @@ void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRI
       const double P = U*V;
       root0[j] = P;
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       root0[j] = sqrt(root0[j]);
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -2750,8 +2751,8 @@ void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRI
       T_D_all[39*i + 38] = Z1*dN_dbz;
     }
   }
-#else
-  for (i = 0; i < n; ++i) {
+#endif
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -2855,7 +2856,6 @@ void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRI
     T_D_all[39*i + 37] = Z1*dN_dby;
     T_D_all[39*i + 38] = Z1*dN_dbz;
   }
-#endif
 }
 
 static const long long int phototri_model_point_full_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
@@ -3339,7 +3339,7 @@ void phototri_model_point_rot(const double *PHOTOTRI_RESTRICT obs, const double 
 }
 
 void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double a1_l = M_left[0];
@@ -3369,16 +3369,17 @@ void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
   const double h3 = -a3_r*f_;
   const double h4 = -b3_r*f_;
   const double h5 = -c3_r*f_;
-#if defined(__AVX__)
-  /* Where the target has wide vectors: in chunks, the square roots in a pass of their own,
-   * so that the compiler can vectorise the other two passes (sqrt's errno path is a
-   * library call, and a loop with a call is not vectorised). The same expressions as the
-   * plain loop below: bit-identical results. */
-  size_t i0, j, m;
+#if (defined(__SSE2__) || defined(__AVX__)) && !defined(PHOTOTRI_NO_CHUNKS)
+  /* Where the target has vectors: whole chunks of PHOTOTRI_CHUNK points, the square roots
+   * in a pass of their own, so that the compiler can vectorise the other two passes
+   * (sqrt's errno path is a library call, and a loop with a call is not vectorised). The
+   * passes have a constant trip count, which gcc's -O2 (very cheap) cost model needs; the
+   * points after the last whole chunk go through the plain loop below. The same
+   * expressions as the plain loop: bit-identical results. */
+  size_t j;
   double root0[PHOTOTRI_CHUNK];
-  for (i0 = 0; i0 < n; i0 += m) {
-    m = n - i0 < PHOTOTRI_CHUNK ? n - i0 : PHOTOTRI_CHUNK;
-    for (j = 0; j < m; ++j) {
+  for (i0 = 0; n - i0 >= PHOTOTRI_CHUNK; i0 += PHOTOTRI_CHUNK) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -3401,10 +3402,10 @@ void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
       const double P = U*V;
       root0[j] = P;
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       root0[j] = sqrt(root0[j]);
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -3465,8 +3466,8 @@ void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
       T_D_obs[12*i + 11] = Z1*dN_dyr;
     }
   }
-#else
-  for (i = 0; i < n; ++i) {
+#endif
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -3524,7 +3525,6 @@ void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
     T_D_obs[12*i + 10] = Z1*dN_dxr;
     T_D_obs[12*i + 11] = Z1*dN_dyr;
   }
-#endif
 }
 
 static const long long int phototri_model_point_rot_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
@@ -4086,7 +4086,7 @@ void phototri_model_point_rot_full(const double *PHOTOTRI_RESTRICT obs, const do
 }
 
 void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double a1_l = M_left[0];
@@ -4116,16 +4116,17 @@ void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRI
   const double h3 = -a3_r*f_;
   const double h4 = -b3_r*f_;
   const double h5 = -c3_r*f_;
-#if defined(__AVX__)
-  /* Where the target has wide vectors: in chunks, the square roots in a pass of their own,
-   * so that the compiler can vectorise the other two passes (sqrt's errno path is a
-   * library call, and a loop with a call is not vectorised). The same expressions as the
-   * plain loop below: bit-identical results. */
-  size_t i0, j, m;
+#if (defined(__SSE2__) || defined(__AVX__)) && !defined(PHOTOTRI_NO_CHUNKS)
+  /* Where the target has vectors: whole chunks of PHOTOTRI_CHUNK points, the square roots
+   * in a pass of their own, so that the compiler can vectorise the other two passes
+   * (sqrt's errno path is a library call, and a loop with a call is not vectorised). The
+   * passes have a constant trip count, which gcc's -O2 (very cheap) cost model needs; the
+   * points after the last whole chunk go through the plain loop below. The same
+   * expressions as the plain loop: bit-identical results. */
+  size_t j;
   double root0[PHOTOTRI_CHUNK];
-  for (i0 = 0; i0 < n; i0 += m) {
-    m = n - i0 < PHOTOTRI_CHUNK ? n - i0 : PHOTOTRI_CHUNK;
-    for (j = 0; j < m; ++j) {
+  for (i0 = 0; n - i0 >= PHOTOTRI_CHUNK; i0 += PHOTOTRI_CHUNK) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -4148,10 +4149,10 @@ void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRI
       const double P = U*V;
       root0[j] = P;
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       root0[j] = sqrt(root0[j]);
     }
-    for (j = 0; j < m; ++j) {
+    for (j = 0; j < PHOTOTRI_CHUNK; ++j) {
       i = i0 + j;
       const double x = obs[4*i + 0];
       const double y = obs[4*i + 1];
@@ -4299,8 +4300,8 @@ void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRI
       T_D_all[75*i + 74] = Z1*dN_dbz;
     }
   }
-#else
-  for (i = 0; i < n; ++i) {
+#endif
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -4445,7 +4446,6 @@ void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRI
     T_D_all[75*i + 73] = Z1*dN_dby;
     T_D_all[75*i + 74] = Z1*dN_dbz;
   }
-#endif
 }
 
 static const long long int phototri_model_point_rot_full_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
@@ -4940,7 +4940,7 @@ void phototri_model_point_aok_closest(const double *PHOTOTRI_RESTRICT obs, const
 }
 
 void phototri_model_point_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double alpha_l = angles_left[0];
@@ -4997,7 +4997,7 @@ void phototri_model_point_aok_closest_batch(size_t n, const double *PHOTOTRI_RES
   const double h6 = -a3_r*f_;
   const double h7 = f_*t11;
   const double h8 = -c3_r*f_;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -5593,7 +5593,7 @@ void phototri_model_point_full_aok_closest(const double *PHOTOTRI_RESTRICT obs, 
 }
 
 void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double alpha_l = angles_left[0];
@@ -5650,7 +5650,7 @@ void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTR
   const double h6 = -a3_r*f_;
   const double h7 = f_*t11;
   const double h8 = -c3_r*f_;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -6245,7 +6245,7 @@ void phototri_model_point_opk_closest(const double *PHOTOTRI_RESTRICT obs, const
 }
 
 void phototri_model_point_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double omega_l = angles_left[0];
@@ -6302,7 +6302,7 @@ void phototri_model_point_opk_closest_batch(size_t n, const double *PHOTOTRI_RES
   const double h6 = -f_*t12;
   const double h7 = -b3_r*f_;
   const double h8 = -c3_r*f_;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -6897,7 +6897,7 @@ void phototri_model_point_full_opk_closest(const double *PHOTOTRI_RESTRICT obs, 
 }
 
 void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double omega_l = angles_left[0];
@@ -6954,7 +6954,7 @@ void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTR
   const double h6 = -f_*t12;
   const double h7 = -b3_r*f_;
   const double h8 = -c3_r*f_;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -7522,7 +7522,7 @@ void phototri_model_point_rot_closest(const double *PHOTOTRI_RESTRICT obs, const
 }
 
 void phototri_model_point_rot_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double a1_l = M_left[0];
@@ -7552,7 +7552,7 @@ void phototri_model_point_rot_closest_batch(size_t n, const double *PHOTOTRI_RES
   const double h6 = -a3_r*f_;
   const double h7 = -b3_r*f_;
   const double h8 = -c3_r*f_;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];
@@ -8152,7 +8152,7 @@ void phototri_model_point_rot_full_closest(const double *PHOTOTRI_RESTRICT obs, 
 }
 
 void phototri_model_point_rot_full_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double f_ = f[0];
   const double a1_l = M_left[0];
@@ -8182,7 +8182,7 @@ void phototri_model_point_rot_full_closest_batch(size_t n, const double *PHOTOTR
   const double h6 = -a3_r*f_;
   const double h7 = -b3_r*f_;
   const double h8 = -c3_r*f_;
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double x = obs[4*i + 0];
     const double y = obs[4*i + 1];
     const double xr = obs[4*i + 2];

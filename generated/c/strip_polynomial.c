@@ -98,7 +98,7 @@ void phototri_strip_polynomial(const double *PHOTOTRI_RESTRICT p, const double *
 }
 
 void phototri_strip_polynomial_batch(size_t n, const double *PHOTOTRI_RESTRICT p, const double *PHOTOTRI_RESTRICT coef, double *PHOTOTRI_RESTRICT P, double *PHOTOTRI_RESTRICT P_D_coef, double *PHOTOTRI_RESTRICT P_D_p) {
-  size_t i;
+  size_t i, i0 = 0;
   /* shared inputs, and the work that depends on them alone */
   const double a0 = coef[0];
   const double b0 = coef[1];
@@ -111,7 +111,7 @@ void phototri_strip_polynomial_batch(size_t n, const double *PHOTOTRI_RESTRICT p
   const double c2 = coef[8];
   const double c3 = coef[9];
   const double c4 = coef[10];
-  for (i = 0; i < n; ++i) {
+  for (i = i0; i < n; ++i) {
     const double xs = p[3*i + 0];
     const double ys = p[3*i + 1];
     const double zs = p[3*i + 2];
