@@ -86,6 +86,23 @@ class Roots:
 
 
 @dataclass
+class Vectors:
+    """The batch loop two points at a time, on GCC's and Clang's vector type of two doubles
+    (``phototri_v2d``, templates/c/family.c.jinja): the per-point expressions printed as
+    they are, on vectors (a shared scalar meets a vector lane by lane), each square root
+    taken lane by lane (``phototri_sqrt2``), each output stored to the two points' records.
+    Every lane is the plain loop's expression, evaluated in the same order: bit-identical
+    results, with no cost model to satisfy (gcc -O2 vectorises a loop only when it needs
+    no epilogue or runtime checks) and no pass of its own for the roots.
+    """
+
+    point_loads: list[str]  # "const phototri_v2d <sym> = {<a>[<size>*i + <j>], <a>[<size>*i + <size + j>]};"
+    per_point: list[str]    # the assignments, each root before the first line that takes it
+    stores: list[str]       # "const phototri_v2d <o> = <entry>;" and the two lanes' stores
+    roots: bool             # takes square roots (phototri_sqrt2)
+
+
+@dataclass
 class CBody:
     shared_loads: list[str]
     point_loads: list[str]
@@ -94,6 +111,7 @@ class CBody:
     stores: list[str]
     roots: Roots | None = None
     sincos: bool = False  # calls phototri_sincos4 (the family's file must define it)
+    vectors: Vectors | None = None
 
 
 def _trig_args(exprs) -> list[sp.Expr]:
@@ -187,6 +205,69 @@ def _roots(program: ir.Program, names: dict, point_syms: set, load_line: dict, s
     )
 
 
+def _vector_printable(e: sp.Expr) -> bool:
+    """Arithmetic alone: what the C printer prints with + - * / and square roots."""
+    if e.atoms(sp.Function):
+        return False
+    return all(p.exp.is_Rational and p.exp.q in (1, 2) and abs(p.exp) <= 8 for p in e.atoms(sp.Pow))
+
+
+def _vectors(program: ir.Program, names: dict, used: set) -> Vectors | None:
+    if not any(a.per_point for a in program.args):
+        return None
+    per_point = [a for a in program.assignments if not a.shared]
+    exprs = [a.expr for a in per_point] + [e for b in program.blocks for e in b.entries]
+    if not all(_vector_printable(sp.sympify(e)) for e in exprs):
+        return None  # a function call (sin, atan2, ...): the plain loop
+    vec = {s for a in program.args if a.per_point for s in a.symbols}
+    for a in per_point:
+        if a.expr.free_symbols & vec:
+            vec.add(a.symbol)
+    bases = [b for b in _root_bases(exprs) if b.free_symbols & vec]
+    if any(_root_bases([b]) for b in bases):
+        return None  # roots of roots
+    taken = set(names.values())
+    n_out = sum(len(b.entries) for b in program.blocks)
+    root_stem = next(st for st in ("root", "root_", "root__") if not {f"{st}{k}" for k in range(len(bases))} & taken)
+    out_stem = next(st for st in ("o", "o_", "o__") if not {f"{st}{k}" for k in range(n_out)} & taken)
+    roots = {b: f"{root_stem}{k}" for k, b in enumerate(bases)}
+    pr = CPrinter(names, roots)
+    lines: list[str] = []
+    done: set = set()
+
+    def roots_of(e):
+        for b in _root_bases([e]):
+            if b in roots and b not in done:
+                done.add(b)
+                lines.append(f"const phototri_v2d {roots[b]} = phototri_sqrt2({pr.doprint(b)});")
+
+    loads = []
+    for a in program.args:
+        if a.per_point:
+            for j, s in enumerate(a.symbols):
+                if s in used:
+                    loads.append(f"const phototri_v2d {names[s]} = "
+                                 f"{{{a.name}[{a.size}*i + {j}], {a.name}[{a.size}*i + {a.size + j}]}};")
+    for a in per_point:
+        roots_of(a.expr)
+        kind = "phototri_v2d" if a.symbol in vec else "double"
+        lines.append(f"const {kind} {names[a.symbol]} = {pr.doprint(a.expr)};")
+    per_point_lines, lines = lines, []
+    k = 0
+    for b in program.blocks:
+        for j, e in enumerate(b.entries):
+            e = sp.sympify(e)
+            roots_of(e)
+            first, second = f"{b.name}[{b.size}*i + {j}]", f"{b.name}[{b.size}*i + {b.size + j}]"
+            if e.free_symbols & vec:
+                lines += [f"const phototri_v2d {out_stem}{k} = {pr.doprint(e)};",
+                          f"{first} = {out_stem}{k}[0];", f"{second} = {out_stem}{k}[1];"]
+            else:
+                lines += [f"{first} = {pr.doprint(e)};", f"{second} = {pr.doprint(e)};"]
+            k += 1
+    return Vectors(point_loads=loads, per_point=per_point_lines, stores=lines, roots=bool(roots))
+
+
 def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CBody:
     """Lines of a C function body.
 
@@ -246,6 +327,8 @@ def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CB
                             load_line[s] = f"const double {names[s]} = {a.name}[{a.size}*i + {j}];"
             roots = _roots(program, names, {s for a in program.args if a.per_point for s in a.symbols},
                            load_line, stores_of)
+            return CBody(shared_loads, point_loads, hoisted, per_point, stores, roots, bool(plan),
+                         _vectors(program, names, used))
         return CBody(shared_loads, point_loads, hoisted, per_point, stores, roots, bool(plan))
     for k, b in enumerate(program.blocks):
         entries = b.entries if casadi == "values" else [b.entries[idx] for idx in ccs_order(b)]

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import ctypes
 import platform
+import shutil
 import subprocess
 
 import numpy as np
@@ -101,13 +102,18 @@ BATCHED = [k for k in kernel_names() if any(p for _, _, p in KERNELS[k][1])]
 # it (PHOTOTRI_CHUNK = 64), whole chunks and a partial remainder.
 SIZES = (0, 1, 2, 3, 63, 64, 65, 131)
 # The batch loops' paths (templates/c/family.c.jinja), each compiled where the target has it:
-# the default build at -O2 (x86-64: SSE2, the chunked path), the chunks disabled (the plain
-# loop, the path of a compiler without vectors), and with AVX at -O3, there with libm's sines
-# and cosines, as in the others: the loops are compared, not the trigonometry.
+# the default build at -O2 (gcc and clang: vectors of two doubles), the chunked path (the
+# path of a compiler without GCC's vector extension, on x86-64), the plain loop, and the
+# default with AVX at -O3 (there with libm's sines and cosines, as in the others: the loops
+# are compared, not the trigonometry); the vectors also by clang and g++. Compiler and flags.
 BUILDS = {
-    "O2": ["-O2"],
-    "O2 plain loop": ["-O2", "-DPHOTOTRI_NO_CHUNKS"],
-    "O3 avx2": ["-O3", "-mavx2", "-DPHOTOTRI_LIBM_TRIG"],
+    "O2": (["gcc", "-std=c99"], ["-O2"]),
+    "O2 chunks": (["gcc", "-std=c99"], ["-O2", "-DPHOTOTRI_NO_VECTORS"]),
+    "O2 plain loop": (["gcc", "-std=c99"], ["-O2", "-DPHOTOTRI_NO_VECTORS", "-DPHOTOTRI_NO_CHUNKS"]),
+    "O3 avx2": (["gcc", "-std=c99"], ["-O3", "-mavx2", "-DPHOTOTRI_LIBM_TRIG"]),
+    "O3 avx2 chunks": (["gcc", "-std=c99"], ["-O3", "-mavx2", "-DPHOTOTRI_LIBM_TRIG", "-DPHOTOTRI_NO_VECTORS"]),
+    "clang O2": (["clang", "-std=c99"], ["-O2"]),
+    "g++ O2": (["g++", "-x", "c++"], ["-O2"]),
 }
 
 
@@ -116,11 +122,11 @@ def builds(tmp_path_factory):
     from phototri.generated import C_DIR
 
     out = {}
-    for label, flags in BUILDS.items():
-        if "avx" in label and not has_avx():
+    for label, (compiler, flags) in BUILDS.items():
+        if ("avx" in label and not has_avx()) or shutil.which(compiler[0]) is None:
             continue
         lib = tmp_path_factory.mktemp("build") / "libk.so"
-        cmd = ["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", *flags, "-fPIC", "-shared",
+        cmd = [*compiler, "-Wall", "-Wextra", "-Wpedantic", "-Werror", *flags, "-fPIC", "-shared",
                "-I", str(C_DIR), *map(str, sorted(C_DIR.glob("*.c"))), "-o", str(lib), "-lm"]
         r = subprocess.run(cmd, capture_output=True, text=True)
         assert r.returncode == 0, r.stderr
@@ -154,22 +160,14 @@ def _packed_multiplies(lib: str, function: str) -> int:
 
 
 @pytest.mark.skipif(platform.machine() != "x86_64", reason="reads x86-64 machine code")
-def test_the_default_build_runs_the_vectorised_path(builds):
-    """What test_every_batch_path_is_bit_identical_to_the_plain_loop checks at -O2 is the
-    vectorised path: the default build's batch loop multiplies packed doubles, the
-    plain-loop build's (next to) none."""
+def test_the_builds_run_the_paths_they_are_named_for(builds):
+    """What test_every_batch_path_is_bit_identical_to_the_plain_loop checks are the paths:
+    the vectors' and the chunks' batch loops multiply packed doubles, the plain loop's
+    (next to) none, and the default build is not the chunks' (its code differs)."""
     libs = {label: dll._name for label, dll in builds.items()}
     fn = "phototri_model_point_rot_batch"
-    fast, plain = _packed_multiplies(libs["O2"], fn), _packed_multiplies(libs["O2 plain loop"], fn)
-    assert fast >= 40 and plain < fast / 4, (fast, plain)
+    counts = {label: _packed_multiplies(libs[label], fn) for label in ("O2", "O2 chunks", "O2 plain loop")}
+    assert counts["O2"] >= 40 and counts["O2 chunks"] >= 40, counts
+    assert counts["O2 plain loop"] < counts["O2"] / 4 and counts["O2 plain loop"] < counts["O2 chunks"] / 4, counts
+    assert counts["O2"] != counts["O2 chunks"], counts
 
-
-def _batch_source(kernel: str) -> str:
-    from phototri.generated import C_DIR
-
-    for p in C_DIR.glob("*.c"):
-        text = p.read_text()
-        start = text.find(f"void phototri_{kernel}_batch(")
-        if start >= 0:
-            return text[start:text.find("\n}\n", start)]
-    return ""

@@ -24,7 +24,7 @@ from kernel_calls import CKernel, kernel_names
 dll = ctypes.CDLL(sys.argv[1])
 report = {}
 for name in kernel_names():
-    # 67 points: a whole chunk of the batch loops (64) and the points after it
+    # 67 points: the batch loops' pairs of points and whole chunks (64), and the points after them
     args = inputs(name, 67, np.random.default_rng(5))
     k = CKernel(dll, name)
     outs = k.call_each(args) + (k.call_batch(args) if k.batch is not None else [])

@@ -66,6 +66,12 @@ static inline void phototri_sincos4(double x0, double x1, double x2, double x3, 
 #endif
 #endif
 
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+/* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
+ * lane by lane, a double operand used in every lane). */
+typedef double phototri_v2d __attribute__((vector_size(16)));
+#endif
+
 /* ---------------------------------------------------------------------------------- */
 /**
  * phototri_absolute_orientation_aok: Model coordinates of a ground point and B_i (eqs 19-20), alpha-omega-kappa angles.
@@ -235,6 +241,110 @@ void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RE
   const double t27 = t_*t16;
   const double t28 = -t_*t2;
   const double t29 = t_*t17;
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  /* Two points at a time on vectors of two doubles (phototri_v2d): the plain loop's
+   * expressions, lane by lane, so bit-identical results; the points after the last pair
+   * go through the plain loop below. */
+  for (; n - i0 >= 2; i0 += 2) {
+    i = i0;
+    const phototri_v2d XG = {P_G[3*i + 0], P_G[3*i + 3]};
+    const phototri_v2d YG = {P_G[3*i + 1], P_G[3*i + 4]};
+    const phototri_v2d ZG = {P_G[3*i + 2], P_G[3*i + 5]};
+    const phototri_v2d DX = XG - XH;
+    const phototri_v2d DY = YG - YH;
+    const phototri_v2d DZ = ZG - ZH;
+    const phototri_v2d u1 = -DX*t6 + DY*t18 + DZ*t10;
+    const phototri_v2d du1_dalpha_0 = -DX*t10 - DZ*t6;
+    const phototri_v2d du1_domega_0 = DX*da1_0_domega_0 + DY*db1_0_domega_0 + DZ*dc1_0_domega_0;
+    const phototri_v2d du1_dkappa_0 = DX*t13 + DY*t19 - DZ*t15;
+    const phototri_v2d du2_dalpha_0 = DX*t15 + DZ*t13;
+    const phototri_v2d du2_domega_0 = DX*da2_0_domega_0 + DY*db2_0_domega_0 + DZ*dc2_0_domega_0;
+    const phototri_v2d du2_dkappa_0 = DX*t6 - DY*t18 - DZ*t10;
+    const phototri_v2d u3 = DX*t16 - DY*t2 + DZ*t17;
+    const phototri_v2d du3_dalpha_0 = -DX*t17 + DZ*t16;
+    const phototri_v2d du3_domega_0 = DX*da3_0_domega_0 - DY*t12 + DZ*dc3_0_domega_0;
+    const phototri_v2d o0 = t_*u1;
+    T[3*i + 0] = o0[0];
+    T[3*i + 3] = o0[1];
+    const phototri_v2d o1 = du1_dkappa_0*t_;
+    T[3*i + 1] = o1[0];
+    T[3*i + 4] = o1[1];
+    const phototri_v2d o2 = t_*u3;
+    T[3*i + 2] = o2[0];
+    T[3*i + 5] = o2[1];
+    B[30*i + 0] = -t21;
+    B[30*i + 30] = -t21;
+    B[30*i + 1] = -t22;
+    B[30*i + 31] = -t22;
+    B[30*i + 2] = -t23;
+    B[30*i + 32] = -t23;
+    const phototri_v2d o6 = du1_dalpha_0*t_;
+    B[30*i + 3] = o6[0];
+    B[30*i + 33] = o6[1];
+    const phototri_v2d o7 = du1_domega_0*t_;
+    B[30*i + 4] = o7[0];
+    B[30*i + 34] = o7[1];
+    const phototri_v2d o8 = du1_dkappa_0*t_;
+    B[30*i + 5] = o8[0];
+    B[30*i + 35] = o8[1];
+    const phototri_v2d o9 = u1;
+    B[30*i + 6] = o9[0];
+    B[30*i + 36] = o9[1];
+    B[30*i + 7] = t21;
+    B[30*i + 37] = t21;
+    B[30*i + 8] = t22;
+    B[30*i + 38] = t22;
+    B[30*i + 9] = t23;
+    B[30*i + 39] = t23;
+    B[30*i + 10] = -t24;
+    B[30*i + 40] = -t24;
+    B[30*i + 11] = -t25;
+    B[30*i + 41] = -t25;
+    B[30*i + 12] = -t26;
+    B[30*i + 42] = -t26;
+    const phototri_v2d o16 = du2_dalpha_0*t_;
+    B[30*i + 13] = o16[0];
+    B[30*i + 43] = o16[1];
+    const phototri_v2d o17 = du2_domega_0*t_;
+    B[30*i + 14] = o17[0];
+    B[30*i + 44] = o17[1];
+    const phototri_v2d o18 = du2_dkappa_0*t_;
+    B[30*i + 15] = o18[0];
+    B[30*i + 45] = o18[1];
+    const phototri_v2d o19 = du1_dkappa_0;
+    B[30*i + 16] = o19[0];
+    B[30*i + 46] = o19[1];
+    B[30*i + 17] = t24;
+    B[30*i + 47] = t24;
+    B[30*i + 18] = t25;
+    B[30*i + 48] = t25;
+    B[30*i + 19] = t26;
+    B[30*i + 49] = t26;
+    B[30*i + 20] = -t27;
+    B[30*i + 50] = -t27;
+    B[30*i + 21] = -t28;
+    B[30*i + 51] = -t28;
+    B[30*i + 22] = -t29;
+    B[30*i + 52] = -t29;
+    const phototri_v2d o26 = du3_dalpha_0*t_;
+    B[30*i + 23] = o26[0];
+    B[30*i + 53] = o26[1];
+    const phototri_v2d o27 = du3_domega_0*t_;
+    B[30*i + 24] = o27[0];
+    B[30*i + 54] = o27[1];
+    B[30*i + 25] = 0;
+    B[30*i + 55] = 0;
+    const phototri_v2d o29 = u3;
+    B[30*i + 26] = o29[0];
+    B[30*i + 56] = o29[1];
+    B[30*i + 27] = t27;
+    B[30*i + 57] = t27;
+    B[30*i + 28] = t28;
+    B[30*i + 58] = t28;
+    B[30*i + 29] = t29;
+    B[30*i + 59] = t29;
+  }
+#endif
   for (i = i0; i < n; ++i) {
     const double XG = P_G[3*i + 0];
     const double YG = P_G[3*i + 1];
@@ -658,6 +768,44 @@ void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTR
   const double c2_0 = t0*t1*t2 - t5;
   const double c3_0 = t0*t8;
   const double t9 = (1.0/t_);
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  /* Two points at a time on vectors of two doubles (phototri_v2d): the plain loop's
+   * expressions, lane by lane, so bit-identical results; the points after the last pair
+   * go through the plain loop below. */
+  for (; n - i0 >= 2; i0 += 2) {
+    i = i0;
+    const phototri_v2d Xm = {T[3*i + 0], T[3*i + 3]};
+    const phototri_v2d Ym = {T[3*i + 1], T[3*i + 4]};
+    const phototri_v2d Zm = {T[3*i + 2], T[3*i + 5]};
+    const phototri_v2d o0 = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0);
+    P_G[3*i + 0] = o0[0];
+    P_G[3*i + 3] = o0[1];
+    const phototri_v2d o1 = YH + t9*(Xm*b1_0 + Ym*b2_0 - Zm*t2);
+    P_G[3*i + 1] = o1[0];
+    P_G[3*i + 4] = o1[1];
+    const phototri_v2d o2 = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
+    P_G[3*i + 2] = o2[0];
+    P_G[3*i + 5] = o2[1];
+    P_G_D_T[9*i + 0] = a1_0*t9;
+    P_G_D_T[9*i + 9] = a1_0*t9;
+    P_G_D_T[9*i + 1] = a2_0*t9;
+    P_G_D_T[9*i + 10] = a2_0*t9;
+    P_G_D_T[9*i + 2] = a3_0*t9;
+    P_G_D_T[9*i + 11] = a3_0*t9;
+    P_G_D_T[9*i + 3] = b1_0*t9;
+    P_G_D_T[9*i + 12] = b1_0*t9;
+    P_G_D_T[9*i + 4] = b2_0*t9;
+    P_G_D_T[9*i + 13] = b2_0*t9;
+    P_G_D_T[9*i + 5] = -t2*t9;
+    P_G_D_T[9*i + 14] = -t2*t9;
+    P_G_D_T[9*i + 6] = c1_0*t9;
+    P_G_D_T[9*i + 15] = c1_0*t9;
+    P_G_D_T[9*i + 7] = c2_0*t9;
+    P_G_D_T[9*i + 16] = c2_0*t9;
+    P_G_D_T[9*i + 8] = c3_0*t9;
+    P_G_D_T[9*i + 17] = c3_0*t9;
+  }
+#endif
   for (i = i0; i < n; ++i) {
     const double Xm = T[3*i + 0];
     const double Ym = T[3*i + 1];
@@ -1076,6 +1224,110 @@ void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RE
   const double t24 = t_*t3;
   const double t25 = t_*t16;
   const double t26 = t_*t17;
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  /* Two points at a time on vectors of two doubles (phototri_v2d): the plain loop's
+   * expressions, lane by lane, so bit-identical results; the points after the last pair
+   * go through the plain loop below. */
+  for (; n - i0 >= 2; i0 += 2) {
+    i = i0;
+    const phototri_v2d XG = {P_G[3*i + 0], P_G[3*i + 3]};
+    const phototri_v2d YG = {P_G[3*i + 1], P_G[3*i + 4]};
+    const phototri_v2d ZG = {P_G[3*i + 2], P_G[3*i + 5]};
+    const phototri_v2d DX = XG - XH;
+    const phototri_v2d DY = YG - YH;
+    const phototri_v2d DZ = ZG - ZH;
+    const phototri_v2d u1 = DX*t2 + DY*t11 + DZ*t12;
+    const phototri_v2d du1_domega_0 = -DY*t12 + DZ*t11;
+    const phototri_v2d du1_dphi_0 = -DX*t4 + DY*db1_0_dphi_0 + DZ*dc1_0_dphi_0;
+    const phototri_v2d du1_dkappa_0 = -DX*t6 + DY*t14 + DZ*t15;
+    const phototri_v2d du2_domega_0 = -DY*t15 + DZ*t14;
+    const phototri_v2d du2_dphi_0 = DX*t8 + DY*db2_0_dphi_0 + DZ*dc2_0_dphi_0;
+    const phototri_v2d du2_dkappa_0 = -DX*t2 - DY*t11 - DZ*t12;
+    const phototri_v2d u3 = DX*t3 + DY*t16 + DZ*t17;
+    const phototri_v2d du3_domega_0 = -DY*t17 + DZ*t16;
+    const phototri_v2d du3_dphi_0 = DX*t1 + DY*db3_0_dphi_0 + DZ*dc3_0_dphi_0;
+    const phototri_v2d o0 = t_*u1;
+    T[3*i + 0] = o0[0];
+    T[3*i + 3] = o0[1];
+    const phototri_v2d o1 = du1_dkappa_0*t_;
+    T[3*i + 1] = o1[0];
+    T[3*i + 4] = o1[1];
+    const phototri_v2d o2 = t_*u3;
+    T[3*i + 2] = o2[0];
+    T[3*i + 5] = o2[1];
+    B[30*i + 0] = -t18;
+    B[30*i + 30] = -t18;
+    B[30*i + 1] = -t19;
+    B[30*i + 31] = -t19;
+    B[30*i + 2] = -t20;
+    B[30*i + 32] = -t20;
+    const phototri_v2d o6 = du1_domega_0*t_;
+    B[30*i + 3] = o6[0];
+    B[30*i + 33] = o6[1];
+    const phototri_v2d o7 = du1_dphi_0*t_;
+    B[30*i + 4] = o7[0];
+    B[30*i + 34] = o7[1];
+    const phototri_v2d o8 = du1_dkappa_0*t_;
+    B[30*i + 5] = o8[0];
+    B[30*i + 35] = o8[1];
+    const phototri_v2d o9 = u1;
+    B[30*i + 6] = o9[0];
+    B[30*i + 36] = o9[1];
+    B[30*i + 7] = t18;
+    B[30*i + 37] = t18;
+    B[30*i + 8] = t19;
+    B[30*i + 38] = t19;
+    B[30*i + 9] = t20;
+    B[30*i + 39] = t20;
+    B[30*i + 10] = -t21;
+    B[30*i + 40] = -t21;
+    B[30*i + 11] = -t22;
+    B[30*i + 41] = -t22;
+    B[30*i + 12] = -t23;
+    B[30*i + 42] = -t23;
+    const phototri_v2d o16 = du2_domega_0*t_;
+    B[30*i + 13] = o16[0];
+    B[30*i + 43] = o16[1];
+    const phototri_v2d o17 = du2_dphi_0*t_;
+    B[30*i + 14] = o17[0];
+    B[30*i + 44] = o17[1];
+    const phototri_v2d o18 = du2_dkappa_0*t_;
+    B[30*i + 15] = o18[0];
+    B[30*i + 45] = o18[1];
+    const phototri_v2d o19 = du1_dkappa_0;
+    B[30*i + 16] = o19[0];
+    B[30*i + 46] = o19[1];
+    B[30*i + 17] = t21;
+    B[30*i + 47] = t21;
+    B[30*i + 18] = t22;
+    B[30*i + 48] = t22;
+    B[30*i + 19] = t23;
+    B[30*i + 49] = t23;
+    B[30*i + 20] = -t24;
+    B[30*i + 50] = -t24;
+    B[30*i + 21] = -t25;
+    B[30*i + 51] = -t25;
+    B[30*i + 22] = -t26;
+    B[30*i + 52] = -t26;
+    const phototri_v2d o26 = du3_domega_0*t_;
+    B[30*i + 23] = o26[0];
+    B[30*i + 53] = o26[1];
+    const phototri_v2d o27 = du3_dphi_0*t_;
+    B[30*i + 24] = o27[0];
+    B[30*i + 54] = o27[1];
+    B[30*i + 25] = 0;
+    B[30*i + 55] = 0;
+    const phototri_v2d o29 = u3;
+    B[30*i + 26] = o29[0];
+    B[30*i + 56] = o29[1];
+    B[30*i + 27] = t24;
+    B[30*i + 57] = t24;
+    B[30*i + 28] = t25;
+    B[30*i + 58] = t25;
+    B[30*i + 29] = t26;
+    B[30*i + 59] = t26;
+  }
+#endif
   for (i = i0; i < n; ++i) {
     const double XG = P_G[3*i + 0];
     const double YG = P_G[3*i + 1];
@@ -1494,6 +1746,44 @@ void phototri_ground_from_model_opk_batch(size_t n, const double *PHOTOTRI_RESTR
   const double c2_0 = t3*t5 + t7;
   const double c3_0 = t1*t4;
   const double t9 = (1.0/t_);
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  /* Two points at a time on vectors of two doubles (phototri_v2d): the plain loop's
+   * expressions, lane by lane, so bit-identical results; the points after the last pair
+   * go through the plain loop below. */
+  for (; n - i0 >= 2; i0 += 2) {
+    i = i0;
+    const phototri_v2d Xm = {T[3*i + 0], T[3*i + 3]};
+    const phototri_v2d Ym = {T[3*i + 1], T[3*i + 4]};
+    const phototri_v2d Zm = {T[3*i + 2], T[3*i + 5]};
+    const phototri_v2d o0 = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*t3);
+    P_G[3*i + 0] = o0[0];
+    P_G[3*i + 3] = o0[1];
+    const phototri_v2d o1 = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0);
+    P_G[3*i + 1] = o1[0];
+    P_G[3*i + 4] = o1[1];
+    const phototri_v2d o2 = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
+    P_G[3*i + 2] = o2[0];
+    P_G[3*i + 5] = o2[1];
+    P_G_D_T[9*i + 0] = a1_0*t9;
+    P_G_D_T[9*i + 9] = a1_0*t9;
+    P_G_D_T[9*i + 1] = a2_0*t9;
+    P_G_D_T[9*i + 10] = a2_0*t9;
+    P_G_D_T[9*i + 2] = t3*t9;
+    P_G_D_T[9*i + 11] = t3*t9;
+    P_G_D_T[9*i + 3] = b1_0*t9;
+    P_G_D_T[9*i + 12] = b1_0*t9;
+    P_G_D_T[9*i + 4] = b2_0*t9;
+    P_G_D_T[9*i + 13] = b2_0*t9;
+    P_G_D_T[9*i + 5] = b3_0*t9;
+    P_G_D_T[9*i + 14] = b3_0*t9;
+    P_G_D_T[9*i + 6] = c1_0*t9;
+    P_G_D_T[9*i + 15] = c1_0*t9;
+    P_G_D_T[9*i + 7] = c2_0*t9;
+    P_G_D_T[9*i + 16] = c2_0*t9;
+    P_G_D_T[9*i + 8] = c3_0*t9;
+    P_G_D_T[9*i + 17] = c3_0*t9;
+  }
+#endif
   for (i = i0; i < n; ++i) {
     const double Xm = T[3*i + 0];
     const double Ym = T[3*i + 1];

@@ -66,6 +66,12 @@ static inline void phototri_sincos4(double x0, double x1, double x2, double x3, 
 #endif
 #endif
 
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+/* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
+ * lane by lane, a double operand used in every lane). */
+typedef double phototri_v2d __attribute__((vector_size(16)));
+#endif
+
 /* ---------------------------------------------------------------------------------- */
 /**
  * phototri_collinearity_aok: Image coordinates of a ground point and their partials, alpha-omega-kappa angles.
@@ -229,6 +235,115 @@ void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P
   const double h0 = f*t16;
   const double h1 = f*t2;
   const double h2 = f*t17;
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  /* Two points at a time on vectors of two doubles (phototri_v2d): the plain loop's
+   * expressions, lane by lane, so bit-identical results; the points after the last pair
+   * go through the plain loop below. */
+  for (; n - i0 >= 2; i0 += 2) {
+    i = i0;
+    const phototri_v2d XG = {P_G[3*i + 0], P_G[3*i + 3]};
+    const phototri_v2d YG = {P_G[3*i + 1], P_G[3*i + 4]};
+    const phototri_v2d ZG = {P_G[3*i + 2], P_G[3*i + 5]};
+    const phototri_v2d DX = XG - XS;
+    const phototri_v2d DY = YG - YS;
+    const phototri_v2d DZ = ZG - ZS;
+    const phototri_v2d u = -DX*t6 + DY*t18 + DZ*t10;
+    const phototri_v2d du_dalpha = -DX*t10 - DZ*t6;
+    const phototri_v2d du_domega = DX*da1_domega + DY*db1_domega + DZ*dc1_domega;
+    const phototri_v2d du_dkappa = DX*t13 + DY*t19 - DZ*t15;
+    const phototri_v2d dv_dalpha = DX*t15 + DZ*t13;
+    const phototri_v2d dv_domega = DX*da2_domega + DY*db2_domega + DZ*dc2_domega;
+    const phototri_v2d dv_dkappa = DX*t6 - DY*t18 - DZ*t10;
+    const phototri_v2d w_ = DX*t16 - DY*t2 + DZ*t17;
+    const phototri_v2d dw_dalpha = -DX*t17 + DZ*t16;
+    const phototri_v2d dw_domega = DX*da3_domega - DY*t12 + DZ*dc3_domega;
+    const phototri_v2d t21 = (1.0/w_);
+    const phototri_v2d t22 = t21*u;
+    const phototri_v2d t23 = du_dkappa*t21;
+    const phototri_v2d t24 = f*t21;
+    const phototri_v2d t25 = (1.0/(w_*w_));
+    const phototri_v2d t26 = -h0*t25*u - t24*t6;
+    const phototri_v2d t27 = h1*t25*u + t18*t24;
+    const phototri_v2d t28 = -h2*t25*u + t10*t24;
+    const phototri_v2d t29 = -du_dkappa*h0*t25 + t13*t24;
+    const phototri_v2d t30 = du_dkappa*h1*t25 + t19*t24;
+    const phototri_v2d t31 = -du_dkappa*h2*t25 - t15*t24;
+    const phototri_v2d o0 = -f*t22 + x0;
+    xy[2*i + 0] = o0[0];
+    xy[2*i + 2] = o0[1];
+    const phototri_v2d o1 = -f*t23 + y0_;
+    xy[2*i + 1] = o1[0];
+    xy[2*i + 3] = o1[1];
+    const phototri_v2d o2 = -t26;
+    xy_D_ground[6*i + 0] = o2[0];
+    xy_D_ground[6*i + 6] = o2[1];
+    const phototri_v2d o3 = -t27;
+    xy_D_ground[6*i + 1] = o3[0];
+    xy_D_ground[6*i + 7] = o3[1];
+    const phototri_v2d o4 = -t28;
+    xy_D_ground[6*i + 2] = o4[0];
+    xy_D_ground[6*i + 8] = o4[1];
+    const phototri_v2d o5 = -t29;
+    xy_D_ground[6*i + 3] = o5[0];
+    xy_D_ground[6*i + 9] = o5[1];
+    const phototri_v2d o6 = -t30;
+    xy_D_ground[6*i + 4] = o6[0];
+    xy_D_ground[6*i + 10] = o6[1];
+    const phototri_v2d o7 = -t31;
+    xy_D_ground[6*i + 5] = o7[0];
+    xy_D_ground[6*i + 11] = o7[1];
+    const phototri_v2d o8 = t26;
+    xy_D_exterior[12*i + 0] = o8[0];
+    xy_D_exterior[12*i + 12] = o8[1];
+    const phototri_v2d o9 = t27;
+    xy_D_exterior[12*i + 1] = o9[0];
+    xy_D_exterior[12*i + 13] = o9[1];
+    const phototri_v2d o10 = t28;
+    xy_D_exterior[12*i + 2] = o10[0];
+    xy_D_exterior[12*i + 14] = o10[1];
+    const phototri_v2d o11 = -du_dalpha*t24 + dw_dalpha*f*t25*u;
+    xy_D_exterior[12*i + 3] = o11[0];
+    xy_D_exterior[12*i + 15] = o11[1];
+    const phototri_v2d o12 = -du_domega*t24 + dw_domega*f*t25*u;
+    xy_D_exterior[12*i + 4] = o12[0];
+    xy_D_exterior[12*i + 16] = o12[1];
+    const phototri_v2d o13 = -du_dkappa*t24;
+    xy_D_exterior[12*i + 5] = o13[0];
+    xy_D_exterior[12*i + 17] = o13[1];
+    const phototri_v2d o14 = t29;
+    xy_D_exterior[12*i + 6] = o14[0];
+    xy_D_exterior[12*i + 18] = o14[1];
+    const phototri_v2d o15 = t30;
+    xy_D_exterior[12*i + 7] = o15[0];
+    xy_D_exterior[12*i + 19] = o15[1];
+    const phototri_v2d o16 = t31;
+    xy_D_exterior[12*i + 8] = o16[0];
+    xy_D_exterior[12*i + 20] = o16[1];
+    const phototri_v2d o17 = du_dkappa*dw_dalpha*f*t25 - dv_dalpha*t24;
+    xy_D_exterior[12*i + 9] = o17[0];
+    xy_D_exterior[12*i + 21] = o17[1];
+    const phototri_v2d o18 = du_dkappa*dw_domega*f*t25 - dv_domega*t24;
+    xy_D_exterior[12*i + 10] = o18[0];
+    xy_D_exterior[12*i + 22] = o18[1];
+    const phototri_v2d o19 = -dv_dkappa*t24;
+    xy_D_exterior[12*i + 11] = o19[0];
+    xy_D_exterior[12*i + 23] = o19[1];
+    const phototri_v2d o20 = -t22;
+    xy_D_interior[6*i + 0] = o20[0];
+    xy_D_interior[6*i + 6] = o20[1];
+    xy_D_interior[6*i + 1] = 1;
+    xy_D_interior[6*i + 7] = 1;
+    xy_D_interior[6*i + 2] = 0;
+    xy_D_interior[6*i + 8] = 0;
+    const phototri_v2d o23 = -t23;
+    xy_D_interior[6*i + 3] = o23[0];
+    xy_D_interior[6*i + 9] = o23[1];
+    xy_D_interior[6*i + 4] = 0;
+    xy_D_interior[6*i + 10] = 0;
+    xy_D_interior[6*i + 5] = 1;
+    xy_D_interior[6*i + 11] = 1;
+  }
+#endif
   for (i = i0; i < n; ++i) {
     const double XG = P_G[3*i + 0];
     const double YG = P_G[3*i + 1];
@@ -705,6 +820,115 @@ void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P
   const double h0 = f*t3;
   const double h1 = f*t16;
   const double h2 = f*t17;
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  /* Two points at a time on vectors of two doubles (phototri_v2d): the plain loop's
+   * expressions, lane by lane, so bit-identical results; the points after the last pair
+   * go through the plain loop below. */
+  for (; n - i0 >= 2; i0 += 2) {
+    i = i0;
+    const phototri_v2d XG = {P_G[3*i + 0], P_G[3*i + 3]};
+    const phototri_v2d YG = {P_G[3*i + 1], P_G[3*i + 4]};
+    const phototri_v2d ZG = {P_G[3*i + 2], P_G[3*i + 5]};
+    const phototri_v2d DX = XG - XS;
+    const phototri_v2d DY = YG - YS;
+    const phototri_v2d DZ = ZG - ZS;
+    const phototri_v2d u = DX*t2 + DY*t11 + DZ*t12;
+    const phototri_v2d du_domega = -DY*t12 + DZ*t11;
+    const phototri_v2d du_dphi = -DX*t4 + DY*db1_dphi + DZ*dc1_dphi;
+    const phototri_v2d du_dkappa = -DX*t6 + DY*t14 + DZ*t15;
+    const phototri_v2d dv_domega = -DY*t15 + DZ*t14;
+    const phototri_v2d dv_dphi = DX*t8 + DY*db2_dphi + DZ*dc2_dphi;
+    const phototri_v2d dv_dkappa = -DX*t2 - DY*t11 - DZ*t12;
+    const phototri_v2d w_ = DX*t3 + DY*t16 + DZ*t17;
+    const phototri_v2d dw_domega = -DY*t17 + DZ*t16;
+    const phototri_v2d dw_dphi = DX*t1 + DY*db3_dphi + DZ*dc3_dphi;
+    const phototri_v2d t18 = (1.0/w_);
+    const phototri_v2d t19 = t18*u;
+    const phototri_v2d t20 = du_dkappa*t18;
+    const phototri_v2d t21 = f*t18;
+    const phototri_v2d t22 = (1.0/(w_*w_));
+    const phototri_v2d t23 = -h0*t22*u + t2*t21;
+    const phototri_v2d t24 = -h1*t22*u + t11*t21;
+    const phototri_v2d t25 = -h2*t22*u + t12*t21;
+    const phototri_v2d t26 = -du_dkappa*h0*t22 - t21*t6;
+    const phototri_v2d t27 = -du_dkappa*h1*t22 + t14*t21;
+    const phototri_v2d t28 = -du_dkappa*h2*t22 + t15*t21;
+    const phototri_v2d o0 = -f*t19 + x0;
+    xy[2*i + 0] = o0[0];
+    xy[2*i + 2] = o0[1];
+    const phototri_v2d o1 = -f*t20 + y0_;
+    xy[2*i + 1] = o1[0];
+    xy[2*i + 3] = o1[1];
+    const phototri_v2d o2 = -t23;
+    xy_D_ground[6*i + 0] = o2[0];
+    xy_D_ground[6*i + 6] = o2[1];
+    const phototri_v2d o3 = -t24;
+    xy_D_ground[6*i + 1] = o3[0];
+    xy_D_ground[6*i + 7] = o3[1];
+    const phototri_v2d o4 = -t25;
+    xy_D_ground[6*i + 2] = o4[0];
+    xy_D_ground[6*i + 8] = o4[1];
+    const phototri_v2d o5 = -t26;
+    xy_D_ground[6*i + 3] = o5[0];
+    xy_D_ground[6*i + 9] = o5[1];
+    const phototri_v2d o6 = -t27;
+    xy_D_ground[6*i + 4] = o6[0];
+    xy_D_ground[6*i + 10] = o6[1];
+    const phototri_v2d o7 = -t28;
+    xy_D_ground[6*i + 5] = o7[0];
+    xy_D_ground[6*i + 11] = o7[1];
+    const phototri_v2d o8 = t23;
+    xy_D_exterior[12*i + 0] = o8[0];
+    xy_D_exterior[12*i + 12] = o8[1];
+    const phototri_v2d o9 = t24;
+    xy_D_exterior[12*i + 1] = o9[0];
+    xy_D_exterior[12*i + 13] = o9[1];
+    const phototri_v2d o10 = t25;
+    xy_D_exterior[12*i + 2] = o10[0];
+    xy_D_exterior[12*i + 14] = o10[1];
+    const phototri_v2d o11 = -du_domega*t21 + dw_domega*f*t22*u;
+    xy_D_exterior[12*i + 3] = o11[0];
+    xy_D_exterior[12*i + 15] = o11[1];
+    const phototri_v2d o12 = -du_dphi*t21 + dw_dphi*f*t22*u;
+    xy_D_exterior[12*i + 4] = o12[0];
+    xy_D_exterior[12*i + 16] = o12[1];
+    const phototri_v2d o13 = -du_dkappa*t21;
+    xy_D_exterior[12*i + 5] = o13[0];
+    xy_D_exterior[12*i + 17] = o13[1];
+    const phototri_v2d o14 = t26;
+    xy_D_exterior[12*i + 6] = o14[0];
+    xy_D_exterior[12*i + 18] = o14[1];
+    const phototri_v2d o15 = t27;
+    xy_D_exterior[12*i + 7] = o15[0];
+    xy_D_exterior[12*i + 19] = o15[1];
+    const phototri_v2d o16 = t28;
+    xy_D_exterior[12*i + 8] = o16[0];
+    xy_D_exterior[12*i + 20] = o16[1];
+    const phototri_v2d o17 = du_dkappa*dw_domega*f*t22 - dv_domega*t21;
+    xy_D_exterior[12*i + 9] = o17[0];
+    xy_D_exterior[12*i + 21] = o17[1];
+    const phototri_v2d o18 = du_dkappa*dw_dphi*f*t22 - dv_dphi*t21;
+    xy_D_exterior[12*i + 10] = o18[0];
+    xy_D_exterior[12*i + 22] = o18[1];
+    const phototri_v2d o19 = -dv_dkappa*t21;
+    xy_D_exterior[12*i + 11] = o19[0];
+    xy_D_exterior[12*i + 23] = o19[1];
+    const phototri_v2d o20 = -t19;
+    xy_D_interior[6*i + 0] = o20[0];
+    xy_D_interior[6*i + 6] = o20[1];
+    xy_D_interior[6*i + 1] = 1;
+    xy_D_interior[6*i + 7] = 1;
+    xy_D_interior[6*i + 2] = 0;
+    xy_D_interior[6*i + 8] = 0;
+    const phototri_v2d o23 = -t20;
+    xy_D_interior[6*i + 3] = o23[0];
+    xy_D_interior[6*i + 9] = o23[1];
+    xy_D_interior[6*i + 4] = 0;
+    xy_D_interior[6*i + 10] = 0;
+    xy_D_interior[6*i + 5] = 1;
+    xy_D_interior[6*i + 11] = 1;
+  }
+#endif
   for (i = i0; i < n; ++i) {
     const double XG = P_G[3*i + 0];
     const double YG = P_G[3*i + 1];

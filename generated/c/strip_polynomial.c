@@ -6,6 +6,12 @@
 /* Points per chunk of a batch loop that takes square roots (see the batch functions). */
 #define PHOTOTRI_CHUNK 64
 
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+/* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
+ * lane by lane, a double operand used in every lane). */
+typedef double phototri_v2d __attribute__((vector_size(16)));
+#endif
+
 /* ---------------------------------------------------------------------------------- */
 /**
  * phototri_strip_polynomial: Second-degree (conformal planimetric, quadratic height) correction of strip coordinates.
@@ -111,6 +117,137 @@ void phototri_strip_polynomial_batch(size_t n, const double *PHOTOTRI_RESTRICT p
   const double c2 = coef[8];
   const double c3 = coef[9];
   const double c4 = coef[10];
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  /* Two points at a time on vectors of two doubles (phototri_v2d): the plain loop's
+   * expressions, lane by lane, so bit-identical results; the points after the last pair
+   * go through the plain loop below. */
+  for (; n - i0 >= 2; i0 += 2) {
+    i = i0;
+    const phototri_v2d xs = {p[3*i + 0], p[3*i + 3]};
+    const phototri_v2d ys = {p[3*i + 1], p[3*i + 4]};
+    const phototri_v2d zs = {p[3*i + 2], p[3*i + 5]};
+    const phototri_v2d t0 = (xs*xs);
+    const phototri_v2d t1 = (ys*ys);
+    const phototri_v2d t2 = xs*ys;
+    const phototri_v2d t3 = 2.0*t2;
+    const phototri_v2d t4 = t0 - t1;
+    const phototri_v2d t5 = 2.0*ys;
+    const phototri_v2d t6 = 2.0*xs;
+    const phototri_v2d t7 = a1 + a3*t6 - a4*t5 + 1;
+    const phototri_v2d t8 = a2 + a3*t5 + a4*t6;
+    const phototri_v2d o0 = a0 + a1*xs - a2*ys + a3*t0 - a3*t1 - a4*t3 + xs;
+    P[3*i + 0] = o0[0];
+    P[3*i + 3] = o0[1];
+    const phototri_v2d o1 = a1*ys + a2*xs + a3*t3 + a4*t0 - a4*t1 + b0 + ys;
+    P[3*i + 1] = o1[0];
+    P[3*i + 4] = o1[1];
+    const phototri_v2d o2 = c0 + c1*xs + c2*ys + c3*t0 + c4*t2 + zs;
+    P[3*i + 2] = o2[0];
+    P[3*i + 5] = o2[1];
+    P_D_coef[33*i + 0] = 1;
+    P_D_coef[33*i + 33] = 1;
+    P_D_coef[33*i + 1] = 0;
+    P_D_coef[33*i + 34] = 0;
+    const phototri_v2d o5 = xs;
+    P_D_coef[33*i + 2] = o5[0];
+    P_D_coef[33*i + 35] = o5[1];
+    const phototri_v2d o6 = -ys;
+    P_D_coef[33*i + 3] = o6[0];
+    P_D_coef[33*i + 36] = o6[1];
+    const phototri_v2d o7 = t4;
+    P_D_coef[33*i + 4] = o7[0];
+    P_D_coef[33*i + 37] = o7[1];
+    const phototri_v2d o8 = -t3;
+    P_D_coef[33*i + 5] = o8[0];
+    P_D_coef[33*i + 38] = o8[1];
+    P_D_coef[33*i + 6] = 0;
+    P_D_coef[33*i + 39] = 0;
+    P_D_coef[33*i + 7] = 0;
+    P_D_coef[33*i + 40] = 0;
+    P_D_coef[33*i + 8] = 0;
+    P_D_coef[33*i + 41] = 0;
+    P_D_coef[33*i + 9] = 0;
+    P_D_coef[33*i + 42] = 0;
+    P_D_coef[33*i + 10] = 0;
+    P_D_coef[33*i + 43] = 0;
+    P_D_coef[33*i + 11] = 0;
+    P_D_coef[33*i + 44] = 0;
+    P_D_coef[33*i + 12] = 1;
+    P_D_coef[33*i + 45] = 1;
+    const phototri_v2d o16 = ys;
+    P_D_coef[33*i + 13] = o16[0];
+    P_D_coef[33*i + 46] = o16[1];
+    const phototri_v2d o17 = xs;
+    P_D_coef[33*i + 14] = o17[0];
+    P_D_coef[33*i + 47] = o17[1];
+    const phototri_v2d o18 = t3;
+    P_D_coef[33*i + 15] = o18[0];
+    P_D_coef[33*i + 48] = o18[1];
+    const phototri_v2d o19 = t4;
+    P_D_coef[33*i + 16] = o19[0];
+    P_D_coef[33*i + 49] = o19[1];
+    P_D_coef[33*i + 17] = 0;
+    P_D_coef[33*i + 50] = 0;
+    P_D_coef[33*i + 18] = 0;
+    P_D_coef[33*i + 51] = 0;
+    P_D_coef[33*i + 19] = 0;
+    P_D_coef[33*i + 52] = 0;
+    P_D_coef[33*i + 20] = 0;
+    P_D_coef[33*i + 53] = 0;
+    P_D_coef[33*i + 21] = 0;
+    P_D_coef[33*i + 54] = 0;
+    P_D_coef[33*i + 22] = 0;
+    P_D_coef[33*i + 55] = 0;
+    P_D_coef[33*i + 23] = 0;
+    P_D_coef[33*i + 56] = 0;
+    P_D_coef[33*i + 24] = 0;
+    P_D_coef[33*i + 57] = 0;
+    P_D_coef[33*i + 25] = 0;
+    P_D_coef[33*i + 58] = 0;
+    P_D_coef[33*i + 26] = 0;
+    P_D_coef[33*i + 59] = 0;
+    P_D_coef[33*i + 27] = 0;
+    P_D_coef[33*i + 60] = 0;
+    P_D_coef[33*i + 28] = 1;
+    P_D_coef[33*i + 61] = 1;
+    const phototri_v2d o32 = xs;
+    P_D_coef[33*i + 29] = o32[0];
+    P_D_coef[33*i + 62] = o32[1];
+    const phototri_v2d o33 = ys;
+    P_D_coef[33*i + 30] = o33[0];
+    P_D_coef[33*i + 63] = o33[1];
+    const phototri_v2d o34 = t0;
+    P_D_coef[33*i + 31] = o34[0];
+    P_D_coef[33*i + 64] = o34[1];
+    const phototri_v2d o35 = t2;
+    P_D_coef[33*i + 32] = o35[0];
+    P_D_coef[33*i + 65] = o35[1];
+    const phototri_v2d o36 = t7;
+    P_D_p[9*i + 0] = o36[0];
+    P_D_p[9*i + 9] = o36[1];
+    const phototri_v2d o37 = -t8;
+    P_D_p[9*i + 1] = o37[0];
+    P_D_p[9*i + 10] = o37[1];
+    P_D_p[9*i + 2] = 0;
+    P_D_p[9*i + 11] = 0;
+    const phototri_v2d o39 = t8;
+    P_D_p[9*i + 3] = o39[0];
+    P_D_p[9*i + 12] = o39[1];
+    const phototri_v2d o40 = t7;
+    P_D_p[9*i + 4] = o40[0];
+    P_D_p[9*i + 13] = o40[1];
+    P_D_p[9*i + 5] = 0;
+    P_D_p[9*i + 14] = 0;
+    const phototri_v2d o42 = c1 + c3*t6 + c4*ys;
+    P_D_p[9*i + 6] = o42[0];
+    P_D_p[9*i + 15] = o42[1];
+    const phototri_v2d o43 = c2 + c4*xs;
+    P_D_p[9*i + 7] = o43[0];
+    P_D_p[9*i + 16] = o43[1];
+    P_D_p[9*i + 8] = 1;
+    P_D_p[9*i + 17] = 1;
+  }
+#endif
   for (i = i0; i < n; ++i) {
     const double xs = p[3*i + 0];
     const double ys = p[3*i + 1];
