@@ -89,16 +89,17 @@ class Roots:
 class Vectors:
     """The batch loop two points at a time, on GCC's and Clang's vector type of two doubles
     (``phototri_v2d``, templates/c/family.c.jinja): the per-point expressions printed as
-    they are, on vectors (a shared scalar meets a vector lane by lane), each square root
-    taken lane by lane (``phototri_sqrt2``), each output stored to the two points' records.
-    Every lane is the plain loop's expression, evaluated in the same order: bit-identical
-    results, with no cost model to satisfy (gcc -O2 vectorises a loop only when it needs
-    no epilogue or runtime checks) and no pass of its own for the roots.
+    they are, on vectors (a shared scalar meets a vector lane by lane), the square roots
+    by ``phototri_sqrt2``; each output block's entries of the two points, which are
+    adjacent in memory, stored two doubles at a time (``phototri_store2``). Every lane is
+    the plain loop's expression, evaluated in the same order: bit-identical results, with
+    no cost model to satisfy (gcc -O2 vectorises a loop only when it needs no epilogue or
+    runtime checks) and no pass of its own for the roots.
     """
 
     point_loads: list[str]  # "const phototri_v2d <sym> = {<a>[<size>*i + <j>], <a>[<size>*i + <size + j>]};"
     per_point: list[str]    # the assignments, each root before the first line that takes it
-    stores: list[str]       # "const phototri_v2d <o> = <entry>;" and the two lanes' stores
+    stores: list[str]       # per block: "const phototri_v2d <o> = <entry>;", then its stores
     roots: bool             # takes square roots (phototri_sqrt2)
 
 
@@ -255,16 +256,21 @@ def _vectors(program: ir.Program, names: dict, used: set) -> Vectors | None:
     per_point_lines, lines = lines, []
     k = 0
     for b in program.blocks:
-        for j, e in enumerate(b.entries):
+        lanes = [[], []]  # the block's doubles of the first point, then of the second
+        for e in b.entries:
             e = sp.sympify(e)
             roots_of(e)
-            first, second = f"{b.name}[{b.size}*i + {j}]", f"{b.name}[{b.size}*i + {b.size + j}]"
             if e.free_symbols & vec:
-                lines += [f"const phototri_v2d {out_stem}{k} = {pr.doprint(e)};",
-                          f"{first} = {out_stem}{k}[0];", f"{second} = {out_stem}{k}[1];"]
+                lines.append(f"const phototri_v2d {out_stem}{k} = {pr.doprint(e)};")
+                lanes[0].append(f"{out_stem}{k}[0]")
+                lanes[1].append(f"{out_stem}{k}[1]")
+                k += 1
             else:
-                lines += [f"{first} = {pr.doprint(e)};", f"{second} = {pr.doprint(e)};"]
-            k += 1
+                lanes[0].append(pr.doprint(e))
+                lanes[1].append(pr.doprint(e))
+        seq = lanes[0] + lanes[1]
+        lines += [f"phototri_store2({b.name} + {b.size}*i + {q}, {seq[q]}, {seq[q + 1]});"
+                  for q in range(0, len(seq), 2)]
     return Vectors(point_loads=loads, per_point=per_point_lines, stores=lines, roots=bool(roots))
 
 

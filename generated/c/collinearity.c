@@ -67,9 +67,20 @@ static inline void phototri_sincos4(double x0, double x1, double x2, double x3, 
 #endif
 
 #if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+#include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 /* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
  * lane by lane, a double operand used in every lane). */
 typedef double phototri_v2d __attribute__((vector_size(16)));
+
+/* Two doubles to p[0], p[1] (any alignment). */
+static inline void phototri_store2(double *p, double a, double b) {
+  const phototri_v2d v = {a, b};
+  memcpy(p, &v, sizeof v);
+}
 #endif
 
 /* ---------------------------------------------------------------------------------- */
@@ -269,79 +280,53 @@ void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P
     const phototri_v2d t30 = du_dkappa*h1*t25 + t19*t24;
     const phototri_v2d t31 = -du_dkappa*h2*t25 - t15*t24;
     const phototri_v2d o0 = -f*t22 + x0;
-    xy[2*i + 0] = o0[0];
-    xy[2*i + 2] = o0[1];
     const phototri_v2d o1 = -f*t23 + y0_;
-    xy[2*i + 1] = o1[0];
-    xy[2*i + 3] = o1[1];
+    phototri_store2(xy + 2*i + 0, o0[0], o1[0]);
+    phototri_store2(xy + 2*i + 2, o0[1], o1[1]);
     const phototri_v2d o2 = -t26;
-    xy_D_ground[6*i + 0] = o2[0];
-    xy_D_ground[6*i + 6] = o2[1];
     const phototri_v2d o3 = -t27;
-    xy_D_ground[6*i + 1] = o3[0];
-    xy_D_ground[6*i + 7] = o3[1];
     const phototri_v2d o4 = -t28;
-    xy_D_ground[6*i + 2] = o4[0];
-    xy_D_ground[6*i + 8] = o4[1];
     const phototri_v2d o5 = -t29;
-    xy_D_ground[6*i + 3] = o5[0];
-    xy_D_ground[6*i + 9] = o5[1];
     const phototri_v2d o6 = -t30;
-    xy_D_ground[6*i + 4] = o6[0];
-    xy_D_ground[6*i + 10] = o6[1];
     const phototri_v2d o7 = -t31;
-    xy_D_ground[6*i + 5] = o7[0];
-    xy_D_ground[6*i + 11] = o7[1];
+    phototri_store2(xy_D_ground + 6*i + 0, o2[0], o3[0]);
+    phototri_store2(xy_D_ground + 6*i + 2, o4[0], o5[0]);
+    phototri_store2(xy_D_ground + 6*i + 4, o6[0], o7[0]);
+    phototri_store2(xy_D_ground + 6*i + 6, o2[1], o3[1]);
+    phototri_store2(xy_D_ground + 6*i + 8, o4[1], o5[1]);
+    phototri_store2(xy_D_ground + 6*i + 10, o6[1], o7[1]);
     const phototri_v2d o8 = t26;
-    xy_D_exterior[12*i + 0] = o8[0];
-    xy_D_exterior[12*i + 12] = o8[1];
     const phototri_v2d o9 = t27;
-    xy_D_exterior[12*i + 1] = o9[0];
-    xy_D_exterior[12*i + 13] = o9[1];
     const phototri_v2d o10 = t28;
-    xy_D_exterior[12*i + 2] = o10[0];
-    xy_D_exterior[12*i + 14] = o10[1];
     const phototri_v2d o11 = -du_dalpha*t24 + dw_dalpha*f*t25*u;
-    xy_D_exterior[12*i + 3] = o11[0];
-    xy_D_exterior[12*i + 15] = o11[1];
     const phototri_v2d o12 = -du_domega*t24 + dw_domega*f*t25*u;
-    xy_D_exterior[12*i + 4] = o12[0];
-    xy_D_exterior[12*i + 16] = o12[1];
     const phototri_v2d o13 = -du_dkappa*t24;
-    xy_D_exterior[12*i + 5] = o13[0];
-    xy_D_exterior[12*i + 17] = o13[1];
     const phototri_v2d o14 = t29;
-    xy_D_exterior[12*i + 6] = o14[0];
-    xy_D_exterior[12*i + 18] = o14[1];
     const phototri_v2d o15 = t30;
-    xy_D_exterior[12*i + 7] = o15[0];
-    xy_D_exterior[12*i + 19] = o15[1];
     const phototri_v2d o16 = t31;
-    xy_D_exterior[12*i + 8] = o16[0];
-    xy_D_exterior[12*i + 20] = o16[1];
     const phototri_v2d o17 = du_dkappa*dw_dalpha*f*t25 - dv_dalpha*t24;
-    xy_D_exterior[12*i + 9] = o17[0];
-    xy_D_exterior[12*i + 21] = o17[1];
     const phototri_v2d o18 = du_dkappa*dw_domega*f*t25 - dv_domega*t24;
-    xy_D_exterior[12*i + 10] = o18[0];
-    xy_D_exterior[12*i + 22] = o18[1];
     const phototri_v2d o19 = -dv_dkappa*t24;
-    xy_D_exterior[12*i + 11] = o19[0];
-    xy_D_exterior[12*i + 23] = o19[1];
+    phototri_store2(xy_D_exterior + 12*i + 0, o8[0], o9[0]);
+    phototri_store2(xy_D_exterior + 12*i + 2, o10[0], o11[0]);
+    phototri_store2(xy_D_exterior + 12*i + 4, o12[0], o13[0]);
+    phototri_store2(xy_D_exterior + 12*i + 6, o14[0], o15[0]);
+    phototri_store2(xy_D_exterior + 12*i + 8, o16[0], o17[0]);
+    phototri_store2(xy_D_exterior + 12*i + 10, o18[0], o19[0]);
+    phototri_store2(xy_D_exterior + 12*i + 12, o8[1], o9[1]);
+    phototri_store2(xy_D_exterior + 12*i + 14, o10[1], o11[1]);
+    phototri_store2(xy_D_exterior + 12*i + 16, o12[1], o13[1]);
+    phototri_store2(xy_D_exterior + 12*i + 18, o14[1], o15[1]);
+    phototri_store2(xy_D_exterior + 12*i + 20, o16[1], o17[1]);
+    phototri_store2(xy_D_exterior + 12*i + 22, o18[1], o19[1]);
     const phototri_v2d o20 = -t22;
-    xy_D_interior[6*i + 0] = o20[0];
-    xy_D_interior[6*i + 6] = o20[1];
-    xy_D_interior[6*i + 1] = 1;
-    xy_D_interior[6*i + 7] = 1;
-    xy_D_interior[6*i + 2] = 0;
-    xy_D_interior[6*i + 8] = 0;
-    const phototri_v2d o23 = -t23;
-    xy_D_interior[6*i + 3] = o23[0];
-    xy_D_interior[6*i + 9] = o23[1];
-    xy_D_interior[6*i + 4] = 0;
-    xy_D_interior[6*i + 10] = 0;
-    xy_D_interior[6*i + 5] = 1;
-    xy_D_interior[6*i + 11] = 1;
+    const phototri_v2d o21 = -t23;
+    phototri_store2(xy_D_interior + 6*i + 0, o20[0], 1);
+    phototri_store2(xy_D_interior + 6*i + 2, 0, o21[0]);
+    phototri_store2(xy_D_interior + 6*i + 4, 0, 1);
+    phototri_store2(xy_D_interior + 6*i + 6, o20[1], 1);
+    phototri_store2(xy_D_interior + 6*i + 8, 0, o21[1]);
+    phototri_store2(xy_D_interior + 6*i + 10, 0, 1);
   }
 #endif
   for (i = i0; i < n; ++i) {
@@ -854,79 +839,53 @@ void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P
     const phototri_v2d t27 = -du_dkappa*h1*t22 + t14*t21;
     const phototri_v2d t28 = -du_dkappa*h2*t22 + t15*t21;
     const phototri_v2d o0 = -f*t19 + x0;
-    xy[2*i + 0] = o0[0];
-    xy[2*i + 2] = o0[1];
     const phototri_v2d o1 = -f*t20 + y0_;
-    xy[2*i + 1] = o1[0];
-    xy[2*i + 3] = o1[1];
+    phototri_store2(xy + 2*i + 0, o0[0], o1[0]);
+    phototri_store2(xy + 2*i + 2, o0[1], o1[1]);
     const phototri_v2d o2 = -t23;
-    xy_D_ground[6*i + 0] = o2[0];
-    xy_D_ground[6*i + 6] = o2[1];
     const phototri_v2d o3 = -t24;
-    xy_D_ground[6*i + 1] = o3[0];
-    xy_D_ground[6*i + 7] = o3[1];
     const phototri_v2d o4 = -t25;
-    xy_D_ground[6*i + 2] = o4[0];
-    xy_D_ground[6*i + 8] = o4[1];
     const phototri_v2d o5 = -t26;
-    xy_D_ground[6*i + 3] = o5[0];
-    xy_D_ground[6*i + 9] = o5[1];
     const phototri_v2d o6 = -t27;
-    xy_D_ground[6*i + 4] = o6[0];
-    xy_D_ground[6*i + 10] = o6[1];
     const phototri_v2d o7 = -t28;
-    xy_D_ground[6*i + 5] = o7[0];
-    xy_D_ground[6*i + 11] = o7[1];
+    phototri_store2(xy_D_ground + 6*i + 0, o2[0], o3[0]);
+    phototri_store2(xy_D_ground + 6*i + 2, o4[0], o5[0]);
+    phototri_store2(xy_D_ground + 6*i + 4, o6[0], o7[0]);
+    phototri_store2(xy_D_ground + 6*i + 6, o2[1], o3[1]);
+    phototri_store2(xy_D_ground + 6*i + 8, o4[1], o5[1]);
+    phototri_store2(xy_D_ground + 6*i + 10, o6[1], o7[1]);
     const phototri_v2d o8 = t23;
-    xy_D_exterior[12*i + 0] = o8[0];
-    xy_D_exterior[12*i + 12] = o8[1];
     const phototri_v2d o9 = t24;
-    xy_D_exterior[12*i + 1] = o9[0];
-    xy_D_exterior[12*i + 13] = o9[1];
     const phototri_v2d o10 = t25;
-    xy_D_exterior[12*i + 2] = o10[0];
-    xy_D_exterior[12*i + 14] = o10[1];
     const phototri_v2d o11 = -du_domega*t21 + dw_domega*f*t22*u;
-    xy_D_exterior[12*i + 3] = o11[0];
-    xy_D_exterior[12*i + 15] = o11[1];
     const phototri_v2d o12 = -du_dphi*t21 + dw_dphi*f*t22*u;
-    xy_D_exterior[12*i + 4] = o12[0];
-    xy_D_exterior[12*i + 16] = o12[1];
     const phototri_v2d o13 = -du_dkappa*t21;
-    xy_D_exterior[12*i + 5] = o13[0];
-    xy_D_exterior[12*i + 17] = o13[1];
     const phototri_v2d o14 = t26;
-    xy_D_exterior[12*i + 6] = o14[0];
-    xy_D_exterior[12*i + 18] = o14[1];
     const phototri_v2d o15 = t27;
-    xy_D_exterior[12*i + 7] = o15[0];
-    xy_D_exterior[12*i + 19] = o15[1];
     const phototri_v2d o16 = t28;
-    xy_D_exterior[12*i + 8] = o16[0];
-    xy_D_exterior[12*i + 20] = o16[1];
     const phototri_v2d o17 = du_dkappa*dw_domega*f*t22 - dv_domega*t21;
-    xy_D_exterior[12*i + 9] = o17[0];
-    xy_D_exterior[12*i + 21] = o17[1];
     const phototri_v2d o18 = du_dkappa*dw_dphi*f*t22 - dv_dphi*t21;
-    xy_D_exterior[12*i + 10] = o18[0];
-    xy_D_exterior[12*i + 22] = o18[1];
     const phototri_v2d o19 = -dv_dkappa*t21;
-    xy_D_exterior[12*i + 11] = o19[0];
-    xy_D_exterior[12*i + 23] = o19[1];
+    phototri_store2(xy_D_exterior + 12*i + 0, o8[0], o9[0]);
+    phototri_store2(xy_D_exterior + 12*i + 2, o10[0], o11[0]);
+    phototri_store2(xy_D_exterior + 12*i + 4, o12[0], o13[0]);
+    phototri_store2(xy_D_exterior + 12*i + 6, o14[0], o15[0]);
+    phototri_store2(xy_D_exterior + 12*i + 8, o16[0], o17[0]);
+    phototri_store2(xy_D_exterior + 12*i + 10, o18[0], o19[0]);
+    phototri_store2(xy_D_exterior + 12*i + 12, o8[1], o9[1]);
+    phototri_store2(xy_D_exterior + 12*i + 14, o10[1], o11[1]);
+    phototri_store2(xy_D_exterior + 12*i + 16, o12[1], o13[1]);
+    phototri_store2(xy_D_exterior + 12*i + 18, o14[1], o15[1]);
+    phototri_store2(xy_D_exterior + 12*i + 20, o16[1], o17[1]);
+    phototri_store2(xy_D_exterior + 12*i + 22, o18[1], o19[1]);
     const phototri_v2d o20 = -t19;
-    xy_D_interior[6*i + 0] = o20[0];
-    xy_D_interior[6*i + 6] = o20[1];
-    xy_D_interior[6*i + 1] = 1;
-    xy_D_interior[6*i + 7] = 1;
-    xy_D_interior[6*i + 2] = 0;
-    xy_D_interior[6*i + 8] = 0;
-    const phototri_v2d o23 = -t20;
-    xy_D_interior[6*i + 3] = o23[0];
-    xy_D_interior[6*i + 9] = o23[1];
-    xy_D_interior[6*i + 4] = 0;
-    xy_D_interior[6*i + 10] = 0;
-    xy_D_interior[6*i + 5] = 1;
-    xy_D_interior[6*i + 11] = 1;
+    const phototri_v2d o21 = -t20;
+    phototri_store2(xy_D_interior + 6*i + 0, o20[0], 1);
+    phototri_store2(xy_D_interior + 6*i + 2, 0, o21[0]);
+    phototri_store2(xy_D_interior + 6*i + 4, 0, 1);
+    phototri_store2(xy_D_interior + 6*i + 6, o20[1], 1);
+    phototri_store2(xy_D_interior + 6*i + 8, 0, o21[1]);
+    phototri_store2(xy_D_interior + 6*i + 10, 0, 1);
   }
 #endif
   for (i = i0; i < n; ++i) {

@@ -7,9 +7,20 @@
 #define PHOTOTRI_CHUNK 64
 
 #if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+#include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 /* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
  * lane by lane, a double operand used in every lane). */
 typedef double phototri_v2d __attribute__((vector_size(16)));
+
+/* Two doubles to p[0], p[1] (any alignment). */
+static inline void phototri_store2(double *p, double a, double b) {
+  const phototri_v2d v = {a, b};
+  memcpy(p, &v, sizeof v);
+}
 #endif
 
 /* ---------------------------------------------------------------------------------- */
@@ -136,116 +147,71 @@ void phototri_strip_polynomial_batch(size_t n, const double *PHOTOTRI_RESTRICT p
     const phototri_v2d t7 = a1 + a3*t6 - a4*t5 + 1;
     const phototri_v2d t8 = a2 + a3*t5 + a4*t6;
     const phototri_v2d o0 = a0 + a1*xs - a2*ys + a3*t0 - a3*t1 - a4*t3 + xs;
-    P[3*i + 0] = o0[0];
-    P[3*i + 3] = o0[1];
     const phototri_v2d o1 = a1*ys + a2*xs + a3*t3 + a4*t0 - a4*t1 + b0 + ys;
-    P[3*i + 1] = o1[0];
-    P[3*i + 4] = o1[1];
     const phototri_v2d o2 = c0 + c1*xs + c2*ys + c3*t0 + c4*t2 + zs;
-    P[3*i + 2] = o2[0];
-    P[3*i + 5] = o2[1];
-    P_D_coef[33*i + 0] = 1;
-    P_D_coef[33*i + 33] = 1;
-    P_D_coef[33*i + 1] = 0;
-    P_D_coef[33*i + 34] = 0;
-    const phototri_v2d o5 = xs;
-    P_D_coef[33*i + 2] = o5[0];
-    P_D_coef[33*i + 35] = o5[1];
-    const phototri_v2d o6 = -ys;
-    P_D_coef[33*i + 3] = o6[0];
-    P_D_coef[33*i + 36] = o6[1];
-    const phototri_v2d o7 = t4;
-    P_D_coef[33*i + 4] = o7[0];
-    P_D_coef[33*i + 37] = o7[1];
-    const phototri_v2d o8 = -t3;
-    P_D_coef[33*i + 5] = o8[0];
-    P_D_coef[33*i + 38] = o8[1];
-    P_D_coef[33*i + 6] = 0;
-    P_D_coef[33*i + 39] = 0;
-    P_D_coef[33*i + 7] = 0;
-    P_D_coef[33*i + 40] = 0;
-    P_D_coef[33*i + 8] = 0;
-    P_D_coef[33*i + 41] = 0;
-    P_D_coef[33*i + 9] = 0;
-    P_D_coef[33*i + 42] = 0;
-    P_D_coef[33*i + 10] = 0;
-    P_D_coef[33*i + 43] = 0;
-    P_D_coef[33*i + 11] = 0;
-    P_D_coef[33*i + 44] = 0;
-    P_D_coef[33*i + 12] = 1;
-    P_D_coef[33*i + 45] = 1;
-    const phototri_v2d o16 = ys;
-    P_D_coef[33*i + 13] = o16[0];
-    P_D_coef[33*i + 46] = o16[1];
-    const phototri_v2d o17 = xs;
-    P_D_coef[33*i + 14] = o17[0];
-    P_D_coef[33*i + 47] = o17[1];
-    const phototri_v2d o18 = t3;
-    P_D_coef[33*i + 15] = o18[0];
-    P_D_coef[33*i + 48] = o18[1];
-    const phototri_v2d o19 = t4;
-    P_D_coef[33*i + 16] = o19[0];
-    P_D_coef[33*i + 49] = o19[1];
-    P_D_coef[33*i + 17] = 0;
-    P_D_coef[33*i + 50] = 0;
-    P_D_coef[33*i + 18] = 0;
-    P_D_coef[33*i + 51] = 0;
-    P_D_coef[33*i + 19] = 0;
-    P_D_coef[33*i + 52] = 0;
-    P_D_coef[33*i + 20] = 0;
-    P_D_coef[33*i + 53] = 0;
-    P_D_coef[33*i + 21] = 0;
-    P_D_coef[33*i + 54] = 0;
-    P_D_coef[33*i + 22] = 0;
-    P_D_coef[33*i + 55] = 0;
-    P_D_coef[33*i + 23] = 0;
-    P_D_coef[33*i + 56] = 0;
-    P_D_coef[33*i + 24] = 0;
-    P_D_coef[33*i + 57] = 0;
-    P_D_coef[33*i + 25] = 0;
-    P_D_coef[33*i + 58] = 0;
-    P_D_coef[33*i + 26] = 0;
-    P_D_coef[33*i + 59] = 0;
-    P_D_coef[33*i + 27] = 0;
-    P_D_coef[33*i + 60] = 0;
-    P_D_coef[33*i + 28] = 1;
-    P_D_coef[33*i + 61] = 1;
-    const phototri_v2d o32 = xs;
-    P_D_coef[33*i + 29] = o32[0];
-    P_D_coef[33*i + 62] = o32[1];
-    const phototri_v2d o33 = ys;
-    P_D_coef[33*i + 30] = o33[0];
-    P_D_coef[33*i + 63] = o33[1];
-    const phototri_v2d o34 = t0;
-    P_D_coef[33*i + 31] = o34[0];
-    P_D_coef[33*i + 64] = o34[1];
-    const phototri_v2d o35 = t2;
-    P_D_coef[33*i + 32] = o35[0];
-    P_D_coef[33*i + 65] = o35[1];
-    const phototri_v2d o36 = t7;
-    P_D_p[9*i + 0] = o36[0];
-    P_D_p[9*i + 9] = o36[1];
-    const phototri_v2d o37 = -t8;
-    P_D_p[9*i + 1] = o37[0];
-    P_D_p[9*i + 10] = o37[1];
-    P_D_p[9*i + 2] = 0;
-    P_D_p[9*i + 11] = 0;
-    const phototri_v2d o39 = t8;
-    P_D_p[9*i + 3] = o39[0];
-    P_D_p[9*i + 12] = o39[1];
-    const phototri_v2d o40 = t7;
-    P_D_p[9*i + 4] = o40[0];
-    P_D_p[9*i + 13] = o40[1];
-    P_D_p[9*i + 5] = 0;
-    P_D_p[9*i + 14] = 0;
-    const phototri_v2d o42 = c1 + c3*t6 + c4*ys;
-    P_D_p[9*i + 6] = o42[0];
-    P_D_p[9*i + 15] = o42[1];
-    const phototri_v2d o43 = c2 + c4*xs;
-    P_D_p[9*i + 7] = o43[0];
-    P_D_p[9*i + 16] = o43[1];
-    P_D_p[9*i + 8] = 1;
-    P_D_p[9*i + 17] = 1;
+    phototri_store2(P + 3*i + 0, o0[0], o1[0]);
+    phototri_store2(P + 3*i + 2, o2[0], o0[1]);
+    phototri_store2(P + 3*i + 4, o1[1], o2[1]);
+    const phototri_v2d o3 = xs;
+    const phototri_v2d o4 = -ys;
+    const phototri_v2d o5 = t4;
+    const phototri_v2d o6 = -t3;
+    const phototri_v2d o7 = ys;
+    const phototri_v2d o8 = xs;
+    const phototri_v2d o9 = t3;
+    const phototri_v2d o10 = t4;
+    const phototri_v2d o11 = xs;
+    const phototri_v2d o12 = ys;
+    const phototri_v2d o13 = t0;
+    const phototri_v2d o14 = t2;
+    phototri_store2(P_D_coef + 33*i + 0, 1, 0);
+    phototri_store2(P_D_coef + 33*i + 2, o3[0], o4[0]);
+    phototri_store2(P_D_coef + 33*i + 4, o5[0], o6[0]);
+    phototri_store2(P_D_coef + 33*i + 6, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 8, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 10, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 12, 1, o7[0]);
+    phototri_store2(P_D_coef + 33*i + 14, o8[0], o9[0]);
+    phototri_store2(P_D_coef + 33*i + 16, o10[0], 0);
+    phototri_store2(P_D_coef + 33*i + 18, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 20, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 22, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 24, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 26, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 28, 1, o11[0]);
+    phototri_store2(P_D_coef + 33*i + 30, o12[0], o13[0]);
+    phototri_store2(P_D_coef + 33*i + 32, o14[0], 1);
+    phototri_store2(P_D_coef + 33*i + 34, 0, o3[1]);
+    phototri_store2(P_D_coef + 33*i + 36, o4[1], o5[1]);
+    phototri_store2(P_D_coef + 33*i + 38, o6[1], 0);
+    phototri_store2(P_D_coef + 33*i + 40, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 42, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 44, 0, 1);
+    phototri_store2(P_D_coef + 33*i + 46, o7[1], o8[1]);
+    phototri_store2(P_D_coef + 33*i + 48, o9[1], o10[1]);
+    phototri_store2(P_D_coef + 33*i + 50, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 52, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 54, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 56, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 58, 0, 0);
+    phototri_store2(P_D_coef + 33*i + 60, 0, 1);
+    phototri_store2(P_D_coef + 33*i + 62, o11[1], o12[1]);
+    phototri_store2(P_D_coef + 33*i + 64, o13[1], o14[1]);
+    const phototri_v2d o15 = t7;
+    const phototri_v2d o16 = -t8;
+    const phototri_v2d o17 = t8;
+    const phototri_v2d o18 = t7;
+    const phototri_v2d o19 = c1 + c3*t6 + c4*ys;
+    const phototri_v2d o20 = c2 + c4*xs;
+    phototri_store2(P_D_p + 9*i + 0, o15[0], o16[0]);
+    phototri_store2(P_D_p + 9*i + 2, 0, o17[0]);
+    phototri_store2(P_D_p + 9*i + 4, o18[0], 0);
+    phototri_store2(P_D_p + 9*i + 6, o19[0], o20[0]);
+    phototri_store2(P_D_p + 9*i + 8, 1, o15[1]);
+    phototri_store2(P_D_p + 9*i + 10, o16[1], 0);
+    phototri_store2(P_D_p + 9*i + 12, o17[1], o18[1]);
+    phototri_store2(P_D_p + 9*i + 14, 0, o19[1]);
+    phototri_store2(P_D_p + 9*i + 16, o20[1], 1);
   }
 #endif
   for (i = i0; i < n; ++i) {
