@@ -100,6 +100,7 @@ class Vectors:
     point_loads: list[str]  # "const phototri_v2d <sym> = {<a>[<size>*i + <j>], <a>[<size>*i + <size + j>]};"
     per_point: list[str]    # the assignments, each root before the first line that takes it
     stores: list[str]       # per block: "const phototri_v2d <o> = <entry>;", then its stores
+    prefetches: list[str]   # the output records PHOTOTRI_AHEAD points on, a cache line apart
     roots: bool             # takes square roots (phototri_sqrt2)
 
 
@@ -271,7 +272,10 @@ def _vectors(program: ir.Program, names: dict, used: set) -> Vectors | None:
         seq = lanes[0] + lanes[1]
         lines += [f"phototri_store2({b.name} + {b.size}*i + {q}, {seq[q]}, {seq[q + 1]});"
                   for q in range(0, len(seq), 2)]
-    return Vectors(point_loads=loads, per_point=per_point_lines, stores=lines, roots=bool(roots))
+    prefetches = [f"__builtin_prefetch({b.name} + {b.size}*(i + PHOTOTRI_AHEAD){f' + {q}' if q else ''}, 1);"
+                  for b in program.blocks for q in range(0, 2 * b.size, 8)]
+    return Vectors(point_loads=loads, per_point=per_point_lines, stores=lines, prefetches=prefetches,
+                   roots=bool(roots))
 
 
 def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CBody:

@@ -76,6 +76,11 @@ static inline void phototri_sincos4(double x0, double x1, double x2, double x3, 
  * lane by lane, a double operand used in every lane). */
 typedef double phototri_v2d __attribute__((vector_size(16)));
 
+/* Points ahead whose output records the vector loops prefetch for writing: the stores
+ * then find their cache lines there, rather than wait for them to be read (a batch that
+ * does not stay in cache). */
+#define PHOTOTRI_AHEAD 8
+
 /* Two doubles to p[0], p[1] (any alignment). */
 static inline void phototri_store2(double *p, double a, double b) {
   const phototri_v2d v = {a, b};
@@ -252,6 +257,16 @@ void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(xy + 2*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(xy_D_ground + 6*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(xy_D_ground + 6*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(xy_D_exterior + 12*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(xy_D_exterior + 12*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(xy_D_exterior + 12*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(xy_D_interior + 6*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(xy_D_interior + 6*(i + PHOTOTRI_AHEAD) + 8, 1);
+    }
     const phototri_v2d XG = {P_G[3*i + 0], P_G[3*i + 3]};
     const phototri_v2d YG = {P_G[3*i + 1], P_G[3*i + 4]};
     const phototri_v2d ZG = {P_G[3*i + 2], P_G[3*i + 5]};
@@ -811,6 +826,16 @@ void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(xy + 2*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(xy_D_ground + 6*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(xy_D_ground + 6*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(xy_D_exterior + 12*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(xy_D_exterior + 12*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(xy_D_exterior + 12*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(xy_D_interior + 6*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(xy_D_interior + 6*(i + PHOTOTRI_AHEAD) + 8, 1);
+    }
     const phototri_v2d XG = {P_G[3*i + 0], P_G[3*i + 3]};
     const phototri_v2d YG = {P_G[3*i + 1], P_G[3*i + 4]};
     const phototri_v2d ZG = {P_G[3*i + 2], P_G[3*i + 5]};

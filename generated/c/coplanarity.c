@@ -76,6 +76,11 @@ static inline void phototri_sincos4(double x0, double x1, double x2, double x3, 
  * lane by lane, a double operand used in every lane). */
 typedef double phototri_v2d __attribute__((vector_size(16)));
 
+/* Points ahead whose output records the vector loops prefetch for writing: the stores
+ * then find their cache lines there, rather than wait for them to be read (a batch that
+ * does not stay in cache). */
+#define PHOTOTRI_AHEAD 8
+
 /* Two doubles to p[0], p[1] (any alignment). */
 static inline void phototri_store2(double *p, double a, double b) {
   const phototri_v2d v = {a, b};
@@ -280,6 +285,12 @@ void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(F + 1*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(F_D_angles + 6*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(F_D_angles + 6*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(F_D_obs + 4*(i + PHOTOTRI_AHEAD), 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -800,6 +811,12 @@ void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_R
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(F + 1*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(F_D_orientation + 5*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(F_D_orientation + 5*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(F_D_obs + 4*(i + PHOTOTRI_AHEAD), 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -1343,6 +1360,22 @@ void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *P
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(G + 5*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(G + 5*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 24, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 32, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 40, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 48, 1);
+      __builtin_prefetch(G_D_obs + 20*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(G_D_obs + 20*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(G_D_obs + 20*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(G_D_obs + 20*(i + PHOTOTRI_AHEAD) + 24, 1);
+      __builtin_prefetch(G_D_obs + 20*(i + PHOTOTRI_AHEAD) + 32, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -2089,6 +2122,12 @@ void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(F + 1*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(F_D_angles + 6*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(F_D_angles + 6*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(F_D_obs + 4*(i + PHOTOTRI_AHEAD), 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -2600,6 +2639,12 @@ void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_R
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(F + 1*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(F_D_orientation + 5*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(F_D_orientation + 5*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(F_D_obs + 4*(i + PHOTOTRI_AHEAD), 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -3130,6 +3175,22 @@ void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *P
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(G + 5*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(G + 5*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 24, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 32, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 40, 1);
+      __builtin_prefetch(G_D_orientation + 25*(i + PHOTOTRI_AHEAD) + 48, 1);
+      __builtin_prefetch(G_D_obs + 20*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(G_D_obs + 20*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(G_D_obs + 20*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(G_D_obs + 20*(i + PHOTOTRI_AHEAD) + 24, 1);
+      __builtin_prefetch(G_D_obs + 20*(i + PHOTOTRI_AHEAD) + 32, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};

@@ -76,6 +76,11 @@ static inline void phototri_sincos4(double x0, double x1, double x2, double x3, 
  * lane by lane, a double operand used in every lane). */
 typedef double phototri_v2d __attribute__((vector_size(16)));
 
+/* Points ahead whose output records the vector loops prefetch for writing: the stores
+ * then find their cache lines there, rather than wait for them to be read (a batch that
+ * does not stay in cache). */
+#define PHOTOTRI_AHEAD 8
+
 /* Two doubles to p[0], p[1] (any alignment). */
 static inline void phototri_store2(double *p, double a, double b) {
   const phototri_v2d v = {a, b};
@@ -290,6 +295,12 @@ void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 16, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -1139,6 +1150,19 @@ void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRI
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 24, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 32, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 40, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 48, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 56, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 64, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 72, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -2107,6 +2131,12 @@ void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 16, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -2956,6 +2986,19 @@ void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRI
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 24, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 32, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 40, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 48, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 56, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 64, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 72, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -3870,6 +3913,12 @@ void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 16, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -4697,6 +4746,28 @@ void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRI
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 24, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 32, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 40, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 48, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 56, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 64, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 72, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 80, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 88, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 96, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 104, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 112, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 120, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 128, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 136, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 144, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -5808,6 +5879,12 @@ void phototri_model_point_aok_closest_batch(size_t n, const double *PHOTOTRI_RES
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 16, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -6535,6 +6612,19 @@ void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTR
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 24, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 32, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 40, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 48, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 56, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 64, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 72, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -7334,6 +7424,12 @@ void phototri_model_point_opk_closest_batch(size_t n, const double *PHOTOTRI_RES
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 16, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -8060,6 +8156,19 @@ void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTR
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 24, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 32, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 40, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 48, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 56, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 64, 1);
+      __builtin_prefetch(T_D_all + 39*(i + PHOTOTRI_AHEAD) + 72, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -8805,6 +8914,12 @@ void phototri_model_point_rot_closest_batch(size_t n, const double *PHOTOTRI_RES
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_obs + 12*(i + PHOTOTRI_AHEAD) + 16, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};
@@ -9509,6 +9624,28 @@ void phototri_model_point_rot_full_closest_batch(size_t n, const double *PHOTOTR
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(T + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 24, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 32, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 40, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 48, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 56, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 64, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 72, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 80, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 88, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 96, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 104, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 112, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 120, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 128, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 136, 1);
+      __builtin_prefetch(T_D_all + 75*(i + PHOTOTRI_AHEAD) + 144, 1);
+    }
     const phototri_v2d x = {obs[4*i + 0], obs[4*i + 4]};
     const phototri_v2d y = {obs[4*i + 1], obs[4*i + 5]};
     const phototri_v2d xr = {obs[4*i + 2], obs[4*i + 6]};

@@ -16,6 +16,11 @@
  * lane by lane, a double operand used in every lane). */
 typedef double phototri_v2d __attribute__((vector_size(16)));
 
+/* Points ahead whose output records the vector loops prefetch for writing: the stores
+ * then find their cache lines there, rather than wait for them to be read (a batch that
+ * does not stay in cache). */
+#define PHOTOTRI_AHEAD 8
+
 /* Two doubles to p[0], p[1] (any alignment). */
 static inline void phototri_store2(double *p, double a, double b) {
   const phototri_v2d v = {a, b};
@@ -134,6 +139,21 @@ void phototri_strip_polynomial_batch(size_t n, const double *PHOTOTRI_RESTRICT p
    * go through the plain loop below. */
   for (; n - i0 >= 2; i0 += 2) {
     i = i0;
+    if (n - i > PHOTOTRI_AHEAD + 1) {
+      __builtin_prefetch(P + 3*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(P_D_coef + 33*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(P_D_coef + 33*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(P_D_coef + 33*(i + PHOTOTRI_AHEAD) + 16, 1);
+      __builtin_prefetch(P_D_coef + 33*(i + PHOTOTRI_AHEAD) + 24, 1);
+      __builtin_prefetch(P_D_coef + 33*(i + PHOTOTRI_AHEAD) + 32, 1);
+      __builtin_prefetch(P_D_coef + 33*(i + PHOTOTRI_AHEAD) + 40, 1);
+      __builtin_prefetch(P_D_coef + 33*(i + PHOTOTRI_AHEAD) + 48, 1);
+      __builtin_prefetch(P_D_coef + 33*(i + PHOTOTRI_AHEAD) + 56, 1);
+      __builtin_prefetch(P_D_coef + 33*(i + PHOTOTRI_AHEAD) + 64, 1);
+      __builtin_prefetch(P_D_p + 9*(i + PHOTOTRI_AHEAD), 1);
+      __builtin_prefetch(P_D_p + 9*(i + PHOTOTRI_AHEAD) + 8, 1);
+      __builtin_prefetch(P_D_p + 9*(i + PHOTOTRI_AHEAD) + 16, 1);
+    }
     const phototri_v2d xs = {p[3*i + 0], p[3*i + 3]};
     const phototri_v2d ys = {p[3*i + 1], p[3*i + 4]};
     const phototri_v2d zs = {p[3*i + 2], p[3*i + 5]};
