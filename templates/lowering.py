@@ -65,7 +65,9 @@ def _used(program: ir.Program) -> set[sp.Symbol]:
 @dataclass
 class Roots:
     """The batch loop in chunks of points, where the per-point work takes square roots:
-    one pass forms the roots' arguments, one takes the roots, one does the rest.
+    one pass forms the roots' arguments, one takes the roots, one does the rest. The path
+    of a compiler without GCC's vector extension (see Vectors), where the target has SSE2
+    or AVX.
 
     gcc keeps sqrt's errno path (a library call for a negative argument) in a loop unless
     -fno-math-errno is given, for the whole translation unit only, and a loop with the
