@@ -26,7 +26,8 @@ generate: $(STAMP)
 check-generated: $(STAMP)
 	$(GEN) --check generated
 
-# The generated C compiles clean as C99 (gcc and clang) and as C++.
+# The generated C compiles clean as C99 (gcc and clang) and as C++, file by file and as one
+# translation unit (a unity build: the shared helpers are defined once).
 check-c:
 	@for f in generated/c/*.c; do \
 	  gcc -std=c99 $(CWARN) -c $$f -o /dev/null || exit 1; \
@@ -35,7 +36,11 @@ check-c:
 	  gcc -std=c99 -mavx $(CWARN) -c $$f -o /dev/null || exit 1; \
 	  clang -std=c99 -mavx $(CWARN) -c $$f -o /dev/null || exit 1; \
 	  g++ -x c++ -mavx $(CWARN) -c $$f -o /dev/null || exit 1; \
-	done; echo "generated/c compiles clean (gcc and clang -std=c99, g++; also with -mavx) with $(CWARN)"
+	done; \
+	mkdir -p build && cat generated/c/*.c > build/unity.c; \
+	for cc in "gcc -std=c99" "gcc -std=c99 -mavx" "clang -std=c99 -mavx" "g++ -x c++"; do \
+	  $$cc $(CWARN) -I generated/c -c build/unity.c -o /dev/null || exit 1; \
+	done; echo "generated/c compiles clean (gcc and clang -std=c99, g++; also with -mavx; also as one translation unit) with $(CWARN)"
 
 test: $(STAMP)
 	$(PY) -m pytest

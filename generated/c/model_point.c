@@ -71,6 +71,9 @@ static inline void phototri_sincos4(double x0, double x1, double x2, double x3, 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+/* once per translation unit: the generated files may be compiled as one (a unity build) */
+#ifndef PHOTOTRI_V2D_DEFINED
+#define PHOTOTRI_V2D_DEFINED
 
 /* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
  * lane by lane, a double operand used in every lane). */
@@ -86,6 +89,9 @@ static inline void phototri_store2(double *p, double a, double b) {
   const phototri_v2d v = {a, b};
   memcpy(p, &v, sizeof v);
 }
+#endif
+#ifndef PHOTOTRI_SQRT2_DEFINED
+#define PHOTOTRI_SQRT2_DEFINED
 
 /* Square roots of both lanes, correctly rounded as sqrt's (IEEE 754), so the plain loop's
  * values; with SSE2 one sqrtpd, which leaves errno alone where sqrt would set EDOM (a
@@ -98,6 +104,7 @@ static inline phototri_v2d phototri_sqrt2(phototri_v2d x) {
   return r;
 #endif
 }
+#endif
 #endif
 
 /* ---------------------------------------------------------------------------------- */

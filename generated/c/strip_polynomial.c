@@ -11,6 +11,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+/* once per translation unit: the generated files may be compiled as one (a unity build) */
+#ifndef PHOTOTRI_V2D_DEFINED
+#define PHOTOTRI_V2D_DEFINED
 
 /* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
  * lane by lane, a double operand used in every lane). */
@@ -26,6 +29,7 @@ static inline void phototri_store2(double *p, double a, double b) {
   const phototri_v2d v = {a, b};
   memcpy(p, &v, sizeof v);
 }
+#endif
 #endif
 
 /* ---------------------------------------------------------------------------------- */
