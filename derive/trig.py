@@ -1,12 +1,14 @@
 """The sines and cosines the C kernels evaluate with wide vectors: reduction and polynomials.
 
-Much of a kernel that takes angles is its sines and cosines (six pairs in the model point,
-three in the absolute orientation). libm's ``sin``/``cos`` are one call per angle. Where
-the target has 256-bit vectors (AVX) and the compiler GNU C's vector extensions, the C
-kernels take four angles' sines and cosines in one vector (``phototri_sincos4`` in
-generated/c, rendered by templates/c/sincos.c.jinja); elsewhere they call libm, which was
-measured faster than this polynomial in two-lane (SSE2) vectors. The numpy kernels keep
-numpy's own ``sin`` and ``cos``.
+About half of a kernel that takes angles is its sines and cosines (six pairs in the model
+point, three in the absolute orientation; bench/trig_share.py). libm's ``sin``/``cos`` are
+one call per angle. Where the target has 256-bit vectors (AVX) and the compiler GNU C's
+vector extensions, the C kernels with five or more angles take four angles' sines and
+cosines in one vector (``phototri_sincos4`` in generated/c, rendered by
+templates/c/sincos.c.jinja; templates/lowering.py VECTOR_TRIG_MIN_ANGLES); elsewhere they
+call libm, which was measured faster than this polynomial in two-lane (SSE2) vectors, and
+than one vector of it for three angles. The numpy kernels keep numpy's own ``sin`` and
+``cos``.
 
 For |x| <= :data:`BOUND` (radians):
 

@@ -128,19 +128,27 @@ def _trig_args(exprs) -> list[sp.Expr]:
     return out
 
 
+#: Fewest angles for which a body takes its sines and cosines from phototri_sincos4: one
+#: vector of four is one long dependency chain (reduction, polynomial, quadrant), slower
+#: than three libm calls in the absolute orientation; two vectors overlap, and the model
+#: point's six angles gain (bench/trig_share.py: 0.87 of libm at -O3 -march=native).
+VECTOR_TRIG_MIN_ANGLES = 5
+
+
 def _sincos_lines(seq, stores, point_exprs, inputs: set, names: dict) -> tuple[int, list[str], dict] | None:
     """Where and how the sines and cosines of a body are taken by phototri_sincos4.
 
     ``seq``: the assignments in the order they are printed; ``stores``: the output
     expressions after them; ``point_exprs``: work in a batch loop, where no angle may be
     (the call is made once, before it). Returns (index in seq to insert at, the lines,
-    {argument: (sines' array, cosines' array, lane)}), or None when the body keeps libm's calls: no trigonometry, an
-    angle that is per point, or an argument not yet defined where its first use is.
+    {argument: (sines' array, cosines' array, lane)}), or None when the body keeps libm's
+    calls: fewer than VECTOR_TRIG_MIN_ANGLES angles, an angle that is per point, or an
+    argument not yet defined where its first use is.
     """
     if _trig_args(point_exprs):
         return None
     args = _trig_args([a.expr for a in seq] + list(stores))
-    if not args or any(_trig_args([x]) for x in args):
+    if len(args) < VECTOR_TRIG_MIN_ANGLES or any(_trig_args([x]) for x in args):
         return None
     first = next((i for i, a in enumerate(seq) if _trig_args([a.expr])), len(seq))
     known = set(inputs) | {a.symbol for a in seq[:first]}

@@ -6,66 +6,6 @@
 /* Points per chunk of a batch loop that takes square roots (see the batch functions). */
 #define PHOTOTRI_CHUNK 64
 
-#ifndef PHOTOTRI_SINCOS4_DEFINED
-#define PHOTOTRI_SINCOS4_DEFINED
-/* The kernels' sines and cosines; see derive/trig.py. Where the target has 256-bit
- * vectors (AVX) and the compiler GNU C's vector extensions, phototri_sincos4 takes four
- * angles in one vector: reduction r = x - k pi/2 (pi/2 in three parts, the first two of
- * 33 bits, so k P1 and k P2 are exact; k rounded by the sum with 1.5 * 2^52, round to
- * nearest assumed), sin r and cos r by degree-5 polynomials in r^2 on |r| <= pi/4, the
- * quadrant selected by products with 0 and 1 (exact); within 1.5 ulp (tests/test_trig.py);
- * |x| > 1024.0 rad, NaN and infinity by libm. PHOTOTRI_TRIG(lanes, k, call) is then
- * lane k; elsewhere, under -ffast-math (which may reassociate the reduction) or with
- * PHOTOTRI_LIBM_TRIG defined, it is the libm call, in the code's own order (without wide
- * vectors, libm's sincos was measured faster than the polynomial in two-lane vectors). */
-#if defined(__AVX__) && (defined(__GNUC__) || defined(__clang__)) && !defined(__FAST_MATH__) && !defined(PHOTOTRI_LIBM_TRIG)
-#define PHOTOTRI_VECTOR_TRIG 1
-#define PHOTOTRI_TRIG(lanes, k, call) ((lanes)[k])
-typedef double phototri_v4 __attribute__((vector_size(32)));
-
-__attribute__((always_inline))
-static inline void phototri_sincos4(double x0, double x1, double x2, double x3, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
-  const phototri_v4 x = {x0, x1, x2, x3};
-  const phototri_v4 k = (x*0.6366197723675814 + 6755399441055744.0) - 6755399441055744.0;
-  /* the quadrant: m = k - 4 round(k/4) in {-2, ..., 2}; odd = [|m| = 1], two = [|m| = 2] */
-  const phototri_v4 m = k - 4.0*((k*0.25 + 6755399441055744.0) - 6755399441055744.0);
-  const phototri_v4 mm = m*m;
-  const phototri_v4 odd = mm*(4.0 - mm)*(1.0/3.0);
-  const phototri_v4 two = mm*(mm - 1.0)*(1.0/12.0);
-  const phototri_v4 sin_sign = 1.0 - 2.0*(two + odd*(1.0 - m)*0.5);
-  const phototri_v4 cos_sign = 1.0 - 2.0*(two + odd*(1.0 + m)*0.5);
-  /* y and w exact; r1 = y - w rounded, e its rounding error (exact: Fast2Sum, or y - w
-   * exact by Sterbenz); the third part and e added once, at the end */
-  const phototri_v4 y = x - k*1.5707963267341256;
-  const phototri_v4 w = k*6.077100506303966e-11;
-  const phototri_v4 r1 = y - w;
-  const phototri_v4 e = (y - r1) - w;
-  const phototri_v4 r = r1 + (e - k*2.0222662487959506e-21);
-  const phototri_v4 z = r*r;
-  const phototri_v4 z2 = z*z;
-  const phototri_v4 z4 = z2*z2;
-  const phototri_v4 sr = r + r*z*((-0.16666666666666666 + z*0.008333333333330948) + z2*(-0.00019841269836758574 + z*2.755731610255244e-06) + z4*(-2.5051131845003624e-08 + z*1.5918129294866608e-10));
-  /* 1 - z/2 rounded, its rounding error recovered exactly and added with the rest */
-  const phototri_v4 hz = 0.5*z;
-  const phototri_v4 one_hz = 1.0 - hz;
-  const phototri_v4 cr = one_hz + (((1.0 - one_hz) - hz) + z2*((0.041666666666666664 + z*-0.0013888888888887398) + z2*(2.480158729876569e-05 + z*-2.7557317271729793e-07) + z4*(2.08761462684032e-09 + z*-1.1382632425521717e-11)));
-  const phototri_v4 sv = sin_sign*(sr*(1.0 - odd) + cr*odd);
-  const phototri_v4 cv = cos_sign*(cr*(1.0 - odd) + sr*odd);
-  int j;
-  for (j = 0; j < 4; ++j) {
-    s[j] = sv[j];
-    c[j] = cv[j];
-    if (!(fabs(x[j]) <= 1024.0)) {
-      s[j] = sin(x[j]);
-      c[j] = cos(x[j]);
-    }
-  }
-}
-#else
-#define PHOTOTRI_TRIG(lanes, k, call) (call)
-#endif
-#endif
-
 #if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
 #include <string.h>
 #if defined(__SSE2__)
@@ -127,23 +67,19 @@ void phototri_collinearity_aok(const double *PHOTOTRI_RESTRICT P_G, const double
   const double x0 = interior[1];
   const double y0_ = interior[2];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega, alpha, kappa, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa));
+  const double t12 = cos(omega);
+  const double t3 = sin(alpha);
+  const double t4 = sin(kappa);
   const double t5 = t3*t4;
   const double da1_domega = -t12*t5;
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa));
+  const double t1 = cos(kappa);
   const double t8 = t1*t3;
   const double da2_domega = -t12*t8;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
+  const double t2 = sin(omega);
   const double da3_domega = t2*t3;
   const double db1_domega = -t2*t4;
   const double db2_domega = -t1*t2;
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha));
+  const double t0 = cos(alpha);
   const double t9 = t0*t4;
   const double dc1_domega = t12*t9;
   const double t14 = t0*t1;
@@ -222,23 +158,19 @@ void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P
   const double f = interior[0];
   const double x0 = interior[1];
   const double y0_ = interior[2];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega, alpha, kappa, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa));
+  const double t12 = cos(omega);
+  const double t3 = sin(alpha);
+  const double t4 = sin(kappa);
   const double t5 = t3*t4;
   const double da1_domega = -t12*t5;
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa));
+  const double t1 = cos(kappa);
   const double t8 = t1*t3;
   const double da2_domega = -t12*t8;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
+  const double t2 = sin(omega);
   const double da3_domega = t2*t3;
   const double db1_domega = -t2*t4;
   const double db2_domega = -t1*t2;
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha));
+  const double t0 = cos(alpha);
   const double t9 = t0*t4;
   const double dc1_domega = t12*t9;
   const double t14 = t0*t1;
@@ -427,21 +359,17 @@ int phototri_collinearity_aok_casadi(const double **arg, double **res, long long
   const double f = arg[3] ? arg[3][0] : 0.0;
   const double x0 = arg[3] ? arg[3][1] : 0.0;
   const double y0_ = arg[3] ? arg[3][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(alpha, kappa, omega, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa));
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa));
+  const double t0 = cos(alpha);
+  const double t1 = cos(kappa);
+  const double t2 = sin(omega);
+  const double t3 = sin(alpha);
+  const double t4 = sin(kappa);
   const double t5 = t3*t4;
   const double a1 = t0*t1 - t2*t5;
   const double t6 = t0*t4;
   const double t7 = t1*t3;
   const double a2 = -t2*t7 - t6;
-  const double t8 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega));
+  const double t8 = cos(omega);
   const double a3 = -t3*t8;
   const double b1 = t4*t8;
   const double b2 = t1*t8;
@@ -531,23 +459,19 @@ int jac_phototri_collinearity_aok_casadi(const double **arg, double **res, long 
   const double omega = arg[2] ? arg[2][1] : 0.0;
   const double kappa = arg[2] ? arg[2][2] : 0.0;
   const double f = arg[3] ? arg[3][0] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega, alpha, kappa, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa));
+  const double t12 = cos(omega);
+  const double t3 = sin(alpha);
+  const double t4 = sin(kappa);
   const double t5 = t3*t4;
   const double da1_domega = -t12*t5;
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa));
+  const double t1 = cos(kappa);
   const double t8 = t1*t3;
   const double da2_domega = -t12*t8;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
+  const double t2 = sin(omega);
   const double da3_domega = t2*t3;
   const double db1_domega = -t2*t4;
   const double db2_domega = -t1*t2;
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha));
+  const double t0 = cos(alpha);
   const double t9 = t0*t4;
   const double dc1_domega = t12*t9;
   const double t14 = t0*t1;
@@ -704,21 +628,17 @@ void phototri_collinearity_opk(const double *PHOTOTRI_RESTRICT P_G, const double
   const double x0 = interior[1];
   const double y0_ = interior[2];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega, kappa, phi, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi));
+  const double t10 = sin(omega);
+  const double t0 = cos(kappa);
+  const double t1 = cos(phi);
   const double t2 = t0*t1;
   const double db1_dphi = t10*t2;
-  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa));
+  const double t5 = sin(kappa);
   const double t6 = t1*t5;
   const double db2_dphi = -t10*t6;
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi));
+  const double t3 = sin(phi);
   const double db3_dphi = t10*t3;
-  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
+  const double t9 = cos(omega);
   const double dc1_dphi = -t2*t9;
   const double dc2_dphi = t6*t9;
   const double dc3_dphi = -t3*t9;
@@ -795,21 +715,17 @@ void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P
   const double f = interior[0];
   const double x0 = interior[1];
   const double y0_ = interior[2];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega, kappa, phi, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi));
+  const double t10 = sin(omega);
+  const double t0 = cos(kappa);
+  const double t1 = cos(phi);
   const double t2 = t0*t1;
   const double db1_dphi = t10*t2;
-  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa));
+  const double t5 = sin(kappa);
   const double t6 = t1*t5;
   const double db2_dphi = -t10*t6;
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi));
+  const double t3 = sin(phi);
   const double db3_dphi = t10*t3;
-  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
+  const double t9 = cos(omega);
   const double dc1_dphi = -t2*t9;
   const double dc2_dphi = t6*t9;
   const double dc3_dphi = -t3*t9;
@@ -996,19 +912,15 @@ int phototri_collinearity_opk_casadi(const double **arg, double **res, long long
   const double f = arg[3] ? arg[3][0] : 0.0;
   const double x0 = arg[3] ? arg[3][1] : 0.0;
   const double y0_ = arg[3] ? arg[3][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(kappa, phi, omega, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi));
+  const double t0 = cos(kappa);
+  const double t1 = cos(phi);
   const double a1 = t0*t1;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(kappa));
+  const double t2 = sin(kappa);
   const double a2 = -t1*t2;
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(phi));
-  const double t4 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega));
+  const double t3 = sin(phi);
+  const double t4 = cos(omega);
   const double t5 = t2*t4;
-  const double t6 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega));
+  const double t6 = sin(omega);
   const double t7 = t0*t6;
   const double b1 = t3*t7 + t5;
   const double t8 = t2*t6;
@@ -1100,21 +1012,17 @@ int jac_phototri_collinearity_opk_casadi(const double **arg, double **res, long 
   const double phi = arg[2] ? arg[2][1] : 0.0;
   const double kappa = arg[2] ? arg[2][2] : 0.0;
   const double f = arg[3] ? arg[3][0] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega, kappa, phi, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi));
+  const double t10 = sin(omega);
+  const double t0 = cos(kappa);
+  const double t1 = cos(phi);
   const double t2 = t0*t1;
   const double db1_dphi = t10*t2;
-  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa));
+  const double t5 = sin(kappa);
   const double t6 = t1*t5;
   const double db2_dphi = -t10*t6;
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi));
+  const double t3 = sin(phi);
   const double db3_dphi = t10*t3;
-  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
+  const double t9 = cos(omega);
   const double dc1_dphi = -t2*t9;
   const double dc2_dphi = t6*t9;
   const double dc3_dphi = -t3*t9;

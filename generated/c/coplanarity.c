@@ -702,23 +702,19 @@ void phototri_coplanarity_dependent_aok(const double *PHOTOTRI_RESTRICT obs, con
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega_r, alpha_r, kappa_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
+  const double t12 = cos(omega_r);
+  const double t3 = sin(alpha_r);
+  const double t4 = sin(kappa_r);
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
+  const double t1 = cos(kappa_r);
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t2 = sin(omega_r);
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
+  const double t0 = cos(alpha_r);
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -770,23 +766,19 @@ void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_R
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega_r, alpha_r, kappa_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
+  const double t12 = cos(omega_r);
+  const double t3 = sin(alpha_r);
+  const double t4 = sin(kappa_r);
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
+  const double t1 = cos(kappa_r);
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t2 = sin(omega_r);
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
+  const double t0 = cos(alpha_r);
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -917,21 +909,17 @@ int phototri_coplanarity_dependent_aok_casadi(const double **arg, double **res, 
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(alpha_r, kappa_r, omega_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
+  const double t0 = cos(alpha_r);
+  const double t1 = cos(kappa_r);
+  const double t2 = sin(omega_r);
+  const double t3 = sin(alpha_r);
+  const double t4 = sin(kappa_r);
   const double t5 = t3*t4;
   const double a1_r = t0*t1 - t2*t5;
   const double t6 = t0*t4;
   const double t7 = t1*t3;
   const double a2_r = -t2*t7 - t6;
-  const double t8 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
+  const double t8 = cos(omega_r);
   const double a3_r = -t3*t8;
   const double b1_r = t4*t8;
   const double b2_r = t1*t8;
@@ -1021,23 +1009,19 @@ int jac_phototri_coplanarity_dependent_aok_casadi(const double **arg, double **r
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega_r, alpha_r, kappa_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
+  const double t12 = cos(omega_r);
+  const double t3 = sin(alpha_r);
+  const double t4 = sin(kappa_r);
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
+  const double t1 = cos(kappa_r);
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t2 = sin(omega_r);
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
+  const double t0 = cos(alpha_r);
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -1182,20 +1166,16 @@ void phototri_coplanarity_dependent_gradient_aok(const double *PHOTOTRI_RESTRICT
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(alpha_r, kappa_r, omega_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
+  const double t0 = cos(alpha_r);
+  const double t4 = sin(kappa_r);
   const double t10 = t0*t4;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
+  const double t2 = sin(omega_r);
+  const double t1 = cos(kappa_r);
+  const double t3 = sin(alpha_r);
   const double t9 = t1*t3;
   const double t17 = t2*t9;
   const double t18 = t10 + t17;
-  const double t14 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
+  const double t14 = cos(omega_r);
   const double t28 = t14*t3;
   const double t5 = t3*t4;
   const double t6 = t2*t5;
@@ -1310,20 +1290,16 @@ void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *P
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(alpha_r, kappa_r, omega_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
+  const double t0 = cos(alpha_r);
+  const double t4 = sin(kappa_r);
   const double t10 = t0*t4;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
+  const double t2 = sin(omega_r);
+  const double t1 = cos(kappa_r);
+  const double t3 = sin(alpha_r);
   const double t9 = t1*t3;
   const double t17 = t2*t9;
   const double t18 = t10 + t17;
-  const double t14 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
+  const double t14 = cos(omega_r);
   const double t28 = t14*t3;
   const double t5 = t3*t4;
   const double t6 = t2*t5;
@@ -1623,23 +1599,19 @@ int phototri_coplanarity_dependent_gradient_aok_casadi(const double **arg, doubl
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega_r, alpha_r, kappa_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
+  const double t12 = cos(omega_r);
+  const double t3 = sin(alpha_r);
+  const double t4 = sin(kappa_r);
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
+  const double t1 = cos(kappa_r);
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t2 = sin(omega_r);
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
+  const double t0 = cos(alpha_r);
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -1750,20 +1722,16 @@ int jac_phototri_coplanarity_dependent_gradient_aok_casadi(const double **arg, d
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(alpha_r, kappa_r, omega_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
-  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
+  const double t0 = cos(alpha_r);
+  const double t4 = sin(kappa_r);
   const double t10 = t0*t4;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
+  const double t2 = sin(omega_r);
+  const double t1 = cos(kappa_r);
+  const double t3 = sin(alpha_r);
   const double t9 = t1*t3;
   const double t17 = t2*t9;
   const double t18 = t10 + t17;
-  const double t14 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
+  const double t14 = cos(omega_r);
   const double t28 = t14*t3;
   const double t5 = t3*t4;
   const double t6 = t2*t5;
@@ -2538,21 +2506,17 @@ void phototri_coplanarity_dependent_opk(const double *PHOTOTRI_RESTRICT obs, con
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
+  const double t10 = sin(omega_r);
+  const double t0 = cos(kappa_r);
+  const double t1 = cos(phi_r);
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
+  const double t5 = sin(kappa_r);
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
+  const double t3 = sin(phi_r);
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t9 = cos(omega_r);
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -2602,21 +2566,17 @@ void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_R
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
+  const double t10 = sin(omega_r);
+  const double t0 = cos(kappa_r);
+  const double t1 = cos(phi_r);
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
+  const double t5 = sin(kappa_r);
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
+  const double t3 = sin(phi_r);
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t9 = cos(omega_r);
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -2745,19 +2705,15 @@ int phototri_coplanarity_dependent_opk_casadi(const double **arg, double **res, 
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(kappa_r, phi_r, omega_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_r));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_r));
+  const double t0 = cos(kappa_r);
+  const double t1 = cos(phi_r);
   const double a1_r = t0*t1;
-  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(kappa_r));
+  const double t2 = sin(kappa_r);
   const double a2_r = -t1*t2;
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(phi_r));
-  const double t4 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
+  const double t3 = sin(phi_r);
+  const double t4 = cos(omega_r);
   const double t5 = t2*t4;
-  const double t6 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
+  const double t6 = sin(omega_r);
   const double t7 = t0*t6;
   const double b1_r = t3*t7 + t5;
   const double t8 = t2*t6;
@@ -2849,21 +2805,17 @@ int jac_phototri_coplanarity_dependent_opk_casadi(const double **arg, double **r
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
+  const double t10 = sin(omega_r);
+  const double t0 = cos(kappa_r);
+  const double t1 = cos(phi_r);
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
+  const double t5 = sin(kappa_r);
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
+  const double t3 = sin(phi_r);
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t9 = cos(omega_r);
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -3005,21 +2957,17 @@ void phototri_coplanarity_dependent_gradient_opk(const double *PHOTOTRI_RESTRICT
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t11 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
+  const double t11 = cos(omega_r);
+  const double t0 = cos(kappa_r);
+  const double t3 = sin(phi_r);
   const double t4 = t0*t3;
   const double ddc1_r_dphi_r_dphi_r = t11*t4;
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
+  const double t1 = cos(phi_r);
   const double t2 = t0*t1;
-  const double t6 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
+  const double t6 = sin(kappa_r);
   const double t7 = t1*t6;
   const double t10 = t3*t6;
-  const double t12 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t12 = sin(omega_r);
   const double t13 = t12*t4;
   const double t14 = t11*t6 + t13;
   const double t18 = t10*t12;
@@ -3129,21 +3077,17 @@ void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *P
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t11 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
+  const double t11 = cos(omega_r);
+  const double t0 = cos(kappa_r);
+  const double t3 = sin(phi_r);
   const double t4 = t0*t3;
   const double ddc1_r_dphi_r_dphi_r = t11*t4;
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
+  const double t1 = cos(phi_r);
   const double t2 = t0*t1;
-  const double t6 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
+  const double t6 = sin(kappa_r);
   const double t7 = t1*t6;
   const double t10 = t3*t6;
-  const double t12 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t12 = sin(omega_r);
   const double t13 = t12*t4;
   const double t14 = t11*t6 + t13;
   const double t18 = t10*t12;
@@ -3438,21 +3382,17 @@ int phototri_coplanarity_dependent_gradient_opk_casadi(const double **arg, doubl
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
+  const double t10 = sin(omega_r);
+  const double t0 = cos(kappa_r);
+  const double t1 = cos(phi_r);
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
+  const double t5 = sin(kappa_r);
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
+  const double t3 = sin(phi_r);
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t9 = cos(omega_r);
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -3561,21 +3501,17 @@ int jac_phototri_coplanarity_dependent_gradient_opk_casadi(const double **arg, d
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[4], sincos_c[4];
-  phototri_sincos4(omega_r, kappa_r, phi_r, 0.0, sincos_s, sincos_c);
-  #endif
-  const double t11 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
-  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
-  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
+  const double t11 = cos(omega_r);
+  const double t0 = cos(kappa_r);
+  const double t3 = sin(phi_r);
   const double t4 = t0*t3;
   const double ddc1_r_dphi_r_dphi_r = t11*t4;
-  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
+  const double t1 = cos(phi_r);
   const double t2 = t0*t1;
-  const double t6 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
+  const double t6 = sin(kappa_r);
   const double t7 = t1*t6;
   const double t10 = t3*t6;
-  const double t12 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t12 = sin(omega_r);
   const double t13 = t12*t4;
   const double t14 = t11*t6 + t13;
   const double t18 = t10*t12;

@@ -1,7 +1,7 @@
 /* Test access to phototri_sincos4, the generated C's vectorised sine and cosine
  * (derive/trig.py), which is static in each generated file: this file includes one of
  * them. Compiled with -mavx, where the kernels use it. */
-#include "rotation.c"
+#include "model_point.c"
 
 int phototri_test_vector_trig(void) {
 #if defined(PHOTOTRI_VECTOR_TRIG)
