@@ -58,6 +58,7 @@ bench: $(STAMP)
 	$(VENV)/bin/pip install --quiet --disable-pip-version-check --no-build-isolation -e '.[bench]'
 	mkdir -p build/bench
 	$(PY) bench/kernels_c.py --reps 31 | tee build/bench/kernels_c.md
+	$(PY) bench/trig_share.py | tee build/bench/trig_share.md
 	$(PY) bench/kernels_py.py | tee build/bench/kernels_py.md
 	$(PY) bench/adjust.py --sizes $(BENCH_SIZES) --reps 3 --reps-large 3 --ipopt-max 400 \
 	  --json build/bench/adjust.json | tee build/bench/adjust.md
