@@ -202,14 +202,22 @@ def levels_of_cliques(cliques, rows, cols, supernode, n_sn, from_front: bool = F
 SINGULAR_CONDITION = 1e15
 
 
-def _scaled_condition(S: np.ndarray, Sinv: np.ndarray) -> float:
-    """cond_1 of R^-1/2 S R^-1/2, R the rows' largest magnitudes (S symmetric), from the
-    inverse already at hand: O(n^2)."""
+def _equilibration(S: np.ndarray):
+    """s = R^-1/2, R the rows' largest magnitudes (S symmetric), and ||s S s||_1."""
     r = np.abs(S).max(axis=1)
     s = 1.0 / np.sqrt(np.where(r > 0, r, 1.0))
-    a = np.abs(S * s[:, None] * s[None, :]).sum(axis=0).max()
+    return s, float(np.abs(S * s[:, None] * s[None, :]).sum(axis=0).max())
+
+
+def _scaled_condition(S: np.ndarray, Sinv: np.ndarray) -> float:
+    """cond_1 of R^-1/2 S R^-1/2 (_equilibration), from the inverse already at hand: O(n^2)."""
+    s, a = _equilibration(S)
     b = np.abs(Sinv / s[:, None] / s[None, :]).sum(axis=0).max()
     return float(a * b)
+
+
+class _NotDefinite(Exception):
+    pass
 
 
 class BlockTridiagonal:
@@ -223,11 +231,21 @@ class BlockTridiagonal:
     solve() the block forward and back substitution; selected_inverse() the backward
     recursion G_{i,i+1} = -Sigma_i^-1 U_i G_{i+1,i+1}, G_ii = Sigma_i^-1 - G_{i,i+1} U_i^T
     Sigma_i^-1 for the entries of the inverse between the same or neighbouring levels.
-    Cost: the sum of the cubes of the level sizes."""
+    Cost: the sum of the cubes of the level sizes.
 
-    def __init__(self, level, supernode, rows=None, cols=None):
+    A matrix known to be definite (definite = +1 or -1: sign * matrix positive definite)
+    is factored by block Cholesky instead, of M = sign * matrix: M_i = L_i L_i^T,
+    V_i = L_i^-1 sign U_i, M_{i+1} = sign D_{i+1} - V_i^T V_i -- n^3/3 + n^2 m + n m^2 / 2
+    per level (potrf, trsm, syrk) where the explicit inverse, W and U^T W take
+    2 n^3 + 2 n^2 m + 2 n m^2 -- and Sigma_i^-1 and W_i are formed only when
+    selected_inverse() asks. It needs the LAPACK routines of _lapack(); without them,
+    and for a level that turns out not definite (a rounding-level singular matrix), the
+    LU path above."""
+
+    def __init__(self, level, supernode, rows=None, cols=None, definite: int = 0):
         """rows, cols: the pattern; without them the caller places its entries itself
-        (places) and passes them placed (factor_placed)."""
+        (places) and passes them placed (factor_placed). definite: +1 or -1 for a matrix
+        known to be positive or negative definite, 0 otherwise."""
         n = len(level)
         self.level = level
         order = np.lexsort((np.arange(n), supernode, level))
@@ -246,7 +264,8 @@ class BlockTridiagonal:
         self.row_d, self.row_u = d_off[level] + pos * size[level], u_off[level] + pos * nxt[level]
         if rows is not None:
             self.place = self.places(np.asarray(rows), np.asarray(cols))
-        self.Sinv = None
+        self.definite = definite
+        self.Sinv = self.L = None
 
     def places(self, rows, cols):
         """Where in the level blocks each entry (rows, cols) lands -- index arrays that
@@ -269,9 +288,44 @@ class BlockTridiagonal:
         size = self.size
         self.U = [buf[self.u_off[i]:self.u_off[i] + size[i] * size[i + 1]].reshape(size[i], size[i + 1])
                   for i in range(self.n_lev - 1)]
+        D = [buf[self.d_off[i]:self.d_off[i] + size[i] * size[i]].reshape(size[i], size[i])
+             for i in range(self.n_lev)]
+        self.Sinv = self.W = self.L = self.V = None
+        lapack = _lapack() if self.definite else None
+        if lapack is not None:
+            try:
+                self._factor_cholesky(D, lapack)
+                return
+            except _NotDefinite:
+                self.L = self.V = None
+        self._factor_lu(D)
+
+    def _factor_cholesky(self, D, lapack) -> None:
+        """Raises _NotDefinite for a level that is not (numerically) definite, LinAlgError
+        for a definite but singular one."""
+        sign = float(self.definite)
+        self.L, self.V = [], []
+        for i in range(self.n_lev):
+            Mi = sign * D[i] if i == 0 else sign * D[i] - self.V[i - 1].T @ self.V[i - 1]  # syrk
+            try:
+                Li = np.linalg.cholesky(Mi)
+            except np.linalg.LinAlgError:
+                raise _NotDefinite from None
+            # the same singularity test as the LU path's, cond_1 of the equilibrated level,
+            # by LAPACK's estimate from the factor of s M s, whose factor is s L
+            s, anorm = _equilibration(Mi)
+            if not lapack.rcond(np.ascontiguousarray(s[:, None] * Li), anorm) * SINGULAR_CONDITION >= 1.0:
+                raise np.linalg.LinAlgError("singular level")  # also a NaN estimate
+            self.L.append(Li)
+            if i + 1 < self.n_lev:
+                Vi = sign * self.U[i]
+                lapack.solve_lower(Li, Vi)
+                self.V.append(Vi)
+
+    def _factor_lu(self, D) -> None:
         self.Sinv, self.W = [], []  # W_i = Sigma_i^-1 U_i
         for i in range(self.n_lev):
-            Di = buf[self.d_off[i]:self.d_off[i] + size[i] * size[i]].reshape(size[i], size[i])
+            Di = D[i]
             Si = Di if i == 0 else Di - self.U[i - 1].T @ self.W[i - 1]
             Sinv = np.linalg.inv(Si)
             if not np.all(np.isfinite(Sinv)) or _scaled_condition(Si, Sinv) > SINGULAR_CONDITION:
@@ -281,6 +335,8 @@ class BlockTridiagonal:
                 self.W.append(Sinv @ self.U[i])
 
     def solve(self, r: np.ndarray) -> np.ndarray:
+        if self.L is not None:
+            return self._solve_cholesky(r)
         z = []
         for i in range(self.n_lev):
             ri = r[self.members[i]]
@@ -295,10 +351,35 @@ class BlockTridiagonal:
             xn = xi
         return x
 
+    def _solve_cholesky(self, r: np.ndarray) -> np.ndarray:
+        """M x = sign r by the block forward (L_i z_i = sign r_i - V_{i-1}^T z_{i-1}) and
+        back (L_i^T x_i = z_i - V_i x_{i+1}) substitution."""
+        lapack, sign = _lapack(), float(self.definite)
+        z = []
+        for i in range(self.n_lev):
+            zi = sign * r[self.members[i]]
+            if i:
+                zi -= self.V[i - 1].T @ z[i - 1]
+            lapack.solve_lower(self.L[i], zi)
+            z.append(zi)
+        x = np.empty_like(r)
+        for i in range(self.n_lev - 1, -1, -1):
+            xi = z[i]
+            if i + 1 < self.n_lev:
+                xi -= self.V[i] @ xn
+            lapack.solve_lower(self.L[i], xi, transpose=True)
+            x[self.members[i]] = xi
+            xn = xi
+        return x
+
     def selected_inverse(self):
         """g(a, b): entries (m, na, nb) of the inverse for index arrays (m, na), (m, nb)
         whose variables lie in the same or neighbouring levels."""
         n_lev, size, level, pos = self.n_lev, self.size, self.level, self.pos
+        if self.L is not None:  # after a Cholesky factor(): Sigma_i^-1 = sign M_i^-1, W_i = Sigma_i^-1 U_i
+            lapack, sign = _lapack(), float(self.definite)
+            self.Sinv = [sign * lapack.inverse(Li) for Li in self.L]
+            self.W = [self.Sinv[i] @ self.U[i] for i in range(n_lev - 1)]
         Gd = [None] * n_lev
         Go = [None] * max(n_lev - 1, 0)
         Gd[-1] = self.Sinv[-1]
@@ -327,18 +408,27 @@ class BlockTridiagonal:
 
 
 @lru_cache(maxsize=None)
+def _bundled_openblas() -> tuple:
+    """The OpenBLAS libraries that numpy's wheel bundles, loaded (ctypes.CDLL); () if none."""
+    import ctypes
+    from pathlib import Path
+
+    libs = []
+    for path in sorted((Path(np.__file__).resolve().parent.parent / "numpy.libs").glob("*openblas*.so*")):
+        try:
+            libs.append(ctypes.CDLL(str(path)))
+        except OSError:
+            continue
+    return tuple(libs)
+
+
+@lru_cache(maxsize=None)
 def _openblas():
     """(get, set) of the thread count of the OpenBLAS that numpy's wheel bundles, or None
     (another BLAS, or not found: then nothing is changed)."""
     import ctypes
-    from pathlib import Path
 
-    libs = sorted((Path(np.__file__).resolve().parent.parent / "numpy.libs").glob("*openblas*.so*"))
-    for path in libs:
-        try:
-            lib = ctypes.CDLL(str(path))
-        except OSError:
-            continue
+    for lib in _bundled_openblas():
         for get, set_ in (("scipy_openblas_get_num_threads64_", "scipy_openblas_set_num_threads64_"),
                           ("openblas_get_num_threads64_", "openblas_set_num_threads64_"),
                           ("openblas_get_num_threads", "openblas_set_num_threads")):
@@ -346,6 +436,77 @@ def _openblas():
                 g, s = getattr(lib, get), getattr(lib, set_)
                 g.restype, s.restype, s.argtypes = ctypes.c_int, None, [ctypes.c_int]
                 return g, s
+    return None
+
+
+class _Lapack:
+    """The few BLAS/LAPACK routines the Cholesky elimination needs and numpy does not offer
+    (a triangular solve, a condition estimate from a Cholesky factor, the inverse from it),
+    called through their Fortran interface with 64-bit integers (numpy's wheels bundle an
+    ILP64 OpenBLAS; scipy is not a dependency of the runtime). Arrays are C-ordered, which
+    Fortran reads as their transposes: a lower triangular L (C) is the upper triangular
+    L^T (Fortran), hence the 'U's and the right-hand-side forms below."""
+
+    def __init__(self, trsm, pocon, potri):
+        self._trsm, self._pocon, self._potri = trsm, pocon, potri
+
+    @staticmethod
+    def _i(v):
+        import ctypes
+        return ctypes.byref(ctypes.c_int64(v))
+
+    def solve_lower(self, L: np.ndarray, B: np.ndarray, transpose: bool = False) -> None:
+        """B <- L^-1 B (L^-T B with transpose), in place; L lower triangular (n, n), B (n,)
+        or (n, k), both C-contiguous. B^T <- B^T L^-T is Fortran's B R^-1 with R = L^T."""
+        import ctypes
+        assert L.flags.c_contiguous and B.flags.c_contiguous and B.dtype == np.float64
+        n = L.shape[0]
+        k = B.shape[1] if B.ndim == 2 else 1
+        if n == 0 or k == 0:
+            return
+        one = ctypes.c_double(1.0)
+        self._trsm(b"R", b"U", b"T" if transpose else b"N", b"N", self._i(k), self._i(n), ctypes.byref(one),
+                   L.ctypes.data_as(ctypes.c_void_p), self._i(n), B.ctypes.data_as(ctypes.c_void_p),
+                   self._i(k), 1, 1, 1, 1)
+
+    def rcond(self, L: np.ndarray, anorm: float) -> float:
+        """LAPACK's estimate of 1 / cond_1 of L L^T from its Cholesky factor L (C-contiguous),
+        ||L L^T||_1 = anorm given: O(n^2)."""
+        import ctypes
+        n = L.shape[0]
+        rc, info = ctypes.c_double(0.0), ctypes.c_int64(0)
+        work, iwork = np.empty(3 * n), np.empty(n, dtype=np.int64)
+        self._pocon(b"U", self._i(n), L.ctypes.data_as(ctypes.c_void_p), self._i(max(n, 1)),
+                    ctypes.byref(ctypes.c_double(anorm)), ctypes.byref(rc),
+                    work.ctypes.data_as(ctypes.c_void_p), iwork.ctypes.data_as(ctypes.c_void_p),
+                    ctypes.byref(info), 1)
+        return rc.value if info.value == 0 else float("nan")
+
+    def inverse(self, L: np.ndarray) -> np.ndarray:
+        """(L L^T)^-1 from its Cholesky factor L (lower triangular, C-contiguous)."""
+        import ctypes
+        n = L.shape[0]
+        A = L.copy()
+        info = ctypes.c_int64(0)
+        self._potri(b"U", self._i(n), A.ctypes.data_as(ctypes.c_void_p), self._i(max(n, 1)), ctypes.byref(info), 1)
+        if info.value != 0:
+            raise np.linalg.LinAlgError("singular Cholesky factor")
+        A = np.tril(A)  # the lower triangle (C) holds the inverse; the upper one is L's leftover
+        return A + np.tril(A, -1).T
+
+
+@lru_cache(maxsize=None)
+def _lapack():
+    """_Lapack on numpy's bundled OpenBLAS, or None (its symbols not found: the callers keep
+    their pure-numpy path)."""
+    for lib in _bundled_openblas():
+        for prefix in ("scipy_", ""):
+            names = [f"{prefix}{r}_64_" for r in ("dtrsm", "dpocon", "dpotri")]
+            if all(hasattr(lib, name) for name in names):
+                fns = [getattr(lib, name) for name in names]
+                for f in fns:
+                    f.restype = None
+                return _Lapack(*fns)
     return None
 
 

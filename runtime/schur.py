@@ -194,12 +194,12 @@ class PointSchur:
         # without camera groups (the bundle, the classical method) S is minus the reduced
         # normal matrix, definite, so that the levels may start from a whole front
         # (levels_of_cliques); the developed method's projection-centre conditions make it
-        # indefinite
+        # indefinite; and negative definite S is factored by Cholesky, of -S
         level = levels_of_cliques([cl["cc"] for cl in self.clusters], self.cam_r, self.cam_c, sn, n_sn,
                                   from_front=not self.cam_groups)
         if level is None:
             raise NotCovered("S is not block tridiagonal in its levels")
-        self.bt = BlockTridiagonal(level, sn)
+        self.bt = BlockTridiagonal(level, sn, definite=0 if self.cam_groups else -1)
         # where each cluster's entries (T of _factor, (ns, nn, nn)) and the camera groups' land
         # in the level blocks, in the order _factor writes their values
         self.place = np.concatenate([self.bt.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()
