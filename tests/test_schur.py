@@ -1,14 +1,15 @@
 """The solve by eliminating the points (runtime/schur.py) against the sparse QR of the whole
 bordered matrix, for every method that uses it, on a 2-strip block; the block
 elimination by levels (linalg.BlockTridiagonal) against dense numpy; a system without
-datum still found singular."""
+datum still found singular; the Cholesky path for definite matrices, its fallbacks and
+its own singularity test."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from phototri.runtime import developed, pipeline
+from phototri.runtime import developed, linalg, pipeline
 from phototri.runtime import gauss_helmert as GH
 from phototri.runtime.block import read_block
 from phototri.runtime.kernels import Kernels
@@ -163,3 +164,104 @@ def test_levels_from_the_far_front_are_the_columns_of_a_long_grid():
     assert corner.max() == 9
     assert np.array_equal(np.bincount(front), np.full(cols, rows))
     assert all(len(set(front[node[:, j]])) == 1 for j in range(cols))
+
+
+def _banded_definite(n=60, seed=5):
+    """A positive definite banded matrix (the sum of the outer products of random band
+    segments plus a little of the identity), its band's entries (r, c) and levels."""
+    rng = np.random.default_rng(seed)
+    band = np.abs(np.arange(n)[:, None] - np.arange(n)[None, :]) <= 4
+    C = rng.normal(size=(n, n)) * (np.triu(band) & ~np.triu(band, 3))  # rows of 3 neighbours
+    A = C @ C.T + 0.1 * np.eye(n)
+    r, c = np.nonzero(band)
+    sn = np.arange(n) // 3
+    level = levels_of(r, c, sn, sn.max() + 1)
+    assert level is not None and level.max() > 3 and np.all(A[~band] == 0)
+    return A, r, c, sn, level
+
+
+def _check_against_dense(bt, A, level, rng):
+    b = rng.normal(size=(len(A), 2))
+    ref = np.linalg.solve(A, b)
+    for rhs, x in ((b, ref), (b[:, 0].copy(), ref[:, 0])):  # a matrix and a vector
+        assert np.abs(bt.solve(rhs) - x).max() <= 1e-9 * np.abs(x).max()
+    G = bt.selected_inverse()
+    Ainv = np.linalg.inv(A)
+    ia, ib = np.nonzero(np.abs(level[:, None] - level[None, :]) <= 1)
+    assert np.abs(G(ia[:, None], ib[:, None])[:, 0, 0] - Ainv[ia, ib]).max() <= 1e-9 * np.abs(Ainv).max()
+
+
+@pytest.mark.parametrize("sign", [1, -1])
+@pytest.mark.parametrize("with_lapack", [True, False])
+def test_block_tridiagonal_definite_by_cholesky_or_without_lapack_by_lu(sign, with_lapack, monkeypatch):
+    """A definite matrix (either sign) by block Cholesky; without the LAPACK routines
+    (their lookup finding nothing) by the LU path, with the same results."""
+    if not with_lapack:
+        monkeypatch.setattr(linalg, "_lapack", lambda: None)
+    else:
+        assert linalg._lapack() is not None  # numpy's bundled OpenBLAS has them
+    A, r, c, sn, level = _banded_definite()
+    A = sign * A
+    bt = BlockTridiagonal(level, sn, r, c, definite=sign)
+    bt.factor(A[r, c])
+    assert (bt.L is not None) == with_lapack and (bt.Sinv is None) == with_lapack
+    _check_against_dense(bt, A, level, np.random.default_rng(2))
+
+
+def test_a_level_found_not_definite_falls_back_to_lu(monkeypatch):
+    """definite=+1 for a matrix whose last levels are indefinite: the Cholesky gets past
+    the first level and then fails; the LU path factors the whole matrix instead."""
+    A, r, c, sn, level = _banded_definite()
+    last = level == level.max()
+    A[last, last] -= 2 * np.abs(A).sum(axis=1).max()  # strongly negative there: no Cholesky
+    assert np.linalg.eigvalsh(A).min() < 0 < np.linalg.eigvalsh(A).max()
+    tried = []
+    orig = BlockTridiagonal._factor_cholesky
+
+    def spy(self, D, lapack):
+        try:
+            orig(self, D, lapack)
+        finally:
+            tried.append(len(self.L))  # levels factored before it gave up
+    monkeypatch.setattr(BlockTridiagonal, "_factor_cholesky", spy)
+    bt = BlockTridiagonal(level, sn, r, c, definite=1)
+    bt.factor(A[r, c])
+    assert tried and tried[0] >= 1 and bt.L is None and bt.Sinv is not None
+    _check_against_dense(bt, A, level, np.random.default_rng(3))
+
+
+def test_a_singular_definite_matrix_is_found_by_the_cholesky_path(monkeypatch):
+    """A positive definite matrix of equilibrated condition ~1e16 (two variables k - 1, k
+    whose rows of the factor K, A = K K^T, are e_{k-1} and e_{k-1} + 2^-26 e_k: the pivot
+    2^-52 exactly, every entry and step exact in binary, so that Cholesky succeeds) raises
+    LinAlgError from the Cholesky path's own condition test, without the LU path being
+    asked; with the pivot 1 it is regular."""
+    n = 60
+    rng = np.random.default_rng(6)
+    K = np.eye(n)
+    for i in range(1, n):  # off-diagonal row sums <= 0.75: the rest well conditioned
+        j = rng.choice(np.arange(max(0, i - 3), i), size=min(i, 3), replace=False)
+        K[i, j] = 0.25 * rng.choice([-1, 0, 1], size=len(j))
+    k = 31
+    K[k - 1, :k - 1] = 0.0
+    K[k, :k] = 0.0
+    K[k, k - 1] = 1.0
+    band = np.abs(np.arange(n)[:, None] - np.arange(n)[None, :]) <= 4
+    r, c = np.nonzero(band)
+    sn = np.arange(n) // 3
+    level = levels_of(r, c, sn, sn.max() + 1)
+
+    def no_lu(self, D):
+        raise AssertionError("the LU path was asked")
+    monkeypatch.setattr(BlockTridiagonal, "_factor_lu", no_lu)
+    bt = BlockTridiagonal(level, sn, r, c, definite=1)
+    for pivot, singular in ((2.0**-26, True), (1.0, False)):
+        K[k, k] = pivot
+        A = K @ K.T
+        assert np.all(A[~band] == 0)
+        if singular:
+            with pytest.raises(np.linalg.LinAlgError):
+                bt.factor(A[r, c])
+        else:
+            bt.factor(A[r, c])
+            _check_against_dense(bt, A, level, rng)
