@@ -237,8 +237,10 @@ class BlockTridiagonal:
     is factored by block Cholesky instead, of M = sign * matrix: M_i = L_i L_i^T,
     V_i = L_i^-1 sign U_i, M_{i+1} = sign D_{i+1} - V_i^T V_i -- n^3/3 + n^2 m + n m^2 / 2
     per level (potrf, trsm, syrk) where the explicit inverse, W and U^T W take
-    2 n^3 + 2 n^2 m + 2 n m^2 -- and Sigma_i^-1 and W_i are formed only when
-    selected_inverse() asks. It needs the LAPACK routines of _lapack(); without them,
+    2 n^3 + 2 n^2 m + 2 n m^2 -- and Sigma_i^-1 (potri) and W_i are formed only when
+    selected_inverse() asks (once per adjustment, for its accuracy estimate: there they
+    cost more than reusing the LU path's, less than the LU path's factorisations of the
+    iterations save). It needs the LAPACK routines of _lapack(); without them,
     and for a level that turns out not definite (a rounding-level singular matrix), the
     LU path above."""
 

@@ -17,8 +17,10 @@ need small dense inverses of the clusters (batched over the points) and a dense 
 elimination of S by levels (linalg.BlockTridiagonal: cost the sum of the cubes of the
 level sizes, linear in a block of fixed width). The clusters are indefinite (a zero
 block for the point's unknowns, and Q has zero rows for projection centres and fixed
-control) and so are the levels; both are factored with partial pivoting (LU), which is
-why this does not need Q regular, unlike the normal equations B^T Q^-1 B.
+control) and so are the developed method's levels; both are factored with partial
+pivoting (LU), which is why this does not need Q regular, unlike the normal equations
+B^T Q^-1 B. The bundle's and the classical method's S (no camera groups) is minus their
+reduced normal matrix, negative definite: its levels are factored by Cholesky, of -S.
 
 Everything that depends only on which unknowns the groups involve -- the clusters, the
 pattern of S, its levels, where each entry lands -- is computed once per structure
