@@ -382,6 +382,7 @@ class BlockTridiagonal:
             lapack, sign = _lapack(), float(self.definite)
             self.Sinv = [sign * lapack.inverse(Li) for Li in self.L]
             self.W = [self.Sinv[i] @ self.U[i] for i in range(n_lev - 1)]
+            self.L = self.V = None  # what the LU path's solve() needs is at hand: the memory back
         Gd = [None] * n_lev
         Go = [None] * max(n_lev - 1, 0)
         Gd[-1] = self.Sinv[-1]

@@ -189,6 +189,7 @@ def _check_against_dense(bt, A, level, rng):
     Ainv = np.linalg.inv(A)
     ia, ib = np.nonzero(np.abs(level[:, None] - level[None, :]) <= 1)
     assert np.abs(G(ia[:, None], ib[:, None])[:, 0, 0] - Ainv[ia, ib]).max() <= 1e-9 * np.abs(Ainv).max()
+    assert np.abs(bt.solve(b) - ref).max() <= 1e-9 * np.abs(ref).max()  # and solve() after it
 
 
 @pytest.mark.parametrize("sign", [1, -1])
