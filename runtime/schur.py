@@ -17,8 +17,10 @@ need small dense inverses of the clusters (batched over the points) and a dense 
 elimination of S by levels (linalg.BlockTridiagonal: cost the sum of the cubes of the
 level sizes, linear in a block of fixed width). The clusters are indefinite (a zero
 block for the point's unknowns, and Q has zero rows for projection centres and fixed
-control) and so are the levels; both are factored with partial pivoting (LU), which is
-why this does not need Q regular, unlike the normal equations B^T Q^-1 B.
+control) and so are the developed method's levels; both are factored with partial
+pivoting (LU), which is why this does not need Q regular, unlike the normal equations
+B^T Q^-1 B. The bundle's and the classical method's S (no camera groups) is minus their
+reduced normal matrix, negative definite: its levels are factored by Cholesky, of -S.
 
 Everything that depends only on which unknowns the groups involve -- the clusters, the
 pattern of S, its levels, where each entry lands -- is computed once per structure
@@ -194,12 +196,12 @@ class PointSchur:
         # without camera groups (the bundle, the classical method) S is minus the reduced
         # normal matrix, definite, so that the levels may start from a whole front
         # (levels_of_cliques); the developed method's projection-centre conditions make it
-        # indefinite
+        # indefinite; and negative definite S is factored by Cholesky, of -S
         level = levels_of_cliques([cl["cc"] for cl in self.clusters], self.cam_r, self.cam_c, sn, n_sn,
                                   from_front=not self.cam_groups)
         if level is None:
             raise NotCovered("S is not block tridiagonal in its levels")
-        self.bt = BlockTridiagonal(level, sn)
+        self.bt = BlockTridiagonal(level, sn, definite=0 if self.cam_groups else -1)
         # where each cluster's entries (T of _factor, (ns, nn, nn)) and the camera groups' land
         # in the level blocks, in the order _factor writes their values
         self.place = np.concatenate([self.bt.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()
