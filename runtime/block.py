@@ -176,7 +176,20 @@ def _read_csv(path: Path, required: tuple[str, ...], optional: tuple[str, ...], 
     return rows
 
 
-def _number(problems, file, line, column, text, *, positive=False, nonnegative=False, optional=False):
+#: A standard deviation whose square (the variance the adjustment weights by) would overflow,
+#: or underflow to zero and silently turn a weighted observation into a fixed one.
+SIGMA_RANGE = (1e-150, 1e150)
+
+
+def _sigma_problem(v: float) -> str | None:
+    if v != 0 and not SIGMA_RANGE[0] <= abs(v) <= SIGMA_RANGE[1]:
+        return (f"{v:g} is outside {SIGMA_RANGE[0]:g}..{SIGMA_RANGE[1]:g} "
+                "(its square, the variance, must be a finite nonzero number)")
+    return None
+
+
+def _number(problems, file, line, column, text, *, positive=False, nonnegative=False, optional=False,
+            sigma=False):
     if text == "" and optional:
         return None
     try:
@@ -192,6 +205,9 @@ def _number(problems, file, line, column, text, *, positive=False, nonnegative=F
         return None
     if nonnegative and v < 0:
         problems.add(file, line, column, f"{text} must be >= 0")
+        return None
+    if sigma and _sigma_problem(v):
+        problems.add(file, line, column, _sigma_problem(v))
         return None
     return v
 
@@ -260,6 +276,9 @@ def _settings(doc: dict, problems: _Problems):
             return None
         if positive and raw <= 0:
             problems.add("block.toml", None, f"{section}.{key}", f"{raw} must be > 0")
+            return None
+        if key.startswith("sigma") and _sigma_problem(float(raw)):
+            problems.add("block.toml", None, f"{section}.{key}", _sigma_problem(float(raw)))
             return None
         return float(raw)
 
@@ -377,8 +396,10 @@ def read_block(path: str | Path) -> Block:
         x = _number(problems, f, line, "x_mm", r["x_mm"])
         y = _number(problems, f, line, "y_mm", r["y_mm"])
         default = camera.sigma_mm if camera else 1.0
-        sx = _number(problems, f, line, "sigma_x_mm", r.get("sigma_x_mm", ""), positive=True, optional=True)
-        sy = _number(problems, f, line, "sigma_y_mm", r.get("sigma_y_mm", ""), positive=True, optional=True)
+        sx = _number(problems, f, line, "sigma_x_mm", r.get("sigma_x_mm", ""), positive=True, optional=True,
+                     sigma=True)
+        sy = _number(problems, f, line, "sigma_y_mm", r.get("sigma_y_mm", ""), positive=True, optional=True,
+                     sigma=True)
         rho = _number(problems, f, line, "rho_xy", r.get("rho_xy", ""), optional=True)
         if rho is not None and not -1 < rho < 1:
             problems.add(f, line, "rho_xy", f"{rho} must lie in (-1, 1)")
@@ -436,8 +457,8 @@ def read_block(path: str | Path) -> Block:
         if role == "check" and None in xyz:
             problems.add(f, line, "Z" if xyz[2] is None else "X", "a check point needs X, Y and Z")
             continue
-        sxy = _number(problems, f, line, "sigma_xy", r["sigma_xy"] or "0", nonnegative=True)
-        sz = _number(problems, f, line, "sigma_z", r["sigma_z"] or "0", nonnegative=True)
+        sxy = _number(problems, f, line, "sigma_xy", r["sigma_xy"] or "0", nonnegative=True, sigma=True)
+        sz = _number(problems, f, line, "sigma_z", r["sigma_z"] or "0", nonnegative=True, sigma=True)
         if sxy is None or sz is None:
             continue
         ground[gid] = GroundPoint(gid, _to_internal(axes, *xyz), sxy, sz, role, line)

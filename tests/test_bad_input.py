@@ -166,6 +166,17 @@ CASES = [
      ["image_points.csv:7:sigma_x_mm: -0.005 must be > 0"], 2),
     ("negative ground sigma", sub_line("ground_points.csv", 2, ",0,0,control", ",-1,0,control"), [],
      ["ground_points.csv:2:sigma_xy: -1 must be >= 0"], 2),
+    # a sigma whose square overflows (found by test_nothing_lost's Hypothesis run: an
+    # OverflowError deep in the adjustment) or underflows to 0 (a silently fixed point)
+    ("ground sigma whose variance overflows", sub_line("ground_points.csv", 2, ",0,0,control", ",1e308,0,control"), [],
+     ["ground_points.csv:2:sigma_xy: 1e+308 is outside 1e-150..1e+150 (its square, the variance, must be a "
+      "finite nonzero number)"], 2),
+    ("ground sigma whose variance underflows", sub_line("ground_points.csv", 2, ",0,0,control", ",0,1e-200,control"),
+     [], ["ground_points.csv:2:sigma_z: 1e-200 is outside 1e-150..1e+150 (its square, the variance, must be a "
+          "finite nonzero number)"], 2),
+    ("camera sigma whose variance overflows", edit("block.toml", lambda t: t.replace("sigma_mm = 0.005", "sigma_mm = 1e200")),
+     [], ["block.toml:camera.sigma_mm: 1e+200 is outside 1e-150..1e+150 (its square, the variance, must be a "
+          "finite nonzero number)"], 2),
     ("correlation out of range", edit("image_points.csv", lambda t: t.replace("y_mm\n", "y_mm,rho_xy\n", 1)
                                       .replace("\n", ",\n").replace("y_mm,rho_xy,\n", "y_mm,rho_xy\n")
                                       .replace("-14.1612794833,", "-14.1612794833,1.5")), [],
