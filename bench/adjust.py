@@ -18,8 +18,10 @@ Peers (bench-only dependencies, the bench extra), each from phototri's own start
 * colmap -- the same problem by COLMAP's Ceres bundle adjuster through pycolmap (PINHOLE,
   f and principal point constant, control points constant); against `bundle`.
 
-Every (size, method) runs in a fresh subprocess (peak memory = its max RSS); the runs of
-one size are interleaved repetition by repetition, and the tables give medians. Stage
+Every (size, method) runs in a fresh subprocess (peak memory = its max RSS); the runs are
+interleaved round by round (every size, and within a size every method, once a round),
+and the tables give medians; the 400 -> 1600 growth is the median of the rounds' ratios.
+Stage
 times: relative orientation, model formation and starting values from the pipeline's
 timings (every peer runs the same pipeline.prepare, so they are common work); "solve" is
 the time in GaussHelmert.solve (a peer's: its solver call), "accuracy" in
@@ -294,6 +296,9 @@ def median_record(runs: list[dict]) -> dict:
     if "max_diff_m" in ok[0]:  # the worst over the repetitions, not the median
         rec["max_diff_m"] = max(r["max_diff_m"] for r in ok)
     rec["runs"], rec["ok_runs"] = len(runs), len(ok)
+    # each repetition's total, in round order (nan for a failed one): the growth figure pairs
+    # the rounds of two sizes
+    rec["round_totals"] = [r.get("total", math.nan) if "failed" not in r else math.nan for r in runs]
     return rec
 
 
@@ -335,20 +340,27 @@ def main():
     limit = {"ipopt": a.ipopt_max, "scipy": a.scipy_max, "scipy-jac": a.scipy_max}
     table = {}
     with tempfile.TemporaryDirectory() as tmp:
+        plan = {}
         for n in sizes:
-            d = block_dir(n, cache, a.control_every, not a.no_height_chains)
             todo = methods + [p for p in peer_list if n <= limit.get(p, n)]
             # a peer runs only beside the phototri method it is compared with
             todo = [m for m in todo if m not in AGAINST or AGAINST[m] in methods]
-            reps = a.reps if n < LARGE else a.reps_large
-            runs = {m: [] for m in todo}
-            for _ in range(reps):  # interleaved
+            plan[n] = (block_dir(n, cache, a.control_every, not a.no_height_chains), todo,
+                       a.reps if n < LARGE else a.reps_large, {m: [] for m in todo})
+        # Round by round over every size (and within a size, method by method), so that a
+        # slow spell of this shared machine falls on all sizes of one round alike: the
+        # growth figure pairs the rounds of two sizes.
+        for k in range(max(reps for _, _, reps, _ in plan.values())):
+            for n, (d, todo, reps, runs) in plan.items():
+                if k >= reps:
+                    continue
                 this = {m: run_child(m, d, tmp, a.timeout) for m in todo}
                 for m, r in this.items():
                     ref = this.get(AGAINST.get(m))
                     if ref is not None and "points_file" in r and "points_file" in ref:
                         r["max_diff_m"], r["point_set_mismatch"] = max_difference(r["points_file"], ref["points_file"])
                     runs[m].append(r)
+        for n, (_, todo, _, runs) in plan.items():
             for m in todo:
                 table[(n, m)] = median_record(runs[m])
                 print(f"# {n} models {m}: {json.dumps(table[(n, m)])}", flush=True)
@@ -409,12 +421,23 @@ def report(data):
                   f"{q['adjustment'] / r['adjustment_no_accuracy']:.2f} | ≥ {TARGET[p]:g} | "
                   f"{r['peak_mb']:.0f} / {q['peak_mb']:.0f} | {_f(q.get('max_diff_m'), '.1e')} | "
                   f"{q.get('converged', '—')} |")
-    print("\n| method | 400 -> 1600 time growth |")
-    print("|---|---:|")
+    # The iterations a method needs can grow with the block (the developed method's
+    # accumulated distortion); the per-iteration column separates that from the cost of
+    # one iteration, which is what linear-in-the-block is about.
+    print("\n| method | 400 -> 1600 time growth (median of the rounds' ratios) | per round | "
+          "iterations 400 / 1600 | adjustment per iteration growth |")
+    print("|---|---:|---|---:|---:|")
     for m in everyone:
         r4, r16 = table.get((400, m)), table.get((1600, m))
         if r4 and r16 and r4["total"] == r4["total"] and r16["total"] == r16["total"]:
-            print(f"| {m} | {r16['total'] / r4['total']:.2f}x |")
+            pairs = [b / c for b, c in zip(r16.get("round_totals", []), r4.get("round_totals", []))
+                     if b == b and c == c]
+            growth = statistics.median(pairs) if pairs else r16["total"] / r4["total"]
+            it4, it16 = r4.get("iterations"), r16.get("iterations")
+            per = (f"{(r16['adjustment'] / it16) / (r4['adjustment'] / it4):.2f}x"
+                   if it4 and it16 and it4 == it4 and it16 == it16 else "—")
+            its = f"{it4:g} / {it16:g}" if it4 and it16 else "—"
+            print(f"| {m} | {growth:.2f}x | {', '.join(f'{x:.2f}' for x in pairs)} | {its} | {per} |")
 
 
 def plot(data, png):
