@@ -5,17 +5,14 @@ sine and cosine on their own; the summary of the largest errors seen."""
 from __future__ import annotations
 
 import ctypes
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from kernel_calls import LEDGER, has_avx
-from phototri.generated import C_DIR
+from kernel_calls import LEDGER, compile_c, has_avx
 
 ROOT = Path(__file__).resolve().parents[1]
-CWARN = ["-Wall", "-Wextra", "-Wpedantic", "-Werror"]
 
 
 def pytest_terminal_summary(terminalreporter):
@@ -26,19 +23,10 @@ def pytest_terminal_summary(terminalreporter):
         terminalreporter.write_line(f"{check:48s} {value:.3e}  ({where})")
 
 
-def _compile(tmp: Path, compiler: list[str], name: str) -> Path:
-    out = tmp / name
-    cmd = compiler + CWARN + ["-O2", "-fPIC", "-shared", "-I", str(C_DIR)]
-    cmd += [str(p) for p in sorted(C_DIR.glob("*.c"))] + ["-o", str(out), "-lm"]
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    assert r.returncode == 0, f"{' '.join(cmd)}\n{r.stderr}"
-    return out
-
-
 @pytest.fixture(scope="session")
 def c_library(tmp_path_factory) -> Path:
     """generated/c compiled as C99 with every warning an error."""
-    return _compile(tmp_path_factory.mktemp("c99"), ["gcc", "-std=c99"], "libk_c99.so")
+    return compile_c(tmp_path_factory.mktemp("c99") / "libk_c99.so", ["gcc", "-std=c99"])
 
 
 @pytest.fixture(scope="session")
@@ -46,15 +34,13 @@ def avx_library(tmp_path_factory) -> Path:
     """generated/c compiled as C99 for AVX: the vectorised sines and cosines."""
     if not has_avx():
         pytest.skip("needs a CPU with AVX")
-    return _compile(tmp_path_factory.mktemp("avx"), ["gcc", "-std=c99", "-mavx"], "libk_avx.so")
+    return compile_c(tmp_path_factory.mktemp("avx") / "libk_avx.so", ["gcc", "-std=c99"], ["-O2", "-mavx"])
 
 
 @pytest.fixture(scope="session")
 def cxx_library(tmp_path_factory) -> Path:
     """generated/c compiled as C++ by g++, with every warning an error."""
-    return _compile(tmp_path_factory.mktemp("cxx"), ["g++", "-x", "c++"], "libk_cxx.so")
-
-
+    return compile_c(tmp_path_factory.mktemp("cxx") / "libk_cxx.so", ["g++", "-x", "c++"])
 
 
 class CSinCos:
@@ -79,9 +65,6 @@ class CSinCos:
 def c_sincos(tmp_path_factory) -> CSinCos:
     if not has_avx():
         pytest.skip("needs a CPU with AVX")
-    out = tmp_path_factory.mktemp("sincos") / "libsincos.so"
-    cmd = ["gcc", "-std=c99", *CWARN, "-O2", "-mavx", "-fPIC", "-shared", "-I", str(C_DIR),
-           str(ROOT / "tests" / "c" / "sincos_driver.c"), "-o", str(out), "-lm"]
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    assert r.returncode == 0, f"{' '.join(cmd)}\n{r.stderr}"
+    out = compile_c(tmp_path_factory.mktemp("sincos") / "libsincos.so", ["gcc", "-std=c99"], ["-O2", "-mavx"],
+                    [ROOT / "tests" / "c" / "sincos_driver.c"])
     return CSinCos(out)

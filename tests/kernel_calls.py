@@ -4,10 +4,15 @@ of the largest errors each check saw (printed at the end of the run)."""
 from __future__ import annotations
 
 import ctypes
+import subprocess
+from pathlib import Path
 
 import numpy as np
 
+from phototri.generated import C_DIR
 from phototri.generated.python import KERNELS
+
+CWARN = ["-Wall", "-Wextra", "-Wpedantic", "-Werror"]
 
 LEDGER: dict[str, tuple[float, str]] = {}
 
@@ -16,6 +21,17 @@ def record(check: str, value: float, where: str) -> None:
     """Keep the largest error per check."""
     if check not in LEDGER or value > LEDGER[check][0]:
         LEDGER[check] = (float(value), where)
+
+
+def compile_c(out: Path, compiler: list[str], flags=("-O2",), sources=None) -> Path:
+    """A shared library of the generated C (or of the given sources, which may include it),
+    every warning an error."""
+    sources = sorted(C_DIR.glob("*.c")) if sources is None else sources
+    cmd = [*compiler, *CWARN, *flags, "-fPIC", "-shared", "-I", str(C_DIR), *map(str, sources),
+           "-o", str(out), "-lm"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, f"{' '.join(cmd)}\n{r.stderr}"
+    return out
 
 
 def has_avx() -> bool:

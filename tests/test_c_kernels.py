@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 from aerial import inputs
-from kernel_calls import KERNELS, CKernel, call, has_avx, kernel_names, record
+from kernel_calls import KERNELS, CKernel, call, compile_c, has_avx, kernel_names, record
 
 N = 1000
 BOUND = 1e-12
@@ -119,17 +119,11 @@ BUILDS = {
 
 @pytest.fixture(scope="module")
 def builds(tmp_path_factory):
-    from phototri.generated import C_DIR
-
     out = {}
     for label, (compiler, flags) in BUILDS.items():
         if ("avx" in label and not has_avx()) or shutil.which(compiler[0]) is None:
             continue
-        lib = tmp_path_factory.mktemp("build") / "libk.so"
-        cmd = [*compiler, "-Wall", "-Wextra", "-Wpedantic", "-Werror", *flags, "-fPIC", "-shared",
-               "-I", str(C_DIR), *map(str, sorted(C_DIR.glob("*.c"))), "-o", str(lib), "-lm"]
-        r = subprocess.run(cmd, capture_output=True, text=True)
-        assert r.returncode == 0, r.stderr
+        lib = compile_c(tmp_path_factory.mktemp("build") / "libk.so", compiler, flags)
         out[label] = ctypes.CDLL(str(lib))
     return out
 

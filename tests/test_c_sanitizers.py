@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from phototri.generated import C_DIR
+from kernel_calls import compile_c
 
 HERE = Path(__file__).resolve().parent
 CHILD = r"""
@@ -50,11 +50,8 @@ def test_kernels_are_clean_under_asan_and_ubsan(tmp_path):
     asan = _runtime("libasan.so")
     if asan is None:
         pytest.skip("gcc has no AddressSanitizer runtime (libasan.so) on this machine")
-    lib = tmp_path / "libk_san.so"
-    cmd = ["gcc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-O0", "-g", "-fPIC", "-shared",
-           "-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer", "-I", str(C_DIR),
-           *map(str, sorted(C_DIR.glob("*.c"))), "-o", str(lib), "-lm"]
-    subprocess.run(cmd, check=True, capture_output=True)
+    lib = compile_c(tmp_path / "libk_san.so", ["gcc", "-std=c99"],
+                    ["-O0", "-g", "-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer"])
     env = dict(os.environ, LD_PRELOAD=asan, ASAN_OPTIONS="detect_leaks=0:abort_on_error=1",
                UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1")
     r = subprocess.run([sys.executable, "-c", CHILD, str(lib), str(HERE)], capture_output=True, text=True, env=env)
