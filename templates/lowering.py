@@ -118,6 +118,14 @@ class CBody:
     vectors: Vectors | None = None
 
 
+def _fresh(stem: str, taken: set, count: int | None = None) -> str:
+    """stem, with underscores added until neither it (count None) nor any of stem0 ..
+    stem<count - 1> is a name already taken: the names the batch loops add for themselves."""
+    while ({stem} if count is None else {f"{stem}{k}" for k in range(count)}) & taken:
+        stem += "_"
+    return stem
+
+
 def _trig_args(exprs) -> list[sp.Expr]:
     """Arguments of the sines and cosines in exprs, in order of appearance."""
     out: list[sp.Expr] = []
@@ -155,8 +163,7 @@ def _sincos_lines(seq, stores, point_exprs, inputs: set, names: dict) -> tuple[i
     if any(not x.free_symbols <= known for x in args):
         return None
     taken = set(names.values())
-    s_name, c_name = (next(n for n in (stem, stem + "_", stem + "__") if n not in taken)
-                      for stem in ("sincos_s", "sincos_c"))
+    s_name, c_name = _fresh("sincos_s", taken), _fresh("sincos_c", taken)
     lanes = 4 * ((len(args) + 3) // 4)
     pr = CPrinter(names)
     values = [pr.doprint(x) for x in args] + ["0.0"] * (lanes - len(args))
@@ -200,8 +207,8 @@ def _roots(program: ir.Program, names: dict, point_syms: set, load_line: dict, s
     if _root_bases([defs[x].expr for x in need if x in defs]):
         return None
     taken = set(names.values())
-    arrays = [next(f"{stem}{k}" for stem in ("root", "root_", "root__") if f"{stem}{k}" not in taken)
-              for k in range(len(bases))]
+    stem = _fresh("root", taken, len(bases))
+    arrays = [f"{stem}{k}" for k in range(len(bases))]
     roots = {b: f"{arr}_j" for b, arr in zip(bases, arrays)}
     plain = CPrinter(names)
     pr = CPrinter(names, roots)
@@ -240,8 +247,7 @@ def _vectors(program: ir.Program, names: dict, used: set) -> Vectors | None:
         return None  # roots of roots
     taken = set(names.values())
     n_out = sum(len(b.entries) for b in program.blocks)
-    root_stem = next(st for st in ("root", "root_", "root__") if not {f"{st}{k}" for k in range(len(bases))} & taken)
-    out_stem = next(st for st in ("o", "o_", "o__") if not {f"{st}{k}" for k in range(n_out)} & taken)
+    root_stem, out_stem = _fresh("root", taken, len(bases)), _fresh("o", taken, n_out)
     roots = {b: f"{root_stem}{k}" for k, b in enumerate(bases)}
     pr = CPrinter(names, roots)
     lines: list[str] = []

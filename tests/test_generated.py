@@ -135,3 +135,14 @@ def test_templates_use_strict_undefined():
     assert env.undefined is jinja2.StrictUndefined
     with pytest.raises(jinja2.UndefinedError):
         env.from_string("{{ missing }}").render()
+
+
+def test_the_names_the_batch_loops_add_do_not_clash_with_the_kernels():
+    """A stem the loops use for their own arrays and lanes (root0.., o0.., sincos_s) takes
+    underscores until none of its names is a kernel's local."""
+    from phototri.templates.lowering import _fresh
+
+    assert _fresh("sincos_s", {"x", "sincos_c"}) == "sincos_s"
+    assert _fresh("sincos_s", {"sincos_s", "sincos_s_"}) == "sincos_s__"
+    assert _fresh("o", {"o3"}, 3) == "o"          # o0, o1, o2 are free
+    assert _fresh("o", {"o2", "o_1"}, 3) == "o__"
