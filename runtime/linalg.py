@@ -21,8 +21,10 @@ needed, a chunk at a time.
 
 from __future__ import annotations
 
+import ctypes
 from contextlib import contextmanager
 from functools import lru_cache
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -416,9 +418,6 @@ class BlockTridiagonal:
 @lru_cache(maxsize=None)
 def _bundled_openblas() -> tuple:
     """The OpenBLAS libraries that numpy's wheel bundles, loaded (ctypes.CDLL); () if none."""
-    import ctypes
-    from pathlib import Path
-
     libs = []
     for path in sorted((Path(np.__file__).resolve().parent.parent / "numpy.libs").glob("*openblas*.so*")):
         try:
@@ -432,8 +431,6 @@ def _bundled_openblas() -> tuple:
 def _openblas():
     """(get, set) of the thread count of the OpenBLAS that numpy's wheel bundles, or None
     (another BLAS, or not found: then nothing is changed)."""
-    import ctypes
-
     for lib in _bundled_openblas():
         for get, set_ in (("scipy_openblas_get_num_threads64_", "scipy_openblas_set_num_threads64_"),
                           ("openblas_get_num_threads64_", "openblas_set_num_threads64_"),
@@ -458,13 +455,11 @@ class _Lapack:
 
     @staticmethod
     def _i(v):
-        import ctypes
         return ctypes.byref(ctypes.c_int64(v))
 
     def solve_lower(self, L: np.ndarray, B: np.ndarray, transpose: bool = False) -> None:
         """B <- L^-1 B (L^-T B with transpose), in place; L lower triangular (n, n), B (n,)
         or (n, k), both C-contiguous. B^T <- B^T L^-T is Fortran's B R^-1 with R = L^T."""
-        import ctypes
         assert L.flags.c_contiguous and B.flags.c_contiguous and B.dtype == np.float64
         n = L.shape[0]
         k = B.shape[1] if B.ndim == 2 else 1
@@ -478,7 +473,6 @@ class _Lapack:
     def rcond(self, L: np.ndarray, anorm: float) -> float:
         """LAPACK's estimate of 1 / cond_1 of L L^T from its Cholesky factor L (C-contiguous),
         ||L L^T||_1 = anorm given: O(n^2)."""
-        import ctypes
         n = L.shape[0]
         rc, info = ctypes.c_double(0.0), ctypes.c_int64(0)
         work, iwork = np.empty(3 * n), np.empty(n, dtype=np.int64)
@@ -490,7 +484,6 @@ class _Lapack:
 
     def inverse(self, L: np.ndarray) -> np.ndarray:
         """(L L^T)^-1 from its Cholesky factor L (lower triangular, C-contiguous)."""
-        import ctypes
         n = L.shape[0]
         A = L.copy()
         info = ctypes.c_int64(0)
