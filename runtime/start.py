@@ -330,7 +330,7 @@ class _Reduced:
         cols = np.concatenate([cols_u.ravel(), rows_u.ravel(), cols_d.ravel()])
         lev = levels_of(np.concatenate([um, un]), np.concatenate([un, um]), np.arange(M), M)
         sn = np.repeat(np.arange(M), n_par)
-        self.bt = BlockTridiagonal(np.repeat(lev, n_par), sn, rows, cols)
+        self.bt = BlockTridiagonal(np.repeat(lev, n_par), sn, rows, cols, definite=1)
 
     def _sum(self, w, x, y, block, n_blocks):
         """sum of w x y^T per block."""
