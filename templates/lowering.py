@@ -139,7 +139,7 @@ def _trig_args(exprs) -> list[sp.Expr]:
 #: Fewest angles for which a body takes its sines and cosines from phototri_sincos4: one
 #: vector of four is one long dependency chain (reduction, polynomial, quadrant), slower
 #: than three libm calls in the absolute orientation; two vectors overlap, and the model
-#: point's six angles gain (bench/trig_share.py: 0.87 of libm at -O3 -march=native).
+#: point's six angles gain (bench/trig_share.py: 0.87-0.89 of libm at -O3 -march=native).
 VECTOR_TRIG_MIN_ANGLES = 5
 
 
