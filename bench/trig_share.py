@@ -3,9 +3,8 @@
     .venv/bin/python bench/trig_share.py [--rounds 31]
 
 * ``libm``     -- the generated file with PHOTOTRI_LIBM_TRIG: libm's sin and cos (what
-                  -O2 builds, and every build without AVX, run);
-* ``sincos4``  -- the generated file as it is (with AVX: phototri_sincos4, four angles in
-                  one vector; without it the same as libm);
+                  every peer's code calls, and -ffast-math builds of the kernels);
+* ``own``      -- the generated file as it is: phototri_sincos, inlined (derive/trig.py);
 * ``no trig``  -- sin and cos replaced by one multiply-add each (the arithmetic alone:
                   the cost of everything but the trigonometry, for the issue's "how far
                   from the cost of the arithmetic").
@@ -31,7 +30,7 @@ C_DIR = ROOT / "generated" / "c"
 # Stand-ins that keep the data dependence on the angle (so nothing folds away) at the
 # price of one multiply-add; math.h is included first, so its declarations are untouched.
 NO_TRIG = """#include <math.h>
-#define PHOTOTRI_SINCOS4_DEFINED
+#define PHOTOTRI_SINCOS_DEFINED
 #define PHOTOTRI_TRIG(lanes, k, call) (call)
 #define sin(x) (0.999 * (x) + 1e-3)
 #define cos(x) (1.0 - 0.5 * (x))
@@ -68,7 +67,7 @@ int main(int argc, char **argv) {
 }
 """
 
-VARIANTS = {"libm": ["-DPHOTOTRI_LIBM_TRIG"], "sincos4": [], "no trig": ["-include", "notrig.h"]}
+VARIANTS = {"libm": ["-DPHOTOTRI_LIBM_TRIG"], "own": [], "no trig": ["-include", "notrig.h"]}
 
 
 def main() -> None:
@@ -101,12 +100,14 @@ def main() -> None:
             rows.append((" ".join(flags), best))
             print(f"# {' '.join(flags)}: {best}", file=sys.stderr, flush=True)
     print(f"fastest of {a.rounds} rounds, ns per evaluation (4096 cases in cache)\n")
-    print("| flags | function | libm | sincos4 | no trig (arithmetic alone) | trig share with libm | sincos4 / libm |")
-    print("|---|---|---:|---:|---:|---:|---:|")
+    print("| flags | function | libm | own (phototri_sincos) | no trig (arithmetic alone) | trig share with libm "
+          "| own / libm | trig share with own |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|")
     for flags, best in rows:
         for k, fn in ((0, "1 model_point_aok (6 angles)"), (1, "3 absolute_orientation_aok (3 angles)")):
-            lib, vec, none = best["libm"][k], best["sincos4"][k], best["no trig"][k]
-            print(f"| {flags} | {fn} | {lib:.1f} | {vec:.1f} | {none:.1f} | {(lib - none) / lib:.0%} | {vec / lib:.2f} |")
+            lib, own, none = best["libm"][k], best["own"][k], best["no trig"][k]
+            print(f"| {flags} | {fn} | {lib:.1f} | {own:.1f} | {none:.1f} | {(lib - none) / lib:.0%} | "
+                  f"{own / lib:.2f} | {(own - none) / own:.0%} |")
 
 
 if __name__ == "__main__":

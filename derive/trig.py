@@ -1,29 +1,28 @@
-"""The sines and cosines the C kernels evaluate with wide vectors: reduction and polynomials.
+"""The sines and cosines the C kernels evaluate inline: reduction and polynomials.
 
 About half of a kernel that takes angles is its sines and cosines (six pairs in the model
 point, three in the absolute orientation; bench/trig_share.py). libm's ``sin``/``cos`` are
-one call per angle. Where the target has 256-bit vectors (AVX) and the compiler GNU C's
-vector extensions, the C kernels with five or more angles take four angles' sines and
-cosines in one vector (``phototri_sincos4`` in generated/c, rendered by
-templates/c/sincos.c.jinja; templates/lowering.py VECTOR_TRIG_MIN_ANGLES); elsewhere they
-call libm, which was measured faster than this polynomial in two-lane (SSE2) vectors, and
-than one vector of it for three angles. The numpy kernels keep numpy's own ``sin`` and
-``cos``.
+one call per angle, and around each call the caller saves and restores every live
+floating-point register (all are call-clobbered on x86-64). The C kernels instead take
+every angle that is not per point through ``phototri_sincos``, inlined where the angles
+are first used (generated/c, rendered by templates/c/sincos.c.jinja; templates/lowering.py
+places the calls), so that the angles' sines and cosines overlap one another and the
+arithmetic. The numpy kernels keep numpy's own ``sin`` and ``cos``.
 
 For |x| <= :data:`BOUND` (radians):
 
-1. **Reduction** (Cody and Waite): k = round(x 2/pi), r = x - k pi/2, with pi/2 split into
-   three parts, P1 + P2 + P3. P1 and P2 carry 33 significant bits, so k P1 and k P2 are
-   exact for |k| < 2**20; the rounding error of (x - k P1) - k P2 is recovered exactly
-   (Fast2Sum), so r has one rounding. k is rounded by the sum with 1.5 * 2**52 (round to
-   nearest, the default mode, assumed), and the quadrant k mod 4 comes from
-   k - 4 round(k/4), in doubles.
+1. **Reduction** (Cody and Waite): none for |x| <= pi/4 (every angle of a near-vertical
+   photo; r = x, the largest double not above pi/4 is ``SinCos.no_reduction``). Above it,
+   k = round(x 2/pi), r = x - k pi/2, with pi/2 split into three parts, P1 + P2 + P3. P1
+   and P2 carry 33 significant bits, so k P1 and k P2 are exact for |k| < 2**20; the
+   rounding error of (x - k P1) - k P2 is recovered exactly (Fast2Sum), so r has one
+   rounding. k is rounded by the sum with 1.5 * 2**52 (round to nearest, the default
+   mode, assumed).
 2. **Polynomials** in z = r**2 on [0, (pi/4)**2]: sin r = r + r z S(z), cos r =
    1 - z/2 + z**2 C(z), S and C of degree 5, interpolating at the Chebyshev nodes of the
    interval (near-minimax; :func:`polynomial_error` gives their error before rounding),
    evaluated by Estrin's scheme (a shorter dependency chain than Horner's).
-3. **Quadrant**: sin x = +-sin r or +-cos r as k mod 4 says, selected by multiplying
-   with 0 and 1 (exact; branches would stop the vectorisation).
+3. **Quadrant**: sin x = +-sin r or +-cos r as k mod 4 says.
 
 Outside the bound, NaN and infinity go to libm. tests/test_trig.py asserts 1.5 ulp of the
 true value (mpmath) over random angles and at the doubles nearest the multiples of pi/2.
@@ -36,6 +35,7 @@ same constants on every machine.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import mpmath
@@ -54,6 +54,7 @@ _DPS = 60
 @dataclass(frozen=True)
 class SinCos:
     bound: float
+    no_reduction: float                # the largest double <= pi/4: |x| up to it is r = x
     rounder: float
     two_over_pi: float
     pio2: tuple[float, float, float]   # P1, P2 (33 significant bits each), P3
@@ -99,7 +100,10 @@ def sincos() -> SinCos:
         s = tuple(float(c) for c in _chebyshev_fit(_sin_part, DEGREE, z_max))
         c = tuple(float(c) for c in _chebyshev_fit(_cos_part, DEGREE, z_max))
         two_over_pi = float(2 / mpmath.pi)
-    return SinCos(BOUND, ROUNDER, two_over_pi, pio2_split(), s, c)
+        no_reduction = float(mpmath.pi / 4)
+        if no_reduction > mpmath.pi / 4:
+            no_reduction = math.nextafter(no_reduction, 0.0)
+    return SinCos(BOUND, no_reduction, ROUNDER, two_over_pi, pio2_split(), s, c)
 
 
 def polynomial_error(samples: int = 2000) -> tuple[float, float]:

@@ -114,7 +114,7 @@ class CBody:
     per_point: list[str]
     stores: list[str]
     roots: Roots | None = None
-    sincos: bool = False  # calls phototri_sincos4 (the family's file must define it)
+    sincos: bool = False  # calls phototri_sincos (the family's file must define it)
     vectors: Vectors | None = None
 
 
@@ -136,27 +136,20 @@ def _trig_args(exprs) -> list[sp.Expr]:
     return out
 
 
-#: Fewest angles for which a body takes its sines and cosines from phototri_sincos4: one
-#: vector of four is one long dependency chain (reduction, polynomial, quadrant), slower
-#: than three libm calls in the absolute orientation; two vectors overlap, and the model
-#: point's six angles gain (bench/trig_share.py: 0.87-0.89 of libm at -O3 -march=native).
-VECTOR_TRIG_MIN_ANGLES = 5
-
-
 def _sincos_lines(seq, stores, point_exprs, inputs: set, names: dict) -> tuple[int, list[str], dict] | None:
-    """Where and how the sines and cosines of a body are taken by phototri_sincos4.
+    """Where and how the sines and cosines of a body are taken by phototri_sincos.
 
     ``seq``: the assignments in the order they are printed; ``stores``: the output
     expressions after them; ``point_exprs``: work in a batch loop, where no angle may be
-    (the call is made once, before it). Returns (index in seq to insert at, the lines,
-    {argument: (sines' array, cosines' array, lane)}), or None when the body keeps libm's
-    calls: fewer than VECTOR_TRIG_MIN_ANGLES angles, an angle that is per point, or an
-    argument not yet defined where its first use is.
+    (the calls are made once, before it). Returns (index in seq to insert at, the lines,
+    {argument: (sines' array, cosines' array, index)}), or None when the body keeps libm's
+    calls: no angle, an angle that is per point, or an argument not yet defined where its
+    first use is.
     """
     if _trig_args(point_exprs):
         return None
     args = _trig_args([a.expr for a in seq] + list(stores))
-    if len(args) < VECTOR_TRIG_MIN_ANGLES or any(_trig_args([x]) for x in args):
+    if not args or any(_trig_args([x]) for x in args):
         return None
     first = next((i for i, a in enumerate(seq) if _trig_args([a.expr])), len(seq))
     known = set(inputs) | {a.symbol for a in seq[:first]}
@@ -164,16 +157,11 @@ def _sincos_lines(seq, stores, point_exprs, inputs: set, names: dict) -> tuple[i
         return None
     taken = set(names.values())
     s_name, c_name = _fresh("sincos_s", taken), _fresh("sincos_c", taken)
-    lanes = 4 * ((len(args) + 3) // 4)
     pr = CPrinter(names)
-    values = [pr.doprint(x) for x in args] + ["0.0"] * (lanes - len(args))
-    lines = ["#if defined(PHOTOTRI_VECTOR_TRIG)", f"double {s_name}[{lanes}], {c_name}[{lanes}];"]
-    for g in range(0, lanes, 4):
-        off = f" + {g}" if g else ""
-        lines.append(f"phototri_sincos4({', '.join(values[g:g + 4])}, {s_name}{off}, {c_name}{off});")
+    lines = ["#if defined(PHOTOTRI_OWN_TRIG)", f"double {s_name}[{len(args)}], {c_name}[{len(args)}];"]
+    lines += [f"phototri_sincos({pr.doprint(x)}, &{s_name}[{k}], &{c_name}[{k}]);" for k, x in enumerate(args)]
     lines.append("#endif")
-    lanes_of = {x: (s_name, c_name, k) for k, x in enumerate(args)}
-    return first, lines, lanes_of
+    return first, lines, {x: (s_name, c_name, k) for k, x in enumerate(args)}
 
 
 def _root_bases(exprs) -> list[sp.Expr]:

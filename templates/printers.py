@@ -51,10 +51,10 @@ def _power_parts(base_str: str, p: sp.Rational, sqrt_fn: str, root: str | None =
 class CPrinter(C99CodePrinter):
     """``roots``: {base: C name} of square roots computed elsewhere (the batch loops' root
     pass); sqrt(base) prints as the name, the rest of the power as without it.
-    ``trig``: {argument: (sines' array, cosines' array, lane)} of the sines and cosines
-    phototri_sincos4 takes where the target has wide vectors (templates/lowering.py); they
-    print as PHOTOTRI_TRIG(array, lane, libm call), which is one or the other
-    (templates/c/sincos.c.jinja). The others print as libm calls."""
+    ``trig``: {argument: (sines' array, cosines' array, index)} of the sines and cosines
+    phototri_sincos takes (templates/lowering.py); they print as PHOTOTRI_TRIG(array,
+    index, libm call), which is one or the other (templates/c/sincos.c.jinja). The others
+    print as libm calls."""
 
     def __init__(self, names: dict[sp.Symbol, str], roots: dict[sp.Expr, str] | None = None,
                  trig: dict[sp.Expr, tuple[str, str, int]] | None = None):

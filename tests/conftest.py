@@ -1,6 +1,6 @@
-"""Shared fixtures: the generated C compiled as C99 and as C++ (and as C99 for AVX, where
-the kernels take their sines and cosines from phototri_sincos4), strict warnings; that
-sine and cosine on their own; the summary of the largest errors seen."""
+"""Shared fixtures: the generated C compiled as C99, as C++ and as C99 for AVX, strict
+warnings; its sine and cosine (phototri_sincos) on their own; the summary of the largest
+errors seen."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from kernel_calls import LEDGER, compile_c, has_avx
+from kernel_calls import LEDGER, compile_c, cpu_has
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -31,8 +31,8 @@ def c_library(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="session")
 def avx_library(tmp_path_factory) -> Path:
-    """generated/c compiled as C99 for AVX: the vectorised sines and cosines."""
-    if not has_avx():
+    """generated/c compiled as C99 for AVX (VEX code, the batch loops' vectors)."""
+    if not cpu_has("avx"):
         pytest.skip("needs a CPU with AVX")
     return compile_c(tmp_path_factory.mktemp("avx") / "libk_avx.so", ["gcc", "-std=c99"], ["-O2", "-mavx"])
 
@@ -44,11 +44,11 @@ def cxx_library(tmp_path_factory) -> Path:
 
 
 class CSinCos:
-    """phototri_sincos4 (the generated C's vectorised sines and cosines) over numpy arrays."""
+    """phototri_sincos (the generated C's sines and cosines) over numpy arrays."""
 
     def __init__(self, path: Path):
         lib = ctypes.CDLL(str(path))
-        self.vector = bool(lib.phototri_test_vector_trig())
+        self.own = bool(lib.phototri_test_own_trig())
         self._f = lib.phototri_test_sincos
         self._f.restype = None
 
@@ -61,10 +61,24 @@ class CSinCos:
         return s.reshape(x.shape), c.reshape(x.shape)
 
 
-@pytest.fixture(scope="session")
-def c_sincos(tmp_path_factory) -> CSinCos:
-    if not has_avx():
-        pytest.skip("needs a CPU with AVX")
-    out = compile_c(tmp_path_factory.mktemp("sincos") / "libsincos.so", ["gcc", "-std=c99"], ["-O2", "-mavx"],
+def _sincos_library(tmp_path_factory, label: str, flags: list[str]) -> CSinCos:
+    out = compile_c(tmp_path_factory.mktemp(f"sincos_{label}") / "libsincos.so", ["gcc", "-std=c99"], flags,
                     [ROOT / "tests" / "c" / "sincos_driver.c"])
     return CSinCos(out)
+
+
+@pytest.fixture(scope="session")
+def c_sincos(tmp_path_factory) -> CSinCos:
+    """As the kernels' libraries (tests' and runtime's) are built: -O2, no contraction."""
+    return _sincos_library(tmp_path_factory, "O2", ["-O2"])
+
+
+@pytest.fixture(scope="session", params=["O2", "O3 fma"])
+def c_sincos_builds(request, tmp_path_factory) -> CSinCos:
+    """Also with fused multiply-adds (-O3 -mfma: gcc contracts a*b + c by default in GNU C
+    mode), as a user's -march=native build of the kernels does."""
+    if request.param == "O2":
+        return request.getfixturevalue("c_sincos")
+    if not cpu_has("fma"):
+        pytest.skip("needs a CPU with FMA")
+    return _sincos_library(tmp_path_factory, "fma", ["-O3", "-mfma", "-ffp-contract=fast"])

@@ -34,10 +34,10 @@ def compile_c(out: Path, compiler: list[str], flags=("-O2",), sources=None) -> P
     return out
 
 
-def has_avx() -> bool:
-    """Whether this CPU runs AVX code (the generated C's vectorised paths)."""
+def cpu_has(flag: str) -> bool:
+    """Whether this CPU has the instruction-set extension (a /proc/cpuinfo flag: avx, fma)."""
     try:
-        return " avx " in " " + open("/proc/cpuinfo").read().replace("\n", " ") + " "
+        return f" {flag} " in " " + open("/proc/cpuinfo").read().replace("\n", " ") + " "
     except OSError:
         return False
 

@@ -20,18 +20,18 @@ import numpy as np
 import pytest
 
 from aerial import inputs
-from kernel_calls import KERNELS, CKernel, call, compile_c, has_avx, kernel_names, record
+from kernel_calls import KERNELS, CKernel, call, compile_c, cpu_has, kernel_names, record
 
 N = 1000
 BOUND = 1e-12
 
 
-# Compiled for AVX, the C kernels take their sines and cosines from phototri_sincos4
-# (derive/trig.py; within 1.5 ulp of the true values, tests/test_trig.py), elsewhere from
-# libm, as numpy does. Where an output cancels (a coplanarity residual F near zero, a
-# Jacobian entry that is a difference of large products), one ulp in a cosine moves it by
-# far more than 1e-12 of itself. The comparison is of the arithmetic the two backends
-# print, so against the AVX build the numpy kernel is called with the C's sines and cosines.
+# The C kernels take their sines and cosines from phototri_sincos (derive/trig.py; within
+# 1.5 ulp of the true values, tests/test_trig.py), numpy from libm. Where an output cancels
+# (a coplanarity residual F near zero, a Jacobian entry that is a difference of large
+# products), one ulp in a cosine moves it by far more than 1e-12 of itself. The comparison
+# is of the arithmetic the two backends print, so the numpy kernel is called with the C's
+# sines and cosines.
 def call_with_c_trig(name: str, args: dict, c_sincos):
     module = KERNELS[name][0]
     saved = module.sin, module.cos
@@ -62,17 +62,15 @@ def lib(request):
     return request.param, ctypes.CDLL(str(request.getfixturevalue(fixture)))
 
 
-def _reference(kernel, args, label, request):
-    if label == "avx":
-        return call_with_c_trig(kernel, args, request.getfixturevalue("c_sincos"))
-    return call(kernel, args)
+def _reference(kernel, args, request):
+    return call_with_c_trig(kernel, args, request.getfixturevalue("c_sincos"))
 
 
 @pytest.mark.parametrize("kernel", kernel_names())
 def test_single_point_function_matches_numpy(kernel, lib, request):
     label, dll = lib
     args = inputs(kernel, N, np.random.default_rng(3))
-    _compare(kernel, CKernel(dll, kernel).call_each(args), _reference(kernel, args, label, request), label)
+    _compare(kernel, CKernel(dll, kernel).call_each(args), _reference(kernel, args, request), label)
 
 
 @pytest.mark.parametrize("kernel", [k for k in kernel_names() if any(p for _, _, p in KERNELS[k][1])])
@@ -83,7 +81,7 @@ def test_batched_function_matches_numpy(kernel, lib, request):
     shared = {a: np.broadcast_to(np.asarray(args[a])[0], np.shape(args[a]))
               for a, _, per_point in KERNELS[kernel][1] if not per_point}
     args = {**args, **shared}
-    _compare(kernel, CKernel(dll, kernel).call_batch(args), _reference(kernel, args, label, request),
+    _compare(kernel, CKernel(dll, kernel).call_batch(args), _reference(kernel, args, request),
              label + " batch")
 
 
@@ -121,7 +119,7 @@ BUILDS = {
 def builds(tmp_path_factory):
     out = {}
     for label, (compiler, flags) in BUILDS.items():
-        if ("avx" in label and not has_avx()) or shutil.which(compiler[0]) is None:
+        if ("avx" in label and not cpu_has("avx")) or shutil.which(compiler[0]) is None:
             continue
         lib = compile_c(tmp_path_factory.mktemp("build") / "libk.so", compiler, flags)
         out[label] = ctypes.CDLL(str(lib))

@@ -78,11 +78,11 @@ def test_no_file_but_the_manifest_names_a_tool_version():
 def _printed_ops(lines):
     """Operators in printed C assignments, counted on the text (independently of derive/ir.py).
     A sine or cosine counts once, as its libm call (PHOTOTRI_TRIG(lanes, k, sin(x)) holds
-    both; the vectorised phototri_sincos4 lines before it are not assignments)."""
+    both; the phototri_sincos lines before it are not assignments)."""
     ops = dict.fromkeys(("add", "mul", "div", "sqrt", "trig", "other"), 0)
     for line in lines:
         if "=" not in line:
-            assert line.startswith(("#if", "#endif", "double sincos_", "phototri_sincos4(")), line
+            assert line.startswith(("#if", "#endif", "double sincos_", "phototri_sincos(")), line
             continue
         rhs = line.split("=", 1)[1].rstrip(";")
         rhs = re.sub(r"PHOTOTRI_TRIG\(\w+, \d+, ", "(", rhs)

@@ -6,6 +6,71 @@
 /* Points per chunk of a batch loop that takes square roots (see the batch functions). */
 #define PHOTOTRI_CHUNK 64
 
+#ifndef PHOTOTRI_SINCOS_DEFINED
+#define PHOTOTRI_SINCOS_DEFINED
+/* The kernels' sines and cosines; see derive/trig.py. phototri_sincos is inlined where a
+ * kernel's angles are first used: the angles' sines and cosines then overlap one another
+ * and the arithmetic, where each libm call makes the caller save and restore every live
+ * floating-point register (bench/trig_share.py measures the difference). |x| <= pi/4, as
+ * every angle of a near-vertical photo, needs no reduction; up to 1024.0 rad,
+ * r = x - k pi/2 (pi/2 in three parts, the first two of 33 bits, so k P1 and k P2 are
+ * exact; k rounded by the sum with 1.5 * 2^52, round to nearest assumed; the rounding
+ * error of the subtraction recovered by Fast2Sum). sin r and cos r by degree-5
+ * polynomials in r^2 on |r| <= pi/4, then the quadrant k mod 4; within 1.5 ulp
+ * (tests/test_trig.py). Larger |x|, NaN and infinity: libm. PHOTOTRI_TRIG(values, k, call)
+ * is then entry k of the values; under -ffast-math (which may reassociate the reduction
+ * and the recovered error) or with PHOTOTRI_LIBM_TRIG defined, it is the libm call, in
+ * the code's own order. */
+#if !defined(__FAST_MATH__) && !defined(PHOTOTRI_LIBM_TRIG)
+#define PHOTOTRI_OWN_TRIG 1
+#define PHOTOTRI_TRIG(values, k, call) ((values)[k])
+#if defined(__GNUC__) || defined(__clang__)
+#define PHOTOTRI_SINCOS_INLINE __attribute__((always_inline)) inline
+#else
+#define PHOTOTRI_SINCOS_INLINE inline
+#endif
+
+static PHOTOTRI_SINCOS_INLINE void phototri_sincos(double x, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
+  double r = x, z, z2, z4, sr, hz, one_hz, cr;
+  int quadrant = 0;
+  if (!(fabs(x) <= 0.7853981633974483)) {
+    if (!(fabs(x) <= 1024.0)) {
+      *s = sin(x);
+      *c = cos(x);
+      return;
+    }
+    {
+      /* y and w exact; r1 = y - w rounded, e its rounding error (exact: Fast2Sum, or y - w
+       * exact by Sterbenz); the third part and e added once, at the end */
+      const double k = (x*0.6366197723675814 + 6755399441055744.0) - 6755399441055744.0;
+      const double y = x - k*1.5707963267341256;
+      const double w = k*6.077100506303966e-11;
+      const double r1 = y - w;
+      const double e = (y - r1) - w;
+      r = r1 + (e - k*2.0222662487959506e-21);
+      quadrant = (int)k & 3;  /* two's complement: k = -1 is quadrant 3 */
+    }
+  }
+  z = r*r;
+  z2 = z*z;
+  z4 = z2*z2;
+  sr = r + r*z*((-0.16666666666666666 + z*0.008333333333330948) + z2*(-0.00019841269836758574 + z*2.755731610255244e-06) + z4*(-2.5051131845003624e-08 + z*1.5918129294866608e-10));
+  /* 1 - z/2 rounded, its rounding error recovered exactly and added with the rest */
+  hz = 0.5*z;
+  one_hz = 1.0 - hz;
+  cr = one_hz + (((1.0 - one_hz) - hz) + z2*((0.041666666666666664 + z*-0.0013888888888887398) + z2*(2.480158729876569e-05 + z*-2.7557317271729793e-07) + z4*(2.08761462684032e-09 + z*-1.1382632425521717e-11)));
+  switch (quadrant) {
+  case 0: *s = sr; *c = cr; break;
+  case 1: *s = cr; *c = -sr; break;
+  case 2: *s = -sr; *c = -cr; break;
+  default: *s = -cr; *c = sr; break;
+  }
+}
+#else
+#define PHOTOTRI_TRIG(values, k, call) (call)
+#endif
+#endif
+
 #if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
 #include <string.h>
 #if defined(__SSE2__)
@@ -64,19 +129,25 @@ void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, cons
   const double YG = P_G[1];
   const double ZG = P_G[2];
   /* intermediate terms */
-  const double t12 = cos(omega_0);
-  const double t3 = sin(alpha_0);
-  const double t4 = sin(kappa_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(alpha_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(kappa_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_0));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_0));
   const double t5 = t3*t4;
   const double da1_0_domega_0 = -t12*t5;
-  const double t1 = cos(kappa_0);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_0));
   const double t8 = t1*t3;
   const double da2_0_domega_0 = -t12*t8;
-  const double t2 = sin(omega_0);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_0));
   const double da3_0_domega_0 = t2*t3;
   const double db1_0_domega_0 = -t2*t4;
   const double db2_0_domega_0 = -t1*t2;
-  const double t0 = cos(alpha_0);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_0));
   const double t9 = t0*t4;
   const double dc1_0_domega_0 = t12*t9;
   const double t14 = t0*t1;
@@ -158,19 +229,25 @@ void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RE
   const double omega_0 = angles[1];
   const double kappa_0 = angles[2];
   const double t_ = t[0];
-  const double t12 = cos(omega_0);
-  const double t3 = sin(alpha_0);
-  const double t4 = sin(kappa_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(alpha_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(kappa_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_0));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_0));
   const double t5 = t3*t4;
   const double da1_0_domega_0 = -t12*t5;
-  const double t1 = cos(kappa_0);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_0));
   const double t8 = t1*t3;
   const double da2_0_domega_0 = -t12*t8;
-  const double t2 = sin(omega_0);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_0));
   const double da3_0_domega_0 = t2*t3;
   const double db1_0_domega_0 = -t2*t4;
   const double db2_0_domega_0 = -t1*t2;
-  const double t0 = cos(alpha_0);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_0));
   const double t9 = t0*t4;
   const double dc1_0_domega_0 = t12*t9;
   const double t14 = t0*t1;
@@ -348,17 +425,23 @@ int phototri_absolute_orientation_aok_casadi(const double **arg, double **res, l
   const double XG = arg[3] ? arg[3][0] : 0.0;
   const double YG = arg[3] ? arg[3][1] : 0.0;
   const double ZG = arg[3] ? arg[3][2] : 0.0;
-  const double t0 = cos(alpha_0);
-  const double t1 = cos(kappa_0);
-  const double t2 = sin(omega_0);
-  const double t3 = sin(alpha_0);
-  const double t4 = sin(kappa_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(alpha_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_0));
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_0));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_0));
   const double t5 = t3*t4;
   const double a1_0 = t0*t1 - t2*t5;
   const double t6 = t0*t4;
   const double t7 = t1*t3;
   const double a2_0 = -t2*t7 - t6;
-  const double t8 = cos(omega_0);
+  const double t8 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_0));
   const double a3_0 = -t3*t8;
   const double b1_0 = t4*t8;
   const double b2_0 = t1*t8;
@@ -448,19 +531,25 @@ int jac_phototri_absolute_orientation_aok_casadi(const double **arg, double **re
   const double XG = arg[3] ? arg[3][0] : 0.0;
   const double YG = arg[3] ? arg[3][1] : 0.0;
   const double ZG = arg[3] ? arg[3][2] : 0.0;
-  const double t12 = cos(omega_0);
-  const double t3 = sin(alpha_0);
-  const double t4 = sin(kappa_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(alpha_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(kappa_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_0));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_0));
   const double t5 = t3*t4;
   const double da1_0_domega_0 = -t12*t5;
-  const double t1 = cos(kappa_0);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_0));
   const double t8 = t1*t3;
   const double da2_0_domega_0 = -t12*t8;
-  const double t2 = sin(omega_0);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_0));
   const double da3_0_domega_0 = t2*t3;
   const double db1_0_domega_0 = -t2*t4;
   const double db2_0_domega_0 = -t1*t2;
-  const double t0 = cos(alpha_0);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_0));
   const double t9 = t0*t4;
   const double dc1_0_domega_0 = t12*t9;
   const double t14 = t0*t1;
@@ -621,17 +710,23 @@ void phototri_ground_from_model_aok(const double *PHOTOTRI_RESTRICT P_H, const d
   const double Ym = T[1];
   const double Zm = T[2];
   /* intermediate terms */
-  const double t0 = cos(alpha_0);
-  const double t1 = cos(kappa_0);
-  const double t2 = sin(omega_0);
-  const double t3 = sin(alpha_0);
-  const double t4 = sin(kappa_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(alpha_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_0));
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_0));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_0));
   const double t5 = t3*t4;
   const double a1_0 = t0*t1 - t2*t5;
   const double t6 = t0*t4;
   const double t7 = t1*t3;
   const double a2_0 = -t2*t7 - t6;
-  const double t8 = cos(omega_0);
+  const double t8 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_0));
   const double a3_0 = -t3*t8;
   const double b1_0 = t4*t8;
   const double b2_0 = t1*t8;
@@ -664,17 +759,23 @@ void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTR
   const double omega_0 = angles[1];
   const double kappa_0 = angles[2];
   const double t_ = t[0];
-  const double t0 = cos(alpha_0);
-  const double t1 = cos(kappa_0);
-  const double t2 = sin(omega_0);
-  const double t3 = sin(alpha_0);
-  const double t4 = sin(kappa_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(alpha_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_0));
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_0));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_0));
   const double t5 = t3*t4;
   const double a1_0 = t0*t1 - t2*t5;
   const double t6 = t0*t4;
   const double t7 = t1*t3;
   const double a2_0 = -t2*t7 - t6;
-  const double t8 = cos(omega_0);
+  const double t8 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_0));
   const double a3_0 = -t3*t8;
   const double b1_0 = t4*t8;
   const double b2_0 = t1*t8;
@@ -753,17 +854,23 @@ int phototri_ground_from_model_aok_casadi(const double **arg, double **res, long
   const double Xm = arg[3] ? arg[3][0] : 0.0;
   const double Ym = arg[3] ? arg[3][1] : 0.0;
   const double Zm = arg[3] ? arg[3][2] : 0.0;
-  const double t0 = cos(alpha_0);
-  const double t1 = cos(kappa_0);
-  const double t2 = sin(omega_0);
-  const double t3 = sin(alpha_0);
-  const double t4 = sin(kappa_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(alpha_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_0));
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_0));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_0));
   const double t5 = t3*t4;
   const double a1_0 = t0*t1 - t2*t5;
   const double t6 = t0*t4;
   const double t7 = t1*t3;
   const double a2_0 = -t2*t7 - t6;
-  const double t8 = cos(omega_0);
+  const double t8 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_0));
   const double a3_0 = -t3*t8;
   const double b1_0 = t4*t8;
   const double b2_0 = t1*t8;
@@ -845,19 +952,25 @@ int jac_phototri_ground_from_model_aok_casadi(const double **arg, double **res, 
   const double Xm = arg[3] ? arg[3][0] : 0.0;
   const double Ym = arg[3] ? arg[3][1] : 0.0;
   const double Zm = arg[3] ? arg[3][2] : 0.0;
-  const double t12 = cos(omega_0);
-  const double t3 = sin(alpha_0);
-  const double t4 = sin(kappa_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(alpha_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(kappa_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_0));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_0));
   const double t5 = t3*t4;
   const double da1_0_domega_0 = -t12*t5;
-  const double t1 = cos(kappa_0);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_0));
   const double t8 = t1*t3;
   const double da2_0_domega_0 = -t12*t8;
-  const double t2 = sin(omega_0);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_0));
   const double da3_0_domega_0 = t2*t3;
   const double db1_0_domega_0 = -t2*t4;
   const double db2_0_domega_0 = -t1*t2;
-  const double t0 = cos(alpha_0);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_0));
   const double t9 = t0*t4;
   const double dc1_0_domega_0 = t12*t9;
   const double t14 = t0*t1;
@@ -995,17 +1108,23 @@ void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, cons
   const double YG = P_G[1];
   const double ZG = P_G[2];
   /* intermediate terms */
-  const double t10 = sin(omega_0);
-  const double t0 = cos(kappa_0);
-  const double t1 = cos(phi_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_0));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_0));
   const double t2 = t0*t1;
   const double db1_0_dphi_0 = t10*t2;
-  const double t5 = sin(kappa_0);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_0));
   const double t6 = t1*t5;
   const double db2_0_dphi_0 = -t10*t6;
-  const double t3 = sin(phi_0);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_0));
   const double db3_0_dphi_0 = t10*t3;
-  const double t9 = cos(omega_0);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_0));
   const double dc1_0_dphi_0 = -t2*t9;
   const double dc2_0_dphi_0 = t6*t9;
   const double dc3_0_dphi_0 = -t3*t9;
@@ -1085,17 +1204,23 @@ void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RE
   const double phi_0 = angles[1];
   const double kappa_0 = angles[2];
   const double t_ = t[0];
-  const double t10 = sin(omega_0);
-  const double t0 = cos(kappa_0);
-  const double t1 = cos(phi_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_0));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_0));
   const double t2 = t0*t1;
   const double db1_0_dphi_0 = t10*t2;
-  const double t5 = sin(kappa_0);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_0));
   const double t6 = t1*t5;
   const double db2_0_dphi_0 = -t10*t6;
-  const double t3 = sin(phi_0);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_0));
   const double db3_0_dphi_0 = t10*t3;
-  const double t9 = cos(omega_0);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_0));
   const double dc1_0_dphi_0 = -t2*t9;
   const double dc2_0_dphi_0 = t6*t9;
   const double dc3_0_dphi_0 = -t3*t9;
@@ -1271,15 +1396,21 @@ int phototri_absolute_orientation_opk_casadi(const double **arg, double **res, l
   const double XG = arg[3] ? arg[3][0] : 0.0;
   const double YG = arg[3] ? arg[3][1] : 0.0;
   const double ZG = arg[3] ? arg[3][2] : 0.0;
-  const double t0 = cos(kappa_0);
-  const double t1 = cos(phi_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(kappa_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_0));
   const double a1_0 = t0*t1;
-  const double t2 = sin(kappa_0);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(kappa_0));
   const double a2_0 = -t1*t2;
-  const double t3 = sin(phi_0);
-  const double t4 = cos(omega_0);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(phi_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_0));
   const double t5 = t2*t4;
-  const double t6 = sin(omega_0);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_0));
   const double t7 = t0*t6;
   const double b1_0 = t3*t7 + t5;
   const double t8 = t2*t6;
@@ -1371,17 +1502,23 @@ int jac_phototri_absolute_orientation_opk_casadi(const double **arg, double **re
   const double XG = arg[3] ? arg[3][0] : 0.0;
   const double YG = arg[3] ? arg[3][1] : 0.0;
   const double ZG = arg[3] ? arg[3][2] : 0.0;
-  const double t10 = sin(omega_0);
-  const double t0 = cos(kappa_0);
-  const double t1 = cos(phi_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_0));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_0));
   const double t2 = t0*t1;
   const double db1_0_dphi_0 = t10*t2;
-  const double t5 = sin(kappa_0);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_0));
   const double t6 = t1*t5;
   const double db2_0_dphi_0 = -t10*t6;
-  const double t3 = sin(phi_0);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_0));
   const double db3_0_dphi_0 = t10*t3;
-  const double t9 = cos(omega_0);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_0));
   const double dc1_0_dphi_0 = -t2*t9;
   const double dc2_0_dphi_0 = t6*t9;
   const double dc3_0_dphi_0 = -t3*t9;
@@ -1539,15 +1676,21 @@ void phototri_ground_from_model_opk(const double *PHOTOTRI_RESTRICT P_H, const d
   const double Ym = T[1];
   const double Zm = T[2];
   /* intermediate terms */
-  const double t0 = cos(kappa_0);
-  const double t1 = cos(phi_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(kappa_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_0));
   const double a1_0 = t0*t1;
-  const double t2 = sin(kappa_0);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(kappa_0));
   const double a2_0 = -t1*t2;
-  const double t3 = sin(phi_0);
-  const double t4 = cos(omega_0);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(phi_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_0));
   const double t5 = t2*t4;
-  const double t6 = sin(omega_0);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_0));
   const double t7 = t0*t6;
   const double b1_0 = t3*t7 + t5;
   const double t8 = t2*t6;
@@ -1582,15 +1725,21 @@ void phototri_ground_from_model_opk_batch(size_t n, const double *PHOTOTRI_RESTR
   const double phi_0 = angles[1];
   const double kappa_0 = angles[2];
   const double t_ = t[0];
-  const double t0 = cos(kappa_0);
-  const double t1 = cos(phi_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(kappa_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_0));
   const double a1_0 = t0*t1;
-  const double t2 = sin(kappa_0);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(kappa_0));
   const double a2_0 = -t1*t2;
-  const double t3 = sin(phi_0);
-  const double t4 = cos(omega_0);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(phi_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_0));
   const double t5 = t2*t4;
-  const double t6 = sin(omega_0);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_0));
   const double t7 = t0*t6;
   const double b1_0 = t3*t7 + t5;
   const double t8 = t2*t6;
@@ -1671,15 +1820,21 @@ int phototri_ground_from_model_opk_casadi(const double **arg, double **res, long
   const double Xm = arg[3] ? arg[3][0] : 0.0;
   const double Ym = arg[3] ? arg[3][1] : 0.0;
   const double Zm = arg[3] ? arg[3][2] : 0.0;
-  const double t0 = cos(kappa_0);
-  const double t1 = cos(phi_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(kappa_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_0));
   const double a1_0 = t0*t1;
-  const double t2 = sin(kappa_0);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(kappa_0));
   const double a2_0 = -t1*t2;
-  const double t3 = sin(phi_0);
-  const double t4 = cos(omega_0);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(phi_0));
+  const double t4 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_0));
   const double t5 = t2*t4;
-  const double t6 = sin(omega_0);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_0));
   const double t7 = t0*t6;
   const double b1_0 = t3*t7 + t5;
   const double t8 = t2*t6;
@@ -1763,17 +1918,23 @@ int jac_phototri_ground_from_model_opk_casadi(const double **arg, double **res, 
   const double Xm = arg[3] ? arg[3][0] : 0.0;
   const double Ym = arg[3] ? arg[3][1] : 0.0;
   const double Zm = arg[3] ? arg[3][2] : 0.0;
-  const double t10 = sin(omega_0);
-  const double t0 = cos(kappa_0);
-  const double t1 = cos(phi_0);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_0, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_0, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_0, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_0));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_0));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_0));
   const double t2 = t0*t1;
   const double db1_0_dphi_0 = t10*t2;
-  const double t5 = sin(kappa_0);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_0));
   const double t6 = t1*t5;
   const double db2_0_dphi_0 = -t10*t6;
-  const double t3 = sin(phi_0);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_0));
   const double db3_0_dphi_0 = t10*t3;
-  const double t9 = cos(omega_0);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_0));
   const double dc1_0_dphi_0 = -t2*t9;
   const double dc2_0_dphi_0 = t6*t9;
   const double dc3_0_dphi_0 = -t3*t9;

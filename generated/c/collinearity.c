@@ -6,6 +6,71 @@
 /* Points per chunk of a batch loop that takes square roots (see the batch functions). */
 #define PHOTOTRI_CHUNK 64
 
+#ifndef PHOTOTRI_SINCOS_DEFINED
+#define PHOTOTRI_SINCOS_DEFINED
+/* The kernels' sines and cosines; see derive/trig.py. phototri_sincos is inlined where a
+ * kernel's angles are first used: the angles' sines and cosines then overlap one another
+ * and the arithmetic, where each libm call makes the caller save and restore every live
+ * floating-point register (bench/trig_share.py measures the difference). |x| <= pi/4, as
+ * every angle of a near-vertical photo, needs no reduction; up to 1024.0 rad,
+ * r = x - k pi/2 (pi/2 in three parts, the first two of 33 bits, so k P1 and k P2 are
+ * exact; k rounded by the sum with 1.5 * 2^52, round to nearest assumed; the rounding
+ * error of the subtraction recovered by Fast2Sum). sin r and cos r by degree-5
+ * polynomials in r^2 on |r| <= pi/4, then the quadrant k mod 4; within 1.5 ulp
+ * (tests/test_trig.py). Larger |x|, NaN and infinity: libm. PHOTOTRI_TRIG(values, k, call)
+ * is then entry k of the values; under -ffast-math (which may reassociate the reduction
+ * and the recovered error) or with PHOTOTRI_LIBM_TRIG defined, it is the libm call, in
+ * the code's own order. */
+#if !defined(__FAST_MATH__) && !defined(PHOTOTRI_LIBM_TRIG)
+#define PHOTOTRI_OWN_TRIG 1
+#define PHOTOTRI_TRIG(values, k, call) ((values)[k])
+#if defined(__GNUC__) || defined(__clang__)
+#define PHOTOTRI_SINCOS_INLINE __attribute__((always_inline)) inline
+#else
+#define PHOTOTRI_SINCOS_INLINE inline
+#endif
+
+static PHOTOTRI_SINCOS_INLINE void phototri_sincos(double x, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
+  double r = x, z, z2, z4, sr, hz, one_hz, cr;
+  int quadrant = 0;
+  if (!(fabs(x) <= 0.7853981633974483)) {
+    if (!(fabs(x) <= 1024.0)) {
+      *s = sin(x);
+      *c = cos(x);
+      return;
+    }
+    {
+      /* y and w exact; r1 = y - w rounded, e its rounding error (exact: Fast2Sum, or y - w
+       * exact by Sterbenz); the third part and e added once, at the end */
+      const double k = (x*0.6366197723675814 + 6755399441055744.0) - 6755399441055744.0;
+      const double y = x - k*1.5707963267341256;
+      const double w = k*6.077100506303966e-11;
+      const double r1 = y - w;
+      const double e = (y - r1) - w;
+      r = r1 + (e - k*2.0222662487959506e-21);
+      quadrant = (int)k & 3;  /* two's complement: k = -1 is quadrant 3 */
+    }
+  }
+  z = r*r;
+  z2 = z*z;
+  z4 = z2*z2;
+  sr = r + r*z*((-0.16666666666666666 + z*0.008333333333330948) + z2*(-0.00019841269836758574 + z*2.755731610255244e-06) + z4*(-2.5051131845003624e-08 + z*1.5918129294866608e-10));
+  /* 1 - z/2 rounded, its rounding error recovered exactly and added with the rest */
+  hz = 0.5*z;
+  one_hz = 1.0 - hz;
+  cr = one_hz + (((1.0 - one_hz) - hz) + z2*((0.041666666666666664 + z*-0.0013888888888887398) + z2*(2.480158729876569e-05 + z*-2.7557317271729793e-07) + z4*(2.08761462684032e-09 + z*-1.1382632425521717e-11)));
+  switch (quadrant) {
+  case 0: *s = sr; *c = cr; break;
+  case 1: *s = cr; *c = -sr; break;
+  case 2: *s = -sr; *c = -cr; break;
+  default: *s = -cr; *c = sr; break;
+  }
+}
+#else
+#define PHOTOTRI_TRIG(values, k, call) (call)
+#endif
+#endif
+
 #if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
 #include <string.h>
 #if defined(__SSE2__)
@@ -67,19 +132,25 @@ void phototri_collinearity_aok(const double *PHOTOTRI_RESTRICT P_G, const double
   const double x0 = interior[1];
   const double y0_ = interior[2];
   /* intermediate terms */
-  const double t12 = cos(omega);
-  const double t3 = sin(alpha);
-  const double t4 = sin(kappa);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(alpha, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(kappa, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa));
   const double t5 = t3*t4;
   const double da1_domega = -t12*t5;
-  const double t1 = cos(kappa);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa));
   const double t8 = t1*t3;
   const double da2_domega = -t12*t8;
-  const double t2 = sin(omega);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
   const double da3_domega = t2*t3;
   const double db1_domega = -t2*t4;
   const double db2_domega = -t1*t2;
-  const double t0 = cos(alpha);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha));
   const double t9 = t0*t4;
   const double dc1_domega = t12*t9;
   const double t14 = t0*t1;
@@ -158,19 +229,25 @@ void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P
   const double f = interior[0];
   const double x0 = interior[1];
   const double y0_ = interior[2];
-  const double t12 = cos(omega);
-  const double t3 = sin(alpha);
-  const double t4 = sin(kappa);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(alpha, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(kappa, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa));
   const double t5 = t3*t4;
   const double da1_domega = -t12*t5;
-  const double t1 = cos(kappa);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa));
   const double t8 = t1*t3;
   const double da2_domega = -t12*t8;
-  const double t2 = sin(omega);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
   const double da3_domega = t2*t3;
   const double db1_domega = -t2*t4;
   const double db2_domega = -t1*t2;
-  const double t0 = cos(alpha);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha));
   const double t9 = t0*t4;
   const double dc1_domega = t12*t9;
   const double t14 = t0*t1;
@@ -359,17 +436,23 @@ int phototri_collinearity_aok_casadi(const double **arg, double **res, long long
   const double f = arg[3] ? arg[3][0] : 0.0;
   const double x0 = arg[3] ? arg[3][1] : 0.0;
   const double y0_ = arg[3] ? arg[3][2] : 0.0;
-  const double t0 = cos(alpha);
-  const double t1 = cos(kappa);
-  const double t2 = sin(omega);
-  const double t3 = sin(alpha);
-  const double t4 = sin(kappa);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(alpha, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa));
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa));
   const double t5 = t3*t4;
   const double a1 = t0*t1 - t2*t5;
   const double t6 = t0*t4;
   const double t7 = t1*t3;
   const double a2 = -t2*t7 - t6;
-  const double t8 = cos(omega);
+  const double t8 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega));
   const double a3 = -t3*t8;
   const double b1 = t4*t8;
   const double b2 = t1*t8;
@@ -459,19 +542,25 @@ int jac_phototri_collinearity_aok_casadi(const double **arg, double **res, long 
   const double omega = arg[2] ? arg[2][1] : 0.0;
   const double kappa = arg[2] ? arg[2][2] : 0.0;
   const double f = arg[3] ? arg[3][0] : 0.0;
-  const double t12 = cos(omega);
-  const double t3 = sin(alpha);
-  const double t4 = sin(kappa);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(alpha, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(kappa, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa));
   const double t5 = t3*t4;
   const double da1_domega = -t12*t5;
-  const double t1 = cos(kappa);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa));
   const double t8 = t1*t3;
   const double da2_domega = -t12*t8;
-  const double t2 = sin(omega);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
   const double da3_domega = t2*t3;
   const double db1_domega = -t2*t4;
   const double db2_domega = -t1*t2;
-  const double t0 = cos(alpha);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha));
   const double t9 = t0*t4;
   const double dc1_domega = t12*t9;
   const double t14 = t0*t1;
@@ -628,17 +717,23 @@ void phototri_collinearity_opk(const double *PHOTOTRI_RESTRICT P_G, const double
   const double x0 = interior[1];
   const double y0_ = interior[2];
   /* intermediate terms */
-  const double t10 = sin(omega);
-  const double t0 = cos(kappa);
-  const double t1 = cos(phi);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi));
   const double t2 = t0*t1;
   const double db1_dphi = t10*t2;
-  const double t5 = sin(kappa);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa));
   const double t6 = t1*t5;
   const double db2_dphi = -t10*t6;
-  const double t3 = sin(phi);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi));
   const double db3_dphi = t10*t3;
-  const double t9 = cos(omega);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
   const double dc1_dphi = -t2*t9;
   const double dc2_dphi = t6*t9;
   const double dc3_dphi = -t3*t9;
@@ -715,17 +810,23 @@ void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P
   const double f = interior[0];
   const double x0 = interior[1];
   const double y0_ = interior[2];
-  const double t10 = sin(omega);
-  const double t0 = cos(kappa);
-  const double t1 = cos(phi);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi));
   const double t2 = t0*t1;
   const double db1_dphi = t10*t2;
-  const double t5 = sin(kappa);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa));
   const double t6 = t1*t5;
   const double db2_dphi = -t10*t6;
-  const double t3 = sin(phi);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi));
   const double db3_dphi = t10*t3;
-  const double t9 = cos(omega);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
   const double dc1_dphi = -t2*t9;
   const double dc2_dphi = t6*t9;
   const double dc3_dphi = -t3*t9;
@@ -912,15 +1013,21 @@ int phototri_collinearity_opk_casadi(const double **arg, double **res, long long
   const double f = arg[3] ? arg[3][0] : 0.0;
   const double x0 = arg[3] ? arg[3][1] : 0.0;
   const double y0_ = arg[3] ? arg[3][2] : 0.0;
-  const double t0 = cos(kappa);
-  const double t1 = cos(phi);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(kappa, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi));
   const double a1 = t0*t1;
-  const double t2 = sin(kappa);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(kappa));
   const double a2 = -t1*t2;
-  const double t3 = sin(phi);
-  const double t4 = cos(omega);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(phi));
+  const double t4 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega));
   const double t5 = t2*t4;
-  const double t6 = sin(omega);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega));
   const double t7 = t0*t6;
   const double b1 = t3*t7 + t5;
   const double t8 = t2*t6;
@@ -1012,17 +1119,23 @@ int jac_phototri_collinearity_opk_casadi(const double **arg, double **res, long 
   const double phi = arg[2] ? arg[2][1] : 0.0;
   const double kappa = arg[2] ? arg[2][2] : 0.0;
   const double f = arg[3] ? arg[3][0] : 0.0;
-  const double t10 = sin(omega);
-  const double t0 = cos(kappa);
-  const double t1 = cos(phi);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi));
   const double t2 = t0*t1;
   const double db1_dphi = t10*t2;
-  const double t5 = sin(kappa);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa));
   const double t6 = t1*t5;
   const double db2_dphi = -t10*t6;
-  const double t3 = sin(phi);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi));
   const double db3_dphi = t10*t3;
-  const double t9 = cos(omega);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega));
   const double dc1_dphi = -t2*t9;
   const double dc2_dphi = t6*t9;
   const double dc3_dphi = -t3*t9;

@@ -6,63 +6,68 @@
 /* Points per chunk of a batch loop that takes square roots (see the batch functions). */
 #define PHOTOTRI_CHUNK 64
 
-#ifndef PHOTOTRI_SINCOS4_DEFINED
-#define PHOTOTRI_SINCOS4_DEFINED
-/* The kernels' sines and cosines; see derive/trig.py. Where the target has 256-bit
- * vectors (AVX) and the compiler GNU C's vector extensions, phototri_sincos4 takes four
- * angles in one vector: reduction r = x - k pi/2 (pi/2 in three parts, the first two of
- * 33 bits, so k P1 and k P2 are exact; k rounded by the sum with 1.5 * 2^52, round to
- * nearest assumed), sin r and cos r by degree-5 polynomials in r^2 on |r| <= pi/4, the
- * quadrant selected by products with 0 and 1 (exact); within 1.5 ulp (tests/test_trig.py);
- * |x| > 1024.0 rad, NaN and infinity by libm. PHOTOTRI_TRIG(lanes, k, call) is then
- * lane k; elsewhere, under -ffast-math (which may reassociate the reduction) or with
- * PHOTOTRI_LIBM_TRIG defined, it is the libm call, in the code's own order (without wide
- * vectors, libm's sincos was measured faster than the polynomial in two-lane vectors). */
-#if defined(__AVX__) && (defined(__GNUC__) || defined(__clang__)) && !defined(__FAST_MATH__) && !defined(PHOTOTRI_LIBM_TRIG)
-#define PHOTOTRI_VECTOR_TRIG 1
-#define PHOTOTRI_TRIG(lanes, k, call) ((lanes)[k])
-typedef double phototri_v4 __attribute__((vector_size(32)));
+#ifndef PHOTOTRI_SINCOS_DEFINED
+#define PHOTOTRI_SINCOS_DEFINED
+/* The kernels' sines and cosines; see derive/trig.py. phototri_sincos is inlined where a
+ * kernel's angles are first used: the angles' sines and cosines then overlap one another
+ * and the arithmetic, where each libm call makes the caller save and restore every live
+ * floating-point register (bench/trig_share.py measures the difference). |x| <= pi/4, as
+ * every angle of a near-vertical photo, needs no reduction; up to 1024.0 rad,
+ * r = x - k pi/2 (pi/2 in three parts, the first two of 33 bits, so k P1 and k P2 are
+ * exact; k rounded by the sum with 1.5 * 2^52, round to nearest assumed; the rounding
+ * error of the subtraction recovered by Fast2Sum). sin r and cos r by degree-5
+ * polynomials in r^2 on |r| <= pi/4, then the quadrant k mod 4; within 1.5 ulp
+ * (tests/test_trig.py). Larger |x|, NaN and infinity: libm. PHOTOTRI_TRIG(values, k, call)
+ * is then entry k of the values; under -ffast-math (which may reassociate the reduction
+ * and the recovered error) or with PHOTOTRI_LIBM_TRIG defined, it is the libm call, in
+ * the code's own order. */
+#if !defined(__FAST_MATH__) && !defined(PHOTOTRI_LIBM_TRIG)
+#define PHOTOTRI_OWN_TRIG 1
+#define PHOTOTRI_TRIG(values, k, call) ((values)[k])
+#if defined(__GNUC__) || defined(__clang__)
+#define PHOTOTRI_SINCOS_INLINE __attribute__((always_inline)) inline
+#else
+#define PHOTOTRI_SINCOS_INLINE inline
+#endif
 
-__attribute__((always_inline))
-static inline void phototri_sincos4(double x0, double x1, double x2, double x3, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
-  const phototri_v4 x = {x0, x1, x2, x3};
-  const phototri_v4 k = (x*0.6366197723675814 + 6755399441055744.0) - 6755399441055744.0;
-  /* the quadrant: m = k - 4 round(k/4) in {-2, ..., 2}; odd = [|m| = 1], two = [|m| = 2] */
-  const phototri_v4 m = k - 4.0*((k*0.25 + 6755399441055744.0) - 6755399441055744.0);
-  const phototri_v4 mm = m*m;
-  const phototri_v4 odd = mm*(4.0 - mm)*(1.0/3.0);
-  const phototri_v4 two = mm*(mm - 1.0)*(1.0/12.0);
-  const phototri_v4 sin_sign = 1.0 - 2.0*(two + odd*(1.0 - m)*0.5);
-  const phototri_v4 cos_sign = 1.0 - 2.0*(two + odd*(1.0 + m)*0.5);
-  /* y and w exact; r1 = y - w rounded, e its rounding error (exact: Fast2Sum, or y - w
-   * exact by Sterbenz); the third part and e added once, at the end */
-  const phototri_v4 y = x - k*1.5707963267341256;
-  const phototri_v4 w = k*6.077100506303966e-11;
-  const phototri_v4 r1 = y - w;
-  const phototri_v4 e = (y - r1) - w;
-  const phototri_v4 r = r1 + (e - k*2.0222662487959506e-21);
-  const phototri_v4 z = r*r;
-  const phototri_v4 z2 = z*z;
-  const phototri_v4 z4 = z2*z2;
-  const phototri_v4 sr = r + r*z*((-0.16666666666666666 + z*0.008333333333330948) + z2*(-0.00019841269836758574 + z*2.755731610255244e-06) + z4*(-2.5051131845003624e-08 + z*1.5918129294866608e-10));
-  /* 1 - z/2 rounded, its rounding error recovered exactly and added with the rest */
-  const phototri_v4 hz = 0.5*z;
-  const phototri_v4 one_hz = 1.0 - hz;
-  const phototri_v4 cr = one_hz + (((1.0 - one_hz) - hz) + z2*((0.041666666666666664 + z*-0.0013888888888887398) + z2*(2.480158729876569e-05 + z*-2.7557317271729793e-07) + z4*(2.08761462684032e-09 + z*-1.1382632425521717e-11)));
-  const phototri_v4 sv = sin_sign*(sr*(1.0 - odd) + cr*odd);
-  const phototri_v4 cv = cos_sign*(cr*(1.0 - odd) + sr*odd);
-  int j;
-  for (j = 0; j < 4; ++j) {
-    s[j] = sv[j];
-    c[j] = cv[j];
-    if (!(fabs(x[j]) <= 1024.0)) {
-      s[j] = sin(x[j]);
-      c[j] = cos(x[j]);
+static PHOTOTRI_SINCOS_INLINE void phototri_sincos(double x, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
+  double r = x, z, z2, z4, sr, hz, one_hz, cr;
+  int quadrant = 0;
+  if (!(fabs(x) <= 0.7853981633974483)) {
+    if (!(fabs(x) <= 1024.0)) {
+      *s = sin(x);
+      *c = cos(x);
+      return;
     }
+    {
+      /* y and w exact; r1 = y - w rounded, e its rounding error (exact: Fast2Sum, or y - w
+       * exact by Sterbenz); the third part and e added once, at the end */
+      const double k = (x*0.6366197723675814 + 6755399441055744.0) - 6755399441055744.0;
+      const double y = x - k*1.5707963267341256;
+      const double w = k*6.077100506303966e-11;
+      const double r1 = y - w;
+      const double e = (y - r1) - w;
+      r = r1 + (e - k*2.0222662487959506e-21);
+      quadrant = (int)k & 3;  /* two's complement: k = -1 is quadrant 3 */
+    }
+  }
+  z = r*r;
+  z2 = z*z;
+  z4 = z2*z2;
+  sr = r + r*z*((-0.16666666666666666 + z*0.008333333333330948) + z2*(-0.00019841269836758574 + z*2.755731610255244e-06) + z4*(-2.5051131845003624e-08 + z*1.5918129294866608e-10));
+  /* 1 - z/2 rounded, its rounding error recovered exactly and added with the rest */
+  hz = 0.5*z;
+  one_hz = 1.0 - hz;
+  cr = one_hz + (((1.0 - one_hz) - hz) + z2*((0.041666666666666664 + z*-0.0013888888888887398) + z2*(2.480158729876569e-05 + z*-2.7557317271729793e-07) + z4*(2.08761462684032e-09 + z*-1.1382632425521717e-11)));
+  switch (quadrant) {
+  case 0: *s = sr; *c = cr; break;
+  case 1: *s = cr; *c = -sr; break;
+  case 2: *s = -sr; *c = -cr; break;
+  default: *s = -cr; *c = sr; break;
   }
 }
 #else
-#define PHOTOTRI_TRIG(lanes, k, call) (call)
+#define PHOTOTRI_TRIG(values, k, call) (call)
 #endif
 #endif
 
@@ -127,10 +132,14 @@ void phototri_coplanarity_independent_aok(const double *PHOTOTRI_RESTRICT obs, c
   const double kappa_r = angles_right[2];
   const double bx_ = bx[0];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(omega_l, kappa_l, alpha_l, omega_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(omega_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(alpha_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(omega_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
   const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_l));
@@ -220,10 +229,14 @@ void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI
   const double omega_r = angles_right[1];
   const double kappa_r = angles_right[2];
   const double bx_ = bx[0];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(omega_l, kappa_l, alpha_l, omega_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(omega_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(alpha_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(omega_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
   const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_l));
@@ -399,10 +412,14 @@ int phototri_coplanarity_independent_aok_casadi(const double **arg, double **res
   const double omega_r = arg[3] ? arg[3][1] : 0.0;
   const double kappa_r = arg[3] ? arg[3][2] : 0.0;
   const double bx_ = arg[4] ? arg[4][0] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, omega_l, alpha_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(omega_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(alpha_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t4 = PHOTOTRI_TRIG(sincos_s, 0, sin(kappa_l));
   const double t8 = PHOTOTRI_TRIG(sincos_c, 1, cos(omega_l));
@@ -517,10 +534,14 @@ int jac_phototri_coplanarity_independent_aok_casadi(const double **arg, double *
   const double omega_r = arg[3] ? arg[3][1] : 0.0;
   const double kappa_r = arg[3] ? arg[3][2] : 0.0;
   const double bx_ = arg[4] ? arg[4][0] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(omega_l, kappa_l, alpha_l, omega_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(omega_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(alpha_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(omega_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
   const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_l));
@@ -702,19 +723,25 @@ void phototri_coplanarity_dependent_aok(const double *PHOTOTRI_RESTRICT obs, con
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  const double t12 = cos(omega_r);
-  const double t3 = sin(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(alpha_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(kappa_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = cos(kappa_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = sin(omega_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = cos(alpha_r);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -766,19 +793,25 @@ void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_R
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  const double t12 = cos(omega_r);
-  const double t3 = sin(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(alpha_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(kappa_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = cos(kappa_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = sin(omega_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = cos(alpha_r);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -909,17 +942,23 @@ int phototri_coplanarity_dependent_aok_casadi(const double **arg, double **res, 
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t0 = cos(alpha_r);
-  const double t1 = cos(kappa_r);
-  const double t2 = sin(omega_r);
-  const double t3 = sin(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(alpha_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t5 = t3*t4;
   const double a1_r = t0*t1 - t2*t5;
   const double t6 = t0*t4;
   const double t7 = t1*t3;
   const double a2_r = -t2*t7 - t6;
-  const double t8 = cos(omega_r);
+  const double t8 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
   const double a3_r = -t3*t8;
   const double b1_r = t4*t8;
   const double b2_r = t1*t8;
@@ -1009,19 +1048,25 @@ int jac_phototri_coplanarity_dependent_aok_casadi(const double **arg, double **r
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t12 = cos(omega_r);
-  const double t3 = sin(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(alpha_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(kappa_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = cos(kappa_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = sin(omega_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = cos(alpha_r);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -1166,16 +1211,22 @@ void phototri_coplanarity_dependent_gradient_aok(const double *PHOTOTRI_RESTRICT
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  const double t0 = cos(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(alpha_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t10 = t0*t4;
-  const double t2 = sin(omega_r);
-  const double t1 = cos(kappa_r);
-  const double t3 = sin(alpha_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
   const double t9 = t1*t3;
   const double t17 = t2*t9;
   const double t18 = t10 + t17;
-  const double t14 = cos(omega_r);
+  const double t14 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
   const double t28 = t14*t3;
   const double t5 = t3*t4;
   const double t6 = t2*t5;
@@ -1290,16 +1341,22 @@ void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *P
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  const double t0 = cos(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(alpha_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t10 = t0*t4;
-  const double t2 = sin(omega_r);
-  const double t1 = cos(kappa_r);
-  const double t3 = sin(alpha_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
   const double t9 = t1*t3;
   const double t17 = t2*t9;
   const double t18 = t10 + t17;
-  const double t14 = cos(omega_r);
+  const double t14 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
   const double t28 = t14*t3;
   const double t5 = t3*t4;
   const double t6 = t2*t5;
@@ -1599,19 +1656,25 @@ int phototri_coplanarity_dependent_gradient_aok_casadi(const double **arg, doubl
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t12 = cos(omega_r);
-  const double t3 = sin(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(alpha_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(kappa_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t12 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 2, sin(kappa_r));
   const double t5 = t3*t4;
   const double da1_r_domega_r = -t12*t5;
-  const double t1 = cos(kappa_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(kappa_r));
   const double t8 = t1*t3;
   const double da2_r_domega_r = -t12*t8;
-  const double t2 = sin(omega_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double da3_r_domega_r = t2*t3;
   const double db1_r_domega_r = -t2*t4;
   const double db2_r_domega_r = -t1*t2;
-  const double t0 = cos(alpha_r);
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(alpha_r));
   const double t9 = t0*t4;
   const double dc1_r_domega_r = t12*t9;
   const double t14 = t0*t1;
@@ -1722,16 +1785,22 @@ int jac_phototri_coplanarity_dependent_gradient_aok_casadi(const double **arg, d
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t0 = cos(alpha_r);
-  const double t4 = sin(kappa_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(alpha_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t10 = t0*t4;
-  const double t2 = sin(omega_r);
-  const double t1 = cos(kappa_r);
-  const double t3 = sin(alpha_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(alpha_r));
   const double t9 = t1*t3;
   const double t17 = t2*t9;
   const double t18 = t10 + t17;
-  const double t14 = cos(omega_r);
+  const double t14 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
   const double t28 = t14*t3;
   const double t5 = t3*t4;
   const double t6 = t2*t5;
@@ -1936,10 +2005,14 @@ void phototri_coplanarity_independent_opk(const double *PHOTOTRI_RESTRICT obs, c
   const double kappa_r = angles_right[2];
   const double bx_ = bx[0];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(omega_l, kappa_l, phi_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(phi_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(omega_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(phi_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
   const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -2027,10 +2100,14 @@ void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI
   const double phi_r = angles_right[1];
   const double kappa_r = angles_right[2];
   const double bx_ = bx[0];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(omega_l, kappa_l, phi_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(phi_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(omega_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(phi_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
   const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -2204,10 +2281,14 @@ int phototri_coplanarity_independent_opk_casadi(const double **arg, double **res
   const double phi_r = arg[3] ? arg[3][1] : 0.0;
   const double kappa_r = arg[3] ? arg[3][2] : 0.0;
   const double bx_ = arg[4] ? arg[4][0] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(phi_l, kappa_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(phi_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t3 = PHOTOTRI_TRIG(sincos_s, 0, sin(phi_l));
   const double t2 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_l));
@@ -2324,10 +2405,14 @@ int jac_phototri_coplanarity_independent_opk_casadi(const double **arg, double *
   const double phi_r = arg[3] ? arg[3][1] : 0.0;
   const double kappa_r = arg[3] ? arg[3][2] : 0.0;
   const double bx_ = arg[4] ? arg[4][0] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(omega_l, kappa_l, phi_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(phi_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(omega_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(phi_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_l));
   const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -2506,17 +2591,23 @@ void phototri_coplanarity_dependent_opk(const double *PHOTOTRI_RESTRICT obs, con
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  const double t10 = sin(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t1 = cos(phi_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = sin(kappa_r);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = sin(phi_r);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = cos(omega_r);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -2566,17 +2657,23 @@ void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_R
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  const double t10 = sin(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t1 = cos(phi_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = sin(kappa_r);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = sin(phi_r);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = cos(omega_r);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -2705,15 +2802,21 @@ int phototri_coplanarity_dependent_opk_casadi(const double **arg, double **res, 
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t0 = cos(kappa_r);
-  const double t1 = cos(phi_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(kappa_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_r));
   const double a1_r = t0*t1;
-  const double t2 = sin(kappa_r);
+  const double t2 = PHOTOTRI_TRIG(sincos_s, 0, sin(kappa_r));
   const double a2_r = -t1*t2;
-  const double t3 = sin(phi_r);
-  const double t4 = cos(omega_r);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 1, sin(phi_r));
+  const double t4 = PHOTOTRI_TRIG(sincos_c, 2, cos(omega_r));
   const double t5 = t2*t4;
-  const double t6 = sin(omega_r);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 2, sin(omega_r));
   const double t7 = t0*t6;
   const double b1_r = t3*t7 + t5;
   const double t8 = t2*t6;
@@ -2805,17 +2908,23 @@ int jac_phototri_coplanarity_dependent_opk_casadi(const double **arg, double **r
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t10 = sin(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t1 = cos(phi_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = sin(kappa_r);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = sin(phi_r);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = cos(omega_r);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -2957,17 +3066,23 @@ void phototri_coplanarity_dependent_gradient_opk(const double *PHOTOTRI_RESTRICT
   const double by = byz[0];
   const double bz = byz[1];
   /* intermediate terms */
-  const double t11 = cos(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t3 = sin(phi_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t11 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double t4 = t0*t3;
   const double ddc1_r_dphi_r_dphi_r = t11*t4;
-  const double t1 = cos(phi_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
-  const double t6 = sin(kappa_r);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t7 = t1*t6;
   const double t10 = t3*t6;
-  const double t12 = sin(omega_r);
+  const double t12 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double t13 = t12*t4;
   const double t14 = t11*t6 + t13;
   const double t18 = t10*t12;
@@ -3077,17 +3192,23 @@ void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *P
   const double bx_ = bx[0];
   const double by = byz[0];
   const double bz = byz[1];
-  const double t11 = cos(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t3 = sin(phi_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t11 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double t4 = t0*t3;
   const double ddc1_r_dphi_r_dphi_r = t11*t4;
-  const double t1 = cos(phi_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
-  const double t6 = sin(kappa_r);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t7 = t1*t6;
   const double t10 = t3*t6;
-  const double t12 = sin(omega_r);
+  const double t12 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double t13 = t12*t4;
   const double t14 = t11*t6 + t13;
   const double t18 = t10*t12;
@@ -3382,17 +3503,23 @@ int phototri_coplanarity_dependent_gradient_opk_casadi(const double **arg, doubl
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t10 = sin(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t1 = cos(phi_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t10 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
   const double db1_r_dphi_r = t10*t2;
-  const double t5 = sin(kappa_r);
+  const double t5 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t6 = t1*t5;
   const double db2_r_dphi_r = -t10*t6;
-  const double t3 = sin(phi_r);
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double db3_r_dphi_r = t10*t3;
-  const double t9 = cos(omega_r);
+  const double t9 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
   const double dc1_r_dphi_r = -t2*t9;
   const double dc2_r_dphi_r = t6*t9;
   const double dc3_r_dphi_r = -t3*t9;
@@ -3501,17 +3628,23 @@ int jac_phototri_coplanarity_dependent_gradient_opk_casadi(const double **arg, d
   const double bx_ = arg[3] ? arg[3][0] : 0.0;
   const double by = arg[4] ? arg[4][0] : 0.0;
   const double bz = arg[4] ? arg[4][1] : 0.0;
-  const double t11 = cos(omega_r);
-  const double t0 = cos(kappa_r);
-  const double t3 = sin(phi_r);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[3], sincos_c[3];
+  phototri_sincos(omega_r, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_r, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(phi_r, &sincos_s[2], &sincos_c[2]);
+  #endif
+  const double t11 = PHOTOTRI_TRIG(sincos_c, 0, cos(omega_r));
+  const double t0 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_r));
+  const double t3 = PHOTOTRI_TRIG(sincos_s, 2, sin(phi_r));
   const double t4 = t0*t3;
   const double ddc1_r_dphi_r_dphi_r = t11*t4;
-  const double t1 = cos(phi_r);
+  const double t1 = PHOTOTRI_TRIG(sincos_c, 2, cos(phi_r));
   const double t2 = t0*t1;
-  const double t6 = sin(kappa_r);
+  const double t6 = PHOTOTRI_TRIG(sincos_s, 1, sin(kappa_r));
   const double t7 = t1*t6;
   const double t10 = t3*t6;
-  const double t12 = sin(omega_r);
+  const double t12 = PHOTOTRI_TRIG(sincos_s, 0, sin(omega_r));
   const double t13 = t12*t4;
   const double t14 = t11*t6 + t13;
   const double t18 = t10*t12;

@@ -6,63 +6,68 @@
 /* Points per chunk of a batch loop that takes square roots (see the batch functions). */
 #define PHOTOTRI_CHUNK 64
 
-#ifndef PHOTOTRI_SINCOS4_DEFINED
-#define PHOTOTRI_SINCOS4_DEFINED
-/* The kernels' sines and cosines; see derive/trig.py. Where the target has 256-bit
- * vectors (AVX) and the compiler GNU C's vector extensions, phototri_sincos4 takes four
- * angles in one vector: reduction r = x - k pi/2 (pi/2 in three parts, the first two of
- * 33 bits, so k P1 and k P2 are exact; k rounded by the sum with 1.5 * 2^52, round to
- * nearest assumed), sin r and cos r by degree-5 polynomials in r^2 on |r| <= pi/4, the
- * quadrant selected by products with 0 and 1 (exact); within 1.5 ulp (tests/test_trig.py);
- * |x| > 1024.0 rad, NaN and infinity by libm. PHOTOTRI_TRIG(lanes, k, call) is then
- * lane k; elsewhere, under -ffast-math (which may reassociate the reduction) or with
- * PHOTOTRI_LIBM_TRIG defined, it is the libm call, in the code's own order (without wide
- * vectors, libm's sincos was measured faster than the polynomial in two-lane vectors). */
-#if defined(__AVX__) && (defined(__GNUC__) || defined(__clang__)) && !defined(__FAST_MATH__) && !defined(PHOTOTRI_LIBM_TRIG)
-#define PHOTOTRI_VECTOR_TRIG 1
-#define PHOTOTRI_TRIG(lanes, k, call) ((lanes)[k])
-typedef double phototri_v4 __attribute__((vector_size(32)));
+#ifndef PHOTOTRI_SINCOS_DEFINED
+#define PHOTOTRI_SINCOS_DEFINED
+/* The kernels' sines and cosines; see derive/trig.py. phototri_sincos is inlined where a
+ * kernel's angles are first used: the angles' sines and cosines then overlap one another
+ * and the arithmetic, where each libm call makes the caller save and restore every live
+ * floating-point register (bench/trig_share.py measures the difference). |x| <= pi/4, as
+ * every angle of a near-vertical photo, needs no reduction; up to 1024.0 rad,
+ * r = x - k pi/2 (pi/2 in three parts, the first two of 33 bits, so k P1 and k P2 are
+ * exact; k rounded by the sum with 1.5 * 2^52, round to nearest assumed; the rounding
+ * error of the subtraction recovered by Fast2Sum). sin r and cos r by degree-5
+ * polynomials in r^2 on |r| <= pi/4, then the quadrant k mod 4; within 1.5 ulp
+ * (tests/test_trig.py). Larger |x|, NaN and infinity: libm. PHOTOTRI_TRIG(values, k, call)
+ * is then entry k of the values; under -ffast-math (which may reassociate the reduction
+ * and the recovered error) or with PHOTOTRI_LIBM_TRIG defined, it is the libm call, in
+ * the code's own order. */
+#if !defined(__FAST_MATH__) && !defined(PHOTOTRI_LIBM_TRIG)
+#define PHOTOTRI_OWN_TRIG 1
+#define PHOTOTRI_TRIG(values, k, call) ((values)[k])
+#if defined(__GNUC__) || defined(__clang__)
+#define PHOTOTRI_SINCOS_INLINE __attribute__((always_inline)) inline
+#else
+#define PHOTOTRI_SINCOS_INLINE inline
+#endif
 
-__attribute__((always_inline))
-static inline void phototri_sincos4(double x0, double x1, double x2, double x3, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
-  const phototri_v4 x = {x0, x1, x2, x3};
-  const phototri_v4 k = (x*0.6366197723675814 + 6755399441055744.0) - 6755399441055744.0;
-  /* the quadrant: m = k - 4 round(k/4) in {-2, ..., 2}; odd = [|m| = 1], two = [|m| = 2] */
-  const phototri_v4 m = k - 4.0*((k*0.25 + 6755399441055744.0) - 6755399441055744.0);
-  const phototri_v4 mm = m*m;
-  const phototri_v4 odd = mm*(4.0 - mm)*(1.0/3.0);
-  const phototri_v4 two = mm*(mm - 1.0)*(1.0/12.0);
-  const phototri_v4 sin_sign = 1.0 - 2.0*(two + odd*(1.0 - m)*0.5);
-  const phototri_v4 cos_sign = 1.0 - 2.0*(two + odd*(1.0 + m)*0.5);
-  /* y and w exact; r1 = y - w rounded, e its rounding error (exact: Fast2Sum, or y - w
-   * exact by Sterbenz); the third part and e added once, at the end */
-  const phototri_v4 y = x - k*1.5707963267341256;
-  const phototri_v4 w = k*6.077100506303966e-11;
-  const phototri_v4 r1 = y - w;
-  const phototri_v4 e = (y - r1) - w;
-  const phototri_v4 r = r1 + (e - k*2.0222662487959506e-21);
-  const phototri_v4 z = r*r;
-  const phototri_v4 z2 = z*z;
-  const phototri_v4 z4 = z2*z2;
-  const phototri_v4 sr = r + r*z*((-0.16666666666666666 + z*0.008333333333330948) + z2*(-0.00019841269836758574 + z*2.755731610255244e-06) + z4*(-2.5051131845003624e-08 + z*1.5918129294866608e-10));
-  /* 1 - z/2 rounded, its rounding error recovered exactly and added with the rest */
-  const phototri_v4 hz = 0.5*z;
-  const phototri_v4 one_hz = 1.0 - hz;
-  const phototri_v4 cr = one_hz + (((1.0 - one_hz) - hz) + z2*((0.041666666666666664 + z*-0.0013888888888887398) + z2*(2.480158729876569e-05 + z*-2.7557317271729793e-07) + z4*(2.08761462684032e-09 + z*-1.1382632425521717e-11)));
-  const phototri_v4 sv = sin_sign*(sr*(1.0 - odd) + cr*odd);
-  const phototri_v4 cv = cos_sign*(cr*(1.0 - odd) + sr*odd);
-  int j;
-  for (j = 0; j < 4; ++j) {
-    s[j] = sv[j];
-    c[j] = cv[j];
-    if (!(fabs(x[j]) <= 1024.0)) {
-      s[j] = sin(x[j]);
-      c[j] = cos(x[j]);
+static PHOTOTRI_SINCOS_INLINE void phototri_sincos(double x, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
+  double r = x, z, z2, z4, sr, hz, one_hz, cr;
+  int quadrant = 0;
+  if (!(fabs(x) <= 0.7853981633974483)) {
+    if (!(fabs(x) <= 1024.0)) {
+      *s = sin(x);
+      *c = cos(x);
+      return;
     }
+    {
+      /* y and w exact; r1 = y - w rounded, e its rounding error (exact: Fast2Sum, or y - w
+       * exact by Sterbenz); the third part and e added once, at the end */
+      const double k = (x*0.6366197723675814 + 6755399441055744.0) - 6755399441055744.0;
+      const double y = x - k*1.5707963267341256;
+      const double w = k*6.077100506303966e-11;
+      const double r1 = y - w;
+      const double e = (y - r1) - w;
+      r = r1 + (e - k*2.0222662487959506e-21);
+      quadrant = (int)k & 3;  /* two's complement: k = -1 is quadrant 3 */
+    }
+  }
+  z = r*r;
+  z2 = z*z;
+  z4 = z2*z2;
+  sr = r + r*z*((-0.16666666666666666 + z*0.008333333333330948) + z2*(-0.00019841269836758574 + z*2.755731610255244e-06) + z4*(-2.5051131845003624e-08 + z*1.5918129294866608e-10));
+  /* 1 - z/2 rounded, its rounding error recovered exactly and added with the rest */
+  hz = 0.5*z;
+  one_hz = 1.0 - hz;
+  cr = one_hz + (((1.0 - one_hz) - hz) + z2*((0.041666666666666664 + z*-0.0013888888888887398) + z2*(2.480158729876569e-05 + z*-2.7557317271729793e-07) + z4*(2.08761462684032e-09 + z*-1.1382632425521717e-11)));
+  switch (quadrant) {
+  case 0: *s = sr; *c = cr; break;
+  case 1: *s = cr; *c = -sr; break;
+  case 2: *s = -sr; *c = -cr; break;
+  default: *s = -cr; *c = sr; break;
   }
 }
 #else
-#define PHOTOTRI_TRIG(lanes, k, call) (call)
+#define PHOTOTRI_TRIG(values, k, call) (call)
 #endif
 #endif
 
@@ -144,10 +149,14 @@ void phototri_model_point_aok(const double *PHOTOTRI_RESTRICT obs, const double 
   const double by = base[1];
   const double bz = base[2];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -251,10 +260,14 @@ void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
   const double bx = base[0];
   const double by = base[1];
   const double bz = base[2];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -565,10 +578,14 @@ int phototri_model_point_aok_casadi(const double **arg, double **res, long long 
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -708,10 +725,14 @@ int jac_phototri_model_point_aok_casadi(const double **arg, double **res, long l
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -953,10 +974,14 @@ void phototri_model_point_full_aok(const double *PHOTOTRI_RESTRICT obs, const do
   const double by = base[1];
   const double bz = base[2];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -1106,10 +1131,14 @@ void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRI
   const double bx = base[0];
   const double by = base[1];
   const double bz = base[2];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -1592,10 +1621,14 @@ int phototri_model_point_full_aok_casadi(const double **arg, double **res, long 
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -1735,10 +1768,14 @@ int jac_phototri_model_point_full_aok_casadi(const double **arg, double **res, l
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -1980,10 +2017,14 @@ void phototri_model_point_opk(const double *PHOTOTRI_RESTRICT obs, const double 
   const double by = base[1];
   const double bz = base[2];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -2087,10 +2128,14 @@ void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
   const double bx = base[0];
   const double by = base[1];
   const double bz = base[2];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -2401,10 +2446,14 @@ int phototri_model_point_opk_casadi(const double **arg, double **res, long long 
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -2544,10 +2593,14 @@ int jac_phototri_model_point_opk_casadi(const double **arg, double **res, long l
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -2789,10 +2842,14 @@ void phototri_model_point_full_opk(const double *PHOTOTRI_RESTRICT obs, const do
   const double by = base[1];
   const double bz = base[2];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -2942,10 +2999,14 @@ void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRI
   const double bx = base[0];
   const double by = base[1];
   const double bz = base[2];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -3428,10 +3489,14 @@ int phototri_model_point_full_opk_casadi(const double **arg, double **res, long 
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -3571,10 +3636,14 @@ int jac_phototri_model_point_full_opk_casadi(const double **arg, double **res, l
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -5733,10 +5802,14 @@ void phototri_model_point_aok_closest(const double *PHOTOTRI_RESTRICT obs, const
   const double by = base[1];
   const double bz = base[2];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -5835,10 +5908,14 @@ void phototri_model_point_aok_closest_batch(size_t n, const double *PHOTOTRI_RES
   const double bx = base[0];
   const double by = base[1];
   const double bz = base[2];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -6040,10 +6117,14 @@ int phototri_model_point_aok_closest_casadi(const double **arg, double **res, lo
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -6179,10 +6260,14 @@ int jac_phototri_model_point_aok_closest_casadi(const double **arg, double **res
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -6420,10 +6505,14 @@ void phototri_model_point_full_aok_closest(const double *PHOTOTRI_RESTRICT obs, 
   const double by = base[1];
   const double bz = base[2];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -6568,10 +6657,14 @@ void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTR
   const double bx = base[0];
   const double by = base[1];
   const double bz = base[2];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -6899,10 +6992,14 @@ int phototri_model_point_full_aok_closest_casadi(const double **arg, double **re
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -7038,10 +7135,14 @@ int jac_phototri_model_point_full_aok_closest_casadi(const double **arg, double 
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(alpha_l, kappa_l, omega_l, kappa_r, sincos_s, sincos_c);
-  phototri_sincos4(omega_r, alpha_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(alpha_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(kappa_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(kappa_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(omega_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(alpha_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(alpha_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(kappa_l));
@@ -7278,10 +7379,14 @@ void phototri_model_point_opk_closest(const double *PHOTOTRI_RESTRICT obs, const
   const double by = base[1];
   const double bz = base[2];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -7380,10 +7485,14 @@ void phototri_model_point_opk_closest_batch(size_t n, const double *PHOTOTRI_RES
   const double bx = base[0];
   const double by = base[1];
   const double bz = base[2];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -7585,10 +7694,14 @@ int phototri_model_point_opk_closest_casadi(const double **arg, double **res, lo
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -7724,10 +7837,14 @@ int jac_phototri_model_point_opk_closest_casadi(const double **arg, double **res
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -7964,10 +8081,14 @@ void phototri_model_point_full_opk_closest(const double *PHOTOTRI_RESTRICT obs, 
   const double by = base[1];
   const double bz = base[2];
   /* intermediate terms */
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -8112,10 +8233,14 @@ void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTR
   const double bx = base[0];
   const double by = base[1];
   const double bz = base[2];
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -8443,10 +8568,14 @@ int phototri_model_point_full_opk_closest_casadi(const double **arg, double **re
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
@@ -8582,10 +8711,14 @@ int jac_phototri_model_point_full_opk_closest_casadi(const double **arg, double 
   const double bx = arg[4] ? arg[4][0] : 0.0;
   const double by = arg[4] ? arg[4][1] : 0.0;
   const double bz = arg[4] ? arg[4][2] : 0.0;
-  #if defined(PHOTOTRI_VECTOR_TRIG)
-  double sincos_s[8], sincos_c[8];
-  phototri_sincos4(kappa_l, phi_l, omega_l, phi_r, sincos_s, sincos_c);
-  phototri_sincos4(kappa_r, omega_r, 0.0, 0.0, sincos_s + 4, sincos_c + 4);
+  #if defined(PHOTOTRI_OWN_TRIG)
+  double sincos_s[6], sincos_c[6];
+  phototri_sincos(kappa_l, &sincos_s[0], &sincos_c[0]);
+  phototri_sincos(phi_l, &sincos_s[1], &sincos_c[1]);
+  phototri_sincos(omega_l, &sincos_s[2], &sincos_c[2]);
+  phototri_sincos(phi_r, &sincos_s[3], &sincos_c[3]);
+  phototri_sincos(kappa_r, &sincos_s[4], &sincos_c[4]);
+  phototri_sincos(omega_r, &sincos_s[5], &sincos_c[5]);
   #endif
   const double t0 = PHOTOTRI_TRIG(sincos_c, 0, cos(kappa_l));
   const double t1 = PHOTOTRI_TRIG(sincos_c, 1, cos(phi_l));
