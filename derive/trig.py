@@ -13,11 +13,13 @@ For |x| <= :data:`BOUND` (radians):
 
 1. **Reduction** (Cody and Waite): none for |x| <= pi/4 (every angle of a near-vertical
    photo; r = x, the largest double not above pi/4 is ``SinCos.no_reduction``). Above it,
-   k = round(x 2/pi), r = x - k pi/2, with pi/2 split into three parts, P1 + P2 + P3. P1
-   and P2 carry 33 significant bits, so k P1 and k P2 are exact for |k| < 2**20; the
-   rounding error of (x - k P1) - k P2 is recovered exactly (Fast2Sum), so r has one
-   rounding. k is rounded by the sum with 1.5 * 2**52 (round to nearest, the default
-   mode, assumed).
+   r = x - k pi/2 with k = round(x 2/pi): k = +-1 and +-2 by comparisons up to 5 pi/4
+   (``one_quarter``, ``two_quarters``; every angle in (-pi, pi]), so that r does not wait
+   for the rounding of x 2/pi, beyond that by rounding. pi/2 is split into three parts,
+   P1 + P2 + P3. P1 and P2 carry 33 significant bits, so k P1 and k P2 are exact for
+   |k| < 2**20; the rounding error of (x - k P1) - k P2 is recovered exactly (Fast2Sum),
+   so r has one rounding. k is rounded by the sum with 1.5 * 2**52 (round to nearest,
+   the default mode, assumed).
 2. **Polynomials** in z = r**2 on [0, (pi/4)**2]: sin r = r + r z S(z), cos r =
    1 - z/2 + z**2 C(z), S and C of degree 5, interpolating at the Chebyshev nodes of the
    interval (near-minimax; :func:`polynomial_error` gives their error before rounding),
@@ -55,6 +57,8 @@ _DPS = 60
 class SinCos:
     bound: float
     no_reduction: float                # the largest double <= pi/4: |x| up to it is r = x
+    one_quarter: float                 # ... <= 3 pi/4: |x| up to it has k = +-1
+    two_quarters: float                # ... <= 5 pi/4: k = +-2
     rounder: float
     two_over_pi: float
     pio2: tuple[float, float, float]   # P1, P2 (33 significant bits each), P3
@@ -66,6 +70,12 @@ def _truncate(v: mpmath.mpf, bits: int) -> float:
     """v truncated to ``bits`` significant bits (exactly representable as a double)."""
     m, e = mpmath.frexp(v)          # v = m 2**e, 0.5 <= |m| < 1
     return float(mpmath.ldexp(mpmath.floor(mpmath.ldexp(m, bits)), e - bits))
+
+
+def _below(v: mpmath.mpf) -> float:
+    """The largest double not above v."""
+    f = float(v)
+    return math.nextafter(f, -math.inf) if f > v else f
 
 
 def pio2_split() -> tuple[float, float, float]:
@@ -100,10 +110,8 @@ def sincos() -> SinCos:
         s = tuple(float(c) for c in _chebyshev_fit(_sin_part, DEGREE, z_max))
         c = tuple(float(c) for c in _chebyshev_fit(_cos_part, DEGREE, z_max))
         two_over_pi = float(2 / mpmath.pi)
-        no_reduction = float(mpmath.pi / 4)
-        if no_reduction > mpmath.pi / 4:
-            no_reduction = math.nextafter(no_reduction, 0.0)
-    return SinCos(BOUND, no_reduction, ROUNDER, two_over_pi, pio2_split(), s, c)
+        edges = [_below(m * mpmath.pi / 4) for m in (1, 3, 5)]
+    return SinCos(BOUND, *edges, ROUNDER, two_over_pi, pio2_split(), s, c)
 
 
 def polynomial_error(samples: int = 2000) -> tuple[float, float]:

@@ -68,14 +68,18 @@ def test_exact_values_and_the_hand_over_to_libm(c_sincos_builds):
     assert _ulps(inside, c, mpmath.cos).max() <= ULP_BOUND
 
 
-def test_where_the_reduction_starts(c_sincos_builds):
-    """|x| up to the largest double below pi/4 is taken as it is, the next double up is
-    reduced (k = 1, r just below -pi/4): both sides accurate, and no reduction is what
-    leaves x unchanged (so sin x for tiny x is x itself)."""
-    edge = trig.sincos().no_reduction
+def test_where_the_paths_meet(c_sincos_builds):
+    """|x| up to the largest double below pi/4 is taken as it is; up to 3 pi/4 and 5 pi/4,
+    k = +-1 and +-2 by a branch; beyond, k by rounding x 2/pi. The doubles on either side
+    of each edge are accurate, and no reduction is what leaves x unchanged (so sin x for
+    tiny x is x itself)."""
+    sc = trig.sincos()
+    x = []
     with mpmath.workdps(40):
-        assert mpmath.mpf(edge) < mpmath.pi / 4 < mpmath.mpf(float(np.nextafter(edge, 1.0)))
-    x = np.array([edge, np.nextafter(edge, 1.0), np.nextafter(edge, 0.0), np.nextafter(edge, 2.0)])
+        for m, edge in ((1, sc.no_reduction), (3, sc.one_quarter), (5, sc.two_quarters)):
+            assert mpmath.mpf(edge) < m * mpmath.pi / 4 < mpmath.mpf(float(np.nextafter(edge, 10.0)))
+            x += [np.nextafter(edge, 0.0), edge, np.nextafter(edge, 10.0), np.nextafter(np.nextafter(edge, 10.0), 10.0)]
+    x = np.array(x)
     x = np.concatenate([x, -x])
     s, c = c_sincos_builds(x)
     assert _ulps(x, s, mpmath.sin).max() <= ULP_BOUND

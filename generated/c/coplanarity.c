@@ -12,15 +12,16 @@
  * kernel's angles are first used: the angles' sines and cosines then overlap one another
  * and the arithmetic, where each libm call makes the caller save and restore every live
  * floating-point register (bench/trig_share.py measures the difference). |x| <= pi/4, as
- * every angle of a near-vertical photo, needs no reduction; up to 1024.0 rad,
- * r = x - k pi/2 (pi/2 in three parts, the first two of 33 bits, so k P1 and k P2 are
- * exact; k rounded by the sum with 1.5 * 2^52, round to nearest assumed; the rounding
- * error of the subtraction recovered by Fast2Sum). sin r and cos r by degree-5
- * polynomials in r^2 on |r| <= pi/4, then the quadrant k mod 4; within 1.5 ulp
- * (tests/test_trig.py). Larger |x|, NaN and infinity: libm. PHOTOTRI_TRIG(values, k, call)
- * is then entry k of the values; under -ffast-math (which may reassociate the reduction
- * and the recovered error) or with PHOTOTRI_LIBM_TRIG defined, it is the libm call, in
- * the code's own order. */
+ * every angle of a near-vertical photo, needs no reduction; beyond it r = x - k pi/2 (pi/2
+ * in three parts, the first two of 33 bits, so k P1 and k P2 are exact; the rounding error
+ * of the subtraction recovered by Fast2Sum), k = +-1 or +-2 found by a branch up to
+ * 5 pi/4 (every angle in (-pi, pi], kappa of a strip along an axis among them), else by
+ * rounding x 2/pi (the sum with 1.5 * 2^52, round to nearest assumed) up to 1024.0 rad.
+ * sin r and cos r by degree-5 polynomials in r^2 on |r| <= pi/4, then the quadrant k
+ * mod 4; within 1.5 ulp (tests/test_trig.py). Larger |x|, NaN and infinity: libm.
+ * PHOTOTRI_TRIG(values, k, call) is then entry k of the values; under -ffast-math (which
+ * may reassociate the reduction and the recovered errors) or with PHOTOTRI_LIBM_TRIG
+ * defined, it is the libm call, in the code's own order. */
 #if !defined(__FAST_MATH__) && !defined(PHOTOTRI_LIBM_TRIG)
 #define PHOTOTRI_OWN_TRIG 1
 #define PHOTOTRI_TRIG(values, k, call) ((values)[k])
@@ -30,40 +31,50 @@
 #define PHOTOTRI_SINCOS_INLINE inline
 #endif
 
-static PHOTOTRI_SINCOS_INLINE void phototri_sincos(double x, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
-  double r = x, z, z2, z4, sr, hz, one_hz, cr;
-  int quadrant = 0;
-  if (!(fabs(x) <= 0.7853981633974483)) {
-    if (!(fabs(x) <= 1024.0)) {
-      *s = sin(x);
-      *c = cos(x);
-      return;
-    }
-    {
-      /* y and w exact; r1 = y - w rounded, e its rounding error (exact: Fast2Sum, or y - w
-       * exact by Sterbenz); the third part and e added once, at the end */
-      const double k = (x*0.6366197723675814 + 6755399441055744.0) - 6755399441055744.0;
-      const double y = x - k*1.5707963267341256;
-      const double w = k*6.077100506303966e-11;
-      const double r1 = y - w;
-      const double e = (y - r1) - w;
-      r = r1 + (e - k*2.0222662487959506e-21);
-      quadrant = (int)k & 3;  /* two's complement: k = -1 is quadrant 3 */
-    }
-  }
-  z = r*r;
-  z2 = z*z;
-  z4 = z2*z2;
-  sr = r + r*z*((-0.16666666666666666 + z*0.008333333333330948) + z2*(-0.00019841269836758574 + z*2.755731610255244e-06) + z4*(-2.5051131845003624e-08 + z*1.5918129294866608e-10));
+/* sin r and cos r for |r| <= pi/4 */
+static PHOTOTRI_SINCOS_INLINE void phototri_sincos_reduced(double r, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
+  const double z = r*r;
+  const double z2 = z*z;
+  const double z4 = z2*z2;
   /* 1 - z/2 rounded, its rounding error recovered exactly and added with the rest */
-  hz = 0.5*z;
-  one_hz = 1.0 - hz;
-  cr = one_hz + (((1.0 - one_hz) - hz) + z2*((0.041666666666666664 + z*-0.0013888888888887398) + z2*(2.480158729876569e-05 + z*-2.7557317271729793e-07) + z4*(2.08761462684032e-09 + z*-1.1382632425521717e-11)));
-  switch (quadrant) {
+  const double hz = 0.5*z;
+  const double one_hz = 1.0 - hz;
+  *s = r + r*z*((-0.16666666666666666 + z*0.008333333333330948) + z2*(-0.00019841269836758574 + z*2.755731610255244e-06) + z4*(-2.5051131845003624e-08 + z*1.5918129294866608e-10));
+  *c = one_hz + (((1.0 - one_hz) - hz) + z2*((0.041666666666666664 + z*-0.0013888888888887398) + z2*(2.480158729876569e-05 + z*-2.7557317271729793e-07) + z4*(2.08761462684032e-09 + z*-1.1382632425521717e-11)));
+}
+
+/* sin x and cos x from r = x - k pi/2: y and w exact; r1 = y - w rounded, e its rounding
+ * error (exact: Fast2Sum, or y - w exact by Sterbenz); the third part and e added once,
+ * at the end; then the quadrant k mod 4 (two's complement: k = -1 is quadrant 3) */
+static PHOTOTRI_SINCOS_INLINE void phototri_sincos_quadrant(double x, double k, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
+  const double y = x - k*1.5707963267341256;
+  const double w = k*6.077100506303966e-11;
+  const double r1 = y - w;
+  const double e = (y - r1) - w;
+  double sr, cr;
+  phototri_sincos_reduced(r1 + (e - k*2.0222662487959506e-21), &sr, &cr);
+  switch ((int)k & 3) {
   case 0: *s = sr; *c = cr; break;
   case 1: *s = cr; *c = -sr; break;
   case 2: *s = -sr; *c = -cr; break;
   default: *s = -cr; *c = sr; break;
+  }
+}
+
+static PHOTOTRI_SINCOS_INLINE void phototri_sincos(double x, double *PHOTOTRI_RESTRICT s, double *PHOTOTRI_RESTRICT c) {
+  const double ax = fabs(x);
+  if (ax <= 0.7853981633974483) {
+    phototri_sincos_reduced(x, s, c);
+  } else if (ax <= 2.356194490192345) {
+    /* k by a branch: r does not wait for x 2/pi to be rounded */
+    phototri_sincos_quadrant(x, x > 0.0 ? 1.0 : -1.0, s, c);
+  } else if (ax <= 3.9269908169872414) {
+    phototri_sincos_quadrant(x, x > 0.0 ? 2.0 : -2.0, s, c);
+  } else if (ax <= 1024.0) {
+    phototri_sincos_quadrant(x, (x*0.6366197723675814 + 6755399441055744.0) - 6755399441055744.0, s, c);
+  } else {
+    *s = sin(x);
+    *c = cos(x);
   }
 }
 #else
