@@ -15,7 +15,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import accuracy as acc_mod
-from . import geometry, reliability
+# every method's module at import, not at dispatch: run()'s timings["adjustment"] should hold
+# the adjustment, not the compilation of its module (2 ms for bundle.py without a .pyc, as
+# under PYTHONDONTWRITEBYTECODE), the way developed's is already imported here
+from . import bundle, classical, geometry, polynomial, reliability, rigorous
 from .block import Block, to_input_axes
 from .corrections import correct
 from .developed import AdjustmentError, adjust
@@ -122,17 +125,13 @@ def run(block: Block, method: str = "developed", kernels: Kernels | None = None,
     if method == "developed":
         adj = developed(block, models, start, kernels, log, full_correlation)
     elif method == "classical":
-        from . import classical
         adj = classical.solve(block, models, start, kernels, log, full_correlation)
     elif method == "bundle":
-        from . import bundle
         adj = bundle.solve(block, models, start, kernels, log, full_correlation)
     elif method == "rigorous":
-        from . import rigorous
         adj = rigorous.solve(block, models, start, kernels, log, full_correlation, link_rotations,
                              efficient_triangulation)
     else:
-        from . import polynomial
         adj = polynomial.solve(block, models, start, kernels, log)
     timings["adjustment"] = time.perf_counter() - t0
     warnings += adj.warnings
