@@ -40,6 +40,24 @@ class NotCovered(Exception):
     pass
 
 
+def _unique_rows(a: np.ndarray):
+    """np.unique(a, axis=0, return_inverse=True) for a 2-d integer or boolean array: the
+    same rows in the same (lexicographic) order, by one lexsort (np.unique with an axis
+    sorts a structured view, 4x slower on the setup's small arrays)."""
+    order = np.lexsort(a.T[::-1])
+    s = a[order]
+    new = np.empty(len(s), dtype=bool)
+    new[:1] = True
+    np.any(s[1:] != s[:-1], axis=1, out=new[1:])
+    inv = np.empty(len(s), dtype=np.int64)
+    inv[order] = np.cumsum(new) - 1
+    return s[new], inv
+
+
+def _flat(xs) -> np.ndarray:
+    return np.concatenate([x.ravel() for x in xs])
+
+
 class PointSchur:
     def __init__(self, batches, n_unknown: int, offsets: list[int], n_cond: int, point_start):
         nu = n_unknown
@@ -86,10 +104,10 @@ class PointSchur:
             pmin = np.where(L >= 0, L, np.iinfo(np.int64).max).min(axis=1)
             if np.any((pmax >= 0) & (pmin != pmax)):
                 raise NotCovered("a condition group involves two points")
-            pat, pat_id = np.unique(L >= 0, axis=0, return_inverse=True)
+            pat, pat_id = _unique_rows(L >= 0)
             patterns.append(pat)
             g = np.flatnonzero(pmax >= 0)
-            per_point.append(np.stack([pmax[g], np.full(len(g), fi), g, pat_id.ravel()[g]], axis=1))
+            per_point.append(np.stack([pmax[g], np.full(len(g), fi), g, pat_id[g]], axis=1))
             gc = np.flatnonzero(pmax < 0)
             if len(gc):
                 cam_groups.append((fi, gc))
@@ -111,52 +129,84 @@ class PointSchur:
         if np.any(np.diff(starts) == 0):
             raise NotCovered("a point in no condition")
         # points with the same kinds of groups (family and pattern, in order) share a cluster shape
+        # (in one pass: each point's row is its count of groups, then their families and
+        # patterns padded to the longest; sorted as rows, that orders the shapes by count
+        # first, then by families and patterns, as one sort per count did)
         count = np.diff(starts)
+        m_max = int(count.max())
+        jpos = np.arange(len(entries)) - starts[entries[:, 0]]
+        code = np.full((n_pt, 1 + 2 * m_max), -1, dtype=np.int64)
+        code[:, 0] = count
+        code[entries[:, 0], 1 + jpos] = entries[:, 1]
+        code[entries[:, 0], 1 + m_max + jpos] = entries[:, 3]
+        uniq, inv = _unique_rows(code)
+        by_sig = np.argsort(inv, kind="stable")
+        bounds = np.searchsorted(inv[by_sig], np.arange(len(uniq) + 1)).tolist()
         sigs: dict[tuple, np.ndarray] = {}
-        for m in np.unique(count):
-            pts_m = np.flatnonzero(count == m)
-            e = np.stack([entries[starts[pts_m] + j] for j in range(m)], axis=1)  # (n, m, 4)
-            code = np.concatenate([e[:, :, 1], e[:, :, 3]], axis=1)
-            uniq, inv = np.unique(code, axis=0, return_inverse=True)
-            for u_i, row in enumerate(uniq):
-                sigs[tuple(row.tolist())] = pts_m[inv.ravel() == u_i]
+        for u_i, row in enumerate(uniq.tolist()):
+            m = row[0]
+            sigs[tuple(row[1:1 + m] + row[1 + m_max:1 + m_max + m])] = by_sig[bounds[u_i]:bounds[u_i + 1]]
 
+        # _factor's values of D and E come out of one flat vector per iteration: every family's
+        # B, then the Q of those with measurements; b_off, q_off where each family's begin
+        b_off, q_off, at = [], {}, 0
+        for f in fams:
+            b_off.append(at)
+            at += f["cols"].size * f["k"]
+        for fi, f in enumerate(fams):
+            if f["has_a"]:
+                q_off[fi] = at
+                at += len(f["rows"]) * f["k"] ** 2
         self.clusters = []
         for sig, pts in sigs.items():
             m = len(sig) // 2
             kinds = [(sig[j], sig[m + j]) for j in range(m)]
-            e = np.stack([entries[starts[pts] + j] for j in range(m)], axis=1)  # (n_s, m, 4)
+            e = entries[starts[pts][:, None] + np.arange(m)]  # (n_s, m, 4)
             ks = [fams[fi]["k"] for fi, _ in kinds]
             nK = sum(ks)
             sz = nK + 3
             ns = len(pts)
-            parts, ccs, fidx = [], [], []
+            nn = sum(int((~patterns[fi][pid]).sum()) for fi, pid in kinds)
+            # runs of consecutive parts of one kind (a point's rays: groups of one family and
+            # pattern), each worked out for all its parts at once
+            runs, j0 = [], 0
+            for j in range(1, m + 1):
+                if j == m or kinds[j] != kinds[j0]:
+                    runs.append((j0, j))
+                    j0 = j
+            i = np.arange(ns)[:, None, None, None]
+            parts, ccs, fidx, d_dst, d_src, e_dst, e_src = [], [], [], [], [], [], []
             off, ecol = 0, 0
-            for j, (fi, pid) in enumerate(kinds):
-                f, g, k = fams[fi], e[:, j, 2], ks[j]
-                mask = patterns[fi][pid]
-                own = np.flatnonzero(mask)
-                other = np.flatnonzero(~mask)
+            for j0, j1 in runs:
+                fi, pid = kinds[j0]
+                f, k, mask, nr = fams[fi], ks[j0], patterns[fi][pid], j1 - j0
+                own, other = np.flatnonzero(mask), np.flatnonzero(~mask)
+                no = len(other)
+                g = e[:, j0:j1, 2]  # (n_s, nr)
                 fcols = f["cols"][g]
-                lcols = fcols[:, own] - pstart[pts][:, None]  # (n_s, nl) in 0..2
-                # flat positions in D (ns, sz, sz) of this group's B entries on the point's columns
-                rows = off + np.arange(k)
-                d_pos = (np.arange(ns)[:, None, None] * sz * sz + rows[None, :, None] * sz
-                         + nK + lcols[:, None, :])  # (n_s, k, nl)
-                q_pos = None
+                lcols = fcols[:, :, None, own] - pstart[pts][:, None, None, None]  # (n_s, nr, 1, nl) in 0..2
+                rows = (off + np.arange(nr * k)).reshape(1, nr, k, 1)  # each part's rows in D and E
+                r = np.arange(k)
+                b_row = b_off[fi] + ((g[:, :, None] * k + r) * fcols.shape[2])[..., None]  # (n_s, nr, k, 1)
+                # D (ns, sz, sz): the groups' B on the point's columns, their mirror, their Q
+                src = b_row + own
+                d_dst += [i * sz * sz + rows * sz + nK + lcols, i * sz * sz + (nK + lcols) * sz + rows]
+                d_src += [src, src]
                 if f["has_a"]:
-                    q_pos = (np.arange(ns)[:, None, None] * sz * sz + rows[None, :, None] * sz + rows[None, None, :])
-                parts.append((fi, g, off, k, own, other, d_pos.ravel(), None if q_pos is None else q_pos.ravel(),
-                              ecol))
-                ccs.append(cam_of_col[fcols[:, other]])
-                fidx.append(f["rows"][g])
-                off += k
-                ecol += len(other)
+                    d_dst.append(i * sz * sz + rows * sz + rows.reshape(1, nr, 1, k))
+                    d_src.append(q_off[fi] + (g[:, :, None, None] * k + r[:, None]) * k + r)
+                # E (ns, sz, nn): on the other (camera) columns
+                e_dst.append(i * sz * nn + rows * nn + (ecol + np.arange(nr * no)).reshape(1, nr, 1, no))
+                e_src.append(b_row + other)
+                parts += [(fi, g[:, jj], off + jj * k, k) for jj in range(nr)]
+                ccs.append(cam_of_col[fcols[:, :, other]].reshape(ns, nr * no))
+                fidx.append(f["rows"][g].reshape(ns, nr * k))
+                off += nr * k
+                ecol += nr * no
             fidx.append(n_cond + pstart[pts][:, None] + np.arange(3))
-            cc = np.concatenate(ccs, axis=1)
-            nn = cc.shape[1]
-            self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn, cc=cc,
-                                      fidx=np.concatenate(fidx, axis=1)))
+            self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn,
+                                      cc=np.concatenate(ccs, axis=1), fidx=np.concatenate(fidx, axis=1),
+                                      d_dst=_flat(d_dst), d_src=_flat(d_src), e_dst=_flat(e_dst), e_src=_flat(e_src)))
         # the entries of S: every pair within a cluster's cc (not written out: millions), and
         # those of the camera groups
         S_r, S_c = [], []
@@ -226,22 +276,19 @@ class PointSchur:
         vals = np.empty(len(self.place))
         at = 0
         self.Dinv, self.Y, self.T = [], [], []
+        # one gather per cluster and matrix from the positions __init__ worked out
+        src = np.concatenate([b.ravel() for b in fB] + [q.ravel() for q in fQ if q is not None])
         for cl in self.clusters:
-            ns, sz, nK = cl["ns"], cl["sz"], cl["nK"]
+            ns, sz, nn = cl["ns"], cl["sz"], cl["nn"]
             D = np.zeros(ns * sz * sz)
-            E = np.zeros((ns, sz, cl["nn"]))
-            for fi, g, off, k, own, other, d_pos, q_pos, ecol in cl["parts"]:
-                Bg = fB[fi][g]
-                if q_pos is not None:
-                    D[q_pos] += fQ[fi][g].ravel()
-                D[d_pos] += Bg[:, :, own].ravel()
-                E[:, off:off + k, ecol:ecol + len(other)] = Bg[:, :, other]
+            D[cl["d_dst"]] = src[cl["d_src"]]
             D = D.reshape(ns, sz, sz)
-            D[:, nK:, :nK] = np.swapaxes(D[:, :nK, nK:], 1, 2)
+            E = np.zeros(ns * sz * nn)
+            E[cl["e_dst"]] = src[cl["e_src"]]
+            E = E.reshape(ns, sz, nn)
             Dinv = np.linalg.inv(D)
             Y = Dinv @ E
             # T = -E^T Y written in place into vals: no copy of its millions of entries
-            nn = cl["nn"]
             T = vals[at:at + ns * nn * nn].reshape(ns, nn, nn)
             np.matmul(np.swapaxes(E, 1, 2), Y, out=T)
             np.negative(T, out=T)

@@ -123,6 +123,34 @@ def test_point_schur_solve_is_the_inverse_applied(block):
     assert np.abs(ps.solve(rhs) - ref).max() <= 1e-8 * np.abs(ref).max()
 
 
+
+def test_point_schur_positions_serve_other_values_and_any_column_order(block):
+    """PointSchur works out once where every B and Q entry lands in the clusters' D and E;
+    factored at other values of the same structure it must solve their system, and a
+    structure whose groups list their columns in another order (a point's out of order,
+    among the camera's) the same system again."""
+    bs, lay = _developed_batches(block)
+    points = list(lay.point_col.values())
+    gh = GH.GaussHelmert(bs, lay.n_unknown, points=points)
+    rng = np.random.default_rng(2)
+    rhs = rng.normal(size=gh.n_cond + gh.n_unknown)
+    gh.schur.factor(bs)
+    gh.schur.solve(rhs)
+    other = [GH.Batch(b.cols, b.B * rng.uniform(0.5, 1.5, b.B.shape), b.W, b.A,
+                      None if b.S is None else b.S * rng.uniform(0.5, 1.5, (b.n, 1, 1))) for b in bs]
+    gh.schur.factor(other)
+    again = gh.schur.solve(rhs)
+    fresh = GH.GaussHelmert(other, lay.n_unknown, points=points)
+    fresh._set_kkt(other)
+    ref = fresh.kkt.solve(rhs[:, None])[:, 0]
+    scale = np.abs(ref).max()
+    assert np.abs(again - ref).max() <= 1e-8 * scale
+    perm = [rng.permutation(b.cols.shape[1]) for b in other]
+    shuffled = [GH.Batch(b.cols[:, p], b.B[:, :, p], b.W, b.A, b.S) for b, p in zip(other, perm)]
+    ps = PointSchur(shuffled, lay.n_unknown, gh.offsets, gh.n_cond, points)
+    ps.factor(shuffled)
+    assert np.abs(ps.solve(rhs) - ref).max() <= 1e-8 * scale
+
 def test_levels_from_cliques_are_those_of_their_pairs():
     """The point elimination's levels from each point's members (levels_of_cliques) against
     levels_of on every pair of them, written out; with a few entries outside the cliques
