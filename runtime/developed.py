@@ -214,7 +214,8 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
                                   "or a part of the block not connected to it)") from None
         u = u + du
         alpha = np.concatenate([batches[i].A for i in pb])
-        v = np.einsum("nkj,nik,ni->nj", st.cov, alpha, np.concatenate([Ks[i] for i in pb]))  # S A^T K
+        K = np.concatenate([Ks[i] for i in pb])[:, :, None]
+        v = (np.swapaxes(st.cov, 1, 2) @ (np.swapaxes(alpha, 1, 2) @ K))[:, :, 0]  # S A^T K, as GaussHelmert.corrections
         lam = st.obs + v
         mc = st.mcols[:, 3]
         (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), np.ones(len(models)), angles=u[st.mcols[:, 3:6]])

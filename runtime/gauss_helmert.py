@@ -44,7 +44,9 @@ class Batch:
     def Q(self) -> np.ndarray | None:
         if self.A is None:
             return None
-        return np.einsum("nij,njk,nlk->nil", self.A, self.S, self.A)
+        # (A S) A^T as two batched products: einsum of three operands sums the triple
+        # products in one loop, 1.5-5x slower (the bundle's 10^5 groups: 90 ms against 30)
+        return (self.A @ self.S) @ np.swapaxes(self.A, 1, 2)
 
 
 #: Up to this many unknowns the full correlation matrix is formed by default (it is dense).
@@ -168,7 +170,8 @@ class GaussHelmert:
         """v = S A^T K per group, (n, m)."""
         if b.A is None:
             return None
-        return np.einsum("nkj,nik,ni->nj", b.S, b.A, K)
+        # S^T (A^T K) by batched products, as Q() (einsum of three operands is slower)
+        return (np.swapaxes(b.S, 1, 2) @ (np.swapaxes(b.A, 1, 2) @ K[:, :, None]))[:, :, 0]
 
     @staticmethod
     def omega(batches: list[Batch], Ks) -> float:

@@ -270,7 +270,7 @@ class PointSchur:
             if f["has_a"]:
                 A = bs[0].A if len(bs) == 1 else np.concatenate([b.A for b in bs])
                 Sg = bs[0].S if len(bs) == 1 else np.concatenate([b.S for b in bs])
-                fQ.append(np.einsum("nij,njk,nlk->nil", A, Sg, A))
+                fQ.append((A @ Sg) @ np.swapaxes(A, 1, 2))  # as Batch.Q
             else:
                 fQ.append(None)
         vals = np.empty(len(self.place))
