@@ -93,10 +93,11 @@ def starts(block, models, start, kernels):
         rays.setdefault(o.point, set()).add(o.photo)
         obs_of.setdefault(o.photo, []).append(o)
     photo_angles = {}
-    for photo in sorted(block.photos):
-        if photo in rot:
-            (a,) = kernels.values(f"angles_from_rotation_{angles}", M=rot[photo][None])
-            photo_angles[photo] = a[0]
+    have = [photo for photo in sorted(block.photos) if photo in rot]
+    if have:  # all photos in one evaluate_segments: a kernels.values() call per photo cost more than its angles
+        (a,), _ = kernels.evaluate_segments(f"angles_from_rotation_{angles}", (), np.ones(len(have), dtype=np.int64),
+                                            M=np.stack([rot[photo] for photo in have]))
+        photo_angles = dict(zip(have, a))
     for photo in sorted(set(block.photos) - set(photo_angles)):
         mine = [o for o in obs_of.get(photo, ()) if o.point in points]
         if len(mine) < 4:
