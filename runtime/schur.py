@@ -67,7 +67,8 @@ class PointSchur:
             raise NotCovered("no points")
         loc = np.full(nu, -1, dtype=np.int64)
         trip = pstart[:, None] + np.arange(3)
-        if trip.max() >= nu or len(np.unique(trip)) != trip.size:
+        t = np.sort(trip.ravel())
+        if t[-1] >= nu or np.any(t[1:] == t[:-1]):
             raise NotCovered("point columns overlap")
         loc[trip] = np.arange(len(pstart))[:, None]
         n_pt = len(pstart)
@@ -98,14 +99,23 @@ class PointSchur:
         self.fams = fams
 
         per_point, cam_groups, patterns = [], [], []
+        kind_cols = {}  # (family, pattern): the group's columns on its point and the others
         for fi, f in enumerate(fams):
             L = loc[f["cols"]]
             pmax = L.max(axis=1)
-            pmin = np.where(L >= 0, L, np.iinfo(np.int64).max).min(axis=1)
-            if np.any((pmax >= 0) & (pmin != pmax)):
+            mask = L >= 0
+            if np.any(mask & (L != pmax[:, None])):
                 raise NotCovered("a condition group involves two points")
-            pat, pat_id = _unique_rows(L >= 0)
+            c = mask.shape[1]
+            if c < 63:  # a pattern as the bits of one integer, the first column the highest: the rows' order
+                code = mask @ (np.int64(1) << np.arange(c - 1, -1, -1, dtype=np.int64))
+                _, first, pat_id = np.unique(code, return_index=True, return_inverse=True)
+                pat = mask[first]
+            else:
+                pat, pat_id = _unique_rows(mask)
             patterns.append(pat)
+            for pid, row in enumerate(pat):
+                kind_cols[fi, pid] = np.flatnonzero(row), np.flatnonzero(~row)
             g = np.flatnonzero(pmax >= 0)
             per_point.append(np.stack([pmax[g], np.full(len(g), fi), g, pat_id[g]], axis=1))
             gc = np.flatnonzero(pmax < 0)
@@ -166,7 +176,7 @@ class PointSchur:
             nK = sum(ks)
             sz = nK + 3
             ns = len(pts)
-            nn = sum(int((~patterns[fi][pid]).sum()) for fi, pid in kinds)
+            nn = sum(len(kind_cols[kind][1]) for kind in kinds)
             # runs of consecutive parts of one kind (a point's rays: groups of one family and
             # pattern), each worked out for all its parts at once
             runs, j0 = [], 0
@@ -179,8 +189,8 @@ class PointSchur:
             off, ecol = 0, 0
             for j0, j1 in runs:
                 fi, pid = kinds[j0]
-                f, k, mask, nr = fams[fi], ks[j0], patterns[fi][pid], j1 - j0
-                own, other = np.flatnonzero(mask), np.flatnonzero(~mask)
+                f, k, nr = fams[fi], ks[j0], j1 - j0
+                own, other = kind_cols[fi, pid]
                 no = len(other)
                 g = e[:, j0:j1, 2]  # (n_s, nr)
                 fcols = f["cols"][g]
