@@ -17,7 +17,7 @@ The methods (developed, classical, bundle) differ only in the batches they build
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -27,11 +27,14 @@ from .schur import NotCovered, PointSchur
 
 @dataclass
 class Batch:
+    """One iteration's linearisation of like groups; not modified once built (Q() keeps
+    its product: the solve, omega() and the accuracy estimate each ask for it)."""
     cols: np.ndarray             # (n, c) unknown columns
     B: np.ndarray                # (n, k, c)
     W: np.ndarray                # (n, k)
     A: np.ndarray | None = None  # (n, k, m)
     S: np.ndarray | None = None  # (n, m, m)
+    _q: np.ndarray | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def n(self) -> int:
@@ -44,9 +47,11 @@ class Batch:
     def Q(self) -> np.ndarray | None:
         if self.A is None:
             return None
-        # (A S) A^T as two batched products: einsum of three operands sums the triple
-        # products in one loop, 1.5-5x slower (the bundle's 10^5 groups: 90 ms against 30)
-        return (self.A @ self.S) @ np.swapaxes(self.A, 1, 2)
+        if self._q is None:
+            # (A S) A^T as two batched products: einsum of three operands sums the triple
+            # products in one loop, 1.5-5x slower (the bundle's 10^5 groups: 90 ms against 30)
+            self._q = (self.A @ self.S) @ np.swapaxes(self.A, 1, 2)
+        return self._q
 
 
 #: Up to this many unknowns the full correlation matrix is formed by default (it is dense).

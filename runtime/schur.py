@@ -277,10 +277,8 @@ class PointSchur:
         for f in self.fams:
             bs = [batches[bi] for bi in f["members"]]
             fB.append(bs[0].B if len(bs) == 1 else np.concatenate([b.B for b in bs]))
-            if f["has_a"]:
-                A = bs[0].A if len(bs) == 1 else np.concatenate([b.A for b in bs])
-                Sg = bs[0].S if len(bs) == 1 else np.concatenate([b.S for b in bs])
-                fQ.append((A @ Sg) @ np.swapaxes(A, 1, 2))  # as Batch.Q
+            if f["has_a"]:  # each batch's Q() is kept for omega() and the accuracy estimate
+                fQ.append(bs[0].Q() if len(bs) == 1 else np.concatenate([b.Q() for b in bs]))
             else:
                 fQ.append(None)
         vals = np.empty(len(self.place))

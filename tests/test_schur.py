@@ -151,6 +151,25 @@ def test_point_schur_positions_serve_other_values_and_any_column_order(block):
     ps.factor(shuffled)
     assert np.abs(ps.solve(rhs) - ref).max() <= 1e-8 * scale
 
+
+def test_batch_q_is_kept_and_the_solve_the_same_whoever_asked_first(block):
+    """Batch.Q() keeps A S A^T once formed: the same product as the formula, and a solve of
+    batches whose Q omega() already formed equals one of fresh batches."""
+    bs, lay = _developed_batches(block)
+    points = list(lay.point_col.values())
+    for b in bs:
+        if b.A is not None:
+            q = b.Q()
+            assert q is b.Q()
+            ref = np.einsum("nij,njk,nlk->nil", b.A, b.S, b.A)
+            assert np.abs(q - ref).max() <= 1e-14 * np.abs(ref).max()
+    gh = GH.GaussHelmert(bs, lay.n_unknown, points=points)
+    GH.GaussHelmert.omega(bs, [np.ones((b.n, b.k)) for b in bs])
+    du, _ = gh.solve(bs)
+    fresh = [GH.Batch(b.cols, b.B, b.W, b.A, b.S) for b in bs]
+    du2, _ = GH.GaussHelmert(fresh, lay.n_unknown, points=points).solve(fresh)
+    assert np.array_equal(du, du2)
+
 def test_levels_from_cliques_are_those_of_their_pairs():
     """The point elimination's levels from each point's members (levels_of_cliques) against
     levels_of on every pair of them, written out; with a few entries outside the cliques
