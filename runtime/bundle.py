@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .developed import AdjustmentError
-from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows, correlation, wants_full
+from .gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, correlation, wants_full
 from .result import Adjusted, PhotoOrientation, Residual
 
 
@@ -138,6 +138,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     for o in use:
         by_photo.setdefault(o.photo, []).append(o)
     ctrl = control_rows(control, point_col)
+    ctrl_at = control_batches(ctrl) if ctrl else None
     photos_order = sorted(by_photo)
 
     # every photo's observations stacked, so that the linearisation is one kernel call
@@ -162,7 +163,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
                                                   interior=interior)
         out = [Batch(cols_all, -J, xy_all - pred, eye, cov_all)]
         if ctrl:
-            out.append(control_batch(ctrl, u))
+            out.append(ctrl_at(u))
         return out
 
     bs = batches(u)
@@ -183,7 +184,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
         sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
         max_du = float(np.abs(du[point_cols]).max())
         v_all = gh.corrections(bs[0], Ks[0])
-        M = tuple(float(x) for x in np.sqrt(np.mean(v_all**2, axis=0))) + (0.0,)
+        M = np.sqrt(np.add.reduce(v_all**2, axis=0) / len(v_all)).tolist() + [0.0]  # np.mean's sum and division
         history.append({"M_x": M[0], "M_y": M[1], "M_z": 0.0, "max_correction_m": max_du, "sigma0": sigma0,
                         "note": "M_x, M_y: RMS image corrections [mm]"})
         if log:

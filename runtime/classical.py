@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from .developed import AdjustmentError
-from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows, correlation, wants_full
+from .gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, correlation, wants_full
 from .models import model_points
 from .result import Adjusted, ModelElements
 
@@ -67,6 +67,8 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     eye = np.broadcast_to(np.eye(3), (len(obs_all), 3, 3)).copy()
     S_all = np.broadcast_to(sigma2 * np.eye(3), (len(obs_all), 3, 3)).copy()
 
+    control_at = control_batches(control) if control else None
+
     def batches(u):
         (T_ao,), (B,) = kernels.evaluate_segments(
             f"absolute_orientation_{angles}", (("T", ("P_H", "angles", "t", "P_G")),), counts,
@@ -74,7 +76,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
         W = obs_all - T_ao
         out = [Batch(cols_all[a:b], -B[a:b], W[a:b], eye[a:b], S_all[a:b]) for a, b in zip(first[:-1], first[1:])]
         if control:
-            out.append(control_batch(control, u))
+            out.append(control_at(u))
         return out
 
     bs = batches(u)

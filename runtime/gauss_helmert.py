@@ -86,12 +86,22 @@ def control_rows(control: dict, point_col: dict[str, int]) -> list[tuple[int, fl
 def control_batch(rows: list[tuple[int, float, float]], u: np.ndarray) -> Batch:
     """Control coordinates as measurements of single unknowns: u_c - (value + v) = 0 with
     v ~ (0, variance); a variance 0 (fixed control) makes it an exact constraint."""
+    return control_batches(rows)(u)
+
+
+def control_batches(rows: list[tuple[int, float, float]]):
+    """control_batch(rows, u) as a function of u, for an iteration: only the misclosure
+    depends on u, the other arrays are made once (and shared by the batches it returns)."""
     cols = np.array([[c] for c, _, _ in rows])
     value = np.array([v for _, v, _ in rows])
     var = np.array([v for _, _, v in rows])
     n = len(rows)
-    return Batch(cols, np.ones((n, 1, 1)), (u[cols[:, 0]] - value)[:, None], -np.ones((n, 1, 1)),
-                 var.reshape(n, 1, 1))
+    B, A, S = np.ones((n, 1, 1)), -np.ones((n, 1, 1)), var.reshape(n, 1, 1)
+
+    def at(u: np.ndarray) -> Batch:
+        return Batch(cols, B, (u[cols[:, 0]] - value)[:, None], A, S)
+
+    return at
 
 
 class GaussHelmert:
