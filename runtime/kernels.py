@@ -20,6 +20,7 @@ block d(of)/d(wrt...) with shape (n, rows, cols).
 
 from __future__ import annotations
 
+import math
 import os
 import warnings
 from functools import lru_cache
@@ -199,7 +200,7 @@ class Kernels:
             res = [np.empty((N, size)) for size, _ in outsz]
             base += [r.ctypes.data for r in res]
             step += [(8 * size, True) for size, _ in outsz]
-            start = np.concatenate([[0], np.cumsum(rows)[:-1]]).tolist()
+            start = (np.cumsum(rows) - rows).tolist()
 
             def run(lo: int, hi: int) -> None:
                 for s_, (p0, c) in enumerate(zip(start[lo:hi], counts[lo:hi].tolist()), lo):
@@ -268,7 +269,7 @@ class Kernels:
 
 def _pick(outs, res, jacobians, where, n):
     """The value outputs and the asked Jacobian blocks out of a native call's outputs."""
-    rows = {o[0]: int(np.prod(o[1])) if o[1] else 1 for o in outs if o[2] is None}
+    rows = {o[0]: math.prod(o[1]) for o in outs if o[2] is None}  # (np.prod costs microseconds a call)
     vals = [r for r, o in zip(res, outs) if o[2] is None]
     jacs = [_columns_of(res, n, rows[of], w) for (of, _), w in zip(jacobians, where)]
     return vals, jacs
