@@ -215,7 +215,7 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
         u = u + du
         alpha = np.concatenate([batches[i].A for i in pb])
         K = np.concatenate([Ks[i] for i in pb])[:, :, None]
-        v = (np.swapaxes(st.cov, 1, 2) @ (np.swapaxes(alpha, 1, 2) @ K))[:, :, 0]  # S A^T K, as GaussHelmert.corrections
+        v = (np.swapaxes(st.cov, 1, 2) @ (np.swapaxes(alpha, 1, 2) @ K))[:, :, 0]  # S A^T K (GaussHelmert.corrections)
         lam = st.obs + v
         mc = st.mcols[:, 3]
         (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), np.ones(len(models)), angles=u[st.mcols[:, 3:6]])

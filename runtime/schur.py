@@ -151,11 +151,17 @@ class PointSchur:
         code[entries[:, 0], 1 + m_max + jpos] = entries[:, 3]
         uniq, inv = _unique_rows(code)
         by_sig = np.argsort(inv, kind="stable")
-        bounds = np.searchsorted(inv[by_sig], np.arange(len(uniq) + 1)).tolist()
-        sigs: dict[tuple, np.ndarray] = {}
-        for u_i, row in enumerate(uniq.tolist()):
+        bounds = np.searchsorted(inv[by_sig], np.arange(len(uniq) + 1))
+        n_cl = len(uniq)
+        ns_c = np.diff(bounds)
+        kinds_c = []  # each cluster's (family, pattern) of its groups, in order
+        for row in uniq.tolist():
             m = row[0]
-            sigs[tuple(row[1:1 + m] + row[1 + m_max:1 + m_max + m])] = by_sig[bounds[u_i]:bounds[u_i + 1]]
+            kinds_c.append(list(zip(row[1:1 + m], row[1 + m_max:1 + m_max + m])))
+        famk = [f["k"] for f in fams]
+        nK_c = np.array([sum(famk[fi] for fi, _ in kinds) for kinds in kinds_c], dtype=np.int64)
+        nn_c = np.array([sum(len(kind_cols[kd][1]) for kd in kinds) for kinds in kinds_c], dtype=np.int64)
+        sz_c = nK_c + 3
 
         # _factor's values of D and E come out of one flat vector per iteration: every family's
         # B, then the Q of those with measurements; b_off, q_off where each family's begin
@@ -167,56 +173,81 @@ class PointSchur:
             if f["has_a"]:
                 q_off[fi] = at
                 at += len(f["rows"]) * f["k"] ** 2
+
+        # Every group (entry) of every cluster at once, a kind (family, pattern) at a time:
+        # where its B and Q entries land in its cluster's D (ns, sz, sz) and E (ns, sz, nn),
+        # and its columns of cc (ns, nn) and rows of fidx (ns, sz). An entry's place: its
+        # point's rank in the cluster, and the rows (off) and E columns (ecol) of the
+        # point's groups before it.
+        ep, efi, eg, epid = entries.T
+        ec = inv[ep]
+        rank = np.empty(n_pt, dtype=np.int64)
+        rank[by_sig] = np.arange(n_pt) - np.repeat(bounds[:-1], ns_c)
+        ei = rank[ep]
+        kind_list = sorted(kind_cols)
+        kind_id = {kd: j for j, kd in enumerate(kind_list)}
+        n_pat = max(len(pat) for pat in patterns)
+        table = np.zeros((len(fams), n_pat, 3), dtype=np.int64)  # kind id, k, number of other columns
+        for kd, j in kind_id.items():
+            table[kd] = j, famk[kd[0]], len(kind_cols[kd][1])
+        ekind, ek, eno = table[efi, epid].T
+        cs = np.cumsum(ek) - ek
+        off = cs - cs[starts[ep]]
+        cs = np.cumsum(eno) - eno
+        ecol = cs - cs[starts[ep]]
+        esz, enn = sz_c[ec], nn_c[ec]
+        cc_start = np.concatenate([[0], np.cumsum(ns_c * nn_c)])
+        f_start = np.concatenate([[0], np.cumsum(ns_c * sz_c)])
+        cc_all = np.empty(int(cc_start[-1]), dtype=np.int64)
+        fidx_all = np.empty(int(f_start[-1]), dtype=np.int64)
+        p_at = f_start[inv] + rank * sz_c[inv] + nK_c[inv]  # the point's own three rows, after its groups'
+        fidx_all[p_at[:, None] + np.arange(3)] = n_cond + pstart[:, None] + np.arange(3)
+        by_cluster = np.argsort(ec, kind="stable")
+        pieces = []  # per kind: its entries' cluster bounds and (d_dst, d_src, e_dst, e_src) arrays, by entry
+        for kd in kind_list:
+            fi, _ = kd
+            own, other = kind_cols[kd]
+            f, k = fams[fi], famk[fi]
+            sel = by_cluster[ekind[by_cluster] == kind_id[kd]]
+            if not len(sel):
+                continue
+            cl_bounds = np.searchsorted(ec[sel], np.arange(n_cl + 1))
+            g, sz, nn = eg[sel], esz[sel][:, None, None], enn[sel][:, None, None]
+            fcols = f["cols"][g]
+            r = np.arange(k)
+            rows = (off[sel][:, None] + r)[:, :, None]  # (n, k, 1) in D and E
+            lc = (nK_c[ec[sel]][:, None] + fcols[:, own] - pstart[ep[sel]][:, None])[:, None, :]  # (n, 1, nl)
+            d0 = (ei[sel] * esz[sel] ** 2)[:, None, None]
+            gk = g[:, None] * k + r  # (n, k): the groups' rows in the family
+            b_row = (b_off[fi] + gk * fcols.shape[1])[:, :, None]
+            src = b_row + own
+            d_dst = [d0 + rows * sz + lc, d0 + lc * sz + rows]
+            d_src = [src, src]
+            if f["has_a"]:
+                d_dst.append(d0 + rows * sz + rows.reshape(-1, 1, k))
+                d_src.append(q_off[fi] + gk[:, :, None] * k + r)
+            e0 = (ei[sel] * esz[sel] * enn[sel] + ecol[sel])[:, None, None]
+            pieces.append((cl_bounds, d_dst, d_src, [e0 + rows * nn + np.arange(len(other))], [b_row + other]))
+            cc_all[(cc_start[ec[sel]] + ei[sel] * enn[sel] + ecol[sel])[:, None] + np.arange(len(other))] = \
+                cam_of_col[fcols[:, other]]
+            fidx_all[(f_start[ec[sel]] + ei[sel] * esz[sel] + off[sel])[:, None] + r] = f["rows"][g]
+
+        def gather(c, which):
+            return np.concatenate([x[cb[c]:cb[c + 1]].ravel() for cb, *arrs in pieces for x in arrs[which]])
+
         self.clusters = []
-        for sig, pts in sigs.items():
-            m = len(sig) // 2
-            kinds = [(sig[j], sig[m + j]) for j in range(m)]
+        for c, kinds in enumerate(kinds_c):
+            pts = by_sig[bounds[c]:bounds[c + 1]]
+            ns, nK, nn, sz, m = int(ns_c[c]), int(nK_c[c]), int(nn_c[c]), int(sz_c[c]), len(kinds)
             e = entries[starts[pts][:, None] + np.arange(m)]  # (n_s, m, 4)
-            ks = [fams[fi]["k"] for fi, _ in kinds]
-            nK = sum(ks)
-            sz = nK + 3
-            ns = len(pts)
-            nn = sum(len(kind_cols[kind][1]) for kind in kinds)
-            # runs of consecutive parts of one kind (a point's rays: groups of one family and
-            # pattern), each worked out for all its parts at once
-            runs, j0 = [], 0
-            for j in range(1, m + 1):
-                if j == m or kinds[j] != kinds[j0]:
-                    runs.append((j0, j))
-                    j0 = j
-            i = np.arange(ns)[:, None, None, None]
-            parts, ccs, fidx, d_dst, d_src, e_dst, e_src = [], [], [], [], [], [], []
-            off, ecol = 0, 0
-            for j0, j1 in runs:
-                fi, pid = kinds[j0]
-                f, k, nr = fams[fi], ks[j0], j1 - j0
-                own, other = kind_cols[fi, pid]
-                no = len(other)
-                g = e[:, j0:j1, 2]  # (n_s, nr)
-                fcols = f["cols"][g]
-                lcols = fcols[:, :, None, own] - pstart[pts][:, None, None, None]  # (n_s, nr, 1, nl) in 0..2
-                rows = (off + np.arange(nr * k)).reshape(1, nr, k, 1)  # each part's rows in D and E
-                r = np.arange(k)
-                b_row = b_off[fi] + ((g[:, :, None] * k + r) * fcols.shape[2])[..., None]  # (n_s, nr, k, 1)
-                # D (ns, sz, sz): the groups' B on the point's columns, their mirror, their Q
-                src = b_row + own
-                d_dst += [i * sz * sz + rows * sz + nK + lcols, i * sz * sz + (nK + lcols) * sz + rows]
-                d_src += [src, src]
-                if f["has_a"]:
-                    d_dst.append(i * sz * sz + rows * sz + rows.reshape(1, nr, 1, k))
-                    d_src.append(q_off[fi] + (g[:, :, None, None] * k + r[:, None]) * k + r)
-                # E (ns, sz, nn): on the other (camera) columns
-                e_dst.append(i * sz * nn + rows * nn + (ecol + np.arange(nr * no)).reshape(1, nr, 1, no))
-                e_src.append(b_row + other)
-                parts += [(fi, g[:, jj], off + jj * k, k) for jj in range(nr)]
-                ccs.append(cam_of_col[fcols[:, :, other]].reshape(ns, nr * no))
-                fidx.append(f["rows"][g].reshape(ns, nr * k))
-                off += nr * k
-                ecol += nr * no
-            fidx.append(n_cond + pstart[pts][:, None] + np.arange(3))
+            parts, o = [], 0
+            for j, (fi, _) in enumerate(kinds):
+                parts.append((fi, e[:, j, 2], o, famk[fi]))
+                o += famk[fi]
             self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn,
-                                      cc=np.concatenate(ccs, axis=1), fidx=np.concatenate(fidx, axis=1),
-                                      d_dst=_flat(d_dst), d_src=_flat(d_src), e_dst=_flat(e_dst), e_src=_flat(e_src)))
+                                      cc=cc_all[cc_start[c]:cc_start[c + 1]].reshape(ns, nn),
+                                      fidx=fidx_all[f_start[c]:f_start[c + 1]].reshape(ns, sz),
+                                      d_dst=gather(c, 0), d_src=gather(c, 1), e_dst=gather(c, 2), e_src=gather(c, 3)))
         # the entries of S: every pair within a cluster's cc (not written out: millions), and
         # those of the camera groups
         S_r, S_c = [], []
