@@ -17,7 +17,7 @@ The methods (developed, classical, bundle) differ only in the batches they build
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -27,11 +27,14 @@ from .schur import NotCovered, PointSchur
 
 @dataclass
 class Batch:
+    """One iteration's linearisation of like groups; not modified once built (Q() keeps
+    its product: the solve, omega() and the accuracy estimate each ask for it)."""
     cols: np.ndarray             # (n, c) unknown columns
     B: np.ndarray                # (n, k, c)
     W: np.ndarray                # (n, k)
     A: np.ndarray | None = None  # (n, k, m)
     S: np.ndarray | None = None  # (n, m, m)
+    _q: np.ndarray | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def n(self) -> int:
@@ -44,7 +47,11 @@ class Batch:
     def Q(self) -> np.ndarray | None:
         if self.A is None:
             return None
-        return np.einsum("nij,njk,nlk->nil", self.A, self.S, self.A)
+        if self._q is None:
+            # (A S) A^T as two batched products: einsum of three operands sums the triple
+            # products in one loop, 1.5-5x slower (the bundle's 10^5 groups: 90 ms against 30)
+            self._q = (self.A @ self.S) @ np.swapaxes(self.A, 1, 2)
+        return self._q
 
 
 #: Up to this many unknowns the full correlation matrix is formed by default (it is dense).
@@ -79,12 +86,22 @@ def control_rows(control: dict, point_col: dict[str, int]) -> list[tuple[int, fl
 def control_batch(rows: list[tuple[int, float, float]], u: np.ndarray) -> Batch:
     """Control coordinates as measurements of single unknowns: u_c - (value + v) = 0 with
     v ~ (0, variance); a variance 0 (fixed control) makes it an exact constraint."""
+    return control_batches(rows)(u)
+
+
+def control_batches(rows: list[tuple[int, float, float]]):
+    """control_batch(rows, u) as a function of u, for an iteration: only the misclosure
+    depends on u, the other arrays are made once (and shared by the batches it returns)."""
     cols = np.array([[c] for c, _, _ in rows])
     value = np.array([v for _, v, _ in rows])
     var = np.array([v for _, _, v in rows])
     n = len(rows)
-    return Batch(cols, np.ones((n, 1, 1)), (u[cols[:, 0]] - value)[:, None], -np.ones((n, 1, 1)),
-                 var.reshape(n, 1, 1))
+    B, A, S = np.ones((n, 1, 1)), -np.ones((n, 1, 1)), var.reshape(n, 1, 1)
+
+    def at(u: np.ndarray) -> Batch:
+        return Batch(cols, B, (u[cols[:, 0]] - value)[:, None], A, S)
+
+    return at
 
 
 class GaussHelmert:
@@ -168,7 +185,8 @@ class GaussHelmert:
         """v = S A^T K per group, (n, m)."""
         if b.A is None:
             return None
-        return np.einsum("nkj,nik,ni->nj", b.S, b.A, K)
+        # S^T (A^T K) by batched products, as Q() (einsum of three operands is slower)
+        return (np.swapaxes(b.S, 1, 2) @ (np.swapaxes(b.A, 1, 2) @ K[:, :, None]))[:, :, 0]
 
     @staticmethod
     def omega(batches: list[Batch], Ks) -> float:

@@ -40,6 +40,24 @@ class NotCovered(Exception):
     pass
 
 
+def _unique_rows(a: np.ndarray):
+    """np.unique(a, axis=0, return_inverse=True) for a 2-d integer or boolean array: the
+    same rows in the same (lexicographic) order, by one lexsort (np.unique with an axis
+    sorts a structured view, 4x slower on the setup's small arrays)."""
+    order = np.lexsort(a.T[::-1])
+    s = a[order]
+    new = np.empty(len(s), dtype=bool)
+    new[:1] = True
+    np.any(s[1:] != s[:-1], axis=1, out=new[1:])
+    inv = np.empty(len(s), dtype=np.int64)
+    inv[order] = np.cumsum(new) - 1
+    return s[new], inv
+
+
+def _flat(xs) -> np.ndarray:
+    return np.concatenate([x.ravel() for x in xs])
+
+
 class PointSchur:
     def __init__(self, batches, n_unknown: int, offsets: list[int], n_cond: int, point_start):
         nu = n_unknown
@@ -49,7 +67,8 @@ class PointSchur:
             raise NotCovered("no points")
         loc = np.full(nu, -1, dtype=np.int64)
         trip = pstart[:, None] + np.arange(3)
-        if trip.max() >= nu or len(np.unique(trip)) != trip.size:
+        t = np.sort(trip.ravel())
+        if t[-1] >= nu or np.any(t[1:] == t[:-1]):
             raise NotCovered("point columns overlap")
         loc[trip] = np.arange(len(pstart))[:, None]
         n_pt = len(pstart)
@@ -80,16 +99,25 @@ class PointSchur:
         self.fams = fams
 
         per_point, cam_groups, patterns = [], [], []
+        kind_cols = {}  # (family, pattern): the group's columns on its point and the others
         for fi, f in enumerate(fams):
             L = loc[f["cols"]]
             pmax = L.max(axis=1)
-            pmin = np.where(L >= 0, L, np.iinfo(np.int64).max).min(axis=1)
-            if np.any((pmax >= 0) & (pmin != pmax)):
+            mask = L >= 0
+            if np.any(mask & (L != pmax[:, None])):
                 raise NotCovered("a condition group involves two points")
-            pat, pat_id = np.unique(L >= 0, axis=0, return_inverse=True)
+            c = mask.shape[1]
+            if c < 63:  # a pattern as the bits of one integer, the first column the highest: the rows' order
+                code = mask @ (np.int64(1) << np.arange(c - 1, -1, -1, dtype=np.int64))
+                _, first, pat_id = np.unique(code, return_index=True, return_inverse=True)
+                pat = mask[first]
+            else:
+                pat, pat_id = _unique_rows(mask)
             patterns.append(pat)
+            for pid, row in enumerate(pat):
+                kind_cols[fi, pid] = np.flatnonzero(row), np.flatnonzero(~row)
             g = np.flatnonzero(pmax >= 0)
-            per_point.append(np.stack([pmax[g], np.full(len(g), fi), g, pat_id.ravel()[g]], axis=1))
+            per_point.append(np.stack([pmax[g], np.full(len(g), fi), g, pat_id[g]], axis=1))
             gc = np.flatnonzero(pmax < 0)
             if len(gc):
                 cam_groups.append((fi, gc))
@@ -111,52 +139,115 @@ class PointSchur:
         if np.any(np.diff(starts) == 0):
             raise NotCovered("a point in no condition")
         # points with the same kinds of groups (family and pattern, in order) share a cluster shape
+        # (in one pass: each point's row is its count of groups, then their families and
+        # patterns padded to the longest; sorted as rows, that orders the shapes by count
+        # first, then by families and patterns, as one sort per count did)
         count = np.diff(starts)
-        sigs: dict[tuple, np.ndarray] = {}
-        for m in np.unique(count):
-            pts_m = np.flatnonzero(count == m)
-            e = np.stack([entries[starts[pts_m] + j] for j in range(m)], axis=1)  # (n, m, 4)
-            code = np.concatenate([e[:, :, 1], e[:, :, 3]], axis=1)
-            uniq, inv = np.unique(code, axis=0, return_inverse=True)
-            for u_i, row in enumerate(uniq):
-                sigs[tuple(row.tolist())] = pts_m[inv.ravel() == u_i]
+        m_max = int(count.max())
+        jpos = np.arange(len(entries)) - starts[entries[:, 0]]
+        code = np.full((n_pt, 1 + 2 * m_max), -1, dtype=np.int64)
+        code[:, 0] = count
+        code[entries[:, 0], 1 + jpos] = entries[:, 1]
+        code[entries[:, 0], 1 + m_max + jpos] = entries[:, 3]
+        uniq, inv = _unique_rows(code)
+        by_sig = np.argsort(inv, kind="stable")
+        bounds = np.searchsorted(inv[by_sig], np.arange(len(uniq) + 1))
+        n_cl = len(uniq)
+        ns_c = np.diff(bounds)
+        kinds_c = []  # each cluster's (family, pattern) of its groups, in order
+        for row in uniq.tolist():
+            m = row[0]
+            kinds_c.append(list(zip(row[1:1 + m], row[1 + m_max:1 + m_max + m])))
+        famk = [f["k"] for f in fams]
+        nK_c = np.array([sum(famk[fi] for fi, _ in kinds) for kinds in kinds_c], dtype=np.int64)
+        nn_c = np.array([sum(len(kind_cols[kd][1]) for kd in kinds) for kinds in kinds_c], dtype=np.int64)
+        sz_c = nK_c + 3
+
+        # _factor's values of D and E come out of one flat vector per iteration: every family's
+        # B, then the Q of those with measurements; b_off, q_off where each family's begin
+        b_off, q_off, at = [], {}, 0
+        for f in fams:
+            b_off.append(at)
+            at += f["cols"].size * f["k"]
+        for fi, f in enumerate(fams):
+            if f["has_a"]:
+                q_off[fi] = at
+                at += len(f["rows"]) * f["k"] ** 2
+
+        # Every group (entry) of every cluster at once, a kind (family, pattern) at a time:
+        # where its B and Q entries land in its cluster's D (ns, sz, sz) and E (ns, sz, nn),
+        # and its columns of cc (ns, nn) and rows of fidx (ns, sz). An entry's place: its
+        # point's rank in the cluster, and the rows (off) and E columns (ecol) of the
+        # point's groups before it.
+        ep, efi, eg, epid = entries.T
+        ec = inv[ep]
+        rank = np.empty(n_pt, dtype=np.int64)
+        rank[by_sig] = np.arange(n_pt) - np.repeat(bounds[:-1], ns_c)
+        ei = rank[ep]
+        kind_list = sorted(kind_cols)
+        kind_id = {kd: j for j, kd in enumerate(kind_list)}
+        n_pat = max(len(pat) for pat in patterns)
+        table = np.zeros((len(fams), n_pat, 3), dtype=np.int64)  # kind id, k, number of other columns
+        for kd, j in kind_id.items():
+            table[kd] = j, famk[kd[0]], len(kind_cols[kd][1])
+        ekind, ek, eno = table[efi, epid].T
+        cs = np.cumsum(ek) - ek
+        off = cs - cs[starts[ep]]
+        cs = np.cumsum(eno) - eno
+        ecol = cs - cs[starts[ep]]
+        esz, enn = sz_c[ec], nn_c[ec]
+        cc_start = np.concatenate([[0], np.cumsum(ns_c * nn_c)])
+        f_start = np.concatenate([[0], np.cumsum(ns_c * sz_c)])
+        cc_all = np.empty(int(cc_start[-1]), dtype=np.int64)
+        fidx_all = np.empty(int(f_start[-1]), dtype=np.int64)
+        p_at = f_start[inv] + rank * sz_c[inv] + nK_c[inv]  # the point's own three rows, after its groups'
+        fidx_all[p_at[:, None] + np.arange(3)] = n_cond + pstart[:, None] + np.arange(3)
+        by_cluster = np.argsort(ec, kind="stable")
+        pieces = []  # per kind: its entries' cluster bounds and (d_dst, d_src, e_dst, e_src) arrays, by entry
+        for kd in kind_list:
+            fi, _ = kd
+            own, other = kind_cols[kd]
+            f, k = fams[fi], famk[fi]
+            sel = by_cluster[ekind[by_cluster] == kind_id[kd]]
+            if not len(sel):
+                continue
+            cl_bounds = np.searchsorted(ec[sel], np.arange(n_cl + 1))
+            g, sz, nn = eg[sel], esz[sel][:, None, None], enn[sel][:, None, None]
+            fcols = f["cols"][g]
+            r = np.arange(k)
+            rows = (off[sel][:, None] + r)[:, :, None]  # (n, k, 1) in D and E
+            lc = (nK_c[ec[sel]][:, None] + fcols[:, own] - pstart[ep[sel]][:, None])[:, None, :]  # (n, 1, nl)
+            d0 = (ei[sel] * esz[sel] ** 2)[:, None, None]
+            gk = g[:, None] * k + r  # (n, k): the groups' rows in the family
+            b_row = (b_off[fi] + gk * fcols.shape[1])[:, :, None]
+            src = b_row + own
+            d_dst = [d0 + rows * sz + lc, d0 + lc * sz + rows]
+            d_src = [src, src]
+            if f["has_a"]:
+                d_dst.append(d0 + rows * sz + rows.reshape(-1, 1, k))
+                d_src.append(q_off[fi] + gk[:, :, None] * k + r)
+            e0 = (ei[sel] * esz[sel] * enn[sel] + ecol[sel])[:, None, None]
+            pieces.append((cl_bounds, d_dst, d_src, [e0 + rows * nn + np.arange(len(other))], [b_row + other]))
+            cc_all[(cc_start[ec[sel]] + ei[sel] * enn[sel] + ecol[sel])[:, None] + np.arange(len(other))] = \
+                cam_of_col[fcols[:, other]]
+            fidx_all[(f_start[ec[sel]] + ei[sel] * esz[sel] + off[sel])[:, None] + r] = f["rows"][g]
+
+        def gather(c, which):
+            return np.concatenate([x[cb[c]:cb[c + 1]].ravel() for cb, *arrs in pieces for x in arrs[which]])
 
         self.clusters = []
-        for sig, pts in sigs.items():
-            m = len(sig) // 2
-            kinds = [(sig[j], sig[m + j]) for j in range(m)]
-            e = np.stack([entries[starts[pts] + j] for j in range(m)], axis=1)  # (n_s, m, 4)
-            ks = [fams[fi]["k"] for fi, _ in kinds]
-            nK = sum(ks)
-            sz = nK + 3
-            ns = len(pts)
-            parts, ccs, fidx = [], [], []
-            off, ecol = 0, 0
-            for j, (fi, pid) in enumerate(kinds):
-                f, g, k = fams[fi], e[:, j, 2], ks[j]
-                mask = patterns[fi][pid]
-                own = np.flatnonzero(mask)
-                other = np.flatnonzero(~mask)
-                fcols = f["cols"][g]
-                lcols = fcols[:, own] - pstart[pts][:, None]  # (n_s, nl) in 0..2
-                # flat positions in D (ns, sz, sz) of this group's B entries on the point's columns
-                rows = off + np.arange(k)
-                d_pos = (np.arange(ns)[:, None, None] * sz * sz + rows[None, :, None] * sz
-                         + nK + lcols[:, None, :])  # (n_s, k, nl)
-                q_pos = None
-                if f["has_a"]:
-                    q_pos = (np.arange(ns)[:, None, None] * sz * sz + rows[None, :, None] * sz + rows[None, None, :])
-                parts.append((fi, g, off, k, own, other, d_pos.ravel(), None if q_pos is None else q_pos.ravel(),
-                              ecol))
-                ccs.append(cam_of_col[fcols[:, other]])
-                fidx.append(f["rows"][g])
-                off += k
-                ecol += len(other)
-            fidx.append(n_cond + pstart[pts][:, None] + np.arange(3))
-            cc = np.concatenate(ccs, axis=1)
-            nn = cc.shape[1]
-            self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn, cc=cc,
-                                      fidx=np.concatenate(fidx, axis=1)))
+        for c, kinds in enumerate(kinds_c):
+            pts = by_sig[bounds[c]:bounds[c + 1]]
+            ns, nK, nn, sz, m = int(ns_c[c]), int(nK_c[c]), int(nn_c[c]), int(sz_c[c]), len(kinds)
+            e = entries[starts[pts][:, None] + np.arange(m)]  # (n_s, m, 4)
+            parts, o = [], 0
+            for j, (fi, _) in enumerate(kinds):
+                parts.append((fi, e[:, j, 2], o, famk[fi]))
+                o += famk[fi]
+            self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn,
+                                      cc=cc_all[cc_start[c]:cc_start[c + 1]].reshape(ns, nn),
+                                      fidx=fidx_all[f_start[c]:f_start[c + 1]].reshape(ns, sz),
+                                      d_dst=gather(c, 0), d_src=gather(c, 1), e_dst=gather(c, 2), e_src=gather(c, 3)))
         # the entries of S: every pair within a cluster's cc (not written out: millions), and
         # those of the camera groups
         S_r, S_c = [], []
@@ -217,31 +308,26 @@ class PointSchur:
         for f in self.fams:
             bs = [batches[bi] for bi in f["members"]]
             fB.append(bs[0].B if len(bs) == 1 else np.concatenate([b.B for b in bs]))
-            if f["has_a"]:
-                A = bs[0].A if len(bs) == 1 else np.concatenate([b.A for b in bs])
-                Sg = bs[0].S if len(bs) == 1 else np.concatenate([b.S for b in bs])
-                fQ.append(np.einsum("nij,njk,nlk->nil", A, Sg, A))
+            if f["has_a"]:  # each batch's Q() is kept for omega() and the accuracy estimate
+                fQ.append(bs[0].Q() if len(bs) == 1 else np.concatenate([b.Q() for b in bs]))
             else:
                 fQ.append(None)
         vals = np.empty(len(self.place))
         at = 0
         self.Dinv, self.Y, self.T = [], [], []
+        # one gather per cluster and matrix from the positions __init__ worked out
+        src = np.concatenate([b.ravel() for b in fB] + [q.ravel() for q in fQ if q is not None])
         for cl in self.clusters:
-            ns, sz, nK = cl["ns"], cl["sz"], cl["nK"]
+            ns, sz, nn = cl["ns"], cl["sz"], cl["nn"]
             D = np.zeros(ns * sz * sz)
-            E = np.zeros((ns, sz, cl["nn"]))
-            for fi, g, off, k, own, other, d_pos, q_pos, ecol in cl["parts"]:
-                Bg = fB[fi][g]
-                if q_pos is not None:
-                    D[q_pos] += fQ[fi][g].ravel()
-                D[d_pos] += Bg[:, :, own].ravel()
-                E[:, off:off + k, ecol:ecol + len(other)] = Bg[:, :, other]
+            D[cl["d_dst"]] = src[cl["d_src"]]
             D = D.reshape(ns, sz, sz)
-            D[:, nK:, :nK] = np.swapaxes(D[:, :nK, nK:], 1, 2)
+            E = np.zeros(ns * sz * nn)
+            E[cl["e_dst"]] = src[cl["e_src"]]
+            E = E.reshape(ns, sz, nn)
             Dinv = np.linalg.inv(D)
             Y = Dinv @ E
             # T = -E^T Y written in place into vals: no copy of its millions of entries
-            nn = cl["nn"]
             T = vals[at:at + ns * nn * nn].reshape(ns, nn, nn)
             np.matmul(np.swapaxes(E, 1, 2), Y, out=T)
             np.negative(T, out=T)
