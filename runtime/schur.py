@@ -7,23 +7,23 @@ without a point). With M = [[D, E], [E^T, C]], D block diagonal by point,
 
     S = C - E^T D^-1 E
 
-is sparse (it couples neighbouring models and photos only) and block tridiagonal in the
-breadth-first levels of its graph, so that
+is sparse (it couples neighbouring models and photos only), so that
 
     solve:      y = D^-1 r_p,  S x_c = r_c - E^T y,  x_p = y - D^-1 E x_c
     cofactors:  M^-1 = [[D^-1 + Y G Y^T, -Y G], [-G Y^T, G]],  G = S^-1,  Y = D^-1 E
 
-need small dense inverses of the clusters (batched over the points) and a dense block
-elimination of S by levels (linalg.BlockTridiagonal: cost the sum of the cubes of the
-level sizes, linear in a block of fixed width). The clusters are indefinite (a zero
-block for the point's unknowns, and Q has zero rows for projection centres and fixed
-control) and so are the developed method's levels; both are factored with partial
-pivoting (LU), which is why this does not need Q regular, unlike the normal equations
-B^T Q^-1 B. The bundle's and the classical method's S (no camera groups) is minus their
-reduced normal matrix, negative definite: its levels are factored by Cholesky, of -S.
+need small dense inverses of the clusters (batched over the points) and a sparse
+factorisation of S by dense fronts in a nested-dissection order (runtime/multifrontal.py;
+G only on the fronts' pattern, which holds every pair the cofactors ask for). The
+clusters are indefinite (a zero block for the point's unknowns, and Q has zero rows for
+projection centres and fixed control) and so is the developed method's S; both are
+factored with partial pivoting (LU) within each block, which is why this does not need Q
+regular, unlike the normal equations B^T Q^-1 B. The bundle's and the classical method's
+S (no camera groups) is minus their reduced normal matrix, negative definite: its fronts
+are factored by Cholesky, of -S.
 
 Everything that depends only on which unknowns the groups involve -- the clusters, the
-pattern of S, its levels, where each entry lands -- is computed once per structure
+pattern of S, its ordering and fronts, where each entry lands -- is computed once per structure
 (the adjustments keep the structure over their iterations); each iteration only fills
 values. A structure this does not cover (a group involving two points, a point in no
 group) raises NotCovered, and the caller keeps the general sparse QR (runtime/linalg.py).
@@ -33,7 +33,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .linalg import BlockTridiagonal, levels_of_cliques, single_threaded_blas
+from .linalg import single_threaded_blas
+from .multifrontal import Multifrontal
 
 
 class NotCovered(Exception):
@@ -194,25 +195,21 @@ class PointSchur:
         sn[free] = n_sn + np.arange(len(free))
         n_sn += len(free)
         # without camera groups (the bundle, the classical method) S is minus the reduced
-        # normal matrix, definite, so that the levels may start from a whole front
-        # (levels_of_cliques); the developed method's projection-centre conditions make it
-        # indefinite; and negative definite S is factored by Cholesky, of -S
-        level = levels_of_cliques([cl["cc"] for cl in self.clusters], self.cam_r, self.cam_c, sn, n_sn,
-                                  from_front=not self.cam_groups)
-        if level is None:
-            raise NotCovered("S is not block tridiagonal in its levels")
-        self.bt = BlockTridiagonal(level, sn, definite=0 if self.cam_groups else -1)
+        # normal matrix, negative definite: factored by Cholesky, of -S; the developed
+        # method's projection-centre conditions make it indefinite
+        self.fronts = Multifrontal([cl["cc"] for cl in self.clusters], self.cam_r, self.cam_c, sn, n_sn,
+                                   definite=0 if self.cam_groups else -1)
         # where each cluster's entries (T of _factor, (ns, nn, nn)) and the camera groups' land
-        # in the level blocks, in the order _factor writes their values
-        self.place = np.concatenate([self.bt.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()
-                                     for cl in self.clusters] + [self.bt.places(self.cam_r, self.cam_c)])
+        # in the fronts, in the order _factor writes their values
+        self.place = np.concatenate([self.fronts.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()
+                                     for cl in self.clusters] + [self.fronts.places(self.cam_r, self.cam_c)])
         self.ready = False
 
     # -- per iteration --------------------------------------------------------------
 
     def _factor(self, batches) -> None:
         """Eliminate the clusters and factor S at the values of ``batches``; raises
-        LinAlgError when a cluster or a level is singular."""
+        LinAlgError when a cluster or a pivot block of S is singular."""
         fB, fQ = [], []
         for f in self.fams:
             bs = [batches[bi] for bi in f["members"]]
@@ -257,7 +254,7 @@ class PointSchur:
                 cam_v.append(fQ[fi][gc].ravel())
         self.cam_v = np.concatenate(cam_v) if cam_v else np.zeros(0)
         vals[at:] = self.cam_v
-        self.bt.factor_placed(self.place, vals)
+        self.fronts.factor_placed(self.place, vals)
         self.ready = True
 
     def _solve(self, rhs: np.ndarray) -> np.ndarray:
@@ -270,7 +267,7 @@ class PointSchur:
             ys.append(np.einsum("nij,nj->ni", Dinv, rp))
             # r_c - E^T D^-1 r_p = r_c - Y^T r_p (D symmetric)
             np.add.at(rc, cl["cc"].ravel(), -np.einsum("nij,ni->nj", Y, rp).ravel())
-        xc = self.bt.solve(rc)
+        xc = self.fronts.solve(rc)
         x[self.cam_full] = xc
         for cl, Y, y in zip(self.clusters, self.Y, ys):
             x[cl["fidx"]] = y - np.einsum("nij,nj->ni", Y, xc[cl["cc"]])
@@ -280,9 +277,8 @@ class PointSchur:
 
     def _cofactors(self, batches, unknown_groups: dict, qvv_batches: set[int], want_full: bool):
         """As gauss_helmert._cofactors_schur, from the factorisation of the last factor():
-        (blocks, qvv, full Q_uu or None), or None when a group asked for spans levels of S
-        that are not neighbours (then the caller solves for the columns)."""
-        bt = self.bt
+        (blocks, qvv, full Q_uu or None), or None when a group asked for has unknowns
+        that share no front of S (then the caller solves for the columns)."""
         point_of = {}
         cam_idx = {}
         for key, cols in unknown_groups.items():
@@ -292,21 +288,20 @@ class PointSchur:
                     and np.array_equal(cols, self.pstart[L[0]] + np.arange(3)):
                 point_of[key] = int(L[0])
             elif np.all(L < 0):
-                ci = self.cam_of_col[cols]
-                lv = bt.level[ci]
-                if lv.max() - lv.min() > 1:
-                    return None
-                cam_idx[key] = ci
+                cam_idx[key] = self.cam_of_col[cols]
             else:
                 return None
-        G = bt.selected_inverse()
+        G = self.fronts.selected_inverse()
         blocks = {}
         by_len: dict[int, list] = {}  # one call of G for all groups of a length (a photo's 6, a model's 7)
         for key, ci in cam_idx.items():
             by_len.setdefault(len(ci), []).append(key)
         for keys in by_len.values():
             ci = np.stack([cam_idx[key] for key in keys])
-            for key, b in zip(keys, -G(ci, ci)):
+            got = G(ci, ci)
+            if got is None:  # a group whose unknowns share no front
+                return None
+            for key, b in zip(keys, -got):
                 blocks[key] = b
         fam_of = {bi: (fi, j) for fi, f in enumerate(self.fams) for j, bi in enumerate(f["members"])}
         qfams = {fam_of[i][0] for i in qvv_batches}
@@ -314,7 +309,10 @@ class PointSchur:
         key_of_point = {p: key for key, p in point_of.items()}
         for cl, Dinv, Y in zip(self.clusters, self.Dinv, self.Y):
             nK = cl["nK"]
-            X = Dinv + Y @ G(cl["cc"], cl["cc"]) @ np.swapaxes(Y, 1, 2)
+            Gc = G(cl["cc"], cl["cc"])
+            if Gc is None:
+                return None
+            X = Dinv + Y @ Gc @ np.swapaxes(Y, 1, 2)
             Xu = -X[:, nK:, nK:]
             for p, x in zip(cl["pts"].tolist(), Xu):
                 if p in key_of_point:
@@ -324,7 +322,10 @@ class PointSchur:
                     qkk[fi][g] = X[:, off:off + k, off:off + k]
         for fi, gc, rk in self.cam_groups:
             if fi in qkk:
-                qkk[fi][gc] = G(rk, rk)
+                Gk = G(rk, rk)
+                if Gk is None:
+                    return None
+                qkk[fi][gc] = Gk
         qvv = {}
         for i in qvv_batches:
             fi, j = fam_of[i]
