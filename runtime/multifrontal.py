@@ -54,6 +54,16 @@ def _distinct(code: np.ndarray) -> np.ndarray:
     return code[np.concatenate([[True], code[1:] != code[:-1]])] if len(code) else code
 
 
+def _mix(x: np.ndarray) -> np.ndarray:
+    """splitmix64 of each x: well-spread 64-bit weights, the same every run. (Not
+    numpy.random: numpy imports it on first use, 25 ms, more than a small block's whole
+    adjustment.)"""
+    z = x + np.uint64(0x9E3779B97F4A7C15)
+    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return z ^ (z >> np.uint64(31))
+
+
 def groups_of(cliques, rows, cols, supernode, n_sn):
     """Supernodes with the same cliques and the same partners in the entries (rows, cols),
     grouped: their rows of S have the same pattern, so that the ordering may take them as
@@ -74,11 +84,10 @@ def groups_of(cliques, rows, cols, supernode, n_sn):
     pair = _distinct(supernode[rows] * n_sn + supernode[cols])
     pa, pb = pair // n_sn, pair % n_sn
     pa, pb = pa[pa != pb], pb[pa != pb]
-    # a hash of both, modulo 2^64: a random weight per clique a supernode is in, and per
-    # partner (equal sets, equal hashes; fixed seed: the same groups every run)
-    rng = np.random.default_rng(12345)
-    wq = rng.integers(1, 2**63, size=n_id, dtype=np.uint64)
-    ws = rng.integers(1, 2**63, size=n_sn, dtype=np.uint64)
+    # a hash of both, modulo 2^64: a pseudo-random weight per clique a supernode is in, and
+    # per partner (equal sets, equal hashes)
+    w = _mix(np.arange(n_id + n_sn, dtype=np.uint64))
+    wq, ws = w[:n_id], w[n_id:]
     h = np.zeros(n_sn, dtype=np.uint64)
     np.add.at(h, s, wq[q])
     np.add.at(h, pa, ws[pb])
@@ -269,9 +278,16 @@ class Multifrontal:
 
     def __init__(self, cliques, rows, cols, supernode, n_sn, definite: int = 0, leaf: int | None = None):
         n = len(supernode)
-        grp, n_g, (ptr, idx) = groups_of(cliques, rows, cols, supernode, n_sn)
-        gsize = np.bincount(grp, minlength=n_g)
-        tree = dissect(ptr, idx, gsize, LEAF if leaf is None else leaf)
+        leaf = LEAF if leaf is None else leaf
+        if n <= leaf:  # one front, all of S: no ordering to find (and no Python for it)
+            grp, n_g = np.asarray(supernode), int(n_sn)
+            ptr, idx = np.zeros(n_g + 1, dtype=np.int64), np.zeros(0, dtype=np.int64)
+            gsize = np.bincount(grp, minlength=n_g)
+            tree = [(np.arange(n_g), -1)]
+        else:
+            grp, n_g, (ptr, idx) = groups_of(cliques, rows, cols, supernode, n_sn)
+            gsize = np.bincount(grp, minlength=n_g)
+            tree = dissect(ptr, idx, gsize, leaf)
         n_t = len(tree)
         tn_g = np.empty(n_g, dtype=np.int64)
         for t, (nodes, _) in enumerate(tree):
