@@ -105,15 +105,17 @@ def groups_of(cliques, rows, cols, supernode, n_sn):
 
 
 def _bfs(ptr, idx, inside: np.ndarray, start: np.ndarray) -> np.ndarray:
-    """Distance from the nodes `start` within the nodes marked `inside` (-1: not reached)."""
-    n = len(inside)
-    dist = np.full(n, -1, dtype=np.int64)
+    """Distance from the nodes `start` within the nodes marked `inside` (-1: not reached).
+    Each step costs its front's neighbours, not the graph: a dissection runs hundreds of
+    searches on ever smaller parts."""
+    dist = np.full(len(inside), -1, dtype=np.int64)
     dist[start] = 0
     front, d = start, 0
     while len(front):
-        new = np.zeros(n, dtype=bool)
-        new[linalg._gather(ptr, idx, front)] = True
-        front = np.flatnonzero(new & inside & (dist < 0))
+        nb = linalg._gather(ptr, idx, front)
+        nb = nb[inside[nb] & (dist[nb] < 0)]
+        nb.sort()
+        front = nb[np.concatenate([[True], nb[1:] != nb[:-1]])] if len(nb) else nb
         d += 1
         dist[front] = d
     return dist
@@ -488,6 +490,9 @@ class Multifrontal:
         lapack = linalg._lapack()
         G = np.empty(self.total + 1)
         chol = self.R is not None
+        # each front's whole inverse, [[G_VV, G_Vb], [G_bV, G_bb]], kept until its children
+        # have taken their G_bb from it (by the runs their updates were added by)
+        whole = [None] * self.n_front
         for t in range(self.n_front - 1, -1, -1):
             nv, fs = self.nv[t], self.fsize[t]
             if chol:
@@ -499,12 +504,22 @@ class Multifrontal:
                 Ainv, Z = self.Sinv[t], self.W[t]
             Gt = G[self.off[t]:self.off[t] + nv * fs].reshape(nv, fs)
             if fs > nv:
-                Gbb = self._gather_inverse(G, self.bvars[t])
+                p = self.parent[t]
+                Gbb = np.empty((fs - nv, fs - nv))
+                for u0, u1, p0, p1 in self.runs[t]:
+                    for v0, v1, q0, q1 in self.runs[t]:
+                        Gbb[u0:u1, v0:v1] = whole[p][p0:p1, q0:q1]
+                if t == self.kids[p][0]:  # the parent's last child (they come in falling order)
+                    whole[p] = None
                 Gvb = -(Z @ Gbb)
                 Gt[:, nv:] = Gvb
                 Gt[:, :nv] = Ainv - Gvb @ Z.T
+                if self.kids[t]:
+                    whole[t] = np.block([[Gt[:, :nv], Gvb], [Gvb.T, Gbb]])
             else:
                 Gt[:, :nv] = Ainv
+                if self.kids[t]:
+                    whole[t] = Gt.copy()
         sign = float(self.definite) if chol else 1.0
         if sign != 1.0:
             G *= sign
@@ -543,12 +558,3 @@ class Multifrontal:
         c = ix.reshape(ix.shape[0], -1, s)
         ok = np.all(self._grp[c] == self._grp[c[:, :, :1]]) and np.all(self._sub[c] == np.arange(s))
         return s if ok else 1
-
-    def _gather_inverse(self, G, v):
-        """The inverse among the variables v (sorted in the elimination order, all in fronts
-        already done), from the stored fronts: each pair from the row of the one eliminated
-        first."""
-        at = self._col[v[None, :] * self.n_front + self._tn[v][:, None]]
-        Gu = G[self._row[v][:, None] + np.maximum(at, 0)]  # valid on and above the diagonal
-        U = np.triu(Gu)
-        return U + np.triu(U, 1).T
