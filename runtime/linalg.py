@@ -1,7 +1,9 @@
 """The sparse bordered (KKT) system of the Gauss-Helmert adjustment: the general route on
-CasADi's sparse QR (below), and the dense block elimination by levels that the route
-through the points' elimination (runtime/schur.py, what the developed, classical and
-bundle adjustments take) factors its reduced system with.
+CasADi's sparse QR (below); the dense block elimination by levels (BlockTridiagonal),
+which the starting values' reduced system of the independent models (runtime/start.py)
+is factored with; and the BLAS/LAPACK access both it and the nested-dissection fronts of
+the points' elimination (runtime/multifrontal.py, runtime/schur.py: what the developed,
+classical and bundle adjustments take) build on.
 
 Eq 9 as one symmetric indefinite system,
 
