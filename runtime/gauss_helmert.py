@@ -433,7 +433,10 @@ def _cofactors_schur(gh: GaussHelmert, batches: list[Batch], unknown_groups: dic
         if key[0] == "point":
             continue
         ci = cam_of_col[np.asarray(cols, dtype=np.int64)]
-        blocks[key] = -G(ci[None, :], ci[None, :])[0]
+        got = G(ci[None, :], ci[None, :])
+        if got is None:  # a group across levels that are not neighbours
+            return None, None, None
+        blocks[key] = -got[0]
     qkk = {i: np.zeros((batches[i].n, batches[i].k, batches[i].k)) for i in qvv_batches}
     for pts, Dinv, Y, cc, krow, nK in clusters:
         X = Dinv + Y @ G(cc, cc) @ np.swapaxes(Y, 1, 2)

@@ -383,7 +383,7 @@ class BlockTridiagonal:
 
     def selected_inverse(self):
         """g(a, b): entries (m, na, nb) of the inverse for index arrays (m, na), (m, nb)
-        whose variables lie in the same or neighbouring levels."""
+        whose variables lie in the same or neighbouring levels; None if any pair does not."""
         n_lev, size, level, pos = self.n_lev, self.size, self.level, self.pos
         if self.L is not None:  # after a Cholesky factor(): Sigma_i^-1 = sign M_i^-1, W_i = Sigma_i^-1 U_i
             lapack, sign = _lapack(), float(self.definite)
@@ -410,6 +410,8 @@ class BlockTridiagonal:
         def g(ia, ib):
             ia, ib = np.asarray(ia), np.asarray(ib)
             la, lb = level[ia][:, :, None], level[ib][:, None, :]
+            if la.size and lb.size and (np.abs(la - lb) > 1).any():
+                return None
             pa, pb = pos[ia][:, :, None], pos[ib][:, None, :]
             a_first = np.where(la == lb, row_of[ia][:, :, None] + pb, row_next[ia][:, :, None] + pb)
             return flat[np.where(la <= lb, a_first, row_next[ib][:, None, :] + pa)]

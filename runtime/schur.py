@@ -13,17 +13,19 @@ is sparse (it couples neighbouring models and photos only), so that
     cofactors:  M^-1 = [[D^-1 + Y G Y^T, -Y G], [-G Y^T, G]],  G = S^-1,  Y = D^-1 E
 
 need small dense inverses of the clusters (batched over the points) and a sparse
-factorisation of S by dense fronts in a nested-dissection order (runtime/multifrontal.py;
-G only on the fronts' pattern, which holds every pair the cofactors ask for). The
+factorisation of S: by its breadth-first levels (linalg.BlockTridiagonal) where they are
+all narrow (a strip, a few strips), else by dense fronts in a nested-dissection order
+(runtime/multifrontal.py); G only on the levels' or the fronts' pattern, which holds
+every pair the cofactors ask for. The
 clusters are indefinite (a zero block for the point's unknowns, and Q has zero rows for
 projection centres and fixed control) and so is the developed method's S; both are
 factored with partial pivoting (LU) within each block, which is why this does not need Q
 regular, unlike the normal equations B^T Q^-1 B. The bundle's and the classical method's
-S (no camera groups) is minus their reduced normal matrix, negative definite: its fronts
-are factored by Cholesky, of -S.
+S (no camera groups) is minus their reduced normal matrix, negative definite: its levels
+or fronts are factored by Cholesky, of -S.
 
 Everything that depends only on which unknowns the groups involve -- the clusters, the
-pattern of S, its ordering and fronts, where each entry lands -- is computed once per structure
+pattern of S, its levels or fronts, where each entry lands -- is computed once per structure
 (the adjustments keep the structure over their iterations); each iteration only fills
 values. A structure this does not cover (a group involving two points, a point in no
 group) raises NotCovered, and the caller keeps the general sparse QR (runtime/linalg.py).
@@ -33,8 +35,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .linalg import single_threaded_blas
-from .multifrontal import Multifrontal
+from .linalg import BlockTridiagonal, levels_of_cliques, single_threaded_blas
+from .multifrontal import LEAF, Multifrontal
 
 
 class NotCovered(Exception):
@@ -287,9 +289,19 @@ class PointSchur:
         n_sn += len(free)
         # without camera groups (the bundle, the classical method) S is minus the reduced
         # normal matrix, negative definite: factored by Cholesky, of -S; the developed
-        # method's projection-centre conditions make it indefinite
-        self.fronts = Multifrontal([cl["cc"] for cl in self.clusters], self.cam_r, self.cam_c, sn, n_sn,
-                                   definite=0 if self.cam_groups else -1)
+        # method's projection-centre conditions make it indefinite. A block whose
+        # breadth-first levels are all at most a leaf front wide (a strip, a few strips)
+        # is eliminated level by level: no front would be smaller, and the levels take
+        # fewer Python steps (the fronts were slower on the 40-model block, in both runs
+        # of bench/adjust.py that compared them); a wider block (a square one: levels a
+        # whole block across) by nested dissection.
+        cliques = [cl["cc"] for cl in self.clusters]
+        definite = 0 if self.cam_groups else -1
+        level = levels_of_cliques(cliques, self.cam_r, self.cam_c, sn, n_sn, from_front=not self.cam_groups)
+        if level is not None and np.bincount(level).max() <= LEAF:
+            self.fronts = BlockTridiagonal(level, sn, definite=definite)
+        else:
+            self.fronts = Multifrontal(cliques, self.cam_r, self.cam_c, sn, n_sn, definite=definite)
         # where each cluster's entries (T of _factor, (ns, nn, nn)) and the camera groups' land
         # in the fronts, in the order _factor writes their values
         self.place = np.concatenate([self.fronts.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()

@@ -2,8 +2,8 @@
 dense numpy on random sparse systems with the block structure of S (cliques of groups of
 variables on a grid of photos), both definite signs and indefinite; its ordering a
 permutation of whole supernodes; singular and not-definite input; and the point
-elimination's adjustments through it against the level elimination they used before
-(linalg.BlockTridiagonal), to 1e-9."""
+elimination's adjustments through it against the level elimination (linalg.BlockTridiagonal,
+which narrow blocks take), to 1e-9."""
 
 from __future__ import annotations
 
@@ -168,19 +168,6 @@ def test_a_nearly_singular_definite_system_raises():
             assert mf.R is not None
 
 
-class _Levels:
-    """The level elimination with Multifrontal's interface: the path schur.PointSchur took
-    before."""
-
-    def __init__(self, cliques, rows, cols, supernode, n_sn, definite=0, leaf=None):
-        level = linalg.levels_of_cliques(cliques, rows, cols, supernode, n_sn, from_front=definite != 0)
-        self.bt = linalg.BlockTridiagonal(level, supernode, definite=definite)
-        self.places, self.factor_placed, self.solve = self.bt.places, self.bt.factor_placed, self.bt.solve
-
-    def selected_inverse(self):
-        return self.bt.selected_inverse()
-
-
 @pytest.fixture(scope="module")
 def block(tmp_path_factory):
     d = tmp_path_factory.mktemp("mf") / "blk"
@@ -190,8 +177,19 @@ def block(tmp_path_factory):
 
 @pytest.mark.parametrize("method", ["bundle", "developed", "classical"])
 def test_adjustments_agree_with_the_level_elimination(block, method, monkeypatch):
-    """The adjusted unknowns and their cofactors through the fronts (cut small, so that the
-    4-strip block has several) against the level elimination, to 1e-9 relative."""
+    """The adjusted unknowns and their cofactors through the fronts (forced: this block's
+    levels are narrow enough for the level elimination, and cut small, so that the
+    4-strip block has several fronts) against the level elimination, to 1e-9 relative."""
+    chosen = []
+    orig_ps = schur.PointSchur.__init__
+
+    def record(self, *a, **k):
+        orig_ps(self, *a, **k)
+        chosen.append(type(self.fronts).__name__)
+    monkeypatch.setattr(schur.PointSchur, "__init__", record)
+    old = pipeline.run(block, method=method, full_correlation=False)
+    assert chosen and set(chosen) == {"BlockTridiagonal"}  # what the narrow levels ask for
+    monkeypatch.setattr(schur, "LEAF", 0)
     monkeypatch.setattr(multifrontal, "LEAF", 30)
     taken = []
     orig = GH.GaussHelmert.solve
@@ -212,8 +210,6 @@ def test_adjustments_agree_with_the_level_elimination(block, method, monkeypatch
     monkeypatch.setattr(Multifrontal, "__init__", count)
     pipeline.run(block, method=method, full_correlation=False)
     assert taken and all(taken) and fronts and max(fronts) > 2
-    monkeypatch.setattr(schur, "Multifrontal", _Levels)
-    old = pipeline.run(block, method=method, full_correlation=False)
     a, b = new.adjusted, old.adjusted
     assert len(a.history) == len(b.history)
     for key in b.point_cov:

@@ -108,6 +108,8 @@ def test_block_tridiagonal_against_dense():
     ia, ib = np.nonzero(near)
     got = G(ia[:, None], ib[:, None])[:, 0, 0]
     assert np.abs(got - Ainv[ia, ib]).max() <= 1e-9 * np.abs(Ainv).max()
+    far = np.flatnonzero(level == 0)[:1], np.flatnonzero(level == 2)[:1]  # not neighbours: not held
+    assert G(far[0][None, :], far[1][None, :]) is None
 
 
 def test_point_schur_solve_is_the_inverse_applied(block):
