@@ -39,6 +39,19 @@ from .linalg import BlockTridiagonal, levels_of_cliques, single_threaded_blas
 from .multifrontal import LEAF, Multifrontal
 
 
+#: S is eliminated by nested-dissection fronts when its widest breadth-first level is
+#: wider than a leaf front and holds more than this fraction of S's variables: a compact
+#: block, whose levels are few and a whole block across (the 20 x 20 bench block: 0.14 and
+#: 0.09 for the bundle and the developed method; the fronts took 0.71 and 0.77 of the
+#: levels' time in its adjustment stage, in one process, medians of 3, and need 0.30 and
+#: 0.37 of their flops). In a long block the levels are narrow against the block (20 x 80:
+#: 0.025 and 0.023; the fronts took 1.11 and 1.00 of the levels' time), and levels at most
+#: a leaf wide (a strip, a few strips) leave no smaller fronts to gain (4 x 10: the fronts
+#: need 2.2 and 2.5 times the levels' flops). Both are exact eliminations: the choice is
+#: only one of speed.
+WIDE_LEVEL = 1 / 16
+
+
 class NotCovered(Exception):
     pass
 
@@ -289,19 +302,16 @@ class PointSchur:
         n_sn += len(free)
         # without camera groups (the bundle, the classical method) S is minus the reduced
         # normal matrix, negative definite: factored by Cholesky, of -S; the developed
-        # method's projection-centre conditions make it indefinite. A block whose
-        # breadth-first levels are all at most a leaf front wide (a strip, a few strips)
-        # is eliminated level by level: no front would be smaller, and the levels take
-        # fewer Python steps (the fronts were slower on the 40-model block, in both runs
-        # of bench/adjust.py that compared them); a wider block (a square one: levels a
-        # whole block across) by nested dissection.
+        # method's projection-centre conditions make it indefinite. S is eliminated by
+        # levels or by fronts (WIDE_LEVEL says which).
         cliques = [cl["cc"] for cl in self.clusters]
         definite = 0 if self.cam_groups else -1
         level = levels_of_cliques(cliques, self.cam_r, self.cam_c, sn, n_sn, from_front=not self.cam_groups)
-        if level is not None and np.bincount(level).max() <= LEAF:
-            self.fronts = BlockTridiagonal(level, sn, definite=definite)
-        else:
+        widest = np.bincount(level).max() if level is not None else 0
+        if level is None or (widest > LEAF and widest > WIDE_LEVEL * len(sn)):
             self.fronts = Multifrontal(cliques, self.cam_r, self.cam_c, sn, n_sn, definite=definite)
+        else:
+            self.fronts = BlockTridiagonal(level, sn, definite=definite)
         # where each cluster's entries (T of _factor, (ns, nn, nn)) and the camera groups' land
         # in the fronts, in the order _factor writes their values
         self.place = np.concatenate([self.fronts.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()

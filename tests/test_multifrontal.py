@@ -190,6 +190,7 @@ def test_adjustments_agree_with_the_level_elimination(block, method, monkeypatch
     old = pipeline.run(block, method=method, full_correlation=False)
     assert chosen and set(chosen) == {"BlockTridiagonal"}  # what the narrow levels ask for
     monkeypatch.setattr(schur, "LEAF", 0)
+    monkeypatch.setattr(schur, "WIDE_LEVEL", 0.0)
     monkeypatch.setattr(multifrontal, "LEAF", 30)
     taken = []
     orig = GH.GaussHelmert.solve
