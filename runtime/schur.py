@@ -47,8 +47,10 @@ from .multifrontal import LEAF, Multifrontal
 #: 0.37 of their flops). In a long block the levels are narrow against the block (20 x 80:
 #: 0.025 and 0.023; the fronts took 1.11 and 1.00 of the levels' time), and levels at most
 #: a leaf wide (a strip, a few strips) leave no smaller fronts to gain (4 x 10: the fronts
-#: need 2.2 and 2.5 times the levels' flops). Both are exact eliminations: the choice is
-#: only one of speed.
+#: need 2.2 and 2.5 times the levels' flops). An S of at most a leaf (the 4-model strip's
+#: 30 variables) is one dense front, fewer steps than its levels (bundle adjustment stage,
+#: in one process, medians of 150 alternating runs: 4.9 against 5.0 ms). Both are exact
+#: eliminations: the choice is only one of speed.
 WIDE_LEVEL = 1 / 16
 
 
@@ -308,7 +310,7 @@ class PointSchur:
         definite = 0 if self.cam_groups else -1
         level = levels_of_cliques(cliques, self.cam_r, self.cam_c, sn, n_sn, from_front=not self.cam_groups)
         widest = np.bincount(level).max() if level is not None else 0
-        if level is None or (widest > LEAF and widest > WIDE_LEVEL * len(sn)):
+        if level is None or len(sn) <= LEAF or (widest > LEAF and widest > WIDE_LEVEL * len(sn)):
             self.fronts = Multifrontal(cliques, self.cam_r, self.cam_c, sn, n_sn, definite=definite)
         else:
             self.fronts = BlockTridiagonal(level, sn, definite=definite)
