@@ -102,14 +102,14 @@ SIZES = (0, 1, 2, 3, 63, 64, 65, 131)
 # The batch loops' paths (templates/c/family.c.jinja), each compiled where the target has it:
 # the default build at -O2 (gcc and clang: vectors of two doubles), the chunked path (the
 # path of a compiler without GCC's vector extension, on x86-64), the plain loop, and the
-# default with AVX at -O3 (there with libm's sines and cosines, as in the others: the loops
-# are compared, not the trigonometry); the vectors also by clang and g++. Compiler and flags.
+# default with AVX2 at -O3 (without -mfma: no contraction, the same phototri_sincos as the
+# others); the vectors also by clang and g++. Compiler and flags.
 BUILDS = {
     "O2": (["gcc", "-std=c99"], ["-O2"]),
     "O2 chunks": (["gcc", "-std=c99"], ["-O2", "-DPHOTOTRI_NO_VECTORS"]),
     "O2 plain loop": (["gcc", "-std=c99"], ["-O2", "-DPHOTOTRI_NO_VECTORS", "-DPHOTOTRI_NO_CHUNKS"]),
-    "O3 avx2": (["gcc", "-std=c99"], ["-O3", "-mavx2", "-DPHOTOTRI_LIBM_TRIG"]),
-    "O3 avx2 chunks": (["gcc", "-std=c99"], ["-O3", "-mavx2", "-DPHOTOTRI_LIBM_TRIG", "-DPHOTOTRI_NO_VECTORS"]),
+    "O3 avx2": (["gcc", "-std=c99"], ["-O3", "-mavx2"]),
+    "O3 avx2 chunks": (["gcc", "-std=c99"], ["-O3", "-mavx2", "-DPHOTOTRI_NO_VECTORS"]),
     "clang O2": (["clang", "-std=c99"], ["-O2"]),
     "g++ O2": (["g++", "-x", "c++"], ["-O2"]),
 }
