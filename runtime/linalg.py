@@ -498,19 +498,27 @@ class _Lapack:
         return A + np.tril(A, -1).T
 
 
-@lru_cache(maxsize=None)
-def _lapack():
-    """_Lapack on numpy's bundled OpenBLAS, or None (its symbols not found: the callers keep
-    their pure-numpy path)."""
+def openblas_routines(*routines: str) -> list | None:
+    """The ILP64 Fortran entry points of the given BLAS/LAPACK routines ("dtrsm", ...) in
+    numpy's bundled OpenBLAS (scipy_-prefixed in newer wheels), all from one library, or
+    None if it lacks any of them."""
     for lib in _bundled_openblas():
         for prefix in ("scipy_", ""):
-            names = [f"{prefix}{r}_64_" for r in ("dtrsm", "dpocon", "dpotri")]
+            names = [f"{prefix}{r}_64_" for r in routines]
             if all(hasattr(lib, name) for name in names):
                 fns = [getattr(lib, name) for name in names]
                 for f in fns:
                     f.restype = None
-                return _Lapack(*fns)
+                return fns
     return None
+
+
+@lru_cache(maxsize=None)
+def _lapack():
+    """_Lapack on numpy's bundled OpenBLAS, or None (its symbols not found: the callers keep
+    their pure-numpy path)."""
+    fns = openblas_routines("dtrsm", "dpocon", "dpotri")
+    return _Lapack(*fns) if fns else None
 
 
 @contextmanager

@@ -252,15 +252,8 @@ class _Blas:
 @lru_cache(maxsize=None)
 def _blas():
     """_Blas on numpy's bundled OpenBLAS, or None (then the LU path, in numpy)."""
-    for lib in linalg._bundled_openblas():
-        for prefix in ("scipy_", ""):
-            names = [f"{prefix}{r}_64_" for r in ("dpotrf", "dtrsm", "dsyrk", "dpocon")]
-            if all(hasattr(lib, name) for name in names):
-                fns = [getattr(lib, name) for name in names]
-                for f in fns:
-                    f.restype = None
-                return _Blas(*fns)
-    return None
+    fns = linalg.openblas_routines("dpotrf", "dtrsm", "dsyrk", "dpocon")
+    return _Blas(*fns) if fns else None
 
 
 def _upper_symmetric(A: np.ndarray) -> np.ndarray:
