@@ -41,16 +41,15 @@ from .multifrontal import LEAF, Multifrontal
 
 #: S is eliminated by nested-dissection fronts when its widest breadth-first level is
 #: wider than a leaf front and holds more than this fraction of S's variables: a compact
-#: block, whose levels are few and a whole block across (the 20 x 20 bench block: 0.14 and
-#: 0.09 for the bundle and the developed method; the fronts took 0.71 and 0.77 of the
-#: levels' time in its adjustment stage, in one process, medians of 3, and need 0.30 and
-#: 0.37 of their flops). In a long block the levels are narrow against the block (20 x 80:
-#: 0.025 and 0.023; the fronts took 1.11 and 1.00 of the levels' time), and levels at most
-#: a leaf wide (a strip, a few strips) leave no smaller fronts to gain (4 x 10: the fronts
-#: need 2.2 and 2.5 times the levels' flops). An S of at most a leaf (the 4-model strip's
-#: 30 variables) is one dense front, fewer steps than its levels (bundle adjustment stage,
-#: in one process, medians of 150 alternating runs: 4.9 against 5.0 ms). Both are exact
-#: eliminations: the choice is only one of speed.
+#: block, whose levels are few and a whole block across. bench/schur_choice.py prints
+#: what this rests on; at the commit that added it, on the bench blocks (bundle,
+#: developed): 20 x 20, widest level 0.14 and 0.09 of S, the fronts need 0.30 and 0.37 of
+#: the levels' flops and took 0.76 and 0.75 of their time; 20 x 80 (long: 0.025 and
+#: 0.023), 0.66 and 0.77 of the flops, 1.02 and 0.86 of the time (an earlier scratch run:
+#: 1.11 and 1.00); 4 x 10 (levels at most a leaf wide), 2.2 and 2.5 times the flops, 1.04
+#: and 1.11 of the time. An S of at most a leaf (the 4-model strip's 30 and 43 variables)
+#: is one dense front with no ordering to find (0.97-1.03 of the levels' time). Both are
+#: exact eliminations: the choice is only one of speed.
 WIDE_LEVEL = 1 / 16
 
 
