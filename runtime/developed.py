@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .block import Block
-from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows
+from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows, corrections_of
 from .kernels import Kernels
 from .models import StereoModel
 from .start import Start
@@ -214,8 +214,7 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
                                   "or a part of the block not connected to it)") from None
         u = u + du
         alpha = np.concatenate([batches[i].A for i in pb])
-        K = np.concatenate([Ks[i] for i in pb])[:, :, None]
-        v = (np.swapaxes(st.cov, 1, 2) @ (np.swapaxes(alpha, 1, 2) @ K))[:, :, 0]  # S A^T K (GaussHelmert.corrections)
+        v = corrections_of(st.cov, alpha, np.concatenate([Ks[i] for i in pb]))
         lam = st.obs + v
         mc = st.mcols[:, 3]
         (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), np.ones(len(models)), angles=u[st.mcols[:, 3:6]])

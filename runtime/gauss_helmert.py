@@ -104,6 +104,12 @@ def control_batches(rows: list[tuple[int, float, float]]):
     return at
 
 
+def corrections_of(S: np.ndarray, A: np.ndarray, K: np.ndarray) -> np.ndarray:
+    """v = S A^T K per group, (n, m), for S (n, m, m), A (n, k, m), K (n, k)."""
+    # S^T (A^T K) by batched products, as Batch.Q() (einsum of three operands is slower)
+    return (np.swapaxes(S, 1, 2) @ (np.swapaxes(A, 1, 2) @ K[:, :, None]))[:, :, 0]
+
+
 class GaussHelmert:
     """The bordered system of a fixed structure of batches (the same shapes every iteration)."""
 
@@ -183,10 +189,7 @@ class GaussHelmert:
     @staticmethod
     def corrections(b: Batch, K: np.ndarray) -> np.ndarray | None:
         """v = S A^T K per group, (n, m)."""
-        if b.A is None:
-            return None
-        # S^T (A^T K) by batched products, as Q() (einsum of three operands is slower)
-        return (np.swapaxes(b.S, 1, 2) @ (np.swapaxes(b.A, 1, 2) @ K[:, :, None]))[:, :, 0]
+        return None if b.A is None else corrections_of(b.S, b.A, K)
 
     @staticmethod
     def omega(batches: list[Batch], Ks) -> float:
