@@ -159,6 +159,20 @@ def levels_of(rows, cols, supernode, n_sn):
     return levels_of_cliques([], rows, cols, supernode, n_sn)
 
 
+def unique_rows(a: np.ndarray):
+    """np.unique(a, axis=0, return_inverse=True) for a 2-d integer or boolean array: the
+    same rows in the same (lexicographic) order, by one lexsort (np.unique with an axis
+    sorts a structured view, 4x slower on the setup's small arrays)."""
+    order = np.lexsort(a.T[::-1])
+    s = a[order]
+    new = np.empty(len(s), dtype=bool)
+    new[:1] = True
+    np.any(s[1:] != s[:-1], axis=1, out=new[1:])
+    inv = np.empty(len(s), dtype=np.int64)
+    inv[order] = np.cumsum(new) - 1
+    return s[new], inv
+
+
 def levels_of_cliques(cliques, rows, cols, supernode, n_sn, from_front: bool = False):
     """levels_of for a matrix whose entries are, besides rows and cols, every pair of
     variables within a row of each of the cliques ((m, c) arrays of variables): the

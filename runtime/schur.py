@@ -18,11 +18,14 @@ all narrow (a strip, a few strips), else by dense fronts in a nested-dissection 
 (runtime/multifrontal.py); G only on the levels' or the fronts' pattern, which holds
 every pair the cofactors ask for. The
 clusters are indefinite (a zero block for the point's unknowns, and Q has zero rows for
-projection centres and fixed control) and so is the developed method's S; both are
-factored with partial pivoting (LU) within each block, which is why this does not need Q
-regular, unlike the normal equations B^T Q^-1 B. The bundle's and the classical method's
-S (no camera groups) is minus their reduced normal matrix, negative definite: its levels
-or fronts are factored by Cholesky, of -S.
+projection centres and fixed control) and so is the developed method's S; the clusters are
+factored with partial pivoting (LU), which is why this does not need Q regular, unlike the
+normal equations B^T Q^-1 B. The bundle's and the classical method's S (no camera groups)
+is minus their reduced normal matrix, negative definite: its levels or fronts are factored
+by Cholesky, of -S. The developed method's projection-centre conditions, the camera groups,
+are taken out of S by their null space (runtime/nullspace.py), which leaves a negative
+definite S' of the other unknowns for the same Cholesky path; where that does not apply
+(a small S, a rank-deficient constraint), S is factored with pivoting within each block.
 
 Everything that depends only on which unknowns the groups involve -- the clusters, the
 pattern of S, its levels or fronts, where each entry lands -- is computed once per structure
@@ -35,9 +38,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from .linalg import BlockTridiagonal, levels_of_cliques, single_threaded_blas
+from .linalg import (
+    BlockTridiagonal,
+    levels_of_cliques,
+    single_threaded_blas,
+    unique_rows,
+)
 from .multifrontal import LEAF, Multifrontal
-
+from .nullspace import NullSpace
 
 #: S is eliminated by nested-dissection fronts when its widest breadth-first level is
 #: wider than a leaf front and holds more than this fraction of S's variables: a compact
@@ -57,18 +65,14 @@ class NotCovered(Exception):
     pass
 
 
-def _unique_rows(a: np.ndarray):
-    """np.unique(a, axis=0, return_inverse=True) for a 2-d integer or boolean array: the
-    same rows in the same (lexicographic) order, by one lexsort (np.unique with an axis
-    sorts a structured view, 4x slower on the setup's small arrays)."""
-    order = np.lexsort(a.T[::-1])
-    s = a[order]
-    new = np.empty(len(s), dtype=bool)
-    new[:1] = True
-    np.any(s[1:] != s[:-1], axis=1, out=new[1:])
-    inv = np.empty(len(s), dtype=np.int64)
-    inv[order] = np.cumsum(new) - 1
-    return s[new], inv
+def _eliminator(cliques, rows, cols, sn, n_sn: int, definite: int):
+    """S's elimination by levels or by fronts (WIDE_LEVEL says which). Levels grown from a
+    whole front only for a definite S (linalg.levels_of_cliques)."""
+    level = levels_of_cliques(cliques, rows, cols, sn, n_sn, from_front=definite != 0)
+    widest = np.bincount(level).max() if level is not None else 0
+    if level is None or len(sn) <= LEAF or (widest > LEAF and widest > WIDE_LEVEL * len(sn)):
+        return Multifrontal(cliques, rows, cols, sn, n_sn, definite=definite)
+    return BlockTridiagonal(level, sn, definite=definite)
 
 
 def _flat(xs) -> np.ndarray:
@@ -129,7 +133,7 @@ class PointSchur:
                 _, first, pat_id = np.unique(code, return_index=True, return_inverse=True)
                 pat = mask[first]
             else:
-                pat, pat_id = _unique_rows(mask)
+                pat, pat_id = unique_rows(mask)
             patterns.append(pat)
             for pid, row in enumerate(pat):
                 kind_cols[fi, pid] = np.flatnonzero(row), np.flatnonzero(~row)
@@ -166,7 +170,7 @@ class PointSchur:
         code[:, 0] = count
         code[entries[:, 0], 1 + jpos] = entries[:, 1]
         code[entries[:, 0], 1 + m_max + jpos] = entries[:, 3]
-        uniq, inv = _unique_rows(code)
+        uniq, inv = unique_rows(code)
         by_sig = np.argsort(inv, kind="stable")
         bounds = np.searchsorted(inv[by_sig], np.arange(len(uniq) + 1))
         n_cl = len(uniq)
@@ -302,21 +306,26 @@ class PointSchur:
         sn[free] = n_sn + np.arange(len(free))
         n_sn += len(free)
         # without camera groups (the bundle, the classical method) S is minus the reduced
-        # normal matrix, negative definite: factored by Cholesky, of -S; the developed
-        # method's projection-centre conditions make it indefinite. S is eliminated by
-        # levels or by fronts (WIDE_LEVEL says which).
-        cliques = [cl["cc"] for cl in self.clusters]
-        definite = 0 if self.cam_groups else -1
-        level = levels_of_cliques(cliques, self.cam_r, self.cam_c, sn, n_sn, from_front=not self.cam_groups)
-        widest = np.bincount(level).max() if level is not None else 0
-        if level is None or len(sn) <= LEAF or (widest > LEAF and widest > WIDE_LEVEL * len(sn)):
-            self.fronts = Multifrontal(cliques, self.cam_r, self.cam_c, sn, n_sn, definite=definite)
+        # normal matrix, negative definite: factored by Cholesky, of -S. The developed
+        # method's projection-centre conditions make it indefinite; where their null space
+        # can take them out (runtime/nullspace.py), what is factored is the definite S' of
+        # the remaining unknowns, else S by the LU path. An S of at most a leaf is one dense
+        # front either way, where the null space's setup costs more than its elimination
+        # saves (the 4-model strip: 15 ms against 13 ms).
+        self.nullspace = None if len(sn) <= LEAF else \
+            NullSpace.of(fams, self.cam_groups, cam_of_col, len(cam_cols), self.clusters, nu)
+        if self.nullspace is not None:
+            ns_ = self.nullspace
+            none = np.zeros(0, dtype=np.int64)
+            self.fronts = _eliminator(ns_.ccr, none, none, np.arange(ns_.n_red), ns_.n_red, definite=-1)
+            self.place = np.concatenate([self.fronts.places(c[:, :, None], c[:, None, :]).ravel() for c in ns_.ccr])
         else:
-            self.fronts = BlockTridiagonal(level, sn, definite=definite)
-        # where each cluster's entries (T of _factor, (ns, nn, nn)) and the camera groups' land
-        # in the fronts, in the order _factor writes their values
-        self.place = np.concatenate([self.fronts.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()
-                                     for cl in self.clusters] + [self.fronts.places(self.cam_r, self.cam_c)])
+            cliques = [cl["cc"] for cl in self.clusters]
+            self.fronts = _eliminator(cliques, self.cam_r, self.cam_c, sn, n_sn, definite=0 if self.cam_groups else -1)
+            # where each cluster's entries (T of _factor, (ns, nn, nn)) and the camera groups'
+            # land in the fronts, in the order _factor writes their values
+            self.place = np.concatenate([self.fronts.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()
+                                         for cl in self.clusters] + [self.fronts.places(self.cam_r, self.cam_c)])
         self.ready = False
 
     # -- per iteration --------------------------------------------------------------
@@ -332,7 +341,7 @@ class PointSchur:
                 fQ.append(bs[0].Q() if len(bs) == 1 else np.concatenate([b.Q() for b in bs]))
             else:
                 fQ.append(None)
-        vals = np.empty(len(self.place))
+        vals = np.empty(len(self.place)) if self.nullspace is None else None
         at = 0
         self.Dinv, self.Y, self.T = [], [], []
         # one gather per cluster and matrix from the positions __init__ worked out
@@ -348,7 +357,8 @@ class PointSchur:
             Dinv = np.linalg.inv(D)
             Y = Dinv @ E
             # T = -E^T Y written in place into vals: no copy of its millions of entries
-            T = vals[at:at + ns * nn * nn].reshape(ns, nn, nn)
+            # (kept aside where S' = J^T S_uu J is what is factored)
+            T = vals[at:at + ns * nn * nn].reshape(ns, nn, nn) if self.nullspace is None else np.empty((ns, nn, nn))
             np.matmul(np.swapaxes(E, 1, 2), Y, out=T)
             np.negative(T, out=T)
             at += T.size
@@ -362,7 +372,10 @@ class PointSchur:
             if fQ[fi] is not None:
                 cam_v.append(fQ[fi][gc].ravel())
         self.cam_v = np.concatenate(cam_v) if cam_v else np.zeros(0)
-        vals[at:] = self.cam_v
+        if self.nullspace is None:
+            vals[at:] = self.cam_v
+        else:
+            vals = self.nullspace.reduce(fB, self.T)
         self.fronts.factor_placed(self.place, vals)
         self.ready = True
 
@@ -376,7 +389,10 @@ class PointSchur:
             ys.append(np.einsum("nij,nj->ni", Dinv, rp))
             # r_c - E^T D^-1 r_p = r_c - Y^T r_p (D symmetric)
             np.add.at(rc, cl["cc"].ravel(), -np.einsum("nij,ni->nj", Y, rp).ravel())
-        xc = self.fronts.solve(rc)
+        if self.nullspace is None:
+            xc = self.fronts.solve(rc)
+        else:
+            xc = self.nullspace.solve(rc, self.fronts, self.clusters, self.T)
         x[self.cam_full] = xc
         for cl, Y, y in zip(self.clusters, self.Y, ys):
             x[cl["fidx"]] = y - np.einsum("nij,nj->ni", Y, xc[cl["cc"]])
@@ -401,6 +417,8 @@ class PointSchur:
             else:
                 return None
         G = self.fronts.selected_inverse()
+        if self.nullspace is not None:
+            G_red, G = G, self.nullspace.g(G)
         blocks = {}
         by_len: dict[int, list] = {}  # one call of G for all groups of a length (a photo's 6, a model's 7)
         for key, ci in cam_idx.items():
@@ -416,9 +434,9 @@ class PointSchur:
         qfams = {fam_of[i][0] for i in qvv_batches}
         qkk = {fi: np.zeros((len(self.fams[fi]["rows"]), self.fams[fi]["k"], self.fams[fi]["k"])) for fi in qfams}
         key_of_point = {p: key for key, p in point_of.items()}
-        for cl, Dinv, Y in zip(self.clusters, self.Dinv, self.Y):
+        for c, (cl, Dinv, Y) in enumerate(zip(self.clusters, self.Dinv, self.Y)):
             nK = cl["nK"]
-            Gc = G(cl["cc"], cl["cc"])
+            Gc = G(cl["cc"], cl["cc"]) if self.nullspace is None else self.nullspace.cluster_g(G_red, c)
             if Gc is None:
                 return None
             X = Dinv + Y @ Gc @ np.swapaxes(Y, 1, 2)

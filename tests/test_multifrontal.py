@@ -177,9 +177,9 @@ def block(tmp_path_factory):
 
 @pytest.mark.parametrize("method", ["bundle", "developed", "classical"])
 def test_adjustments_agree_with_the_level_elimination(block, method, monkeypatch):
-    """The adjusted unknowns and their cofactors through the fronts (forced: this block's
-    levels are narrow enough for the level elimination, and cut small, so that the
-    4-strip block has several fronts) against the level elimination, to 1e-9 relative."""
+    """The adjusted unknowns and their cofactors through the fronts (forced, and cut small,
+    so that the 4-strip block has several fronts) against the level elimination (forced:
+    the developed method's S' is at most a leaf, one front), to 1e-9 relative."""
     chosen = []
     orig_ps = schur.PointSchur.__init__
 
@@ -187,8 +187,10 @@ def test_adjustments_agree_with_the_level_elimination(block, method, monkeypatch
         orig_ps(self, *a, **k)
         chosen.append(type(self.fronts).__name__)
     monkeypatch.setattr(schur.PointSchur, "__init__", record)
+    monkeypatch.setattr(schur, "LEAF", -1)
+    monkeypatch.setattr(schur, "WIDE_LEVEL", np.inf)
     old = pipeline.run(block, method=method, full_correlation=False)
-    assert chosen and set(chosen) == {"BlockTridiagonal"}  # what the narrow levels ask for
+    assert chosen and set(chosen) == {"BlockTridiagonal"}
     monkeypatch.setattr(schur, "LEAF", 0)
     monkeypatch.setattr(schur, "WIDE_LEVEL", 0.0)
     monkeypatch.setattr(multifrontal, "LEAF", 30)

@@ -1,0 +1,113 @@
+"""The developed method's projection-centre conditions eliminated by their null space
+(runtime/nullspace.py): the solve against the dense bordered matrix, the adjustment and
+its cofactors against the LU path on the whole S, the reduced system definite, and a
+rank-deficient constraint left to the general solver."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from phototri.runtime import gauss_helmert as GH
+from phototri.runtime import nullspace, pipeline, schur
+from phototri.runtime.block import read_block
+from phototri.runtime.simulate import simulate
+
+
+@pytest.fixture(scope="module")
+def block(tmp_path_factory):
+    """24 models: S has about 250 variables, more than a leaf, so the null space is used."""
+    d = tmp_path_factory.mktemp("nullspace") / "blk"
+    simulate(d, preset="paper-1", strips=4, models=6, seed=4)
+    return read_block(d)
+
+
+def _schurs(monkeypatch):
+    made = []
+    orig = schur.PointSchur.__init__
+
+    def record(self, *a, **k):
+        orig(self, *a, **k)
+        made.append(self)
+    monkeypatch.setattr(schur.PointSchur, "__init__", record)
+    return made
+
+
+def test_the_solve_through_the_null_space_is_the_dense_solve(block, monkeypatch):
+    made = _schurs(monkeypatch)
+    seen = []
+    orig = GH.GaussHelmert.solve
+
+    def both(self, batches):
+        du, K = orig(self, batches)
+        assert self._factored is batches  # the point elimination solved it, not the QR
+        self._set_kkt(batches)
+        M = np.array(self.kkt.matrix.full())
+        W = np.concatenate([b.W.ravel() for b in batches])
+        rhs = np.concatenate([-W, np.zeros(self.n_unknown)])
+        seen.append((np.concatenate([k.ravel() for k in K] + [du]), np.linalg.solve(M, rhs)))
+        return du, K
+
+    monkeypatch.setattr(GH.GaussHelmert, "solve", both)
+    pipeline.run(block, method="developed", full_correlation=False)
+    assert made and all(ps.nullspace is not None for ps in made)
+    # S' is definite: the Cholesky path factored it (levels' L or fronts' R)
+    assert all(getattr(ps.fronts, "L", None) is not None or getattr(ps.fronts, "R", None) is not None
+               for ps in made)
+    assert len(seen) >= 2
+    for fast, dense in seen:
+        assert np.abs(fast - dense).max() <= 1e-8 * np.abs(dense).max()
+
+
+def _run(block, monkeypatch, use_null_space: bool):
+    made = _schurs(monkeypatch)
+    if not use_null_space:
+        monkeypatch.setattr(nullspace.NullSpace, "of", classmethod(lambda cls, *a, **k: None))
+    res = pipeline.run(block, method="developed", full_correlation=False)
+    monkeypatch.undo()
+    assert made and all((ps.nullspace is not None) == use_null_space for ps in made)
+    return res
+
+
+def test_adjustment_and_cofactors_agree_with_the_lu_path(block, monkeypatch):
+    a = _run(block, monkeypatch, True)
+    b = _run(block, monkeypatch, False)
+    A, B = a.adjusted, b.adjusted
+    assert len(A.history) == len(B.history) and abs(A.sigma0 - B.sigma0) <= 1e-9 * B.sigma0
+    for p in B.points:
+        assert np.abs(np.subtract(A.points[p], B.points[p])).max() <= 1e-6  # metres
+    scale = max(float(np.abs(c).max()) for c in B.point_cov.values())
+    assert max(float(np.abs(A.point_cov[p] - B.point_cov[p]).max()) for p in B.point_cov) <= 1e-8 * scale
+    # the models' elements (the eliminated angles and scale: through J S'^-1 J^T), the
+    # projection centres (kept) and the residuals' sigmas (through the clusters)
+    assert set(A.models) == set(B.models) and A.models
+    for k in B.models:
+        sa, sb = A.models[k].sigmas, B.models[k].sigmas
+        assert np.all(np.isfinite(sb)) and np.all(np.abs(sa - sb) <= 1e-7 * np.abs(sb))
+    for k in B.photos:
+        ca, cb = A.photos[k].centre_cov, B.photos[k].centre_cov
+        assert np.abs(ca - cb).max() <= 1e-7 * np.abs(cb).max()
+    va = np.concatenate([r.sigma_v for r in A.residuals])
+    vb = np.concatenate([r.sigma_v for r in B.residuals])
+    assert np.abs(va - vb).max() <= 1e-7 * np.abs(vb).max()
+
+
+def test_a_rank_deficient_constraint_is_left_to_the_general_solver(block, monkeypatch):
+    """Every constraint's own columns taken as rank deficient (the limit above 1): the
+    elimination raises LinAlgError and the Gauss-Helmert solve falls back to its sparse QR,
+    with the same adjustment."""
+    ref = _run(block, monkeypatch, True).adjusted
+    made = _schurs(monkeypatch)
+    monkeypatch.setattr(nullspace, "RANK_TOL", 2.0)
+    fell_back = []
+    orig = GH.GaussHelmert.solve
+
+    def spy(self, batches):
+        out = orig(self, batches)
+        fell_back.append(self._factored is None)
+        return out
+    monkeypatch.setattr(GH.GaussHelmert, "solve", spy)
+    got = pipeline.run(block, method="developed", full_correlation=False).adjusted
+    assert made and made[0].nullspace is not None and fell_back and all(fell_back)
+    for p in ref.points:
+        assert np.abs(np.subtract(got.points[p], ref.points[p])).max() <= 1e-6
