@@ -168,13 +168,14 @@ def developed(block, models, start, kernels, log, full_correlation) -> Adjusted:
     # Pope's tau-test (runtime/reliability.py): the residuals are tested against sigma0_hat
     scale = sol.sigma0 if np.isfinite(sol.sigma0) and sol.sigma0 > 0 else 1.0
     for m in models:
+        # a model's sigmas and redundancy numbers at once (per residual: 4e4 small calls at
+        # 1600 models)
         v, q = sol.v[m.id], acc.qvv[m.id]
+        sv = np.sqrt(np.maximum(q, 0))
+        r = np.clip(q / np.diagonal(m.cov, axis1=1, axis2=2), 0.0, 1.0)
         for i, p in enumerate(m.points):
-            for side, photo in ((0, m.left), (1, m.right)):
-                sl = slice(2 * side, 2 * side + 2)
-                q_ll = np.diagonal(m.cov[i])[sl]
-                residuals.append(Residual(photo, p, m.id, v[i, sl], np.sqrt(np.maximum(q[i, sl], 0)),
-                                          np.clip(q[i, sl] / q_ll, 0.0, 1.0), scale))
+            residuals.append(Residual(m.left, p, m.id, v[i, 0:2], sv[i, 0:2], r[i, 0:2], scale))
+            residuals.append(Residual(m.right, p, m.id, v[i, 2:4], sv[i, 2:4], r[i, 2:4], scale))
     return Adjusted(
         "developed", {p: sol.u[c:c + 3].copy() for p, c in lay.point_col.items()}, acc.point_cov,
         exterior_from_models(block, models, {m.id: sol.u[lay.model_col[m.id]:lay.model_col[m.id] + 3] for m in models},
