@@ -104,26 +104,32 @@ class NullSpace:
             self.e_idx[b["own"], :w] = b["z"][:, None, :]
             self.e_idx[b["own"], w:] = b["z"][:, None, :1]
             self.e_src[b["own"], :w] = off + (np.arange(m * no).reshape(m, no) * w)[:, :, None] + np.arange(w)
-        # per cluster: its reduced variables ccr (ns, L: each row's distinct ones, padded with
-        # its first) and where the entries of its J (ns, nn, L) come from in Jflat
+        # per cluster: its reduced variables ccr (ns, L) and where the entries of its J
+        # (ns, nn, L) come from in Jflat
         self.ccr, self.j_dst, self.j_src = [], [], []
         for cl in clusters:
-            cc = cl["cc"]
-            ns, nn = cc.shape
-            idx, src = self.e_idx[cc], self.e_src[cc]                    # (ns, nn, W)
-            key = (np.arange(ns)[:, None, None] * n_red + idx).ravel()
-            uniq, inv = np.unique(key, return_inverse=True)
-            row = uniq // n_red
-            first = np.searchsorted(row, np.arange(ns))
-            pos = np.arange(len(uniq)) - first[row]
-            L = int(pos.max()) + 1
-            ccr = np.repeat((uniq[first] % n_red)[:, None], L, axis=1)
-            ccr[row, pos] = uniq % n_red
-            p = pos[inv.ravel()].reshape(ns, nn, W)
+            ccr, dst = self._reduced(cl["cc"])
             self.ccr.append(ccr)
-            self.j_dst.append(((np.arange(ns)[:, None, None] * nn + np.arange(nn)[None, :, None]) * L + p).ravel())
-            self.j_src.append(src.ravel())
+            self.j_dst.append(dst)
+            self.j_src.append(self.e_src[cl["cc"]].ravel())
         self.J = self.R = self.Jc = None
+
+    def _reduced(self, ix: np.ndarray):
+        """For rows of camera unknowns ix (m, n): each row's distinct reduced variables
+        (m, L, padded with the row's first) and, for the rows' expansions e_idx[ix]
+        (m, n, W), their flat places in a J of shape (m, n, L)."""
+        m, n = ix.shape
+        W, n_red = self.e_idx.shape[1], self.n_red
+        key = (np.arange(m)[:, None, None] * n_red + self.e_idx[ix]).ravel()
+        uniq, inv = np.unique(key, return_inverse=True)
+        row = uniq // n_red
+        first = np.searchsorted(row, np.arange(m))
+        pos = np.arange(len(uniq)) - first[row]
+        L = int(pos.max()) + 1
+        red = np.repeat((uniq[first] % n_red)[:, None], L, axis=1)
+        red[row, pos] = uniq % n_red
+        p = pos[inv.ravel()].reshape(m, n, W)
+        return red, ((np.arange(m)[:, None, None] * n + np.arange(n)[None, :, None]) * L + p).ravel()
 
     # -- per iteration --------------------------------------------------------------
 
@@ -202,14 +208,20 @@ class NullSpace:
             ia, ib = np.asarray(ia), np.asarray(ib)
             if (ia.size and ia.max() >= self.n_u) or (ib.size and ib.max() >= self.n_u):
                 return None
-            m, na, nb, W = ia.shape[0], ia.shape[1], ib.shape[1], self.e_idx.shape[1]
-            got = g_red(self.e_idx[ia].reshape(m, na * W), self.e_idx[ib].reshape(m, nb * W))
-            if got is None:
-                return None
-            return np.einsum("maw,mawbv,mbv->mab", jflat[self.e_src[ia]], got.reshape(m, na, W, nb, W),
-                             jflat[self.e_src[ib]])
+            Ja, ra = self._j_of(ia, jflat)
+            Jb, rb = (Ja, ra) if ib is ia or np.array_equal(ia, ib) else self._j_of(ib, jflat)
+            got = g_red(ra, rb)
+            return None if got is None else Ja @ got @ np.swapaxes(Jb, 1, 2)
 
         return g
+
+    def _j_of(self, ix: np.ndarray, jflat: np.ndarray):
+        """J's rows for the camera unknowns ix (m, n) over their rows' reduced variables:
+        (J (m, n, L), the variables (m, L))."""
+        red, dst = self._reduced(ix)
+        m, n, L = ix.shape[0], ix.shape[1], red.shape[1]
+        J = np.bincount(dst, weights=jflat[self.e_src[ix]].ravel(), minlength=m * n * L).reshape(m, n, L)
+        return J, red
 
     def cluster_g(self, g_red, c: int):
         """(S^-1)_uu on cluster c's cc x cc: J_c S'^-1 J_c^T on its reduced variables."""

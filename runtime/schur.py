@@ -61,6 +61,14 @@ from .nullspace import NullSpace
 WIDE_LEVEL = 1 / 16
 
 
+#: The projection-centre conditions are taken out of S by their null space from this many
+#: variables of S on; below, its setup and per-iteration steps cost more than the smaller
+#: definite elimination saves. Developed method, whole run with and without it (in one
+#: process, alternating, median of 9-15): 4 x 1 models (43 variables) 1.18, 4 x 10 (412)
+#: 1.05, 6 x 10 (about 620) 0.98, 10 x 10 0.90, 20 x 20 0.86, 20 x 80 0.77.
+NULL_SPACE_FROM = 600
+
+
 class NotCovered(Exception):
     pass
 
@@ -309,10 +317,8 @@ class PointSchur:
         # normal matrix, negative definite: factored by Cholesky, of -S. The developed
         # method's projection-centre conditions make it indefinite; where their null space
         # can take them out (runtime/nullspace.py), what is factored is the definite S' of
-        # the remaining unknowns, else S by the LU path. An S of at most a leaf is one dense
-        # front either way, where the null space's setup costs more than its elimination
-        # saves (the 4-model strip: 15 ms against 13 ms).
-        self.nullspace = None if len(sn) <= LEAF else \
+        # the remaining unknowns, else S by the LU path (NULL_SPACE_FROM says where).
+        self.nullspace = None if len(sn) < NULL_SPACE_FROM else \
             NullSpace.of(fams, self.cam_groups, cam_of_col, len(cam_cols), self.clusters, nu)
         if self.nullspace is not None:
             ns_ = self.nullspace

@@ -14,9 +14,15 @@ from phototri.runtime.block import read_block
 from phototri.runtime.simulate import simulate
 
 
+@pytest.fixture(autouse=True)
+def everywhere(monkeypatch):
+    """The null space at any size of S (schur.NULL_SPACE_FROM is a choice of speed)."""
+    monkeypatch.setattr(schur, "NULL_SPACE_FROM", 0)
+
+
 @pytest.fixture(scope="module")
 def block(tmp_path_factory):
-    """24 models: S has about 250 variables, more than a leaf, so the null space is used."""
+    """24 models, four strips: several clusters, a first and a last model in every strip."""
     d = tmp_path_factory.mktemp("nullspace") / "blk"
     simulate(d, preset="paper-1", strips=4, models=6, seed=4)
     return read_block(d)
@@ -59,19 +65,19 @@ def test_the_solve_through_the_null_space_is_the_dense_solve(block, monkeypatch)
         assert np.abs(fast - dense).max() <= 1e-8 * np.abs(dense).max()
 
 
-def _run(block, monkeypatch, use_null_space: bool):
-    made = _schurs(monkeypatch)
-    if not use_null_space:
-        monkeypatch.setattr(nullspace.NullSpace, "of", classmethod(lambda cls, *a, **k: None))
-    res = pipeline.run(block, method="developed", full_correlation=False)
-    monkeypatch.undo()
+def _run(block, use_null_space: bool):
+    with pytest.MonkeyPatch.context() as mp:
+        made = _schurs(mp)
+        if not use_null_space:
+            mp.setattr(nullspace.NullSpace, "of", classmethod(lambda cls, *a, **k: None))
+        res = pipeline.run(block, method="developed", full_correlation=False)
     assert made and all((ps.nullspace is not None) == use_null_space for ps in made)
     return res
 
 
-def test_adjustment_and_cofactors_agree_with_the_lu_path(block, monkeypatch):
-    a = _run(block, monkeypatch, True)
-    b = _run(block, monkeypatch, False)
+def test_adjustment_and_cofactors_agree_with_the_lu_path(block):
+    a = _run(block, True)
+    b = _run(block, False)
     A, B = a.adjusted, b.adjusted
     assert len(A.history) == len(B.history) and abs(A.sigma0 - B.sigma0) <= 1e-9 * B.sigma0
     for p in B.points:
@@ -96,7 +102,7 @@ def test_a_rank_deficient_constraint_is_left_to_the_general_solver(block, monkey
     """Every constraint's own columns taken as rank deficient (the limit above 1): the
     elimination raises LinAlgError and the Gauss-Helmert solve falls back to its sparse QR,
     with the same adjustment."""
-    ref = _run(block, monkeypatch, True).adjusted
+    ref = _run(block, True).adjusted
     made = _schurs(monkeypatch)
     monkeypatch.setattr(nullspace, "RANK_TOL", 2.0)
     fell_back = []
@@ -111,3 +117,18 @@ def test_a_rank_deficient_constraint_is_left_to_the_general_solver(block, monkey
     assert made and made[0].nullspace is not None and fell_back and all(fell_back)
     for p in ref.points:
         assert np.abs(np.subtract(got.points[p], ref.points[p])).max() <= 1e-6
+
+
+def test_the_null_space_from_its_size_on(block, monkeypatch):
+    """Below NULL_SPACE_FROM variables of S the LU path on the whole S, from it on the null
+    space."""
+    made = _schurs(monkeypatch)
+    pipeline.run(block, method="developed", full_correlation=False)
+    n = len(made[0].cam_full)  # S's variables
+    used = []
+    for limit in (n + 1, n, 0):
+        monkeypatch.setattr(schur, "NULL_SPACE_FROM", limit)
+        before = len(made)
+        pipeline.run(block, method="developed", full_correlation=False)
+        used.append({ps.nullspace is not None for ps in made[before:]})
+    assert used == [{False}, {True}, {True}]
