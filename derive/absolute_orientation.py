@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .ir import Arg, Jacobian, Kernel, Output
+from .ir import Arg, Form, Jacobian, Kernel, Output
 from .rotation import SYSTEMS, AngleSystem, rotation_stages
 
 PH = sp.symbols("XH YH ZH", real=True)
@@ -39,30 +39,65 @@ def _angles(system: AngleSystem) -> Arg:
                f"model rotation ({', '.join(system.angles)}): ground = M0 @ model")
 
 
+def _turn_axes(system: AngleSystem, angles, m0: sp.Matrix) -> list[sp.Matrix]:
+    """n_k = M0^T e_k for each angle, e_k its axis in the ground frame (dM0/d(angle_k) =
+    [e_k]x M0, rotation.AngleSystem.axes), so that d(M0^T D)/d(angle_k) = (M0^T D) x n_k:
+    with M0 orthogonal, (dM0)^T D = -M0^T (e_k x D) = -(M0^T e_k) x (M0^T D). Each
+    component as M0's element symbols or as the trigonometric expression it simplifies
+    to, whichever is shorter (kappa's n is (0, 0, 1), the middle angle's two sines and
+    cosines of kappa)."""
+    M = system.matrix(angles)
+    by_symbol = [m0.T * e for e in system.axes(angles, m0)]
+    explicit = [(M.T * e).applyfunc(sp.trigsimp) for e in system.axes(angles, M)]
+    elements = dict(zip(m0, M))
+    out = []
+    for sym, expl in zip(by_symbol, explicit):
+        assert all(sp.simplify(a.subs(elements) - b) == 0 for a, b in zip(sym, expl))
+        out.append(sp.Matrix([a if sp.count_ops(a) <= sp.count_ops(b) else b for a, b in zip(sym, expl)]))
+    return out
+
+
 def forward_kernel(system: AngleSystem) -> Kernel:
     ang = _angles(system)
     ground = Arg("P_G", PG, "m", "ground coordinates (X_G, Y_G, Z_G) of the point", per_point=True)
     rot, m0, latex = rotation_stages(system, ang.symbols, "_0", "0")
     delta = sp.symbols("DX DY DZ", real=True)
     u = sp.symbols("u1 u2 u3", real=True)
+    out = sp.symbols("X Y Z", real=True)
     stages = rot + list(zip(delta, [g - h for g, h in zip(PG, PH)]))
     stages += list(zip(u, m0.T * sp.Matrix(delta)))
+    stages += list(zip(TM, (SCALE * x for x in u)))
+    # B by the partials of T = t M0^T D rather than the chain rule through M0's elements:
+    # dT/dD = t M0^T, dT/dt = u, dT/d(angle_k) = T x n_k (_turn_axes). The outputs are
+    # copies of T with these partials, so that every component of T is at hand for them.
+    n = _turn_axes(system, ang.symbols, m0)
+    Tm = sp.Matrix(TM)
+    turned = [Tm.cross(nk) for nk in n]
+    forms = {}
+    for i, o in enumerate(out):
+        part = {d: SCALE * m0[j, i] for j, d in enumerate(delta)}
+        part[SCALE] = u[i]
+        part.update({a: t[i] for a, t in zip(ang.symbols, turned)})
+        forms[o] = Form(partials=part)
+    stages += list(zip(out, TM))
     latex.update(LATEX)
     latex.update(system.latex_map("_0", "0"))
     latex.update({delta[0]: r"\Delta X", delta[1]: r"\Delta Y", delta[2]: r"\Delta Z",
-                  u[0]: "u_1", u[1]: "u_2", u[2]: "u_3"})
+                  u[0]: "u_1", u[1]: "u_2", u[2]: "u_3", out[0]: "X", out[1]: "Y", out[2]: "Z"})
     return Kernel(
         name=f"absolute_orientation_{system.key}",
         family="absolute_orientation",
         summary=f"Model coordinates of a ground point and B_i (eqs 19-20), {system.name} angles.",
         doc=("T = t * M0^T (P_G - P_H), eq 19; B_i = dT/d(X_H, Y_H, Z_H, angles, t, X_G, Y_G, Z_G), "
-             f"eq 20. Angles: {system.doc}. Ground frame right-handed, metres."),
+             f"eq 20, with dT/d(angle_k) = T x (M0^T e_k), e_k the angle's axis. Angles: {system.doc}. "
+             "Ground frame right-handed, metres."),
         args=[ORIGIN, ang, SCALE_ARG, ground],
         stages=stages,
-        outputs=[Output("T", tuple(SCALE * s for s in u), "model units", "model coordinates (X, Y, Z)")],
+        outputs=[Output("T", out, "model units", "model coordinates (X, Y, Z)")],
         jacobians=[Jacobian("B", "T", ("P_H", "angles", "t", "P_G"),
                             "3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G")],
         latex=latex,
+        forms=forms,
     )
 
 

@@ -470,7 +470,8 @@ def doc_view(low: Lowered) -> dict:
     def tex(e):
         return sp.latex(e, symbol_names=names)
 
-    value_stages = [(tex(s), tex(e)) for s, e in k.stages]
+    # a stage that only renames another (a copy a Form is attached to) says nothing
+    value_stages = [(tex(s), tex(e)) for s, e in k.stages if not (e.is_Symbol and tex(e) == tex(s))]
     value_set = {s for s, _ in k.stages}
     # A stage with a Form (derive/ir.py) is listed again among the partials, as evaluated.
     defined = dict(k.stages)

@@ -26,9 +26,9 @@ extern "C" {
  * phototri_absolute_orientation_aok: Model coordinates of a ground point and B_i (eqs 19-20), alpha-omega-kappa angles.
  *
  * T = t * M0^T (P_G - P_H), eq 19; B_i = dT/d(X_H, Y_H, Z_H, angles, t, X_G, Y_G, Z_G), eq
- * 20. Angles: alpha-omega-kappa (the paper's system): M = R_y(alpha) R_x(omega)
- * R_z(kappa), R_y(alpha) = [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]]. Ground frame right-
- * handed, metres.
+ * 20, with dT/d(angle_k) = T x (M0^T e_k), e_k the angle's axis. Angles: alpha-omega-kappa
+ * (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha) = [[cos, 0,
+ * -sin], [0, 1, 0], [sin, 0, cos]]. Ground frame right-handed, metres.
  *
  * Inputs (const double *, row-major):
  *   P_H[3]         [m] ground coordinates (X_H, Y_H, Z_H) of the model origin
@@ -38,13 +38,13 @@ extern "C" {
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
- * Operations: 24 add/sub, 68 mul, 6 sin/cos/atan
+ * Operations: 17 add/sub, 44 mul, 6 sin/cos/atan
  */
 void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
 /* phototri_absolute_orientation_aok over n points: per-point inputs (P_G) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 20 add/sub, 38 mul. */
+ * shared by all n points and their work is done once. Operations per point: 13 add/sub, 22 mul. */
 void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
 /* CasADi external entry points (load with casadi.external("phototri_absolute_orientation_aok_casadi", path)):
@@ -132,8 +132,9 @@ int jac_phototri_ground_from_model_aok_casadi_work(long long int *sz_arg, long l
  * phototri_absolute_orientation_opk: Model coordinates of a ground point and B_i (eqs 19-20), omega-phi-kappa angles.
  *
  * T = t * M0^T (P_G - P_H), eq 19; B_i = dT/d(X_H, Y_H, Z_H, angles, t, X_G, Y_G, Z_G), eq
- * 20. Angles: omega-phi-kappa (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all
- * right-handed. Ground frame right-handed, metres.
+ * 20, with dT/d(angle_k) = T x (M0^T e_k), e_k the angle's axis. Angles: omega-phi-kappa
+ * (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-handed. Ground frame
+ * right-handed, metres.
  *
  * Inputs (const double *, row-major):
  *   P_H[3]         [m] ground coordinates (X_H, Y_H, Z_H) of the model origin
@@ -143,13 +144,13 @@ int jac_phototri_ground_from_model_aok_casadi_work(long long int *sz_arg, long l
  * Outputs (double *, row-major, all written):
  *   T[3]           3 values [model units]: model coordinates (X, Y, Z)
  *   B[30]          3x10 Jacobian, row-major: [10*i + j] = d T[i] / d col j; 3x10: B_i of eq 20, columns X_H, Y_H, Z_H, the three angles, t, X_G, Y_G, Z_G
- * Operations: 24 add/sub, 68 mul, 6 sin/cos/atan
+ * Operations: 17 add/sub, 44 mul, 6 sin/cos/atan
  */
 void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
 /* phototri_absolute_orientation_opk over n points: per-point inputs (P_G) and all outputs are
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
- * shared by all n points and their work is done once. Operations per point: 20 add/sub, 38 mul. */
+ * shared by all n points and their work is done once. Operations per point: 13 add/sub, 22 mul. */
 void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
 /* CasADi external entry points (load with casadi.external("phototri_absolute_orientation_opk_casadi", path)):
