@@ -44,9 +44,12 @@ def _front_flops(mf: multifrontal.Multifrontal) -> float:
 
 def structure(blk, method: str) -> dict:
     """The first PointSchur's S: its levels and its fronts, built aside from the arguments
-    PointSchur finds its levels with."""
+    PointSchur finds its levels with (in a run where every S counts as wider than a leaf:
+    PointSchur does not look for the levels of one that is not), and the elimination a
+    run as it is takes."""
     seen: dict = {}
     orig_levels, orig_init = schur.levels_of_cliques, schur.PointSchur.__init__
+    saved = schur.LEAF
 
     def levels(cliques, rows, cols, sn, n_sn, from_front=False):
         level = orig_levels(cliques, rows, cols, sn, n_sn, from_front=from_front)
@@ -61,11 +64,13 @@ def structure(blk, method: str) -> dict:
         orig_init(self, *a, **k)
         seen.setdefault("chosen", type(self.fronts).__name__)
 
-    schur.levels_of_cliques, schur.PointSchur.__init__ = levels, init
     try:
+        schur.levels_of_cliques, schur.LEAF = levels, 0
+        pipeline.run(blk, method=method)
+        schur.levels_of_cliques, schur.LEAF, schur.PointSchur.__init__ = orig_levels, saved, init
         pipeline.run(blk, method=method)
     finally:
-        schur.levels_of_cliques, schur.PointSchur.__init__ = orig_levels, orig_init
+        schur.levels_of_cliques, schur.LEAF, schur.PointSchur.__init__ = orig_levels, saved, orig_init
     return seen
 
 

@@ -307,9 +307,12 @@ class PointSchur:
         # levels or by fronts (WIDE_LEVEL says which).
         cliques = [cl["cc"] for cl in self.clusters]
         definite = 0 if self.cam_groups else -1
-        level = levels_of_cliques(cliques, self.cam_r, self.cam_c, sn, n_sn, from_front=not self.cam_groups)
+        # an S of at most a leaf is one front whatever its levels: they are not searched for
+        # (a quarter of this setup on the 4-model strip)
+        level = None if len(sn) <= LEAF else levels_of_cliques(cliques, self.cam_r, self.cam_c, sn, n_sn,
+                                                               from_front=not self.cam_groups)
         widest = np.bincount(level).max() if level is not None else 0
-        if level is None or len(sn) <= LEAF or (widest > LEAF and widest > WIDE_LEVEL * len(sn)):
+        if level is None or (widest > LEAF and widest > WIDE_LEVEL * len(sn)):
             self.fronts = Multifrontal(cliques, self.cam_r, self.cam_c, sn, n_sn, definite=definite)
         else:
             self.fronts = BlockTridiagonal(level, sn, definite=definite)
