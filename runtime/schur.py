@@ -169,7 +169,6 @@ class PointSchur:
         uniq, inv = _unique_rows(code)
         by_sig = np.argsort(inv, kind="stable")
         bounds = np.searchsorted(inv[by_sig], np.arange(len(uniq) + 1))
-        n_cl = len(uniq)
         ns_c = np.diff(bounds)
         kinds_c = []  # each cluster's (family, pattern) of its groups, in order
         for row in uniq.tolist():
@@ -213,6 +212,10 @@ class PointSchur:
         cs = np.cumsum(eno) - eno
         ecol = cs - cs[starts[ep]]
         esz, enn = sz_c[ec], nn_c[ec]
+        # every cluster's D and E lie in one flat array each, cluster after cluster: one
+        # scatter of each per iteration, not one per cluster
+        d_start = np.concatenate([[0], np.cumsum(ns_c * sz_c * sz_c)])
+        e_start = np.concatenate([[0], np.cumsum(ns_c * sz_c * nn_c)])
         cc_start = np.concatenate([[0], np.cumsum(ns_c * nn_c)])
         f_start = np.concatenate([[0], np.cumsum(ns_c * sz_c)])
         cc_all = np.empty(int(cc_start[-1]), dtype=np.int64)
@@ -220,7 +223,7 @@ class PointSchur:
         p_at = f_start[inv] + rank * sz_c[inv] + nK_c[inv]  # the point's own three rows, after its groups'
         fidx_all[p_at[:, None] + np.arange(3)] = n_cond + pstart[:, None] + np.arange(3)
         by_cluster = np.argsort(ec, kind="stable")
-        pieces = []  # per kind: its entries' cluster bounds and (d_dst, d_src, e_dst, e_src) arrays, by entry
+        d_dst, d_src, e_dst, e_src = [], [], [], []
         for kd in kind_list:
             fi, _ = kd
             own, other = kind_cols[kd]
@@ -228,30 +231,29 @@ class PointSchur:
             sel = by_cluster[ekind[by_cluster] == kind_id[kd]]
             if not len(sel):
                 continue
-            cl_bounds = np.searchsorted(ec[sel], np.arange(n_cl + 1))
             g, sz, nn = eg[sel], esz[sel][:, None, None], enn[sel][:, None, None]
             fcols = f["cols"][g]
             r = np.arange(k)
             rows = (off[sel][:, None] + r)[:, :, None]  # (n, k, 1) in D and E
             lc = (nK_c[ec[sel]][:, None] + fcols[:, own] - pstart[ep[sel]][:, None])[:, None, :]  # (n, 1, nl)
-            d0 = (ei[sel] * esz[sel] ** 2)[:, None, None]
+            d0 = (d_start[ec[sel]] + ei[sel] * esz[sel] ** 2)[:, None, None]
             gk = g[:, None] * k + r  # (n, k): the groups' rows in the family
             b_row = (b_off[fi] + gk * fcols.shape[1])[:, :, None]
             src = b_row + own
-            d_dst = [d0 + rows * sz + lc, d0 + lc * sz + rows]
-            d_src = [src, src]
+            d_dst += [d0 + rows * sz + lc, d0 + lc * sz + rows]
+            d_src += [src, src]
             if f["has_a"]:
                 d_dst.append(d0 + rows * sz + rows.reshape(-1, 1, k))
                 d_src.append(q_off[fi] + gk[:, :, None] * k + r)
-            e0 = (ei[sel] * esz[sel] * enn[sel] + ecol[sel])[:, None, None]
-            pieces.append((cl_bounds, d_dst, d_src, [e0 + rows * nn + np.arange(len(other))], [b_row + other]))
+            e0 = (e_start[ec[sel]] + ei[sel] * esz[sel] * enn[sel] + ecol[sel])[:, None, None]
+            e_dst.append(e0 + rows * nn + np.arange(len(other)))
+            e_src.append(b_row + other)
             cc_all[(cc_start[ec[sel]] + ei[sel] * enn[sel] + ecol[sel])[:, None] + np.arange(len(other))] = \
                 cam_of_col[fcols[:, other]]
             fidx_all[(f_start[ec[sel]] + ei[sel] * esz[sel] + off[sel])[:, None] + r] = f["rows"][g]
 
-        def gather(c, which):
-            return np.concatenate([x[cb[c]:cb[c + 1]].ravel() for cb, *arrs in pieces for x in arrs[which]])
-
+        self.d_dst, self.d_src, self.e_dst, self.e_src = _flat(d_dst), _flat(d_src), _flat(e_dst), _flat(e_src)
+        self.d_size, self.e_size = int(d_start[-1]), int(e_start[-1])
         self.clusters = []
         for c, kinds in enumerate(kinds_c):
             pts = by_sig[bounds[c]:bounds[c + 1]]
@@ -264,7 +266,7 @@ class PointSchur:
             self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn,
                                       cc=cc_all[cc_start[c]:cc_start[c + 1]].reshape(ns, nn),
                                       fidx=fidx_all[f_start[c]:f_start[c + 1]].reshape(ns, sz),
-                                      d_dst=gather(c, 0), d_src=gather(c, 1), e_dst=gather(c, 2), e_src=gather(c, 3)))
+                                      d=(int(d_start[c]), int(d_start[c + 1])), e=(int(e_start[c]), int(e_start[c + 1]))))
         # the entries of S: every pair within a cluster's cc (not written out: millions), and
         # those of the camera groups
         S_r, S_c = [], []
@@ -338,16 +340,16 @@ class PointSchur:
         vals = np.empty(len(self.place))
         at = 0
         self.Dinv, self.Y, self.T = [], [], []
-        # one gather per cluster and matrix from the positions __init__ worked out
+        # D and E of every cluster by one scatter each, to the positions __init__ worked out
         src = np.concatenate([b.ravel() for b in fB] + [q.ravel() for q in fQ if q is not None])
+        D_all = np.zeros(self.d_size)
+        D_all[self.d_dst] = src[self.d_src]
+        E_all = np.zeros(self.e_size)
+        E_all[self.e_dst] = src[self.e_src]
         for cl in self.clusters:
             ns, sz, nn = cl["ns"], cl["sz"], cl["nn"]
-            D = np.zeros(ns * sz * sz)
-            D[cl["d_dst"]] = src[cl["d_src"]]
-            D = D.reshape(ns, sz, sz)
-            E = np.zeros(ns * sz * nn)
-            E[cl["e_dst"]] = src[cl["e_src"]]
-            E = E.reshape(ns, sz, nn)
+            D = D_all[cl["d"][0]:cl["d"][1]].reshape(ns, sz, sz)
+            E = E_all[cl["e"][0]:cl["e"][1]].reshape(ns, sz, nn)
             Dinv = np.linalg.inv(D)
             Y = Dinv @ E
             # T = -E^T Y written in place into vals: no copy of its millions of entries
@@ -366,6 +368,7 @@ class PointSchur:
                 cam_v.append(fQ[fi][gc].ravel())
         self.cam_v = np.concatenate(cam_v) if cam_v else np.zeros(0)
         vals[at:] = self.cam_v
+        del D_all, E_all, D, E  # not held through the factorisation of S (30 MB at 1600 models)
         self.fronts.factor_placed(self.place, vals)
         self.ready = True
 
