@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .developed import AdjustmentError
-from .gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, correlation, wants_full
+from .gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, correlation, q_of, wants_full
 from .result import Adjusted, PhotoOrientation, Residual
 
 
@@ -154,6 +154,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     cov_all[:, 0, 0], cov_all[:, 1, 1] = sx**2, sy**2
     cov_all[:, 0, 1] = cov_all[:, 1, 0] = rho * sx * sy
     eye = np.broadcast_to(np.eye(2), (len(xy_all), 2, 2)).copy()
+    q_all = q_of(eye, cov_all)  # A and S of the image rows are the same every iteration
 
     def batches(u):
         # one batch of all image observations (photo by photo): the same rows of the
@@ -161,7 +162,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
         (pred,), (J,) = kernels.evaluate_segments(f"collinearity_{angles}", (("xy", ("P_S", "angles", "P_G")),), counts,
                                                   P_G=u[pcols], P_S=u[phcols[:, :3]], angles=u[phcols[:, 3:6]],
                                                   interior=interior)
-        out = [Batch(cols_all, -J, xy_all - pred, eye, cov_all)]
+        out = [Batch(cols_all, -J, xy_all - pred, eye, cov_all, q_all)]
         if ctrl:
             out.append(ctrl_at(u))
         return out

@@ -25,16 +25,25 @@ from .linalg import KKT, selected_inverse_blocktridiagonal
 from .schur import NotCovered, PointSchur
 
 
+def q_of(A: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """Q = A S A^T per group, (n, k, k)."""
+    # (A S) A^T as two batched products: einsum of three operands sums the triple
+    # products in one loop, 1.5-5x slower (the bundle's 10^5 groups: 90 ms against 30)
+    return (A @ S) @ np.swapaxes(A, 1, 2)
+
+
 @dataclass
 class Batch:
     """One iteration's linearisation of like groups; not modified once built (Q() keeps
-    its product: the solve, omega() and the accuracy estimate each ask for it)."""
+    its product: the solve, omega() and the accuracy estimate each ask for it). q: Q
+    given by the caller, q_of(A, S) of these A and S, for batches whose A and S stay the
+    same over the iterations (the bundle's image rows, control), so that it is formed once."""
     cols: np.ndarray             # (n, c) unknown columns
     B: np.ndarray                # (n, k, c)
     W: np.ndarray                # (n, k)
     A: np.ndarray | None = None  # (n, k, m)
     S: np.ndarray | None = None  # (n, m, m)
-    _q: np.ndarray | None = field(default=None, init=False, repr=False, compare=False)
+    q: np.ndarray | None = field(default=None, repr=False, compare=False)
 
     @property
     def n(self) -> int:
@@ -47,11 +56,9 @@ class Batch:
     def Q(self) -> np.ndarray | None:
         if self.A is None:
             return None
-        if self._q is None:
-            # (A S) A^T as two batched products: einsum of three operands sums the triple
-            # products in one loop, 1.5-5x slower (the bundle's 10^5 groups: 90 ms against 30)
-            self._q = (self.A @ self.S) @ np.swapaxes(self.A, 1, 2)
-        return self._q
+        if self.q is None:
+            self.q = q_of(self.A, self.S)
+        return self.q
 
 
 #: Up to this many unknowns the full correlation matrix is formed by default (it is dense).
@@ -97,9 +104,10 @@ def control_batches(rows: list[tuple[int, float, float]]):
     var = np.array([v for _, _, v in rows])
     n = len(rows)
     B, A, S = np.ones((n, 1, 1)), -np.ones((n, 1, 1)), var.reshape(n, 1, 1)
+    q = q_of(A, S)
 
     def at(u: np.ndarray) -> Batch:
-        return Batch(cols, B, (u[cols[:, 0]] - value)[:, None], A, S)
+        return Batch(cols, B, (u[cols[:, 0]] - value)[:, None], A, S, q)
 
     return at
 

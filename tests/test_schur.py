@@ -172,6 +172,26 @@ def test_batch_q_is_kept_and_the_solve_the_same_whoever_asked_first(block):
     du2, _ = GH.GaussHelmert(fresh, lay.n_unknown, points=points).solve(fresh)
     assert np.array_equal(du, du2)
 
+
+@pytest.mark.parametrize("method", ["bundle", "classical", "developed"])
+def test_a_q_given_with_the_batch_is_that_of_its_a_and_s_every_iteration(block, method, monkeypatch):
+    """The bundle's image rows and the control batches come with their Q formed once for
+    all iterations (Batch.q): in every iteration it is q_of of the batch's own A and S."""
+    seen = []
+    orig = GH.GaussHelmert.solve
+
+    def spy(self, batches):
+        seen.append([(b.q is not None, b) for b in batches if b.A is not None])
+        return orig(self, batches)
+
+    monkeypatch.setattr(GH.GaussHelmert, "solve", spy)
+    pipeline.run(block, method=method)
+    assert len(seen) >= 2
+    given = [b for it in seen for had, b in it if had]
+    assert given and (method != "bundle" or len(given) == 2 * len(seen))
+    for b in given:
+        assert np.array_equal(b.Q(), GH.q_of(b.A, b.S))
+
 def test_levels_from_cliques_are_those_of_their_pairs():
     """The point elimination's levels from each point's members (levels_of_cliques) against
     levels_of on every pair of them, written out; with a few entries outside the cliques
