@@ -88,17 +88,19 @@ def starts(block, models, start, kernels):
     warnings = []
     obs = list(block.observations)
     rays: dict[str, set] = {}
-    obs_of: dict[str, list] = {}
     for o in obs:
         rays.setdefault(o.point, set()).add(o.photo)
-        obs_of.setdefault(o.photo, []).append(o)
     photo_angles = {}
     have = [photo for photo in sorted(block.photos) if photo in rot]
     if have:  # all photos in one evaluate_segments: a kernels.values() call per photo cost more than its angles
         (a,), _ = kernels.evaluate_segments(f"angles_from_rotation_{angles}", (), np.ones(len(have), dtype=np.int64),
                                             M=np.stack([rot[photo] for photo in have]))
         photo_angles = dict(zip(have, a))
-    for photo in sorted(set(block.photos) - set(photo_angles)):
+    alone = sorted(set(block.photos) - set(photo_angles))
+    obs_of: dict[str, list] = {}
+    for o in obs if alone else ():  # only a photo in no model needs its observations
+        obs_of.setdefault(o.photo, []).append(o)
+    for photo in alone:
         mine = [o for o in obs_of.get(photo, ()) if o.point in points]
         if len(mine) < 4:
             warnings.append(f"photo '{photo}' is in no model and sees only {len(mine)} points with starting values; "
@@ -153,7 +155,8 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     cov_all = np.empty((len(stacked), 2, 2))
     cov_all[:, 0, 0], cov_all[:, 1, 1] = sx**2, sy**2
     cov_all[:, 0, 1] = cov_all[:, 1, 0] = rho * sx * sy
-    eye = np.broadcast_to(np.eye(2), (len(xy_all), 2, 2)).copy()
+    eye = np.zeros((len(xy_all), 2, 2))
+    eye[:, 0, 0] = eye[:, 1, 1] = 1.0
     q_all = q_of(eye, cov_all)  # A and S of the image rows are the same every iteration
 
     def batches(u):
@@ -172,7 +175,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     if gh.redundancy < 0:
         raise AdjustmentError("too little control for the datum")
     history, converged = [], False
-    point_cols = np.array([c + k for c in point_col.values() for k in range(3)])
+    point_cols = (np.fromiter(point_col.values(), np.int64, len(point_col))[:, None] + np.arange(3)).ravel()
     for it in range(1, block.options.max_iterations + 1):
         if it > 1:
             bs = batches(u)
@@ -198,7 +201,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     want_full = wants_full(n_unknown, full_correlation)
     blocks, full_q, qvv = gh.cofactors(bs, groups, want_full, {0})
     s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
-    v = gh.corrections(bs[0], Ks[0])
+    v = v_all  # the corrections of the last iteration's bs and Ks: the adjusted ones
     sigma_v = np.sqrt(np.maximum(qvv[0], 0))
     r = np.clip(qvv[0] / np.diagonal(cov_all, axis1=1, axis2=2), 0.0, 1.0)
     residuals = [Residual(o.photo, o.point, o.model or "", vi, si, ri) for o, vi, si, ri in zip(stacked, v, sigma_v, r)]
@@ -211,11 +214,9 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     names = ANGLE_NAMES[angles]
     labels = [""] * n_unknown
     for ph, c in photo_col.items():
-        for k, a in enumerate(("X_S", "Y_S", "Z_S") + names):
-            labels[c + k] = f"photo {ph} {a}"
+        labels[c:c + 6] = [f"photo {ph} {a}" for a in ("X_S", "Y_S", "Z_S") + names]
     for p, c in point_col.items():
-        for k, a in enumerate("XYZ"):
-            labels[c + k] = f"point {p} {a}"
+        labels[c:c + 3] = [f"point {p} {a}" for a in "XYZ"]
     return Adjusted("bundle", {p: u[c:c + 3].copy() for p, c in point_col.items()},
                     {p: s2 * blocks[("point", p)] for p in point_col}, photos, {}, residuals, sigma0, gh.redundancy,
                     gh.n_cond, n_unknown, history, converged, omega, corr, labels, warnings=warnings,

@@ -68,6 +68,26 @@ def test_bundle_reproduces_a_published_result_to_the_printed_digits():
             assert np.round(got[(ph, p)], 4) + 0.0 == pytest.approx(np.array(v) + 0.0, abs=1e-12), (ph, p)
 
 
+def test_the_bundle_takes_a_photo_in_no_model_from_a_resection(tmp_path):
+    """A photo in no model that sees enough points with starting values enters the bundle
+    from a space resection (bundle.starts): here p06 measures what p05 does (rows without a
+    model), so it comes out where p05 does."""
+    import shutil
+
+    d = tmp_path / "blk"
+    shutil.copytree(ROOT / "examples" / "paper-1", d)
+    (d / "photos.csv").write_text((d / "photos.csv").read_text() + "p06,1\n")
+    rows = (d / "image_points.csv").read_text().splitlines()
+    copied = ["," + ",".join(["p06"] + r.split(",")[2:]) for r in rows[1:] if r.split(",")[1] == "p05"]
+    assert len(copied) >= 4
+    (d / "image_points.csv").write_text("\n".join(rows + copied) + "\n")
+    res = pipeline.run(read_block(d), method="bundle")
+    assert not any("left out of the bundle" in w for w in res.warnings)
+    p05, p06 = res.photos["p05"], res.photos["p06"]
+    assert np.abs(p06.centre - p05.centre).max() < 1e-6
+    assert np.abs(p06.angles - p05.angles).max() < 1e-9
+
+
 @pytest.mark.parametrize("method", METHODS)
 def test_every_method_runs_from_the_command_line_with_the_same_outputs(tmp_path, method):
     out = tmp_path / method
