@@ -170,10 +170,9 @@ class GaussHelmert:
 
     def solve(self, batches: list[Batch]):
         """du and the correlates K of every batch (n, k)."""
-        W = np.zeros(self.n_cond)
+        rhs = np.zeros(self.n_cond + self.n_unknown)  # (-W, 0); the batches' rows cover the conditions
         for b, r0 in zip(batches, self.offsets):
-            W[r0:r0 + b.n * b.k] = b.W.ravel()
-        rhs = np.concatenate([-W, np.zeros(self.n_unknown)])
+            np.negative(b.W.ravel(), out=rhs[r0:r0 + b.n * b.k])
         x = None
         if self.schur is not None:
             try:
@@ -185,12 +184,12 @@ class GaussHelmert:
                 # elimination without pivoting across levels cannot take; the QR decides
                 self._factored = None
                 x = None
-        if x is None or not np.all(np.isfinite(x)):
+        if x is None or not np.isfinite(x).all():
             self._factored = None  # the cofactors must not reuse a factorisation the solve did not trust
             self._set_kkt(batches)
             x = self.kkt.solve(rhs[:, None])[:, 0]
-        if not np.all(np.isfinite(x)):
-            raise np.linalg.LinAlgError("singular")
+            if not np.isfinite(x).all():
+                raise np.linalg.LinAlgError("singular")
         K = [x[r0:r0 + b.n * b.k].reshape(b.n, b.k) for b, r0 in zip(batches, self.offsets)]
         return x[self.n_cond:], K
 

@@ -71,6 +71,21 @@ def _unique_rows(a: np.ndarray):
     return s[new], inv
 
 
+def _unique_codes(code: np.ndarray):
+    """The index of each distinct value's first occurrence, in increasing order of the
+    values, and each element's rank among them: np.unique(code, return_index=True,
+    return_inverse=True)'s last two, by one stable argsort (np.unique's own wrapping costs
+    more than the sort on a small block)."""
+    order = np.argsort(code, kind="stable")
+    s = code[order]
+    new = np.empty(len(s), dtype=bool)
+    new[:1] = True
+    np.not_equal(s[1:], s[:-1], out=new[1:])
+    inv = np.empty(len(s), dtype=np.int64)
+    inv[order] = np.cumsum(new) - 1
+    return order[new], inv
+
+
 def _flat(xs) -> np.ndarray:
     return np.concatenate([x.ravel() for x in xs])
 
@@ -126,7 +141,7 @@ class PointSchur:
             c = mask.shape[1]
             if c < 63:  # a pattern as the bits of one integer, the first column the highest: the rows' order
                 code = mask @ (np.int64(1) << np.arange(c - 1, -1, -1, dtype=np.int64))
-                _, first, pat_id = np.unique(code, return_index=True, return_inverse=True)
+                first, pat_id = _unique_codes(code)
                 pat = mask[first]
             else:
                 pat, pat_id = _unique_rows(mask)
@@ -134,7 +149,9 @@ class PointSchur:
             for pid, row in enumerate(pat):
                 kind_cols[fi, pid] = np.flatnonzero(row), np.flatnonzero(~row)
             g = np.flatnonzero(pmax >= 0)
-            per_point.append(np.stack([pmax[g], np.full(len(g), fi), g, pat_id[g]], axis=1))
+            e = np.empty((len(g), 4), dtype=np.int64)  # (point, family, group, pattern)
+            e[:, 0], e[:, 1], e[:, 2], e[:, 3] = pmax[g], fi, g, pat_id[g]
+            per_point.append(e)
             gc = np.flatnonzero(pmax < 0)
             if len(gc):
                 cam_groups.append((fi, gc))
@@ -150,8 +167,8 @@ class PointSchur:
         self.n_cam = n_cam
         self.cam_full = np.concatenate(cam_full)  # index in the full vector of each camera variable
 
-        entries = np.concatenate(per_point)
-        entries = entries[np.lexsort((entries[:, 2], entries[:, 1], entries[:, 0]))]
+        entries = np.concatenate(per_point)  # by family, then group: a stable sort by point keeps that order within a point
+        entries = entries[np.argsort(entries[:, 0], kind="stable")]
         starts = np.searchsorted(entries[:, 0], np.arange(n_pt + 1))
         if np.any(np.diff(starts) == 0):
             raise NotCovered("a point in no condition")
@@ -253,6 +270,7 @@ class PointSchur:
             fidx_all[(f_start[ec[sel]] + ei[sel] * esz[sel] + off[sel])[:, None] + r] = f["rows"][g]
 
         self.d_dst, self.d_src, self.e_dst, self.e_src = _flat(d_dst), _flat(d_src), _flat(e_dst), _flat(e_src)
+        self.cc_all = cc_all  # every cluster's cc (below), one after the other
         self.d_size, self.e_size = int(d_start[-1]), int(e_start[-1])
         self.clusters = []
         for c, kinds in enumerate(kinds_c):
@@ -375,13 +393,15 @@ class PointSchur:
     def _solve(self, rhs: np.ndarray) -> np.ndarray:
         """M^-1 rhs for a full-length rhs (conditions then unknowns)."""
         x = np.zeros_like(rhs)
-        rc = rhs[self.cam_full].copy()
-        ys = []
+        rc = rhs[self.cam_full]
+        ys, yr = [], []
         for cl, Dinv, Y in zip(self.clusters, self.Dinv, self.Y):
             rp = rhs[cl["fidx"]]
             ys.append(np.einsum("nij,nj->ni", Dinv, rp))
-            # r_c - E^T D^-1 r_p = r_c - Y^T r_p (D symmetric)
-            np.add.at(rc, cl["cc"].ravel(), -np.einsum("nij,ni->nj", Y, rp).ravel())
+            yr.append(np.einsum("nij,ni->nj", Y, rp).ravel())
+        # r_c - E^T D^-1 r_p = r_c - Y^T r_p (D symmetric): one subtract.at over the clusters'
+        # cc (cc_all), subtracting in the order a call per cluster did
+        np.subtract.at(rc, self.cc_all, np.concatenate(yr))
         xc = self.fronts.solve(rc)
         x[self.cam_full] = xc
         for cl, Y, y in zip(self.clusters, self.Y, ys):
