@@ -192,6 +192,7 @@ def test_a_q_given_with_the_batch_is_that_of_its_a_and_s_every_iteration(block, 
     for b in given:
         assert np.array_equal(b.Q(), GH.q_of(b.A, b.S))
 
+
 def test_levels_from_cliques_are_those_of_their_pairs():
     """The point elimination's levels from each point's members (levels_of_cliques) against
     levels_of on every pair of them, written out; with a few entries outside the cliques
