@@ -76,11 +76,28 @@ class NotCovered(Exception):
 def _eliminator(cliques, rows, cols, sn, n_sn: int, definite: int):
     """S's elimination by levels or by fronts (WIDE_LEVEL says which). Levels grown from a
     whole front only for a definite S (linalg.levels_of_cliques)."""
-    level = levels_of_cliques(cliques, rows, cols, sn, n_sn, from_front=definite != 0)
+    # an S of at most a leaf is one front whatever its levels: they are not searched for
+    # (a quarter of PointSchur's setup on the 4-model strip)
+    level = None if len(sn) <= LEAF else levels_of_cliques(cliques, rows, cols, sn, n_sn, from_front=definite != 0)
     widest = np.bincount(level).max() if level is not None else 0
-    if level is None or len(sn) <= LEAF or (widest > LEAF and widest > WIDE_LEVEL * len(sn)):
+    if level is None or (widest > LEAF and widest > WIDE_LEVEL * len(sn)):
         return Multifrontal(cliques, rows, cols, sn, n_sn, definite=definite)
     return BlockTridiagonal(level, sn, definite=definite)
+
+
+def _unique_codes(code: np.ndarray):
+    """The index of each distinct value's first occurrence, in increasing order of the
+    values, and each element's rank among them: np.unique(code, return_index=True,
+    return_inverse=True)'s last two, by one stable argsort (np.unique's own wrapping costs
+    more than the sort on a small block)."""
+    order = np.argsort(code, kind="stable")
+    s = code[order]
+    new = np.empty(len(s), dtype=bool)
+    new[:1] = True
+    np.not_equal(s[1:], s[:-1], out=new[1:])
+    inv = np.empty(len(s), dtype=np.int64)
+    inv[order] = np.cumsum(new) - 1
+    return order[new], inv
 
 
 def _flat(xs) -> np.ndarray:
@@ -138,7 +155,7 @@ class PointSchur:
             c = mask.shape[1]
             if c < 63:  # a pattern as the bits of one integer, the first column the highest: the rows' order
                 code = mask @ (np.int64(1) << np.arange(c - 1, -1, -1, dtype=np.int64))
-                _, first, pat_id = np.unique(code, return_index=True, return_inverse=True)
+                first, pat_id = _unique_codes(code)
                 pat = mask[first]
             else:
                 pat, pat_id = unique_rows(mask)
@@ -146,7 +163,9 @@ class PointSchur:
             for pid, row in enumerate(pat):
                 kind_cols[fi, pid] = np.flatnonzero(row), np.flatnonzero(~row)
             g = np.flatnonzero(pmax >= 0)
-            per_point.append(np.stack([pmax[g], np.full(len(g), fi), g, pat_id[g]], axis=1))
+            e = np.empty((len(g), 4), dtype=np.int64)  # (point, family, group, pattern)
+            e[:, 0], e[:, 1], e[:, 2], e[:, 3] = pmax[g], fi, g, pat_id[g]
+            per_point.append(e)
             gc = np.flatnonzero(pmax < 0)
             if len(gc):
                 cam_groups.append((fi, gc))
@@ -162,8 +181,8 @@ class PointSchur:
         self.n_cam = n_cam
         self.cam_full = np.concatenate(cam_full)  # index in the full vector of each camera variable
 
-        entries = np.concatenate(per_point)
-        entries = entries[np.lexsort((entries[:, 2], entries[:, 1], entries[:, 0]))]
+        entries = np.concatenate(per_point)  # by family, then group: a stable sort by point keeps that order within a point
+        entries = entries[np.argsort(entries[:, 0], kind="stable")]
         starts = np.searchsorted(entries[:, 0], np.arange(n_pt + 1))
         if np.any(np.diff(starts) == 0):
             raise NotCovered("a point in no condition")
@@ -181,7 +200,6 @@ class PointSchur:
         uniq, inv = unique_rows(code)
         by_sig = np.argsort(inv, kind="stable")
         bounds = np.searchsorted(inv[by_sig], np.arange(len(uniq) + 1))
-        n_cl = len(uniq)
         ns_c = np.diff(bounds)
         kinds_c = []  # each cluster's (family, pattern) of its groups, in order
         for row in uniq.tolist():
@@ -225,6 +243,10 @@ class PointSchur:
         cs = np.cumsum(eno) - eno
         ecol = cs - cs[starts[ep]]
         esz, enn = sz_c[ec], nn_c[ec]
+        # every cluster's D and E lie in one flat array each, cluster after cluster: one
+        # scatter of each per iteration, not one per cluster
+        d_start = np.concatenate([[0], np.cumsum(ns_c * sz_c * sz_c)])
+        e_start = np.concatenate([[0], np.cumsum(ns_c * sz_c * nn_c)])
         cc_start = np.concatenate([[0], np.cumsum(ns_c * nn_c)])
         f_start = np.concatenate([[0], np.cumsum(ns_c * sz_c)])
         cc_all = np.empty(int(cc_start[-1]), dtype=np.int64)
@@ -232,7 +254,7 @@ class PointSchur:
         p_at = f_start[inv] + rank * sz_c[inv] + nK_c[inv]  # the point's own three rows, after its groups'
         fidx_all[p_at[:, None] + np.arange(3)] = n_cond + pstart[:, None] + np.arange(3)
         by_cluster = np.argsort(ec, kind="stable")
-        pieces = []  # per kind: its entries' cluster bounds and (d_dst, d_src, e_dst, e_src) arrays, by entry
+        d_dst, d_src, e_dst, e_src = [], [], [], []
         for kd in kind_list:
             fi, _ = kd
             own, other = kind_cols[kd]
@@ -240,30 +262,30 @@ class PointSchur:
             sel = by_cluster[ekind[by_cluster] == kind_id[kd]]
             if not len(sel):
                 continue
-            cl_bounds = np.searchsorted(ec[sel], np.arange(n_cl + 1))
             g, sz, nn = eg[sel], esz[sel][:, None, None], enn[sel][:, None, None]
             fcols = f["cols"][g]
             r = np.arange(k)
             rows = (off[sel][:, None] + r)[:, :, None]  # (n, k, 1) in D and E
             lc = (nK_c[ec[sel]][:, None] + fcols[:, own] - pstart[ep[sel]][:, None])[:, None, :]  # (n, 1, nl)
-            d0 = (ei[sel] * esz[sel] ** 2)[:, None, None]
+            d0 = (d_start[ec[sel]] + ei[sel] * esz[sel] ** 2)[:, None, None]
             gk = g[:, None] * k + r  # (n, k): the groups' rows in the family
             b_row = (b_off[fi] + gk * fcols.shape[1])[:, :, None]
             src = b_row + own
-            d_dst = [d0 + rows * sz + lc, d0 + lc * sz + rows]
-            d_src = [src, src]
+            d_dst += [d0 + rows * sz + lc, d0 + lc * sz + rows]
+            d_src += [src, src]
             if f["has_a"]:
                 d_dst.append(d0 + rows * sz + rows.reshape(-1, 1, k))
                 d_src.append(q_off[fi] + gk[:, :, None] * k + r)
-            e0 = (ei[sel] * esz[sel] * enn[sel] + ecol[sel])[:, None, None]
-            pieces.append((cl_bounds, d_dst, d_src, [e0 + rows * nn + np.arange(len(other))], [b_row + other]))
+            e0 = (e_start[ec[sel]] + ei[sel] * esz[sel] * enn[sel] + ecol[sel])[:, None, None]
+            e_dst.append(e0 + rows * nn + np.arange(len(other)))
+            e_src.append(b_row + other)
             cc_all[(cc_start[ec[sel]] + ei[sel] * enn[sel] + ecol[sel])[:, None] + np.arange(len(other))] = \
                 cam_of_col[fcols[:, other]]
             fidx_all[(f_start[ec[sel]] + ei[sel] * esz[sel] + off[sel])[:, None] + r] = f["rows"][g]
 
-        def gather(c, which):
-            return np.concatenate([x[cb[c]:cb[c + 1]].ravel() for cb, *arrs in pieces for x in arrs[which]])
-
+        self.d_dst, self.d_src, self.e_dst, self.e_src = _flat(d_dst), _flat(d_src), _flat(e_dst), _flat(e_src)
+        self.cc_all = cc_all  # every cluster's cc (below), one after the other
+        self.d_size, self.e_size = int(d_start[-1]), int(e_start[-1])
         self.clusters = []
         for c, kinds in enumerate(kinds_c):
             pts = by_sig[bounds[c]:bounds[c + 1]]
@@ -276,7 +298,7 @@ class PointSchur:
             self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn,
                                       cc=cc_all[cc_start[c]:cc_start[c + 1]].reshape(ns, nn),
                                       fidx=fidx_all[f_start[c]:f_start[c + 1]].reshape(ns, sz),
-                                      d_dst=gather(c, 0), d_src=gather(c, 1), e_dst=gather(c, 2), e_src=gather(c, 3)))
+                                      d=(int(d_start[c]), int(d_start[c + 1])), e=(int(e_start[c]), int(e_start[c + 1]))))
         # the entries of S: every pair within a cluster's cc (not written out: millions), and
         # those of the camera groups
         S_r, S_c = [], []
@@ -350,16 +372,16 @@ class PointSchur:
         vals = np.empty(len(self.place)) if self.nullspace is None else None
         at = 0
         self.Dinv, self.Y, self.T = [], [], []
-        # one gather per cluster and matrix from the positions __init__ worked out
+        # D and E of every cluster by one scatter each, to the positions __init__ worked out
         src = np.concatenate([b.ravel() for b in fB] + [q.ravel() for q in fQ if q is not None])
+        D_all = np.zeros(self.d_size)
+        D_all[self.d_dst] = src[self.d_src]
+        E_all = np.zeros(self.e_size)
+        E_all[self.e_dst] = src[self.e_src]
         for cl in self.clusters:
             ns, sz, nn = cl["ns"], cl["sz"], cl["nn"]
-            D = np.zeros(ns * sz * sz)
-            D[cl["d_dst"]] = src[cl["d_src"]]
-            D = D.reshape(ns, sz, sz)
-            E = np.zeros(ns * sz * nn)
-            E[cl["e_dst"]] = src[cl["e_src"]]
-            E = E.reshape(ns, sz, nn)
+            D = D_all[cl["d"][0]:cl["d"][1]].reshape(ns, sz, sz)
+            E = E_all[cl["e"][0]:cl["e"][1]].reshape(ns, sz, nn)
             Dinv = np.linalg.inv(D)
             Y = Dinv @ E
             # T = -E^T Y written in place into vals: no copy of its millions of entries
@@ -382,19 +404,22 @@ class PointSchur:
             vals[at:] = self.cam_v
         else:
             vals = self.nullspace.reduce(fB, self.T)
+        del D_all, E_all, D, E  # not held through the factorisation of S (30 MB at 1600 models)
         self.fronts.factor_placed(self.place, vals)
         self.ready = True
 
     def _solve(self, rhs: np.ndarray) -> np.ndarray:
         """M^-1 rhs for a full-length rhs (conditions then unknowns)."""
         x = np.zeros_like(rhs)
-        rc = rhs[self.cam_full].copy()
-        ys = []
+        rc = rhs[self.cam_full]
+        ys, yr = [], []
         for cl, Dinv, Y in zip(self.clusters, self.Dinv, self.Y):
             rp = rhs[cl["fidx"]]
             ys.append(np.einsum("nij,nj->ni", Dinv, rp))
-            # r_c - E^T D^-1 r_p = r_c - Y^T r_p (D symmetric)
-            np.add.at(rc, cl["cc"].ravel(), -np.einsum("nij,ni->nj", Y, rp).ravel())
+            yr.append(np.einsum("nij,ni->nj", Y, rp).ravel())
+        # r_c - E^T D^-1 r_p = r_c - Y^T r_p (D symmetric): one subtract.at over the clusters'
+        # cc (cc_all), subtracting in the order a call per cluster did
+        np.subtract.at(rc, self.cc_all, np.concatenate(yr))
         if self.nullspace is None:
             xc = self.fronts.solve(rc)
         else:
