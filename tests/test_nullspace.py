@@ -20,12 +20,15 @@ def everywhere(monkeypatch):
     monkeypatch.setattr(schur, "NULL_SPACE_FROM", 0)
 
 
-@pytest.fixture(scope="module")
-def block(tmp_path_factory):
-    """24 models, four strips: several clusters, a first and a last model in every strip."""
+@pytest.fixture(scope="module", params=["alpha-omega-kappa", "omega-phi-kappa"])
+def block(tmp_path_factory, request):
+    """24 models, four strips: several clusters, a first and a last model in every strip;
+    in both angle systems (their axes, hence J, differ)."""
     d = tmp_path_factory.mktemp("nullspace") / "blk"
-    simulate(d, preset="paper-1", strips=4, models=6, seed=4)
-    return read_block(d)
+    simulate(d, preset="paper-1", strips=4, models=6, seed=4, angles=request.param)
+    blk = read_block(d)
+    assert blk.options.angles == {"alpha-omega-kappa": "aok", "omega-phi-kappa": "opk"}[request.param]
+    return blk
 
 
 def _schurs(monkeypatch):
