@@ -62,10 +62,11 @@ WIDE_LEVEL = 1 / 16
 
 
 #: The projection-centre conditions are taken out of S by their null space from this many
-#: variables of S on; below, its setup and per-iteration steps cost more than the smaller
-#: definite elimination saves. Developed method, whole run with and without it (in one
-#: process, alternating, median of 9-15): 4 x 1 models (43 variables) 1.18, 4 x 10 (412)
-#: 1.05, 6 x 10 (about 620) 0.98, 10 x 10 0.90, 20 x 20 0.86, 20 x 80 0.77.
+#: variables of S on; below, its setup and per-iteration steps cost about what the smaller
+#: definite elimination saves. bench/null_space.py (the developed method's whole run with
+#: and without, alternating in one process; two runs, at the commit that added it): 1 x 4
+#: models (43 variables) 1.26 and 1.17, 4 x 10 (412) 0.91 and 1.04, 6 x 10 (618) 1.04 and
+#: 1.01, 10 x 10 (1030) 0.82 and 0.90, 20 x 20 0.79, 20 x 80 0.70.
 NULL_SPACE_FROM = 600
 
 
