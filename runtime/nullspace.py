@@ -39,10 +39,10 @@ import numpy as np
 
 from .linalg import unique_rows
 
-#: B_O counts as rank deficient (no elimination: runtime/schur.py's LU path decides) when
-#: its smallest singular value, columns scaled to unit length, is below this times its
-#: largest. A model's base and scale give about 1e-1 (sigma_min / sigma_max of the
-#: 400-model developed block's groups, all above 0.05).
+#: B_O counts as rank deficient when its smallest singular value, columns scaled to unit
+#: length, is below this times its largest: reduce() raises LinAlgError and the iteration
+#: goes to the Gauss-Helmert solve's sparse QR. On the 400-model bench block every group's
+#: ratio is between 0.70 and 0.81.
 RANK_TOL = 1e-10
 
 

@@ -24,8 +24,9 @@ normal equations B^T Q^-1 B. The bundle's and the classical method's S (no camer
 is minus their reduced normal matrix, negative definite: its levels or fronts are factored
 by Cholesky, of -S. The developed method's projection-centre conditions, the camera groups,
 are taken out of S by their null space (runtime/nullspace.py), which leaves a negative
-definite S' of the other unknowns for the same Cholesky path; where that does not apply
-(a small S, a rank-deficient constraint), S is factored with pivoting within each block.
+definite S' of the other unknowns for the same Cholesky path. A small S (NULL_SPACE_FROM)
+is factored whole, with pivoting within each block; a constraint found rank deficient in an
+iteration leaves that iteration to the general sparse QR (the caller's fallback).
 
 Everything that depends only on which unknowns the groups involve -- the clusters, the
 pattern of S, its levels or fronts, where each entry lands -- is computed once per structure
