@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .block import Block
-from .gauss_helmert import Batch, GaussHelmert, control_batch, control_rows, corrections_of
+from .gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, corrections_of
 from .kernels import Kernels
 from .models import StereoModel
 from .start import Start
@@ -157,6 +157,7 @@ class _Stack:
         self.cols = np.concatenate([self.mcols[np.repeat(np.arange(len(models)), self.ao_counts)], self.ao_cols],
                                    axis=1)  # (N + M, 10)
         self.ao_first = ao_first
+        self.control_at = control_batches(lay.control) if lay.control else None
 
 
 def _batches(models, lay: Layout, u, lam, f, angles, kernels, st: _Stack | None = None):
@@ -182,8 +183,8 @@ def _batches(models, lay: Layout, u, lam, f, angles, kernels, st: _Stack | None 
         point_batch[m.id] = len(batches)
         batches.append(Batch(st.cols[r0:rc], B[r0:rc], W[a:b], alpha[a:b], st.cov[a:b]))
         batches.append(Batch(st.cols[rc:rc + 1], B[rc:rc + 1], st.base[j][None] - T_ao[rc:rc + 1]))
-    if lay.control:
-        batches.append(control_batch(lay.control, u))
+    if st.control_at is not None:
+        batches.append(st.control_at(u))
     return batches, point_batch, alphas
 
 

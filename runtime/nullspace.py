@@ -52,12 +52,10 @@ class NullSpace:
     than its conditions)."""
 
     @classmethod
-    def of(cls, fams, cam_groups, cam_of_col: np.ndarray, n_u: int, clusters, n_unknown: int):
+    def of(cls, fams, cam_groups, cam_of_col: np.ndarray, n_u: int, clusters, count: np.ndarray):
+        """count: per unknown column, in how many camera groups it stands (1: a group's own)."""
         if not cam_groups or any(fams[fi]["has_a"] for fi, _, _ in cam_groups):
             return None
-        count = np.zeros(n_unknown, dtype=np.int64)
-        for fi, gc, _ in cam_groups:
-            np.add.at(count, fams[fi]["cols"][gc].ravel(), 1)
         batches = []
         for fi, gc, rk in cam_groups:
             cols = fams[fi]["cols"][gc]
@@ -112,7 +110,7 @@ class NullSpace:
             self.ccr.append(ccr)
             self.j_dst.append(dst)
             self.j_src.append(self.e_src[cl["cc"]].ravel())
-        self.J = self.R = self.Jc = None
+        self.J = self.R = self.Jc = self.jflat = None
 
     def _reduced(self, ix: np.ndarray):
         """For rows of camera unknowns ix (m, n): each row's distinct reduced variables
@@ -153,14 +151,18 @@ class NullSpace:
             N = d[:, :, None] * V[:, :, k:]
             self.R.append(R)
             self.J.append(np.concatenate([N, -(R @ BX)], axis=2))
-        jflat = np.concatenate([J.ravel() for J in self.J] + [np.array([1.0, 0.0])])
+        self.jflat = np.concatenate([J.ravel() for J in self.J] + [np.array([1.0, 0.0])])
         self.Jc, out = [], []
         for ccr, dst, src, Tc in zip(self.ccr, self.j_dst, self.j_src, T):
-            ns, nn, L = Tc.shape[0], Tc.shape[1], ccr.shape[1]
-            Jc = np.bincount(dst, weights=jflat[src], minlength=ns * nn * L).reshape(ns, nn, L)
+            Jc = self._j(dst, src, Tc.shape[:2] + ccr.shape[1:])
             self.Jc.append(Jc)
             out.append((np.swapaxes(Jc, 1, 2) @ Tc @ Jc).ravel())
         return np.concatenate(out)
+
+    def _j(self, dst: np.ndarray, src: np.ndarray, shape) -> np.ndarray:
+        """J's rows (m, n, L) from the places dst of _reduced and the Jflat entries src
+        (the pads add 0)."""
+        return np.bincount(dst, weights=self.jflat[src.ravel()], minlength=int(np.prod(shape))).reshape(shape)
 
     def _s_uu(self, x: np.ndarray, clusters, T) -> np.ndarray:
         """S_uu x."""
@@ -200,28 +202,26 @@ class NullSpace:
 
     def g(self, g_red):
         """(S^-1)_uu's entries (m, na, nb) for index arrays of camera unknowns, from the
-        selected inverse g_red of S'; None where g_red has not the pairs, or for a
-        correlate's index (not asked by the cofactors of these groups: they have no Q)."""
-        jflat = np.concatenate([J.ravel() for J in self.J] + [np.array([1.0, 0.0])])
+        selected inverse g_red of S' (at the J of the last reduce()); None where g_red has
+        not the pairs, or for a correlate's index (not asked by the cofactors of these
+        groups: they have no Q)."""
 
         def g(ia, ib):
             ia, ib = np.asarray(ia), np.asarray(ib)
             if (ia.size and ia.max() >= self.n_u) or (ib.size and ib.max() >= self.n_u):
                 return None
-            Ja, ra = self._j_of(ia, jflat)
-            Jb, rb = (Ja, ra) if ib is ia or np.array_equal(ia, ib) else self._j_of(ib, jflat)
+            Ja, ra = self._j_of(ia)
+            Jb, rb = (Ja, ra) if ib is ia or np.array_equal(ia, ib) else self._j_of(ib)
             got = g_red(ra, rb)
             return None if got is None else Ja @ got @ np.swapaxes(Jb, 1, 2)
 
         return g
 
-    def _j_of(self, ix: np.ndarray, jflat: np.ndarray):
+    def _j_of(self, ix: np.ndarray):
         """J's rows for the camera unknowns ix (m, n) over their rows' reduced variables:
         (J (m, n, L), the variables (m, L))."""
         red, dst = self._reduced(ix)
-        m, n, L = ix.shape[0], ix.shape[1], red.shape[1]
-        J = np.bincount(dst, weights=jflat[self.e_src[ix]].ravel(), minlength=m * n * L).reshape(m, n, L)
-        return J, red
+        return self._j(dst, self.e_src[ix], ix.shape + red.shape[1:]), red
 
     def cluster_g(self, g_red, c: int):
         """(S^-1)_uu on cluster c's cc x cc: J_c S'^-1 J_c^T on its reduced variables."""

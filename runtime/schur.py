@@ -318,38 +318,24 @@ class PointSchur:
         none = [np.zeros(0, dtype=np.int64)]
         self.cam_r, self.cam_c = np.concatenate(S_r + none), np.concatenate(S_c + none)
 
-        # supernodes: a camera group's correlates with the columns only it involves (a
-        # projection centre's conditions and the centre they alone fix: together a regular
-        # block, where either alone has a zero diagonal); every other variable on its own
-        sn = np.full(n_cam, -1, dtype=np.int64)
-        n_sn = 0
+        # per unknown column, in how many camera groups it stands (1: the group's own)
         count = np.zeros(nu, dtype=np.int64)
         for fi, gc, _ in self.cam_groups:
             np.add.at(count, fams[fi]["cols"][gc].ravel(), 1)
-        for fi, gc, rk in self.cam_groups:
-            cols = fams[fi]["cols"][gc]
-            for j in range(len(gc)):
-                sn[rk[j]] = n_sn
-                own = cam_of_col[cols[j][count[cols[j]] == 1]]
-                own = own[own >= 0]
-                sn[own[sn[own] < 0]] = n_sn
-                n_sn += 1
-        free = np.flatnonzero(sn < 0)
-        sn[free] = n_sn + np.arange(len(free))
-        n_sn += len(free)
         # without camera groups (the bundle, the classical method) S is minus the reduced
         # normal matrix, negative definite: factored by Cholesky, of -S. The developed
         # method's projection-centre conditions make it indefinite; where their null space
         # can take them out (runtime/nullspace.py), what is factored is the definite S' of
         # the remaining unknowns, else S by the LU path (NULL_SPACE_FROM says where).
-        self.nullspace = None if len(sn) < NULL_SPACE_FROM else \
-            NullSpace.of(fams, self.cam_groups, cam_of_col, len(cam_cols), self.clusters, nu)
+        self.nullspace = None if n_cam < NULL_SPACE_FROM else \
+            NullSpace.of(fams, self.cam_groups, cam_of_col, len(cam_cols), self.clusters, count)
         if self.nullspace is not None:
             ns_ = self.nullspace
             none = np.zeros(0, dtype=np.int64)
             self.fronts = _eliminator(ns_.ccr, none, none, np.arange(ns_.n_red), ns_.n_red, definite=-1)
             self.place = np.concatenate([self.fronts.places(c[:, :, None], c[:, None, :]).ravel() for c in ns_.ccr])
         else:
+            sn, n_sn = self._supernodes(count)
             cliques = [cl["cc"] for cl in self.clusters]
             self.fronts = _eliminator(cliques, self.cam_r, self.cam_c, sn, n_sn, definite=0 if self.cam_groups else -1)
             # where each cluster's entries (T of _factor, (ns, nn, nn)) and the camera groups'
@@ -357,6 +343,25 @@ class PointSchur:
             self.place = np.concatenate([self.fronts.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()
                                          for cl in self.clusters] + [self.fronts.places(self.cam_r, self.cam_c)])
         self.ready = False
+
+    def _supernodes(self, count: np.ndarray):
+        """S's supernodes and their number: a camera group's correlates with the columns only
+        it involves (a projection centre's conditions and the centre they alone fix:
+        together a regular block, where either alone has a zero diagonal); every other
+        variable on its own."""
+        sn = np.full(self.n_cam, -1, dtype=np.int64)
+        n_sn = 0
+        for fi, gc, rk in self.cam_groups:
+            cols = self.fams[fi]["cols"][gc]
+            for j in range(len(gc)):
+                sn[rk[j]] = n_sn
+                own = self.cam_of_col[cols[j][count[cols[j]] == 1]]
+                own = own[own >= 0]
+                sn[own[sn[own] < 0]] = n_sn
+                n_sn += 1
+        free = np.flatnonzero(sn < 0)
+        sn[free] = n_sn + np.arange(len(free))
+        return sn, n_sn + len(free)
 
     # -- per iteration --------------------------------------------------------------
 
