@@ -42,7 +42,7 @@ from .linalg import unique_rows
 #: B_O counts as rank deficient when its smallest singular value, columns scaled to unit
 #: length, is below this times its largest: reduce() raises LinAlgError and the iteration
 #: goes to the Gauss-Helmert solve's sparse QR. On the 400-model bench block every group's
-#: ratio is between 0.70 and 0.81.
+#: ratio was between 0.70 and 0.81 (a scratch run).
 RANK_TOL = 1e-10
 
 

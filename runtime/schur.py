@@ -79,7 +79,7 @@ def _eliminator(cliques, rows, cols, sn, n_sn: int, definite: int):
     """S's elimination by levels or by fronts (WIDE_LEVEL says which). Levels grown from a
     whole front only for a definite S (linalg.levels_of_cliques)."""
     # an S of at most a leaf is one front whatever its levels: they are not searched for
-    # (a quarter of PointSchur's setup on the 4-model strip)
+    # (the search was a quarter of PointSchur's setup on the 4-model strip, the helper's scratch profile)
     level = None if len(sn) <= LEAF else levels_of_cliques(cliques, rows, cols, sn, n_sn, from_front=definite != 0)
     widest = np.bincount(level).max() if level is not None else 0
     if level is None or (widest > LEAF and widest > WIDE_LEVEL * len(sn)):
