@@ -230,6 +230,12 @@ def _equilibration(S: np.ndarray):
     return s, float(((s @ A) * s).max())
 
 
+def _lower_symmetric(A: np.ndarray) -> np.ndarray:
+    """The symmetric matrix whose lower triangle A holds."""
+    L = np.tril(A)
+    return L + np.tril(L, -1).T
+
+
 def _scaled_condition(S: np.ndarray, Sinv: np.ndarray) -> float:
     """cond_1 of R^-1/2 S R^-1/2 (_equilibration), from the inverse already at hand: O(n^2)."""
     s, a = _equilibration(S)
@@ -318,6 +324,7 @@ class BlockTridiagonal:
         if lapack is not None:
             try:
                 self._factor_cholesky(D, lapack)
+                self.U = None  # selected_inverse() has W from V: buf (D and U) is let go
                 return
             except _NotDefinite:
                 self.L = self.V = None
@@ -329,15 +336,17 @@ class BlockTridiagonal:
         sign = float(self.definite)
         self.L, self.V = [], []
         for i in range(self.n_lev):
-            Mi = sign * D[i] if i == 0 else sign * D[i] - self.V[i - 1].T @ self.V[i - 1]  # syrk
-            try:
-                Li = np.linalg.cholesky(Mi)
-            except np.linalg.LinAlgError:
-                raise _NotDefinite from None
+            # M_i in a fresh array (D stays for the LU path if this one gives up): its lower
+            # triangle gets the update and then the factor in place, the upper keeps sign D_i
+            Li = sign * D[i]
+            if i:
+                lapack.syrk_lower(Li, self.V[i - 1])
             # the same singularity test as the LU path's, cond_1 of the equilibrated level,
             # by LAPACK's estimate from the factor of s M s, whose factor is s L
-            s, anorm = _equilibration(Mi)
-            if not lapack.rcond(np.ascontiguousarray(s[:, None] * Li), anorm) * SINGULAR_CONDITION >= 1.0:
+            s, anorm = _equilibration(_lower_symmetric(Li))
+            if lapack.cholesky_lower(Li) != 0:
+                raise _NotDefinite
+            if not lapack.rcond(s[:, None] * Li, anorm) * SINGULAR_CONDITION >= 1.0:
                 raise np.linalg.LinAlgError("singular level")  # also a NaN estimate
             self.L.append(Li)
             if i + 1 < self.n_lev:
@@ -402,18 +411,24 @@ class BlockTridiagonal:
         if self.L is not None:  # after a Cholesky factor(): Sigma_i^-1 = sign M_i^-1, W_i = Sigma_i^-1 U_i
             lapack, sign = _lapack(), float(self.definite)
             self.Sinv = [sign * lapack.inverse(Li) for Li in self.L]
-            self.W = [self.Sinv[i] @ self.U[i] for i in range(n_lev - 1)]
+            # W_i = Sigma_i^-1 U_i = sign L_i^-T L_i^-1 U_i = L_i^-T V_i
+            self.W = self.V[:n_lev - 1]
+            for Li, Wi in zip(self.L, self.W):
+                lapack.solve_lower(Li, Wi, transpose=True)
             self.L = self.V = None  # what the LU path's solve() needs is at hand: the memory back
-        Gd = [None] * n_lev
-        Go = [None] * max(n_lev - 1, 0)
-        Gd[-1] = self.Sinv[-1]
-        for i in range(n_lev - 2, -1, -1):
-            Go[i] = -self.W[i] @ Gd[i + 1]
-            Gd[i] = self.Sinv[i] - Go[i] @ self.W[i].T
+        # level i's rows of the inverse, [G_ii | G_i,i+1], one after the other in flat, each
+        # block computed in its place (no lists of blocks to join: 40 MB at 1600 models)
         width = size + np.concatenate([size[1:], [0]])
-        flat = np.concatenate([np.hstack([Gd[i]] + ([Go[i]] if i < n_lev - 1 else [])).ravel()
-                               for i in range(n_lev)])
         off = np.concatenate([[0], np.cumsum(size * width)])
+        flat = np.empty(int(off[-1]))
+        rows = [flat[off[i]:off[i + 1]].reshape(size[i], width[i]) for i in range(n_lev)]
+        rows[-1][:] = self.Sinv[-1]
+        for i in range(n_lev - 2, -1, -1):
+            Gd, Go = rows[i][:, :size[i]], rows[i][:, size[i]:]
+            np.matmul(self.W[i], rows[i + 1][:, :size[i + 1]], out=Go)
+            np.negative(Go, out=Go)
+            np.matmul(Go, self.W[i].T, out=Gd)
+            np.subtract(self.Sinv[i], Gd, out=Gd)
 
         # an entry (x, y) with level[x] <= level[y] is at row_of[x] + pos[y] in flat, plus
         # size[level[x]] when y is in the next level; per variable once, so that g does only
@@ -468,8 +483,8 @@ class _Lapack:
     Fortran reads as their transposes: a lower triangular L (C) is the upper triangular
     L^T (Fortran), hence the 'U's and the right-hand-side forms below."""
 
-    def __init__(self, trsm, pocon, potri):
-        self._trsm, self._pocon, self._potri = trsm, pocon, potri
+    def __init__(self, trsm, pocon, potri, potrf, syrk):
+        self._trsm, self._pocon, self._potri, self._potrf, self._syrk = trsm, pocon, potri, potrf, syrk
 
     @staticmethod
     def _i(v):
@@ -487,6 +502,27 @@ class _Lapack:
         self._trsm(b"R", b"U", b"T" if transpose else b"N", b"N", self._i(k), self._i(n), ctypes.byref(one),
                    L.ctypes.data_as(ctypes.c_void_p), self._i(n), B.ctypes.data_as(ctypes.c_void_p),
                    self._i(k), 1, 1, 1, 1)
+
+    def cholesky_lower(self, A: np.ndarray) -> int:
+        """A's lower triangle <- its Cholesky factor L (A = L L^T), in place; the upper
+        triangle is not touched (nor read). A symmetric, C-contiguous: Fortran's upper
+        triangle. LAPACK's info: 0, or > 0 where A is not positive definite."""
+        assert A.flags.c_contiguous and A.dtype == np.float64
+        n = A.shape[0]
+        info = ctypes.c_int64(0)
+        self._potrf(b"U", self._i(n), A.ctypes.data_as(ctypes.c_void_p), self._i(max(n, 1)), ctypes.byref(info), 1)
+        return info.value
+
+    def syrk_lower(self, C: np.ndarray, V: np.ndarray) -> None:
+        """C's lower triangle <- that of C - V^T V, in place (V (k, n), C (n, n), both
+        C-contiguous): Fortran's C_F - A A^T with A = V^T (n, k), on C_F's upper triangle."""
+        assert C.flags.c_contiguous and V.flags.c_contiguous and V.shape[1] == C.shape[0]
+        n, k = C.shape[0], V.shape[0]
+        if n == 0 or k == 0:
+            return
+        self._syrk(b"U", b"N", self._i(n), self._i(k), ctypes.byref(ctypes.c_double(-1.0)),
+                   V.ctypes.data_as(ctypes.c_void_p), self._i(n), ctypes.byref(ctypes.c_double(1.0)),
+                   C.ctypes.data_as(ctypes.c_void_p), self._i(n), 1, 1)
 
     def rcond(self, L: np.ndarray, anorm: float) -> float:
         """LAPACK's estimate of 1 / cond_1 of L L^T from its Cholesky factor L (C-contiguous),
@@ -531,7 +567,7 @@ def openblas_routines(*routines: str) -> list | None:
 def _lapack():
     """_Lapack on numpy's bundled OpenBLAS, or None (its symbols not found: the callers keep
     their pure-numpy path)."""
-    fns = openblas_routines("dtrsm", "dpocon", "dpotri")
+    fns = openblas_routines("dtrsm", "dpocon", "dpotri", "dpotrf", "dsyrk")
     return _Lapack(*fns) if fns else None
 
 
