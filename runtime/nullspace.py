@@ -223,8 +223,9 @@ class NullSpace:
         red, dst = self._reduced(ix)
         return self._j(dst, self.e_src[ix], ix.shape + red.shape[1:]), red
 
-    def cluster_g(self, g_red, c: int):
-        """(S^-1)_uu on cluster c's cc x cc: J_c S'^-1 J_c^T on its reduced variables."""
-        ccr, Jc = self.ccr[c], self.Jc[c]
+    def cluster_g(self, g_red, c: int, rows: slice = slice(None)):
+        """(S^-1)_uu on cluster c's cc x cc (those of its points in rows): J_c S'^-1 J_c^T
+        on its reduced variables."""
+        ccr, Jc = self.ccr[c][rows], self.Jc[c][rows]
         got = g_red(ccr, ccr)
         return None if got is None else Jc @ got @ np.swapaxes(Jc, 1, 2)

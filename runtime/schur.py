@@ -71,6 +71,10 @@ WIDE_LEVEL = 1 / 16
 NULL_SPACE_FROM = 600
 
 
+#: The cofactors take G's entries for this many of a cluster's (point, pair) at a time.
+COFACTOR_ENTRIES = 1 << 18
+
+
 class NotCovered(Exception):
     pass
 
@@ -378,7 +382,7 @@ class PointSchur:
                 fQ.append(None)
         vals = np.empty(len(self.place)) if self.nullspace is None else None
         at = 0
-        self.Dinv, self.Y, self.T = [], [], []
+        self.Dinv, self.Y, T_all = [], [], []
         # D and E of every cluster by one scatter each, to the positions __init__ worked out
         src = np.concatenate([b.ravel() for b in fB] + [q.ravel() for q in fQ if q is not None])
         D_all = np.zeros(self.d_size)
@@ -399,7 +403,7 @@ class PointSchur:
             at += T.size
             self.Dinv.append(Dinv)
             self.Y.append(Y)
-            self.T.append(T)
+            T_all.append(T)
         cam_v = []
         for fi, gc, rk in self.cam_groups:
             Bc = fB[fi][gc].ravel()
@@ -410,8 +414,11 @@ class PointSchur:
         if self.nullspace is None:
             vals[at:] = self.cam_v
         else:
-            vals = self.nullspace.reduce(fB, self.T)
-        del D_all, E_all, D, E  # not held through the factorisation of S (30 MB at 1600 models)
+            vals = self.nullspace.reduce(fB, T_all)
+        # the T blocks are kept only where the null space's solve needs them (S_uu x); the
+        # bundle's at 1600 models are 46 MB (_full makes its own)
+        self.T = T_all if self.nullspace is not None else None
+        del D_all, E_all, D, E, T_all  # not held through the factorisation of S (30 MB at 1600 models)
         self.fronts.factor_placed(self.place, vals)
         self.ready = True
 
@@ -473,18 +480,24 @@ class PointSchur:
         qkk = {fi: np.zeros((len(self.fams[fi]["rows"]), self.fams[fi]["k"], self.fams[fi]["k"])) for fi in qfams}
         key_of_point = {p: key for key, p in point_of.items()}
         for c, (cl, Dinv, Y) in enumerate(zip(self.clusters, self.Dinv, self.Y)):
-            nK = cl["nK"]
-            Gc = G(cl["cc"], cl["cc"]) if self.nullspace is None else self.nullspace.cluster_g(G_red, c)
-            if Gc is None:
-                return None
-            X = Dinv + Y @ Gc @ np.swapaxes(Y, 1, 2)
-            Xu = -X[:, nK:, nK:]
-            for p, x in zip(cl["pts"].tolist(), Xu):
-                if p in key_of_point:
-                    blocks[key_of_point[p]] = x
-            for fi, g, off, k, *_ in cl["parts"]:
-                if fi in qkk:
-                    qkk[fi][g] = X[:, off:off + k, off:off + k]
+            nK, nn = cl["nK"], cl["nn"]
+            # a few hundred thousand of G's entries at a time: its index arrays are
+            # temporaries of the same size, and the clusters' cc x cc millions
+            step = max(1, COFACTOR_ENTRIES // max(nn * nn, 1))
+            for a in range(0, cl["ns"], step):
+                sl = slice(a, a + step)
+                Gc = G(cl["cc"][sl], cl["cc"][sl]) if self.nullspace is None else \
+                    self.nullspace.cluster_g(G_red, c, sl)
+                if Gc is None:
+                    return None
+                X = Dinv[sl] + Y[sl] @ Gc @ np.swapaxes(Y[sl], 1, 2)
+                Xu = -X[:, nK:, nK:]
+                for p, x in zip(cl["pts"][sl].tolist(), Xu):
+                    if p in key_of_point:
+                        blocks[key_of_point[p]] = x
+                for fi, g, off, k, *_ in cl["parts"]:
+                    if fi in qkk:
+                        qkk[fi][g[sl]] = X[:, off:off + k, off:off + k]
         for fi, gc, rk in self.cam_groups:
             if fi in qkk:
                 Gk = G(rk, rk)
@@ -506,7 +519,9 @@ class PointSchur:
         nu, n_cam, n_pt = self.nu, self.n_cam, self.n_pt
         Sd = np.zeros((n_cam, n_cam))
         np.add.at(Sd, (self.cam_r, self.cam_c), self.cam_v)
-        for cl, T in zip(self.clusters, self.T):
+        for cl, Dinv, Y in zip(self.clusters, self.Dinv, self.Y):
+            # T = -E^T D^-1 E = -(D Y)^T Y, E = D Y from what the solve keeps
+            T = -np.swapaxes(np.linalg.solve(Dinv, Y), 1, 2) @ Y
             np.add.at(Sd, (cl["cc"][:, :, None], cl["cc"][:, None, :]), T)
         Gf = np.linalg.inv(Sd)
         ncu = len(self.cam_cols)

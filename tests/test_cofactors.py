@@ -10,6 +10,7 @@ import pytest
 
 from phototri.runtime import gauss_helmert as GH
 from phototri.runtime import pipeline
+from phototri.runtime import schur as schur_mod
 from phototri.runtime.block import read_block
 from phototri.runtime.simulate import simulate
 
@@ -21,8 +22,11 @@ def block(tmp_path_factory):
     return read_block(d)
 
 
+@pytest.mark.parametrize("one_point_at_a_time", [False, True])
 @pytest.mark.parametrize("method", ["developed", "classical", "bundle"])
-def test_schur_cofactors_equal_the_column_solves(block, method, monkeypatch):
+def test_schur_cofactors_equal_the_column_solves(block, method, one_point_at_a_time, monkeypatch):
+    if one_point_at_a_time:  # the clusters' cofactors in chunks of one point (schur.COFACTOR_ENTRIES)
+        monkeypatch.setattr(schur_mod, "COFACTOR_ENTRIES", 1)
     seen = []
     orig = GH.GaussHelmert.cofactors
 

@@ -101,6 +101,20 @@ def test_adjustment_and_cofactors_agree_with_the_lu_path(block):
     assert np.abs(va - vb).max() <= 1e-7 * np.abs(vb).max()
 
 
+def test_cofactors_a_point_at_a_time_are_those_at_once(block, monkeypatch):
+    """schur.COFACTOR_ENTRIES cuts the clusters into chunks; nullspace.cluster_g takes a
+    chunk's rows of J_c."""
+    a = _run(block, True).adjusted
+    monkeypatch.setattr(schur, "COFACTOR_ENTRIES", 1)
+    b = _run(block, True).adjusted
+    assert a.point_cov and set(a.point_cov) == set(b.point_cov)
+    for p in a.point_cov:
+        assert np.abs(a.point_cov[p] - b.point_cov[p]).max() <= 1e-12 * np.abs(a.point_cov[p]).max()
+    va = np.concatenate([r.sigma_v for r in a.residuals])
+    vb = np.concatenate([r.sigma_v for r in b.residuals])
+    assert np.all(np.isfinite(va)) and np.abs(va - vb).max() <= 1e-12 * np.abs(va).max()
+
+
 def test_a_rank_deficient_constraint_is_left_to_the_general_solver(block, monkeypatch):
     """Every constraint's own columns taken as rank deficient (the limit above 1): the
     elimination raises LinAlgError and the Gauss-Helmert solve falls back to its sparse QR,
