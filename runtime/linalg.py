@@ -230,6 +230,20 @@ def _equilibration(S: np.ndarray):
     return s, float(((s @ A) * s).max())
 
 
+def summed_into(buf: np.ndarray | None, n: int, place: np.ndarray, vals: np.ndarray) -> np.ndarray:
+    """The n sums of vals by their places (flat, of one length), in buf when it is given
+    (and of length n), else in a new array. Each iteration's factor() sums millions of
+    values (6e6 for the 1600-model bundle) into the same slots: np.add.at into a kept
+    buffer took 26 ms there where np.bincount, which makes a new 35 MB array each time,
+    took 39 ms (numpy 2.4, scratch) and in a fresh process more for its page faults."""
+    if buf is None or len(buf) != n:
+        buf = np.zeros(n)
+    else:
+        buf.fill(0.0)
+    np.add.at(buf, place.ravel(), vals)
+    return buf
+
+
 def _lower_symmetric(A: np.ndarray) -> np.ndarray:
     """The symmetric matrix whose lower triangle A holds."""
     L = np.tril(A)
@@ -295,6 +309,7 @@ class BlockTridiagonal:
             self.place = self.places(np.asarray(rows), np.asarray(cols))
         self.definite = definite
         self.Sinv = self.L = None
+        self._buf = None  # the summed values, kept from one factor to the next
 
     def places(self, rows, cols):
         """Where in the level blocks each entry (rows, cols) lands -- index arrays that
@@ -313,7 +328,7 @@ class BlockTridiagonal:
 
     def factor_placed(self, place, vals) -> None:
         """factor() from values placed by places() (flat, of one length)."""
-        buf = np.bincount(place.ravel(), weights=vals, minlength=self.total + 1)
+        self._buf = buf = summed_into(self._buf, self.total + 1, place, vals)
         size = self.size
         self.U = [buf[self.u_off[i]:self.u_off[i] + size[i] * size[i + 1]].reshape(size[i], size[i + 1])
                   for i in range(self.n_lev - 1)]
@@ -324,7 +339,7 @@ class BlockTridiagonal:
         if lapack is not None:
             try:
                 self._factor_cholesky(D, lapack)
-                self.U = None  # selected_inverse() has W from V: buf (D and U) is let go
+                self.U = None  # selected_inverse() has W from V
                 return
             except _NotDefinite:
                 self.L = self.V = None

@@ -349,6 +349,7 @@ class Multifrontal:
         self._col = np.where(at >= 0, at + sub[:, None].astype(np.int32), np.int32(-1)).reshape(-1)
         self.definite = definite
         self.R = self.Sinv = self.W = None
+        self._buf = None  # the summed values, kept from one factor to the next
 
     def places(self, rows, cols):
         """As BlockTridiagonal.places: the flat slot of each entry (rows, cols) in the stored
@@ -363,15 +364,16 @@ class Multifrontal:
         indefinite one possibly also a leading block singular where the matrix is not)."""
         blas = _blas() if self.definite else None
         if blas is not None:
-            buf = np.bincount(place.ravel(), weights=vals, minlength=self.total + 1)
+            self._buf = buf = linalg.summed_into(self._buf, self.total + 1, place, vals)
             if self.definite < 0:
                 np.negative(buf, out=buf)
             try:
-                self._factor_cholesky(buf, blas)
+                self._factor_cholesky(buf, blas)  # in place: R's fronts are views of buf
                 return
             except linalg._NotDefinite:
                 self.R = None
-        self._factor_lu(np.bincount(place.ravel(), weights=vals, minlength=self.total + 1))
+        self._buf = linalg.summed_into(self._buf, self.total + 1, place, vals)
+        self._factor_lu(self._buf)
 
     def _assemble(self, buf, t, upd):
         """Front t's own rows (a view of buf) and its update block, the children's updates added."""
