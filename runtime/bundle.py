@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .developed import AdjustmentError
-from .gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, correlation, q_of, wants_full
+from .gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, correlation, wants_full
 from .result import Adjusted, PhotoOrientation, Residual
 
 
@@ -157,7 +157,7 @@ def solve(block, models, start, kernels, log=None, full_correlation=None) -> Adj
     cov_all[:, 0, 1] = cov_all[:, 1, 0] = rho * sx * sy
     eye = np.zeros((len(xy_all), 2, 2))
     eye[:, 0, 0] = eye[:, 1, 1] = 1.0
-    q_all = q_of(eye, cov_all)  # A and S of the image rows are the same every iteration
+    q_all = cov_all  # Q = A S A^T with A = I, the same every iteration
 
     def batches(u):
         # one batch of all image observations (photo by photo): the same rows of the

@@ -244,8 +244,8 @@ def summed_into(buf: np.ndarray | None, n: int, place: np.ndarray, vals: np.ndar
     return buf
 
 
-def _lower_symmetric(A: np.ndarray) -> np.ndarray:
-    """The symmetric matrix whose lower triangle A holds."""
+def symmetric_from_lower(A: np.ndarray) -> np.ndarray:
+    """The symmetric matrix whose lower triangle A holds (of a C upper triangle: pass A.T)."""
     L = np.tril(A)
     return L + np.tril(L, -1).T
 
@@ -358,7 +358,7 @@ class BlockTridiagonal:
                 lapack.syrk_lower(Li, self.V[i - 1])
             # the same singularity test as the LU path's, cond_1 of the equilibrated level,
             # by LAPACK's estimate from the factor of s M s, whose factor is s L
-            s, anorm = _equilibration(_lower_symmetric(Li))
+            s, anorm = _equilibration(symmetric_from_lower(Li))
             if lapack.cholesky_lower(Li) != 0:
                 raise _NotDefinite
             if not lapack.rcond(s[:, None] * Li, anorm) * SINGULAR_CONDITION >= 1.0:
@@ -427,7 +427,7 @@ class BlockTridiagonal:
             lapack, sign = _lapack(), float(self.definite)
             self.Sinv = [sign * lapack.inverse(Li) for Li in self.L]
             # W_i = Sigma_i^-1 U_i = sign L_i^-T L_i^-1 U_i = L_i^-T V_i
-            self.W = self.V[:n_lev - 1]
+            self.W = self.V
             for Li, Wi in zip(self.L, self.W):
                 lapack.solve_lower(Li, Wi, transpose=True)
             self.L = self.V = None  # what the LU path's solve() needs is at hand: the memory back

@@ -256,12 +256,6 @@ def _blas():
     return _Blas(*fns) if fns else None
 
 
-def _upper_symmetric(A: np.ndarray) -> np.ndarray:
-    """The symmetric matrix whose upper triangle A holds."""
-    U = np.triu(A)
-    return U + np.triu(U, 1).T
-
-
 class Multifrontal:
     """S (symmetric, fixed pattern: the entries (rows, cols), both triangles, and every pair
     within a row of each clique array) factored by fronts in nested-dissection order.
@@ -402,7 +396,7 @@ class Multifrontal:
         for t in range(self.n_front):
             R, C = self._assemble(buf, t, upd)
             nv = self.nv[t]
-            s, anorm = linalg._equilibration(_upper_symmetric(R[:, :nv]))
+            s, anorm = linalg._equilibration(linalg.symmetric_from_lower(R[:, :nv].T))
             if blas.potrf(R, nv) != 0:
                 self.R = None
                 raise linalg._NotDefinite
@@ -422,7 +416,7 @@ class Multifrontal:
         for t in range(self.n_front):
             R, C = self._assemble(buf, t, upd)
             nv = self.nv[t]
-            Si = _upper_symmetric(R[:, :nv])
+            Si = linalg.symmetric_from_lower(R[:, :nv].T)
             Sinv = np.linalg.inv(Si)
             if not np.all(np.isfinite(Sinv)) or linalg._scaled_condition(Si, Sinv) > linalg.SINGULAR_CONDITION:
                 self.Sinv = self.W = None
