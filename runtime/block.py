@@ -49,6 +49,7 @@ class Options:
     tolerance_m: float = 1e-4
     max_iterations: int = 20
     shared_rows: str = "copy"           # copy | shared: how a row without model_id serves its models
+    accelerate: bool = True             # the developed method's secant step (runtime/secant.py); false: the plain iteration
 
     @property
     def angles_name(self) -> str:
@@ -253,7 +254,7 @@ RAW_SETTINGS = {"camera": {"f_mm", "x0_mm", "y0_mm", "sigma_mm", "fiducials", "d
 
 def _settings(doc: dict, problems: _Problems):
     known = {"camera": {"f_mm", "x0_mm", "y0_mm", "sigma_mm"},
-             "options": {"angles", "tolerance_m", "max_iterations", "shared_rows"},
+             "options": {"angles", "tolerance_m", "max_iterations", "shared_rows", "accelerate"},
              "ground": {"axes", "earth_curvature", "refraction"}}
     known.update(RAW_SETTINGS)
     for section, value in doc.items():
@@ -295,10 +296,11 @@ def _settings(doc: dict, problems: _Problems):
     if axes not in AXES:
         problems.add("block.toml", None, "ground.axes", f"{axes!r} (expected one of {', '.join(AXES)})")
     flags = {}
-    for key in ("earth_curvature", "refraction"):
-        v = gr.get(key, False)
+    for section, key, default in (("ground", "earth_curvature", False), ("ground", "refraction", False),
+                                  ("options", "accelerate", True)):
+        v = doc.get(section, {}).get(key, default)
         if not isinstance(v, bool):
-            problems.add("block.toml", None, f"ground.{key}", f"{v!r} (expected true or false)")
+            problems.add("block.toml", None, f"{section}.{key}", f"{v!r} (expected true or false)")
         flags[key] = bool(v)
     tol = num("options", "tolerance_m", 1e-4, positive=True)
     maxit = opt.get("max_iterations", 20)
@@ -312,7 +314,8 @@ def _settings(doc: dict, problems: _Problems):
     if None in (f, x0, y0, sigma, tol) or angles not in ANGLE_SYSTEMS or axes not in AXES:
         return None, None
     return (Camera(f, x0, y0, sigma),
-            Options(ANGLE_SYSTEMS[angles], axes, flags["earth_curvature"], flags["refraction"], tol, maxit, shared))
+            Options(ANGLE_SYSTEMS[angles], axes, flags["earth_curvature"], flags["refraction"], tol, maxit, shared,
+                    flags["accelerate"]))
 
 
 def read_block(path: str | Path) -> Block:

@@ -22,7 +22,9 @@ P_G - lambda_G = 0. runtime/gauss_helmert.py solves them.
 Iterations re-evaluate T and alpha at the adjusted measurements lambda + V; they stop
 when the RMS corrections M_x, M_y, M_z of the space coordinates (alpha V, in metres on
 the ground) agree between two successive iterations and the unknowns no longer move
-(the paper's criterion, tolerance options.tolerance_m).
+(the paper's criterion, tolerance options.tolerance_m). Between iterations a secant step
+(runtime/secant.py, options.accelerate) shortens the way where the iteration converges
+slowly; the criterion is the plain step's, so the solution is the paper's.
 """
 
 from __future__ import annotations
@@ -35,6 +37,7 @@ from .block import Block
 from .gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, corrections_of
 from .kernels import Kernels
 from .models import StereoModel
+from .secant import Secant
 from .start import Start
 
 
@@ -205,6 +208,9 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
     converged = False
     point_unknowns = (np.array(list(lay.point_col.values()), dtype=np.int64)[:, None] + np.arange(3)).ravel()
     pb = [point_batch[m.id] for m in models]
+    # options.accelerate: the iteration's fixed point by fewer steps (runtime/secant.py); the
+    # criterion below is always the plain step's, and the last step is a plain one
+    secant = Secant(point_unknowns) if block.options.accelerate else None
     for it in range(1, block.options.max_iterations + 1):
         if it > 1:
             batches, point_batch, alphas = _batches(models, lay, u, lam, f, angles, kernels, st)
@@ -213,6 +219,7 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
         except np.linalg.LinAlgError:
             raise AdjustmentError("the normal equations are singular: the datum is not fixed (too little control, "
                                   "or a part of the block not connected to it)") from None
+        x = np.concatenate([u, (lam - st.obs).ravel()])
         u = u + du
         alpha = np.concatenate([batches[i].A for i in pb])
         v = corrections_of(st.cov, alpha, np.concatenate([Ks[i] for i in pb]))
@@ -235,6 +242,11 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
             converged = True
             break
         prev_M = M
+        if secant is not None and it < block.options.max_iterations:
+            nxt = secant.next(x, np.concatenate([u, v.ravel()]))
+            u, lam = nxt[:len(u)], st.obs + nxt[len(u):].reshape(v.shape)
+            if log and secant.gamma is not None:
+                log(f"  secant step, gamma {secant.gamma:.4f}")
     lam_d = {m.id: lam[st.first[j]:st.first[j + 1]].copy() for j, m in enumerate(models)}
     return Solution(lay, u, lam_d, {m.id: lam_d[m.id] - m.obs for m in models}, gh, batches, point_batch,
                     history, converged, sigma0, gh.redundancy, omega)

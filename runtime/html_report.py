@@ -103,7 +103,9 @@ def report_html(res, rep: dict, figures: dict[str, bytes], extra_sections: list[
         ("method", res.method), ("angles", b.options.angles_name), ("ground axes", axes),
         ("camera", f"f = {b.camera.f_mm} mm, principal point ({b.camera.x0_mm}, {b.camera.y0_mm}) mm, "
                    f"a-priori sigma {b.camera.sigma_mm} mm"),
-        ("tolerance", f"{b.options.tolerance_m} m, at most {b.options.max_iterations} iterations"),
+        ("tolerance", f"{b.options.tolerance_m} m, at most {b.options.max_iterations} iterations"
+                      + ("" if res.method != "developed" else
+                         f", secant step {'on' if b.options.accelerate else 'off'} (options.accelerate)")),
         ("corrections", f"earth curvature {b.options.earth_curvature}, refraction {b.options.refraction}"),
         ("size", f"{cnt['models']} models, {cnt['photos']} photos, {cnt['points']} points; "
                  f"{cnt['conditions']} conditions, {cnt['unknowns']} unknowns"),

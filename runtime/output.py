@@ -160,6 +160,7 @@ def report_json(res: Result) -> dict:
         "settings": {"angles": b.options.angles_name, "axes": b.options.axes, "f_mm": b.camera.f_mm,
                      "x0_mm": b.camera.x0_mm, "y0_mm": b.camera.y0_mm, "sigma_mm": b.camera.sigma_mm,
                      "tolerance_m": b.options.tolerance_m, "max_iterations": b.options.max_iterations,
+                     "accelerate": b.options.accelerate,
                      "earth_curvature": b.options.earth_curvature, "refraction": b.options.refraction,
                      "per_model_copies_of_shared_rows": b.shared_rows},
         "history": adj.history,

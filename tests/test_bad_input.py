@@ -194,8 +194,10 @@ CASES = [
     ("bad TOML", edit("block.toml", lambda t: t + "[camera\n"), [],
      ["block.toml: not valid TOML (Cannot declare ('camera',) twice (at line 15, column 8))"], 2),
     ("unknown setting", edit("block.toml", lambda t: t.replace("[options]", "[options]\nspeed = 1")), [],
-     ["block.toml:options.speed: unknown setting (allowed in [options]: angles, max_iterations, shared_rows, "
-      "tolerance_m)"], 2),
+     ["block.toml:options.speed: unknown setting (allowed in [options]: accelerate, angles, max_iterations, "
+      "shared_rows, tolerance_m)"], 2),
+    ("accelerate not a boolean", edit("block.toml", lambda t: t.replace("[options]", "[options]\naccelerate = 1")), [],
+     ["block.toml:options.accelerate: 1 (expected true or false)"], 2),
     ("unknown angle system", edit("block.toml", lambda t: t.replace('"alpha-omega-kappa"', '"opk"')), [],
      ["block.toml:options.angles: 'opk' (expected one of alpha-omega-kappa, omega-phi-kappa)"], 2),
     ("too few points for relative orientation", keep_model_rows("p02-p03", {"c03", "c04", "k04", "t01"}), [],

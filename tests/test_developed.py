@@ -374,6 +374,31 @@ def test_iteration_limit_stops_with_a_message(tmp_path):
     assert r.returncode == 1 and "did not converge in 1 iterations" in r.stderr
 
 
+def test_the_secant_step_takes_fewer_iterations_to_the_same_solution(tmp_path):
+    """A block whose plain iteration converges slowly (two strips of 15 models, five times
+    the preset's unmodelled distortion, which the exact relative orientations gather): the
+    secant step (options.accelerate, the default) reaches the plain iteration's solution in
+    fewer iterations; accelerate = false is the plain iteration, step for step."""
+    d, _ = _block(tmp_path, preset="paper-1", seed=1, strips=2, models=15, distortion_mm=0.05)
+    fast = pipeline.run(read_block(d))
+    toml = d / "block.toml"
+    toml.write_text(toml.read_text().replace("[options]", "[options]\naccelerate = false"))
+    plain = pipeline.run(read_block(d))
+    its = len(fast.adjusted.history), len(plain.adjusted.history)
+    assert fast.adjusted.converged and plain.adjusted.converged
+    assert its[0] <= its[1] - 2, its  # 7 against 10
+    # the first two iterations are the same steps (the secant needs two); then the fast one leads
+    for a, b in zip(fast.adjusted.history[:2], plain.adjusted.history[:2]):
+        assert a["max_correction_m"] == pytest.approx(b["max_correction_m"], rel=1e-9)
+    assert fast.adjusted.history[2]["max_correction_m"] < 0.8 * plain.adjusted.history[2]["max_correction_m"]
+    # the same solution, to within the iterations' tolerance (1e-4 m), and the same accuracy estimate
+    assert max(np.abs(fast.points[p] - plain.points[p]).max() for p in plain.points) < 1e-4
+    assert fast.adjusted.sigma0 == pytest.approx(plain.adjusted.sigma0, rel=1e-6)
+    for p in plain.points:
+        a, b = fast.adjusted.point_cov[p], plain.adjusted.point_cov[p]
+        assert np.abs(a - b).max() <= 1e-6 * np.abs(np.diag(b)).max()  # (0 for fixed control)
+
+
 def test_a_photo_in_two_models_reports_both_estimates(tmp_path):
     d, truth = _block(tmp_path, preset="paper-1", seed=55)
     res = pipeline.run(read_block(d))
