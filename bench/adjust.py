@@ -39,6 +39,7 @@ a time.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -62,6 +63,7 @@ PERIMETER_FROM = 400
 LARGE = 400  # from here on --reps-large repetitions instead of --reps
 # peer -> the phototri method that solves the same problem
 AGAINST = {"ipopt": "developed", "scipy": "bundle", "scipy-jac": "bundle", "colmap": "bundle"}
+PLAIN = "developed-plain"  # --methods: the developed method by the paper's plain iteration, beside the default
 # the targets: phototri's speed-up over the peer on the adjustment stage
 TARGET = {"ipopt": 5.0, "scipy": 3.0, "scipy-jac": 3.0, "colmap": 0.5}
 STAGES = ["relative_orientation", "model_formation", "starting_values", "assembly", "solve", "accuracy"]
@@ -117,7 +119,9 @@ def child(method: str, d: str, out: str) -> None:
         rec["total"] = time.perf_counter() - t0
     else:
         import numpy as np
-        res = pipeline.run(block, method=method, kernels=kernels, full_correlation=False)
+        if method == PLAIN:  # the developed method without its secant step (options.accelerate = false)
+            block.options = dataclasses.replace(block.options, accelerate=False)
+        res = pipeline.run(block, method=method.removesuffix("-plain"), kernels=kernels, full_correlation=False)
         total = time.perf_counter() - t0
         tm = dict(res.timings)
         rec = {"total": total, **{k: tm[k] for k in STAGES[:3]},
@@ -305,7 +309,9 @@ def median_record(runs: list[dict]) -> dict:
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sizes", default="4,40,400,1600")
-    ap.add_argument("--methods", default="developed,classical,bundle")
+    ap.add_argument("--methods", default="developed,classical,bundle",
+                    help=f"comma list of developed, classical, bundle and {PLAIN} (the developed method without "
+                         "its secant step, options.accelerate = false)")
     ap.add_argument("--peers", default="ipopt,scipy,colmap",
                     help="comma list of ipopt, scipy, scipy-jac, colmap (empty: none)")
     ap.add_argument("--reps", type=int, default=3, help=f"repetitions at sizes below {LARGE}")
@@ -333,6 +339,9 @@ def main():
     cache.mkdir(parents=True, exist_ok=True)
     sizes = [int(x) for x in a.sizes.split(",")]
     methods = a.methods.split(",")
+    bad = [m for m in methods if m not in ("developed", "classical", "bundle", PLAIN)]
+    if bad:
+        ap.error(f"unknown method(s) {', '.join(bad)} (expected developed, classical, bundle, {PLAIN})")
     peer_list = [p for p in a.peers.split(",") if p]
     unknown = [p for p in peer_list if p not in AGAINST]
     if unknown:
