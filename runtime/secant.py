@@ -4,18 +4,20 @@
 The developed method's Gauss-Newton iteration x -> g(x) converges linearly where its
 conditions keep large correlates: the exact relative orientations of a long block gather
 the image errors from model to model, and the second derivatives of the conditions,
-weighted by those correlates, are what Gauss-Newton leaves out. The error then sits mostly
-in one slow mode, and the last two steps show it: with f = g(x) - x,
+weighted by those correlates, are what Gauss-Newton leaves out. The last two steps show
+the slowest direction of the error: with f = g(x) - x,
 
     x_next = g_k - gamma (g_k - g_(k-1)),   gamma = df . f_k / df . df,   df = f_k - f_(k-1),
 
-removes the part of f_k along df (for a linear map with a single mode the step lands on
-the fixed point; after a plain step of rate r, gamma = r / (r - 1)). The fixed point is g's own, so the
-solution is the same; only the path to it is shorter. gamma is taken from the watched
-components (one unit, metres on the ground) and applied to all of them.
+removes the part of f_k along df (for a linear map and an error along one eigenvector the
+step lands on the fixed point; after a plain step of rate r, gamma = r / (r - 1)). The
+fixed point is g's own, so the solution is the same; only the path to it is shorter.
+gamma is fitted on the watched components (one unit: metres on the ground) and applied
+to all of them.
 
 The step is taken only once the iteration contracts (the watched step at most half the
-one before) and for |gamma| <= 1; otherwise x_next = g_k, the plain iteration."""
+one before, in its largest component) and for |gamma| <= 1; otherwise x_next = g_k, the
+plain iteration."""
 
 from __future__ import annotations
 
