@@ -18,9 +18,10 @@ all narrow (a strip, a few strips), else by dense fronts in a nested-dissection 
 (runtime/multifrontal.py); G only on the levels' or the fronts' pattern, which holds
 every pair the cofactors ask for. The
 clusters are indefinite (a zero block for the point's unknowns, and Q has zero rows for
-projection centres and fixed control) and so is the developed method's S; the clusters are
-factored with partial pivoting (LU), which is why this does not need Q regular, unlike the
-normal equations B^T Q^-1 B. The bundle's and the classical method's S (no camera groups)
+projection centres and fixed control) and so is the developed method's S; a cluster whose
+Q is regular is inverted through Q^-1 and its point's N = B^T Q^-1 B, any other with
+partial pivoting (LU), which is why this does not need Q regular, unlike the normal
+equations. The bundle's and the classical method's S (no camera groups)
 is minus their reduced normal matrix, negative definite: its levels or fronts are factored
 by Cholesky, of -S. The developed method's projection-centre conditions, the camera groups,
 are taken out of S by their null space (runtime/nullspace.py), which leaves a negative
@@ -77,6 +78,76 @@ COFACTOR_ENTRIES = 1 << 18
 
 class NotCovered(Exception):
     pass
+
+
+#: Clusters whose Q blocks are all regular are inverted through Q^-1 and the point's 3 x 3
+#: normal matrix (_regular_inverse); False: every cluster by the LU inverse of D.
+STRUCTURED_CLUSTERS = True
+#: ... from this many points of a cluster's shape on: below, its few dozen numpy calls cost
+#: more than the LU inverses they save (the 4-model strip's bundle: 4.4 against 3.1 ms
+#: without the accuracy estimate when every cluster took it, scratch).
+STRUCTURED_FROM = 64
+#: A 3 x 3 or smaller block counts as regular where its determinant exceeds this fraction
+#: of the product of its diagonal (Hadamard's bound for a definite matrix).
+REGULAR_DET = 1e-10
+
+
+def _small_inverse(A: np.ndarray) -> np.ndarray | None:
+    """Inverses of the definite (n, k, k) blocks A for k <= 3 by their adjugates, or None
+    where one is not (clearly) definite: the caller then takes the general route."""
+    k = A.shape[1]
+    d = np.diagonal(A, axis1=1, axis2=2)
+    if k == 1:
+        det, adj = A[:, 0, 0], np.ones_like(A)
+    elif k == 2:
+        det = A[:, 0, 0] * A[:, 1, 1] - A[:, 0, 1] * A[:, 1, 0]
+        adj = np.empty_like(A)
+        adj[:, 0, 0], adj[:, 1, 1] = A[:, 1, 1], A[:, 0, 0]
+        adj[:, 0, 1], adj[:, 1, 0] = -A[:, 0, 1], -A[:, 1, 0]
+    elif k == 3:
+        # the adjugate's rows are the cross products of A's columns, taken in turn
+        c0, c1, c2 = A[:, :, 0], A[:, :, 1], A[:, :, 2]
+        adj = np.stack([np.cross(c1, c2), np.cross(c2, c0), np.cross(c0, c1)], axis=1)
+        det = np.einsum("ni,ni->n", adj[:, 0], c0)
+    else:
+        return None
+    if not (np.all(d > 0) and np.all(det > REGULAR_DET * np.prod(d, axis=1))):
+        return None
+    return adj / det[:, None, None]
+
+
+def _regular_inverse(D: np.ndarray, nK: int, parts) -> np.ndarray | None:
+    """D^-1 of clusters D = [[Q, B], [B^T, 0]] (ns, sz, sz) whose Q is block diagonal by
+    parts (k <= 3) with every block definite, or None where a block or a point's
+    N = B^T Q^-1 B is not clearly definite (a fixed control coordinate: Q = 0). With
+    X = Q^-1 B N^-1,
+
+        D^-1 = [[Q^-1 - X B^T Q^-1, X], [X^T, -N^-1]]:
+
+    k x k and 3 x 3 inverses by their adjugates and products with an inner size of 3, where
+    the LU inverse costs (nK + 3)^3 per point and a LAPACK call each. In an in-process A/B
+    (scratch, alternating, medians of 9) the adjustment stage without the accuracy estimate
+    took 0.85-0.97 of the LU route's time for the bundle at 400 models (three runs), 0.87 at
+    1600 (3 runs each), 0.93 for the developed method and 1.01 for the classical one at 400."""
+    ns, sz, _ = D.shape
+    Bp = D[:, :nK, nK:]
+    Qi = np.zeros((ns, nK, nK))
+    for _, _, o, k, *_ in parts:
+        qi = _small_inverse(D[:, o:o + k, o:o + k])
+        if qi is None:
+            return None
+        Qi[:, o:o + k, o:o + k] = qi
+    QiB = Qi @ Bp
+    Ni = _small_inverse(np.swapaxes(Bp, 1, 2) @ QiB)
+    if Ni is None:
+        return None
+    X = QiB @ Ni
+    Dinv = np.empty((ns, sz, sz))
+    Dinv[:, :nK, :nK] = Qi - X @ np.swapaxes(QiB, 1, 2)
+    Dinv[:, :nK, nK:] = X
+    Dinv[:, nK:, :nK] = np.swapaxes(X, 1, 2)
+    Dinv[:, nK:, nK:] = -Ni
+    return Dinv
 
 
 def _eliminator(cliques, rows, cols, sn, n_sn: int, definite: int):
@@ -302,6 +373,7 @@ class PointSchur:
                 parts.append((fi, e[:, j, 2], o, famk[fi]))
                 o += famk[fi]
             self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn,
+                                      regular_q=all(fams[fi]["has_a"] and famk[fi] <= 3 for fi, _ in kinds),
                                       cc=cc_all[cc_start[c]:cc_start[c + 1]].reshape(ns, nn),
                                       fidx=fidx_all[f_start[c]:f_start[c + 1]].reshape(ns, sz),
                                       d=(int(d_start[c]), int(d_start[c + 1])), e=(int(e_start[c]), int(e_start[c + 1]))))
@@ -393,7 +465,10 @@ class PointSchur:
             ns, sz, nn = cl["ns"], cl["sz"], cl["nn"]
             D = D_all[cl["d"][0]:cl["d"][1]].reshape(ns, sz, sz)
             E = E_all[cl["e"][0]:cl["e"][1]].reshape(ns, sz, nn)
-            Dinv = np.linalg.inv(D)
+            Dinv = _regular_inverse(D, cl["nK"], cl["parts"]) \
+                if cl["regular_q"] and STRUCTURED_CLUSTERS and ns >= STRUCTURED_FROM else None
+            if Dinv is None:
+                Dinv = np.linalg.inv(D)
             Y = Dinv @ E
             # T = -E^T Y written in place into vals: no copy of its millions of entries
             # (kept aside where S' = J^T S_uu J is what is factored)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from phototri.runtime import developed, linalg, pipeline
+from phototri.runtime import developed, linalg, pipeline, schur
 from phototri.runtime import gauss_helmert as GH
 from phototri.runtime.block import read_block
 from phototri.runtime.kernels import Kernels
@@ -25,11 +25,19 @@ def block(tmp_path_factory):
     return read_block(d)
 
 
+@pytest.mark.parametrize("structured", [True, False])
 @pytest.mark.parametrize("method", ["developed", "classical", "bundle"])
-def test_schur_solve_equals_the_dense_solve(block, method, monkeypatch):
+def test_schur_solve_equals_the_dense_solve(block, method, structured, monkeypatch):
     """Both routes against LU of the dense bordered matrix (small block), to round-off: the
     classical system has condition 2.5e8, where the QR itself differs from the dense LU by
-    1e-8 of the largest component."""
+    1e-8 of the largest component. With the clusters whose Q is regular inverted through
+    Q^-1 and N (schur._regular_inverse: taken for some clusters, and others, with fixed
+    control, by LU) and with every cluster by LU."""
+    monkeypatch.setattr(schur, "STRUCTURED_CLUSTERS", structured)
+    monkeypatch.setattr(schur, "STRUCTURED_FROM", 1)  # this block's clusters are of a few points each
+    taken = []
+    orig_inverse = schur._regular_inverse
+    monkeypatch.setattr(schur, "_regular_inverse", lambda *a: taken.append(orig_inverse(*a)) or taken[-1])
     seen = []
     orig = GH.GaussHelmert.solve
 
@@ -47,6 +55,10 @@ def test_schur_solve_equals_the_dense_solve(block, method, monkeypatch):
     monkeypatch.setattr(GH.GaussHelmert, "solve", both)
     pipeline.run(block, method=method)
     assert len(seen) >= 2
+    if structured:
+        assert any(t is not None for t in taken) and any(t is None for t in taken)
+    else:
+        assert not taken
     for fast, qr, dense in seen:
         scale = np.abs(dense).max()
         assert np.abs(fast - dense).max() <= 1e-7 * scale
@@ -336,3 +348,42 @@ def test_a_singular_definite_matrix_is_found_by_the_cholesky_path(monkeypatch):
         else:
             bt.factor(A[r, c])
             _check_against_dense(bt, A, level, rng)
+
+
+def _cluster(rng, ks, ns=50):
+    """Clusters D = [[Q, B], [B^T, 0]] with definite k x k blocks of Q, and their parts."""
+    nK = sum(ks)
+    D = np.zeros((ns, nK + 3, nK + 3))
+    parts, o = [], 0
+    for k in ks:
+        G = rng.normal(size=(ns, k, k))
+        D[:, o:o + k, o:o + k] = G @ np.swapaxes(G, 1, 2) + 0.1 * np.eye(k)
+        parts.append((0, None, o, k))
+        o += k
+    B = rng.normal(size=(ns, nK, 3))
+    D[:, :nK, nK:], D[:, nK:, :nK] = B, np.swapaxes(B, 1, 2)
+    return D, nK, parts
+
+
+@pytest.mark.parametrize("ks", [[2, 2], [3, 3, 3], [2, 2, 2, 1, 1, 1], [1, 1, 1, 2]])
+def test_regular_clusters_inverted_through_q_and_n_as_by_lu(ks):
+    rng = np.random.default_rng(len(ks))
+    D, nK, parts = _cluster(rng, ks)
+    ref = np.linalg.inv(D)
+    got = schur._regular_inverse(D, nK, parts)
+    assert got is not None
+    assert np.abs(got - ref).max() <= 1e-10 * np.abs(ref).max()
+    assert np.abs(np.einsum("nij,njk->nik", D, got) - np.eye(nK + 3)).max() < 1e-9
+
+
+def test_a_cluster_with_fixed_control_or_an_undetermined_point_is_left_to_lu():
+    rng = np.random.default_rng(7)
+    D, nK, parts = _cluster(rng, [2, 2, 1])
+    fixed = D.copy()
+    fixed[3, 4, 4] = 0.0  # one point's control coordinate held fixed: variance 0
+    assert schur._regular_inverse(fixed, nK, parts) is None
+    flat = D.copy()
+    flat[5, :nK, nK + 2] = flat[5, :nK, nK] + flat[5, :nK, nK + 1]  # B of rank 2: N singular
+    flat[5, nK + 2, :nK] = flat[5, :nK, nK + 2]
+    assert schur._regular_inverse(flat, nK, parts) is None
+    assert schur._regular_inverse(D, nK, parts) is not None
