@@ -84,7 +84,7 @@ class NotCovered(Exception):
 #: normal matrix (_regular_inverse); False: every cluster by the LU inverse of D.
 STRUCTURED_CLUSTERS = True
 #: ... from this many points of a cluster's shape on: below, its few dozen numpy calls cost
-#: more than the LU inverses they save (the 4-model strip's bundle: 4.4 against 3.1 ms
+#: more than the LU inverses they save (the 4-model strip's bundle: 4.3 against 2.9 ms
 #: without the accuracy estimate when every cluster took it, scratch).
 STRUCTURED_FROM = 64
 #: A 3 x 3 or smaller block counts as regular where its determinant exceeds this fraction
