@@ -219,7 +219,7 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
         except np.linalg.LinAlgError:
             raise AdjustmentError("the normal equations are singular: the datum is not fixed (too little control, "
                                   "or a part of the block not connected to it)") from None
-        x = np.concatenate([u, (lam - st.obs).ravel()])
+        x = np.concatenate([u, (lam - st.obs).ravel()]) if secant is not None else None  # the secant's state
         u = u + du
         alpha = np.concatenate([batches[i].A for i in pb])
         v = corrections_of(st.cov, alpha, np.concatenate([Ks[i] for i in pb]))
