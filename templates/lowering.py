@@ -116,6 +116,9 @@ class CBody:
     roots: Roots | None = None
     sincos: bool = False  # calls phototri_sincos (the family's file must define it)
     vectors: Vectors | None = None
+    # the single-point function's stores two doubles at a time (phototri_store2), for the
+    # GCC/Clang build; `stores` stays the plain C99 one. None where no block has two entries.
+    paired_stores: list[str] | None = None
 
 
 def _fresh(stem: str, taken: set, count: int | None = None) -> str:
@@ -343,7 +346,8 @@ def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CB
                            load_line, stores_of)
             return CBody(shared_loads, point_loads, hoisted, per_point, stores, roots, bool(plan),
                          _vectors(program, names, used))
-        return CBody(shared_loads, point_loads, hoisted, per_point, stores, roots, bool(plan))
+        return CBody(shared_loads, point_loads, hoisted, per_point, stores, roots, bool(plan),
+                     paired_stores=_paired_stores(program, pr))
     for k, b in enumerate(program.blocks):
         entries = b.entries if casadi == "values" else [b.entries[idx] for idx in ccs_order(b)]
         if not entries:
@@ -352,6 +356,25 @@ def c_body(program: ir.Program, *, batch: bool, casadi: str | None = None) -> CB
         stores += [f"  res[{k}][{j}] = {pr.doprint(e)};" for j, e in enumerate(entries)]
         stores.append("}")
     return CBody(shared_loads, point_loads, hoisted, per_point, stores, sincos=bool(plan))
+
+
+def _paired_stores(program: ir.Program, pr) -> list[str] | None:
+    """Each block's entries two at a time (the last of an odd block alone): half the store
+    instructions of one per entry. Where the outputs stream to memory that is not in cache
+    (a caller's array of records), the stores wait for their cache lines in the store
+    buffer, and a pair takes one of its slots, not two (bench/kernels_c.py, function 3 at
+    -O2 streaming: 0.78-0.79 of the best peer against 0.84-0.85 with one store an entry,
+    two alternating runs)."""
+    if all(len(b.entries) < 2 for b in program.blocks):
+        return None
+    lines = []
+    for b in program.blocks:
+        vals = [pr.doprint(e) for e in b.entries]
+        lines += [f"phototri_store2({b.name}{f' + {q}' if q else ''}, {vals[q]}, {vals[q + 1]});"
+                  for q in range(0, len(vals) - 1, 2)]
+        if len(vals) % 2:
+            lines.append(f"{b.name}[{len(vals) - 1}] = {vals[-1]};")
+    return lines
 
 
 def ccs_order(block: ir.Block) -> list[int]:

@@ -144,6 +144,19 @@ def test_every_batch_path_is_bit_identical_to_the_plain_loop(kernel, builds):
                     f"{label}, n={n}: {kernel}.{blk[0]}"
 
 
+@pytest.mark.parametrize("kernel", kernel_names())
+def test_every_build_of_the_single_point_function_is_bit_identical(kernel, builds):
+    """The single-point function stores its outputs two doubles at a time where GCC's vector
+    extension is there (lowering._paired_stores) and one at a time under PHOTOTRI_NO_VECTORS
+    (the plain C99 path, which the comparisons with numpy above do not compile): every build
+    gives the plain build's values bit for bit, each entry in its place."""
+    args = inputs(kernel, 64, np.random.default_rng(7))
+    plain = CKernel(builds["O2 plain loop"], kernel).call_each(args)
+    for label, dll in builds.items():
+        for blk, a, b in zip(KERNELS[kernel][2], CKernel(dll, kernel).call_each(args), plain):
+            assert np.array_equal(a, b), f"{label}: {kernel}.{blk[0]}"
+
+
 def _packed_multiplies(lib: str, function: str) -> int:
     """Packed double multiplies (SSE2/AVX mulpd) in a function's machine code."""
     out = subprocess.run(["objdump", "-d", "--no-show-raw-insn", f"--disassemble={function}", lib],

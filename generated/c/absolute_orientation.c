@@ -91,8 +91,9 @@ static PHOTOTRI_SINCOS_INLINE void phototri_sincos(double x, double *PHOTOTRI_RE
 #ifndef PHOTOTRI_V2D_DEFINED
 #define PHOTOTRI_V2D_DEFINED
 
-/* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
- * lane by lane, a double operand used in every lane). */
+/* Two doubles: the batch loops' vector, and the single-point functions' stores two at a
+ * time (GCC's and Clang's vector extension; arithmetic lane by lane, a double operand used
+ * in every lane). */
 typedef double phototri_v2d __attribute__((vector_size(16)));
 
 /* Points ahead whose output records the vector loops prefetch for writing: the stores
@@ -188,6 +189,25 @@ void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, cons
   const double dZ_dalpha_0 = -Xm*b2_0 + Ym*b1_0;
   const double dZ_domega_0 = -Xm*t4 - Ym*t1;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, Xm, Ym);
+  T[2] = Zm;
+  phototri_store2(B, -dX_dDX, -dX_dDY);
+  phototri_store2(B + 2, -dX_dDZ, dX_dalpha_0);
+  phototri_store2(B + 4, dX_domega_0, Ym);
+  phototri_store2(B + 6, u1, dX_dDX);
+  phototri_store2(B + 8, dX_dDY, dX_dDZ);
+  phototri_store2(B + 10, -dY_dDX, -dY_dDY);
+  phototri_store2(B + 12, -dY_dDZ, dY_dalpha_0);
+  phototri_store2(B + 14, dY_domega_0, -Xm);
+  phototri_store2(B + 16, u2, dY_dDX);
+  phototri_store2(B + 18, dY_dDY, dY_dDZ);
+  phototri_store2(B + 20, -dZ_dDX, -dZ_dDY);
+  phototri_store2(B + 22, -dZ_dDZ, dZ_dalpha_0);
+  phototri_store2(B + 24, dZ_domega_0, 0);
+  phototri_store2(B + 26, u3, dZ_dDX);
+  phototri_store2(B + 28, dZ_dDY, dZ_dDZ);
+#else
   T[0] = Xm;
   T[1] = Ym;
   T[2] = Zm;
@@ -221,6 +241,7 @@ void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, cons
   B[27] = dZ_dDX;
   B[28] = dZ_dDY;
   B[29] = dZ_dDZ;
+#endif
 }
 
 void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
@@ -730,6 +751,15 @@ void phototri_ground_from_model_aok(const double *PHOTOTRI_RESTRICT P_H, const d
   const double c3_0 = t0*t8;
   const double t9 = (1.0/t_);
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(P_G, XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0), YH + t9*(Xm*b1_0 + Ym*b2_0 - Zm*t2));
+  P_G[2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
+  phototri_store2(P_G_D_T, a1_0*t9, a2_0*t9);
+  phototri_store2(P_G_D_T + 2, a3_0*t9, b1_0*t9);
+  phototri_store2(P_G_D_T + 4, b2_0*t9, -t2*t9);
+  phototri_store2(P_G_D_T + 6, c1_0*t9, c2_0*t9);
+  P_G_D_T[8] = c3_0*t9;
+#else
   P_G[0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*a3_0);
   P_G[1] = YH + t9*(Xm*b1_0 + Ym*b2_0 - Zm*t2);
   P_G[2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
@@ -742,6 +772,7 @@ void phototri_ground_from_model_aok(const double *PHOTOTRI_RESTRICT P_H, const d
   P_G_D_T[6] = c1_0*t9;
   P_G_D_T[7] = c2_0*t9;
   P_G_D_T[8] = c3_0*t9;
+#endif
 }
 
 void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T) {
@@ -1152,6 +1183,25 @@ void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, cons
   const double dZ_domega_0 = Xm*a2_0 - Ym*a1_0;
   const double dZ_dphi_0 = Xm*t0 - Ym*t2;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, Xm, Ym);
+  T[2] = Zm;
+  phototri_store2(B, -dX_dDX, -dX_dDY);
+  phototri_store2(B + 2, -dX_dDZ, dX_domega_0);
+  phototri_store2(B + 4, dX_dphi_0, Ym);
+  phototri_store2(B + 6, u1, dX_dDX);
+  phototri_store2(B + 8, dX_dDY, dX_dDZ);
+  phototri_store2(B + 10, -dY_dDX, -dY_dDY);
+  phototri_store2(B + 12, -dY_dDZ, dY_domega_0);
+  phototri_store2(B + 14, dY_dphi_0, -Xm);
+  phototri_store2(B + 16, u2, dY_dDX);
+  phototri_store2(B + 18, dY_dDY, dY_dDZ);
+  phototri_store2(B + 20, -dZ_dDX, -dZ_dDY);
+  phototri_store2(B + 22, -dZ_dDZ, dZ_domega_0);
+  phototri_store2(B + 24, dZ_dphi_0, 0);
+  phototri_store2(B + 26, u3, dZ_dDX);
+  phototri_store2(B + 28, dZ_dDY, dZ_dDZ);
+#else
   T[0] = Xm;
   T[1] = Ym;
   T[2] = Zm;
@@ -1185,6 +1235,7 @@ void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, cons
   B[27] = dZ_dDX;
   B[28] = dZ_dDY;
   B[29] = dZ_dDZ;
+#endif
 }
 
 void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
@@ -1693,6 +1744,15 @@ void phototri_ground_from_model_opk(const double *PHOTOTRI_RESTRICT P_H, const d
   const double c3_0 = t1*t4;
   const double t9 = (1.0/t_);
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(P_G, XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*t3), YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0));
+  P_G[2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
+  phototri_store2(P_G_D_T, a1_0*t9, a2_0*t9);
+  phototri_store2(P_G_D_T + 2, t3*t9, b1_0*t9);
+  phototri_store2(P_G_D_T + 4, b2_0*t9, b3_0*t9);
+  phototri_store2(P_G_D_T + 6, c1_0*t9, c2_0*t9);
+  P_G_D_T[8] = c3_0*t9;
+#else
   P_G[0] = XH + t9*(Xm*a1_0 + Ym*a2_0 + Zm*t3);
   P_G[1] = YH + t9*(Xm*b1_0 + Ym*b2_0 + Zm*b3_0);
   P_G[2] = ZH + t9*(Xm*c1_0 + Ym*c2_0 + Zm*c3_0);
@@ -1705,6 +1765,7 @@ void phototri_ground_from_model_opk(const double *PHOTOTRI_RESTRICT P_H, const d
   P_G_D_T[6] = c1_0*t9;
   P_G_D_T[7] = c2_0*t9;
   P_G_D_T[8] = c3_0*t9;
+#endif
 }
 
 void phototri_ground_from_model_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T) {

@@ -91,8 +91,9 @@ static PHOTOTRI_SINCOS_INLINE void phototri_sincos(double x, double *PHOTOTRI_RE
 #ifndef PHOTOTRI_V2D_DEFINED
 #define PHOTOTRI_V2D_DEFINED
 
-/* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
- * lane by lane, a double operand used in every lane). */
+/* Two doubles: the batch loops' vector, and the single-point functions' stores two at a
+ * time (GCC's and Clang's vector extension; arithmetic lane by lane, a double operand used
+ * in every lane). */
 typedef double phototri_v2d __attribute__((vector_size(16)));
 
 /* Points ahead whose output records the vector loops prefetch for writing: the stores
@@ -200,6 +201,21 @@ void phototri_collinearity_aok(const double *PHOTOTRI_RESTRICT P_G, const double
   const double t30 = du_dkappa*f*t2*t25 + t19*t24;
   const double t31 = -du_dkappa*f*t17*t25 - t15*t24;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(xy, -f*t22 + x0, -f*t23 + y0_);
+  phototri_store2(xy_D_ground, -t26, -t27);
+  phototri_store2(xy_D_ground + 2, -t28, -t29);
+  phototri_store2(xy_D_ground + 4, -t30, -t31);
+  phototri_store2(xy_D_exterior, t26, t27);
+  phototri_store2(xy_D_exterior + 2, t28, -du_dalpha*t24 + dw_dalpha*f*t25*u);
+  phototri_store2(xy_D_exterior + 4, -du_domega*t24 + dw_domega*f*t25*u, -du_dkappa*t24);
+  phototri_store2(xy_D_exterior + 6, t29, t30);
+  phototri_store2(xy_D_exterior + 8, t31, du_dkappa*dw_dalpha*f*t25 - dv_dalpha*t24);
+  phototri_store2(xy_D_exterior + 10, du_dkappa*dw_domega*f*t25 - dv_domega*t24, -dv_dkappa*t24);
+  phototri_store2(xy_D_interior, -t22, 1);
+  phototri_store2(xy_D_interior + 2, 0, -t23);
+  phototri_store2(xy_D_interior + 4, 0, 1);
+#else
   xy[0] = -f*t22 + x0;
   xy[1] = -f*t23 + y0_;
   xy_D_ground[0] = -t26;
@@ -226,6 +242,7 @@ void phototri_collinearity_aok(const double *PHOTOTRI_RESTRICT P_G, const double
   xy_D_interior[3] = -t23;
   xy_D_interior[4] = 0;
   xy_D_interior[5] = 1;
+#endif
 }
 
 void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior) {
@@ -781,6 +798,21 @@ void phototri_collinearity_opk(const double *PHOTOTRI_RESTRICT P_G, const double
   const double t27 = -du_dkappa*f*t16*t22 + t14*t21;
   const double t28 = -du_dkappa*f*t17*t22 + t15*t21;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(xy, -f*t19 + x0, -f*t20 + y0_);
+  phototri_store2(xy_D_ground, -t23, -t24);
+  phototri_store2(xy_D_ground + 2, -t25, -t26);
+  phototri_store2(xy_D_ground + 4, -t27, -t28);
+  phototri_store2(xy_D_exterior, t23, t24);
+  phototri_store2(xy_D_exterior + 2, t25, -du_domega*t21 + dw_domega*f*t22*u);
+  phototri_store2(xy_D_exterior + 4, -du_dphi*t21 + dw_dphi*f*t22*u, -du_dkappa*t21);
+  phototri_store2(xy_D_exterior + 6, t26, t27);
+  phototri_store2(xy_D_exterior + 8, t28, du_dkappa*dw_domega*f*t22 - dv_domega*t21);
+  phototri_store2(xy_D_exterior + 10, du_dkappa*dw_dphi*f*t22 - dv_dphi*t21, -dv_dkappa*t21);
+  phototri_store2(xy_D_interior, -t19, 1);
+  phototri_store2(xy_D_interior + 2, 0, -t20);
+  phototri_store2(xy_D_interior + 4, 0, 1);
+#else
   xy[0] = -f*t19 + x0;
   xy[1] = -f*t20 + y0_;
   xy_D_ground[0] = -t23;
@@ -807,6 +839,7 @@ void phototri_collinearity_opk(const double *PHOTOTRI_RESTRICT P_G, const double
   xy_D_interior[3] = -t20;
   xy_D_interior[4] = 0;
   xy_D_interior[5] = 1;
+#endif
 }
 
 void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior) {

@@ -91,8 +91,9 @@ static PHOTOTRI_SINCOS_INLINE void phototri_sincos(double x, double *PHOTOTRI_RE
 #ifndef PHOTOTRI_V2D_DEFINED
 #define PHOTOTRI_V2D_DEFINED
 
-/* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
- * lane by lane, a double operand used in every lane). */
+/* Two doubles: the batch loops' vector, and the single-point functions' stores two at a
+ * time (GCC's and Clang's vector extension; arithmetic lane by lane, a double operand used
+ * in every lane). */
 typedef double phototri_v2d __attribute__((vector_size(16)));
 
 /* Points ahead whose output records the vector loops prefetch for writing: the stores
@@ -216,6 +217,14 @@ void phototri_coplanarity_independent_aok(const double *PHOTOTRI_RESTRICT obs, c
   const double t43 = Y1*bx_;
   const double t44 = Z1*bx_;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  F[0] = bx_*(Y1*Z2 - Y2*Z1);
+  phototri_store2(F_D_angles, -X1*t42, Z2*bx_*dY1_domega_l - dZ1_domega_l*t42);
+  phototri_store2(F_D_angles + 2, Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t42, X2*t43);
+  phototri_store2(F_D_angles + 4, -dY2_domega_r*t44 + dZ2_domega_r*t43, -dY2_dkappa_r*t44 + dZ2_dkappa_r*t43);
+  phototri_store2(F_D_obs, Z2*bx_*t18 - t10*t42, Z2*bx_*t19 + t15*t42);
+  phototri_store2(F_D_obs + 2, t31*t43 - t39*t44, -t36*t43 - t40*t44);
+#else
   F[0] = bx_*(Y1*Z2 - Y2*Z1);
   F_D_angles[0] = -X1*t42;
   F_D_angles[1] = Z2*bx_*dY1_domega_l - dZ1_domega_l*t42;
@@ -227,6 +236,7 @@ void phototri_coplanarity_independent_aok(const double *PHOTOTRI_RESTRICT obs, c
   F_D_obs[1] = Z2*bx_*t19 + t15*t42;
   F_D_obs[2] = t31*t43 - t39*t44;
   F_D_obs[3] = -t36*t43 - t40*t44;
+#endif
 }
 
 void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs) {
@@ -782,6 +792,14 @@ void phototri_coplanarity_dependent_aok(const double *PHOTOTRI_RESTRICT obs, con
   const double t24 = bx_*y - by*x;
   const double t25 = bx_*f_ + bz*x;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  F[0] = bx_*(Y2*f_ + Z2*y) + by*t21 + bz*t22;
+  phototri_store2(F_D_orientation, t21, t22);
+  phototri_store2(F_D_orientation + 2, X2*t24 + dX2_dalpha_r*t23, dX2_domega_r*t23 + dY2_domega_r*t25 + dZ2_domega_r*t24);
+  F_D_orientation[4] = dX2_dkappa_r*t23 + dY2_dkappa_r*t25 + dZ2_dkappa_r*t24;
+  phototri_store2(F_D_obs, Y2*bz - Z2*by, -X2*bz + Z2*bx_);
+  phototri_store2(F_D_obs + 2, t10*t24 + t18*t25 - t23*t6, t13*t23 - t15*t24 + t19*t25);
+#else
   F[0] = bx_*(Y2*f_ + Z2*y) + by*t21 + bz*t22;
   F_D_orientation[0] = t21;
   F_D_orientation[1] = t22;
@@ -792,6 +810,7 @@ void phototri_coplanarity_dependent_aok(const double *PHOTOTRI_RESTRICT obs, con
   F_D_obs[1] = -X2*bz + Z2*bx_;
   F_D_obs[2] = t10*t24 + t18*t25 - t23*t6;
   F_D_obs[3] = t13*t23 - t15*t24 + t19*t25;
+#endif
 }
 
 void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs) {
@@ -1290,6 +1309,34 @@ void phototri_coplanarity_dependent_gradient_aok(const double *PHOTOTRI_RESTRICT
   const double ddZ2_domega_r_dkappa_r = -t20*yr + t26*xr;
   const double ddZ2_dkappa_r_dkappa_r = -t12*xr + t24*yr;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(G, -X2*f_ - Z2*x, -X2*y + Y2*x);
+  phototri_store2(G + 2, X2*t53 + t44*t52, t45*t52 + t47*t54 + t50*t53);
+  G[4] = t46*t52 + t48*t54 + t51*t53;
+  phototri_store2(G_D_orientation, 0, 0);
+  phototri_store2(G_D_orientation + 2, t55, t56);
+  phototri_store2(G_D_orientation + 4, t57, 0);
+  phototri_store2(G_D_orientation + 6, 0, t58);
+  phototri_store2(G_D_orientation + 8, t59, t60);
+  phototri_store2(G_D_orientation + 10, t55, t58);
+  phototri_store2(G_D_orientation + 12, ddX2_dalpha_r_dalpha_r*t52 + t44*t53, ddX2_dalpha_r_domega_r*t52 + t45*t53);
+  phototri_store2(G_D_orientation + 14, ddX2_dalpha_r_dkappa_r*t52 + t46*t53, t56);
+  phototri_store2(G_D_orientation + 16, t59, ddX2_dalpha_r_domega_r*t52 + t45*t53);
+  phototri_store2(G_D_orientation + 18, ddX2_domega_r_domega_r*t52 + ddY2_domega_r_domega_r*t54 + ddZ2_domega_r_domega_r*t53, ddX2_domega_r_dkappa_r*t52 + ddY2_domega_r_dkappa_r*t54 + ddZ2_domega_r_dkappa_r*t53);
+  phototri_store2(G_D_orientation + 20, t57, t60);
+  phototri_store2(G_D_orientation + 22, ddX2_dalpha_r_dkappa_r*t52 + t46*t53, ddX2_domega_r_dkappa_r*t52 + ddY2_domega_r_dkappa_r*t54 + ddZ2_domega_r_dkappa_r*t53);
+  G_D_orientation[24] = ddX2_dkappa_r_dkappa_r*t52 + ddY2_dkappa_r_dkappa_r*t54 + ddZ2_dkappa_r_dkappa_r*t53;
+  phototri_store2(G_D_obs, -Z2, 0);
+  phototri_store2(G_D_obs + 2, f_*t7 - t12*x, f_*t18 + t24*x);
+  phototri_store2(G_D_obs + 4, Y2, -X2);
+  phototri_store2(G_D_obs + 6, t34*x + t7*y, t18*y + t37*x);
+  phototri_store2(G_D_obs + 8, -X2*by, X2*bx_ - bz*t44);
+  phototri_store2(G_D_obs + 10, -t12*t52 - t53*t7, -t18*t53 + t24*t52);
+  phototri_store2(G_D_obs + 12, -by*t50 + bz*t47, bx_*t50 - bz*t45);
+  phototri_store2(G_D_obs + 14, -t15*t52 + t20*t53 - t35*t54, t25*t52 + t26*t53 + t39*t54);
+  phototri_store2(G_D_obs + 16, -by*t51 + bz*t48, bx_*t51 - bz*t46);
+  phototri_store2(G_D_obs + 18, -t18*t52 - t24*t53 + t37*t54, -t12*t53 - t34*t54 + t52*t7);
+#else
   G[0] = -X2*f_ - Z2*x;
   G[1] = -X2*y + Y2*x;
   G[2] = X2*t53 + t44*t52;
@@ -1340,6 +1387,7 @@ void phototri_coplanarity_dependent_gradient_aok(const double *PHOTOTRI_RESTRICT
   G_D_obs[17] = bx_*t51 - bz*t46;
   G_D_obs[18] = -t18*t52 - t24*t53 + t37*t54;
   G_D_obs[19] = -t12*t53 - t34*t54 + t52*t7;
+#endif
 }
 
 void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs) {
@@ -2087,6 +2135,14 @@ void phototri_coplanarity_independent_opk(const double *PHOTOTRI_RESTRICT obs, c
   const double t37 = Y1*bx_;
   const double t38 = Z1*bx_;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  F[0] = bx_*(Y1*Z2 - Y2*Z1);
+  phototri_store2(F_D_angles, -Y1*t36 + Z2*bx_*dY1_domega_l, Z2*bx_*dY1_dphi_l - dZ1_dphi_l*t36);
+  phototri_store2(F_D_angles + 2, Z2*bx_*dY1_dkappa_l - dZ1_dkappa_l*t36, Y2*t37 - dY2_domega_r*t38);
+  phototri_store2(F_D_angles + 4, -dY2_dphi_r*t38 + dZ2_dphi_r*t37, -dY2_dkappa_r*t38 + dZ2_dkappa_r*t37);
+  phototri_store2(F_D_obs, Z2*bx_*t11 - t12*t36, Z2*bx_*t14 - t15*t36);
+  phototri_store2(F_D_obs + 2, -t29*t38 + t30*t37, -t32*t38 + t33*t37);
+#else
   F[0] = bx_*(Y1*Z2 - Y2*Z1);
   F_D_angles[0] = -Y1*t36 + Z2*bx_*dY1_domega_l;
   F_D_angles[1] = Z2*bx_*dY1_dphi_l - dZ1_dphi_l*t36;
@@ -2098,6 +2154,7 @@ void phototri_coplanarity_independent_opk(const double *PHOTOTRI_RESTRICT obs, c
   F_D_obs[1] = Z2*bx_*t14 - t15*t36;
   F_D_obs[2] = -t29*t38 + t30*t37;
   F_D_obs[3] = -t32*t38 + t33*t37;
+#endif
 }
 
 void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs) {
@@ -2646,6 +2703,14 @@ void phototri_coplanarity_dependent_opk(const double *PHOTOTRI_RESTRICT obs, con
   const double t21 = bx_*y - by*x;
   const double t22 = -by*f_ - bz*y;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  F[0] = bx_*(Y2*f_ + Z2*y) + by*t18 + bz*t19;
+  phototri_store2(F_D_orientation, t18, t19);
+  phototri_store2(F_D_orientation + 2, Y2*t21 + dY2_domega_r*t20, dX2_dphi_r*t22 + dY2_dphi_r*t20 + dZ2_dphi_r*t21);
+  F_D_orientation[4] = dX2_dkappa_r*t22 + dY2_dkappa_r*t20 + dZ2_dkappa_r*t21;
+  phototri_store2(F_D_obs, Y2*bz - Z2*by, -X2*bz + Z2*bx_);
+  phototri_store2(F_D_obs + 2, t11*t20 + t12*t21 + t2*t22, t14*t20 + t15*t21 - t22*t6);
+#else
   F[0] = bx_*(Y2*f_ + Z2*y) + by*t18 + bz*t19;
   F_D_orientation[0] = t18;
   F_D_orientation[1] = t19;
@@ -2656,6 +2721,7 @@ void phototri_coplanarity_dependent_opk(const double *PHOTOTRI_RESTRICT obs, con
   F_D_obs[1] = -X2*bz + Z2*bx_;
   F_D_obs[2] = t11*t20 + t12*t21 + t2*t22;
   F_D_obs[3] = t14*t20 + t15*t21 - t22*t6;
+#endif
 }
 
 void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs) {
@@ -3141,6 +3207,34 @@ void phototri_coplanarity_dependent_gradient_opk(const double *PHOTOTRI_RESTRICT
   const double ddZ2_dphi_r_dkappa_r = t22*yr + t27*xr;
   const double ddZ2_dkappa_r_dkappa_r = -t15*xr - t24*yr;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(G, -X2*f_ - Z2*x, -X2*y + Y2*x);
+  phototri_store2(G + 2, Y2*t47 + t40*t46, t38*t48 + t41*t46 + t44*t47);
+  G[4] = t39*t48 + t42*t46 + t45*t47;
+  phototri_store2(G_D_orientation, 0, 0);
+  phototri_store2(G_D_orientation + 2, t49, t50);
+  phototri_store2(G_D_orientation + 4, t51, 0);
+  phototri_store2(G_D_orientation + 6, 0, t52);
+  phototri_store2(G_D_orientation + 8, t53, t54);
+  phototri_store2(G_D_orientation + 10, t49, t52);
+  phototri_store2(G_D_orientation + 12, ddY2_domega_r_domega_r*t46 + t40*t47, ddY2_domega_r_dphi_r*t46 + t41*t47);
+  phototri_store2(G_D_orientation + 14, ddY2_domega_r_dkappa_r*t46 + t42*t47, t50);
+  phototri_store2(G_D_orientation + 16, t53, ddY2_domega_r_dphi_r*t46 + t41*t47);
+  phototri_store2(G_D_orientation + 18, ddX2_dphi_r_dphi_r*t48 + ddY2_dphi_r_dphi_r*t46 + ddZ2_dphi_r_dphi_r*t47, ddX2_dphi_r_dkappa_r*t48 + ddY2_dphi_r_dkappa_r*t46 + ddZ2_dphi_r_dkappa_r*t47);
+  phototri_store2(G_D_orientation + 20, t51, t54);
+  phototri_store2(G_D_orientation + 22, ddY2_domega_r_dkappa_r*t46 + t42*t47, ddX2_dphi_r_dkappa_r*t48 + ddY2_dphi_r_dkappa_r*t46 + ddZ2_dphi_r_dkappa_r*t47);
+  G_D_orientation[24] = ddX2_dkappa_r_dkappa_r*t48 + ddY2_dkappa_r_dkappa_r*t46 + ddZ2_dkappa_r_dkappa_r*t47;
+  phototri_store2(G_D_obs, -Z2, 0);
+  phototri_store2(G_D_obs + 2, -f_*t2 - t15*x, f_*t7 - t24*x);
+  phototri_store2(G_D_obs + 4, Y2, -X2);
+  phototri_store2(G_D_obs + 6, t14*x - t2*y, -t19*x + t7*y);
+  phototri_store2(G_D_obs + 8, -Y2*by + bz*t40, Y2*bx_);
+  phototri_store2(G_D_obs + 10, t14*t47 - t15*t46, -t19*t47 - t24*t46);
+  phototri_store2(G_D_obs + 12, -by*t44 + bz*t41, bx_*t44 - bz*t38);
+  phototri_store2(G_D_obs + 14, t17*t46 - t22*t47 - t4*t48, t10*t48 + t26*t46 + t27*t47);
+  phototri_store2(G_D_obs + 16, -by*t45 + bz*t42, bx_*t45 - bz*t39);
+  phototri_store2(G_D_obs + 18, -t19*t46 + t24*t47 - t48*t7, -t14*t46 - t15*t47 - t2*t48);
+#else
   G[0] = -X2*f_ - Z2*x;
   G[1] = -X2*y + Y2*x;
   G[2] = Y2*t47 + t40*t46;
@@ -3191,6 +3285,7 @@ void phototri_coplanarity_dependent_gradient_opk(const double *PHOTOTRI_RESTRICT
   G_D_obs[17] = bx_*t45 - bz*t39;
   G_D_obs[18] = -t19*t46 + t24*t47 - t48*t7;
   G_D_obs[19] = -t14*t46 - t15*t47 - t2*t48;
+#endif
 }
 
 void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs) {

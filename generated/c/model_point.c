@@ -91,8 +91,9 @@ static PHOTOTRI_SINCOS_INLINE void phototri_sincos(double x, double *PHOTOTRI_RE
 #ifndef PHOTOTRI_V2D_DEFINED
 #define PHOTOTRI_V2D_DEFINED
 
-/* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
- * lane by lane, a double operand used in every lane). */
+/* Two doubles: the batch loops' vector, and the single-point functions' stores two at a
+ * time (GCC's and Clang's vector extension; arithmetic lane by lane, a double operand used
+ * in every lane). */
 typedef double phototri_v2d __attribute__((vector_size(16)));
 
 /* Points ahead whose output records the vector loops prefetch for writing: the stores
@@ -241,6 +242,16 @@ void phototri_model_point_aok(const double *PHOTOTRI_RESTRICT obs, const double 
   const double dN_dx = a1_l*dN_dX1 + b1_l*dN_dY1 + c1_l*dN_dZ1;
   const double dN_dy = a2_l*dN_dX1 + b2_l*dN_dY1 + c2_l*dN_dZ1;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, N*X1, N*Y1);
+  T[2] = N*Z1;
+  phototri_store2(T_D_obs, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_obs + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_obs + 4, N*b1_l + Y1*dN_dx, N*b2_l + Y1*dN_dy);
+  phototri_store2(T_D_obs + 6, Y1*dN_dxr, Y1*dN_dyr);
+  phototri_store2(T_D_obs + 8, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_obs + 10, Z1*dN_dxr, Z1*dN_dyr);
+#else
   T[0] = N*X1;
   T[1] = N*Y1;
   T[2] = N*Z1;
@@ -256,6 +267,7 @@ void phototri_model_point_aok(const double *PHOTOTRI_RESTRICT obs, const double 
   T_D_obs[9] = N*c2_l + Z1*dN_dy;
   T_D_obs[10] = Z1*dN_dxr;
   T_D_obs[11] = Z1*dN_dyr;
+#endif
 }
 
 void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
@@ -1085,6 +1097,30 @@ void phototri_model_point_full_aok(const double *PHOTOTRI_RESTRICT obs, const do
   const double t19 = N*X1;
   const double t20 = N*Z1;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, t19, N*Y1);
+  T[2] = t20;
+  phototri_store2(T_D_all, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_all + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_all + 4, X1*dN_dalpha_l - t20, N*dX1_domega_l + X1*dN_domega_l);
+  phototri_store2(T_D_all + 6, N*dX1_dkappa_l + X1*dN_dkappa_l, -X1*g2);
+  phototri_store2(T_D_all + 8, X1*dN_domega_r, X1*dN_dkappa_r);
+  phototri_store2(T_D_all + 10, X1*dN_dbx, X1*dN_dby);
+  phototri_store2(T_D_all + 12, X1*dN_dbz, N*b1_l + Y1*dN_dx);
+  phototri_store2(T_D_all + 14, N*b2_l + Y1*dN_dy, Y1*dN_dxr);
+  phototri_store2(T_D_all + 16, Y1*dN_dyr, Y1*dN_dalpha_l);
+  phototri_store2(T_D_all + 18, N*dY1_domega_l + Y1*dN_domega_l, N*dY1_dkappa_l + Y1*dN_dkappa_l);
+  phototri_store2(T_D_all + 20, -Y1*g2, Y1*dN_domega_r);
+  phototri_store2(T_D_all + 22, Y1*dN_dkappa_r, Y1*dN_dbx);
+  phototri_store2(T_D_all + 24, Y1*dN_dby, Y1*dN_dbz);
+  phototri_store2(T_D_all + 26, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_all + 28, Z1*dN_dxr, Z1*dN_dyr);
+  phototri_store2(T_D_all + 30, Z1*dN_dalpha_l + t19, N*dZ1_domega_l + Z1*dN_domega_l);
+  phototri_store2(T_D_all + 32, N*dZ1_dkappa_l + Z1*dN_dkappa_l, -Z1*g2);
+  phototri_store2(T_D_all + 34, Z1*dN_domega_r, Z1*dN_dkappa_r);
+  phototri_store2(T_D_all + 36, Z1*dN_dbx, Z1*dN_dby);
+  T_D_all[38] = Z1*dN_dbz;
+#else
   T[0] = t19;
   T[1] = N*Y1;
   T[2] = t20;
@@ -1127,6 +1163,7 @@ void phototri_model_point_full_aok(const double *PHOTOTRI_RESTRICT obs, const do
   T_D_all[36] = Z1*dN_dbx;
   T_D_all[37] = Z1*dN_dby;
   T_D_all[38] = Z1*dN_dbz;
+#endif
 }
 
 void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
@@ -2109,6 +2146,16 @@ void phototri_model_point_opk(const double *PHOTOTRI_RESTRICT obs, const double 
   const double dN_dx = a1_l*dN_dX1 + b1_l*dN_dY1 + c1_l*dN_dZ1;
   const double dN_dy = a2_l*dN_dX1 + b2_l*dN_dY1 + c2_l*dN_dZ1;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, N*X1, N*Y1);
+  T[2] = N*Z1;
+  phototri_store2(T_D_obs, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_obs + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_obs + 4, N*b1_l + Y1*dN_dx, N*b2_l + Y1*dN_dy);
+  phototri_store2(T_D_obs + 6, Y1*dN_dxr, Y1*dN_dyr);
+  phototri_store2(T_D_obs + 8, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_obs + 10, Z1*dN_dxr, Z1*dN_dyr);
+#else
   T[0] = N*X1;
   T[1] = N*Y1;
   T[2] = N*Z1;
@@ -2124,6 +2171,7 @@ void phototri_model_point_opk(const double *PHOTOTRI_RESTRICT obs, const double 
   T_D_obs[9] = N*c2_l + Z1*dN_dy;
   T_D_obs[10] = Z1*dN_dxr;
   T_D_obs[11] = Z1*dN_dyr;
+#endif
 }
 
 void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
@@ -2953,6 +3001,30 @@ void phototri_model_point_full_opk(const double *PHOTOTRI_RESTRICT obs, const do
   const double t19 = N*Y1;
   const double t20 = N*Z1;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, N*X1, t19);
+  T[2] = t20;
+  phototri_store2(T_D_all, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_all + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_all + 4, X1*dN_domega_l, N*dX1_dphi_l + X1*dN_dphi_l);
+  phototri_store2(T_D_all + 6, N*dX1_dkappa_l + X1*dN_dkappa_l, X1*g1);
+  phototri_store2(T_D_all + 8, X1*dN_dphi_r, X1*dN_dkappa_r);
+  phototri_store2(T_D_all + 10, X1*dN_dbx, X1*dN_dby);
+  phototri_store2(T_D_all + 12, X1*dN_dbz, N*b1_l + Y1*dN_dx);
+  phototri_store2(T_D_all + 14, N*b2_l + Y1*dN_dy, Y1*dN_dxr);
+  phototri_store2(T_D_all + 16, Y1*dN_dyr, Y1*dN_domega_l - t20);
+  phototri_store2(T_D_all + 18, N*dY1_dphi_l + Y1*dN_dphi_l, N*dY1_dkappa_l + Y1*dN_dkappa_l);
+  phototri_store2(T_D_all + 20, Y1*g1, Y1*dN_dphi_r);
+  phototri_store2(T_D_all + 22, Y1*dN_dkappa_r, Y1*dN_dbx);
+  phototri_store2(T_D_all + 24, Y1*dN_dby, Y1*dN_dbz);
+  phototri_store2(T_D_all + 26, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_all + 28, Z1*dN_dxr, Z1*dN_dyr);
+  phototri_store2(T_D_all + 30, Z1*dN_domega_l + t19, N*dZ1_dphi_l + Z1*dN_dphi_l);
+  phototri_store2(T_D_all + 32, N*dZ1_dkappa_l + Z1*dN_dkappa_l, Z1*g1);
+  phototri_store2(T_D_all + 34, Z1*dN_dphi_r, Z1*dN_dkappa_r);
+  phototri_store2(T_D_all + 36, Z1*dN_dbx, Z1*dN_dby);
+  T_D_all[38] = Z1*dN_dbz;
+#else
   T[0] = N*X1;
   T[1] = t19;
   T[2] = t20;
@@ -2995,6 +3067,7 @@ void phototri_model_point_full_opk(const double *PHOTOTRI_RESTRICT obs, const do
   T_D_all[36] = Z1*dN_dbx;
   T_D_all[37] = Z1*dN_dby;
   T_D_all[38] = Z1*dN_dbz;
+#endif
 }
 
 void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
@@ -3946,6 +4019,16 @@ void phototri_model_point_rot(const double *PHOTOTRI_RESTRICT obs, const double 
   const double dN_dxr = a1_r*dN_dX2 + b1_r*dN_dY2 + c1_r*dN_dZ2;
   const double dN_dyr = a2_r*dN_dX2 + b2_r*dN_dY2 + c2_r*dN_dZ2;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, N*X1, N*Y1);
+  T[2] = N*Z1;
+  phototri_store2(T_D_obs, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_obs + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_obs + 4, N*b1_l + Y1*dN_dx, N*b2_l + Y1*dN_dy);
+  phototri_store2(T_D_obs + 6, Y1*dN_dxr, Y1*dN_dyr);
+  phototri_store2(T_D_obs + 8, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_obs + 10, Z1*dN_dxr, Z1*dN_dyr);
+#else
   T[0] = N*X1;
   T[1] = N*Y1;
   T[2] = N*Z1;
@@ -3961,6 +4044,7 @@ void phototri_model_point_rot(const double *PHOTOTRI_RESTRICT obs, const double 
   T_D_obs[9] = N*c2_l + Z1*dN_dy;
   T_D_obs[10] = Z1*dN_dxr;
   T_D_obs[11] = Z1*dN_dyr;
+#endif
 }
 
 void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
@@ -4716,6 +4800,48 @@ void phototri_model_point_rot_full(const double *PHOTOTRI_RESTRICT obs, const do
   const double t2 = N*y;
   const double t3 = N*f_;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, N*X1, N*Y1);
+  T[2] = N*Z1;
+  phototri_store2(T_D_all, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_all + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_all + 4, X1*dN_da1_l + t1, X1*dN_da2_l + t2);
+  phototri_store2(T_D_all + 6, X1*dN_da3_l - t3, X1*dN_db1_l);
+  phototri_store2(T_D_all + 8, X1*dN_db2_l, X1*dN_db3_l);
+  phototri_store2(T_D_all + 10, X1*dN_dc1_l, X1*dN_dc2_l);
+  phototri_store2(T_D_all + 12, X1*dN_dc3_l, X1*dN_da1_r);
+  phototri_store2(T_D_all + 14, X1*dN_da2_r, X1*dN_da3_r);
+  phototri_store2(T_D_all + 16, X1*dN_db1_r, X1*dN_db2_r);
+  phototri_store2(T_D_all + 18, X1*dN_db3_r, X1*dN_dc1_r);
+  phototri_store2(T_D_all + 20, X1*dN_dc2_r, X1*dN_dc3_r);
+  phototri_store2(T_D_all + 22, X1*dN_dbx, X1*dN_dby);
+  phototri_store2(T_D_all + 24, X1*dN_dbz, N*b1_l + Y1*dN_dx);
+  phototri_store2(T_D_all + 26, N*b2_l + Y1*dN_dy, Y1*dN_dxr);
+  phototri_store2(T_D_all + 28, Y1*dN_dyr, Y1*dN_da1_l);
+  phototri_store2(T_D_all + 30, Y1*dN_da2_l, Y1*dN_da3_l);
+  phototri_store2(T_D_all + 32, Y1*dN_db1_l + t1, Y1*dN_db2_l + t2);
+  phototri_store2(T_D_all + 34, Y1*dN_db3_l - t3, Y1*dN_dc1_l);
+  phototri_store2(T_D_all + 36, Y1*dN_dc2_l, Y1*dN_dc3_l);
+  phototri_store2(T_D_all + 38, Y1*dN_da1_r, Y1*dN_da2_r);
+  phototri_store2(T_D_all + 40, Y1*dN_da3_r, Y1*dN_db1_r);
+  phototri_store2(T_D_all + 42, Y1*dN_db2_r, Y1*dN_db3_r);
+  phototri_store2(T_D_all + 44, Y1*dN_dc1_r, Y1*dN_dc2_r);
+  phototri_store2(T_D_all + 46, Y1*dN_dc3_r, Y1*dN_dbx);
+  phototri_store2(T_D_all + 48, Y1*dN_dby, Y1*dN_dbz);
+  phototri_store2(T_D_all + 50, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_all + 52, Z1*dN_dxr, Z1*dN_dyr);
+  phototri_store2(T_D_all + 54, Z1*dN_da1_l, Z1*dN_da2_l);
+  phototri_store2(T_D_all + 56, Z1*dN_da3_l, Z1*dN_db1_l);
+  phototri_store2(T_D_all + 58, Z1*dN_db2_l, Z1*dN_db3_l);
+  phototri_store2(T_D_all + 60, Z1*dN_dc1_l + t1, Z1*dN_dc2_l + t2);
+  phototri_store2(T_D_all + 62, Z1*dN_dc3_l - t3, Z1*dN_da1_r);
+  phototri_store2(T_D_all + 64, Z1*dN_da2_r, Z1*dN_da3_r);
+  phototri_store2(T_D_all + 66, Z1*dN_db1_r, Z1*dN_db2_r);
+  phototri_store2(T_D_all + 68, Z1*dN_db3_r, Z1*dN_dc1_r);
+  phototri_store2(T_D_all + 70, Z1*dN_dc2_r, Z1*dN_dc3_r);
+  phototri_store2(T_D_all + 72, Z1*dN_dbx, Z1*dN_dby);
+  T_D_all[74] = Z1*dN_dbz;
+#else
   T[0] = N*X1;
   T[1] = N*Y1;
   T[2] = N*Z1;
@@ -4794,6 +4920,7 @@ void phototri_model_point_rot_full(const double *PHOTOTRI_RESTRICT obs, const do
   T_D_all[72] = Z1*dN_dbx;
   T_D_all[73] = Z1*dN_dby;
   T_D_all[74] = Z1*dN_dbz;
+#endif
 }
 
 void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
@@ -5889,6 +6016,16 @@ void phototri_model_point_aok_closest(const double *PHOTOTRI_RESTRICT obs, const
   const double dN_dx = a1_l*dN_dX1 + b1_l*dN_dY1 + c1_l*dN_dZ1;
   const double dN_dy = a2_l*dN_dX1 + b2_l*dN_dY1 + c2_l*dN_dZ1;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, N*X1, N*Y1);
+  T[2] = N*Z1;
+  phototri_store2(T_D_obs, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_obs + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_obs + 4, N*b1_l + Y1*dN_dx, N*b2_l + Y1*dN_dy);
+  phototri_store2(T_D_obs + 6, Y1*dN_dxr, Y1*dN_dyr);
+  phototri_store2(T_D_obs + 8, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_obs + 10, Z1*dN_dxr, Z1*dN_dyr);
+#else
   T[0] = N*X1;
   T[1] = N*Y1;
   T[2] = N*Z1;
@@ -5904,6 +6041,7 @@ void phototri_model_point_aok_closest(const double *PHOTOTRI_RESTRICT obs, const
   T_D_obs[9] = N*c2_l + Z1*dN_dy;
   T_D_obs[10] = Z1*dN_dxr;
   T_D_obs[11] = Z1*dN_dyr;
+#endif
 }
 
 void phototri_model_point_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
@@ -6611,6 +6749,30 @@ void phototri_model_point_full_aok_closest(const double *PHOTOTRI_RESTRICT obs, 
   const double t19 = N*X1;
   const double t20 = N*Z1;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, t19, N*Y1);
+  T[2] = t20;
+  phototri_store2(T_D_all, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_all + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_all + 4, X1*dN_dalpha_l - t20, N*dX1_domega_l + X1*dN_domega_l);
+  phototri_store2(T_D_all + 6, N*dX1_dkappa_l + X1*dN_dkappa_l, -X1*g2);
+  phototri_store2(T_D_all + 8, X1*dN_domega_r, X1*dN_dkappa_r);
+  phototri_store2(T_D_all + 10, X1*dN_dbx, X1*dN_dby);
+  phototri_store2(T_D_all + 12, X1*dN_dbz, N*b1_l + Y1*dN_dx);
+  phototri_store2(T_D_all + 14, N*b2_l + Y1*dN_dy, Y1*dN_dxr);
+  phototri_store2(T_D_all + 16, Y1*dN_dyr, Y1*dN_dalpha_l);
+  phototri_store2(T_D_all + 18, N*dY1_domega_l + Y1*dN_domega_l, N*dY1_dkappa_l + Y1*dN_dkappa_l);
+  phototri_store2(T_D_all + 20, -Y1*g2, Y1*dN_domega_r);
+  phototri_store2(T_D_all + 22, Y1*dN_dkappa_r, Y1*dN_dbx);
+  phototri_store2(T_D_all + 24, Y1*dN_dby, Y1*dN_dbz);
+  phototri_store2(T_D_all + 26, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_all + 28, Z1*dN_dxr, Z1*dN_dyr);
+  phototri_store2(T_D_all + 30, Z1*dN_dalpha_l + t19, N*dZ1_domega_l + Z1*dN_domega_l);
+  phototri_store2(T_D_all + 32, N*dZ1_dkappa_l + Z1*dN_dkappa_l, -Z1*g2);
+  phototri_store2(T_D_all + 34, Z1*dN_domega_r, Z1*dN_dkappa_r);
+  phototri_store2(T_D_all + 36, Z1*dN_dbx, Z1*dN_dby);
+  T_D_all[38] = Z1*dN_dbz;
+#else
   T[0] = t19;
   T[1] = N*Y1;
   T[2] = t20;
@@ -6653,6 +6815,7 @@ void phototri_model_point_full_aok_closest(const double *PHOTOTRI_RESTRICT obs, 
   T_D_all[36] = Z1*dN_dbx;
   T_D_all[37] = Z1*dN_dby;
   T_D_all[38] = Z1*dN_dbz;
+#endif
 }
 
 void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
@@ -7466,6 +7629,16 @@ void phototri_model_point_opk_closest(const double *PHOTOTRI_RESTRICT obs, const
   const double dN_dx = a1_l*dN_dX1 + b1_l*dN_dY1 + c1_l*dN_dZ1;
   const double dN_dy = a2_l*dN_dX1 + b2_l*dN_dY1 + c2_l*dN_dZ1;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, N*X1, N*Y1);
+  T[2] = N*Z1;
+  phototri_store2(T_D_obs, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_obs + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_obs + 4, N*b1_l + Y1*dN_dx, N*b2_l + Y1*dN_dy);
+  phototri_store2(T_D_obs + 6, Y1*dN_dxr, Y1*dN_dyr);
+  phototri_store2(T_D_obs + 8, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_obs + 10, Z1*dN_dxr, Z1*dN_dyr);
+#else
   T[0] = N*X1;
   T[1] = N*Y1;
   T[2] = N*Z1;
@@ -7481,6 +7654,7 @@ void phototri_model_point_opk_closest(const double *PHOTOTRI_RESTRICT obs, const
   T_D_obs[9] = N*c2_l + Z1*dN_dy;
   T_D_obs[10] = Z1*dN_dxr;
   T_D_obs[11] = Z1*dN_dyr;
+#endif
 }
 
 void phototri_model_point_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
@@ -8187,6 +8361,30 @@ void phototri_model_point_full_opk_closest(const double *PHOTOTRI_RESTRICT obs, 
   const double t19 = N*Y1;
   const double t20 = N*Z1;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, N*X1, t19);
+  T[2] = t20;
+  phototri_store2(T_D_all, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_all + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_all + 4, X1*dN_domega_l, N*dX1_dphi_l + X1*dN_dphi_l);
+  phototri_store2(T_D_all + 6, N*dX1_dkappa_l + X1*dN_dkappa_l, X1*g1);
+  phototri_store2(T_D_all + 8, X1*dN_dphi_r, X1*dN_dkappa_r);
+  phototri_store2(T_D_all + 10, X1*dN_dbx, X1*dN_dby);
+  phototri_store2(T_D_all + 12, X1*dN_dbz, N*b1_l + Y1*dN_dx);
+  phototri_store2(T_D_all + 14, N*b2_l + Y1*dN_dy, Y1*dN_dxr);
+  phototri_store2(T_D_all + 16, Y1*dN_dyr, Y1*dN_domega_l - t20);
+  phototri_store2(T_D_all + 18, N*dY1_dphi_l + Y1*dN_dphi_l, N*dY1_dkappa_l + Y1*dN_dkappa_l);
+  phototri_store2(T_D_all + 20, Y1*g1, Y1*dN_dphi_r);
+  phototri_store2(T_D_all + 22, Y1*dN_dkappa_r, Y1*dN_dbx);
+  phototri_store2(T_D_all + 24, Y1*dN_dby, Y1*dN_dbz);
+  phototri_store2(T_D_all + 26, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_all + 28, Z1*dN_dxr, Z1*dN_dyr);
+  phototri_store2(T_D_all + 30, Z1*dN_domega_l + t19, N*dZ1_dphi_l + Z1*dN_dphi_l);
+  phototri_store2(T_D_all + 32, N*dZ1_dkappa_l + Z1*dN_dkappa_l, Z1*g1);
+  phototri_store2(T_D_all + 34, Z1*dN_dphi_r, Z1*dN_dkappa_r);
+  phototri_store2(T_D_all + 36, Z1*dN_dbx, Z1*dN_dby);
+  T_D_all[38] = Z1*dN_dbz;
+#else
   T[0] = N*X1;
   T[1] = t19;
   T[2] = t20;
@@ -8229,6 +8427,7 @@ void phototri_model_point_full_opk_closest(const double *PHOTOTRI_RESTRICT obs, 
   T_D_all[36] = Z1*dN_dbx;
   T_D_all[37] = Z1*dN_dby;
   T_D_all[38] = Z1*dN_dbz;
+#endif
 }
 
 void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
@@ -9011,6 +9210,16 @@ void phototri_model_point_rot_closest(const double *PHOTOTRI_RESTRICT obs, const
   const double dN_dxr = a1_r*dN_dX2 + b1_r*dN_dY2 + c1_r*dN_dZ2;
   const double dN_dyr = a2_r*dN_dX2 + b2_r*dN_dY2 + c2_r*dN_dZ2;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, N*X1, N*Y1);
+  T[2] = N*Z1;
+  phototri_store2(T_D_obs, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_obs + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_obs + 4, N*b1_l + Y1*dN_dx, N*b2_l + Y1*dN_dy);
+  phototri_store2(T_D_obs + 6, Y1*dN_dxr, Y1*dN_dyr);
+  phototri_store2(T_D_obs + 8, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_obs + 10, Z1*dN_dxr, Z1*dN_dyr);
+#else
   T[0] = N*X1;
   T[1] = N*Y1;
   T[2] = N*Z1;
@@ -9026,6 +9235,7 @@ void phototri_model_point_rot_closest(const double *PHOTOTRI_RESTRICT obs, const
   T_D_obs[9] = N*c2_l + Z1*dN_dy;
   T_D_obs[10] = Z1*dN_dxr;
   T_D_obs[11] = Z1*dN_dyr;
+#endif
 }
 
 void phototri_model_point_rot_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
@@ -9658,6 +9868,48 @@ void phototri_model_point_rot_full_closest(const double *PHOTOTRI_RESTRICT obs, 
   const double t2 = N*y;
   const double t3 = N*f_;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(T, N*X1, N*Y1);
+  T[2] = N*Z1;
+  phototri_store2(T_D_all, N*a1_l + X1*dN_dx, N*a2_l + X1*dN_dy);
+  phototri_store2(T_D_all + 2, X1*dN_dxr, X1*dN_dyr);
+  phototri_store2(T_D_all + 4, X1*dN_da1_l + t1, X1*dN_da2_l + t2);
+  phototri_store2(T_D_all + 6, X1*dN_da3_l - t3, X1*dN_db1_l);
+  phototri_store2(T_D_all + 8, X1*dN_db2_l, X1*dN_db3_l);
+  phototri_store2(T_D_all + 10, X1*dN_dc1_l, X1*dN_dc2_l);
+  phototri_store2(T_D_all + 12, X1*dN_dc3_l, X1*dN_da1_r);
+  phototri_store2(T_D_all + 14, X1*dN_da2_r, X1*dN_da3_r);
+  phototri_store2(T_D_all + 16, X1*dN_db1_r, X1*dN_db2_r);
+  phototri_store2(T_D_all + 18, X1*dN_db3_r, X1*dN_dc1_r);
+  phototri_store2(T_D_all + 20, X1*dN_dc2_r, X1*dN_dc3_r);
+  phototri_store2(T_D_all + 22, X1*dN_dbx, X1*dN_dby);
+  phototri_store2(T_D_all + 24, X1*dN_dbz, N*b1_l + Y1*dN_dx);
+  phototri_store2(T_D_all + 26, N*b2_l + Y1*dN_dy, Y1*dN_dxr);
+  phototri_store2(T_D_all + 28, Y1*dN_dyr, Y1*dN_da1_l);
+  phototri_store2(T_D_all + 30, Y1*dN_da2_l, Y1*dN_da3_l);
+  phototri_store2(T_D_all + 32, Y1*dN_db1_l + t1, Y1*dN_db2_l + t2);
+  phototri_store2(T_D_all + 34, Y1*dN_db3_l - t3, Y1*dN_dc1_l);
+  phototri_store2(T_D_all + 36, Y1*dN_dc2_l, Y1*dN_dc3_l);
+  phototri_store2(T_D_all + 38, Y1*dN_da1_r, Y1*dN_da2_r);
+  phototri_store2(T_D_all + 40, Y1*dN_da3_r, Y1*dN_db1_r);
+  phototri_store2(T_D_all + 42, Y1*dN_db2_r, Y1*dN_db3_r);
+  phototri_store2(T_D_all + 44, Y1*dN_dc1_r, Y1*dN_dc2_r);
+  phototri_store2(T_D_all + 46, Y1*dN_dc3_r, Y1*dN_dbx);
+  phototri_store2(T_D_all + 48, Y1*dN_dby, Y1*dN_dbz);
+  phototri_store2(T_D_all + 50, N*c1_l + Z1*dN_dx, N*c2_l + Z1*dN_dy);
+  phototri_store2(T_D_all + 52, Z1*dN_dxr, Z1*dN_dyr);
+  phototri_store2(T_D_all + 54, Z1*dN_da1_l, Z1*dN_da2_l);
+  phototri_store2(T_D_all + 56, Z1*dN_da3_l, Z1*dN_db1_l);
+  phototri_store2(T_D_all + 58, Z1*dN_db2_l, Z1*dN_db3_l);
+  phototri_store2(T_D_all + 60, Z1*dN_dc1_l + t1, Z1*dN_dc2_l + t2);
+  phototri_store2(T_D_all + 62, Z1*dN_dc3_l - t3, Z1*dN_da1_r);
+  phototri_store2(T_D_all + 64, Z1*dN_da2_r, Z1*dN_da3_r);
+  phototri_store2(T_D_all + 66, Z1*dN_db1_r, Z1*dN_db2_r);
+  phototri_store2(T_D_all + 68, Z1*dN_db3_r, Z1*dN_dc1_r);
+  phototri_store2(T_D_all + 70, Z1*dN_dc2_r, Z1*dN_dc3_r);
+  phototri_store2(T_D_all + 72, Z1*dN_dbx, Z1*dN_dby);
+  T_D_all[74] = Z1*dN_dbz;
+#else
   T[0] = N*X1;
   T[1] = N*Y1;
   T[2] = N*Z1;
@@ -9736,6 +9988,7 @@ void phototri_model_point_rot_full_closest(const double *PHOTOTRI_RESTRICT obs, 
   T_D_all[72] = Z1*dN_dbx;
   T_D_all[73] = Z1*dN_dby;
   T_D_all[74] = Z1*dN_dbz;
+#endif
 }
 
 void phototri_model_point_rot_full_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {

@@ -82,6 +82,33 @@ static PHOTOTRI_SINCOS_INLINE void phototri_sincos(double x, double *PHOTOTRI_RE
 #endif
 #endif
 
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+#include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+/* once per translation unit: the generated files may be compiled as one (a unity build) */
+#ifndef PHOTOTRI_V2D_DEFINED
+#define PHOTOTRI_V2D_DEFINED
+
+/* Two doubles: the batch loops' vector, and the single-point functions' stores two at a
+ * time (GCC's and Clang's vector extension; arithmetic lane by lane, a double operand used
+ * in every lane). */
+typedef double phototri_v2d __attribute__((vector_size(16)));
+
+/* Points ahead whose output records the vector loops prefetch for writing: the stores
+ * then find their cache lines there, rather than wait for them to be read (a batch that
+ * does not stay in cache). */
+#define PHOTOTRI_AHEAD 8
+
+/* Two doubles to p[0], p[1] (any alignment). */
+static inline void phototri_store2(double *p, double a, double b) {
+  const phototri_v2d v = {a, b};
+  memcpy(p, &v, sizeof v);
+}
+#endif
+#endif
+
 /* ---------------------------------------------------------------------------------- */
 /**
  * phototri_rotation_aok: Direction-cosine matrix M of a photo or model, alpha-omega-kappa angles.
@@ -137,6 +164,27 @@ void phototri_rotation_aok(const double *PHOTOTRI_RESTRICT angles, double *PHOTO
   const double t18 = t12*t4;
   const double t19 = t1*t12;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(M, -t6, t13);
+  phototri_store2(M + 2, t16, t18);
+  phototri_store2(M + 4, t19, -t2);
+  phototri_store2(M + 6, t10, -t15);
+  M[8] = t17;
+  phototri_store2(M_D_angles, -t10, da1_domega);
+  phototri_store2(M_D_angles + 2, t13, t15);
+  phototri_store2(M_D_angles + 4, da2_domega, t6);
+  phototri_store2(M_D_angles + 6, -t17, da3_domega);
+  phototri_store2(M_D_angles + 8, 0, 0);
+  phototri_store2(M_D_angles + 10, db1_domega, t19);
+  phototri_store2(M_D_angles + 12, 0, db2_domega);
+  phototri_store2(M_D_angles + 14, -t18, 0);
+  phototri_store2(M_D_angles + 16, -t12, 0);
+  phototri_store2(M_D_angles + 18, -t6, dc1_domega);
+  phototri_store2(M_D_angles + 20, -t15, t13);
+  phototri_store2(M_D_angles + 22, dc2_domega, -t10);
+  phototri_store2(M_D_angles + 24, t16, dc3_domega);
+  M_D_angles[26] = 0;
+#else
   M[0] = -t6;
   M[1] = t13;
   M[2] = t16;
@@ -173,6 +221,7 @@ void phototri_rotation_aok(const double *PHOTOTRI_RESTRICT angles, double *PHOTO
   M_D_angles[24] = t16;
   M_D_angles[25] = dc3_domega;
   M_D_angles[26] = 0;
+#endif
 }
 
 static const long long int phototri_rotation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
@@ -398,9 +447,14 @@ void phototri_angles_from_rotation_aok(const double *PHOTOTRI_RESTRICT M, double
   const double c3 = M[8];
   /* intermediate terms */
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(angles, atan2(-a3, c3), -asin(b3));
+  angles[2] = atan2(b1, b2);
+#else
   angles[0] = atan2(-a3, c3);
   angles[1] = -asin(b3);
   angles[2] = atan2(b1, b2);
+#endif
 }
 
 static const long long int phototri_angles_from_rotation_aok_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
@@ -580,6 +634,27 @@ void phototri_rotation_opk(const double *PHOTOTRI_RESTRICT angles, double *PHOTO
   const double t16 = -t1*t10;
   const double t17 = t1*t9;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(M, t2, -t6);
+  phototri_store2(M + 2, t3, t11);
+  phototri_store2(M + 4, t14, t16);
+  phototri_store2(M + 6, t12, t15);
+  M[8] = t17;
+  phototri_store2(M_D_angles, 0, -t4);
+  phototri_store2(M_D_angles + 2, -t6, 0);
+  phototri_store2(M_D_angles + 4, t8, -t2);
+  phototri_store2(M_D_angles + 6, 0, t1);
+  phototri_store2(M_D_angles + 8, 0, -t12);
+  phototri_store2(M_D_angles + 10, db1_dphi, t14);
+  phototri_store2(M_D_angles + 12, -t15, db2_dphi);
+  phototri_store2(M_D_angles + 14, -t11, -t17);
+  phototri_store2(M_D_angles + 16, db3_dphi, 0);
+  phototri_store2(M_D_angles + 18, t11, dc1_dphi);
+  phototri_store2(M_D_angles + 20, t15, t14);
+  phototri_store2(M_D_angles + 22, dc2_dphi, -t12);
+  phototri_store2(M_D_angles + 24, t16, dc3_dphi);
+  M_D_angles[26] = 0;
+#else
   M[0] = t2;
   M[1] = -t6;
   M[2] = t3;
@@ -616,6 +691,7 @@ void phototri_rotation_opk(const double *PHOTOTRI_RESTRICT angles, double *PHOTO
   M_D_angles[24] = t16;
   M_D_angles[25] = dc3_dphi;
   M_D_angles[26] = 0;
+#endif
 }
 
 static const long long int phototri_rotation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
@@ -836,9 +912,14 @@ void phototri_angles_from_rotation_opk(const double *PHOTOTRI_RESTRICT M, double
   const double c3 = M[8];
   /* intermediate terms */
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(angles, atan2(-b3, c3), asin(a3));
+  angles[2] = atan2(-a2, a1);
+#else
   angles[0] = atan2(-b3, c3);
   angles[1] = asin(a3);
   angles[2] = atan2(-a2, a1);
+#endif
 }
 
 static const long long int phototri_angles_from_rotation_opk_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};

@@ -15,8 +15,9 @@
 #ifndef PHOTOTRI_V2D_DEFINED
 #define PHOTOTRI_V2D_DEFINED
 
-/* Two doubles: the batch loops' vector (GCC's and Clang's vector extension; arithmetic
- * lane by lane, a double operand used in every lane). */
+/* Two doubles: the batch loops' vector, and the single-point functions' stores two at a
+ * time (GCC's and Clang's vector extension; arithmetic lane by lane, a double operand used
+ * in every lane). */
 typedef double phototri_v2d __attribute__((vector_size(16)));
 
 /* Points ahead whose output records the vector loops prefetch for writing: the stores
@@ -76,6 +77,32 @@ void phototri_strip_polynomial(const double *PHOTOTRI_RESTRICT p, const double *
   const double t7 = a1 + a3*t6 - a4*t5 + 1;
   const double t8 = a2 + a3*t5 + a4*t6;
   /* outputs */
+#if defined(__GNUC__) && !defined(PHOTOTRI_NO_VECTORS)
+  phototri_store2(P, a0 + a1*xs - a2*ys + a3*t0 - a3*t1 - a4*t3 + xs, a1*ys + a2*xs + a3*t3 + a4*t0 - a4*t1 + b0 + ys);
+  P[2] = c0 + c1*xs + c2*ys + c3*t0 + c4*t2 + zs;
+  phototri_store2(P_D_coef, 1, 0);
+  phototri_store2(P_D_coef + 2, xs, -ys);
+  phototri_store2(P_D_coef + 4, t4, -t3);
+  phototri_store2(P_D_coef + 6, 0, 0);
+  phototri_store2(P_D_coef + 8, 0, 0);
+  phototri_store2(P_D_coef + 10, 0, 0);
+  phototri_store2(P_D_coef + 12, 1, ys);
+  phototri_store2(P_D_coef + 14, xs, t3);
+  phototri_store2(P_D_coef + 16, t4, 0);
+  phototri_store2(P_D_coef + 18, 0, 0);
+  phototri_store2(P_D_coef + 20, 0, 0);
+  phototri_store2(P_D_coef + 22, 0, 0);
+  phototri_store2(P_D_coef + 24, 0, 0);
+  phototri_store2(P_D_coef + 26, 0, 0);
+  phototri_store2(P_D_coef + 28, 1, xs);
+  phototri_store2(P_D_coef + 30, ys, t0);
+  P_D_coef[32] = t2;
+  phototri_store2(P_D_p, t7, -t8);
+  phototri_store2(P_D_p + 2, 0, t8);
+  phototri_store2(P_D_p + 4, t7, 0);
+  phototri_store2(P_D_p + 6, c1 + c3*t6 + c4*ys, c2 + c4*xs);
+  P_D_p[8] = 1;
+#else
   P[0] = a0 + a1*xs - a2*ys + a3*t0 - a3*t1 - a4*t3 + xs;
   P[1] = a1*ys + a2*xs + a3*t3 + a4*t0 - a4*t1 + b0 + ys;
   P[2] = c0 + c1*xs + c2*ys + c3*t0 + c4*t2 + zs;
@@ -121,6 +148,7 @@ void phototri_strip_polynomial(const double *PHOTOTRI_RESTRICT p, const double *
   P_D_p[6] = c1 + c3*t6 + c4*ys;
   P_D_p[7] = c2 + c4*xs;
   P_D_p[8] = 1;
+#endif
 }
 
 void phototri_strip_polynomial_batch(size_t n, const double *PHOTOTRI_RESTRICT p, const double *PHOTOTRI_RESTRICT coef, double *PHOTOTRI_RESTRICT P, double *PHOTOTRI_RESTRICT P_D_coef, double *PHOTOTRI_RESTRICT P_D_p) {
