@@ -363,8 +363,8 @@ def _paired_stores(program: ir.Program, pr) -> list[str] | None:
     instructions of one per entry. Where the outputs stream to memory that is not in cache
     (a caller's array of records), the stores wait for their cache lines in the store
     buffer, and a pair takes one of its slots, not two (bench/kernels_c.py, function 3 at
-    -O2 streaming: 0.78-0.79 of the best peer against 0.84-0.85 with one store an entry,
-    two alternating runs)."""
+    -O2 streaming: 0.77 and 0.79 of the best peer against 0.84 and 0.86 with one store an
+    entry, two alternating runs; docs/benchmarks.md, round 9)."""
     if all(len(b.entries) < 2 for b in program.blocks):
         return None
     lines = []
