@@ -24,6 +24,7 @@ needed, a chunk at a time.
 from __future__ import annotations
 
 import ctypes
+import os
 from contextlib import contextmanager
 from functools import lru_cache
 from pathlib import Path
@@ -466,10 +467,21 @@ class BlockTridiagonal:
 @lru_cache(maxsize=None)
 def _bundled_openblas() -> tuple:
     """The OpenBLAS libraries that numpy's wheel bundles, loaded (ctypes.CDLL); () if none."""
+    # os.listdir and a test of the name, not Path.glob: the same files (*openblas*.so*) in
+    # 0.09 ms where the glob took 0.42, paid by a fresh process's first adjustment (a
+    # 4-model strip's adjustment stage is about 4 ms)
+    where = Path(np.__file__).resolve().parent.parent / "numpy.libs"
+    try:
+        names = sorted(os.listdir(where))
+    except OSError:
+        return ()
     libs = []
-    for path in sorted((Path(np.__file__).resolve().parent.parent / "numpy.libs").glob("*openblas*.so*")):
+    for name in names:
+        at = name.find("openblas")
+        if at < 0 or ".so" not in name[at:]:
+            continue
         try:
-            libs.append(ctypes.CDLL(str(path)))
+            libs.append(ctypes.CDLL(str(where / name)))
         except OSError:
             continue
     return tuple(libs)

@@ -7,6 +7,9 @@ which narrow blocks take), to 1e-9."""
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -221,3 +224,19 @@ def test_adjustments_agree_with_the_level_elimination(block, method, monkeypatch
     cb = np.array([b.point_cov[k] for k in sorted(b.point_cov)])
     assert np.abs(ca - cb).max() <= 1e-9 * np.abs(cb).max()
     assert abs(a.sigma0 - b.sigma0) <= 1e-9 * b.sigma0
+
+
+def test_the_bundled_openblas_is_bound_and_its_thread_count_restored():
+    """linalg binds the OpenBLAS that numpy's wheel bundles (numpy.libs/*openblas*.so*): the
+    fronts' and levels' potrf, trsm and syrk, and single_threaded_blas. Not found, the
+    eliminations keep their numpy paths, silently slower."""
+    where = Path(np.__file__).resolve().parent.parent / "numpy.libs"
+    if not where.is_dir() or not any("openblas" in n for n in os.listdir(where)):
+        pytest.skip("a numpy without a bundled OpenBLAS")
+    assert linalg._bundled_openblas()
+    assert linalg._lapack() is not None and multifrontal._blas() is not None
+    get, _ = linalg._openblas()
+    before = get()
+    with linalg.single_threaded_blas():
+        assert get() == 1
+    assert get() == before
