@@ -524,27 +524,33 @@ class PointSchur:
         """As gauss_helmert._cofactors_schur, from the factorisation of the last factor():
         (blocks, qvv, full Q_uu or None), or None when a group asked for has unknowns
         that share no front of S (then the caller solves for the columns)."""
-        point_of = {}
-        cam_idx = {}
+        # each group a point's three unknowns in order, or camera unknowns only; the groups
+        # of one length at once (thousands of points: a few numpy calls each took 10 ms
+        # of the 400-model bundle's accuracy estimate)
+        by_len: dict[int, list] = {}
         for key, cols in unknown_groups.items():
-            cols = np.asarray(cols, dtype=np.int64)
-            L = self.loc[cols]
-            if np.all(L >= 0) and len(cols) == 3 and len(set(L.tolist())) == 1 \
-                    and np.array_equal(cols, self.pstart[L[0]] + np.arange(3)):
-                point_of[key] = int(L[0])
-            elif np.all(L < 0):
-                cam_idx[key] = self.cam_of_col[cols]
-            else:
+            by_len.setdefault(len(cols), []).append(key)
+        point_of = {}
+        cam_sets = []  # (keys, their camera indices (n, length)): one call of G per length
+        for n, keys in by_len.items():
+            C = np.array([unknown_groups[key] for key in keys], dtype=np.int64).reshape(len(keys), n)
+            L = self.loc[C]
+            cam = np.all(L < 0, axis=1)
+            pt = np.zeros(len(keys), dtype=bool)
+            if n == 3:
+                p = L[:, 0]
+                pt = (p >= 0) & np.all(L == p[:, None], axis=1) \
+                    & np.all(C == self.pstart[np.maximum(p, 0)][:, None] + np.arange(3), axis=1)
+                point_of.update(zip([keys[i] for i in np.flatnonzero(pt)], p[pt].tolist()))
+            if not np.all(cam | pt):
                 return None
+            if cam.any():
+                cam_sets.append(([keys[i] for i in np.flatnonzero(cam)], self.cam_of_col[C[cam]]))
         G = self.fronts.selected_inverse()
         if self.nullspace is not None:
             G_red, G = G, self.nullspace.g(G)
         blocks = {}
-        by_len: dict[int, list] = {}  # one call of G for all groups of a length (a photo's 6, a model's 7)
-        for key, ci in cam_idx.items():
-            by_len.setdefault(len(ci), []).append(key)
-        for keys in by_len.values():
-            ci = np.stack([cam_idx[key] for key in keys])
+        for keys, ci in cam_sets:
             got = G(ci, ci)
             if got is None:  # a group whose unknowns share no front
                 return None

@@ -55,3 +55,31 @@ def _compare(fast, ref):
     for i, q in ref[2].items():
         assert np.abs(fast[1][i] - q).max() <= 1e-7 * np.abs(q).max(), i
     assert np.abs(fast[2] - ref[1]).max() <= 1e-7 * np.abs(ref[1]).max()  # the full Q_uu
+
+
+def test_a_group_neither_a_point_nor_camera_unknowns_is_left_to_the_column_solves(block, monkeypatch):
+    """PointSchur.cofactors takes a group that is a point's three unknowns in order, or
+    camera unknowns only; any other (a point's columns out of order, a point's with a
+    photo's) gets None, for the caller's column solves, and a camera group of three columns
+    the reference's block."""
+    got = []
+    orig = GH.GaussHelmert.cofactors
+
+    def probe(self, batches, groups, want_full, qvv):
+        pcols = list(next(v for key, v in groups.items() if key[0] == "point"))
+        ccols = list(next(v for key, v in groups.items() if key[0] == "photo"))
+        self.schur.factor(batches)
+        got.append(self.schur.cofactors(batches, {"swapped": [pcols[1], pcols[0], pcols[2]]}, set(), False))
+        got.append(self.schur.cofactors(batches, {"mixed": [pcols[0], ccols[0]]}, set(), False))
+        three = {"three": ccols[:3], "point": pcols}
+        got.append((self.schur.cofactors(batches, three, set(), False),
+                    self.cofactors_by_columns(batches, three, False, set())))
+        return orig(self, batches, groups, want_full, qvv)
+
+    monkeypatch.setattr(GH.GaussHelmert, "cofactors", probe)
+    pipeline.run(block, method="bundle")
+    assert got[0] is None and got[1] is None
+    fast, ref = got[2]
+    assert fast is not None and set(fast[0]) == {"three", "point"}
+    for key, b in ref[0].items():
+        assert np.abs(fast[0][key] - b).max() <= 1e-7 * np.abs(b).max(), key
