@@ -193,17 +193,25 @@ def exterior_from_models(block, models, model_angles, centres, centre_cov, kerne
     M_R from the models' relative orientation unless given per model."""
     angles = block.options.angles
     est: dict[str, dict[str, np.ndarray]] = {}
-    for m in models:
-        M0 = kernels.values(f"rotation_{angles}", angles=np.asarray(model_angles[m.id])[None])[0][0]
-        MR = right_rotations[m.id] if right_rotations else m.ro.M_right
-        for photo, R in ((m.left, np.eye(3)), (m.right, MR)):
-            (a,) = kernels.values(f"angles_from_rotation_{angles}", M=(M0 @ R)[None])
-            est.setdefault(photo, {})[m.id] = a[0]
+    if models:
+        # every model's M0 in one call, then every photo's rotation (left M0, right M0 M_R) in
+        # another: three kernel calls a model took 32 ms of the 400-model developed method
+        one = np.ones(len(models), dtype=np.int64)
+        (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), one,
+                                             angles=np.array([model_angles[m.id] for m in models], dtype=float))
+        MR = np.stack([right_rotations[m.id] if right_rotations else m.ro.M_right for m in models])
+        M = np.stack([M0, M0 @ MR], axis=1).reshape(-1, 3, 3)  # (left, right) of each model in turn
+        (a,), _ = kernels.evaluate_segments(f"angles_from_rotation_{angles}", (), np.ones(len(M), dtype=np.int64), M=M)
+        for i, m in enumerate(models):
+            est.setdefault(m.left, {})[m.id] = a[2 * i]
+            est.setdefault(m.right, {})[m.id] = a[2 * i + 1]
     out = {}
     for p, centre in centres.items():
         e = est[p]
         vals = list(e.values())
-        diff = max((float(np.abs(np.angle(np.exp(1j * (a - b)))).max()) for a in vals for b in vals), default=0.0)
+        A = np.array(vals)
+        # the largest difference of two models' angles for the photo, each wrapped to (-pi, pi]
+        diff = float(np.abs(np.angle(np.exp(1j * (A[:, None] - A[None, :])))).max())
         out[p] = PhotoOrientation(p, centre, centre_cov[p], vals[0], e, diff)
     return out
 
