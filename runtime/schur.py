@@ -525,8 +525,8 @@ class PointSchur:
         (blocks, qvv, full Q_uu or None), or None when a group asked for has unknowns
         that share no front of S (then the caller solves for the columns)."""
         # each group a point's three unknowns in order, or camera unknowns only; the groups
-        # of one length at once (thousands of points: a few numpy calls each took 10 ms
-        # of the 400-model bundle's accuracy estimate)
+        # of one length at once (a few numpy calls each took 19-21 ms for the 400-model
+        # bundle's 2899 groups, 1.4 ms this way; scratch)
         by_len: dict[int, list] = {}
         for key, cols in unknown_groups.items():
             by_len.setdefault(len(cols), []).append(key)
