@@ -81,11 +81,10 @@ class NotCovered(Exception):
 
 
 #: Clusters whose Q blocks are all regular are inverted through Q^-1 and the point's 3 x 3
-#: normal matrix (_regular_inverse); False: every cluster by the LU inverse of D.
-STRUCTURED_CLUSTERS = True
-#: ... from this many points of a cluster's shape on: below, its few dozen numpy calls cost
-#: more than the LU inverses they save (the 4-model strip's bundle: 4.3 against 2.9 ms
-#: without the accuracy estimate when every cluster took it, scratch).
+#: normal matrix (_regular_inverse) from this many points of a cluster's shape on, the
+#: others by the LU inverse of D: below, its few dozen numpy calls cost more than the LU
+#: inverses they save (the 4-model strip's bundle: 4.3 against 2.9 ms without the accuracy
+#: estimate when every cluster took it, scratch). A larger value than any cluster: LU only.
 STRUCTURED_FROM = 64
 #: A 3 x 3 or smaller block counts as regular where its determinant exceeds this fraction
 #: of the product of its diagonal (Hadamard's bound for a definite matrix).
@@ -466,7 +465,7 @@ class PointSchur:
             D = D_all[cl["d"][0]:cl["d"][1]].reshape(ns, sz, sz)
             E = E_all[cl["e"][0]:cl["e"][1]].reshape(ns, sz, nn)
             Dinv = _regular_inverse(D, cl["nK"], cl["parts"]) \
-                if cl["regular_q"] and STRUCTURED_CLUSTERS and ns >= STRUCTURED_FROM else None
+                if cl["regular_q"] and ns >= STRUCTURED_FROM else None
             if Dinv is None:
                 Dinv = np.linalg.inv(D)
             Y = Dinv @ E

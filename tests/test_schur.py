@@ -33,8 +33,9 @@ def test_schur_solve_equals_the_dense_solve(block, method, structured, monkeypat
     1e-8 of the largest component. With the clusters whose Q is regular inverted through
     Q^-1 and N (schur._regular_inverse: taken for some clusters, and others, with fixed
     control, by LU) and with every cluster by LU."""
-    monkeypatch.setattr(schur, "STRUCTURED_CLUSTERS", structured)
-    monkeypatch.setattr(schur, "STRUCTURED_FROM", 1)  # this block's clusters are of a few points each
+    # this block's clusters are of a few points each: all that qualify take the inverse
+    # through Q^-1 and N, or none does
+    monkeypatch.setattr(schur, "STRUCTURED_FROM", 1 if structured else 10**9)
     taken = []
     orig_inverse = schur._regular_inverse
     monkeypatch.setattr(schur, "_regular_inverse", lambda *a: taken.append(orig_inverse(*a)) or taken[-1])
