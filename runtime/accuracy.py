@@ -55,8 +55,8 @@ def estimate(sol: Solution, models: list[StereoModel], kernels, f: float, angle_
     groups.update({("photo", p): [c, c + 1, c + 2] for p, c in lay.photo_col.items()})
     for m in models:
         groups[("model", m.id)] = lay.model_columns(m)
-    blocks, full_q, qvv_b = sol.gh.cofactors(sol.batches, groups, want_full, set(sol.point_batch.values()))
-    qvv = {m.id: qvv_b[sol.point_batch[m.id]] for m in models}
+    blocks, full_q, qvv_b = sol.gh.cofactors(sol.batches, groups, want_full, {0})
+    qvv = {m.id: qvv_b[0][sol.point_rows[m.id]] for m in models}
     corr = correlation(full_q)
     cov = {k: s2 * b for k, b in blocks.items()}
     return Accuracy({k[1]: v for k, v in cov.items() if k[0] == "point"},

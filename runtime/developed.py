@@ -94,8 +94,8 @@ class Solution:
     lam: dict[str, np.ndarray]        # adjusted measurements per model (n, 4)
     v: dict[str, np.ndarray]          # corrections per model (n, 4)
     gh: GaussHelmert
-    batches: list[Batch]              # the last linearisation
-    point_batch: dict[str, int]       # index of each model's point batch in batches
+    batches: list[Batch]              # the last linearisation (_batches: the points' batch first)
+    point_rows: dict[str, slice]      # each model's rows in batches[0]
     iterations: list[Iteration]
     converged: bool
     sigma0: float
@@ -147,48 +147,36 @@ class _Stack:
         self.base = np.array([m.ro.base for m in models])
         three = np.arange(3)
         self.mcols = np.array([lay.model_columns(m) for m in models], dtype=np.int64)  # (M, 7)
-        # absolute orientation: per model its points, then its right projection centre
-        ao = []
-        for m in models:
-            ao += [lay.point_col[p] for p in m.points] + [lay.photo_col[m.right]]
-        self.ao_cols = np.array(ao, dtype=np.int64)[:, None] + three        # (N + M, 3)
-        self.ao_counts = self.counts + 1
-        ao_first = np.concatenate([[0], np.cumsum(self.ao_counts)])
-        self.centre_row = ao_first[1:] - 1
-        self.is_point = np.ones(len(ao), dtype=bool)
-        self.is_point[self.centre_row] = False
-        self.cols = np.concatenate([self.mcols[np.repeat(np.arange(len(models)), self.ao_counts)], self.ao_cols],
-                                   axis=1)  # (N + M, 10)
-        self.ao_first = ao_first
+        # absolute orientation: every model's points, then every model's right projection centre
+        self.point_cols = np.array([lay.point_col[p] for m in models for p in m.points],
+                                   dtype=np.int64).reshape(-1, 1) + three                  # (N, 3)
+        self.centre_cols = np.array([lay.photo_col[m.right] for m in models], dtype=np.int64)[:, None] + three
+        self.cols = np.concatenate([self.mcols[self.seg], self.point_cols], axis=1)          # (N, 10)
+        self.centre_batch_cols = np.concatenate([self.mcols, self.centre_cols], axis=1)      # (M, 10)
+        self.ones = np.ones(len(models), dtype=np.int64)
         self.control_at = control_batches(lay.control) if lay.control else None
 
 
-def _batches(models, lay: Layout, u, lam, f, angles, kernels, st: _Stack | None = None):
-    """The linearised conditions at (u, lam): per model its points and its right centre,
-    then the control coordinates. lam: the adjusted measurements of all models' points
-    stacked as in st (or a dict per model)."""
+def _batches(models, lay: Layout, u, lam, f, angles, kernels, st: _Stack | None = None) -> list[Batch]:
+    """The linearised conditions at (u, lam): one batch of every model's points (in st's
+    order), one of every model's right projection centre, then the control coordinates.
+    One batch of each kind, not one per model: the solve, omega and the accuracy estimate
+    then make a numpy call per batch, not 800 at 400 models. lam: the adjusted
+    measurements of all models' points stacked as in st (or a dict per model)."""
     st = st or _Stack(models, lay)
     if isinstance(lam, dict):
         lam = np.concatenate([lam[m.id] for m in models]).reshape(-1, 4)
     (T,), (alpha,) = kernels.evaluate_segments("model_point_rot", (("T", ("obs",)),), st.counts, obs=lam, f=f,
                                                M_left=np.eye(3), M_right=st.M_right, base=st.base)
-    mc = st.mcols[:, 3]
-    (T_ao,), (B,) = kernels.evaluate_segments(
-        f"absolute_orientation_{angles}", (("T", ("P_H", "angles", "t", "P_G")),), st.ao_counts,
-        P_H=u[st.mcols[:, :3]], angles=u[st.mcols[:, 3:6]], t=u[mc + 3], P_G=u[st.ao_cols])
-    W = T + np.einsum("nij,nj->ni", alpha, st.obs - lam) - T_ao[st.is_point]
-    B = -B
-    batches, point_batch, alphas = [], {}, {}
-    for j, m in enumerate(models):
-        a, b = st.first[j], st.first[j + 1]
-        r0, rc = st.ao_first[j], st.centre_row[j]
-        alphas[m.id] = alpha[a:b]
-        point_batch[m.id] = len(batches)
-        batches.append(Batch(st.cols[r0:rc], B[r0:rc], W[a:b], alpha[a:b], st.cov[a:b]))
-        batches.append(Batch(st.cols[rc:rc + 1], B[rc:rc + 1], st.base[j][None] - T_ao[rc:rc + 1]))
+    name, wrt = f"absolute_orientation_{angles}", (("T", ("P_H", "angles", "t", "P_G")),)
+    P_H, ang, t = u[st.mcols[:, :3]], u[st.mcols[:, 3:6]], u[st.mcols[:, 6]]
+    (T_ao,), (B,) = kernels.evaluate_segments(name, wrt, st.counts, P_H=P_H, angles=ang, t=t, P_G=u[st.point_cols])
+    (T_c,), (B_c,) = kernels.evaluate_segments(name, wrt, st.ones, P_H=P_H, angles=ang, t=t, P_G=u[st.centre_cols])
+    W = T + np.einsum("nij,nj->ni", alpha, st.obs - lam) - T_ao
+    batches = [Batch(st.cols, -B, W, alpha, st.cov), Batch(st.centre_batch_cols, -B_c, st.base - T_c)]
     if st.control_at is not None:
         batches.append(st.control_at(u))
-    return batches, point_batch, alphas
+    return batches
 
 
 def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kernels, log=None) -> Solution:
@@ -198,7 +186,7 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
     u = _unknowns(start, lay, models, angles, kernels)
     st = _Stack(models, lay)
     lam = st.obs.copy()
-    batches, point_batch, alphas = _batches(models, lay, u, lam, f, angles, kernels, st)
+    batches = _batches(models, lay, u, lam, f, angles, kernels, st)
     gh = GaussHelmert(batches, lay.n_unknown, points=list(lay.point_col.values()))
     if gh.redundancy < 0:
         raise AdjustmentError(f"the adjustment has {gh.n_cond} conditions for {lay.n_unknown} unknowns: "
@@ -207,13 +195,12 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
     prev_M = None
     converged = False
     point_unknowns = (np.array(list(lay.point_col.values()), dtype=np.int64)[:, None] + np.arange(3)).ravel()
-    pb = [point_batch[m.id] for m in models]
     # options.accelerate: the iteration's fixed point by fewer steps (runtime/secant.py); the
     # criterion below is always the plain step's, and the last step is a plain one
     secant = Secant(point_unknowns) if block.options.accelerate else None
     for it in range(1, block.options.max_iterations + 1):
         if it > 1:
-            batches, point_batch, alphas = _batches(models, lay, u, lam, f, angles, kernels, st)
+            batches = _batches(models, lay, u, lam, f, angles, kernels, st)
         try:
             du, Ks = gh.solve(batches)
         except np.linalg.LinAlgError:
@@ -221,12 +208,12 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
                                   "or a part of the block not connected to it)") from None
         x = np.concatenate([u, (lam - st.obs).ravel()]) if secant is not None else None  # the secant's state
         u = u + du
-        alpha = np.concatenate([batches[i].A for i in pb])
-        v = corrections_of(st.cov, alpha, np.concatenate([Ks[i] for i in pb]))
+        alpha = batches[0].A
+        v = corrections_of(st.cov, alpha, Ks[0])
         lam = st.obs + v
-        mc = st.mcols[:, 3]
-        (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), np.ones(len(models)), angles=u[st.mcols[:, 3:6]])
-        corr = np.einsum("nij,nj->ni", M0[st.seg], np.einsum("nij,nj->ni", alpha, v)) / u[mc + 3][st.seg][:, None]
+        (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), st.ones, angles=u[st.mcols[:, 3:6]])
+        t = u[st.mcols[:, 6]]
+        corr = np.einsum("nij,nj->ni", M0[st.seg], np.einsum("nij,nj->ni", alpha, v)) / t[st.seg][:, None]
         omega = gh.omega(batches, Ks)
         M = tuple(float(x) for x in np.sqrt(np.mean(corr**2, axis=0)))
         sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
@@ -248,5 +235,6 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
             if log and secant.gamma is not None:
                 log(f"  secant step, gamma {secant.gamma:.4f}")
     lam_d = {m.id: lam[st.first[j]:st.first[j + 1]].copy() for j, m in enumerate(models)}
-    return Solution(lay, u, lam_d, {m.id: lam_d[m.id] - m.obs for m in models}, gh, batches, point_batch,
+    rows = {m.id: slice(int(st.first[j]), int(st.first[j + 1])) for j, m in enumerate(models)}
+    return Solution(lay, u, lam_d, {m.id: lam_d[m.id] - m.obs for m in models}, gh, batches, rows,
                     history, converged, sigma0, gh.redundancy, omega)

@@ -72,7 +72,7 @@ def _developed_batches(block, with_control=True):
     lay = developed.layout(models, block.control())
     u = developed._unknowns(start, lay, models, block.options.angles, k)
     lam = {m.id: m.obs.copy() for m in models}
-    bs, _, _ = developed._batches(models, lay, u, lam, block.camera.f_mm, block.options.angles, k)
+    bs = developed._batches(models, lay, u, lam, block.camera.f_mm, block.options.angles, k)
     return (bs if with_control else bs[:-1]), lay
 
 
