@@ -20,9 +20,8 @@ Peers (bench-only dependencies, the bench extra), each from phototri's own start
 
 Every (size, method) runs in a fresh subprocess (peak memory = its max RSS); the runs are
 interleaved round by round (every size, and within a size every method, once a round),
-and the tables give medians; the 400 -> 1600 growth is the median of the rounds' ratios.
-Stage
-times: relative orientation, model formation and starting values from the pipeline's
+and the tables give medians; the 400 -> 1600 growth is the median of the rounds' ratios
+(with 800 in --sizes, also 800 -> 1600: the same 20 strips, twice as long). Stage times: relative orientation, model formation and starting values from the pipeline's
 timings (every peer runs the same pipeline.prepare, so they are common work); "solve" is
 the time in GaussHelmert.solve (a peer's: its solver call), "accuracy" in
 GaussHelmert.cofactors (the full accuracy estimate: sigma of every point and orientation
@@ -57,8 +56,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 # controlled every --control-every stations and height chains across the block (as real
 # blocks are controlled); the paper's layout (control at the first, middle and last
 # stations of each strip edge) leaves long strips uncontrolled in between. (40 x 40 was
-# tried: see docs/benchmarks.md.)
-SHAPES = {4: (1, 4), 40: (4, 10), 400: (20, 20), 1600: (20, 80)}
+# tried: see docs/benchmarks.md.) 800 (20 x 40, not in the default --sizes) is the long
+# block at half its length: 800 -> 1600 is the growth at the same width.
+SHAPES = {4: (1, 4), 40: (4, 10), 400: (20, 20), 800: (20, 40), 1600: (20, 80)}
 PERIMETER_FROM = 400
 LARGE = 400  # from here on --reps-large repetitions instead of --reps
 # peer -> the phototri method that solves the same problem
@@ -430,14 +430,22 @@ def report(data):
                   f"{q['adjustment'] / r['adjustment_no_accuracy']:.2f} | ≥ {TARGET[p]:g} | "
                   f"{r['peak_mb']:.0f} / {q['peak_mb']:.0f} | {_f(q.get('max_diff_m'), '.1e')} | "
                   f"{q.get('converged', '—')} |")
+    growth_table(table, everyone, 400, 1600)
+    if any(n == 800 for n, _ in table):
+        growth_table(table, everyone, 800, 1600)
+
+
+def growth_table(table, everyone, small: int, large: int) -> None:
+    """The time growth from `small` to `large` models, per method: the median over the
+    rounds of the ratio of their totals (the rounds of both sizes ran side by side)."""
     # The iterations a method needs can grow with the block (the developed method's
     # accumulated distortion); the per-iteration column separates that from the cost of
     # one iteration, which is what linear-in-the-block is about.
-    print("\n| method | 400 -> 1600 time growth (median of the rounds' ratios) | per round | "
-          "iterations 400 / 1600 | adjustment per iteration growth |")
+    print(f"\n| method | {small} -> {large} time growth (median of the rounds' ratios) | per round | "
+          f"iterations {small} / {large} | adjustment per iteration growth |")
     print("|---|---:|---|---:|---:|")
     for m in everyone:
-        r4, r16 = table.get((400, m)), table.get((1600, m))
+        r4, r16 = table.get((small, m)), table.get((large, m))
         if r4 and r16 and r4["total"] == r4["total"] and r16["total"] == r16["total"]:
             pairs = [b / c for b, c in zip(r16.get("round_totals", []), r4.get("round_totals", []))
                      if b == b and c == c]
