@@ -20,7 +20,7 @@ from .gauss_helmert import FULL_CORRELATION_LIMIT
 def _kernels(args) -> int:
     manifest = json.loads((C_DIR.parent / "manifest.json").read_text())
     for name, meta in manifest["kernels"].items():
-        batch = " (+ _batch)" if meta["batched"] else ""
+        batch = " (+ _batch, _segments)" if meta["batched"] else " (+ _rows)"
         print(f"{name}{batch}: {meta['ops_text']}")
     return 0
 

@@ -69,6 +69,20 @@ class Kernels:
         out = tuple((int(np.prod(o[1])) if o[1] else 1, tuple(o[1])) for o in outs)
         return fn, batched, ins, out
 
+    @lru_cache(maxsize=None)
+    def _segments_entry(self, name: str):
+        """phototri_<name>_segments (a batched kernel: many segments' batches in one call) or
+        phototri_<name>_rows (one without per-point inputs: many rows in one call)."""
+        import ctypes
+
+        _, table, outs = KERNELS[name]
+        batched = any(pp for _, _, pp in table)
+        fn = getattr(self._cdll(), f"phototri_{name}_segments" if batched else f"phototri_{name}_rows")
+        fn.restype = None
+        fn.argtypes = ([ctypes.c_size_t] + ([ctypes.c_void_p] if batched else [])
+                       + [ctypes.c_void_p] * (len(table) + len(outs)))
+        return fn
+
     def _native(self, name: str, args: dict, n: int) -> list[np.ndarray]:
         """Every output of the native function (values and declared Jacobians), (n, *dims).
 
@@ -176,39 +190,47 @@ class Kernels:
         rotation): segment s has counts[s] points; per-point arguments hold the rows of
         all segments one after another, shared arguments one row per segment. Returns
         the values and Jacobians stacked over all points (a kernel without per-point
-        inputs: one row per segment). The batched C route calls the entry point per
-        segment on offsets into one buffer, so a segment costs a C call, not a Python
-        round of array conversions."""
+        inputs: one row per segment). The batched C route makes one call per thread of
+        the generated phototri_<name>_segments (or _rows), whose loop over the segments
+        is C's: a segment costs neither a Python round of array conversions nor a ctypes
+        call."""
         counts = np.asarray(counts, dtype=np.int64)
         _, table, outs = KERNELS[name]
         n_seg = len(counts)
         where = [self._declared(name, of, tuple(wrt)) for of, wrt in jacobians] if self.backend == "batch" else None
         if where is not None and all(w is not None for w in where):
-            fn, batched, ins, outsz = self._entry(name)
+            _, batched, ins, outsz = self._entry(name)
+            fn = self._segments_entry(name)
             rows = counts if batched else np.ones(n_seg, dtype=np.int64)
             N = int(rows.sum())
             base, step = [], []
             keep = []
             for a, size, pp in ins:
                 x = np.ascontiguousarray(args[a], dtype=float)
-                one = not pp and x.size == size  # a shared argument common to every segment
-                if x.size != (N if pp else n_seg) * size and not one:
+                if not pp and x.size == size and n_seg != 1:
+                    # a shared argument common to every segment: the C loop reads one row per segment
+                    x = np.ascontiguousarray(np.broadcast_to(x.reshape(1, size), (n_seg, size)))
+                if x.size != (N if pp else n_seg) * size:
                     raise ValueError(f"{name}: argument {a} has {x.size} values, expected {(N if pp else n_seg) * size}")
                 keep.append(x)
                 base.append(x.ctypes.data)
-                step.append((0 if one else 8 * size, pp))
+                step.append((8 * size, pp))
             res = [np.empty((N, size)) for size, _ in outsz]
             base += [r.ctypes.data for r in res]
             step += [(8 * size, True) for size, _ in outsz]
-            start = (np.cumsum(rows) - rows).tolist()
+            start = np.cumsum(rows) - rows
+            sizes = np.ascontiguousarray(counts, dtype=np.uintp)  # the C side's size_t counts
 
             def run(lo: int, hi: int) -> None:
-                for s_, (p0, c) in enumerate(zip(start[lo:hi], counts[lo:hi].tolist()), lo):
-                    ptrs = [b + (p0 if pp else s_) * st for b, (st, pp) in zip(base, step)]
-                    if batched:
-                        fn(c, *ptrs)
-                    else:
-                        fn(*ptrs)
+                """Segments lo..hi-1 in one C call (the segment loop is the generated code's)."""
+                if hi <= lo:
+                    return
+                p0 = int(start[lo])
+                ptrs = [b + (p0 if pp else lo) * st for b, (st, pp) in zip(base, step)]
+                if batched:
+                    fn(hi - lo, sizes.ctypes.data + lo * sizes.itemsize, *ptrs)
+                else:
+                    fn(hi - lo, *ptrs)
 
             # contiguous groups of segments per thread, cut where the points are shared out evenly
             parts = min(_threads(N), n_seg)

@@ -85,6 +85,50 @@ def test_batched_function_matches_numpy(kernel, lib, request):
              label + " batch")
 
 
+# Segments of a block's models: empty ones, single points, odd counts and more than a chunk.
+SEGMENTS = (3, 0, 1, 67, 2, 0, 5)
+
+
+@pytest.mark.parametrize("kernel", [k for k in kernel_names() if any(p for _, _, p in KERNELS[k][1])])
+def test_segments_function_is_a_batch_per_segment(kernel, lib):
+    """_segments over several segments, each with its own shared inputs: the bits of one
+    _batch call per segment."""
+    label, dll = lib
+    k = CKernel(dll, kernel)
+    n = sum(SEGMENTS)
+    args = inputs(kernel, n, np.random.default_rng(6))
+    ins = [np.ascontiguousarray(np.asarray(args[a], dtype=np.float64).reshape(n, -1)[:n if pp else len(SEGMENTS)])
+           for a, _, pp in k.args]
+    outs = [np.full((n, k._size(d)), np.nan) for _, d, *_ in k.outs]
+    seg = getattr(dll, f"phototri_{kernel}_segments")
+    seg.restype = None
+    counts = np.array(SEGMENTS, dtype=np.uintp)
+    seg(ctypes.c_size_t(len(SEGMENTS)), counts.ctypes.data_as(ctypes.c_void_p),
+        *[x.ctypes.data_as(ctypes.c_void_p) for x in ins + outs])
+    start = np.concatenate([[0], np.cumsum(SEGMENTS)])
+    for s_, c in enumerate(SEGMENTS):
+        one = {a: (x[start[s_]:start[s_ + 1]] if pp else np.repeat(x[s_:s_ + 1], c, axis=0))
+               for (a, _, pp), x in zip(k.args, ins)}
+        for got, want in zip(outs, k.call_batch(one, int(c)) if c else []):
+            assert np.array_equal(got[start[s_]:start[s_ + 1]], want), f"{label} {kernel} segment {s_}"
+    assert all(np.all(np.isfinite(o)) for o in outs)  # every record written
+
+
+@pytest.mark.parametrize("kernel", [k for k in kernel_names() if not any(p for _, _, p in KERNELS[k][1])])
+def test_rows_function_is_a_call_per_row(kernel, lib):
+    label, dll = lib
+    k = CKernel(dll, kernel)
+    n = 37
+    args = inputs(kernel, n, np.random.default_rng(7))
+    ins = [np.ascontiguousarray(np.asarray(args[a], dtype=np.float64).reshape(n, -1)) for a, _, _ in k.args]
+    outs = [np.full((n, k._size(d)), np.nan) for _, d, *_ in k.outs]
+    rows = getattr(dll, f"phototri_{kernel}_rows")
+    rows.restype = None
+    rows(ctypes.c_size_t(n), *[x.ctypes.data_as(ctypes.c_void_p) for x in ins + outs])
+    for got, want in zip(outs, k.call_each(args)):
+        assert np.array_equal(got, want), f"{label} {kernel}"
+
+
 def test_exported_symbols_are_prefixed(c_library):
     """Every exported symbol is phototri_*, or CasADi's mandatory jac_phototri_*."""
     out = subprocess.run(["nm", "-D", "--defined-only", str(c_library)], capture_output=True, text=True,

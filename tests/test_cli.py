@@ -20,7 +20,8 @@ def test_phototri_kernels_lists_every_kernel_with_its_operation_count():
     out = subprocess.run([str(BIN), "kernels"], capture_output=True, text=True, check=True).stdout
     manifest = json.loads((C_DIR.parent / "manifest.json").read_text())
     assert len(out.splitlines()) == len(manifest["kernels"]) >= 25
-    assert "phototri_model_point_aok (+ _batch): " in out and "sqrt" in out
+    assert "phototri_model_point_aok (+ _batch, _segments): " in out and "sqrt" in out
+    assert "phototri_rotation_aok (+ _rows): " in out
 
 
 def test_phototri_build_compiles_once_and_casadi_loads_it(tmp_path):

@@ -49,6 +49,39 @@ def test_threaded_segments_are_bit_identical(monkeypatch):
     assert np.array_equal(single[0][0], one[0][0][:7])
 
 
+@pytest.mark.parametrize("kernel", ["model_point_rot", "absolute_orientation_aok", "collinearity_aok",
+                                    "rotation_aok", "angles_from_rotation_aok"])
+def test_segments_are_the_per_segment_evaluations(kernel):
+    """evaluate_segments in one C call (phototri_<name>_segments, or _rows for a kernel
+    without per-point inputs), a shared argument given once for all segments or a row per
+    segment: the bits of evaluate() segment by segment."""
+    if kernel not in KERNELS:
+        pytest.skip(f"no kernel {kernel}")
+    k = K.Kernels("batch")
+    table = KERNELS[kernel][1]
+    batched = any(pp for _, _, pp in table)
+    counts = [4, 0, 1, 70, 3] if batched else [1] * 9
+    n = sum(counts)
+    args = inputs(kernel, n, np.random.default_rng(11))
+    seg = {a: (np.asarray(args[a]) if pp else np.asarray(args[a])[:len(counts)]) for a, _, pp in table}
+    once = next((a for a, _, pp in table if not pp), None)
+    if batched and once is not None:
+        seg[once] = np.asarray(args[once])[0]  # common to every segment
+    first = next(a for a, _, pp in table if pp or not batched)
+    jac = ((KERNELS[kernel][2][0][0], (first,)),) if k._declared(kernel, KERNELS[kernel][2][0][0], (first,)) else ()
+    got = k.evaluate_segments(kernel, jac, counts, **seg)
+    start = np.concatenate([[0], np.cumsum(counts)])
+    for s_, c in enumerate(counts):
+        if not c:
+            continue
+        one = {a: (seg[a][start[s_]:start[s_ + 1]] if pp else seg[a] if batched and a == once else seg[a][s_])
+               for a, _, pp in table}
+        want = k.evaluate(kernel, jac, **one)
+        rows = slice(start[s_], start[s_ + 1])
+        for a, b in zip(got[0] + got[1], want[0] + want[1]):
+            assert np.array_equal(a[rows], np.asarray(b).reshape(a[rows].shape)), f"{kernel} segment {s_}"
+
+
 def test_contiguous_inputs_are_not_copied(monkeypatch):
     """An input that is already C-contiguous float64 goes to C as it is."""
     k = K.Kernels("batch")

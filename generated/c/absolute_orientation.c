@@ -425,6 +425,17 @@ void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RE
   }
 }
 
+void phototri_absolute_orientation_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_absolute_orientation_aok_batch(c, P_H + s * 3, angles + s * 3, t + s * 1, P_G, T, B);
+    P_G += c * 3;
+    T += c * 3;
+    B += c * 30;
+  }
+}
+
 static const long long int phototri_absolute_orientation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
 static const long long int phototri_absolute_orientation_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
 static const long long int phototri_absolute_orientation_aok_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
@@ -857,6 +868,17 @@ void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTR
     P_G_D_T[9*i + 6] = c1_0*t9;
     P_G_D_T[9*i + 7] = c2_0*t9;
     P_G_D_T[9*i + 8] = c3_0*t9;
+  }
+}
+
+void phototri_ground_from_model_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_ground_from_model_aok_batch(c, P_H + s * 3, angles + s * 3, t + s * 1, T, P_G, P_G_D_T);
+    T += c * 3;
+    P_G += c * 3;
+    P_G_D_T += c * 9;
   }
 }
 
@@ -1419,6 +1441,17 @@ void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RE
   }
 }
 
+void phototri_absolute_orientation_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_absolute_orientation_opk_batch(c, P_H + s * 3, angles + s * 3, t + s * 1, P_G, T, B);
+    P_G += c * 3;
+    T += c * 3;
+    B += c * 30;
+  }
+}
+
 static const long long int phototri_absolute_orientation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
 static const long long int phototri_absolute_orientation_opk_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
 static const long long int phototri_absolute_orientation_opk_casadi_sp_in2[5] = {1, 1, 0, 1, 0};
@@ -1850,6 +1883,17 @@ void phototri_ground_from_model_opk_batch(size_t n, const double *PHOTOTRI_RESTR
     P_G_D_T[9*i + 6] = c1_0*t9;
     P_G_D_T[9*i + 7] = c2_0*t9;
     P_G_D_T[9*i + 8] = c3_0*t9;
+  }
+}
+
+void phototri_ground_from_model_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_ground_from_model_opk_batch(c, P_H + s * 3, angles + s * 3, t + s * 1, T, P_G, P_G_D_T);
+    T += c * 3;
+    P_G += c * 3;
+    P_G_D_T += c * 9;
   }
 }
 

@@ -47,6 +47,12 @@ void phototri_absolute_orientation_aok(const double *PHOTOTRI_RESTRICT P_H, cons
  * shared by all n points and their work is done once. Operations per point: 13 add/sub, 22 mul. */
 void phototri_absolute_orientation_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
+/* phototri_absolute_orientation_aok_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_absolute_orientation_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
+
 /* CasADi external entry points (load with casadi.external("phototri_absolute_orientation_aok_casadi", path)):
  * phototri_absolute_orientation_aok_casadi: inputs P_H, angles, t, P_G, each argument as a
  * column vector of its values (a matrix in row-major order, as under Inputs); outputs T,
@@ -98,6 +104,12 @@ void phototri_ground_from_model_aok(const double *PHOTOTRI_RESTRICT P_H, const d
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 9 add/sub, 21 mul. */
 void phototri_ground_from_model_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T);
+
+/* phototri_ground_from_model_aok_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_ground_from_model_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T);
 
 /* CasADi external entry points (load with casadi.external("phototri_ground_from_model_aok_casadi", path)):
  * phototri_ground_from_model_aok_casadi: inputs P_H, angles, t, T, each argument as a
@@ -153,6 +165,12 @@ void phototri_absolute_orientation_opk(const double *PHOTOTRI_RESTRICT P_H, cons
  * shared by all n points and their work is done once. Operations per point: 13 add/sub, 22 mul. */
 void phototri_absolute_orientation_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
 
+/* phototri_absolute_orientation_opk_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_absolute_orientation_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT B);
+
 /* CasADi external entry points (load with casadi.external("phototri_absolute_orientation_opk_casadi", path)):
  * phototri_absolute_orientation_opk_casadi: inputs P_H, angles, t, P_G, each argument as a
  * column vector of its values (a matrix in row-major order, as under Inputs); outputs T,
@@ -203,6 +221,12 @@ void phototri_ground_from_model_opk(const double *PHOTOTRI_RESTRICT P_H, const d
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 9 add/sub, 21 mul. */
 void phototri_ground_from_model_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T);
+
+/* phototri_ground_from_model_opk_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_ground_from_model_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_H, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT t, const double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT P_G, double *PHOTOTRI_RESTRICT P_G_D_T);
 
 /* CasADi external entry points (load with casadi.external("phototri_ground_from_model_opk_casadi", path)):
  * phototri_ground_from_model_opk_casadi: inputs P_H, angles, t, T, each argument as a

@@ -442,6 +442,19 @@ void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P
   }
 }
 
+void phototri_collinearity_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_collinearity_aok_batch(c, P_G, P_S + s * 3, angles + s * 3, interior + s * 3, xy, xy_D_ground, xy_D_exterior, xy_D_interior);
+    P_G += c * 3;
+    xy += c * 2;
+    xy_D_ground += c * 6;
+    xy_D_exterior += c * 12;
+    xy_D_interior += c * 6;
+  }
+}
+
 static const long long int phototri_collinearity_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
 static const long long int phototri_collinearity_aok_casadi_sp_in1[7] = {3, 1, 0, 3, 0, 1, 2};
 static const long long int phototri_collinearity_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
@@ -1032,6 +1045,19 @@ void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P
     xy_D_interior[6*i + 3] = -t20;
     xy_D_interior[6*i + 4] = 0;
     xy_D_interior[6*i + 5] = 1;
+  }
+}
+
+void phototri_collinearity_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_collinearity_opk_batch(c, P_G, P_S + s * 3, angles + s * 3, interior + s * 3, xy, xy_D_ground, xy_D_exterior, xy_D_interior);
+    P_G += c * 3;
+    xy += c * 2;
+    xy_D_ground += c * 6;
+    xy_D_exterior += c * 12;
+    xy_D_interior += c * 6;
   }
 }
 

@@ -48,6 +48,12 @@ void phototri_collinearity_aok(const double *PHOTOTRI_RESTRICT P_G, const double
  * shared by all n points and their work is done once. Operations per point: 32 add/sub, 69 mul, 2 div. */
 void phototri_collinearity_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
 
+/* phototri_collinearity_aok_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_collinearity_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
+
 /* CasADi external entry points (load with casadi.external("phototri_collinearity_aok_casadi", path)):
  * phototri_collinearity_aok_casadi: inputs P_G, P_S, angles, interior, each argument as a
  * column vector of its values (a matrix in row-major order, as under Inputs); outputs xy,
@@ -100,6 +106,12 @@ void phototri_collinearity_opk(const double *PHOTOTRI_RESTRICT P_G, const double
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 32 add/sub, 69 mul, 2 div. */
 void phototri_collinearity_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
+
+/* phototri_collinearity_opk_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_collinearity_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT P_G, const double *PHOTOTRI_RESTRICT P_S, const double *PHOTOTRI_RESTRICT angles, const double *PHOTOTRI_RESTRICT interior, double *PHOTOTRI_RESTRICT xy, double *PHOTOTRI_RESTRICT xy_D_ground, double *PHOTOTRI_RESTRICT xy_D_exterior, double *PHOTOTRI_RESTRICT xy_D_interior);
 
 /* CasADi external entry points (load with casadi.external("phototri_collinearity_opk_casadi", path)):
  * phototri_collinearity_opk_casadi: inputs P_G, P_S, angles, interior, each argument as a

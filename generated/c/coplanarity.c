@@ -410,6 +410,18 @@ void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI
   }
 }
 
+void phototri_coplanarity_independent_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_coplanarity_independent_aok_batch(c, obs, f + s * 1, angles_left + s * 3, angles_right + s * 3, bx + s * 1, F, F_D_angles, F_D_obs);
+    obs += c * 4;
+    F += c * 1;
+    F_D_angles += c * 6;
+    F_D_obs += c * 4;
+  }
+}
+
 static const long long int phototri_coplanarity_independent_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
 static const long long int phototri_coplanarity_independent_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
 static const long long int phototri_coplanarity_independent_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
@@ -947,6 +959,18 @@ void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_R
     F_D_obs[4*i + 1] = -X2*bz + Z2*bx_;
     F_D_obs[4*i + 2] = t10*t24 + t18*t25 - t23*t6;
     F_D_obs[4*i + 3] = t13*t23 - t15*t24 + t19*t25;
+  }
+}
+
+void phototri_coplanarity_dependent_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_coplanarity_dependent_aok_batch(c, obs, f + s * 1, angles_right + s * 3, bx + s * 1, byz + s * 2, F, F_D_orientation, F_D_obs);
+    obs += c * 4;
+    F += c * 1;
+    F_D_orientation += c * 5;
+    F_D_obs += c * 4;
   }
 }
 
@@ -1693,6 +1717,18 @@ void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *P
   }
 }
 
+void phototri_coplanarity_dependent_gradient_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_coplanarity_dependent_gradient_aok_batch(c, obs, f + s * 1, angles_right + s * 3, bx + s * 1, byz + s * 2, G, G_D_orientation, G_D_obs);
+    obs += c * 4;
+    G += c * 5;
+    G_D_orientation += c * 25;
+    G_D_obs += c * 20;
+  }
+}
+
 static const long long int phototri_coplanarity_dependent_gradient_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
 static const long long int phototri_coplanarity_dependent_gradient_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
 static const long long int phototri_coplanarity_dependent_gradient_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
@@ -2326,6 +2362,18 @@ void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI
   }
 }
 
+void phototri_coplanarity_independent_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_coplanarity_independent_opk_batch(c, obs, f + s * 1, angles_left + s * 3, angles_right + s * 3, bx + s * 1, F, F_D_angles, F_D_obs);
+    obs += c * 4;
+    F += c * 1;
+    F_D_angles += c * 6;
+    F_D_obs += c * 4;
+  }
+}
+
 static const long long int phototri_coplanarity_independent_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
 static const long long int phototri_coplanarity_independent_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
 static const long long int phototri_coplanarity_independent_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
@@ -2854,6 +2902,18 @@ void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_R
     F_D_obs[4*i + 1] = -X2*bz + Z2*bx_;
     F_D_obs[4*i + 2] = t11*t20 + t12*t21 + t2*t22;
     F_D_obs[4*i + 3] = t14*t20 + t15*t21 - t22*t6;
+  }
+}
+
+void phototri_coplanarity_dependent_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_coplanarity_dependent_opk_batch(c, obs, f + s * 1, angles_right + s * 3, bx + s * 1, byz + s * 2, F, F_D_orientation, F_D_obs);
+    obs += c * 4;
+    F += c * 1;
+    F_D_orientation += c * 5;
+    F_D_obs += c * 4;
   }
 }
 
@@ -3584,6 +3644,18 @@ void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *P
     G_D_obs[20*i + 17] = bx_*t45 - bz*t39;
     G_D_obs[20*i + 18] = -t19*t46 + t24*t47 - t48*t7;
     G_D_obs[20*i + 19] = -t14*t46 - t15*t47 - t2*t48;
+  }
+}
+
+void phototri_coplanarity_dependent_gradient_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_coplanarity_dependent_gradient_opk_batch(c, obs, f + s * 1, angles_right + s * 3, bx + s * 1, byz + s * 2, G, G_D_orientation, G_D_obs);
+    obs += c * 4;
+    G += c * 5;
+    G_D_orientation += c * 25;
+    G_D_obs += c * 20;
   }
 }
 

@@ -48,6 +48,12 @@ void phototri_coplanarity_independent_aok(const double *PHOTOTRI_RESTRICT obs, c
  * shared by all n points and their work is done once. Operations per point: 33 add/sub, 54 mul. */
 void phototri_coplanarity_independent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
 
+/* phototri_coplanarity_independent_aok_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_coplanarity_independent_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
+
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_independent_aok_casadi", path)):
  * phototri_coplanarity_independent_aok_casadi: inputs obs, f, angles_left, angles_right,
  * bx, each argument as a column vector of its values (a matrix in row-major order, as
@@ -102,6 +108,12 @@ void phototri_coplanarity_dependent_aok(const double *PHOTOTRI_RESTRICT obs, con
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 36 add/sub, 51 mul. */
 void phototri_coplanarity_dependent_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
+
+/* phototri_coplanarity_dependent_aok_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_coplanarity_dependent_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_aok_casadi", path)):
  * phototri_coplanarity_dependent_aok_casadi: inputs obs, f, angles_right, bx, byz, each
@@ -160,6 +172,12 @@ void phototri_coplanarity_dependent_gradient_aok(const double *PHOTOTRI_RESTRICT
  * shared by all n points and their work is done once. Operations per point: 81 add/sub, 126 mul. */
 void phototri_coplanarity_dependent_gradient_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
 
+/* phototri_coplanarity_dependent_gradient_aok_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_coplanarity_dependent_gradient_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
+
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_gradient_aok_casadi", path)):
  * phototri_coplanarity_dependent_gradient_aok_casadi: inputs obs, f, angles_right, bx,
  * byz, each argument as a column vector of its values (a matrix in row-major order, as
@@ -214,6 +232,12 @@ void phototri_coplanarity_independent_opk(const double *PHOTOTRI_RESTRICT obs, c
  * shared by all n points and their work is done once. Operations per point: 35 add/sub, 57 mul. */
 void phototri_coplanarity_independent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
 
+/* phototri_coplanarity_independent_opk_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_coplanarity_independent_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_angles, double *PHOTOTRI_RESTRICT F_D_obs);
+
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_independent_opk_casadi", path)):
  * phototri_coplanarity_independent_opk_casadi: inputs obs, f, angles_left, angles_right,
  * bx, each argument as a column vector of its values (a matrix in row-major order, as
@@ -267,6 +291,12 @@ void phototri_coplanarity_dependent_opk(const double *PHOTOTRI_RESTRICT obs, con
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 36 add/sub, 51 mul. */
 void phototri_coplanarity_dependent_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
+
+/* phototri_coplanarity_dependent_opk_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_coplanarity_dependent_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT F, double *PHOTOTRI_RESTRICT F_D_orientation, double *PHOTOTRI_RESTRICT F_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_opk_casadi", path)):
  * phototri_coplanarity_dependent_opk_casadi: inputs obs, f, angles_right, bx, byz, each
@@ -323,6 +353,12 @@ void phototri_coplanarity_dependent_gradient_opk(const double *PHOTOTRI_RESTRICT
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 80 add/sub, 125 mul. */
 void phototri_coplanarity_dependent_gradient_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
+
+/* phototri_coplanarity_dependent_gradient_opk_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_coplanarity_dependent_gradient_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT bx, const double *PHOTOTRI_RESTRICT byz, double *PHOTOTRI_RESTRICT G, double *PHOTOTRI_RESTRICT G_D_orientation, double *PHOTOTRI_RESTRICT G_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_coplanarity_dependent_gradient_opk_casadi", path)):
  * phototri_coplanarity_dependent_gradient_opk_casadi: inputs obs, f, angles_right, bx,

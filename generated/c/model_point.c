@@ -576,6 +576,17 @@ void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
   }
 }
 
+void phototri_model_point_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_aok_batch(c, obs, f + s * 1, angles_left + s * 3, angles_right + s * 3, base + s * 3, T, T_D_obs);
+    obs += c * 4;
+    T += c * 3;
+    T_D_obs += c * 12;
+  }
+}
+
 static const long long int phototri_model_point_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
 static const long long int phototri_model_point_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
 static const long long int phototri_model_point_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
@@ -1644,6 +1655,17 @@ void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRI
   }
 }
 
+void phototri_model_point_full_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_full_aok_batch(c, obs, f + s * 1, angles_left + s * 3, angles_right + s * 3, base + s * 3, T, T_D_all);
+    obs += c * 4;
+    T += c * 3;
+    T_D_all += c * 39;
+  }
+}
+
 static const long long int phototri_model_point_full_aok_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
 static const long long int phototri_model_point_full_aok_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
 static const long long int phototri_model_point_full_aok_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
@@ -2477,6 +2499,17 @@ void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
     T_D_obs[12*i + 9] = N*c2_l + Z1*dN_dy;
     T_D_obs[12*i + 10] = Z1*dN_dxr;
     T_D_obs[12*i + 11] = Z1*dN_dyr;
+  }
+}
+
+void phototri_model_point_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_opk_batch(c, obs, f + s * 1, angles_left + s * 3, angles_right + s * 3, base + s * 3, T, T_D_obs);
+    obs += c * 4;
+    T += c * 3;
+    T_D_obs += c * 12;
   }
 }
 
@@ -3548,6 +3581,17 @@ void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRI
   }
 }
 
+void phototri_model_point_full_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_full_opk_batch(c, obs, f + s * 1, angles_left + s * 3, angles_right + s * 3, base + s * 3, T, T_D_all);
+    obs += c * 4;
+    T += c * 3;
+    T_D_all += c * 39;
+  }
+}
+
 static const long long int phototri_model_point_full_opk_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
 static const long long int phototri_model_point_full_opk_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
 static const long long int phototri_model_point_full_opk_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
@@ -4319,6 +4363,17 @@ void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT ob
     T_D_obs[12*i + 9] = N*c2_l + Z1*dN_dy;
     T_D_obs[12*i + 10] = Z1*dN_dxr;
     T_D_obs[12*i + 11] = Z1*dN_dyr;
+  }
+}
+
+void phototri_model_point_rot_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_rot_batch(c, obs, f + s * 1, M_left + s * 9, M_right + s * 9, base + s * 3, T, T_D_obs);
+    obs += c * 4;
+    T += c * 3;
+    T_D_obs += c * 12;
   }
 }
 
@@ -5538,6 +5593,17 @@ void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRI
   }
 }
 
+void phototri_model_point_rot_full_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_rot_full_batch(c, obs, f + s * 1, M_left + s * 9, M_right + s * 9, base + s * 3, T, T_D_all);
+    obs += c * 4;
+    T += c * 3;
+    T_D_all += c * 75;
+  }
+}
+
 static const long long int phototri_model_point_rot_full_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
 static const long long int phototri_model_point_rot_full_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
 static const long long int phototri_model_point_rot_full_casadi_sp_in2[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
@@ -6238,6 +6304,17 @@ void phototri_model_point_aok_closest_batch(size_t n, const double *PHOTOTRI_RES
     T_D_obs[12*i + 9] = N*c2_l + Z1*dN_dy;
     T_D_obs[12*i + 10] = Z1*dN_dxr;
     T_D_obs[12*i + 11] = Z1*dN_dyr;
+  }
+}
+
+void phototri_model_point_aok_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_aok_closest_batch(c, obs, f + s * 1, angles_left + s * 3, angles_right + s * 3, base + s * 3, T, T_D_obs);
+    obs += c * 4;
+    T += c * 3;
+    T_D_obs += c * 12;
   }
 }
 
@@ -7141,6 +7218,17 @@ void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTR
   }
 }
 
+void phototri_model_point_full_aok_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_full_aok_closest_batch(c, obs, f + s * 1, angles_left + s * 3, angles_right + s * 3, base + s * 3, T, T_D_all);
+    obs += c * 4;
+    T += c * 3;
+    T_D_all += c * 39;
+  }
+}
+
 static const long long int phototri_model_point_full_aok_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
 static const long long int phototri_model_point_full_aok_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
 static const long long int phototri_model_point_full_aok_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
@@ -7851,6 +7939,17 @@ void phototri_model_point_opk_closest_batch(size_t n, const double *PHOTOTRI_RES
     T_D_obs[12*i + 9] = N*c2_l + Z1*dN_dy;
     T_D_obs[12*i + 10] = Z1*dN_dxr;
     T_D_obs[12*i + 11] = Z1*dN_dyr;
+  }
+}
+
+void phototri_model_point_opk_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_opk_closest_batch(c, obs, f + s * 1, angles_left + s * 3, angles_right + s * 3, base + s * 3, T, T_D_obs);
+    obs += c * 4;
+    T += c * 3;
+    T_D_obs += c * 12;
   }
 }
 
@@ -8753,6 +8852,17 @@ void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTR
   }
 }
 
+void phototri_model_point_full_opk_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_full_opk_closest_batch(c, obs, f + s * 1, angles_left + s * 3, angles_right + s * 3, base + s * 3, T, T_D_all);
+    obs += c * 4;
+    T += c * 3;
+    T_D_all += c * 39;
+  }
+}
+
 static const long long int phototri_model_point_full_opk_closest_casadi_sp_in0[8] = {4, 1, 0, 4, 0, 1, 2, 3};
 static const long long int phototri_model_point_full_opk_closest_casadi_sp_in1[5] = {1, 1, 0, 1, 0};
 static const long long int phototri_model_point_full_opk_closest_casadi_sp_in2[7] = {3, 1, 0, 3, 0, 1, 2};
@@ -9401,6 +9511,17 @@ void phototri_model_point_rot_closest_batch(size_t n, const double *PHOTOTRI_RES
     T_D_obs[12*i + 9] = N*c2_l + Z1*dN_dy;
     T_D_obs[12*i + 10] = Z1*dN_dxr;
     T_D_obs[12*i + 11] = Z1*dN_dyr;
+  }
+}
+
+void phototri_model_point_rot_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_rot_closest_batch(c, obs, f + s * 1, M_left + s * 9, M_right + s * 9, base + s * 3, T, T_D_obs);
+    obs += c * 4;
+    T += c * 3;
+    T_D_obs += c * 12;
   }
 }
 
@@ -10407,6 +10528,17 @@ void phototri_model_point_rot_full_closest_batch(size_t n, const double *PHOTOTR
     T_D_all[75*i + 72] = Z1*dN_dbx;
     T_D_all[75*i + 73] = Z1*dN_dby;
     T_D_all[75*i + 74] = Z1*dN_dbz;
+  }
+}
+
+void phototri_model_point_rot_full_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_model_point_rot_full_closest_batch(c, obs, f + s * 1, M_left + s * 9, M_right + s * 9, base + s * 3, T, T_D_all);
+    obs += c * 4;
+    T += c * 3;
+    T_D_all += c * 75;
   }
 }
 

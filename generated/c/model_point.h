@@ -48,6 +48,12 @@ void phototri_model_point_aok(const double *PHOTOTRI_RESTRICT obs, const double 
  * shared by all n points and their work is done once. Operations per point: 48 add/sub, 92 mul, 1 div, 1 sqrt. */
 void phototri_model_point_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
+/* phototri_model_point_aok_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
+
 /* CasADi external entry points (load with casadi.external("phototri_model_point_aok_casadi", path)):
  * phototri_model_point_aok_casadi: inputs obs, f, angles_left, angles_right, base, each
  * argument as a column vector of its values (a matrix in row-major order, as under
@@ -102,6 +108,12 @@ void phototri_model_point_full_aok(const double *PHOTOTRI_RESTRICT obs, const do
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 74 add/sub, 160 mul, 1 div, 1 sqrt. */
 void phototri_model_point_full_aok_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
+
+/* phototri_model_point_full_aok_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_full_aok_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_aok_casadi", path)):
  * phototri_model_point_full_aok_casadi: inputs obs, f, angles_left, angles_right, base,
@@ -158,6 +170,12 @@ void phototri_model_point_opk(const double *PHOTOTRI_RESTRICT obs, const double 
  * shared by all n points and their work is done once. Operations per point: 48 add/sub, 92 mul, 1 div, 1 sqrt. */
 void phototri_model_point_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
+/* phototri_model_point_opk_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
+
 /* CasADi external entry points (load with casadi.external("phototri_model_point_opk_casadi", path)):
  * phototri_model_point_opk_casadi: inputs obs, f, angles_left, angles_right, base, each
  * argument as a column vector of its values (a matrix in row-major order, as under
@@ -213,6 +231,12 @@ void phototri_model_point_full_opk(const double *PHOTOTRI_RESTRICT obs, const do
  * shared by all n points and their work is done once. Operations per point: 74 add/sub, 160 mul, 1 div, 1 sqrt. */
 void phototri_model_point_full_opk_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
+/* phototri_model_point_full_opk_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_full_opk_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
+
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_opk_casadi", path)):
  * phototri_model_point_full_opk_casadi: inputs obs, f, angles_left, angles_right, base,
  * each argument as a column vector of its values (a matrix in row-major order, as under
@@ -267,6 +291,12 @@ void phototri_model_point_rot(const double *PHOTOTRI_RESTRICT obs, const double 
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 48 add/sub, 92 mul, 1 div, 1 sqrt. */
 void phototri_model_point_rot_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
+
+/* phototri_model_point_rot_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_rot_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_casadi", path)):
  * phototri_model_point_rot_casadi: inputs obs, f, M_left, M_right, base, each argument as
@@ -326,6 +356,12 @@ void phototri_model_point_rot_full(const double *PHOTOTRI_RESTRICT obs, const do
  * shared by all n points and their work is done once. Operations per point: 60 add/sub, 182 mul, 1 div, 1 sqrt. */
 void phototri_model_point_rot_full_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
+/* phototri_model_point_rot_full_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_rot_full_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
+
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_full_casadi", path)):
  * phototri_model_point_rot_full_casadi: inputs obs, f, M_left, M_right, base, each
  * argument as a column vector of its values (a matrix in row-major order, as under
@@ -381,6 +417,12 @@ void phototri_model_point_aok_closest(const double *PHOTOTRI_RESTRICT obs, const
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 51 add/sub, 92 mul, 1 div. */
 void phototri_model_point_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
+
+/* phototri_model_point_aok_closest_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_aok_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_aok_closest_casadi", path)):
  * phototri_model_point_aok_closest_casadi: inputs obs, f, angles_left, angles_right, base,
@@ -438,6 +480,12 @@ void phototri_model_point_full_aok_closest(const double *PHOTOTRI_RESTRICT obs, 
  * shared by all n points and their work is done once. Operations per point: 77 add/sub, 160 mul, 1 div. */
 void phototri_model_point_full_aok_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
+/* phototri_model_point_full_aok_closest_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_full_aok_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
+
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_aok_closest_casadi", path)):
  * phototri_model_point_full_aok_closest_casadi: inputs obs, f, angles_left, angles_right,
  * base, each argument as a column vector of its values (a matrix in row-major order, as
@@ -492,6 +540,12 @@ void phototri_model_point_opk_closest(const double *PHOTOTRI_RESTRICT obs, const
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 51 add/sub, 92 mul, 1 div. */
 void phototri_model_point_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
+
+/* phototri_model_point_opk_closest_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_opk_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_opk_closest_casadi", path)):
  * phototri_model_point_opk_closest_casadi: inputs obs, f, angles_left, angles_right, base,
@@ -548,6 +602,12 @@ void phototri_model_point_full_opk_closest(const double *PHOTOTRI_RESTRICT obs, 
  * shared by all n points and their work is done once. Operations per point: 77 add/sub, 160 mul, 1 div. */
 void phototri_model_point_full_opk_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
+/* phototri_model_point_full_opk_closest_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_full_opk_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT angles_left, const double *PHOTOTRI_RESTRICT angles_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
+
 /* CasADi external entry points (load with casadi.external("phototri_model_point_full_opk_closest_casadi", path)):
  * phototri_model_point_full_opk_closest_casadi: inputs obs, f, angles_left, angles_right,
  * base, each argument as a column vector of its values (a matrix in row-major order, as
@@ -602,6 +662,12 @@ void phototri_model_point_rot_closest(const double *PHOTOTRI_RESTRICT obs, const
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 51 add/sub, 92 mul, 1 div. */
 void phototri_model_point_rot_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
+
+/* phototri_model_point_rot_closest_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_rot_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_obs);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_closest_casadi", path)):
  * phototri_model_point_rot_closest_casadi: inputs obs, f, M_left, M_right, base, each
@@ -660,6 +726,12 @@ void phototri_model_point_rot_full_closest(const double *PHOTOTRI_RESTRICT obs, 
  * arrays of n consecutive records of the sizes above (point-major); the other inputs are
  * shared by all n points and their work is done once. Operations per point: 63 add/sub, 182 mul, 1 div. */
 void phototri_model_point_rot_full_closest_batch(size_t n, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
+
+/* phototri_model_point_rot_full_closest_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_model_point_rot_full_closest_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT obs, const double *PHOTOTRI_RESTRICT f, const double *PHOTOTRI_RESTRICT M_left, const double *PHOTOTRI_RESTRICT M_right, const double *PHOTOTRI_RESTRICT base, double *PHOTOTRI_RESTRICT T, double *PHOTOTRI_RESTRICT T_D_all);
 
 /* CasADi external entry points (load with casadi.external("phototri_model_point_rot_full_closest_casadi", path)):
  * phototri_model_point_rot_full_closest_casadi: inputs obs, f, M_left, M_right, base, each

@@ -224,6 +224,13 @@ void phototri_rotation_aok(const double *PHOTOTRI_RESTRICT angles, double *PHOTO
 #endif
 }
 
+void phototri_rotation_aok_rows(size_t n, const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles) {
+  size_t i;
+  for (i = 0; i < n; ++i) {
+    phototri_rotation_aok(angles + i * 3, M + i * 9, M_D_angles + i * 27);
+  }
+}
+
 static const long long int phototri_rotation_aok_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
 static const long long int phototri_rotation_aok_casadi_sp_out0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
 
@@ -455,6 +462,13 @@ void phototri_angles_from_rotation_aok(const double *PHOTOTRI_RESTRICT M, double
   angles[1] = -asin(b3);
   angles[2] = atan2(b1, b2);
 #endif
+}
+
+void phototri_angles_from_rotation_aok_rows(size_t n, const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles) {
+  size_t i;
+  for (i = 0; i < n; ++i) {
+    phototri_angles_from_rotation_aok(M + i * 9, angles + i * 3);
+  }
 }
 
 static const long long int phototri_angles_from_rotation_aok_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
@@ -694,6 +708,13 @@ void phototri_rotation_opk(const double *PHOTOTRI_RESTRICT angles, double *PHOTO
 #endif
 }
 
+void phototri_rotation_opk_rows(size_t n, const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles) {
+  size_t i;
+  for (i = 0; i < n; ++i) {
+    phototri_rotation_opk(angles + i * 3, M + i * 9, M_D_angles + i * 27);
+  }
+}
+
 static const long long int phototri_rotation_opk_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
 static const long long int phototri_rotation_opk_casadi_sp_out0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};
 
@@ -920,6 +941,13 @@ void phototri_angles_from_rotation_opk(const double *PHOTOTRI_RESTRICT M, double
   angles[1] = asin(a3);
   angles[2] = atan2(-a2, a1);
 #endif
+}
+
+void phototri_angles_from_rotation_opk_rows(size_t n, const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles) {
+  size_t i;
+  for (i = 0; i < n; ++i) {
+    phototri_angles_from_rotation_opk(M + i * 9, angles + i * 3);
+  }
 }
 
 static const long long int phototri_angles_from_rotation_opk_casadi_sp_in0[13] = {9, 1, 0, 9, 0, 1, 2, 3, 4, 5, 6, 7, 8};

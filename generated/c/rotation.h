@@ -39,6 +39,10 @@ extern "C" {
  */
 void phototri_rotation_aok(const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles);
 
+/* phototri_rotation_aok over n rows in one call: every input and every output an array of n
+ * consecutive records of the sizes above. The same results, bit for bit, as a call per row. */
+void phototri_rotation_aok_rows(size_t n, const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles);
+
 /* CasADi external entry points (load with casadi.external("phototri_rotation_aok_casadi", path)):
  * phototri_rotation_aok_casadi: inputs angles, each argument as a column vector of its
  * values (a matrix in row-major order, as under Inputs); outputs M, the values as column
@@ -84,6 +88,10 @@ int jac_phototri_rotation_aok_casadi_work(long long int *sz_arg, long long int *
  */
 void phototri_angles_from_rotation_aok(const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles);
 
+/* phototri_angles_from_rotation_aok over n rows in one call: every input and every output an array of n
+ * consecutive records of the sizes above. The same results, bit for bit, as a call per row. */
+void phototri_angles_from_rotation_aok_rows(size_t n, const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles);
+
 /* CasADi external entry points (load with casadi.external("phototri_angles_from_rotation_aok_casadi", path)):
  * phototri_angles_from_rotation_aok_casadi: inputs M, each argument as a column vector of
  * its values (a matrix in row-major order, as under Inputs); outputs angles, the values as
@@ -128,6 +136,10 @@ int jac_phototri_angles_from_rotation_aok_casadi_work(long long int *sz_arg, lon
  */
 void phototri_rotation_opk(const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles);
 
+/* phototri_rotation_opk over n rows in one call: every input and every output an array of n
+ * consecutive records of the sizes above. The same results, bit for bit, as a call per row. */
+void phototri_rotation_opk_rows(size_t n, const double *PHOTOTRI_RESTRICT angles, double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT M_D_angles);
+
 /* CasADi external entry points (load with casadi.external("phototri_rotation_opk_casadi", path)):
  * phototri_rotation_opk_casadi: inputs angles, each argument as a column vector of its
  * values (a matrix in row-major order, as under Inputs); outputs M, the values as column
@@ -171,6 +183,10 @@ int jac_phototri_rotation_opk_casadi_work(long long int *sz_arg, long long int *
  * Operations: 3 sin/cos/atan
  */
 void phototri_angles_from_rotation_opk(const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles);
+
+/* phototri_angles_from_rotation_opk over n rows in one call: every input and every output an array of n
+ * consecutive records of the sizes above. The same results, bit for bit, as a call per row. */
+void phototri_angles_from_rotation_opk_rows(size_t n, const double *PHOTOTRI_RESTRICT M, double *PHOTOTRI_RESTRICT angles);
 
 /* CasADi external entry points (load with casadi.external("phototri_angles_from_rotation_opk_casadi", path)):
  * phototri_angles_from_rotation_opk_casadi: inputs M, each argument as a column vector of

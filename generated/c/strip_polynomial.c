@@ -327,6 +327,18 @@ void phototri_strip_polynomial_batch(size_t n, const double *PHOTOTRI_RESTRICT p
   }
 }
 
+void phototri_strip_polynomial_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT p, const double *PHOTOTRI_RESTRICT coef, double *PHOTOTRI_RESTRICT P, double *PHOTOTRI_RESTRICT P_D_coef, double *PHOTOTRI_RESTRICT P_D_p) {
+  size_t s;
+  for (s = 0; s < n_seg; ++s) {
+    const size_t c = counts[s];
+    phototri_strip_polynomial_batch(c, p, coef + s * 11, P, P_D_coef, P_D_p);
+    p += c * 3;
+    P += c * 3;
+    P_D_coef += c * 33;
+    P_D_p += c * 9;
+  }
+}
+
 static const long long int phototri_strip_polynomial_casadi_sp_in0[7] = {3, 1, 0, 3, 0, 1, 2};
 static const long long int phototri_strip_polynomial_casadi_sp_in1[15] = {11, 1, 0, 11, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
 static const long long int phototri_strip_polynomial_casadi_sp_out0[7] = {3, 1, 0, 3, 0, 1, 2};

@@ -45,6 +45,12 @@ void phototri_strip_polynomial(const double *PHOTOTRI_RESTRICT p, const double *
  * shared by all n points and their work is done once. Operations per point: 26 add/sub, 27 mul. */
 void phototri_strip_polynomial_batch(size_t n, const double *PHOTOTRI_RESTRICT p, const double *PHOTOTRI_RESTRICT coef, double *PHOTOTRI_RESTRICT P, double *PHOTOTRI_RESTRICT P_D_coef, double *PHOTOTRI_RESTRICT P_D_p);
 
+/* phototri_strip_polynomial_batch over n_seg segments (a block's models, say) in one call: segment s
+ * has counts[s] points; the per-point inputs and all outputs hold the segments' records
+ * one segment after another, the shared inputs one record per segment. The same results,
+ * bit for bit, as a _batch call per segment. */
+void phototri_strip_polynomial_segments(size_t n_seg, const size_t *PHOTOTRI_RESTRICT counts, const double *PHOTOTRI_RESTRICT p, const double *PHOTOTRI_RESTRICT coef, double *PHOTOTRI_RESTRICT P, double *PHOTOTRI_RESTRICT P_D_coef, double *PHOTOTRI_RESTRICT P_D_p);
+
 /* CasADi external entry points (load with casadi.external("phototri_strip_polynomial_casadi", path)):
  * phototri_strip_polynomial_casadi: inputs p, coef, each argument as a column vector of
  * its values (a matrix in row-major order, as under Inputs); outputs P, the values as
