@@ -38,11 +38,12 @@ class GeometryError(AdjustmentError):
     """A model point that does not exist: the run is refused (exit status 1)."""
 
 
-def ray_angles(m, f: float) -> np.ndarray:
-    """Intersection angle [deg] of each model point's two rays (0 to 90), in the model frame."""
-    n = len(m.obs)
-    r1 = np.column_stack([m.obs[:, 0], m.obs[:, 1], np.full(n, -f)])
-    r2 = np.column_stack([m.obs[:, 2], m.obs[:, 3], np.full(n, -f)]) @ np.asarray(m.ro.M_right).T
+def _angles(obs: np.ndarray, M_right: np.ndarray, f: float) -> np.ndarray:
+    """Intersection angle [deg] of the rays of image rows obs (n, 4), each row's right ray
+    turned by its M_right (n, 3, 3), between the lines (0 to 90)."""
+    n = len(obs)
+    r1 = np.column_stack([obs[:, 0], obs[:, 1], np.full(n, -f)])
+    r2 = np.einsum("nij,nj->ni", M_right, np.column_stack([obs[:, 2], obs[:, 3], np.full(n, -f)]))
     c = np.einsum("ij,ij->i", r1, r2)
     s = np.linalg.norm(np.cross(r1, r2), axis=1)
     return np.degrees(np.arctan2(s, np.abs(c)))  # between the lines: a ray pair along the base may point either way
@@ -50,12 +51,23 @@ def ray_angles(m, f: float) -> np.ndarray:
 
 def ray_warnings(models, T: dict[str, np.ndarray], f: float, min_angle: float = MIN_RAY_ANGLE_DEG) -> list[str]:
     """Warnings for rays meeting at less than min_angle; GeometryError for a model point that
-    does not exist (non-finite: parallel rays, or rays along the base)."""
+    does not exist (non-finite: parallel rays, or rays along the base). The angles of every
+    model at once; only a model with such a point takes a Python round (at 1600 models a
+    round per model cost about 0.1 s)."""
     out, bad = [], []
-    for m in models:
-        a = ray_angles(m, f)
-        # no intersection: a non-finite point, or rays parallel to rounding
-        finite = np.all(np.isfinite(T[m.id]), axis=1) & (a > NO_INTERSECTION_DEG)
+    if not models:
+        return out
+    counts = np.array([len(m.obs) for m in models], dtype=np.int64)
+    first = np.concatenate([[0], np.cumsum(counts)])
+    seg = np.repeat(np.arange(len(models)), counts)
+    obs = np.concatenate([np.asarray(m.obs, dtype=float).reshape(-1, 4) for m in models])
+    a_all = _angles(obs, np.array([m.ro.M_right for m in models], dtype=float).reshape(-1, 3, 3)[seg], f)
+    T_all = np.concatenate([np.asarray(T[m.id], dtype=float).reshape(-1, 3) for m in models])
+    # no intersection: a non-finite point, or rays parallel to rounding
+    finite_all = np.all(np.isfinite(T_all), axis=1) & (a_all > NO_INTERSECTION_DEG)
+    for j in np.unique(seg[~finite_all | (a_all < min_angle)]).tolist():  # in model order
+        m, rows = models[j], slice(first[j], first[j + 1])
+        a, finite = a_all[rows], finite_all[rows]
         for i in np.flatnonzero(~finite):
             bad.append(f"model '{m.id}': point '{m.points[i]}' has no intersection: its two rays are parallel or along "
                        f"the base (angle {a[i]:.3g} degrees; image_points.csv lines {m.rows[i][0]} and "
@@ -86,7 +98,11 @@ def point_conditioning(adj, max_ratio: float = MAX_POINT_SIGMA_RATIO) -> list[di
     if len(idx) == 0:
         return out
     lam_all, vec_all = np.linalg.eigh(0.5 * (covs[idx] + np.swapaxes(covs[idx], 1, 2)))  # all points at once
-    for i, lam, vec in zip(idx.tolist(), lam_all, vec_all):
+    lo, hi = lam_all[:, 0], lam_all[:, -1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        weak = (lo <= 0) | (np.sqrt(hi / lo) > max_ratio)  # only these take a Python round
+    for j in np.flatnonzero(weak).tolist():
+        i, lam, vec = int(idx[j]), lam_all[j], vec_all[j]
         ratio = float(np.sqrt(lam[-1] / lam[0])) if lam[0] > 0 else None  # None: singular
         if ratio is None or ratio > max_ratio:
             out.append({"point": names[i], "sigma_ratio": ratio, "sigma_max_m": float(np.sqrt(max(lam[-1], 0))),

@@ -133,6 +133,43 @@ def test_a_point_without_intersection_is_refused(where):
                                    "parallel or along the base")
 
 
+def test_ray_warnings_come_model_by_model_and_weakest_first(monkeypatch):
+    """Every ray pair counted weak (min_angle 90 degrees), at most 5 listed a model: each
+    model's warnings in the models' order, its weakest 5 points by angle, then the count of
+    the rest; each angle as computed here, by arccos, from the model's own relative
+    orientation."""
+    block = read_block(EXAMPLE)
+    kernels = Kernels()
+    models, _ = build_models(block)
+    orient_models(models, block, kernels)
+    f = block.camera.f_mm
+    T = {m.id: model_points(m, m.obs, f, kernels)[0] for m in models}
+    monkeypatch.setattr(geometry, "MAX_RAY_WARNINGS", 5)
+    lines = geometry.ray_warnings(models, T, f, min_angle=90.0)
+    at = 0
+    assert len(models) > 1
+    for m in models:
+        n = len(m.points)
+        assert n > 5  # so that the count line is checked too
+        mine = lines[at:at + 6]
+        at += len(mine)
+        assert mine[-1] == f"model '{m.id}': {n - 5} more points with rays meeting at less than 90 degrees"
+        got = []
+        for line in mine[:-1]:
+            hit = re.match(rf"model '{re.escape(m.id)}': point '([^']+)': {geometry.WEAK_RAYS} ([0-9.]+) degrees", line)
+            assert hit, line
+            i = m.points.index(hit.group(1))
+            r1 = np.array([m.obs[i, 0], m.obs[i, 1], -f])
+            r2 = m.ro.M_right @ np.array([m.obs[i, 2], m.obs[i, 3], -f])
+            want = np.degrees(np.arccos(abs(r1 @ r2) / np.linalg.norm(r1) / np.linalg.norm(r2)))
+            assert abs(float(hit.group(2)) - want) <= 0.006
+            got.append(want)
+        assert got == sorted(got)
+        others = [i for i in range(n) if m.points[i] not in {ln.split("'")[3] for ln in mine[:-1]}]
+        assert len(others) == n - 5
+    assert at == len(lines)
+
+
 def with_roles(src, dst, roles):
     copy_block(src, dst)
     p = dst / "ground_points.csv"
