@@ -53,7 +53,7 @@ def ray_warnings(models, T: dict[str, np.ndarray], f: float, min_angle: float = 
     """Warnings for rays meeting at less than min_angle; GeometryError for a model point that
     does not exist (non-finite: parallel rays, or rays along the base). The angles of every
     model at once; only a model with such a point takes a Python round (at 1600 models a
-    round per model cost about 0.1 s)."""
+    round per model cost 80 ms, the stacked angles 6 ms)."""
     out, bad = [], []
     if not models:
         return out
