@@ -75,12 +75,11 @@ class Kernels:
         phototri_<name>_rows (one without per-point inputs: many rows in one call)."""
         import ctypes
 
-        _, table, outs = KERNELS[name]
-        batched = any(pp for _, _, pp in table)
+        _, batched, ins, outs = self._entry(name)
         fn = getattr(self._cdll(), f"phototri_{name}_segments" if batched else f"phototri_{name}_rows")
         fn.restype = None
         fn.argtypes = ([ctypes.c_size_t] + ([ctypes.c_void_p] if batched else [])
-                       + [ctypes.c_void_p] * (len(table) + len(outs)))
+                       + [ctypes.c_void_p] * (len(ins) + len(outs)))
         return fn
 
     def _native(self, name: str, args: dict, n: int) -> list[np.ndarray]:
@@ -237,7 +236,7 @@ class Kernels:
             if parts <= 1:
                 run(0, n_seg)
             else:
-                cum = np.cumsum(rows)
+                cum = start + rows
                 cuts = [0] + [int(np.searchsorted(cum, N * k / parts)) + 1 for k in range(1, parts)] + [n_seg]
                 cuts = sorted(set(min(c, n_seg) for c in cuts))
                 _run_all([(run, lo, hi) for lo, hi in zip(cuts[:-1], cuts[1:])])
