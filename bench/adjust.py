@@ -6,7 +6,7 @@ the peers in the same run.
     .venv/bin/python bench/adjust.py --plot out.json [--png ...]     # the figure alone
 
 Peers (bench-only dependencies, the bench extra), each from phototri's own starting values
-(the same models, relative orientation and runtime/start.py), on the same problem:
+(the same models, relative orientation and runtime/models/start.py), on the same problem:
 
 * ipopt -- the developed adjustment (eqs 13-15, 19: min V^T S^-1 V subject to the
   conditions) posed as an NLP in CasADi SX and solved by IPOPT; against `developed`.
@@ -70,7 +70,7 @@ STAGES = ["relative_orientation", "model_formation", "starting_values", "assembl
 
 
 def block_dir(n: int, cache: Path, control_every: int, height_chains: bool) -> Path:
-    from phototri.runtime.simulate import simulate
+    from phototri.runtime.sim.simulate import simulate
     k, m = SHAPES[n]
     if n >= PERIMETER_FROM:
         name = f"paper-1_{k}x{m}_seed1_every{control_every}{'h' if height_chains else ''}"
@@ -86,10 +86,10 @@ def block_dir(n: int, cache: Path, control_every: int, height_chains: bool) -> P
 def child(method: str, d: str, out: str) -> None:
     """One run, timed by stage, in this process; writes its record to `out` and its
     adjusted points to `out`.points.json."""
-    from phototri.runtime import gauss_helmert as GH
     from phototri.runtime import pipeline
-    from phototri.runtime.block import read_block
-    from phototri.runtime.kernels import Kernels
+    from phototri.runtime.io.block import read_block
+    from phototri.runtime.kernels.evaluate import Kernels
+    from phototri.runtime.solve import gauss_helmert as GH
 
     spent = {"solve": 0.0, "accuracy": 0.0}
 
@@ -143,8 +143,8 @@ def child(method: str, d: str, out: str) -> None:
 def peer(method: str, block, kernels) -> dict:
     """A peer from phototri's own models and starting values (pipeline.prepare, timed as
     the pipeline times it); the peer's setup is its "assembly", its solver call "solve"."""
-    from phototri.runtime import pipeline
     import peers
+    from phototri.runtime import pipeline
 
     tm: dict[str, float] = {}
     models, start, _ = pipeline.prepare(block, kernels, timings=tm)

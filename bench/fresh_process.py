@@ -31,10 +31,10 @@ from adjust import SHAPES, block_dir  # noqa: E402  (the bench's own blocks)
 
 
 def child(method: str, d: str) -> None:
-    from phototri.runtime import gauss_helmert as GH
     from phototri.runtime import pipeline
-    from phototri.runtime.block import read_block
-    from phototri.runtime.kernels import Kernels
+    from phototri.runtime.io.block import read_block
+    from phototri.runtime.kernels.evaluate import Kernels
+    from phototri.runtime.solve import gauss_helmert as GH
 
     solves = []
     orig = GH.GaussHelmert.solve

@@ -23,13 +23,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 import casadi as ca
-import re
 import numpy as np
 import sympy as sp
 

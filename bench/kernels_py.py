@@ -31,7 +31,7 @@ def main():
     a = ap.parse_args()
     import casadi as ca
     from phototri.generated.python.model_point import model_point_aok
-    from phototri.runtime.kernels import Kernels
+    from phototri.runtime.kernels.evaluate import Kernels
 
     rng = np.random.default_rng(1)
     n = a.n

@@ -1,5 +1,5 @@
 """The developed method with and without the null-space elimination of its projection-centre
-conditions (runtime/nullspace.py): what schur.NULL_SPACE_FROM rests on.
+conditions (runtime/solve/nullspace.py): what schur.NULL_SPACE_FROM rests on.
 
     .venv/bin/python bench/null_space.py [--shapes 1x4,4x10,6x10,10x10,20x20,20x80] [--reps 9]
 
@@ -24,11 +24,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from adjust import SHAPES, block_dir  # noqa: E402  (the bench's own blocks)
-
-from phototri.runtime import pipeline, schur  # noqa: E402
-from phototri.runtime.block import read_block  # noqa: E402
-from phototri.runtime.kernels import Kernels  # noqa: E402
-from phototri.runtime.simulate import simulate  # noqa: E402
+from phototri.runtime import pipeline  # noqa: E402
+from phototri.runtime.io.block import read_block  # noqa: E402
+from phototri.runtime.kernels.evaluate import Kernels  # noqa: E402
+from phototri.runtime.sim.simulate import simulate  # noqa: E402
+from phototri.runtime.solve import schur  # noqa: E402
 
 
 def block_of(shape: str, cache: Path):

@@ -2,9 +2,9 @@
 (collinearity of every image observation, fixed control held, the interior orientation
 held) handed to scipy.optimize.least_squares and to COLMAP's bundle adjuster (pycolmap).
 
-`bundle_problem` rebuilds what runtime/bundle.py adjusts from the same inputs -- the
+`bundle_problem` rebuilds what runtime/methods/bundle.py adjusts from the same inputs -- the
 same observations, the same starting values (photos from the models, points from
-runtime/start.py), the same control -- as flat arrays; `scipy_bundle` and
+runtime/models/start.py), the same control -- as flat arrays; `scipy_bundle` and
 `colmap_bundle` solve it and return the adjusted ground coordinates. Bench-only (scipy
 and pycolmap are the bench extra, never runtime dependencies).
 
@@ -46,9 +46,9 @@ class BundleProblem:
 
 
 def bundle_problem(block, models, start, kernels) -> BundleProblem:
-    """The bundle method's problem as runtime/bundle.py sets it up (same selection of
+    """The bundle method's problem as runtime/methods/bundle.py sets it up (same selection of
     observations and the same starting values), in flat arrays."""
-    from phototri.runtime.bundle import starts
+    from phototri.runtime.methods.bundle import starts
 
     angles = block.options.angles
     cam = block.camera
@@ -96,9 +96,8 @@ def scipy_bundle(pb: BundleProblem, analytic: bool = False, tol: float = 1e-8, l
     sparsity, the usual way) or, `analytic`, the generated kernel's Jacobian as a sparse
     matrix. Fixed control coordinates are not unknowns."""
     import scipy.sparse as sp
-    from scipy.optimize import least_squares
-
     from phototri.generated.python import collinearity
+    from scipy.optimize import least_squares
 
     t0 = time.perf_counter()
     kernel = getattr(collinearity, f"collinearity_{pb.angles}")

@@ -26,13 +26,11 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-
 from phototri.runtime import pipeline
-from phototri.runtime.block import read_block
-from phototri.runtime.kernels import Kernels
-from phototri.runtime.reliability import CRITICAL_W, critical_value, test_name, tested
-from phototri.runtime.simulate import simulate
-
+from phototri.runtime.io.block import read_block
+from phototri.runtime.kernels.evaluate import Kernels
+from phototri.runtime.quality.reliability import CRITICAL_W, critical_value, test_name, tested
+from phototri.runtime.sim.simulate import simulate
 
 FIGURES = ("detected", "point_located", "identified")
 DELTA0 = 4.13   # Baarda's non-centrality for alpha0 = 0.001 and power 0.80

@@ -1,4 +1,4 @@
-"""The two eliminations of the reduced system S on the bench blocks: what runtime/schur.py's
+"""The two eliminations of the reduced system S on the bench blocks: what runtime/solve/schur.py's
 choice (WIDE_LEVEL) rests on.
 
     .venv/bin/python bench/schur_choice.py [--sizes 4,40,400,1600] [--reps 3] [--methods bundle,developed]
@@ -23,9 +23,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from adjust import block_dir  # noqa: E402  (the bench's own blocks)
-
-from phototri.runtime import multifrontal, pipeline, schur  # noqa: E402
-from phototri.runtime.block import read_block  # noqa: E402
+from phototri.runtime import pipeline  # noqa: E402
+from phototri.runtime.io.block import read_block  # noqa: E402
+from phototri.runtime.solve import multifrontal, schur  # noqa: E402
 
 
 def _level_flops(level: np.ndarray) -> float:

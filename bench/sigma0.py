@@ -14,11 +14,10 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-
 from phototri.runtime import pipeline
-from phototri.runtime.block import read_block
-from phototri.runtime.kernels import Kernels
-from phototri.runtime.simulate import simulate
+from phototri.runtime.io.block import read_block
+from phototri.runtime.kernels.evaluate import Kernels
+from phototri.runtime.sim.simulate import simulate
 
 
 def sigma0s(method: str, seeds: int, shared_rows: bool, **options) -> np.ndarray:

@@ -1,7 +1,7 @@
 """Starting values against the simulated truth: how far the points and projection centres of
-runtime/start.py's starting values are from truth.json, per block directory, next to the
+runtime/models/start.py's starting values are from truth.json, per block directory, next to the
 previous method measured in the same run ("one similarity": the models joined into one
-free frame by runtime/start.py's _join, then brought onto the full control points by one
+free frame by runtime/models/start.py's _join, then brought onto the full control points by one
 similarity; reconstructed here from the same join).
 
     .venv/bin/python bench/start_error.py [--reps 3] DIR [DIR ...]
@@ -24,8 +24,8 @@ import numpy as np
 
 
 def one_similarity(models, T, control):
-    """The starting values as runtime/start.py made them before the adjustment of the models."""
-    from phototri.runtime import start as S
+    """The starting values as runtime/models/start.py made them before the adjustment of the models."""
+    from phototri.runtime.models import start as S
     coords = {m.id: S._model_coords(m, T[m.id]) for m in models}
     to_free = S._join(models, coords, [], {})
     full = {p: x for p, x in control.items() if np.all(np.isfinite(x))}
@@ -54,10 +54,10 @@ def errors(points, centres, truth):
 
 def main(argv=None):
     from phototri.runtime import pipeline
-    from phototri.runtime.block import read_block
-    from phototri.runtime.kernels import Kernels
-    from phototri.runtime.models import build_models, model_points, orient_models
-    from phototri.runtime.start import starting_values
+    from phototri.runtime.io.block import read_block
+    from phototri.runtime.kernels.evaluate import Kernels
+    from phototri.runtime.models.formation import build_models, model_points, orient_models
+    from phototri.runtime.models.start import starting_values
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--reps", type=int, default=3)

@@ -1,5 +1,10 @@
-"""The runtime: builds the generated C kernels, loads them into CasADi, and (in later
-issues) forms the models and solves the adjustment."""
+"""The runtime: reads a block, forms its models, adjusts it by any method and reports.
+
+Packages, in the direction the data flows (each imports only from those before it):
+io (the block), kernels (the generated code), solve (the Gauss-Helmert engine), models
+(relative orientation, model formation, starting values), methods (one module each),
+quality (tests and reliability), then pipeline.py (a block to a result), report (the
+outputs), sim (simulation and the experiment) and cli.py."""
 
 # numpy imports numpy.ma lazily, on the first call of np.median or np.unique (11 ms, a third
 # of a 4-model adjustment): it comes with the runtime's other imports instead, so that the

@@ -14,7 +14,16 @@ from pathlib import Path
 from .. import __version__
 from ..generated import C_DIR
 from . import pipeline
-from .gauss_helmert import FULL_CORRELATION_LIMIT
+from .errors import AdjustmentError
+from .io import raw, validate
+from .io.block import BlockError
+from .kernels.native import BuildError, library_path
+from .models.relative_orientation import OrientationError
+from .models.start import StartError
+from .quality import snooping
+from .report import geojson, output
+from .sim import experiment, simulate
+from .solve.gauss_helmert import FULL_CORRELATION_LIMIT
 
 
 def _kernels(args) -> int:
@@ -26,7 +35,6 @@ def _kernels(args) -> int:
 
 
 def _build(args) -> int:
-    from .native import BuildError, library_path
 
     try:
         print(library_path())
@@ -37,11 +45,6 @@ def _build(args) -> int:
 
 
 def _adjust(args) -> int:
-    from . import geojson, output, raw, snooping, validate
-    from .block import BlockError
-    from .developed import AdjustmentError
-    from .relative_orientation import OrientationError
-    from .start import StartError
 
     def say(msg):
         if not args.quiet:
@@ -90,8 +93,6 @@ def _adjust(args) -> int:
 
 
 def _prepare(args) -> int:
-    from . import output, raw
-    from .block import BlockError
 
     try:
         out = Path(args.out)
@@ -143,12 +144,10 @@ def main(argv=None) -> int:
     p.add_argument("-o", "--out", required=True, help="block directory to write (written whole, never inside BLOCK)")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(run=_prepare)
-    from . import simulate
 
     p = sub.add_parser("simulate", help="write a simulated block directory (the paper's settings, or a block)")
     simulate.add_arguments(p)
     p.set_defaults(run=simulate.run)
-    from . import experiment
 
     p = sub.add_parser("experiment", help="the paper's experiment by Monte Carlo: every method on its three settings")
     experiment.add_arguments(p)

@@ -2,8 +2,8 @@
 
 Common to every method: the models' measurements, their relative orientation (with the
 image corrections of [ground]), model formation (eqs 13-15) and starting values from
-the models. Then the chosen method adjusts (runtime/<method>.py, each returning a
-result.Adjusted), and the block's check points and the mirrored-frame test are judged
+the models. Then the chosen method adjusts (runtime/methods/registry.py: each method's
+solve takes a Problem and returns an Adjusted), and the block's check points and the mirrored-frame test are judged
 the same way for all.
 """
 
@@ -14,26 +14,24 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import accuracy as acc_mod
-# every method's module at import, not at dispatch: run()'s timings["adjustment"] should hold
-# the adjustment, not the compilation of its module (2 ms for bundle.py without a .pyc, as
-# under PYTHONDONTWRITEBYTECODE), the way developed's is already imported here
-from . import bundle, classical, geometry, polynomial, reliability, rigorous
-from .block import Block, to_input_axes
-from .corrections import correct
-from .developed import AdjustmentError, adjust
-from .kernels import Kernels
-from .models import StereoModel, build_models, model_points, orient_models
-from .result import Adjusted, ModelElements, PhotoOrientation, Residual
-from .start import Start, starting_values
-from .stats import sigma0_test
+from ..generated.python import ANGLE_NAMES
+from .errors import AdjustmentError
+from .io.block import Block, to_input_axes
+from .io.corrections import correct
+from .kernels.evaluate import Kernels
+from .methods import registry
+from .methods.interface import Problem
+from .methods.result import Adjusted
+from .models.formation import StereoModel, build_models, model_points, orient_models
+from .models.start import Start, starting_values
+from .quality import geometry, reliability
+from .quality.stats import sigma0_test
 
-ANGLE_NAMES = {"aok": ("alpha", "omega", "kappa"), "opk": ("omega", "phi", "kappa")}
 CHECK_FLAG_SIGMAS = 4.0  # a check point's error beyond this many predicted sigmas is flagged
-METHODS = ("developed", "classical", "bundle", "polynomial", "rigorous")
+METHODS = tuple(registry.METHODS)
 
 
-@dataclass
+@dataclass(kw_only=True)
 class Result:
     block: Block
     method: str
@@ -46,7 +44,7 @@ class Result:
     warnings: list[str]
     timings: dict[str, float] = field(default_factory=dict)
     reliability: dict = field(default_factory=dict)   # what --snoop / --robust removed or down-weighted
-    geometry: dict = field(default_factory=dict)      # conditioning of the unknowns (runtime/geometry.py)
+    geometry: dict = field(default_factory=dict)      # conditioning of the unknowns (runtime/quality/geometry.py)
 
     @property
     def angle_names(self):
@@ -116,23 +114,13 @@ def prepare(block: Block, kernels: Kernels, log=None, timings=None):
 def run(block: Block, method: str = "developed", kernels: Kernels | None = None, log=None,
         full_correlation: bool | None = None, link_rotations: bool = False,
         efficient_triangulation: bool = False) -> Result:
-    if method not in METHODS:
-        raise ValueError(f"unknown method {method!r} (expected one of {', '.join(METHODS)})")
+    chosen = registry.method(method)
     kernels = kernels or Kernels()
     timings: dict[str, float] = {}
     models, start, warnings = prepare(block, kernels, log, timings)
     t0 = time.perf_counter()
-    if method == "developed":
-        adj = developed(block, models, start, kernels, log, full_correlation)
-    elif method == "classical":
-        adj = classical.solve(block, models, start, kernels, log, full_correlation)
-    elif method == "bundle":
-        adj = bundle.solve(block, models, start, kernels, log, full_correlation)
-    elif method == "rigorous":
-        adj = rigorous.solve(block, models, start, kernels, log, full_correlation, link_rotations,
-                             efficient_triangulation)
-    else:
-        adj = polynomial.solve(block, models, start, kernels, log)
+    adj = chosen.solve(Problem(block, models, start, kernels, log, full_correlation, link_rotations,
+                               efficient_triangulation))
     timings["adjustment"] = time.perf_counter() - t0
     warnings += adj.warnings
     if not adj.converged:
@@ -150,71 +138,9 @@ def run(block: Block, method: str = "developed", kernels: Kernels | None = None,
     check = check_points(block, adj, H)
     weak, conditioning = geometry.conditioning_warnings(adj)
     warnings += weak
-    return Result(block, method, models, start, adj, check, sigma0_test(adj.sigma0, adj.redundancy), H,
-                  warnings, timings, geometry=conditioning)
-
-
-def developed(block, models, start, kernels, log, full_correlation) -> Adjusted:
-    """The paper's developed method (runtime/developed.py) and its accuracy estimate."""
-    sol = adjust(block, models, start, kernels, log=log)
-    angle_names = ANGLE_NAMES[block.options.angles]
-    acc = acc_mod.estimate(sol, models, kernels, block.camera.f_mm, angle_names, full_correlation)
-    lay = sol.layout
-    elements = {}
-    for m in models:
-        cols = lay.model_columns(m)
-        elements[m.id] = ModelElements(sol.u[cols].copy(), np.sqrt(np.diag(acc.model_cov[m.id])))
-    residuals = []
-    # Pope's tau-test (runtime/reliability.py): the residuals are tested against sigma0_hat
-    scale = sol.sigma0 if np.isfinite(sol.sigma0) and sol.sigma0 > 0 else 1.0
-    for m in models:
-        # a model's sigmas and redundancy numbers at once (per residual: 4e4 small calls at
-        # 1600 models)
-        v, q = sol.v[m.id], acc.qvv[m.id]
-        sv = np.sqrt(np.maximum(q, 0))
-        r = np.clip(q / np.diagonal(m.cov, axis1=1, axis2=2), 0.0, 1.0)
-        for i, p in enumerate(m.points):
-            residuals.append(Residual(m.left, p, m.id, v[i, 0:2], sv[i, 0:2], r[i, 0:2], scale))
-            residuals.append(Residual(m.right, p, m.id, v[i, 2:4], sv[i, 2:4], r[i, 2:4], scale))
-    return Adjusted(
-        "developed", {p: sol.u[c:c + 3].copy() for p, c in lay.point_col.items()}, acc.point_cov,
-        exterior_from_models(block, models, {m.id: sol.u[lay.model_col[m.id]:lay.model_col[m.id] + 3] for m in models},
-                             {p: sol.u[c:c + 3].copy() for p, c in lay.photo_col.items()}, acc.photo_cov, kernels),
-        elements, residuals, sol.sigma0, sol.redundancy, sol.gh.n_cond, lay.n_unknown,
-        [{"M_x": it.M[0], "M_y": it.M[1], "M_z": it.M[2], "max_correction_m": it.max_du, "sigma0": it.sigma0}
-         for it in sol.iterations],
-        sol.converged, sol.omega, acc.correlation, acc.labels, details=sol, point_cofactor=acc.point_cofactor,
-        outlier_test="tau")
-
-
-def exterior_from_models(block, models, model_angles, centres, centre_cov, kernels,
-                         right_rotations=None) -> dict[str, PhotoOrientation]:
-    """Each photo's rotation from every model it is in: M = M0 (left photo) or M0 M_R (right);
-    M_R from the models' relative orientation unless given per model."""
-    angles = block.options.angles
-    est: dict[str, dict[str, np.ndarray]] = {}
-    if models:
-        # every model's M0 in one call, then every photo's rotation (left M0, right M0 M_R) in
-        # another: three kernel calls a model took about 30 ms of the 400-model developed
-        # method's adjustment (profiled)
-        one = np.ones(len(models), dtype=np.int64)
-        (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), one,
-                                             angles=np.array([model_angles[m.id] for m in models], dtype=float))
-        MR = np.stack([right_rotations[m.id] if right_rotations else m.ro.M_right for m in models])
-        M = np.stack([M0, M0 @ MR], axis=1).reshape(-1, 3, 3)  # (left, right) of each model in turn
-        (a,), _ = kernels.evaluate_segments(f"angles_from_rotation_{angles}", (), np.ones(len(M), dtype=np.int64), M=M)
-        for i, m in enumerate(models):
-            est.setdefault(m.left, {})[m.id] = a[2 * i]
-            est.setdefault(m.right, {})[m.id] = a[2 * i + 1]
-    out = {}
-    for p, centre in centres.items():
-        e = est[p]
-        vals = list(e.values())
-        A = np.array(vals)
-        # the largest difference of two models' angles for the photo, each wrapped to (-pi, pi]
-        diff = float(np.abs(np.angle(np.exp(1j * (A[:, None] - A[None, :])))).max())
-        out[p] = PhotoOrientation(p, centre, centre_cov[p], vals[0], e, diff)
-    return out
+    return Result(block=block, method=method, models=models, start=start, adjusted=adj, check=check,
+                  chi2=sigma0_test(adj.sigma0, adj.redundancy), flying_height=H, warnings=warnings, timings=timings,
+                  geometry=conditioning)
 
 
 def check_points(block: Block, adj: Adjusted, H: float) -> dict:

@@ -23,7 +23,7 @@ import jinja2
 import sympy
 
 from .. import derive
-from ..derive import ir, trig
+from ..derive import ir, rotation, trig
 from . import lowering
 
 HERE = Path(__file__).resolve().parent
@@ -154,7 +154,8 @@ def render_all() -> dict[str, str]:
             for f, (_, vs) in views_by_family.items()]
     init_banner = banner("__init__", "python/__init__.py.jinja")
     files["python/__init__.py"] = env.get_template("python/__init__.py.jinja").render(
-        banner=init_banner, families=list(views_by_family), all_kernels=all_views)
+        banner=init_banner, families=list(views_by_family), all_kernels=all_views,
+        angle_systems=list(rotation.SYSTEMS.values()))
     files["python/_support.py"] = env.get_template("python/_support.py.jinja").render(
         banner=banner("__init__", "python/_support.py.jinja"))
     files["__init__.py"] = env.get_template("generated_init.py.jinja").render(

@@ -9,7 +9,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from kernel_calls import LEDGER, compile_c, cpu_has
 
 ROOT = Path(__file__).resolve().parents[1]

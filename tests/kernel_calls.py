@@ -8,7 +8,6 @@ import subprocess
 from pathlib import Path
 
 import numpy as np
-
 from phototri.generated import C_DIR
 from phototri.generated.python import KERNELS
 

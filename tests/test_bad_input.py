@@ -9,7 +9,6 @@ import shutil
 from pathlib import Path
 
 import pytest
-
 from phototri.runtime import cli
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -18,11 +18,10 @@ sys.path.insert(0, str(ROOT / "bench"))
 
 @pytest.fixture(scope="module")
 def block_and_problem():
-    from phototri.runtime import pipeline
-    from phototri.runtime.block import read_block
-    from phototri.runtime.kernels import Kernels
-
     import peers
+    from phototri.runtime import pipeline
+    from phototri.runtime.io.block import read_block
+    from phototri.runtime.kernels.evaluate import Kernels
 
     block = read_block(ROOT / "examples" / "paper-1")
     kernels = Kernels()

@@ -18,7 +18,6 @@ import subprocess
 
 import numpy as np
 import pytest
-
 from aerial import inputs
 from kernel_calls import KERNELS, CKernel, call, compile_c, cpu_has, kernel_names, record
 

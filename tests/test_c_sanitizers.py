@@ -11,7 +11,6 @@ import sys
 from pathlib import Path
 
 import pytest
-
 from kernel_calls import compile_c
 
 HERE = Path(__file__).resolve().parent

@@ -14,7 +14,6 @@ import ctypes
 import casadi as ca
 import numpy as np
 import pytest
-
 from aerial import inputs, length_scale
 from kernel_calls import KERNELS, call, call_jacobians, kernel_names, record
 

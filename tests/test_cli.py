@@ -9,9 +9,8 @@ import sys
 from pathlib import Path
 
 import numpy as np
-
 from phototri.generated import C_DIR
-from phototri.runtime import native
+from phototri.runtime.kernels import native
 
 BIN = Path(sys.executable).parent / "phototri"
 

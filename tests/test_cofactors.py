@@ -7,12 +7,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from phototri.runtime import gauss_helmert as GH
 from phototri.runtime import pipeline
-from phototri.runtime import schur as schur_mod
-from phototri.runtime.block import read_block
-from phototri.runtime.simulate import simulate
+from phototri.runtime.io.block import read_block
+from phototri.runtime.sim.simulate import simulate
+from phototri.runtime.solve import gauss_helmert as GH
+from phototri.runtime.solve import schur as schur_mod
 
 
 @pytest.fixture(scope="module")

@@ -13,10 +13,9 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import pytest
-
 from phototri.runtime import pipeline
-from phototri.runtime.block import read_block, to_input_axes
-from phototri.runtime.simulate import simulate
+from phototri.runtime.io.block import read_block, to_input_axes
+from phototri.runtime.sim.simulate import simulate
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent / "phototri"
@@ -178,7 +177,7 @@ def test_corrections_satisfy_the_optimality_condition_of_the_weight_matrix(tmp_p
         w.writeheader()
         w.writerows(rows)
     res = pipeline.run(read_block(d))
-    from phototri.runtime.models import model_points
+    from phototri.runtime.models.formation import model_points
 
     worst = 0.0
     for m in res.models:
@@ -285,7 +284,7 @@ def test_output_inside_the_input_is_refused(tmp_path):
 
 
 def test_earth_curvature_and_refraction_textbook_values():
-    from phototri.runtime import corrections as C
+    from phototri.runtime.io import corrections as C
 
     # r = 100 mm, f = 150 mm, H = 3000 m: about 10 um of earth curvature (Kraus, vol. 1)
     assert C.curvature_dr(100.0, 150.0, 3000.0) == pytest.approx(1e6 * 3000 / (2 * 6.371e6 * 150**2))
@@ -298,7 +297,7 @@ def test_earth_curvature_and_refraction_textbook_values():
 def test_image_corrections_are_applied_with_the_right_sign(tmp_path, option):
     """Image coordinates displaced the way the earth's curvature (inward) or refraction
     (outward) displaces them: with the option the truth comes back, without it does not."""
-    from phototri.runtime import corrections as C
+    from phototri.runtime.io import corrections as C
 
     d, truth = _block(tmp_path, **_exact(preset="paper-1", seed=41))
     f, z_ground = 350.0, np.mean([v[2] for v in truth["points"].values()])
@@ -389,8 +388,8 @@ def test_the_secant_step_takes_fewer_iterations_to_the_same_solution(tmp_path):
     assert its[0] <= its[1] - 2, its  # 7 against 10
     # the first two iterations are the same steps (the secant needs two); then the fast one leads
     for a, b in zip(fast.adjusted.history[:2], plain.adjusted.history[:2]):
-        assert a["max_correction_m"] == pytest.approx(b["max_correction_m"], rel=1e-9)
-    assert fast.adjusted.history[2]["max_correction_m"] < 0.8 * plain.adjusted.history[2]["max_correction_m"]
+        assert a.max_correction_m == pytest.approx(b.max_correction_m, rel=1e-9)
+    assert fast.adjusted.history[2].max_correction_m < 0.8 * plain.adjusted.history[2].max_correction_m
     # the same solution, to within the iterations' tolerance (1e-4 m), and the same accuracy estimate
     assert max(np.abs(fast.points[p] - plain.points[p]).max() for p in plain.points) < 1e-4
     assert fast.adjusted.sigma0 == pytest.approx(plain.adjusted.sigma0, rel=1e-6)
@@ -413,7 +412,7 @@ def test_a_photo_in_two_models_reports_both_estimates(tmp_path):
 def test_numpy_kernels_give_the_same_adjustment_as_the_casadi_externals(tmp_path):
     """The three routes to the generated code (batched C entry points, casadi.external,
     numpy where no compiler is available) give the same adjustment."""
-    from phototri.runtime.kernels import Kernels
+    from phototri.runtime.kernels.evaluate import Kernels
 
     d, _ = _block(tmp_path, preset="paper-2", seed=61)
     block = read_block(d)
@@ -427,7 +426,7 @@ def test_numpy_kernels_give_the_same_adjustment_as_the_casadi_externals(tmp_path
 
 
 def test_no_compiler_falls_back_to_numpy_with_a_warning(tmp_path, monkeypatch):
-    from phototri.runtime.kernels import Kernels
+    from phototri.runtime.kernels.evaluate import Kernels
 
     monkeypatch.setenv("PHOTOTRI_BUILD_DIR", str(tmp_path))
     monkeypatch.setenv("PATH", str(tmp_path))

@@ -8,9 +8,9 @@ import subprocess
 from pathlib import Path
 
 import numpy as np
-
 from phototri.generated import C_DIR
-from phototri.generated.python import model_point as MP, rotation as R
+from phototri.generated.python import model_point as MP
+from phototri.generated.python import rotation as R
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "embed_c"
 

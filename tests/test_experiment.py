@@ -10,8 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from phototri.runtime import experiment
+from phototri.runtime.sim import experiment
 
 BIN = Path(sys.executable).parent / "phototri"
 

@@ -7,7 +7,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
-
 from phototri import derive
 
 KERNELS = [k for m in derive.FAMILIES.values() for k in m.kernels() if k.forms]

@@ -6,11 +6,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from aerial import rotation, stereo
 from kernel_calls import record
-from phototri.generated.python import (absolute_orientation as AO, collinearity as CL, coplanarity as CP,
-                                       model_point as MP, rotation as R)
+from phototri.generated.python import absolute_orientation as AO
+from phototri.generated.python import collinearity as CL
+from phototri.generated.python import coplanarity as CP
+from phototri.generated.python import model_point as MP
+from phototri.generated.python import rotation as R
 
 
 def _blocks(rng, n, system):

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from aerial import HARD_CASE_KERNELS, HARD_CASES, inputs, length_scale, ray_angle
 from kernel_calls import KERNELS, call, call_jacobians, kernel_names, record
 

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from aerial import inputs
 from kernel_calls import KERNELS
-from phototri.runtime import kernels as K
+from phototri.runtime.kernels import evaluate as K
 
 
 @pytest.mark.parametrize("kernel", ["model_point_aok", "model_point_rot", "absolute_orientation_aok",

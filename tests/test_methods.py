@@ -10,10 +10,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from phototri.runtime import pipeline
-from phototri.runtime.block import read_block, to_input_axes
-from phototri.runtime.simulate import simulate
+from phototri.runtime.io.block import read_block, to_input_axes
+from phototri.runtime.sim.simulate import simulate
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent / "phototri"

@@ -1,4 +1,4 @@
-"""The nested-dissection multifrontal factorisation of S (runtime/multifrontal.py) against
+"""The nested-dissection multifrontal factorisation of S (runtime/solve/multifrontal.py) against
 dense numpy on random sparse systems with the block structure of S (cliques of groups of
 variables on a grid of photos), both definite signs and indefinite; its ordering a
 permutation of whole supernodes; singular and not-definite input; and the point
@@ -12,12 +12,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from phototri.runtime import gauss_helmert as GH
-from phototri.runtime import linalg, multifrontal, pipeline, schur
-from phototri.runtime.block import read_block
-from phototri.runtime.multifrontal import Multifrontal
-from phototri.runtime.simulate import simulate
+from phototri.runtime import pipeline
+from phototri.runtime.io.block import read_block
+from phototri.runtime.sim.simulate import simulate
+from phototri.runtime.solve import gauss_helmert as GH
+from phototri.runtime.solve import linalg, multifrontal, schur
+from phototri.runtime.solve.multifrontal import Multifrontal
 
 
 def _grid_system(rows=6, cols=9, per=3, seed=0, sign=1, indefinite=False):

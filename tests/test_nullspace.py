@@ -1,5 +1,5 @@
 """The developed method's projection-centre conditions eliminated by their null space
-(runtime/nullspace.py): the solve against the dense bordered matrix, the adjustment and
+(runtime/solve/nullspace.py): the solve against the dense bordered matrix, the adjustment and
 its cofactors against the LU path on the whole S, the reduced system definite, and a
 rank-deficient constraint left to the general solver."""
 
@@ -7,11 +7,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from phototri.runtime import gauss_helmert as GH
-from phototri.runtime import nullspace, pipeline, schur
-from phototri.runtime.block import read_block
-from phototri.runtime.simulate import simulate
+from phototri.runtime import pipeline
+from phototri.runtime.io.block import read_block
+from phototri.runtime.sim.simulate import simulate
+from phototri.runtime.solve import gauss_helmert as GH
+from phototri.runtime.solve import nullspace, schur
 
 
 @pytest.fixture(autouse=True)

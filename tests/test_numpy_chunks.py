@@ -13,7 +13,6 @@ import ctypes
 
 import numpy as np
 import pytest
-
 from aerial import inputs
 from kernel_calls import KERNELS, CKernel, call, call_jacobians, kernel_names, record
 from phototri.generated.python import _support

@@ -1,5 +1,5 @@
 """Raw measurements: interior orientation, distortion, comparator and stereocomparator
-readings simulated with fiducials, film shrinkage and distortion (runtime/simulate_raw.py)."""
+readings simulated with fiducials, film shrinkage and distortion (runtime/sim/simulate_raw.py)."""
 
 from __future__ import annotations
 
@@ -10,11 +10,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from phototri.runtime import pipeline, raw
-from phototri.runtime.block import BlockError, read_block
-from phototri.runtime.interior import Distortion, apply, fit
-from phototri.runtime.simulate import simulate
+from phototri.runtime import pipeline
+from phototri.runtime.io import raw
+from phototri.runtime.io.block import BlockError, read_block
+from phototri.runtime.io.interior import Distortion, apply, fit
+from phototri.runtime.sim.simulate import simulate
 
 BIN = Path(sys.executable).parent / "phototri"
 ROOT = Path(__file__).resolve().parents[1]

@@ -10,13 +10,12 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-
 from phototri.runtime import cli, pipeline
-from phototri.runtime.block import read_block
-from phototri.runtime.reliability import CRITICAL_W, critical_value
-from phototri.runtime.reliability import tested as w_tested
-from phototri.runtime.stats import beta_cdf, tau_critical
-from phototri.runtime.simulate import simulate
+from phototri.runtime.io.block import read_block
+from phototri.runtime.quality.reliability import CRITICAL_W, critical_value
+from phototri.runtime.quality.reliability import tested as w_tested
+from phototri.runtime.quality.stats import beta_cdf, tau_critical
+from phototri.runtime.sim.simulate import simulate
 
 
 @pytest.fixture(scope="module")

@@ -9,12 +9,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from phototri.runtime import pipeline, rigorous
-from phototri.runtime.block import read_block, to_input_axes
-from phototri.runtime.kernels import Kernels
-from phototri.runtime.models import build_models, orient_models
-from phototri.runtime.simulate import simulate
+from phototri.runtime import pipeline
+from phototri.runtime.io.block import read_block, to_input_axes
+from phototri.runtime.kernels.evaluate import Kernels
+from phototri.runtime.methods import rigorous
+from phototri.runtime.models.formation import build_models, orient_models
+from phototri.runtime.sim.simulate import simulate
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent / "phototri"

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from aerial import rot_aok, rot_opk
 from phototri.generated.python import rotation as R
 

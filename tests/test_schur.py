@@ -1,4 +1,4 @@
-"""The solve by eliminating the points (runtime/schur.py) against the sparse QR of the whole
+"""The solve by eliminating the points (runtime/solve/schur.py) against the sparse QR of the whole
 bordered matrix, for every method that uses it, on a 2-strip block; the block
 elimination by levels (linalg.BlockTridiagonal) against dense numpy; a system without
 datum still found singular; the Cholesky path for definite matrices, its fallbacks and
@@ -8,14 +8,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from phototri.runtime import developed, linalg, pipeline, schur
-from phototri.runtime import gauss_helmert as GH
-from phototri.runtime.block import read_block
-from phototri.runtime.kernels import Kernels
-from phototri.runtime.linalg import BlockTridiagonal, levels_of, levels_of_cliques
-from phototri.runtime.schur import PointSchur
-from phototri.runtime.simulate import simulate
+from phototri.runtime import pipeline
+from phototri.runtime.io.block import read_block
+from phototri.runtime.kernels.evaluate import Kernels
+from phototri.runtime.methods import developed
+from phototri.runtime.sim.simulate import simulate
+from phototri.runtime.solve import gauss_helmert as GH
+from phototri.runtime.solve import linalg, schur
+from phototri.runtime.solve.linalg import BlockTridiagonal, levels_of, levels_of_cliques
+from phototri.runtime.solve.schur import PointSchur
 
 
 @pytest.fixture(scope="module")
@@ -70,7 +71,7 @@ def _developed_batches(block, with_control=True):
     k = Kernels()
     models, start, _ = pipeline.prepare(block, k)
     lay = developed.layout(models, block.control())
-    u = developed._unknowns(start, lay, models, block.options.angles, k)
+    u = developed.unknowns_from_start(start, lay, models, block.options.angles, k)
     lam = {m.id: m.obs.copy() for m in models}
     bs = developed._batches(models, lay, u, lam, block.camera.f_mm, block.options.angles, k)
     return (bs if with_control else bs[:-1]), lay

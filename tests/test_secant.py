@@ -1,11 +1,10 @@
-"""The secant step (runtime/secant.py) on fixed-point maps whose answer is known."""
+"""The secant step (runtime/solve/secant.py) on fixed-point maps whose answer is known."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from phototri.runtime.secant import Secant
+from phototri.runtime.solve.secant import Secant
 
 
 def _linear(rates, seed=0):

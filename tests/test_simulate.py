@@ -15,8 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from phototri.runtime.simulate import add_arguments, main, run, simulate
+from phototri.runtime.sim.simulate import add_arguments, main, run, simulate
 
 FILES = {"block.toml", "photos.csv", "models.csv", "image_points.csv", "ground_points.csv", "truth.json"}
 ZERO = {"noise_mm": 0.0, "distortion_mm": 0.0, "smear_mm": 0.0}
@@ -366,7 +365,7 @@ def test_command_line_options_reach_the_simulator(tmp_path):
         _args("-o", "d", "--models", "0")
     with pytest.raises(SystemExit):
         _args("--seed", "1")  # -o is required
-    r = subprocess.run([sys.executable, "-m", "phototri.runtime.simulate", "--preset", "paper-2", "--seed", "4",
+    r = subprocess.run([sys.executable, "-m", "phototri.runtime.sim.simulate", "--preset", "paper-2", "--seed", "4",
                         "--strips", "2", "--models", "3", "--axes", "north-east-up", "-o", str(tmp_path / "cli")],
                        capture_output=True, text=True)
     assert r.returncode == 0 and len(r.stdout.splitlines()) == 1 and r.stderr == ""

@@ -1,4 +1,4 @@
-"""Starting values (runtime/start.py): the adjustment of independent models that places
+"""Starting values (runtime/models/start.py): the adjustment of independent models that places
 every model, its sparse reduced least squares, and the error against the simulated truth
 along a long strip, where joining the models and one similarity onto the control drifted."""
 
@@ -8,11 +8,11 @@ import json
 
 import numpy as np
 import pytest
-
-from phototri.runtime import pipeline, start
-from phototri.runtime.block import read_block
-from phototri.runtime.kernels import Kernels
-from phototri.runtime.simulate import simulate
+from phototri.runtime import pipeline
+from phototri.runtime.io.block import read_block
+from phototri.runtime.kernels.evaluate import Kernels
+from phototri.runtime.models import start
+from phototri.runtime.sim.simulate import simulate
 
 
 def test_reduced_least_squares_is_the_full_least_squares():

@@ -1,4 +1,4 @@
-"""The chi-square quantiles of the global test (runtime/stats.py) against tabulated values
+"""The chi-square quantiles of the global test (runtime/quality/stats.py) against tabulated values
 (SciPy's chi2.ppf, written down here: SciPy is no test dependency), and the bisection's
 early stop: the quantile is where it would have stopped anyway, between adjacent floats."""
 
@@ -7,8 +7,7 @@ from __future__ import annotations
 import math
 
 import pytest
-
-from phototri.runtime.stats import chi2_cdf, chi2_quantile
+from phototri.runtime.quality.stats import chi2_cdf, chi2_quantile
 
 TABLE = [(0.025, 10, 3.2469727802368413), (0.975, 10, 20.483177350807388), (0.95, 1, 3.841458820694124),
          (0.025, 1000, 914.257153799259), (0.975, 1000, 1089.5309127749135), (0.975, 97000, 97865.16732762227)]

@@ -16,7 +16,6 @@ import math
 import mpmath
 import numpy as np
 import pytest
-
 from phototri.derive import trig
 
 ULP_BOUND = 1.5

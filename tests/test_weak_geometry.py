@@ -1,6 +1,6 @@
 """Weak geometry and the gross errors the pipeline meets first: a blundered common point
-when the models are chained (runtime/start.py), near-parallel rays and badly conditioned
-unknowns (runtime/geometry.py). Simulated strips with fixed seeds."""
+when the models are chained (runtime/models/start.py), near-parallel rays and badly conditioned
+unknowns (runtime/quality/geometry.py). Simulated strips with fixed seeds."""
 
 from __future__ import annotations
 
@@ -9,12 +9,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from phototri.runtime import cli, geometry, pipeline
-from phototri.runtime.block import read_block
-from phototri.runtime.kernels import Kernels
-from phototri.runtime.models import build_models, model_points, orient_models
-from phototri.runtime.simulate import simulate
+from phototri.runtime import cli, pipeline
+from phototri.runtime.io.block import read_block
+from phototri.runtime.kernels.evaluate import Kernels
+from phototri.runtime.models.formation import build_models, model_points, orient_models
+from phototri.runtime.quality import geometry
+from phototri.runtime.sim.simulate import simulate
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "paper-1"
 

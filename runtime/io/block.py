@@ -1,0 +1,495 @@
+"""Read and validate a block directory (docs/format.md).
+
+Everything is checked before any work starts; every problem is reported, one line each,
+as ``file:line:column: what is wrong (what was expected)``, and the reader raises
+:class:`BlockError` with all of them. Ground coordinates are converted on reading to
+phototri's internal right-handed east-north-up frame (see :mod:`.frames`).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+ANGLE_SYSTEMS = {"alpha-omega-kappa": "aok", "omega-phi-kappa": "opk"}
+AXES = ("east-north-up", "north-east-up")
+
+
+def natural_key(s: str):
+    """Sort ids so that p2 comes before p10."""
+    return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", s)]
+
+
+class BlockError(Exception):
+    """Bad input: ``problems`` holds one line per problem."""
+
+    def __init__(self, problems: list[str]):
+        super().__init__("\n".join(problems))
+        self.problems = problems
+
+
+@dataclass(frozen=True)
+class Camera:
+    f_mm: float
+    x0_mm: float
+    y0_mm: float
+    sigma_mm: float
+
+
+@dataclass(frozen=True)
+class Options:
+    angles: str = "aok"                 # kernel suffix: aok | opk
+    axes: str = "east-north-up"
+    earth_curvature: bool = False
+    refraction: bool = False
+    tolerance_m: float = 1e-4
+    max_iterations: int = 20
+    shared_rows: str = "copy"           # copy | shared: how a row without model_id serves its models
+    accelerate: bool = True             # the developed method's secant step (runtime/solve/secant.py); false: the plain iteration
+
+    @property
+    def angles_name(self) -> str:
+        return next(k for k, v in ANGLE_SYSTEMS.items() if v == self.angles)
+
+
+@dataclass(frozen=True)
+class Photo:
+    id: str
+    strip: str
+    approx: tuple[float, float, float] | None  # internal (east, north, up) frame
+    line: int | None = None
+
+
+@dataclass(frozen=True)
+class Model:
+    id: str
+    left: str
+    right: str
+    line: int | None = None   # of models.csv, or of the right photo in photos.csv
+
+
+@dataclass(frozen=True)
+class ImageObs:
+    photo: str
+    point: str
+    x: float            # mm, fiducial frame (not yet reduced to the principal point)
+    y: float
+    sx: float           # a-priori sigmas [mm] and correlation of x and y
+    sy: float
+    rho: float
+    model: str | None   # the model this row belongs to; None: shared by every model of the photo
+    line: int
+
+
+@dataclass(frozen=True)
+class GroundPoint:
+    id: str
+    xyz: tuple[float | None, float | None, float | None]   # internal (east, north, up) frame
+    sigma_xy: float
+    sigma_z: float
+    role: str            # control | check
+    line: int
+
+    @property
+    def planimetric(self) -> bool:
+        return self.xyz[0] is not None
+
+    @property
+    def height(self) -> bool:
+        return self.xyz[2] is not None
+
+
+@dataclass
+class Block:
+    path: Path
+    camera: Camera
+    options: Options
+    photos: dict[str, Photo]
+    models: list[Model]
+    observations: list[ImageObs]
+    ground: dict[str, GroundPoint]
+    models_given: bool = True
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def shared_rows(self) -> bool:
+        """True when some image rows carry no model_id (one row serves several models)."""
+        return any(o.model is None for o in self.observations)
+
+    def control(self) -> dict[str, GroundPoint]:
+        return {k: g for k, g in self.ground.items() if g.role == "control"}
+
+    def check(self) -> dict[str, GroundPoint]:
+        return {k: g for k, g in self.ground.items() if g.role == "check"}
+
+
+# ----------------------------------------------------------------------------------
+
+
+class Problems(list):
+    def add(self, file: str, line: int | None, column: str | None, message: str) -> None:
+        where = file + (f":{line}" if line is not None else "") + (f":{column}" if column else "")
+        self.append(f"{where}: {message}")
+
+
+def read_csv(path: Path, required: tuple[str, ...], optional: tuple[str, ...], problems: Problems):
+    """Rows of a CSV file as (line number, {column: text}); None if the file is unusable."""
+    name = path.name
+    if not path.is_file():
+        problems.add(name, None, None, f"missing file (expected {path})")
+        return None
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        problems.add(name, None, None, f"cannot be read as UTF-8 text ({e})")
+        return None
+    lines = [(i + 1, ln) for i, ln in enumerate(text.splitlines()) if ln.strip() and not ln.lstrip().startswith("#")]
+    if not lines:
+        problems.add(name, None, None, f"empty file (expected a header: {','.join(required)})")
+        return None
+    header_line, header = lines[0]
+    columns = [c.strip() for c in next(csv.reader([header]))]
+    bad = False
+    for c in required:
+        if c not in columns:
+            problems.add(name, header_line, c, f"missing column '{c}' (expected columns {','.join(required)})")
+            bad = True
+    for c in columns:
+        if c not in required + optional:
+            problems.add(name, header_line, c, f"unknown column '{c}' (allowed: {','.join(required + optional)})")
+            bad = True
+    if len(set(columns)) != len(columns):
+        problems.add(name, header_line, None, "a column is named twice")
+        bad = True
+    if bad:
+        return None
+    rows = []
+    for lineno, ln in lines[1:]:
+        values = [v.strip() for v in next(csv.reader([ln]))]
+        if len(values) != len(columns):
+            problems.add(name, lineno, None, f"{len(values)} fields (expected {len(columns)}: {','.join(columns)})")
+            continue
+        rows.append((lineno, dict(zip(columns, values))))
+    return rows
+
+
+#: A standard deviation whose square (the variance the adjustment weights by) would overflow,
+#: or underflow to zero and silently turn a weighted observation into a fixed one.
+SIGMA_RANGE = (1e-150, 1e150)
+
+
+def _sigma_problem(v: float) -> str | None:
+    if v != 0 and not SIGMA_RANGE[0] <= abs(v) <= SIGMA_RANGE[1]:
+        return (f"{v:g} is outside {SIGMA_RANGE[0]:g}..{SIGMA_RANGE[1]:g} "
+                "(its square, the variance, must be a finite nonzero number)")
+    return None
+
+
+def parse_number(problems, file, line, column, text, *, positive=False, nonnegative=False, optional=False,
+            sigma=False):
+    if text == "" and optional:
+        return None
+    try:
+        v = float(text)
+    except ValueError:
+        problems.add(file, line, column, f"'{text}' is not a number")
+        return None
+    if not math.isfinite(v):
+        problems.add(file, line, column, f"'{text}' is not a finite number")
+        return None
+    if positive and v <= 0:
+        problems.add(file, line, column, f"{text} must be > 0")
+        return None
+    if nonnegative and v < 0:
+        problems.add(file, line, column, f"{text} must be >= 0")
+        return None
+    if sigma and _sigma_problem(v):
+        problems.add(file, line, column, _sigma_problem(v))
+        return None
+    return v
+
+
+def _to_internal(axes: str, x, y, z):
+    """Input ground axes -> internal right-handed (east, north, up)."""
+    return (y, x, z) if axes == "north-east-up" else (x, y, z)
+
+
+def to_input_axes(axes: str, v):
+    """Internal (east, north, up) -> the block's ground axes (the swap is its own inverse).
+
+    Works on a 3-vector or on the last axis of an array; a 3x3 covariance needs
+    :func:`cov_to_input_axes`."""
+    v = list(v) if not hasattr(v, "shape") else v
+    if axes != "north-east-up":
+        return v
+    return v[..., [1, 0, 2]] if hasattr(v, "shape") else [v[1], v[0], v[2]]
+
+
+def cov_to_input_axes(axes: str, c):
+    return c[[1, 0, 2]][:, [1, 0, 2]] if axes == "north-east-up" else c
+
+
+def _toml(path: Path, problems: Problems):
+    if not path.is_file():
+        problems.add("block.toml", None, None, f"missing file (expected {path})")
+        return None
+    try:
+        return tomllib.loads(path.read_text(encoding="utf-8"))
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
+        problems.add("block.toml", None, None, f"not valid TOML ({e})")
+        return None
+
+
+# raw measurements (runtime/io/raw.py validates them) and the exchange CRS (runtime/report/geojson.py)
+RAW_SETTINGS = {"camera": {"f_mm", "x0_mm", "y0_mm", "sigma_mm", "fiducials", "distortion_radii_mm",
+                           "distortion_dr_mm", "distortion_k"},
+                "interior": {"transformation", "unit_mm"},
+                "stereocomparator": {"x_offset", "y_offset", "p_offset", "q_offset"},
+                "ground": {"axes", "earth_curvature", "refraction", "crs"}}
+
+
+def _settings(doc: dict, problems: Problems):
+    known = {"camera": {"f_mm", "x0_mm", "y0_mm", "sigma_mm"},
+             "options": {"angles", "tolerance_m", "max_iterations", "shared_rows", "accelerate"},
+             "ground": {"axes", "earth_curvature", "refraction"}}
+    known.update(RAW_SETTINGS)
+    for section, value in doc.items():
+        if section not in known or not isinstance(value, dict):
+            problems.add("block.toml", None, section, f"unknown section [{section}] (allowed: {', '.join(known)})")
+            continue
+        for key in value:
+            if key not in known[section]:
+                problems.add("block.toml", None, f"{section}.{key}",
+                             f"unknown setting (allowed in [{section}]: {', '.join(sorted(known[section]))})")
+    cam = doc.get("camera", {})
+
+    def num(section, key, default=None, positive=False):
+        raw = doc.get(section, {}).get(key, default)
+        if raw is None:
+            problems.add("block.toml", None, f"{section}.{key}", "missing (required)")
+            return None
+        if isinstance(raw, bool) or not isinstance(raw, (int, float)) or not math.isfinite(raw):
+            problems.add("block.toml", None, f"{section}.{key}", f"{raw!r} is not a finite number")
+            return None
+        if positive and raw <= 0:
+            problems.add("block.toml", None, f"{section}.{key}", f"{raw} must be > 0")
+            return None
+        if key.startswith("sigma") and _sigma_problem(float(raw)):
+            problems.add("block.toml", None, f"{section}.{key}", _sigma_problem(float(raw)))
+            return None
+        return float(raw)
+
+    f = num("camera", "f_mm", positive=True)
+    x0 = num("camera", "x0_mm", 0.0)
+    y0 = num("camera", "y0_mm", 0.0)
+    sigma = num("camera", "sigma_mm", positive=True)
+    opt = doc.get("options", {})
+    gr = doc.get("ground", {})
+    angles = opt.get("angles", "alpha-omega-kappa")
+    if angles not in ANGLE_SYSTEMS:
+        problems.add("block.toml", None, "options.angles", f"{angles!r} (expected one of {', '.join(ANGLE_SYSTEMS)})")
+    axes = gr.get("axes", "east-north-up")
+    if axes not in AXES:
+        problems.add("block.toml", None, "ground.axes", f"{axes!r} (expected one of {', '.join(AXES)})")
+    flags = {}
+    for section, key, default in (("ground", "earth_curvature", False), ("ground", "refraction", False),
+                                  ("options", "accelerate", True)):
+        v = doc.get(section, {}).get(key, default)
+        if not isinstance(v, bool):
+            problems.add("block.toml", None, f"{section}.{key}", f"{v!r} (expected true or false)")
+        flags[key] = bool(v)
+    tol = num("options", "tolerance_m", 1e-4, positive=True)
+    maxit = opt.get("max_iterations", 20)
+    if not isinstance(maxit, int) or isinstance(maxit, bool) or maxit < 1:
+        problems.add("block.toml", None, "options.max_iterations", f"{maxit!r} (expected an integer >= 1)")
+        maxit = 20
+    shared = opt.get("shared_rows", "copy")
+    if shared not in ("copy", "shared"):
+        problems.add("block.toml", None, "options.shared_rows", f"{shared!r} (expected \"copy\" or \"shared\")")
+    del cam
+    if None in (f, x0, y0, sigma, tol) or angles not in ANGLE_SYSTEMS or axes not in AXES:
+        return None, None
+    return (Camera(f, x0, y0, sigma),
+            Options(ANGLE_SYSTEMS[angles], axes, flags["earth_curvature"], flags["refraction"], tol, maxit, shared,
+                    flags["accelerate"]))
+
+
+def read_block(path: str | Path) -> Block:
+    """Read a block directory; raises BlockError listing every problem found."""
+    path = Path(path)
+    problems = Problems()
+    if not path.is_dir():
+        raise BlockError([f"{path}: not a directory (expected a block directory, see docs/format.md)"])
+    doc = _toml(path / "block.toml", problems)
+    camera, options = _settings(doc, problems) if doc is not None else (None, None)
+    axes = options.axes if options else "east-north-up"
+
+    photos: dict[str, Photo] = {}
+    rows = read_csv(path / "photos.csv", ("photo_id", "strip"), ("X", "Y", "Z"), problems)
+    photos_ok = rows is not None  # else every reference to a photo would repeat that one problem
+    for line, r in rows or []:
+        pid = r["photo_id"]
+        if not pid:
+            problems.add("photos.csv", line, "photo_id", "empty id")
+            continue
+        if pid in photos:
+            problems.add("photos.csv", line, "photo_id", f"duplicate photo '{pid}'")
+            continue
+        approx = None
+        if any(r.get(c) for c in ("X", "Y", "Z")):
+            xyz = [parse_number(problems, "photos.csv", line, c, r.get(c, "")) for c in ("X", "Y", "Z")]
+            approx = _to_internal(axes, *xyz) if None not in xyz else None
+        photos[pid] = Photo(pid, r["strip"], approx, line)
+
+    models: list[Model] = []
+    refused: set[str] = set()   # models reported once already: their rows are not reported again
+    models_given = (path / "models.csv").exists()
+    if models_given:
+        rows = read_csv(path / "models.csv", ("model_id", "left_photo", "right_photo"), (), problems)
+        models_ok = rows is not None
+        seen = set()
+        for line, r in rows or []:
+            mid = r["model_id"]
+            if mid in seen:
+                problems.add("models.csv", line, "model_id", f"duplicate model '{mid}'")
+                continue
+            seen.add(mid)
+            ok = True
+            for col in ("left_photo", "right_photo"):
+                if r[col] not in photos:
+                    if photos_ok:
+                        problems.add("models.csv", line, col, f"photo '{r[col]}' is not in photos.csv")
+                    ok = False
+            if ok and r["left_photo"] == r["right_photo"]:
+                problems.add("models.csv", line, "right_photo", "the same photo as left_photo")
+                ok = False
+            if ok:
+                models.append(Model(mid, r["left_photo"], r["right_photo"], line))
+            else:
+                refused.add(mid)
+    else:
+        by_strip: dict[str, list[str]] = {}
+        for p in photos.values():
+            by_strip.setdefault(p.strip, []).append(p.id)
+        for ids in by_strip.values():
+            for a, b in zip(ids, ids[1:]):
+                models.append(Model(f"{a}-{b}", a, b, photos[b].line))
+
+    model_ids = {m.id: m for m in models}
+    unknown_refs: dict[tuple[str, str], list[int]] = {}   # (column, id) -> lines: reported once, at the first
+    obs: list[ImageObs] = []
+    rows = read_csv(path / "image_points.csv", ("photo_id", "point_id", "x_mm", "y_mm"),
+                     ("sigma_x_mm", "sigma_y_mm", "rho_xy", "model_id"), problems)
+    seen_obs = set()
+    for line, r in rows or []:
+        f = "image_points.csv"
+        pid, pt = r["photo_id"], r["point_id"]
+        ok = True
+        if pid not in photos:
+            if photos_ok:
+                unknown_refs.setdefault(("photo_id", pid), []).append(line)
+            ok = False
+        if not pt:
+            problems.add(f, line, "point_id", "empty id")
+            ok = False
+        x = parse_number(problems, f, line, "x_mm", r["x_mm"])
+        y = parse_number(problems, f, line, "y_mm", r["y_mm"])
+        default = camera.sigma_mm if camera else 1.0
+        sx = parse_number(problems, f, line, "sigma_x_mm", r.get("sigma_x_mm", ""), positive=True, optional=True,
+                     sigma=True)
+        sy = parse_number(problems, f, line, "sigma_y_mm", r.get("sigma_y_mm", ""), positive=True, optional=True,
+                     sigma=True)
+        rho = parse_number(problems, f, line, "rho_xy", r.get("rho_xy", ""), optional=True)
+        if rho is not None and not -1 < rho < 1:
+            problems.add(f, line, "rho_xy", f"{rho} must lie in (-1, 1)")
+            ok = False
+        mid = r.get("model_id") or None
+        if mid is not None:
+            m = model_ids.get(mid)
+            if m is None:
+                if mid not in refused and (models_ok if models_given else photos_ok):
+                    unknown_refs.setdefault(("model_id", mid), []).append(line)
+                ok = False
+            elif pid in photos and pid not in (m.left, m.right):
+                problems.add(f, line, "model_id", f"photo '{pid}' is not in model '{mid}' ({m.left}, {m.right})")
+                ok = False
+        for v, col in ((x, "x_mm"), (y, "y_mm")):
+            if v is not None and abs(v) > 200:
+                problems.add(f, line, col, f"{v} mm is outside any aerial format (|x|, |y| <= 200 mm): "
+                             "are the coordinates in mm?")
+                ok = False
+        key = (pid, pt, mid)
+        if ok and key in seen_obs:
+            problems.add(f, line, "point_id", f"point '{pt}' measured twice on photo '{pid}'"
+                         + (f" in model '{mid}'" if mid else ""))
+            ok = False
+        seen_obs.add(key)
+        if ok and None not in (x, y):
+            obs.append(ImageObs(pid, pt, x, y, sx or default, sy or default, rho or 0.0, mid, line))
+
+    for (col, ref), lines in unknown_refs.items():
+        what = f"photo '{ref}' is not in photos.csv" if col == "photo_id" else f"model '{ref}' is not a model of the block"
+        more = f" (and on {len(lines) - 1} more rows, the last at line {lines[-1]})" if len(lines) > 1 else ""
+        problems.add("image_points.csv", lines[0], col, what + more)
+    ground: dict[str, GroundPoint] = {}
+    rows = read_csv(path / "ground_points.csv", ("point_id", "X", "Y", "Z", "sigma_xy", "sigma_z", "role"), (),
+                     problems)
+    for line, r in rows or []:
+        f = "ground_points.csv"
+        gid = r["point_id"]
+        if gid in ground:
+            problems.add(f, line, "point_id", f"duplicate point '{gid}'")
+            continue
+        role = r["role"]
+        if role not in ("control", "check"):
+            problems.add(f, line, "role", f"'{role}' (expected control or check)")
+            continue
+        xyz = [parse_number(problems, f, line, c, r[c], optional=True) for c in ("X", "Y", "Z")]
+        if (xyz[0] is None) != (xyz[1] is None) and r["X"] + r["Y"]:
+            problems.add(f, line, "X", "X and Y must be given together")
+            continue
+        if all(v is None for v in xyz):
+            if any(r[c] for c in ("X", "Y", "Z")):
+                continue  # a number error was reported
+            problems.add(f, line, "X", "no coordinates")
+            continue
+        if role == "check" and None in xyz:
+            problems.add(f, line, "Z" if xyz[2] is None else "X", "a check point needs X, Y and Z")
+            continue
+        sxy = parse_number(problems, f, line, "sigma_xy", r["sigma_xy"] or "0", nonnegative=True, sigma=True)
+        sz = parse_number(problems, f, line, "sigma_z", r["sigma_z"] or "0", nonnegative=True, sigma=True)
+        if sxy is None or sz is None:
+            continue
+        ground[gid] = GroundPoint(gid, _to_internal(axes, *xyz), sxy, sz, role, line)
+
+    if problems:
+        raise BlockError(list(problems))
+    block = Block(path, camera, options, photos, models, obs, ground, models_given)
+    _check_consistency(block)
+    return block
+
+
+def _check_consistency(block: Block) -> None:
+    """Problems that need the whole block: points used nowhere, models without points."""
+    problems = Problems()
+    seen_points = {o.point for o in block.observations}
+    for g in block.ground.values():
+        if g.id not in seen_points:
+            if g.role == "check":
+                problems.add("ground_points.csv", g.line, "point_id",
+                             f"check point '{g.id}' is measured on no photo (image_points.csv)")
+            else:
+                block.warnings.append(f"ground_points.csv:{g.line}: control point '{g.id}' is measured on no photo; ignored")
+    if not block.models:
+        problems.add("models.csv" if block.models_given else "photos.csv", None, None,
+                     "the block has no stereo model (expected at least two photos in a strip)")
+    in_models = {p for m in block.models for p in (m.left, m.right)}
+    for p in block.photos.values():
+        if p.id not in in_models:
+            block.warnings.append(f"photos.csv: photo '{p.id}' is in no model; the independent-model methods ignore it")
+    if problems:
+        raise BlockError(list(problems))

@@ -1,0 +1,1 @@
+"""The adjustment methods, one module each, and the result type they all return."""

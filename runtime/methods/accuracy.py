@@ -1,0 +1,64 @@
+"""The rigorous accuracy estimate: cofactors of the unknowns and of the corrections.
+
+From the inverse of the bordered normal matrix (runtime/solve/linalg.py): its lower-right block
+is -Q_uu, the cofactor matrix of the unknowns (their covariance for sigma0 = 1), and its
+upper-left block is Q_KK, so that the cofactors of the image corrections are
+Q_vv = S alpha^T Q_KK alpha S. Only the blocks asked for are kept: the 3x3 block of a
+point or a projection centre, the 7x7 block of a model's elements; the full correlation
+matrix only for small problems (or on request). Standard deviations are a posteriori:
+sigma = sigma0 * sqrt(cofactor).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..models.formation import StereoModel
+from ..solve.gauss_helmert import correlation, wants_full
+
+
+@dataclass
+class Accuracy:
+    point_cov: dict[str, np.ndarray]    # 3x3, m^2, internal frame
+    photo_cov: dict[str, np.ndarray]    # 3x3
+    model_cov: dict[str, np.ndarray]    # 7x7: X_H, Y_H, Z_H, angles, t
+    qvv: dict[str, np.ndarray]          # per model (n, 4): cofactor diagonal of the image corrections
+    correlation: np.ndarray | None      # of all unknowns, when small
+    labels: list[str]
+    point_cofactor: dict[str, np.ndarray]
+
+
+def unknown_labels(lay, angle_names: tuple[str, str, str]) -> list[str]:
+    """Names of the unknowns of a developed.Layout, in column order."""
+    labels = [""] * lay.n_unknown
+    for p, c in lay.photo_col.items():
+        for k, a in enumerate("XYZ"):
+            labels[c + k] = f"photo {p} {a}_S"
+    for m, c in lay.model_col.items():
+        for k, a in enumerate(angle_names + ("t",)):
+            labels[c + k] = f"model {m} {a}"
+    for p, c in lay.point_col.items():
+        for k, a in enumerate("XYZ"):
+            labels[c + k] = f"point {p} {a}"
+    return labels
+
+
+def estimate(sol, models: list[StereoModel], kernels, f: float, angle_names, full: bool | None = None):
+    lay = sol.layout
+    s2 = sol.sigma0**2 if np.isfinite(sol.sigma0) else 1.0
+    want_full = wants_full(lay.n_unknown, full)
+    groups = {("point", p): [c, c + 1, c + 2] for p, c in lay.point_col.items()}
+    groups.update({("photo", p): [c, c + 1, c + 2] for p, c in lay.photo_col.items()})
+    for m in models:
+        groups[("model", m.id)] = lay.model_columns(m)
+    blocks, full_q, qvv_b = sol.gh.cofactors(sol.batches, groups, want_full, {0})
+    qvv = {m.id: qvv_b[0][sol.point_rows[m.id]] for m in models}
+    corr = correlation(full_q)
+    cov = {k: s2 * b for k, b in blocks.items()}
+    return Accuracy({k[1]: v for k, v in cov.items() if k[0] == "point"},
+                    {k[1]: v for k, v in cov.items() if k[0] == "photo"},
+                    {k[1]: v for k, v in cov.items() if k[0] == "model"},
+                    qvv, corr, unknown_labels(lay, angle_names),
+                    {k[1]: b for k, b in blocks.items() if k[0] == "point"})

@@ -1,0 +1,229 @@
+"""The bundle method: collinearity of every image observation (derive/collinearity.py).
+
+Unknowns: every photo's exterior orientation (X_S, Y_S, Z_S, three angles) and every
+point's ground coordinates; the interior orientation (f, x0, y0 of block.toml) is held
+fixed. Measurements: every row of image_points.csv with its own sigmas and correlation
+(a row that carries a model_id is that model's own measurement, so a point measured in
+two models of the same photo is two observations), and the control coordinates (fixed or
+weighted), on the same Gauss-Helmert engine with A = I:
+
+    x_obs + v - x(P_G, P_S, angles; f, x0, y0) = 0.
+
+Starting values come from the independent models (runtime/models/start.py): a photo's centre
+and rotation from the models it belongs to; a photo that belongs to no model (a single
+photo of a neighbouring strip) from a space resection on points that already have
+starting values. A point seen on a single ray enters only if it is fixed control.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...generated.python import ANGLE_NAMES
+from ..errors import AdjustmentError
+from ..solve.gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, correlation, wants_full
+from ..solve.iteration import Quantity, Step, iterate
+from .interface import Method, Problem
+from .result import Adjusted, PhotoOrientation, Residual
+
+
+def resection(xy: np.ndarray, P: np.ndarray, f: float, angles: str, kernels, iterations: int = 30):
+    """Exterior orientation of a photo from image points xy (n, 2) [mm, reduced to the
+    principal point] of known ground points P (n, 3): a linear start from the rays
+    (d_i x (R P_i + t) = 0 with R = M^T, t = -R S), then Gauss-Newton on collinearity."""
+    n = len(xy)
+    if n < 4:
+        raise AdjustmentError(f"space resection needs at least 4 points with starting values, got {n}")
+    c = P.mean(0)
+    Q = P - c
+    d = np.column_stack([xy, np.full(n, -f)])
+    rows = []
+    for di, Xi in zip(d, Q):
+        # [di]_x (R Xi + t) = 0: two independent rows per point, unknowns vec(R) row-major and t
+        cx = np.array([[0, -di[2], di[1]], [di[2], 0, -di[0]], [-di[1], di[0], 0]])
+        A = np.hstack([np.kron(np.eye(3), Xi[None, :]), np.eye(3)])
+        rows.append(cx @ A)
+    A = np.vstack(rows)
+    _, _, Vt = np.linalg.svd(A)
+    x = Vt[-1]
+    R, t = x[:9].reshape(3, 3), x[9:]
+    U, s, Wt = np.linalg.svd(R)
+    scale = s.mean()
+    R, t = U @ Wt, t / scale
+    if np.linalg.det(R) < 0:
+        R, t = -R, -t
+    # the points must be in front of the camera (w < 0: below it)
+    if np.mean((Q @ R.T + t)[:, 2]) > 0:
+        R, t = np.diag([-1.0, -1.0, 1.0]) @ R, np.diag([-1.0, -1.0, 1.0]) @ t
+    S = c - R.T @ t
+    (a,) = kernels.values(f"angles_from_rotation_{angles}", M=R.T[None])
+    a = a[0]
+    for _ in range(iterations):
+        args = dict(P_G=P, P_S=S, angles=a, interior=np.array([f, 0.0, 0.0]))
+        (pred,), (J,) = kernels.evaluate(f"collinearity_{angles}", (("xy", ("P_S", "angles")),), **args)
+        J = J.reshape(-1, 6)
+        step, *_ = np.linalg.lstsq(J, (xy - pred).ravel(), rcond=None)
+        S, a = S + step[:3], a + step[3:]
+        if np.abs(step).max() < 1e-10:
+            break
+    return S, a
+
+
+def starts(block, models, start, kernels):
+    """What the bundle adjusts and from where: the fixed control points, the starting
+    centres, points and angles of the photos (from the models; a photo in no model by
+    resection on at least 4 points with starting values), the image observations used (a
+    point on two rays at least, or fixed control) and the warnings for the photos left out.
+    bench/peers.py poses its peers' problem from the same selection."""
+    angles = block.options.angles
+    cam = block.camera
+    control = block.control()
+    fixed = {p for p, g in control.items() if None not in g.xyz and g.sigma_xy == 0 and g.sigma_z == 0}
+    # starting values of the photos from the models
+    rot: dict[str, np.ndarray] = {}
+    for m in models:
+        for photo, R in ((m.left, np.eye(3)), (m.right, m.ro.M_right)):
+            rot.setdefault(photo, start.M0[m.id] @ R)
+    centres = dict(start.centres)
+    points = dict(start.points)
+    for p in fixed:
+        points.setdefault(p, np.array(control[p].xyz))
+    warnings = []
+    obs = list(block.observations)
+    rays: dict[str, set] = {}
+    for o in obs:
+        rays.setdefault(o.point, set()).add(o.photo)
+    photo_angles = {}
+    have = [photo for photo in sorted(block.photos) if photo in rot]
+    if have:  # all photos in one evaluate_segments: a kernels.values() call per photo cost more than its angles
+        (a,), _ = kernels.evaluate_segments(f"angles_from_rotation_{angles}", (), np.ones(len(have), dtype=np.int64),
+                                            M=np.stack([rot[photo] for photo in have]))
+        photo_angles = dict(zip(have, a))
+    alone = sorted(set(block.photos) - set(photo_angles))
+    obs_of: dict[str, list] = {}
+    for o in obs if alone else ():  # only a photo in no model needs its observations
+        obs_of.setdefault(o.photo, []).append(o)
+    for photo in alone:
+        mine = [o for o in obs_of.get(photo, ()) if o.point in points]
+        if len(mine) < 4:
+            warnings.append(f"photo '{photo}' is in no model and sees only {len(mine)} points with starting values; "
+                            "left out of the bundle")
+            continue
+        xy = np.array([[o.x - cam.x0_mm, o.y - cam.y0_mm] for o in mine])
+        centres[photo], photo_angles[photo] = resection(xy, np.array([points[o.point] for o in mine]), cam.f_mm,
+                                                        angles, kernels)
+    use = [o for o in obs if o.photo in photo_angles and o.point in points
+           and (len(rays[o.point]) >= 2 or o.point in fixed)]
+    return fixed, centres, points, photo_angles, use, warnings
+
+
+def solve(prob: Problem) -> Adjusted:
+    block, models, start, kernels = prob.block, prob.models, prob.start, prob.kernels
+    angles = block.options.angles
+    cam = block.camera
+    interior = np.array([cam.f_mm, cam.x0_mm, cam.y0_mm])
+    control = block.control()
+    fixed, centres, points, photo_angles, use, warnings = starts(block, models, start, kernels)
+    col = 0
+    photo_col, point_col = {}, {}
+    for photo in sorted({o.photo for o in use}):
+        photo_col[photo] = col
+        col += 6
+    for p in sorted({o.point for o in use}):
+        point_col[p] = col
+        col += 3
+    n_unknown = col
+    u = np.zeros(n_unknown)
+    for photo, c in photo_col.items():
+        u[c:c + 3], u[c + 3:c + 6] = centres[photo], photo_angles[photo]
+    for p, c in point_col.items():
+        u[c:c + 3] = points[p]
+    by_photo: dict[str, list] = {}
+    for o in use:
+        by_photo.setdefault(o.photo, []).append(o)
+    ctrl = control_rows(control, point_col)
+    ctrl_at = control_batches(ctrl) if ctrl else None
+    photos_order = sorted(by_photo)
+
+    # every photo's observations stacked, so that the linearisation is one kernel call
+    stacked = [o for ph in photos_order for o in by_photo[ph]]
+    counts = np.array([len(by_photo[ph]) for ph in photos_order], dtype=np.int64)
+    pcols = np.array([point_col[o.point] for o in stacked], dtype=np.int64).reshape(-1, 1) + np.arange(3)
+    phcols = np.array([photo_col[ph] for ph in photos_order], dtype=np.int64)[:, None] + np.arange(6)
+    cols_all = np.concatenate([np.repeat(phcols, counts, axis=0), pcols], axis=1)
+    meas = np.array([(o.x, o.y, o.sx, o.sy, o.rho) for o in stacked], dtype=float).reshape(-1, 5)
+    xy_all = meas[:, :2].copy()
+    sx, sy, rho = meas[:, 2], meas[:, 3], meas[:, 4]
+    cov_all = np.empty((len(stacked), 2, 2))
+    cov_all[:, 0, 0], cov_all[:, 1, 1] = sx**2, sy**2
+    cov_all[:, 0, 1] = cov_all[:, 1, 0] = rho * sx * sy
+    eye = np.zeros((len(xy_all), 2, 2))
+    eye[:, 0, 0] = eye[:, 1, 1] = 1.0
+    q_all = cov_all  # Q = A S A^T with A = I, the same every iteration
+
+    def batches(u):
+        # one batch of all image observations (photo by photo): the same rows of the
+        # bordered system as a batch per photo, without the per-photo bookkeeping
+        (pred,), (J,) = kernels.evaluate_segments(f"collinearity_{angles}", (("xy", ("P_S", "angles", "P_G")),), counts,
+                                                  P_G=u[pcols], P_S=u[phcols[:, :3]], angles=u[phcols[:, 3:6]],
+                                                  interior=interior)
+        out = [Batch(cols_all, -J, xy_all - pred, eye, cov_all, q_all)]
+        if ctrl:
+            out.append(ctrl_at(u))
+        return out
+
+    bs = batches(u)
+    gh = GaussHelmert(bs, n_unknown, points=list(point_col.values()))
+    if gh.redundancy < 0:
+        raise AdjustmentError("too little control for the datum")
+    point_cols = (np.fromiter(point_col.values(), np.int64, len(point_col))[:, None] + np.arange(3)).ravel()
+    state = dict(u=u, bs=bs, first=True)
+
+    def step() -> Step:
+        u = state["u"]
+        bs = state["bs"] if state["first"] else batches(u)
+        state["first"] = False
+        try:
+            du, Ks = gh.solve(bs)
+        except np.linalg.LinAlgError:
+            raise AdjustmentError("the normal equations are singular: the datum is not fixed") from None
+        u = u + du
+        omega = gh.omega(bs, Ks)
+        sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
+        v_all = gh.corrections(bs[0], Ks[0])
+        state.update(u=u, bs=bs, omega=omega, sigma0=sigma0, v=v_all)
+        rms = np.sqrt(np.add.reduce(v_all**2, axis=0) / len(v_all))  # np.mean's sum and division
+        return Step(u[point_cols].reshape(-1, 3), float(np.abs(du[point_cols]).max()), sigma0,
+                    quantities={"image_correction_rms_mm": Quantity("mm", ("x", "y"), tuple(float(x) for x in rms))})
+
+    out = iterate(step, u[point_cols], block.options.max_iterations, block.options.tolerance_m, prob.log)
+    u, bs, omega, sigma0, v_all = (state[k] for k in ("u", "bs", "omega", "sigma0", "v"))
+    groups = {("point", p): [c, c + 1, c + 2] for p, c in point_col.items()}
+    groups.update({("photo", p): list(range(c, c + 6)) for p, c in photo_col.items()})
+    want_full = wants_full(n_unknown, prob.full_correlation)
+    blocks, full_q, qvv = gh.cofactors(bs, groups, want_full, {0})
+    s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
+    v = v_all  # the corrections of the last iteration's bs and Ks: the adjusted ones
+    sigma_v = np.sqrt(np.maximum(qvv[0], 0))
+    r = np.clip(qvv[0] / np.diagonal(cov_all, axis1=1, axis2=2), 0.0, 1.0)
+    residuals = [Residual(o.photo, o.point, o.model or "", vi, si, ri) for o, vi, si, ri in zip(stacked, v, sigma_v, r)]
+    photos = {}
+    for ph, c in photo_col.items():
+        q = s2 * blocks[("photo", ph)]
+        photos[ph] = PhotoOrientation(ph, u[c:c + 3].copy(), q[:3, :3], u[c + 3:c + 6].copy(),
+                                      angles_sigma=np.sqrt(np.diag(q[3:, 3:])))
+    corr = correlation(full_q)
+    names = ANGLE_NAMES[angles]
+    labels = [""] * n_unknown
+    for ph, c in photo_col.items():
+        labels[c:c + 6] = [f"photo {ph} {a}" for a in ("X_S", "Y_S", "Z_S") + names]
+    for p, c in point_col.items():
+        labels[c:c + 3] = [f"point {p} {a}" for a in "XYZ"]
+    return Adjusted(method="bundle", points={p: u[c:c + 3].copy() for p, c in point_col.items()},
+                    point_cov={p: s2 * blocks[("point", p)] for p in point_col}, photos=photos, models={},
+                    residuals=residuals, sigma0=sigma0, redundancy=gh.redundancy, n_conditions=gh.n_cond,
+                    n_unknowns=n_unknown, history=out.history, converged=out.converged, omega=omega, correlation=corr,
+                    labels=labels, warnings=warnings, point_cofactor={p: blocks[("point", p)] for p in point_col})
+
+
+METHOD = Method("bundle", "bundle adjustment (collinearity)", solve)

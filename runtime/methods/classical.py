@@ -1,0 +1,149 @@
+"""The classical independent-model method (the paper's and PAT-M's): the model
+coordinates are taken as if they were measured, with equal weights.
+
+Measurements: the model coordinates of every model point and of both projection centres
+(the left at the origin, the right at the base), each with the same a-priori sigma,
+block.toml's sigma_mm in model units (the models are formed at photo scale: the base
+component bx is the x-parallax in mm, so a model unit is about a millimetre of the photo).
+Unknowns: the seven elements of every model (eq 19: X_H, Y_H, Z_H, angles, t), the ground
+coordinates of every point and of every projection centre. Condition per model point
+T_obs + v - t M0^T (P_G - P_H) = 0: the same Gauss-Helmert engine with A = I.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ...generated.python import ANGLE_NAMES
+from ..errors import AdjustmentError
+from ..models.formation import model_points
+from ..solve.gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, correlation, wants_full
+from ..solve.iteration import Step, iterate
+from .exterior import exterior_from_models
+from .interface import Method, Problem
+from .result import Adjusted, ModelElements
+
+SIGMA0_NOTE = "a-posteriori sigma of a model coordinate divided by sigma_mm (model units: about mm at photo scale)"
+
+
+def solve(prob: Problem) -> Adjusted:
+    block, models, start, kernels = prob.block, prob.models, prob.start, prob.kernels
+    angles = block.options.angles
+    f = block.camera.f_mm
+    sigma2 = block.camera.sigma_mm**2
+    col = 0
+    model_col, point_col, photo_col = {}, {}, {}
+    for m in models:
+        model_col[m.id] = col
+        col += 7
+    for m in models:
+        for p in m.points:
+            if p not in point_col:
+                point_col[p] = col
+                col += 3
+    for m in models:
+        for p in (m.left, m.right):
+            if p not in photo_col:
+                photo_col[p] = col
+                col += 3
+    n_unknown = col
+    u = np.zeros(n_unknown)
+    for m in models:
+        c = model_col[m.id]
+        u[c:c + 3] = start.P_H[m.id]
+        (a,) = kernels.values(f"angles_from_rotation_{angles}", M=start.M0[m.id][None])
+        u[c + 3:c + 6] = a[0]
+        u[c + 6] = start.t[m.id]
+    for p, c in point_col.items():
+        u[c:c + 3] = start.points[p]
+    for p, c in photo_col.items():
+        u[c:c + 3] = start.centres[p]
+    observed = {m.id: np.vstack([model_points(m, m.obs, f, kernels)[0], np.zeros(3), m.ro.base]) for m in models}
+    control = control_rows(block.control(), point_col)
+    # every model's targets (its points, then both projection centres) stacked, so that the
+    # linearisation of all models is one kernel call
+    counts = np.array([len(m.points) + 2 for m in models], dtype=np.int64)
+    first = np.concatenate([[0], np.cumsum(counts)])
+    tcols = np.array([c for m in models for c in [point_col[p] for p in m.points] + [photo_col[m.left], photo_col[m.right]]],
+                     dtype=np.int64)[:, None] + np.arange(3)
+    mcols = np.array([model_col[m.id] for m in models], dtype=np.int64)[:, None] + np.arange(7)
+    cols_all = np.concatenate([np.repeat(mcols, counts, axis=0), tcols], axis=1)
+    obs_all = np.concatenate([observed[m.id] for m in models])
+    eye = np.broadcast_to(np.eye(3), (len(obs_all), 3, 3)).copy()
+    S_all = np.broadcast_to(sigma2 * np.eye(3), (len(obs_all), 3, 3)).copy()
+
+    control_at = control_batches(control) if control else None
+
+    def batches(u):
+        (T_ao,), (B,) = kernels.evaluate_segments(
+            f"absolute_orientation_{angles}", (("T", ("P_H", "angles", "t", "P_G")),), counts,
+            P_H=u[mcols[:, :3]], angles=u[mcols[:, 3:6]], t=u[mcols[:, 6]], P_G=u[tcols])
+        W = obs_all - T_ao
+        out = [Batch(cols_all[a:b], -B[a:b], W[a:b], eye[a:b], S_all[a:b]) for a, b in zip(first[:-1], first[1:])]
+        if control:
+            out.append(control_at(u))
+        return out
+
+    bs = batches(u)
+    # the projection centres, like the points, are three unknowns each that only their own
+    # conditions (and the model's elements) involve: both are eliminated as clusters
+    gh = GaussHelmert(bs, n_unknown, points=list(point_col.values()) + list(photo_col.values()))
+    if gh.redundancy < 0:
+        raise AdjustmentError("too little control for the datum")
+    point_cols = np.array([c + k for c in point_col.values() for k in range(3)])
+    seg = np.repeat(np.arange(len(models)), counts)
+    state = dict(u=u, bs=bs, first=True)
+
+    def step() -> Step:
+        u = state["u"]
+        bs = state["bs"] if state["first"] else batches(u)
+        state["first"] = False
+        try:
+            du, Ks = gh.solve(bs)
+        except np.linalg.LinAlgError:
+            raise AdjustmentError("the normal equations are singular: the datum is not fixed") from None
+        u = u + du
+        (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), np.ones(len(models)), angles=u[mcols[:, 3:6]])
+        v = np.concatenate([gh.corrections(b, K) for b, K in zip(bs, Ks[:len(models)])])
+        resid = np.einsum("nij,nj->ni", M0[seg], v) / u[mcols[:, 6]][seg][:, None]  # model-coordinate residuals in m
+        omega = gh.omega(bs, Ks)
+        sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
+        state.update(u=u, bs=bs, omega=omega, sigma0=sigma0)
+        M = tuple(float(x) for x in np.sqrt(np.mean(resid ** 2, axis=0)))
+        return Step(u[point_cols].reshape(-1, 3), float(np.abs(du[point_cols]).max()), sigma0, M)
+
+    out = iterate(step, u[point_cols], block.options.max_iterations, block.options.tolerance_m, prob.log)
+    u, bs, omega, sigma0 = (state[k] for k in ("u", "bs", "omega", "sigma0"))
+
+    groups = {("point", p): [c, c + 1, c + 2] for p, c in point_col.items()}
+    groups.update({("photo", p): [c, c + 1, c + 2] for p, c in photo_col.items()})
+    groups.update({("model", m.id): list(range(model_col[m.id], model_col[m.id] + 7)) for m in models})
+    want_full = wants_full(n_unknown, prob.full_correlation)
+    blocks, full_q, _ = gh.cofactors(bs, groups, want_full, set())
+    s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
+    cov = {k: s2 * b for k, b in blocks.items()}
+    corr = correlation(full_q)
+    names = ANGLE_NAMES[angles]
+    labels = [""] * n_unknown
+    for m, c in model_col.items():
+        for k, a in enumerate(("X_H", "Y_H", "Z_H") + names + ("t",)):
+            labels[c + k] = f"model {m} {a}"
+    for p, c in point_col.items():
+        for k, a in enumerate("XYZ"):
+            labels[c + k] = f"point {p} {a}"
+    for p, c in photo_col.items():
+        for k, a in enumerate("XYZ"):
+            labels[c + k] = f"photo {p} {a}_S"
+    photos = exterior_from_models(block, models, {m.id: u[model_col[m.id] + 3:model_col[m.id] + 6] for m in models},
+                                  {p: u[c:c + 3].copy() for p, c in photo_col.items()},
+                                  {p: cov[("photo", p)] for p in photo_col}, kernels)
+    elements = {m.id: ModelElements(u[model_col[m.id]:model_col[m.id] + 7].copy(),
+                                    np.sqrt(np.diag(cov[("model", m.id)]))) for m in models}
+    return Adjusted(method="classical", points={p: u[c:c + 3].copy() for p, c in point_col.items()},
+                    point_cov={p: cov[("point", p)] for p in point_col}, photos=photos, models=elements, residuals=[],
+                    sigma0=sigma0, redundancy=gh.redundancy, n_conditions=gh.n_cond, n_unknowns=n_unknown,
+                    history=out.history, converged=out.converged, omega=omega, correlation=corr, labels=labels,
+                    sigma0_note=SIGMA0_NOTE)
+
+
+METHOD = Method("classical", "classical independent-model adjustment (model coordinates as measurements)", solve)

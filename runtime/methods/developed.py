@@ -1,0 +1,268 @@
+"""The developed method: the Gauss-Helmert adjustment of independent models by correlates
+(eqs 1-12, 19-20), with the model coordinates kept as functions of the image
+coordinates (eqs 13-16).
+
+Measurements lambda: each model's image coordinates (its own copy of each row, eq 18),
+covariance S (absolute, mm^2), plus the coordinates of weighted or fixed control
+(m^2; a fixed point has variance 0). The weight matrix of the corrections V is S^-1
+(in the paper's notation P holds weights sigma0^2 / sigma^2 and R the correlations,
+S = sigma0^2 P^-1/2 R P^-1/2, so R-bar = P^1/2 R^-1 P^1/2 / sigma0^2).
+
+Unknowns U: every photo's projection centre P_S (the origin P_H of a model is the
+centre of its left photo, so the right centre of model j and the origin of model j+1
+share their columns), each model's three angles and scale t, every point's ground
+coordinates. Conditions (eq 19), per model point and per right projection centre:
+
+    Phi = T(lambda) - t M0^T (P_G - P_H) = 0,
+
+with A = dPhi/dlambda = alpha_i (eq 16), so Q = alpha S alpha^T per model point (eq 10
+as corrected in READING.md) and 0 for a projection centre; and per control coordinate
+P_G - lambda_G = 0. runtime/solve/gauss_helmert.py solves them.
+
+Iterations re-evaluate T and alpha at the adjusted measurements lambda + V; they stop
+when the RMS corrections M_x, M_y, M_z of the space coordinates (alpha V, in metres on
+the ground) agree between two successive iterations and the unknowns no longer move
+(the paper's criterion, tolerance options.tolerance_m). Between iterations a secant step
+(runtime/solve/secant.py, options.accelerate) shortens the way where the iteration converges
+slowly; the criterion is the plain step's, so the solution is the paper's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...generated.python import ANGLE_NAMES
+from ..errors import AdjustmentError
+from ..io.block import Block
+from ..kernels.evaluate import Kernels
+from ..models.formation import StereoModel
+from ..models.start import Start
+from ..solve.gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, corrections_of
+from ..solve.iteration import Iteration, Step, iterate
+from ..solve.secant import Secant
+from . import accuracy
+from .exterior import exterior_from_models
+from .interface import Method, Problem
+from .result import Adjusted, ModelElements, Residual
+
+
+@dataclass
+class Layout:
+    """Column of every unknown; the control coordinates that enter as measurements."""
+
+    photo_col: dict[str, int]
+    model_col: dict[str, int]     # angles (3) then t (1)
+    point_col: dict[str, int]
+    n_unknown: int
+    control: list[tuple[int, float, float]]  # column, observed value, variance (gauss_helmert.control_rows)
+
+    def model_columns(self, m: StereoModel) -> list[int]:
+        """The unknowns of eq 20 but the point's: X_H, Y_H, Z_H, the angles, t."""
+        ph, mc = self.photo_col[m.left], self.model_col[m.id]
+        return [ph, ph + 1, ph + 2, mc, mc + 1, mc + 2, mc + 3]
+
+
+def layout(models: list[StereoModel], control: dict) -> Layout:
+    col = 0
+    photo_col, model_col, point_col = {}, {}, {}
+    for m in models:
+        for p in (m.left, m.right):
+            if p not in photo_col:
+                photo_col[p] = col
+                col += 3
+    for m in models:
+        model_col[m.id] = col
+        col += 4
+    for m in models:
+        for p in m.points:
+            if p not in point_col:
+                point_col[p] = col
+                col += 3
+    return Layout(photo_col, model_col, point_col, col, control_rows(control, point_col))
+
+
+@dataclass
+class Solution:
+    layout: Layout
+    u: np.ndarray
+    lam: dict[str, np.ndarray]        # adjusted measurements per model (n, 4)
+    v: dict[str, np.ndarray]          # corrections per model (n, 4)
+    gh: GaussHelmert
+    batches: list[Batch]              # the last linearisation (_batches: the points' batch first)
+    point_rows: dict[str, slice]      # each model's rows in batches[0]
+    iterations: list[Iteration]       # the driver's record (runtime/solve/iteration.py)
+    converged: bool
+    sigma0: float
+    redundancy: int
+    omega: float
+
+
+def unknowns_from_start(start: Start, lay: Layout, models, angles: str, kernels: Kernels) -> np.ndarray:
+    u = np.zeros(lay.n_unknown)
+    for p, c in lay.photo_col.items():
+        u[c:c + 3] = start.centres[p]
+    (a,), _ = kernels.evaluate_segments(f"angles_from_rotation_{angles}", (), np.ones(len(models)),
+                                        M=np.array([start.M0[m.id] for m in models]))
+    for m, am in zip(models, a):
+        c = lay.model_col[m.id]
+        u[c:c + 3] = am
+        u[c + 3] = start.t[m.id]
+    for p, c in lay.point_col.items():
+        u[c:c + 3] = start.points[p]
+    return u
+
+
+def absolute_orientation(m: StereoModel, lay: Layout, u: np.ndarray, angles: str, kernels):
+    """Eq 19 for a model's points and its right projection centre, at the unknowns u:
+    the model coordinates (n + 1, 3) and B_i (eq 20, (n + 1, 3, 10))."""
+    mcols = lay.model_columns(m)
+    mc = lay.model_col[m.id]
+    P_G = np.array([u[lay.point_col[p]:lay.point_col[p] + 3] for p in m.points]
+                   + [u[lay.photo_col[m.right]:lay.photo_col[m.right] + 3]])
+    ao = dict(P_H=u[mcols[0]:mcols[0] + 3], angles=u[mc:mc + 3], t=u[mc + 3], P_G=P_G)
+    (T_ao,), (B,) = kernels.evaluate(f"absolute_orientation_{angles}",
+                                     (("T", ("P_H", "angles", "t", "P_G")),), **ao)
+    return T_ao, B
+
+
+class _Stack:
+    """The models' points one after another (model j's rows first[j]:first[j + 1]), and
+    the index arrays of their unknowns: the linearisation and the corrections of all
+    models then take one kernel call each (Kernels.evaluate_segments) instead of a
+    Python round per model."""
+
+    def __init__(self, models, lay: Layout):
+        self.counts = np.array([len(m.points) for m in models], dtype=np.int64)
+        self.first = np.concatenate([[0], np.cumsum(self.counts)])
+        self.seg = np.repeat(np.arange(len(models)), self.counts)
+        self.obs = np.concatenate([m.obs for m in models]).reshape(-1, 4)
+        self.cov = np.concatenate([m.cov for m in models]).reshape(-1, 4, 4)
+        self.M_right = np.array([m.ro.M_right for m in models])
+        self.base = np.array([m.ro.base for m in models])
+        three = np.arange(3)
+        self.mcols = np.array([lay.model_columns(m) for m in models], dtype=np.int64)  # (M, 7)
+        # absolute orientation: every model's points, then every model's right projection centre
+        self.point_cols = np.array([lay.point_col[p] for m in models for p in m.points],
+                                   dtype=np.int64).reshape(-1, 1) + three                  # (N, 3)
+        self.centre_cols = np.array([lay.photo_col[m.right] for m in models], dtype=np.int64)[:, None] + three
+        self.cols = np.concatenate([self.mcols[self.seg], self.point_cols], axis=1)          # (N, 10)
+        self.centre_batch_cols = np.concatenate([self.mcols, self.centre_cols], axis=1)      # (M, 10)
+        self.ones = np.ones(len(models), dtype=np.int64)
+        self.control_at = control_batches(lay.control) if lay.control else None
+
+
+def _batches(models, lay: Layout, u, lam, f, angles, kernels, st: _Stack | None = None) -> list[Batch]:
+    """The linearised conditions at (u, lam): one batch of every model's points (in st's
+    order), one of every model's right projection centre, then the control coordinates.
+    One batch of each kind, not one per model: the solve, omega and the accuracy estimate
+    then make a numpy call per batch, not 800 at 400 models. lam: the adjusted
+    measurements of all models' points stacked as in st (or a dict per model)."""
+    st = st or _Stack(models, lay)
+    if isinstance(lam, dict):
+        lam = np.concatenate([lam[m.id] for m in models]).reshape(-1, 4)
+    (T,), (alpha,) = kernels.evaluate_segments("model_point_rot", (("T", ("obs",)),), st.counts, obs=lam, f=f,
+                                               M_left=np.eye(3), M_right=st.M_right, base=st.base)
+    name, wrt = f"absolute_orientation_{angles}", (("T", ("P_H", "angles", "t", "P_G")),)
+    P_H, ang, t = u[st.mcols[:, :3]], u[st.mcols[:, 3:6]], u[st.mcols[:, 6]]
+    (T_ao,), (B,) = kernels.evaluate_segments(name, wrt, st.counts, P_H=P_H, angles=ang, t=t, P_G=u[st.point_cols])
+    (T_c,), (B_c,) = kernels.evaluate_segments(name, wrt, st.ones, P_H=P_H, angles=ang, t=t, P_G=u[st.centre_cols])
+    W = T + np.einsum("nij,nj->ni", alpha, st.obs - lam) - T_ao
+    batches = [Batch(st.cols, -B, W, alpha, st.cov), Batch(st.centre_batch_cols, -B_c, st.base - T_c)]
+    if st.control_at is not None:
+        batches.append(st.control_at(u))
+    return batches
+
+
+def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kernels, log=None) -> Solution:
+    angles = block.options.angles
+    f = block.camera.f_mm
+    lay = layout(models, block.control())
+    u = unknowns_from_start(start, lay, models, angles, kernels)
+    st = _Stack(models, lay)
+    lam = st.obs.copy()
+    batches = _batches(models, lay, u, lam, f, angles, kernels, st)
+    gh = GaussHelmert(batches, lay.n_unknown, points=list(lay.point_col.values()))
+    if gh.redundancy < 0:
+        raise AdjustmentError(f"the adjustment has {gh.n_cond} conditions for {lay.n_unknown} unknowns: "
+                              "too little control for the datum")
+    point_unknowns = (np.array(list(lay.point_col.values()), dtype=np.int64)[:, None] + np.arange(3)).ravel()
+    # options.accelerate: the iteration's fixed point by fewer steps (runtime/solve/secant.py);
+    # the stopping rule is always the plain step's, and the last step is a plain one
+    secant = Secant(point_unknowns) if block.options.accelerate else None
+    state = dict(u=u, lam=lam, batches=batches, first=True)
+
+    def step() -> Step:
+        u, lam = state["u"], state["lam"]
+        batches = state["batches"] if state["first"] else _batches(models, lay, u, lam, f, angles, kernels, st)
+        state["first"] = False
+        try:
+            du, Ks = gh.solve(batches)
+        except np.linalg.LinAlgError:
+            raise AdjustmentError("the normal equations are singular: the datum is not fixed (too little control, "
+                                  "or a part of the block not connected to it)") from None
+        state["x"] = np.concatenate([u, (lam - st.obs).ravel()]) if secant is not None else None  # the secant's state
+        u = u + du
+        alpha = batches[0].A
+        v = corrections_of(st.cov, alpha, Ks[0])
+        (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), st.ones, angles=u[st.mcols[:, 3:6]])
+        t = u[st.mcols[:, 6]]
+        # the paper's M_x, M_y, M_z: the corrections of the space coordinates (alpha V) on the ground
+        corr = np.einsum("nij,nj->ni", M0[st.seg], np.einsum("nij,nj->ni", alpha, v)) / t[st.seg][:, None]
+        omega = gh.omega(batches, Ks)
+        M = tuple(float(x) for x in np.sqrt(np.mean(corr**2, axis=0)))
+        state.update(u=u, lam=st.obs + v, v=v, batches=batches, omega=omega,
+                     sigma0=float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan"))
+        return Step(u[point_unknowns].reshape(-1, 3), float(np.abs(du[point_unknowns]).max()), state["sigma0"], M)
+
+    def extrapolate() -> None:
+        if secant is None:
+            return
+        nxt = secant.next(state["x"], np.concatenate([state["u"], state["v"].ravel()]))
+        n = len(state["u"])
+        state["u"], state["lam"] = nxt[:n], st.obs + nxt[n:].reshape(state["v"].shape)
+        if log and secant.gamma is not None:
+            log(f"  secant step, gamma {secant.gamma:.4f}")
+
+    out = iterate(step, u[point_unknowns], block.options.max_iterations, block.options.tolerance_m, log, extrapolate)
+    u, lam, batches, omega, sigma0 = (state[k] for k in ("u", "lam", "batches", "omega", "sigma0"))
+    lam_d = {m.id: lam[st.first[j]:st.first[j + 1]].copy() for j, m in enumerate(models)}
+    rows = {m.id: slice(int(st.first[j]), int(st.first[j + 1])) for j, m in enumerate(models)}
+    return Solution(lay, u, lam_d, {m.id: lam_d[m.id] - m.obs for m in models}, gh, batches, rows,
+                    out.history, out.converged, sigma0, gh.redundancy, omega)
+
+
+def solve(prob: Problem) -> Adjusted:
+    """The paper's developed method and its accuracy estimate (runtime/methods/accuracy.py)."""
+    block, models, kernels = prob.block, prob.models, prob.kernels
+    sol = adjust(block, models, prob.start, kernels, log=prob.log)
+    acc = accuracy.estimate(sol, models, kernels, block.camera.f_mm, ANGLE_NAMES[block.options.angles],
+                            prob.full_correlation)
+    lay = sol.layout
+    elements = {m.id: ModelElements(sol.u[lay.model_columns(m)].copy(), np.sqrt(np.diag(acc.model_cov[m.id])))
+                for m in models}
+    residuals = []
+    # Pope's tau-test (runtime/quality/reliability.py): the residuals are tested against sigma0_hat
+    scale = sol.sigma0 if np.isfinite(sol.sigma0) and sol.sigma0 > 0 else 1.0
+    for m in models:
+        # a model's sigmas and redundancy numbers at once, not per residual
+        v, q = sol.v[m.id], acc.qvv[m.id]
+        sv = np.sqrt(np.maximum(q, 0))
+        r = np.clip(q / np.diagonal(m.cov, axis1=1, axis2=2), 0.0, 1.0)
+        for i, pt in enumerate(m.points):
+            residuals.append(Residual(m.left, pt, m.id, v[i, 0:2], sv[i, 0:2], r[i, 0:2], scale))
+            residuals.append(Residual(m.right, pt, m.id, v[i, 2:4], sv[i, 2:4], r[i, 2:4], scale))
+    photos = exterior_from_models(block, models, {m.id: sol.u[lay.model_col[m.id]:lay.model_col[m.id] + 3]
+                                                  for m in models},
+                                  {ph: sol.u[c:c + 3].copy() for ph, c in lay.photo_col.items()}, acc.photo_cov, kernels)
+    return Adjusted(
+        method="developed", points={pt: sol.u[c:c + 3].copy() for pt, c in lay.point_col.items()},
+        point_cov=acc.point_cov, photos=photos, models=elements, residuals=residuals, sigma0=sol.sigma0,
+        redundancy=sol.redundancy, n_conditions=sol.gh.n_cond, n_unknowns=lay.n_unknown, history=sol.iterations,
+        converged=sol.converged, omega=sol.omega, correlation=acc.correlation, labels=acc.labels, details=sol,
+        point_cofactor=acc.point_cofactor, outlier_test="tau")
+
+
+METHOD = Method("developed", "developed independent-model adjustment (functional model of the model coordinates kept)",
+                solve)

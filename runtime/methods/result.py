@@ -1,0 +1,73 @@
+"""What every adjustment method returns, in one shape, so that the reports and the
+experiment treat the methods alike. Coordinates in the internal (east, north, up) frame;
+covariances a posteriori (sigma0^2 times the cofactors)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..solve.iteration import Iteration
+
+
+@dataclass
+class PhotoOrientation:
+    photo: str
+    centre: np.ndarray                # internal frame [m]
+    centre_cov: np.ndarray
+    angles: np.ndarray                # in the block's system, w.r.t. the internal frame
+    estimates: dict[str, np.ndarray] = field(default_factory=dict)  # per model, for IM methods
+    discrepancy: float = 0.0          # largest difference between the estimates [rad]
+    angles_sigma: np.ndarray | None = None
+
+
+@dataclass
+class ModelElements:
+    """The seven elements of eq 19 and their sigmas."""
+
+    values: np.ndarray    # X_H, Y_H, Z_H (internal frame), three angles, t
+    sigmas: np.ndarray
+
+
+@dataclass
+class Residual:
+    photo: str
+    point: str
+    model: str            # "" for a method without models
+    v: np.ndarray         # (v_x, v_y) [mm]
+    sigma_v: np.ndarray   # from the cofactors Q_vv, a priori [mm]
+    r: np.ndarray | None = None   # redundancy numbers q_vv / q_ll of x and y (runtime/quality/reliability.py)
+    scale: float = 1.0            # variance factor of the outlier test: 1 (Baarda's w), sigma0_hat (Pope's tau)
+
+    @property
+    def w(self) -> np.ndarray:
+        """The outlier test's statistic, v / (scale sigma_v); NaN where an observation has no redundancy."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.where(self.sigma_v > 1e-9, self.v / (self.scale * self.sigma_v), np.nan)
+
+
+@dataclass(kw_only=True)
+class Adjusted:
+    method: str
+    points: dict[str, np.ndarray]
+    point_cov: dict[str, np.ndarray]
+    photos: dict[str, PhotoOrientation]
+    models: dict[str, ModelElements]
+    residuals: list[Residual]
+    sigma0: float
+    redundancy: int
+    n_conditions: int
+    n_unknowns: int
+    history: list[Iteration]          # per iteration, in stated units (runtime/solve/iteration.py)
+    converged: bool
+    omega: float = float("nan")       # v^T S^-1 v
+    correlation: np.ndarray | None = None
+    labels: list[str] = field(default_factory=list)
+    sigma0_note: str = "a-posteriori unit-weight sigma divided by the a-priori one (dimensionless)"
+    details: object = None            # the method's own solution object (e.g. developed.Solution)
+    warnings: list[str] = field(default_factory=list)
+    point_cofactor: dict[str, np.ndarray] = field(default_factory=dict)  # covariance / sigma0^2 (a priori)
+    # "w": Baarda's w-test on the a-priori sigmas; "tau": Pope's tau-test on the residuals scaled
+    # by sigma0_hat, for a method whose a-priori stochastic model is known to be incomplete
+    outlier_test: str = "w"

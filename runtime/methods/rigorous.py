@@ -1,0 +1,274 @@
+"""A rigorous independent-model method: the relative orientation's errors in the
+stochastic model (beyond the paper).
+
+The developed method holds each model's relative orientation rho exact: alpha-bar
+(eq 16) has partials only w.r.t. a point's own four image coordinates. Here rho =
+(by, bz, right angles) of the dependent pair (runtime/models/relative_orientation.py) is a
+function of all the model's measurements lambda, through the normal equations of its
+weighted least squares
+
+    g(rho, lambda) = sum_i G_i F_i / q_i = 0,   G_i = dF_i/drho,  q_i = a_i S_i a_i^T,
+
+with the weights q_i held fixed (computed once, at the measurements and the model's
+first relative orientation), so by the implicit function theorem
+
+    drho/dlambda_i = -(dg/drho)^-1 dg/dlambda_i,
+    dg/drho = sum_i (G_i G_i^T + F_i d2F_i/drho2) / q_i,
+    dg/dlambda_i = (F_i d2F_i/drho dlambda_i + G_i a_i^T) / q_i,
+
+with the second derivatives from the generated coplanarity_dependent_gradient kernels.
+A model's conditions then depend on all its measurements: one dense group per model in
+the Gauss-Helmert engine (runtime/solve/gauss_helmert.py), Q no longer zero on its projection
+centre's rows (the base depends on rho). Each iteration re-solves every relative
+orientation at the adjusted measurements, so the conditions hold exactly at convergence.
+
+Options:
+* link_rotations: a photo shared by two models has one rotation in both: per junction,
+  angles(M0_j M_R,j) - angles(M0_k) = 0 (model j's right photo is model k's left photo,
+  whose rotation in the ground frame is M0_k), in model j's group.
+* efficient_triangulation: the model point from the first-order corrected (optimal)
+  image coordinates lambda* = lambda - S a^T F / q (the rays then intersect), in place
+  of eq 13's point on the left ray, which carries the whole y-parallax noise of that ray.
+With both, at zero noise, the cofactors of the ground points are the bundle's (each
+model's measurements counted as that model's own).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...generated.python import ANGLE_NAMES
+from ..errors import AdjustmentError
+from ..models.relative_orientation import OrientationError
+from ..solve.gauss_helmert import Batch, GaussHelmert, control_batch, correlation, wants_full
+from ..solve.iteration import Quantity, Step, iterate
+from .accuracy import unknown_labels
+from .developed import absolute_orientation, layout, unknowns_from_start
+from .exterior import exterior_from_models
+from .interface import Method, Problem
+from .result import Adjusted, ModelElements, Residual
+
+
+@dataclass
+class Orientation:
+    rho: np.ndarray        # by, bz, right angles
+    drho: np.ndarray       # (5, n, 4): d rho / d lambda_i
+    F: np.ndarray          # (n,) coplanarity misclosures
+    a: np.ndarray          # (n, 4) dF/dlambda
+    b: np.ndarray          # (n, 5) dF/drho
+    q: np.ndarray          # (n,)
+
+
+def weights(m, f: float, angles: str, kernels) -> np.ndarray:
+    """q_i = a_i S_i a_i^T at the measurements and the model's relative orientation."""
+    name = f"coplanarity_dependent_{angles}"
+    args = dict(obs=m.obs, f=f, angles_right=m.ro.angles_right, bx=m.ro.bx, byz=m.ro.byz)
+    a = kernels.jacobian(name, "F", ("obs",), **args)[:, 0, :]
+    return np.einsum("ij,ijk,ik->i", a, m.cov, a)
+
+
+def orient(m, lam: np.ndarray, f: float, angles: str, kernels, rho0: np.ndarray, bx: float, q: np.ndarray,
+           iterations: int = 50, tol: float = 1e-13) -> Orientation:
+    """Least squares of the coplanarity misclosures with the fixed weights 1/q_i, and its
+    derivative w.r.t. every measurement."""
+    name = f"coplanarity_dependent_{angles}"
+    rho = rho0.copy()
+    for _ in range(iterations):
+        args = dict(obs=lam, f=f, angles_right=rho[2:], bx=bx, byz=rho[:2])
+        (F,), (b,) = kernels.evaluate(name, (("F", ("byz", "angles_right")),), **args)
+        b = b[:, 0, :]
+        N = b.T @ (b / q[:, None])
+        step = -np.linalg.solve(N, b.T @ (F / q))
+        rho = rho + step
+        if np.abs(step).max() < tol * max(1.0, np.abs(rho).max()):
+            break
+    else:
+        raise OrientationError(f"model '{m.id}': the relative orientation did not converge at the adjusted "
+                               "measurements")
+    args = dict(obs=lam, f=f, angles_right=rho[2:], bx=bx, byz=rho[:2])
+    (F,), (a, b) = kernels.evaluate(name, (("F", ("obs",)), ("F", ("byz", "angles_right"))), **args)
+    a, b = a[:, 0, :], b[:, 0, :]
+    grad = f"coplanarity_dependent_gradient_{angles}"
+    _, (Hrr, Hrl) = kernels.evaluate(grad, (("G", ("byz", "angles_right")), ("G", ("obs",))), **args)  # 5x5, 5x4
+    dg_drho = np.einsum("ni,nj->ij", b / q[:, None], b) + np.einsum("n,nij->ij", F / q, Hrr)
+    dg_dlam = (F / q)[:, None, None] * Hrl + np.einsum("ni,nj->nij", b / q[:, None], a)   # (n, 5, 4)
+    drho = -np.linalg.solve(dg_drho, dg_dlam.transpose(1, 0, 2).reshape(5, -1)).reshape(5, len(lam), 4)
+    return Orientation(rho, drho, F, a, b, q)
+
+
+def _rotation(angles, a, kernels):
+    M, dM = kernels.values(f"rotation_{angles}", angles=a[None])[0][0], \
+        kernels.jacobian(f"rotation_{angles}", "M", ("angles",), angles=a[None])[0]
+    return M, dM.reshape(3, 3, 3).transpose(2, 0, 1)  # dM[k] = dM/da_k
+
+
+def solve(prob: Problem) -> Adjusted:
+    block, models, start, kernels = prob.block, prob.models, prob.start, prob.kernels
+    link_rotations, efficient_triangulation = prob.link_rotations, prob.efficient_triangulation
+    angles = block.options.angles
+    f = block.camera.f_mm
+    lay = layout(models, block.control())
+    u = unknowns_from_start(start, lay, models, angles, kernels)
+    lam = {m.id: m.obs.copy() for m in models}
+    rho = {m.id: np.concatenate([m.ro.byz, m.ro.angles_right]) for m in models}
+    q_fixed = {m.id: weights(m, f, angles, kernels) for m in models}
+    left_of = {m.left: m for m in models}
+    links = {m.id: left_of[m.right] for m in models if link_rotations and m.right in left_of}
+    S = {}
+    for m in models:
+        n = len(m.points)
+        S[m.id] = np.zeros((4 * n, 4 * n))
+        for i in range(n):
+            S[m.id][4 * i:4 * i + 4, 4 * i:4 * i + 4] = m.cov[i]
+
+    def linearise(u, lam):
+        batches, orients = [], {}
+        for m in models:
+            n = len(m.points)
+            o = orient(m, lam[m.id], f, angles, kernels, rho[m.id], m.ro.bx, q_fixed[m.id])
+            orients[m.id] = o
+            r = o.rho
+            base = np.array([m.ro.bx, r[0], r[1]])
+            obs = lam[m.id]
+            if efficient_triangulation:
+                q_now = np.einsum("ij,ijk,ik->i", o.a, m.cov, o.a)
+                corr = np.einsum("nij,nj->ni", m.cov, o.a) * (o.F / q_now)[:, None]   # S a^T F / q
+                obs_t = obs - corr
+            else:
+                obs_t = obs
+            margs = dict(obs=obs_t, f=f, angles_left=np.zeros(3), angles_right=r[2:], base=base)
+            (T,), (J,) = kernels.evaluate(f"model_point_full_{angles}", (("T", ("obs", "angles_right", "base")),),
+                                          **margs)
+            J_obs, J_rho = J[:, :, :4], np.concatenate([J[:, :, 8:10], J[:, :, 4:7]], axis=2)  # by, bz, angles
+            if efficient_triangulation:
+                SA = np.einsum("nij,nj->ni", m.cov, o.a) / q_now[:, None]         # S a^T / q  (n, 4)
+                P = np.eye(4)[None] - np.einsum("ni,nj->nij", SA, o.a)          # d lambda*/d lambda
+                J_rho = J_rho - np.einsum("nij,nj,nk->nik", J_obs, SA, o.b)
+                J_obs = np.einsum("nij,njk->nik", J_obs, P)
+            drho = o.drho.reshape(5, 4 * n)
+            rows_A = []
+            for i in range(n):
+                Ai = J_rho[i] @ drho
+                Ai[:, 4 * i:4 * i + 4] += J_obs[i]
+                rows_A.append(Ai)
+            dbase = np.zeros((3, 5))
+            dbase[1, 0] = dbase[2, 1] = 1.0
+            rows_A.append(dbase @ drho)
+            # absolute orientation of the model's points and right centre (eq 19)
+            mcols = lay.model_columns(m)
+            mc = lay.model_col[m.id]
+            T_ao, B_ao = absolute_orientation(m, lay, u, angles, kernels)
+            targets = [lay.point_col[p] for p in m.points] + [lay.photo_col[m.right]]
+            cols = list(mcols) + [c + k for c in targets for k in range(3)]
+            W_rows = list(T) + [base]
+            k_rows = 3 * (n + 1)
+            link = links.get(m.id)
+            if link is not None:
+                cols += [lay.model_col[link.id] + k for k in range(3)]
+                k_rows += 3
+            B = np.zeros((k_rows, len(cols)))
+            for i in range(n + 1):
+                B[3 * i:3 * i + 3, :7] = -B_ao[i, :, :7]
+                B[3 * i:3 * i + 3, 7 + 3 * i:10 + 3 * i] = -B_ao[i, :, 7:]
+            W = (np.array(W_rows) - T_ao).ravel()
+            A = np.vstack(rows_A)
+            if link is not None:
+                M0, dM0 = _rotation(angles, u[mc:mc + 3], kernels)
+                MR, dMR = _rotation(angles, r[2:], kernels)
+                Mt = M0 @ MR
+                (a_t,) = kernels.values(f"angles_from_rotation_{angles}", M=Mt[None])
+                dA = kernels.jacobian(f"angles_from_rotation_{angles}", "angles", ("M",), M=Mt[None])[0]  # 3x9
+                d_a0 = np.stack([(dM0[k] @ MR).ravel() for k in range(3)], axis=1)          # 9x3
+                d_rho = np.zeros((9, 5))
+                d_rho[:, 2:] = np.stack([(M0 @ dMR[k]).ravel() for k in range(3)], axis=1)
+                lk = lay.model_col[link.id]
+                diff = np.angle(np.exp(1j * (a_t[0] - u[lk:lk + 3])))
+                B[-3:, 3:6] = dA @ d_a0
+                B[-3:, -3:] = -np.eye(3)
+                A = np.vstack([A, dA @ d_rho @ drho])
+                W = np.concatenate([W, diff])
+            W = W + A @ (m.obs - lam[m.id]).ravel()
+            batches.append(Batch(np.array([cols]), B[None], W[None], A[None], S[m.id][None]))
+        if lay.control:
+            batches.append(control_batch(lay.control, u))
+        return batches, orients
+
+    batches, orients = linearise(u, lam)
+    gh = GaussHelmert(batches, lay.n_unknown)
+    if gh.redundancy < 0:
+        raise AdjustmentError("too little control for the datum")
+    point_cols = np.array([c + k for c in lay.point_col.values() for k in range(3)])
+    redundancy = gh.redundancy + sum(len(m.points) - 5 for m in models)
+    state = dict(u=u, batches=batches, orients=orients, first=True)
+
+    def step() -> Step:
+        u = state["u"]
+        batches, orients = (state["batches"], state["orients"]) if state["first"] else linearise(u, lam)
+        state["first"] = False
+        for m in models:
+            rho[m.id] = orients[m.id].rho
+        try:
+            du, Ks = gh.solve(batches)
+        except np.linalg.LinAlgError:
+            raise AdjustmentError("the normal equations are singular: the datum is not fixed") from None
+        u = u + du
+        for m, b, K in zip(models, batches, Ks):
+            lam[m.id] = m.obs + gh.corrections(b, K)[0].reshape(-1, 4)
+        # The conditions constrain a model point only through its three coordinates; the
+        # coplanarity misfit left at the adjusted measurements (the y-parallaxes, sum F^2/q,
+        # with n - 5 redundancy per model) belongs to the same least squares: count both.
+        omega_ro = sum(float(np.sum(orients[m.id].F**2 / orients[m.id].q)) for m in models)
+        omega = gh.omega(batches, Ks) + omega_ro
+        sigma0 = float(np.sqrt(omega / redundancy)) if redundancy else float("nan")
+        state.update(u=u)
+        v_all = np.vstack([lam[m.id] - m.obs for m in models])
+        rms = tuple(float(x) for x in np.sqrt(np.mean(v_all ** 2, axis=0)))
+        return Step(u[point_cols].reshape(-1, 3), float(np.abs(du[point_cols]).max()), sigma0,
+                    quantities={"image_correction_rms_mm": Quantity("mm", ("x", "y", "x'", "y'"), rms)})
+
+    out = iterate(step, u[point_cols], block.options.max_iterations, block.options.tolerance_m, prob.log)
+    u = state["u"]
+    # accuracy: the last linearisation at the solution
+    batches, orients = linearise(u, lam)
+    omega_ro = sum(float(np.sum(orients[m.id].F**2 / orients[m.id].q)) for m in models)
+    omega = gh.omega(batches, gh.solve(batches)[1]) + omega_ro
+    sigma0 = float(np.sqrt(omega / redundancy)) if redundancy else float("nan")
+    groups = {("point", p): [c, c + 1, c + 2] for p, c in lay.point_col.items()}
+    groups.update({("photo", p): [c, c + 1, c + 2] for p, c in lay.photo_col.items()})
+    for m in models:
+        groups[("model", m.id)] = lay.model_columns(m)
+    want_full = wants_full(lay.n_unknown, prob.full_correlation)
+    blocks, full_q, qvv = gh.cofactors(batches, groups, want_full, set(range(len(models))))
+    s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
+    cov = {k: s2 * b for k, b in blocks.items()}
+    residuals = []
+    for i, m in enumerate(models):
+        v = (lam[m.id] - m.obs)
+        q = qvv[i][0].reshape(-1, 4)
+        for j, p in enumerate(m.points):
+            for side, photo in ((0, m.left), (1, m.right)):
+                sl = slice(2 * side, 2 * side + 2)
+                residuals.append(Residual(photo, p, m.id, v[j, sl], np.sqrt(np.maximum(q[j, sl], 0))))
+    corr = correlation(full_q)
+
+    # exterior orientation: the models' rotations with their re-solved relative orientations
+    right = {m.id: kernels.values(f"rotation_{angles}", angles=orients[m.id].rho[2:][None])[0][0] for m in models}
+    photos = exterior_from_models(block, models, {m.id: u[lay.model_col[m.id]:lay.model_col[m.id] + 3]
+                                                  for m in models},
+                                  {p: u[c:c + 3].copy() for p, c in lay.photo_col.items()},
+                                  {p: cov[("photo", p)] for p in lay.photo_col}, kernels, right)
+    elements = {m.id: ModelElements(u[lay.model_columns(m)].copy(), np.sqrt(np.diag(cov[("model", m.id)])))
+                for m in models}
+    details = {"rho": {m.id: orients[m.id].rho for m in models}, "lam": lam}
+    return Adjusted(method="rigorous", points={p: u[c:c + 3].copy() for p, c in lay.point_col.items()},
+                    point_cov={p: cov[("point", p)] for p in lay.point_col}, photos=photos, models=elements,
+                    residuals=residuals, sigma0=sigma0, redundancy=redundancy, n_conditions=gh.n_cond,
+                    n_unknowns=lay.n_unknown, history=out.history, converged=out.converged, omega=omega,
+                    correlation=corr, labels=unknown_labels(lay, ANGLE_NAMES[angles]), details=details,
+                    point_cofactor={p: blocks[("point", p)] for p in lay.point_col})
+
+
+METHOD = Method("rigorous", "rigorous independent-model adjustment (relative orientation in the stochastic model)",
+                solve)

@@ -1,0 +1,1 @@
+"""Simulated blocks (the paper's settings) and the paper's experiment by Monte Carlo."""
