@@ -20,7 +20,7 @@ FAMILIES = {
 
 #: Title and paper equations of each family, for the documents.
 TITLES = {
-    "rotation": ("Rotation matrices and angle systems", "eq 13 (M); READING.md 'Angles'"),
+    "rotation": ("Rotation matrices and angle systems", "eq 13 (M); docs/paper.md 'Angles'"),
     "model_point": ("Model point from image coordinates", "eqs 13-16"),
     "absolute_orientation": ("Absolute (geodetic) orientation of a model", "eqs 19-20"),
     "coplanarity": ("Coplanarity condition (relative orientation)", "not printed in the paper"),

@@ -9,7 +9,7 @@ so the ray of an image point (x, y) in the object frame is M @ (x, y, -f) (eq 13
 and the columns of M are the camera axes expressed in the object frame.
 
 ``aok`` -- the paper's alpha-omega-kappa system of Soviet analytical photogrammetry
-(READING.md, "Angles"): alpha the longitudinal tilt about Y, omega the transverse tilt
+(docs/paper.md, "Angles"): alpha the longitudinal tilt about Y, omega the transverse tilt
 about the once-rotated X', kappa the swing about the twice-rotated Z'':
 
     M = R_y(alpha) R_x(omega) R_z(kappa),
@@ -140,7 +140,7 @@ def rotation_kernel(system: AngleSystem) -> Kernel:
         name=f"rotation_{system.key}",
         family="rotation",
         summary=f"Direction-cosine matrix M of a photo or model, {system.name} angles.",
-        doc=f"{system.doc}. {CONVENTION} Eq 13 (M), READING.md 'Angles'.",
+        doc=f"{system.doc}. {CONVENTION} Eq 13 (M), docs/paper.md 'Angles'.",
         args=[Arg("angles", angles, "rad", f"({', '.join(system.angles)})")],
         stages=stages,
         outputs=[Output("M", tuple(m), "1", "direction-cosine matrix, row-major", shape=(3, 3))],

@@ -28,7 +28,7 @@ extern "C" {
  * alpha-omega-kappa (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha)
  * = [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]]. M maps camera (or model) coordinates to
  * object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is
- * element (i, j). Eq 13 (M), READING.md 'Angles'.
+ * element (i, j). Eq 13 (M), docs/paper.md 'Angles'.
  *
  * Inputs (const double *, row-major):
  *   angles[3]      [rad] (alpha, omega, kappa)
@@ -124,7 +124,7 @@ int jac_phototri_angles_from_rotation_aok_casadi_work(long long int *sz_arg, lon
  *
  * omega-phi-kappa (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-
  * handed. M maps camera (or model) coordinates to object coordinates: object = M @ camera.
- * Angles in radians. Row-major: M[3*i + j] is element (i, j). Eq 13 (M), READING.md
+ * Angles in radians. Row-major: M[3*i + j] is element (i, j). Eq 13 (M), docs/paper.md
  * 'Angles'.
  *
  * Inputs (const double *, row-major):

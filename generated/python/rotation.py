@@ -21,7 +21,7 @@ def rotation_aok(angles):
     alpha-omega-kappa (the paper's system): M = R_y(alpha) R_x(omega) R_z(kappa), R_y(alpha)
     = [[cos, 0, -sin], [0, 1, 0], [sin, 0, cos]]. M maps camera (or model) coordinates to
     object coordinates: object = M @ camera. Angles in radians. Row-major: M[3*i + j] is
-    element (i, j). Eq 13 (M), READING.md 'Angles'.
+    element (i, j). Eq 13 (M), docs/paper.md 'Angles'.
 
     Args:
         angles: (..., 3) [rad] (alpha, omega, kappa)
@@ -215,7 +215,7 @@ def rotation_opk(angles):
 
     omega-phi-kappa (Western practice): M = R_x(omega) R_y(phi) R_z(kappa), all right-
     handed. M maps camera (or model) coordinates to object coordinates: object = M @ camera.
-    Angles in radians. Row-major: M[3*i + j] is element (i, j). Eq 13 (M), READING.md
+    Angles in radians. Row-major: M[3*i + j] is element (i, j). Eq 13 (M), docs/paper.md
     'Angles'.
 
     Args:
