@@ -16,7 +16,7 @@ coordinates. Conditions (eq 19), per model point and per right projection centre
     Phi = T(lambda) - t M0^T (P_G - P_H) = 0,
 
 with A = dPhi/dlambda = alpha_i (eq 16), so Q = alpha S alpha^T per model point (eq 10
-as corrected in READING.md) and 0 for a projection centre; and per control coordinate
+as corrected in docs/paper.md) and 0 for a projection centre; and per control coordinate
 P_G - lambda_G = 0. runtime/gauss_helmert.py solves them.
 
 Iterations re-evaluate T and alpha at the adjusted measurements lambda + V; they stop

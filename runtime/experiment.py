@@ -31,7 +31,7 @@ OPTIONS = {"rigorous": dict(link_rotations=True, efficient_triangulation=True)}
 DESCRIPTION = {"paper-1": "n=4, f=350 mm, H=1700 m, 6 control",
                "paper-2": "n=4, f=100 mm, H=200 m, 6 control",
                "paper-3": "n=4, f=100 mm, H=200 m, 4 control"}
-# The paper's table (READING.md): m_x, m_y, m_z [m], m_z/H denominator, check points,
+# The paper's table (docs/paper.md, "The experiment"): m_x, m_y, m_z [m], m_z/H denominator, check points,
 # sigma_x, sigma_y, sigma_z [m], iterations (None: not iterative).
 PAPER = {
     "paper-1": {"bundle": (0.10, 0.16, 0.30, 6000, 9, 0.04, 0.06, 0.11, 5),

@@ -1,7 +1,7 @@
 """Simulated blocks of aerial photography: the experiment of the 1983 paper, and more.
 
 ``simulate`` writes a block directory (docs/format.md) together with ``truth.json``: one of
-the paper's three strips (READING.md, "The experiment") or a block of parallel strips.
+the paper's three strips (docs/paper.md, "The experiment") or a block of parallel strips.
 Units: millimetres on the image, metres on the ground, radians.
 
 Geometry (computed in a right-handed east-north-up frame):

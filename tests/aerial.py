@@ -1,7 +1,7 @@
 """Realistic inputs for every kernel, from simulated aerial geometry.
 
 Written independently of derive/: the rotation matrices below are typed from
-READING.md ("Angles") and the textbook omega-phi-kappa matrix, and image coordinates
+docs/paper.md ("Angles") and the textbook omega-phi-kappa matrix, and image coordinates
 come from projecting simulated ground points, so the kernels are tested against
 geometry, not against themselves.
 
@@ -17,7 +17,7 @@ FORMAT_HALF = 100.0  # mm: image coordinates are kept within +-100 mm
 
 
 def rot_aok(a, w, k):
-    """M = R_y(alpha) R_x(omega) R_z(kappa), elements as printed in READING.md."""
+    """M = R_y(alpha) R_x(omega) R_z(kappa), elements as in docs/paper.md ("Angles")."""
     ca, sa, cw, sw, ck, sk = np.cos(a), np.sin(a), np.cos(w), np.sin(w), np.cos(k), np.sin(k)
     return np.stack([
         np.stack([ca * ck - sa * sw * sk, -ca * sk - sa * sw * ck, -sa * cw], -1),

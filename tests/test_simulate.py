@@ -1,5 +1,5 @@
 """The block simulator: the documented files, the paper's layouts, the error models,
-determinism, and projection checked against a rotation typed from READING.md."""
+determinism, and projection checked against a rotation typed from docs/paper.md."""
 
 from __future__ import annotations
 
@@ -47,7 +47,7 @@ def members(b: dict) -> dict[str, set[str]]:
     return m
 
 
-# --- an independent projection: the rotation typed from READING.md ("Angles") and Kraus
+# --- an independent projection: the rotation typed from docs/paper.md ("Angles") and Kraus
 
 
 def rot_aok(a, w, k):
