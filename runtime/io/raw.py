@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .block import Block, BlockError, parse_number, Problems, read_csv, natural_key, read_block
+from .block import Block, BlockError, Problems, natural_key, parse_number, read_block, read_csv
 from .interior import TRANSFORMATIONS, Distortion, fit
 
 RAW_FILES = ("comparator.csv", "stereocomparator.csv")

@@ -30,29 +30,19 @@ class Accuracy:
     point_cofactor: dict[str, np.ndarray]
 
 
-def unknown_labels(lay, angle_names: tuple[str, str, str]) -> list[str]:
-    """Names of the unknowns of a developed.Layout, in column order."""
-    labels = [""] * lay.n_unknown
-    for p, c in lay.photo_col.items():
-        for k, a in enumerate("XYZ"):
-            labels[c + k] = f"photo {p} {a}_S"
-    for m, c in lay.model_col.items():
-        for k, a in enumerate(angle_names + ("t",)):
-            labels[c + k] = f"model {m} {a}"
-    for p, c in lay.point_col.items():
-        for k, a in enumerate("XYZ"):
-            labels[c + k] = f"point {p} {a}"
-    return labels
+def cofactor_blocks(lay, models: list[StereoModel]) -> dict[tuple[str, str], list[int]]:
+    """The blocks of Q_uu the independent-model methods report: every point's and projection
+    centre's 3x3 and every model's 7x7 of the elements of eq 20 (X_H, Y_H, Z_H, angles, t)."""
+    blocks = lay.parameters.blocks(("point",)) | lay.parameters.blocks(("photo",))
+    blocks.update({("model", m.id): lay.model_columns(m) for m in models})
+    return blocks
 
 
 def estimate(sol, models: list[StereoModel], kernels, f: float, angle_names, full: bool | None = None):
     lay = sol.layout
     s2 = sol.sigma0**2 if np.isfinite(sol.sigma0) else 1.0
     want_full = wants_full(lay.n_unknown, full)
-    groups = {("point", p): [c, c + 1, c + 2] for p, c in lay.point_col.items()}
-    groups.update({("photo", p): [c, c + 1, c + 2] for p, c in lay.photo_col.items()})
-    for m in models:
-        groups[("model", m.id)] = lay.model_columns(m)
+    groups = cofactor_blocks(lay, models)
     blocks, full_q, qvv_b = sol.gh.cofactors(sol.batches, groups, want_full, {0})
     qvv = {m.id: qvv_b[0][sol.point_rows[m.id]] for m in models}
     corr = correlation(full_q)
@@ -60,5 +50,5 @@ def estimate(sol, models: list[StereoModel], kernels, f: float, angle_names, ful
     return Accuracy({k[1]: v for k, v in cov.items() if k[0] == "point"},
                     {k[1]: v for k, v in cov.items() if k[0] == "photo"},
                     {k[1]: v for k, v in cov.items() if k[0] == "model"},
-                    qvv, corr, unknown_labels(lay, angle_names),
+                    qvv, corr, lay.parameters.labels(),
                     {k[1]: b for k, b in blocks.items() if k[0] == "point"})

@@ -21,7 +21,8 @@ import numpy as np
 
 from ...generated.python import ANGLE_NAMES
 from ..errors import AdjustmentError
-from ..solve.gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, correlation, wants_full
+from ..solve.gauss_helmert import Batch, GaussHelmert, correlation, wants_full
+from ..solve.groups import ControlGroup, ParameterGroup, Parameters, linearise
 from ..solve.iteration import Quantity, Step, iterate
 from .interface import Method, Problem
 from .result import Adjusted, PhotoOrientation, Residual
@@ -117,60 +118,62 @@ def starts(block, models, start, kernels):
     return fixed, centres, points, photo_angles, use, warnings
 
 
+class ImageGroup:
+    """The image observations of the bundle: collinearity (derive/collinearity.py) of every
+    observation with its own sigmas and correlation, x_obs + v - x(P_G, P_S, angles; f, x0,
+    y0) = 0 with A = I, over the photo group (X_S, Y_S, Z_S, angles) and the point group;
+    the interior orientation held fixed. Stacked photo by photo, so that the linearisation
+    is one kernel call and one Batch."""
+
+    def __init__(self, observations, photos: ParameterGroup, points: ParameterGroup, angles: str,
+                 interior: np.ndarray, kernels):
+        by_photo: dict[str, list] = {}
+        for o in observations:
+            by_photo.setdefault(o.photo, []).append(o)
+        order = sorted(by_photo)
+        self.observations = [o for ph in order for o in by_photo[ph]]
+        self.counts = np.array([len(by_photo[ph]) for ph in order], dtype=np.int64)
+        self.point_cols = points.columns([o.point for o in self.observations])
+        self.photo_cols = photos.columns(order)
+        self.cols = np.concatenate([np.repeat(self.photo_cols, self.counts, axis=0), self.point_cols], axis=1)
+        meas = np.array([(o.x, o.y, o.sx, o.sy, o.rho) for o in self.observations], dtype=float).reshape(-1, 5)
+        self.xy = meas[:, :2].copy()
+        sx, sy, rho = meas[:, 2], meas[:, 3], meas[:, 4]
+        self.cov = np.empty((len(self.xy), 2, 2))
+        self.cov[:, 0, 0], self.cov[:, 1, 1] = sx**2, sy**2
+        self.cov[:, 0, 1] = self.cov[:, 1, 0] = rho * sx * sy
+        self.eye = np.zeros((len(self.xy), 2, 2))
+        self.eye[:, 0, 0] = self.eye[:, 1, 1] = 1.0
+        self.kernel, self.interior, self.kernels = f"collinearity_{angles}", interior, kernels
+
+    def linearise(self, u: np.ndarray) -> list[Batch]:
+        (pred,), (J,) = self.kernels.evaluate_segments(
+            self.kernel, (("xy", ("P_S", "angles", "P_G")),), self.counts, P_G=u[self.point_cols],
+            P_S=u[self.photo_cols[:, :3]], angles=u[self.photo_cols[:, 3:6]], interior=self.interior)
+        # Q = A S A^T with A = I: the covariance itself, the same every iteration
+        return [Batch(self.cols, -J, self.xy - pred, self.eye, self.cov, self.cov)]
+
+
 def solve(prob: Problem) -> Adjusted:
     block, models, start, kernels = prob.block, prob.models, prob.start, prob.kernels
     angles = block.options.angles
     cam = block.camera
-    interior = np.array([cam.f_mm, cam.x0_mm, cam.y0_mm])
-    control = block.control()
     fixed, centres, points, photo_angles, use, warnings = starts(block, models, start, kernels)
-    col = 0
-    photo_col, point_col = {}, {}
-    for photo in sorted({o.photo for o in use}):
-        photo_col[photo] = col
-        col += 6
-    for p in sorted({o.point for o in use}):
-        point_col[p] = col
-        col += 3
-    n_unknown = col
+    par = Parameters()
+    photo_g = par.add("photo", sorted({o.photo for o in use}), ("X_S", "Y_S", "Z_S") + ANGLE_NAMES[angles])
+    point_g = par.add("point", sorted({o.point for o in use}), ("X", "Y", "Z"))
+    photo_col, point_col, n_unknown = photo_g.col, point_g.col, par.n
     u = np.zeros(n_unknown)
     for photo, c in photo_col.items():
         u[c:c + 3], u[c + 3:c + 6] = centres[photo], photo_angles[photo]
     for p, c in point_col.items():
         u[c:c + 3] = points[p]
-    by_photo: dict[str, list] = {}
-    for o in use:
-        by_photo.setdefault(o.photo, []).append(o)
-    ctrl = control_rows(control, point_col)
-    ctrl_at = control_batches(ctrl) if ctrl else None
-    photos_order = sorted(by_photo)
-
-    # every photo's observations stacked, so that the linearisation is one kernel call
-    stacked = [o for ph in photos_order for o in by_photo[ph]]
-    counts = np.array([len(by_photo[ph]) for ph in photos_order], dtype=np.int64)
-    pcols = np.array([point_col[o.point] for o in stacked], dtype=np.int64).reshape(-1, 1) + np.arange(3)
-    phcols = np.array([photo_col[ph] for ph in photos_order], dtype=np.int64)[:, None] + np.arange(6)
-    cols_all = np.concatenate([np.repeat(phcols, counts, axis=0), pcols], axis=1)
-    meas = np.array([(o.x, o.y, o.sx, o.sy, o.rho) for o in stacked], dtype=float).reshape(-1, 5)
-    xy_all = meas[:, :2].copy()
-    sx, sy, rho = meas[:, 2], meas[:, 3], meas[:, 4]
-    cov_all = np.empty((len(stacked), 2, 2))
-    cov_all[:, 0, 0], cov_all[:, 1, 1] = sx**2, sy**2
-    cov_all[:, 0, 1] = cov_all[:, 1, 0] = rho * sx * sy
-    eye = np.zeros((len(xy_all), 2, 2))
-    eye[:, 0, 0] = eye[:, 1, 1] = 1.0
-    q_all = cov_all  # Q = A S A^T with A = I, the same every iteration
+    images = ImageGroup(use, photo_g, point_g, angles, np.array([cam.f_mm, cam.x0_mm, cam.y0_mm]), kernels)
+    groups = [images, ControlGroup(block.control(), point_g)]
+    stacked, cov_all = images.observations, images.cov
 
     def batches(u):
-        # one batch of all image observations (photo by photo): the same rows of the
-        # bordered system as a batch per photo, without the per-photo bookkeeping
-        (pred,), (J,) = kernels.evaluate_segments(f"collinearity_{angles}", (("xy", ("P_S", "angles", "P_G")),), counts,
-                                                  P_G=u[pcols], P_S=u[phcols[:, :3]], angles=u[phcols[:, 3:6]],
-                                                  interior=interior)
-        out = [Batch(cols_all, -J, xy_all - pred, eye, cov_all, q_all)]
-        if ctrl:
-            out.append(ctrl_at(u))
-        return out
+        return linearise(groups, u)
 
     bs = batches(u)
     gh = GaussHelmert(bs, n_unknown, points=list(point_col.values()))
@@ -198,10 +201,8 @@ def solve(prob: Problem) -> Adjusted:
 
     out = iterate(step, u[point_cols], block.options.max_iterations, block.options.tolerance_m, prob.log)
     u, bs, omega, sigma0, v_all = (state[k] for k in ("u", "bs", "omega", "sigma0", "v"))
-    groups = {("point", p): [c, c + 1, c + 2] for p, c in point_col.items()}
-    groups.update({("photo", p): list(range(c, c + 6)) for p, c in photo_col.items()})
     want_full = wants_full(n_unknown, prob.full_correlation)
-    blocks, full_q, qvv = gh.cofactors(bs, groups, want_full, {0})
+    blocks, full_q, qvv = gh.cofactors(bs, par.blocks(("point",)) | par.blocks(("photo",)), want_full, {0})
     s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
     v = v_all  # the corrections of the last iteration's bs and Ks: the adjusted ones
     sigma_v = np.sqrt(np.maximum(qvv[0], 0))
@@ -213,12 +214,7 @@ def solve(prob: Problem) -> Adjusted:
         photos[ph] = PhotoOrientation(ph, u[c:c + 3].copy(), q[:3, :3], u[c + 3:c + 6].copy(),
                                       angles_sigma=np.sqrt(np.diag(q[3:, 3:])))
     corr = correlation(full_q)
-    names = ANGLE_NAMES[angles]
-    labels = [""] * n_unknown
-    for ph, c in photo_col.items():
-        labels[c:c + 6] = [f"photo {ph} {a}" for a in ("X_S", "Y_S", "Z_S") + names]
-    for p, c in point_col.items():
-        labels[c:c + 3] = [f"point {p} {a}" for a in "XYZ"]
+    labels = par.labels()
     return Adjusted(method="bundle", points={p: u[c:c + 3].copy() for p, c in point_col.items()},
                     point_cov={p: s2 * blocks[("point", p)] for p in point_col}, photos=photos, models={},
                     residuals=residuals, sigma0=sigma0, redundancy=gh.redundancy, n_conditions=gh.n_cond,

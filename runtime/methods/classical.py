@@ -17,7 +17,8 @@ import numpy as np
 from ...generated.python import ANGLE_NAMES
 from ..errors import AdjustmentError
 from ..models.formation import model_points
-from ..solve.gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, correlation, wants_full
+from ..solve.gauss_helmert import Batch, GaussHelmert, correlation, wants_full
+from ..solve.groups import ControlGroup, Parameters
 from ..solve.iteration import Step, iterate
 from .exterior import exterior_from_models
 from .interface import Method, Problem
@@ -31,22 +32,11 @@ def solve(prob: Problem) -> Adjusted:
     angles = block.options.angles
     f = block.camera.f_mm
     sigma2 = block.camera.sigma_mm**2
-    col = 0
-    model_col, point_col, photo_col = {}, {}, {}
-    for m in models:
-        model_col[m.id] = col
-        col += 7
-    for m in models:
-        for p in m.points:
-            if p not in point_col:
-                point_col[p] = col
-                col += 3
-    for m in models:
-        for p in (m.left, m.right):
-            if p not in photo_col:
-                photo_col[p] = col
-                col += 3
-    n_unknown = col
+    par = Parameters()
+    model_col = par.add("model", [m.id for m in models], ("X_H", "Y_H", "Z_H") + ANGLE_NAMES[angles] + ("t",)).col
+    point_col = par.add("point", dict.fromkeys(p for m in models for p in m.points), ("X", "Y", "Z")).col
+    photo_col = par.add("photo", dict.fromkeys(p for m in models for p in (m.left, m.right)), ("X_S", "Y_S", "Z_S")).col
+    n_unknown = par.n
     u = np.zeros(n_unknown)
     for m in models:
         c = model_col[m.id]
@@ -59,7 +49,7 @@ def solve(prob: Problem) -> Adjusted:
     for p, c in photo_col.items():
         u[c:c + 3] = start.centres[p]
     observed = {m.id: np.vstack([model_points(m, m.obs, f, kernels)[0], np.zeros(3), m.ro.base]) for m in models}
-    control = control_rows(block.control(), point_col)
+    control = ControlGroup(block.control(), par["point"])
     # every model's targets (its points, then both projection centres) stacked, so that the
     # linearisation of all models is one kernel call
     counts = np.array([len(m.points) + 2 for m in models], dtype=np.int64)
@@ -72,17 +62,13 @@ def solve(prob: Problem) -> Adjusted:
     eye = np.broadcast_to(np.eye(3), (len(obs_all), 3, 3)).copy()
     S_all = np.broadcast_to(sigma2 * np.eye(3), (len(obs_all), 3, 3)).copy()
 
-    control_at = control_batches(control) if control else None
-
     def batches(u):
         (T_ao,), (B,) = kernels.evaluate_segments(
             f"absolute_orientation_{angles}", (("T", ("P_H", "angles", "t", "P_G")),), counts,
             P_H=u[mcols[:, :3]], angles=u[mcols[:, 3:6]], t=u[mcols[:, 6]], P_G=u[tcols])
         W = obs_all - T_ao
         out = [Batch(cols_all[a:b], -B[a:b], W[a:b], eye[a:b], S_all[a:b]) for a, b in zip(first[:-1], first[1:])]
-        if control:
-            out.append(control_at(u))
-        return out
+        return out + control.linearise(u)
 
     bs = batches(u)
     # the projection centres, like the points, are three unknowns each that only their own
@@ -115,25 +101,13 @@ def solve(prob: Problem) -> Adjusted:
     out = iterate(step, u[point_cols], block.options.max_iterations, block.options.tolerance_m, prob.log)
     u, bs, omega, sigma0 = (state[k] for k in ("u", "bs", "omega", "sigma0"))
 
-    groups = {("point", p): [c, c + 1, c + 2] for p, c in point_col.items()}
-    groups.update({("photo", p): [c, c + 1, c + 2] for p, c in photo_col.items()})
-    groups.update({("model", m.id): list(range(model_col[m.id], model_col[m.id] + 7)) for m in models})
+    groups = par.blocks(("point",)) | par.blocks(("photo",)) | par.blocks(("model",))
     want_full = wants_full(n_unknown, prob.full_correlation)
     blocks, full_q, _ = gh.cofactors(bs, groups, want_full, set())
     s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
     cov = {k: s2 * b for k, b in blocks.items()}
     corr = correlation(full_q)
-    names = ANGLE_NAMES[angles]
-    labels = [""] * n_unknown
-    for m, c in model_col.items():
-        for k, a in enumerate(("X_H", "Y_H", "Z_H") + names + ("t",)):
-            labels[c + k] = f"model {m} {a}"
-    for p, c in point_col.items():
-        for k, a in enumerate("XYZ"):
-            labels[c + k] = f"point {p} {a}"
-    for p, c in photo_col.items():
-        for k, a in enumerate("XYZ"):
-            labels[c + k] = f"photo {p} {a}_S"
+    labels = par.labels()
     photos = exterior_from_models(block, models, {m.id: u[model_col[m.id] + 3:model_col[m.id] + 6] for m in models},
                                   {p: u[c:c + 3].copy() for p, c in photo_col.items()},
                                   {p: cov[("photo", p)] for p in photo_col}, kernels)

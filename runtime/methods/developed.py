@@ -39,7 +39,8 @@ from ..io.block import Block
 from ..kernels.evaluate import Kernels
 from ..models.formation import StereoModel
 from ..models.start import Start
-from ..solve.gauss_helmert import Batch, GaussHelmert, control_batches, control_rows, corrections_of
+from ..solve.gauss_helmert import Batch, GaussHelmert, corrections_of
+from ..solve.groups import ControlGroup, Parameters
 from ..solve.iteration import Iteration, Step, iterate
 from ..solve.secant import Secant
 from . import accuracy
@@ -48,39 +49,43 @@ from .interface import Method, Problem
 from .result import Adjusted, ModelElements, Residual
 
 
-@dataclass
 class Layout:
-    """Column of every unknown; the control coordinates that enter as measurements."""
+    """The developed method's unknowns as parameter groups: every photo's projection centre
+    (the origin P_H of a model is the centre of its left photo, so the right centre of model
+    j and the origin of model j + 1 share their columns), every model's angles and scale t,
+    every point's ground coordinates; and the control that enters as measurements."""
 
-    photo_col: dict[str, int]
-    model_col: dict[str, int]     # angles (3) then t (1)
-    point_col: dict[str, int]
-    n_unknown: int
-    control: list[tuple[int, float, float]]  # column, observed value, variance (gauss_helmert.control_rows)
+    def __init__(self, models: list[StereoModel], control: dict, angle_names: tuple[str, str, str]):
+        self.parameters = Parameters()
+        photos = dict.fromkeys(p for m in models for p in (m.left, m.right))
+        self.photos = self.parameters.add("photo", photos, ("X_S", "Y_S", "Z_S"))
+        self.models = self.parameters.add("model", [m.id for m in models], angle_names + ("t",))
+        self.points = self.parameters.add("point", dict.fromkeys(p for m in models for p in m.points), ("X", "Y", "Z"))
+        self.control = ControlGroup(control, self.points)
+
+    @property
+    def photo_col(self) -> dict[str, int]:
+        return self.photos.col
+
+    @property
+    def model_col(self) -> dict[str, int]:
+        return self.models.col
+
+    @property
+    def point_col(self) -> dict[str, int]:
+        return self.points.col
+
+    @property
+    def n_unknown(self) -> int:
+        return self.parameters.n
 
     def model_columns(self, m: StereoModel) -> list[int]:
         """The unknowns of eq 20 but the point's: X_H, Y_H, Z_H, the angles, t."""
-        ph, mc = self.photo_col[m.left], self.model_col[m.id]
-        return [ph, ph + 1, ph + 2, mc, mc + 1, mc + 2, mc + 3]
+        return self.photos.cols(m.left) + self.models.cols(m.id)
 
 
-def layout(models: list[StereoModel], control: dict) -> Layout:
-    col = 0
-    photo_col, model_col, point_col = {}, {}, {}
-    for m in models:
-        for p in (m.left, m.right):
-            if p not in photo_col:
-                photo_col[p] = col
-                col += 3
-    for m in models:
-        model_col[m.id] = col
-        col += 4
-    for m in models:
-        for p in m.points:
-            if p not in point_col:
-                point_col[p] = col
-                col += 3
-    return Layout(photo_col, model_col, point_col, col, control_rows(control, point_col))
+def layout(models: list[StereoModel], control: dict, angles: str = "aok") -> Layout:
+    return Layout(models, control, ANGLE_NAMES[angles])
 
 
 @dataclass
@@ -150,7 +155,7 @@ class _Stack:
         self.cols = np.concatenate([self.mcols[self.seg], self.point_cols], axis=1)          # (N, 10)
         self.centre_batch_cols = np.concatenate([self.mcols, self.centre_cols], axis=1)      # (M, 10)
         self.ones = np.ones(len(models), dtype=np.int64)
-        self.control_at = control_batches(lay.control) if lay.control else None
+        self.control = lay.control
 
 
 def _batches(models, lay: Layout, u, lam, f, angles, kernels, st: _Stack | None = None) -> list[Batch]:
@@ -170,15 +175,14 @@ def _batches(models, lay: Layout, u, lam, f, angles, kernels, st: _Stack | None 
     (T_c,), (B_c,) = kernels.evaluate_segments(name, wrt, st.ones, P_H=P_H, angles=ang, t=t, P_G=u[st.centre_cols])
     W = T + np.einsum("nij,nj->ni", alpha, st.obs - lam) - T_ao
     batches = [Batch(st.cols, -B, W, alpha, st.cov), Batch(st.centre_batch_cols, -B_c, st.base - T_c)]
-    if st.control_at is not None:
-        batches.append(st.control_at(u))
+    batches += st.control.linearise(u)
     return batches
 
 
 def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kernels, log=None) -> Solution:
     angles = block.options.angles
     f = block.camera.f_mm
-    lay = layout(models, block.control())
+    lay = layout(models, block.control(), angles)
     u = unknowns_from_start(start, lay, models, angles, kernels)
     st = _Stack(models, lay)
     lam = st.obs.copy()

@@ -39,12 +39,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...generated.python import ANGLE_NAMES
 from ..errors import AdjustmentError
 from ..models.relative_orientation import OrientationError
-from ..solve.gauss_helmert import Batch, GaussHelmert, control_batch, correlation, wants_full
+from ..solve.gauss_helmert import Batch, GaussHelmert, correlation, wants_full
 from ..solve.iteration import Quantity, Step, iterate
-from .accuracy import unknown_labels
+from .accuracy import cofactor_blocks
 from .developed import absolute_orientation, layout, unknowns_from_start
 from .exterior import exterior_from_models
 from .interface import Method, Problem
@@ -109,7 +108,7 @@ def solve(prob: Problem) -> Adjusted:
     link_rotations, efficient_triangulation = prob.link_rotations, prob.efficient_triangulation
     angles = block.options.angles
     f = block.camera.f_mm
-    lay = layout(models, block.control())
+    lay = layout(models, block.control(), angles)
     u = unknowns_from_start(start, lay, models, angles, kernels)
     lam = {m.id: m.obs.copy() for m in models}
     rho = {m.id: np.concatenate([m.ro.byz, m.ro.angles_right]) for m in models}
@@ -191,8 +190,7 @@ def solve(prob: Problem) -> Adjusted:
                 W = np.concatenate([W, diff])
             W = W + A @ (m.obs - lam[m.id]).ravel()
             batches.append(Batch(np.array([cols]), B[None], W[None], A[None], S[m.id][None]))
-        if lay.control:
-            batches.append(control_batch(lay.control, u))
+        batches += lay.control.linearise(u)
         return batches, orients
 
     batches, orients = linearise(u, lam)
@@ -235,10 +233,7 @@ def solve(prob: Problem) -> Adjusted:
     omega_ro = sum(float(np.sum(orients[m.id].F**2 / orients[m.id].q)) for m in models)
     omega = gh.omega(batches, gh.solve(batches)[1]) + omega_ro
     sigma0 = float(np.sqrt(omega / redundancy)) if redundancy else float("nan")
-    groups = {("point", p): [c, c + 1, c + 2] for p, c in lay.point_col.items()}
-    groups.update({("photo", p): [c, c + 1, c + 2] for p, c in lay.photo_col.items()})
-    for m in models:
-        groups[("model", m.id)] = lay.model_columns(m)
+    groups = cofactor_blocks(lay, models)
     want_full = wants_full(lay.n_unknown, prob.full_correlation)
     blocks, full_q, qvv = gh.cofactors(batches, groups, want_full, set(range(len(models))))
     s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
@@ -266,7 +261,7 @@ def solve(prob: Problem) -> Adjusted:
                     point_cov={p: cov[("point", p)] for p in lay.point_col}, photos=photos, models=elements,
                     residuals=residuals, sigma0=sigma0, redundancy=redundancy, n_conditions=gh.n_cond,
                     n_unknowns=lay.n_unknown, history=out.history, converged=out.converged, omega=omega,
-                    correlation=corr, labels=unknown_labels(lay, ANGLE_NAMES[angles]), details=details,
+                    correlation=corr, labels=lay.parameters.labels(), details=details,
                     point_cofactor={p: blocks[("point", p)] for p in lay.point_col})
 
 

@@ -78,40 +78,6 @@ def correlation(full_q: np.ndarray | None) -> np.ndarray | None:
     return full_q / np.outer(d, d)
 
 
-def control_rows(control: dict, point_col: dict[str, int]) -> list[tuple[int, float, float]]:
-    """(unknown column, observed value, variance) of every given control coordinate of a
-    point that has unknowns; sigma_xy for X and Y, sigma_z for Z, 0 for fixed."""
-    rows = []
-    for pid, g in sorted(control.items()):
-        if pid in point_col:
-            for axis, value in enumerate(g.xyz):
-                if value is not None:
-                    rows.append((point_col[pid] + axis, value, (g.sigma_z if axis == 2 else g.sigma_xy) ** 2))
-    return rows
-
-
-def control_batch(rows: list[tuple[int, float, float]], u: np.ndarray) -> Batch:
-    """Control coordinates as measurements of single unknowns: u_c - (value + v) = 0 with
-    v ~ (0, variance); a variance 0 (fixed control) makes it an exact constraint."""
-    return control_batches(rows)(u)
-
-
-def control_batches(rows: list[tuple[int, float, float]]):
-    """control_batch(rows, u) as a function of u, for an iteration: only the misclosure
-    depends on u, the other arrays are made once (and shared by the batches it returns)."""
-    cols = np.array([[c] for c, _, _ in rows])
-    value = np.array([v for _, v, _ in rows])
-    var = np.array([v for _, _, v in rows])
-    n = len(rows)
-    B, A, S = np.ones((n, 1, 1)), -np.ones((n, 1, 1)), var.reshape(n, 1, 1)
-    q = q_of(A, S)
-
-    def at(u: np.ndarray) -> Batch:
-        return Batch(cols, B, (u[cols[:, 0]] - value)[:, None], A, S, q)
-
-    return at
-
-
 def corrections_of(S: np.ndarray, A: np.ndarray, K: np.ndarray) -> np.ndarray:
     """v = S A^T K per group, (n, m), for S (n, m, m), A (n, k, m), K (n, k)."""
     # S^T (A^T K) by batched products, as Batch.Q() (einsum of three operands is slower)
