@@ -70,10 +70,10 @@ def test_schur_solve_equals_the_dense_solve(block, method, structured, monkeypat
 def _developed_batches(block, with_control=True):
     k = Kernels()
     models, start, _ = pipeline.prepare(block, k)
-    lay = developed.layout(models, block.control())
+    lay = developed.layout(models, block.control(), block.options.angles)
     u = developed.unknowns_from_start(start, lay, models, block.options.angles, k)
-    lam = {m.id: m.obs.copy() for m in models}
-    bs = developed._batches(models, lay, u, lam, block.camera.f_mm, block.options.angles, k)
+    conditions = developed.ModelConditions(models, lay, block.camera.f_mm, block.options.angles, k)
+    bs = conditions.linearise(u) + lay.control.linearise(u)
     return (bs if with_control else bs[:-1]), lay
 
 

@@ -18,11 +18,44 @@ from ...generated.python import ANGLE_NAMES
 from ..errors import AdjustmentError
 from ..models.formation import model_points
 from ..solve.gauss_helmert import Batch, GaussHelmert, correlation, wants_full
-from ..solve.groups import ControlGroup, Parameters
+from ..solve.groups import ControlGroup, Parameters, linearise
 from ..solve.iteration import Step, iterate
 from .exterior import exterior_from_models
 from .interface import Method, Problem
 from .result import Adjusted, ModelElements
+
+
+class ModelCoordinates:
+    """The classical method's observation group: the model coordinates of every model
+    point and of both projection centres as measurements (equal weights, sigma_mm in model
+    units), T_obs + v - t M0^T (P_G - P_H) = 0 with A = I, over the model, point and photo
+    groups. One Batch per model; every model's targets stacked so that the linearisation of
+    all models is one kernel call."""
+
+    def __init__(self, models, par: Parameters, f: float, angles: str, sigma2: float, kernels):
+        self.kernel, self.kernels = f"absolute_orientation_{angles}", kernels
+        observed = [np.vstack([model_points(m, m.obs, f, kernels)[0], np.zeros(3), m.ro.base]) for m in models]
+        # every model's targets: its points, then both projection centres
+        self.counts = np.array([len(m.points) + 2 for m in models], dtype=np.int64)
+        self.first = np.concatenate([[0], np.cumsum(self.counts)])
+        points, photos = par["point"], par["photo"]
+        self.tcols = np.concatenate([np.concatenate([points.columns(m.points), photos.columns([m.left, m.right])])
+                                     for m in models])
+        self.mcols = par["model"].columns([m.id for m in models])
+        self.cols = np.concatenate([np.repeat(self.mcols, self.counts, axis=0), self.tcols], axis=1)
+        self.obs = np.concatenate(observed)
+        self.eye = np.broadcast_to(np.eye(3), (len(self.obs), 3, 3)).copy()
+        self.S = np.broadcast_to(sigma2 * np.eye(3), (len(self.obs), 3, 3)).copy()
+
+    def linearise(self, u: np.ndarray) -> list[Batch]:
+        m = self.mcols
+        (T_ao,), (B,) = self.kernels.evaluate_segments(
+            self.kernel, (("T", ("P_H", "angles", "t", "P_G")),), self.counts,
+            P_H=u[m[:, :3]], angles=u[m[:, 3:6]], t=u[m[:, 6]], P_G=u[self.tcols])
+        W = self.obs - T_ao
+        return [Batch(self.cols[a:b], -B[a:b], W[a:b], self.eye[a:b], self.S[a:b])
+                for a, b in zip(self.first[:-1], self.first[1:])]
+
 
 SIGMA0_NOTE = "a-posteriori sigma of a model coordinate divided by sigma_mm (model units: about mm at photo scale)"
 
@@ -48,27 +81,12 @@ def solve(prob: Problem) -> Adjusted:
         u[c:c + 3] = start.points[p]
     for p, c in photo_col.items():
         u[c:c + 3] = start.centres[p]
-    observed = {m.id: np.vstack([model_points(m, m.obs, f, kernels)[0], np.zeros(3), m.ro.base]) for m in models}
-    control = ControlGroup(block.control(), par["point"])
-    # every model's targets (its points, then both projection centres) stacked, so that the
-    # linearisation of all models is one kernel call
-    counts = np.array([len(m.points) + 2 for m in models], dtype=np.int64)
-    first = np.concatenate([[0], np.cumsum(counts)])
-    tcols = np.array([c for m in models for c in [point_col[p] for p in m.points] + [photo_col[m.left], photo_col[m.right]]],
-                     dtype=np.int64)[:, None] + np.arange(3)
-    mcols = np.array([model_col[m.id] for m in models], dtype=np.int64)[:, None] + np.arange(7)
-    cols_all = np.concatenate([np.repeat(mcols, counts, axis=0), tcols], axis=1)
-    obs_all = np.concatenate([observed[m.id] for m in models])
-    eye = np.broadcast_to(np.eye(3), (len(obs_all), 3, 3)).copy()
-    S_all = np.broadcast_to(sigma2 * np.eye(3), (len(obs_all), 3, 3)).copy()
+    coords = ModelCoordinates(models, par, f, angles, sigma2, kernels)
+    groups = [coords, ControlGroup(block.control(), par["point"])]
+    counts, mcols = coords.counts, coords.mcols
 
     def batches(u):
-        (T_ao,), (B,) = kernels.evaluate_segments(
-            f"absolute_orientation_{angles}", (("T", ("P_H", "angles", "t", "P_G")),), counts,
-            P_H=u[mcols[:, :3]], angles=u[mcols[:, 3:6]], t=u[mcols[:, 6]], P_G=u[tcols])
-        W = obs_all - T_ao
-        out = [Batch(cols_all[a:b], -B[a:b], W[a:b], eye[a:b], S_all[a:b]) for a, b in zip(first[:-1], first[1:])]
-        return out + control.linearise(u)
+        return linearise(groups, u)
 
     bs = batches(u)
     # the projection centres, like the points, are three unknowns each that only their own

@@ -40,7 +40,7 @@ from ..kernels.evaluate import Kernels
 from ..models.formation import StereoModel
 from ..models.start import Start
 from ..solve.gauss_helmert import Batch, GaussHelmert, corrections_of
-from ..solve.groups import ControlGroup, Parameters
+from ..solve.groups import ControlGroup, Parameters, linearise
 from ..solve.iteration import Iteration, Step, iterate
 from ..solve.secant import Secant
 from . import accuracy
@@ -95,7 +95,7 @@ class Solution:
     lam: dict[str, np.ndarray]        # adjusted measurements per model (n, 4)
     v: dict[str, np.ndarray]          # corrections per model (n, 4)
     gh: GaussHelmert
-    batches: list[Batch]              # the last linearisation (_batches: the points' batch first)
+    batches: list[Batch]              # the last linearisation (ModelConditions' batches first)
     point_rows: dict[str, slice]      # each model's rows in batches[0]
     iterations: list[Iteration]       # the driver's record (runtime/solve/iteration.py)
     converged: bool
@@ -132,13 +132,21 @@ def absolute_orientation(m: StereoModel, lay: Layout, u: np.ndarray, angles: str
     return T_ao, B
 
 
-class _Stack:
-    """The models' points one after another (model j's rows first[j]:first[j + 1]), and
-    the index arrays of their unknowns: the linearisation and the corrections of all
-    models then take one kernel call each (Kernels.evaluate_segments) instead of a
-    Python round per model."""
+class ModelConditions:
+    """The observation group of the developed method: the conditions of eq 19 for every
+    model's points (their model coordinates as functions of the image coordinates, eqs
+    13-16, A = alpha_i) and for every model's right projection centre (no measurements
+    behind it), over the photo, model and point groups. It holds the adjusted measurements
+    lam at which it is linearised (Gauss-Helmert: T and alpha re-evaluated at lambda + V).
 
-    def __init__(self, models, lay: Layout):
+    The models' points are stacked one after another (model j's rows first[j]:first[j + 1])
+    with the index arrays of their unknowns, so that the linearisation of all models is one
+    kernel call per kind and one Batch of each kind: the solve, omega and the accuracy
+    estimate then make a numpy call per batch, not one per model."""
+
+    def __init__(self, models: list[StereoModel], lay: Layout, f: float, angles: str, kernels: Kernels):
+        self.f, self.kernels = f, kernels
+        self.ao = f"absolute_orientation_{angles}"
         self.counts = np.array([len(m.points) for m in models], dtype=np.int64)
         self.first = np.concatenate([[0], np.cumsum(self.counts)])
         self.seg = np.repeat(np.arange(len(models)), self.counts)
@@ -146,77 +154,68 @@ class _Stack:
         self.cov = np.concatenate([m.cov for m in models]).reshape(-1, 4, 4)
         self.M_right = np.array([m.ro.M_right for m in models])
         self.base = np.array([m.ro.base for m in models])
-        three = np.arange(3)
         self.mcols = np.array([lay.model_columns(m) for m in models], dtype=np.int64)  # (M, 7)
         # absolute orientation: every model's points, then every model's right projection centre
-        self.point_cols = np.array([lay.point_col[p] for m in models for p in m.points],
-                                   dtype=np.int64).reshape(-1, 1) + three                  # (N, 3)
-        self.centre_cols = np.array([lay.photo_col[m.right] for m in models], dtype=np.int64)[:, None] + three
-        self.cols = np.concatenate([self.mcols[self.seg], self.point_cols], axis=1)          # (N, 10)
-        self.centre_batch_cols = np.concatenate([self.mcols, self.centre_cols], axis=1)      # (M, 10)
+        self.point_cols = lay.points.columns([p for m in models for p in m.points])     # (N, 3)
+        self.centre_cols = lay.photos.columns([m.right for m in models])                # (M, 3)
+        self.cols = np.concatenate([self.mcols[self.seg], self.point_cols], axis=1)      # (N, 10)
+        self.centre_batch_cols = np.concatenate([self.mcols, self.centre_cols], axis=1)  # (M, 10)
         self.ones = np.ones(len(models), dtype=np.int64)
-        self.control = lay.control
+        self.lam = self.obs.copy()
 
-
-def _batches(models, lay: Layout, u, lam, f, angles, kernels, st: _Stack | None = None) -> list[Batch]:
-    """The linearised conditions at (u, lam): one batch of every model's points (in st's
-    order), one of every model's right projection centre, then the control coordinates.
-    One batch of each kind, not one per model: the solve, omega and the accuracy estimate
-    then make a numpy call per batch, not 800 at 400 models. lam: the adjusted
-    measurements of all models' points stacked as in st (or a dict per model)."""
-    st = st or _Stack(models, lay)
-    if isinstance(lam, dict):
-        lam = np.concatenate([lam[m.id] for m in models]).reshape(-1, 4)
-    (T,), (alpha,) = kernels.evaluate_segments("model_point_rot", (("T", ("obs",)),), st.counts, obs=lam, f=f,
-                                               M_left=np.eye(3), M_right=st.M_right, base=st.base)
-    name, wrt = f"absolute_orientation_{angles}", (("T", ("P_H", "angles", "t", "P_G")),)
-    P_H, ang, t = u[st.mcols[:, :3]], u[st.mcols[:, 3:6]], u[st.mcols[:, 6]]
-    (T_ao,), (B,) = kernels.evaluate_segments(name, wrt, st.counts, P_H=P_H, angles=ang, t=t, P_G=u[st.point_cols])
-    (T_c,), (B_c,) = kernels.evaluate_segments(name, wrt, st.ones, P_H=P_H, angles=ang, t=t, P_G=u[st.centre_cols])
-    W = T + np.einsum("nij,nj->ni", alpha, st.obs - lam) - T_ao
-    batches = [Batch(st.cols, -B, W, alpha, st.cov), Batch(st.centre_batch_cols, -B_c, st.base - T_c)]
-    batches += st.control.linearise(u)
-    return batches
+    def linearise(self, u: np.ndarray) -> list[Batch]:
+        """One batch of every model's points, one of every model's right projection centre."""
+        (T,), (alpha,) = self.kernels.evaluate_segments(
+            "model_point_rot", (("T", ("obs",)),), self.counts, obs=self.lam, f=self.f, M_left=np.eye(3),
+            M_right=self.M_right, base=self.base)
+        wrt = (("T", ("P_H", "angles", "t", "P_G")),)
+        P_H, ang, t = u[self.mcols[:, :3]], u[self.mcols[:, 3:6]], u[self.mcols[:, 6]]
+        (T_ao,), (B,) = self.kernels.evaluate_segments(self.ao, wrt, self.counts, P_H=P_H, angles=ang, t=t,
+                                                       P_G=u[self.point_cols])
+        (T_c,), (B_c,) = self.kernels.evaluate_segments(self.ao, wrt, self.ones, P_H=P_H, angles=ang, t=t,
+                                                        P_G=u[self.centre_cols])
+        W = T + np.einsum("nij,nj->ni", alpha, self.obs - self.lam) - T_ao
+        return [Batch(self.cols, -B, W, alpha, self.cov), Batch(self.centre_batch_cols, -B_c, self.base - T_c)]
 
 
 def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kernels, log=None) -> Solution:
     angles = block.options.angles
-    f = block.camera.f_mm
     lay = layout(models, block.control(), angles)
     u = unknowns_from_start(start, lay, models, angles, kernels)
-    st = _Stack(models, lay)
-    lam = st.obs.copy()
-    batches = _batches(models, lay, u, lam, f, angles, kernels, st)
+    st = ModelConditions(models, lay, block.camera.f_mm, angles, kernels)
+    groups = [st, lay.control]
+    batches = linearise(groups, u)
     gh = GaussHelmert(batches, lay.n_unknown, points=list(lay.point_col.values()))
     if gh.redundancy < 0:
         raise AdjustmentError(f"the adjustment has {gh.n_cond} conditions for {lay.n_unknown} unknowns: "
                               "too little control for the datum")
-    point_unknowns = (np.array(list(lay.point_col.values()), dtype=np.int64)[:, None] + np.arange(3)).ravel()
+    point_unknowns = lay.points.columns().ravel()
     # options.accelerate: the iteration's fixed point by fewer steps (runtime/solve/secant.py);
     # the stopping rule is always the plain step's, and the last step is a plain one
     secant = Secant(point_unknowns) if block.options.accelerate else None
-    state = dict(u=u, lam=lam, batches=batches, first=True)
+    state = dict(u=u, batches=batches, first=True)
 
     def step() -> Step:
-        u, lam = state["u"], state["lam"]
-        batches = state["batches"] if state["first"] else _batches(models, lay, u, lam, f, angles, kernels, st)
+        u = state["u"]
+        batches = state["batches"] if state["first"] else linearise(groups, u)
         state["first"] = False
         try:
             du, Ks = gh.solve(batches)
         except np.linalg.LinAlgError:
             raise AdjustmentError("the normal equations are singular: the datum is not fixed (too little control, "
                                   "or a part of the block not connected to it)") from None
-        state["x"] = np.concatenate([u, (lam - st.obs).ravel()]) if secant is not None else None  # the secant's state
+        state["x"] = np.concatenate([u, (st.lam - st.obs).ravel()]) if secant is not None else None  # the secant's
         u = u + du
         alpha = batches[0].A
         v = corrections_of(st.cov, alpha, Ks[0])
+        st.lam = st.obs + v
         (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), st.ones, angles=u[st.mcols[:, 3:6]])
         t = u[st.mcols[:, 6]]
         # the paper's M_x, M_y, M_z: the corrections of the space coordinates (alpha V) on the ground
         corr = np.einsum("nij,nj->ni", M0[st.seg], np.einsum("nij,nj->ni", alpha, v)) / t[st.seg][:, None]
         omega = gh.omega(batches, Ks)
         M = tuple(float(x) for x in np.sqrt(np.mean(corr**2, axis=0)))
-        state.update(u=u, lam=st.obs + v, v=v, batches=batches, omega=omega,
+        state.update(u=u, v=v, batches=batches, omega=omega,
                      sigma0=float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan"))
         return Step(u[point_unknowns].reshape(-1, 3), float(np.abs(du[point_unknowns]).max()), state["sigma0"], M)
 
@@ -225,13 +224,13 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
             return
         nxt = secant.next(state["x"], np.concatenate([state["u"], state["v"].ravel()]))
         n = len(state["u"])
-        state["u"], state["lam"] = nxt[:n], st.obs + nxt[n:].reshape(state["v"].shape)
+        state["u"], st.lam = nxt[:n], st.obs + nxt[n:].reshape(state["v"].shape)
         if log and secant.gamma is not None:
             log(f"  secant step, gamma {secant.gamma:.4f}")
 
     out = iterate(step, u[point_unknowns], block.options.max_iterations, block.options.tolerance_m, log, extrapolate)
-    u, lam, batches, omega, sigma0 = (state[k] for k in ("u", "lam", "batches", "omega", "sigma0"))
-    lam_d = {m.id: lam[st.first[j]:st.first[j + 1]].copy() for j, m in enumerate(models)}
+    u, batches, omega, sigma0 = (state[k] for k in ("u", "batches", "omega", "sigma0"))
+    lam_d = {m.id: st.lam[st.first[j]:st.first[j + 1]].copy() for j, m in enumerate(models)}
     rows = {m.id: slice(int(st.first[j]), int(st.first[j + 1])) for j, m in enumerate(models)}
     return Solution(lay, u, lam_d, {m.id: lam_d[m.id] - m.obs for m in models}, gh, batches, rows,
                     out.history, out.converged, sigma0, gh.redundancy, omega)
