@@ -62,6 +62,7 @@ bench: $(STAMP)
 	$(PY) bench/kernels_py.py | tee build/bench/kernels_py.md
 	$(PY) bench/adjust.py --sizes $(BENCH_SIZES) --reps 3 --reps-large 3 --ipopt-max 400 \
 	  --json build/bench/adjust.json | tee build/bench/adjust.md
+	$(PY) bench/factorisation.py | tee build/bench/factorisation.md
 
 # The embedding example on the generated C kernels.
 embed:
