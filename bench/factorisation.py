@@ -2,7 +2,7 @@
 against maintained sparse solvers, on the same matrices in the same run.
 
     .venv/bin/python bench/factorisation.py [--sizes 40,400,1600] [--methods developed,bundle,classical]
-        [--reps 5] [--cap 10]
+        [--reps 5] [--cap 5]
 
 For each block (bench/adjust.py's, from its cache) and method the adjustment runs once with
 runtime/schur.py's PointSchur recording what its fronts are given (a subclass that wraps
@@ -41,6 +41,7 @@ for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
 import argparse  # noqa: E402
+import atexit  # noqa: E402
 import contextlib  # noqa: E402
 import ctypes  # noqa: E402
 import statistics  # noqa: E402
@@ -152,19 +153,23 @@ class Csc:
 
 
 @contextlib.contextmanager
-def quiet_stdout():
-    """fd 1 to /dev/null (MUMPS prints its banner from C on every termination)."""
+def quiet():
+    """fds 1 and 2 to /dev/null: MUMPS prints its banner from C on every termination, and
+    CasADi's ldl a warning per zero pivot (its wrong solution shows in the residual)."""
     sys.stdout.flush()
-    saved = os.dup(1)
+    sys.stderr.flush()
+    saved = [os.dup(1), os.dup(2)]
     null = os.open(os.devnull, os.O_WRONLY)
     os.dup2(null, 1)
+    os.dup2(null, 2)
     try:
         yield
     finally:
-        ctypes.CDLL(None).fflush(None)  # C's buffered stdout, into /dev/null before fd 1 is back
-        os.dup2(saved, 1)
-        os.close(saved)
-        os.close(null)
+        ctypes.CDLL(None).fflush(None)  # C's buffered output, into /dev/null before the fds are back
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        for fd in saved + [null]:
+            os.close(fd)
 
 
 class Candidate:
@@ -173,6 +178,7 @@ class Candidate:
     name = ""
     definite_only = False
     matrix_rhs = True
+    pinned = True  # in the bench extra (or CasADi, a runtime dependency): installs with the README's set-up
 
     def setup(self, csc: Csc, data) -> None:
         self.csc = csc
@@ -238,6 +244,7 @@ class CholmodCandidate(Candidate):
         self.mode = mode
         self.name = f"CHOLMOD {mode} (scikit-sparse; numeric only)"
         self.definite_only = mode == "supernodal"
+        self.pinned = False  # builds only against the system's SuiteSparse (libsuitesparse-dev)
 
     def setup(self, csc, data):
         from sksparse.cholmod import analyze
@@ -296,8 +303,17 @@ def candidates() -> tuple[list[Candidate], list[str]]:
 # -- timing ---------------------------------------------------------------------------
 
 
+def _silence_exit() -> None:
+    """MUMPS's banner from the CasADi objects freed at exit: after the tables, not into them."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    null = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(null, 1)
+    os.dup2(null, 2)
+
+
 def _quiet(c):
-    return quiet_stdout() if getattr(c, "plugin", None) == "mumps" else contextlib.nullcontext()
+    return quiet() if isinstance(c, CasadiCandidate) else contextlib.nullcontext()
 
 
 def measure(cap: dict, reps: int, limit: float) -> tuple[list[dict], dict]:
@@ -366,6 +382,7 @@ def measure(cap: dict, reps: int, limit: float) -> tuple[list[dict], dict]:
             continue
         e["median"] = statistics.median(e["times"])
         e["total"] = e["median"] + (t_scatter if "cand" in e else 0.0)
+        e["pinned"] = e["cand"].pinned if "cand" in e else None
         x = x_h if e is entries[0] else e.get("x")
         if x is not None:
             e["residual"] = float(np.linalg.norm(S @ x - rhs) / rnorm)
@@ -407,7 +424,8 @@ def selected_inversion(cap, fronts, ps, n, entries, reps, limit) -> dict:
         dt, diag = hand()
         times.append(dt)
     out = {"hand": statistics.median(times)}
-    ok = [e for e in entries if "cand" in e and "median" in e and e["cand"].matrix_rhs and e.get("residual", 1) < 1e-6]
+    ok = [e for e in entries if "cand" in e and "median" in e and e["cand"].matrix_rhs and e["cand"].pinned
+          and not e["wrong"]]
     if not ok:
         return out
     best = min(ok, key=lambda e: e["median"])
@@ -415,13 +433,14 @@ def selected_inversion(cap, fronts, ps, n, entries, reps, limit) -> dict:
     sign = -1.0 if fronts.definite else 1.0
     with _quiet(c):
         c.run(c.csc.data(cap["vals"]), np.zeros(n))  # factored at these values
+        scale = float(np.abs(diag).max())
         done, worst, t0 = 0, 0.0, time.perf_counter()
         while done < n and time.perf_counter() - t0 < limit:
             j = np.arange(done, min(n, done + CHUNK))
             B = np.zeros((n, len(j)))
             B[j, np.arange(len(j))] = 1.0
             X = sign * np.asarray(c.cols(B)).reshape(n, len(j))
-            worst = max(worst, float(np.max(np.abs(X[j, np.arange(len(j))] - diag[j]) / np.abs(diag[j]))))
+            worst = max(worst, float(np.max(np.abs(X[j, np.arange(len(j))] - diag[j]))) / scale)
             done += len(j)
         spent = time.perf_counter() - t0
     out.update(lib=best["name"], lib_time=spent * n / done, columns=done, diag_diff=worst)
@@ -440,11 +459,12 @@ def main() -> None:
     ap.add_argument("--sizes", default="40,400,1600")
     ap.add_argument("--methods", default="developed,bundle,classical")
     ap.add_argument("--reps", type=int, default=5)
-    ap.add_argument("--cap", type=float, default=10.0,
+    ap.add_argument("--cap", type=float, default=5.0,
                     help="a candidate whose first run takes longer is run once more only; also the time "
                          "given to the columns of S^-1 before extrapolating")
     ap.add_argument("--cache", default=os.path.join(tempfile.gettempdir(), "phototri-bench-blocks"))
     a = ap.parse_args()
+    atexit.register(_silence_exit)
     cache = Path(a.cache)
     cache.mkdir(parents=True, exist_ok=True)
     results = []
@@ -461,20 +481,23 @@ def main() -> None:
                   f"{_ms(entries[0]['median'])} ms", file=sys.stderr, flush=True)
     missing = results[0][3]["missing"] if results else []
     print("Per block: the hand-made factor + solve of S against the fastest maintained library that "
-          "solved it (residual < 1e-6), and the selected inversion against that library's columns of "
-          "S^-1; ratio = library / hand-made (> 1.5: the hand-made wins by more than 1.5x). Details "
-          "below.\n")
+          "installs with the README's set-up and solved it (residual < 1e-6), and CHOLMOD's best (scikit-sparse, "
+          "where present); the selected inversion against the columns of S^-1 (fastest such library with a "
+          "matrix right-hand side). ratio = library / hand-made (> 1.5: the hand-made wins by more than "
+          "1.5x). Details below.\n")
     print("| models | method | S: n, hand-made | factor + solve [ms] hand-made | fastest library | its [ms] | "
-          "ratio | selected inversion [ms] hand-made | columns [ms] | ratio |")
-    print("|---:|---|---|---:|---|---:|---:|---:|---:|---:|")
+          "ratio | CHOLMOD ratio | selected inversion [ms] hand-made | columns [ms] | ratio |")
+    print("|---:|---|---|---:|---|---:|---:|---:|---:|---:|---:|")
     for n_models, method, entries, info in results:
         ok = [e for e in entries[2:] if "ratio" in e and not e["wrong"]]
-        best = min(ok, key=lambda e: e["total"]) if ok else None
+        best = min([e for e in ok if e["pinned"]], key=lambda e: e["total"], default=None)
+        chol = min([e for e in ok if not e["pinned"]], key=lambda e: e["total"], default=None)
         s = info["selinv"]
         lib = f"{best['name']} | {_ms(best['total'])} | {best['ratio']:.2f}" if best else "none | | "
+        cm = f"{chol['ratio']:.2f}" if chol else "—"
         cols = f"{_ms(s['lib_time'])} | {s['lib_time'] / s['hand']:.1f}" if "lib" in s else " | "
         print(f"| {n_models} | {method} | {info['n']}, {info['kind']} | {_ms(entries[0]['median'])} | {lib} | "
-              f"{_ms(s['hand'])} | {cols} |")
+              f"{cm} | {_ms(s['hand'])} | {cols} |")
     print()
     print(f"Factor + solve of the last iteration's reduced system S, median of {a.reps} after a warm-up "
           "[ms]; a library's time includes the CSC scatter (its own row); ratio = library / hand-made "
@@ -499,7 +522,7 @@ def main() -> None:
     print("\nSelected inversion (the cofactors' entries of S^-1 on every cluster's pairs): hand-made "
           "selected_inverse() + its entries, median [ms]; no candidate offers one: the columns of S^-1 by "
           f"the fastest candidate with a matrix right-hand side, {CHUNK} at a time, timed for --cap s and "
-          "extrapolated to all n; diff: largest relative difference of the diagonal.\n")
+          "extrapolated to all n; diff: largest difference of the diagonal / its largest entry.\n")
     print("| models | method | hand-made [ms] | library (columns) | columns [ms] | ratio | diag diff |")
     print("|---:|---|---:|---|---:|---:|---:|")
     for n_models, method, _, info in results:
