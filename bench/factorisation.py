@@ -5,7 +5,7 @@ against maintained sparse solvers, on the same matrices in the same run.
         [--reps 5] [--cap 5]
 
 For each block (bench/adjust.py's, from its cache) and method the adjustment runs once with
-runtime/schur.py's PointSchur recording what its fronts are given (a subclass that wraps
+runtime/solve/schur.py's PointSchur recording what its fronts are given (a subclass that wraps
 its fronts' factor_placed and solve; the runtime is not changed): the values of S (the
 developed method's S' from its null space where it takes one) and the right-hand side of
 the last iteration. From them, S as a scipy.sparse CSC (its triplets: every pair within a
@@ -57,8 +57,9 @@ import scipy.sparse.linalg as spla  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from adjust import block_dir  # noqa: E402  (the bench's own blocks)
 
-from phototri.runtime import gauss_helmert, linalg, pipeline, schur  # noqa: E402
-from phototri.runtime.block import read_block  # noqa: E402
+from phototri.runtime import pipeline  # noqa: E402
+from phototri.runtime.solve import gauss_helmert, linalg, schur  # noqa: E402
+from phototri.runtime.io.block import read_block  # noqa: E402
 
 CHUNK = 256  # columns per solve for the columns of S^-1
 
