@@ -87,8 +87,8 @@ def _adjust(args) -> int:
     if not args.quiet:
         print(output.report_md(res, output.report_json(res)) if args.print_report else
               f"wrote {out}: {res.method}, sigma0 {res.adjusted.sigma0:.3f}, {len(res.adjusted.history)} iterations, "
-              + (f"check m_x {res.check['m_x']:.3f} m_y {res.check['m_y']:.3f} m_z {res.check['m_z']:.3f} m"
-                 if res.check["n"] else "no check points"))
+              + (f"check m_x {res.check.m_x:.3f} m_y {res.check.m_y:.3f} m_z {res.check.m_z:.3f} m"
+                 if res.check.n else "no check points"))
     return 0
 
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from ..generated.python import ANGLE_NAMES
 from .errors import AdjustmentError
-from .io.block import Block, to_input_axes
+from .io.block import Block
 from .io.corrections import correct
 from .kernels.evaluate import Kernels
 from .methods import registry
@@ -25,9 +25,9 @@ from .methods.result import Adjusted
 from .models.formation import StereoModel, build_models, model_points, orient_models
 from .models.start import Start, starting_values
 from .quality import geometry, reliability
+from .quality.check_points import CheckPoints, check_points
 from .quality.stats import sigma0_test
 
-CHECK_FLAG_SIGMAS = 4.0  # a check point's error beyond this many predicted sigmas is flagged
 METHODS = tuple(registry.METHODS)
 
 
@@ -38,7 +38,7 @@ class Result:
     models: list[StereoModel]
     start: Start
     adjusted: Adjusted
-    check: dict
+    check: CheckPoints
     chi2: dict
     flying_height: float
     warnings: list[str]
@@ -141,26 +141,3 @@ def run(block: Block, method: str = "developed", kernels: Kernels | None = None,
     return Result(block=block, method=method, models=models, start=start, adjusted=adj, check=check,
                   chi2=sigma0_test(adj.sigma0, adj.redundancy), flying_height=H, warnings=warnings, timings=timings,
                   geometry=conditioning)
-
-
-def check_points(block: Block, adj: Adjusted, H: float) -> dict:
-    rows = []
-    for pid, g in sorted(block.check().items()):
-        if pid not in adj.points:
-            continue
-        # errors and sigmas in the block's own ground axes
-        d = to_input_axes(block.options.axes, adj.points[pid] - np.array(g.xyz))
-        cov = adj.point_cov.get(pid)
-        s = to_input_axes(block.options.axes, np.sqrt(np.diag(cov))) if cov is not None else np.full(3, np.nan)
-        rows.append({"point_id": pid, "d": d, "sigma": s,
-                     "flag": bool(np.any(np.abs(d) > CHECK_FLAG_SIGMAS * s)) if cov is not None else False})
-    if not rows:
-        return {"n": 0, "m_x": None, "m_y": None, "m_z": None, "m_z_over_H": None, "points": rows,
-                "sigma": [None, None, None]}
-    d = np.array([r["d"] for r in rows])
-    s = np.array([r["sigma"] for r in rows])
-    m = np.sqrt(np.mean(d**2, axis=0))
-    sig = np.sqrt(np.mean(s**2, 0))
-    return {"n": len(rows), "m_x": float(m[0]), "m_y": float(m[1]), "m_z": float(m[2]),
-            "m_z_over_H": float(m[2] / H), "points": rows,
-            "sigma": [float(v) if np.isfinite(v) else None for v in sig]}

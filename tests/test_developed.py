@@ -204,8 +204,8 @@ def test_predicted_sigmas_and_sigma0_over_50_seeds(tmp_path):
         d, _ = _block(tmp_path, f"s{seed}", preset="paper-1", seed=seed, distortion_mm=0.0, smear_mm=0.0)
         res = pipeline.run(read_block(d))
         s0.append(res.adjusted.sigma0)
-        err += [p["d"] for p in res.check["points"]]
-        sig += [p["sigma"] for p in res.check["points"]]
+        err += [p.d for p in res.check.points]
+        sig += [p.sigma for p in res.check.points]
     ratio = np.sqrt(np.mean(np.square(err), 0)) / np.sqrt(np.mean(np.square(sig), 0))
     assert np.all(np.abs(ratio - 1) < 0.25), ratio
     assert 1.25 < np.mean(s0) < 1.55 and 0.15 < np.std(s0) < 0.35, (np.mean(s0), np.std(s0))
@@ -259,9 +259,9 @@ def test_adjust_example_from_the_command_line_writes_every_file(tmp_path):
 def test_real_whu_block(tmp_path):
     """Two strips of film photos measured by people (tests/data/whu-block/SOURCE.md)."""
     res = pipeline.run(read_block(ROOT / "tests" / "data" / "whu-block"))
-    assert res.adjusted.converged and res.check["n"] == 3
+    assert res.adjusted.converged and res.check.n == 3
     # measured: m_x 0.051, m_y 0.175, m_z 0.161 m at H = 390 m; guard against a regression
-    assert res.check["m_x"] < 0.1 and res.check["m_y"] < 0.25 and res.check["m_z"] < 0.25
+    assert res.check.m_x < 0.1 and res.check.m_y < 0.25 and res.check.m_z < 0.25
     assert 300 < res.flying_height < 500
 
 
@@ -341,7 +341,7 @@ def test_a_mistyped_check_coordinate_stands_out(tmp_path):
 
     _edit_csv(d / "ground_points.csv", typo)
     res = pipeline.run(read_block(d))
-    flagged = [p["point_id"] for p in res.check["points"] if p["flag"]]
+    flagged = [p.point_id for p in res.check.points if p.flag]
     assert flagged == [typo.point]
 
 

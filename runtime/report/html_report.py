@@ -126,10 +126,10 @@ def report_html(res, rep: dict, figures: dict[str, bytes], extra_sections: list[
                  f"over {c['n']} check points (H = {res.flying_height:.0f} m); predicted sigma (RMS) "
                  f"{_f(c['sigma_x'])}, {_f(c['sigma_y'])}, {_f(c['sigma_z'])} m. Flagged (an error above 4 "
                  f"predicted sigmas): {_e(', '.join(c['flagged']) or 'none')}.</p>")
-        pts = res.check["points"]
+        pts = res.check.points
         P.append(_table(["point", "dX [m]", "dY [m]", "dZ [m]", "sigma X", "sigma Y", "sigma Z", "flagged"],
-                        [[r["point_id"], *(_f(v) for v in r["d"]), *(_f(v) for v in r["sigma"]),
-                          "yes" if r["flag"] else ""] for r in pts], [r["flag"] for r in pts]))
+                        [[r.point_id, *(_f(v) for v in r.d), *(_f(v) for v in r.sigma),
+                          "yes" if r.flag else ""] for r in pts], [r.flag for r in pts]))
     P.append("<h2>Figures</h2>")
     for name, cap in CAPTIONS.items():
         png = figures.get(f"figures/{name}.png")

@@ -73,7 +73,7 @@ def files(res: Result, figures: bool = True) -> dict[str, str | bytes]:
     an = res.angle_names
     adj = res.adjusted
     roles = {p: g.role for p, g in b.ground.items()}
-    check = {r["point_id"]: r for r in res.check["points"]}
+    check = {r.point_id: r for r in res.check.points}
     out = {}
 
     rows = []
@@ -82,7 +82,7 @@ def files(res: Result, figures: bool = True) -> dict[str, str | bytes]:
         cov = adj.point_cov.get(p)
         s = _sd(cov_to_input_axes(axes, cov)) if cov is not None else [float("nan")] * 3
         c = check.get(p)
-        extra = [*c["d"], int(c["flag"])] if c else ["", "", "", ""]
+        extra = [*c.d, int(c.flag)] if c else ["", "", "", ""]
         rows.append([p, *x, *s, roles.get(p, "tie"), *extra])
     out["points.csv"] = _csv(["point_id", "X", "Y", "Z", "sigma_X", "sigma_Y", "sigma_Z", "role",
                               "dX", "dY", "dZ", "flagged"], rows)
@@ -151,10 +151,9 @@ def report_json(res: Result) -> dict:
         "sigma0_note": adj.sigma0_note,
         "redundancy": adj.redundancy,
         "chi2_test": res.chi2,
-        "check": {"n": chk["n"], "m_x": chk["m_x"], "m_y": chk["m_y"], "m_z": chk["m_z"],
-                  "m_z_over_H": chk["m_z_over_H"], "sigma_x": chk["sigma"][0], "sigma_y": chk["sigma"][1],
-                  "sigma_z": chk["sigma"][2],
-                  "flagged": [r["point_id"] for r in chk["points"] if r["flag"]]},
+        "check": {"n": chk.n, "m_x": chk.m_x, "m_y": chk.m_y, "m_z": chk.m_z,
+                  "m_z_over_H": chk.m_z_over_H, "sigma_x": chk.sigma[0], "sigma_y": chk.sigma[1],
+                  "sigma_z": chk.sigma[2], "flagged": chk.flagged},
         "flying_height_m": res.flying_height,
         "settings": {"angles": b.options.angles_name, "axes": b.options.axes, "f_mm": b.camera.f_mm,
                      "x0_mm": b.camera.x0_mm, "y0_mm": b.camera.y0_mm, "sigma_mm": b.camera.sigma_mm,
@@ -212,9 +211,9 @@ def report_md(res: Result, rep: dict) -> str:
               f"predicted sigma (RMS) {f3(c['sigma_x'])}, {f3(c['sigma_y'])}, {f3(c['sigma_z'])} m", "",
               "| point | dX [m] | dY [m] | dZ [m] | sigma X | sigma Y | sigma Z | flagged |",
               "|---|---|---|---|---|---|---|---|"]
-        L += [f"| {r['point_id']} | {r['d'][0]:.3f} | {r['d'][1]:.3f} | {r['d'][2]:.3f} | {f3(r['sigma'][0])} | "
-              f"{f3(r['sigma'][1])} | {f3(r['sigma'][2])} | {'**yes**' if r['flag'] else ''} |"
-              for r in res.check["points"]]
+        L += [f"| {r.point_id} | {r.d[0]:.3f} | {r.d[1]:.3f} | {r.d[2]:.3f} | {f3(r.sigma[0])} | "
+              f"{f3(r.sigma[1])} | {f3(r.sigma[2])} | {'**yes**' if r.flag else ''} |"
+              for r in res.check.points]
     L += [""] + reliability.report_md(rep["reliability"])
     L += ["## Coordinate catalogue", "", "| point | role | X [m] | Y [m] | Z [m] | sigma X | sigma Y | sigma Z |",
           "|---|---|---|---|---|---|---|---|"]

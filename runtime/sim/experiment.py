@@ -75,8 +75,8 @@ def replicate(setting: str, index: int, methods=METHODS) -> dict:
                 out[method] = {"error": f"{type(e).__name__}: {e}"}
                 continue
             c = res.check
-            out[method] = {"m": [c["m_x"], c["m_y"], c["m_z"]], "m_z_over_H": c["m_z_over_H"], "n": c["n"],
-                           "sigma": c["sigma"], "iterations": len(res.adjusted.history) if method != "polynomial"
+            out[method] = {"m": [c.m_x, c.m_y, c.m_z], "m_z_over_H": c.m_z_over_H, "n": c.n,
+                           "sigma": list(c.sigma), "iterations": len(res.adjusted.history) if method != "polynomial"
                            else None, "sigma0": res.adjusted.sigma0,
                            "points": {p: res.points[p].tolist() for p in block.check()}}
     return {"setting": setting, "replicate": index, "seed": seed_of(setting, index), "methods": out}
