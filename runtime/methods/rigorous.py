@@ -103,6 +103,14 @@ def _rotation(angles, a, kernels):
     return M, dM.reshape(3, 3, 3).transpose(2, 0, 1)  # dM[k] = dM/da_k
 
 
+@dataclass(frozen=True)
+class Details:
+    """What the rigorous method keeps beyond the common result."""
+
+    rho: dict[str, np.ndarray]   # per model: the re-solved relative orientation (by, bz, three angles)
+    lam: dict[str, np.ndarray]   # per model: the adjusted image coordinates (n, 4) [mm]
+
+
 def solve(prob: Problem) -> Adjusted:
     block, models, start, kernels = prob.block, prob.models, prob.start, prob.kernels
     link_rotations, efficient_triangulation = prob.link_rotations, prob.efficient_triangulation
@@ -256,7 +264,7 @@ def solve(prob: Problem) -> Adjusted:
                                   {p: cov[("photo", p)] for p in lay.photo_col}, kernels, right)
     elements = {m.id: ModelElements(u[lay.model_columns(m)].copy(), np.sqrt(np.diag(cov[("model", m.id)])))
                 for m in models}
-    details = {"rho": {m.id: orients[m.id].rho for m in models}, "lam": lam}
+    details = Details({m.id: orients[m.id].rho for m in models}, lam)
     return Adjusted(method="rigorous", points={p: u[c:c + 3].copy() for p, c in lay.point_col.items()},
                     point_cov={p: cov[("point", p)] for p in lay.point_col}, photos=photos, models=elements,
                     residuals=residuals, sigma0=sigma0, redundancy=redundancy, n_conditions=gh.n_cond,
