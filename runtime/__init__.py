@@ -6,7 +6,7 @@ io (the block), kernels (the generated code), solve (the Gauss-Helmert engine), 
 quality (tests and reliability), then pipeline.py (a block to a result), report (the
 outputs), sim (simulation and the experiment) and cli.py."""
 
-# numpy imports numpy.ma lazily, on the first call of np.median or np.unique (11 ms, a third
-# of a 4-model adjustment): it comes with the runtime's other imports instead, so that the
-# first adjustment in a process does not pay for it inside its relative orientation
+# numpy imports numpy.ma lazily, on the first call of np.median or np.unique: it comes with
+# the runtime's other imports instead, so that the first adjustment in a process does not
+# pay for it inside its relative orientation (a large share of a small block's time)
 import numpy.ma  # noqa: E402,F401

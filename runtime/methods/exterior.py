@@ -17,8 +17,7 @@ def exterior_from_models(block, models, model_angles, centres, centre_cov, kerne
     est: dict[str, dict[str, np.ndarray]] = {}
     if models:
         # every model's M0 in one call, then every photo's rotation (left M0, right M0 M_R) in
-        # another: three kernel calls a model took about 30 ms of the 400-model developed
-        # method's adjustment (profiled)
+        # another, not three kernel calls a model
         one = np.ones(len(models), dtype=np.int64)
         (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), one,
                                              angles=np.array([model_angles[m.id] for m in models], dtype=float))

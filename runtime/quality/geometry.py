@@ -52,8 +52,8 @@ def _angles(obs: np.ndarray, M_right: np.ndarray, f: float) -> np.ndarray:
 def ray_warnings(models, T: dict[str, np.ndarray], f: float, min_angle: float = MIN_RAY_ANGLE_DEG) -> list[str]:
     """Warnings for rays meeting at less than min_angle; GeometryError for a model point that
     does not exist (non-finite: parallel rays, or rays along the base). The angles of every
-    model at once; only a model with such a point takes a Python round (at 1600 models a
-    round per model cost 80 ms, the stacked angles 6 ms)."""
+    model at once; only a model with such a point takes a Python round (a round per model
+    would cost more than the angles themselves on a large block)."""
     out, bad = [], []
     if not models:
         return out

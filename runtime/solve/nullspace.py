@@ -41,8 +41,8 @@ from .linalg import unique_rows
 
 #: B_O counts as rank deficient when its smallest singular value, columns scaled to unit
 #: length, is below this times its largest: reduce() raises LinAlgError and the iteration
-#: goes to the Gauss-Helmert solve's sparse QR. On the 400-model bench block every group's
-#: ratio was between 0.70 and 0.81 (a scratch run).
+#: goes to the Gauss-Helmert solve's sparse QR. A regular group's ratio is of order one,
+#: far above this bound.
 RANK_TOL = 1e-10
 
 

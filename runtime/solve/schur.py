@@ -46,24 +46,17 @@ from .nullspace import NullSpace
 
 #: S is eliminated by nested-dissection fronts when its widest breadth-first level is
 #: wider than a leaf front and holds more than this fraction of S's variables: a compact
-#: block, whose levels are few and a whole block across. bench/schur_choice.py prints
-#: what this rests on; at the commit that added it, on the bench blocks (bundle,
-#: developed): 20 x 20, widest level 0.14 and 0.09 of S, the fronts need 0.30 and 0.37 of
-#: the levels' flops and took 0.76 and 0.75 of their time; 20 x 80 (long: 0.025 and
-#: 0.023), 0.66 and 0.77 of the flops, 1.02 and 0.86 of the time (an earlier scratch run:
-#: 1.11 and 1.00); 4 x 10 (levels at most a leaf wide), 2.2 and 2.5 times the flops, 1.04
-#: and 1.11 of the time. An S of at most a leaf (the 4-model strip's 30 and 43 variables)
-#: is one dense front with no ordering to find (0.97-1.03 of the levels' time). Both are
-#: exact eliminations: the choice is only one of speed.
+#: block, whose levels are few and a whole block across: there the fronts need a fraction
+#: of the levels' flops, on a long strip about as many. `bench/schur_choice.py` prints the
+#: flops and times of both on the bench blocks. An S of at most a leaf is one dense front
+#: with no ordering to find. Both are exact eliminations: the choice is only one of speed.
 WIDE_LEVEL = 1 / 16
 
 
 #: The projection-centre conditions are taken out of S by their null space from this many
 #: variables of S on; below, its setup and per-iteration steps cost about what the smaller
-#: definite elimination saves. bench/null_space.py (the developed method's whole run with
-#: and without, alternating in one process; two runs, at the commit that added it): 1 x 4
-#: models (43 variables) 1.26 and 1.17, 4 x 10 (412) 0.91 and 1.04, 6 x 10 (618) 1.04 and
-#: 1.01, 10 x 10 (1030) 0.82 and 0.90, 20 x 20 0.79, 20 x 80 0.70.
+#: definite elimination saves. `bench/null_space.py` times the developed method's whole run
+#: with and without, alternating in one process, over the block sizes around this bound.
 NULL_SPACE_FROM = 600
 
 
@@ -78,8 +71,7 @@ class NotCovered(Exception):
 #: Clusters whose Q blocks are all regular are inverted through Q^-1 and the point's 3 x 3
 #: normal matrix (_regular_inverse) from this many points of a cluster's shape on, the
 #: others by the LU inverse of D: below, its few dozen numpy calls cost more than the LU
-#: inverses they save (the 4-model strip's bundle: 4.3 against 2.9 ms without the accuracy
-#: estimate when every cluster took it, scratch). A larger value than any cluster: LU only.
+#: inverses they save. A larger value than any cluster: LU only.
 STRUCTURED_FROM = 64
 #: A 3 x 3 or smaller block counts as regular where its determinant exceeds this fraction
 #: of the product of its diagonal (Hadamard's bound for a definite matrix).
@@ -119,10 +111,7 @@ def _regular_inverse(D: np.ndarray, nK: int, parts) -> np.ndarray | None:
         D^-1 = [[Q^-1 - X B^T Q^-1, X], [X^T, -N^-1]]:
 
     k x k and 3 x 3 inverses by their adjugates and products with an inner size of 3, where
-    the LU inverse costs (nK + 3)^3 per point and a LAPACK call each. In an in-process A/B
-    (scratch, alternating, medians of 9) the adjustment stage without the accuracy estimate
-    took 0.85-0.97 of the LU route's time for the bundle at 400 models (three runs), 0.87 at
-    1600 (3 runs each), 0.93 for the developed method and 1.01 for the classical one at 400."""
+    the LU inverse costs (nK + 3)^3 per point and a LAPACK call each."""
     ns, sz, _ = D.shape
     Bp = D[:, :nK, nK:]
     Qi = np.zeros((ns, nK, nK))
@@ -148,7 +137,7 @@ def _eliminator(cliques, rows, cols, sn, n_sn: int, definite: int):
     """S's elimination by levels or by fronts (WIDE_LEVEL says which). Levels grown from a
     whole front only for a definite S (linalg.levels_of_cliques)."""
     # an S of at most a leaf is one front whatever its levels: they are not searched for
-    # (the search was a quarter of PointSchur's setup on the 4-model strip, the helper's scratch profile)
+    # (on a small block the search would be a large share of PointSchur's setup)
     level = None if len(sn) <= LEAF else levels_of_cliques(cliques, rows, cols, sn, n_sn, from_front=definite != 0)
     widest = np.bincount(level).max() if level is not None else 0
     if level is None or (widest > LEAF and widest > WIDE_LEVEL * len(sn)):
@@ -519,8 +508,7 @@ class PointSchur:
         (blocks, qvv, full Q_uu or None), or None when a group asked for has unknowns
         that share no front of S (then the caller solves for the columns)."""
         # each group a point's three unknowns in order, or camera unknowns only; the groups
-        # of one length at once (a few numpy calls each took 19-21 ms for the 400-model
-        # bundle's 2899 groups, 1.4 ms this way; scratch)
+        # of one length at once, not a few numpy calls per group
         by_len: dict[int, list] = {}
         for key, cols in unknown_groups.items():
             by_len.setdefault(len(cols), []).append(key)
