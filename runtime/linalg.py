@@ -1,9 +1,9 @@
 """The sparse bordered (KKT) system of the Gauss-Helmert adjustment: the general route on
 CasADi's sparse QR (below); the dense block elimination by levels (BlockTridiagonal),
 which the starting values' reduced system of the independent models (runtime/start.py)
-is factored with; and the BLAS/LAPACK access both it and the nested-dissection fronts of
-the points' elimination (runtime/multifrontal.py, runtime/schur.py: what the developed,
-classical and bundle adjustments take) build on.
+is factored with; and the dense Cholesky kernels (scipy.linalg's BLAS/LAPACK) both it and
+the nested-dissection fronts of the points' elimination (runtime/multifrontal.py,
+runtime/schur.py: what the developed, classical and bundle adjustments take) build on.
 
 Eq 9 as one symmetric indefinite system,
 
@@ -23,14 +23,13 @@ needed, a chunk at a time.
 
 from __future__ import annotations
 
-import ctypes
-import os
-from contextlib import contextmanager
 from functools import lru_cache
-from pathlib import Path
 
 import casadi as ca
 import numpy as np
+from scipy.linalg.blas import dsyrk, dtrsm
+from scipy.linalg.lapack import dpocon, dpotrf, dpotri
+from threadpoolctl import ThreadpoolController
 
 
 class KKT:
@@ -282,9 +281,8 @@ class BlockTridiagonal:
     2 n^3 + 2 n^2 m + 2 n m^2 -- and Sigma_i^-1 (potri) and W_i are formed only when
     selected_inverse() asks (once per adjustment, for its accuracy estimate: there they
     cost more than reusing the LU path's, less than the LU path's factorisations of the
-    iterations save). It needs the LAPACK routines of _lapack(); without them,
-    and for a level that turns out not definite (a rounding-level singular matrix), the
-    LU path above."""
+    iterations save). A level that turns out not definite (a rounding-level singular
+    matrix) sends the whole matrix to the LU path above."""
 
     def __init__(self, level, supernode, rows=None, cols=None, definite: int = 0):
         """rows, cols: the pattern; without them the caller places its entries itself
@@ -336,17 +334,16 @@ class BlockTridiagonal:
         D = [buf[self.d_off[i]:self.d_off[i] + size[i] * size[i]].reshape(size[i], size[i])
              for i in range(self.n_lev)]
         self.Sinv = self.W = self.L = self.V = None
-        lapack = _lapack() if self.definite else None
-        if lapack is not None:
+        if self.definite:
             try:
-                self._factor_cholesky(D, lapack)
+                self._factor_cholesky(D)
                 self.U = None  # selected_inverse() has W from V
                 return
             except _NotDefinite:
                 self.L = self.V = None
         self._factor_lu(D)
 
-    def _factor_cholesky(self, D, lapack) -> None:
+    def _factor_cholesky(self, D) -> None:
         """Raises _NotDefinite for a level that is not (numerically) definite, LinAlgError
         for a definite but singular one."""
         sign = float(self.definite)
@@ -356,18 +353,18 @@ class BlockTridiagonal:
             # triangle gets the update and then the factor in place, the upper keeps sign D_i
             Li = sign * D[i]
             if i:
-                lapack.syrk_lower(Li, self.V[i - 1])
+                syrk_lower(Li, self.V[i - 1])
             # the same singularity test as the LU path's, cond_1 of the equilibrated level,
             # by LAPACK's estimate from the factor of s M s, whose factor is s L
             s, anorm = _equilibration(symmetric_from_lower(Li))
-            if lapack.cholesky_lower(Li) != 0:
+            if cholesky_lower(Li) != 0:
                 raise _NotDefinite
-            if not lapack.rcond(s[:, None] * Li, anorm) * SINGULAR_CONDITION >= 1.0:
+            if not rcond(s[:, None] * Li, anorm) * SINGULAR_CONDITION >= 1.0:
                 raise np.linalg.LinAlgError("singular level")  # also a NaN estimate
             self.L.append(Li)
             if i + 1 < self.n_lev:
                 Vi = sign * self.U[i]
-                lapack.solve_lower(Li, Vi)
+                solve_lower(Li, Vi)
                 self.V.append(Vi)
 
     def _factor_lu(self, D) -> None:
@@ -402,20 +399,20 @@ class BlockTridiagonal:
     def _solve_cholesky(self, r: np.ndarray) -> np.ndarray:
         """M x = sign r by the block forward (L_i z_i = sign r_i - V_{i-1}^T z_{i-1}) and
         back (L_i^T x_i = z_i - V_i x_{i+1}) substitution."""
-        lapack, sign = _lapack(), float(self.definite)
+        sign = float(self.definite)
         z = []
         for i in range(self.n_lev):
             zi = sign * r[self.members[i]]
             if i:
                 zi -= self.V[i - 1].T @ z[i - 1]
-            lapack.solve_lower(self.L[i], zi)
+            solve_lower(self.L[i], zi)
             z.append(zi)
         x = np.empty_like(r)
         for i in range(self.n_lev - 1, -1, -1):
             xi = z[i]
             if i + 1 < self.n_lev:
                 xi -= self.V[i] @ xn
-            lapack.solve_lower(self.L[i], xi, transpose=True)
+            solve_lower(self.L[i], xi, transpose=True)
             x[self.members[i]] = xi
             xn = xi
         return x
@@ -425,12 +422,12 @@ class BlockTridiagonal:
         whose variables lie in the same or neighbouring levels; None if any pair does not."""
         n_lev, size, level, pos = self.n_lev, self.size, self.level, self.pos
         if self.L is not None:  # after a Cholesky factor(): Sigma_i^-1 = sign M_i^-1, W_i = Sigma_i^-1 U_i
-            lapack, sign = _lapack(), float(self.definite)
-            self.Sinv = [sign * lapack.inverse(Li) for Li in self.L]
+            sign = float(self.definite)
+            self.Sinv = [sign * cholesky_inverse(Li) for Li in self.L]
             # W_i = Sigma_i^-1 U_i = sign L_i^-T L_i^-1 U_i = L_i^-T V_i
             self.W = self.V
             for Li, Wi in zip(self.L, self.W):
-                lapack.solve_lower(Li, Wi, transpose=True)
+                solve_lower(Li, Wi, transpose=True)
             self.L = self.V = None  # what the LU path's solve() needs is at hand: the memory back
         # level i's rows of the inverse, [G_ii | G_i,i+1], one after the other in flat, each
         # block computed in its place (no lists of blocks to join: 40 MB at 1600 models)
@@ -464,153 +461,78 @@ class BlockTridiagonal:
         return g
 
 
-@lru_cache(maxsize=None)
-def _bundled_openblas() -> tuple:
-    """The OpenBLAS libraries that numpy's wheel bundles, loaded (ctypes.CDLL); () if none."""
-    # os.listdir and a test of the name, not Path.glob: the same files (*openblas*.so*) in
-    # 0.09 ms where the glob took 0.42, paid by a fresh process's first adjustment (a
-    # 4-model strip's adjustment stage is about 4 ms)
-    where = Path(np.__file__).resolve().parent.parent / "numpy.libs"
-    try:
-        names = sorted(os.listdir(where))
-    except OSError:
-        return ()
-    libs = []
-    for name in names:
-        at = name.find("openblas")
-        if at < 0 or ".so" not in name[at:]:
-            continue
-        try:
-            libs.append(ctypes.CDLL(str(where / name)))
-        except OSError:
-            continue
-    return tuple(libs)
+def cholesky_lower(A: np.ndarray) -> int:
+    """A's lower triangle <- its Cholesky factor L (A = L L^T), in place; the upper triangle
+    is neither read nor written. A C- or Fortran-contiguous (LAPACK then works on it, or on
+    its transpose's upper triangle, without a copy). LAPACK's info: 0, or > 0 where A is
+    not positive definite."""
+    if A.flags.f_contiguous:
+        _, info = dpotrf(A, lower=1, clean=0, overwrite_a=1)
+    else:
+        assert A.flags.c_contiguous
+        _, info = dpotrf(A.T, lower=0, clean=0, overwrite_a=1)
+    return info
 
 
-@lru_cache(maxsize=None)
-def _openblas():
-    """(get, set) of the thread count of the OpenBLAS that numpy's wheel bundles, or None
-    (another BLAS, or not found: then nothing is changed)."""
-    for lib in _bundled_openblas():
-        for get, set_ in (("scipy_openblas_get_num_threads64_", "scipy_openblas_set_num_threads64_"),
-                          ("openblas_get_num_threads64_", "openblas_set_num_threads64_"),
-                          ("openblas_get_num_threads", "openblas_set_num_threads")):
-            if hasattr(lib, get) and hasattr(lib, set_):
-                g, s = getattr(lib, get), getattr(lib, set_)
-                g.restype, s.restype, s.argtypes = ctypes.c_int, None, [ctypes.c_int]
-                return g, s
-    return None
+def _triangle(L: np.ndarray):
+    """L (whose lower triangle is read) as LAPACK takes it without a copy: L itself and
+    'lower' when Fortran-ordered, else its transpose and 'upper'."""
+    return (L, True) if L.flags.f_contiguous else (L.T, False)
 
 
-class _Lapack:
-    """The few BLAS/LAPACK routines the Cholesky elimination needs and numpy does not offer
-    (a triangular solve, a condition estimate from a Cholesky factor, the inverse from it),
-    called through their Fortran interface with 64-bit integers (numpy's wheels bundle an
-    ILP64 OpenBLAS; scipy is not a dependency of the runtime). Arrays are C-ordered, which
-    Fortran reads as their transposes: a lower triangular L (C) is the upper triangular
-    L^T (Fortran), hence the 'U's and the right-hand-side forms below."""
-
-    def __init__(self, trsm, pocon, potri, potrf, syrk):
-        self._trsm, self._pocon, self._potri, self._potrf, self._syrk = trsm, pocon, potri, potrf, syrk
-
-    @staticmethod
-    def _i(v):
-        return ctypes.byref(ctypes.c_int64(v))
-
-    def solve_lower(self, L: np.ndarray, B: np.ndarray, transpose: bool = False) -> None:
-        """B <- L^-1 B (L^-T B with transpose), in place; L lower triangular (n, n), B (n,)
-        or (n, k), both C-contiguous. B^T <- B^T L^-T is Fortran's B R^-1 with R = L^T."""
-        assert L.flags.c_contiguous and B.flags.c_contiguous and B.dtype == np.float64
-        n = L.shape[0]
-        k = B.shape[1] if B.ndim == 2 else 1
-        if n == 0 or k == 0:
-            return
-        one = ctypes.c_double(1.0)
-        self._trsm(b"R", b"U", b"T" if transpose else b"N", b"N", self._i(k), self._i(n), ctypes.byref(one),
-                   L.ctypes.data_as(ctypes.c_void_p), self._i(n), B.ctypes.data_as(ctypes.c_void_p),
-                   self._i(k), 1, 1, 1, 1)
-
-    def cholesky_lower(self, A: np.ndarray) -> int:
-        """A's lower triangle <- its Cholesky factor L (A = L L^T), in place; the upper
-        triangle is not touched (nor read). A symmetric, C-contiguous: Fortran's upper
-        triangle. LAPACK's info: 0, or > 0 where A is not positive definite."""
-        assert A.flags.c_contiguous and A.dtype == np.float64
-        n = A.shape[0]
-        info = ctypes.c_int64(0)
-        self._potrf(b"U", self._i(n), A.ctypes.data_as(ctypes.c_void_p), self._i(max(n, 1)), ctypes.byref(info), 1)
-        return info.value
-
-    def syrk_lower(self, C: np.ndarray, V: np.ndarray) -> None:
-        """C's lower triangle <- that of C - V^T V, in place (V (k, n), C (n, n), both
-        C-contiguous): Fortran's C_F - A A^T with A = V^T (n, k), on C_F's upper triangle."""
-        assert C.flags.c_contiguous and V.flags.c_contiguous and V.shape[1] == C.shape[0]
-        n, k = C.shape[0], V.shape[0]
-        if n == 0 or k == 0:
-            return
-        self._syrk(b"U", b"N", self._i(n), self._i(k), ctypes.byref(ctypes.c_double(-1.0)),
-                   V.ctypes.data_as(ctypes.c_void_p), self._i(n), ctypes.byref(ctypes.c_double(1.0)),
-                   C.ctypes.data_as(ctypes.c_void_p), self._i(n), 1, 1)
-
-    def rcond(self, L: np.ndarray, anorm: float) -> float:
-        """LAPACK's estimate of 1 / cond_1 of L L^T from its Cholesky factor L (C-contiguous),
-        ||L L^T||_1 = anorm given: O(n^2)."""
-        n = L.shape[0]
-        rc, info = ctypes.c_double(0.0), ctypes.c_int64(0)
-        work, iwork = np.empty(3 * n), np.empty(n, dtype=np.int64)
-        self._pocon(b"U", self._i(n), L.ctypes.data_as(ctypes.c_void_p), self._i(max(n, 1)),
-                    ctypes.byref(ctypes.c_double(anorm)), ctypes.byref(rc),
-                    work.ctypes.data_as(ctypes.c_void_p), iwork.ctypes.data_as(ctypes.c_void_p),
-                    ctypes.byref(info), 1)
-        return rc.value if info.value == 0 else float("nan")
-
-    def inverse(self, L: np.ndarray) -> np.ndarray:
-        """(L L^T)^-1 from its Cholesky factor L (lower triangular, C-contiguous)."""
-        n = L.shape[0]
-        A = L.copy()
-        info = ctypes.c_int64(0)
-        self._potri(b"U", self._i(n), A.ctypes.data_as(ctypes.c_void_p), self._i(max(n, 1)), ctypes.byref(info), 1)
-        if info.value != 0:
-            raise np.linalg.LinAlgError("singular Cholesky factor")
-        A = np.tril(A)  # the lower triangle (C) holds the inverse; the upper one is L's leftover
-        return A + np.tril(A, -1).T
-
-
-def openblas_routines(*routines: str) -> list | None:
-    """The ILP64 Fortran entry points of the given BLAS/LAPACK routines ("dtrsm", ...) in
-    numpy's bundled OpenBLAS (scipy_-prefixed in newer wheels), all from one library, or
-    None if it lacks any of them."""
-    for lib in _bundled_openblas():
-        for prefix in ("scipy_", ""):
-            names = [f"{prefix}{r}_64_" for r in routines]
-            if all(hasattr(lib, name) for name in names):
-                fns = [getattr(lib, name) for name in names]
-                for f in fns:
-                    f.restype = None
-                return fns
-    return None
-
-
-@lru_cache(maxsize=None)
-def _lapack():
-    """_Lapack on numpy's bundled OpenBLAS, or None (its symbols not found: the callers keep
-    their pure-numpy path)."""
-    fns = openblas_routines("dtrsm", "dpocon", "dpotri", "dpotrf", "dsyrk")
-    return _Lapack(*fns) if fns else None
-
-
-@contextmanager
-def single_threaded_blas():
-    """BLAS on one thread for the block elimination: its dense blocks are a few hundred
-    wide, where threads gain little, and on a busy machine OpenBLAS's spinning threads
-    made the 400-model elimination ten times slower (2 s -> 25 s, measured)."""
-    lib = _openblas()
-    if lib is None:
-        yield
+def solve_lower(L: np.ndarray, B: np.ndarray, transpose: bool = False) -> None:
+    """B <- L^-1 B (L^-T B with transpose), in place; L lower triangular (n, n), C- or
+    Fortran-ordered, B (n,) or (n, k) C-contiguous: the right-hand-side form on B^T,
+    B^T <- B^T L^-T, whose Fortran-ordered B^T is B's own storage."""
+    assert B.flags.c_contiguous and B.dtype == np.float64
+    if B.size == 0:
         return
-    get, set_ = lib
-    old = get()
-    set_(1)
-    try:
-        yield
-    finally:
-        set_(old)
+    a, lower = _triangle(L)
+    # op(a) must be L^T (L^-1 B) or L (L^-T B); a is L or L^T
+    dtrsm(1.0, a, B.reshape(1, -1) if B.ndim == 1 else B.T, side=1, lower=lower,
+          trans_a=int(lower != transpose), overwrite_b=1)
+
+
+def syrk_lower(C: np.ndarray, V: np.ndarray) -> None:
+    """C's lower triangle <- that of C - V^T V, in place (V (k, n) C-contiguous, C (n, n)
+    C- or Fortran-contiguous)."""
+    assert V.flags.c_contiguous and V.shape[1] == C.shape[0]
+    if C.size == 0 or V.shape[0] == 0:
+        return
+    assert C.flags.f_contiguous or C.flags.c_contiguous
+    c, lower = (C, True) if C.flags.f_contiguous else (C.T, False)
+    dsyrk(-1.0, V.T, beta=1.0, c=c, trans=0, lower=lower, overwrite_c=1)
+
+
+def rcond(L: np.ndarray, anorm: float) -> float:
+    """LAPACK's estimate of 1 / cond_1 of L L^T from its Cholesky factor L (lower triangle,
+    C- or Fortran-ordered), ||L L^T||_1 = anorm given: O(n^2). NaN if LAPACK fails."""
+    a, lower = _triangle(L)
+    rc, info = dpocon(a, anorm, uplo="L" if lower else "U")
+    return rc if info == 0 else float("nan")
+
+
+def cholesky_inverse(L: np.ndarray) -> np.ndarray:
+    """(L L^T)^-1 from its Cholesky factor L (lower triangle, C- or Fortran-ordered)."""
+    a, lower = _triangle(L)
+    inv, info = dpotri(a, lower=lower)
+    if info != 0:
+        raise np.linalg.LinAlgError("singular Cholesky factor")
+    # the triangle LAPACK wrote; the other one is the factor's leftover
+    return symmetric_from_lower(inv if lower else inv.T)
+
+
+@lru_cache(maxsize=None)
+def _thread_pools() -> ThreadpoolController:
+    """The loaded BLAS libraries' thread pools (numpy's and scipy's OpenBLAS), found once:
+    a controller per use inspects every loaded library again, and single_threaded_blas()
+    is entered in every iteration's factor, solve and cofactors."""
+    return ThreadpoolController()
+
+
+def single_threaded_blas():
+    """A context manager: BLAS on one thread for the block eliminations, the previous
+    counts restored on exit. Their dense blocks are a few hundred wide, where threads gain
+    little, and on a busy machine OpenBLAS's spinning threads made the 400-model
+    elimination ten times slower (2 s -> 25 s, measured)."""
+    return _thread_pools().limit(limits=1, user_api="blas")

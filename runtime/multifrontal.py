@@ -13,7 +13,7 @@ that V's subtree couples to, its boundary b) is dense:
     F = [[F_VV, F_Vb], [F_bV, F_bb]]   (S's entries in V's rows, plus the children's updates)
     M_VV = L L^T,  X = L^-1 M_Vb,  update to the parent  M_bb - X^T X        (M = sign S)
 
-by LAPACK (potrf through numpy, trsm), or for an indefinite matrix by the LU inverse of
+by LAPACK (potrf, trsm, syrk), or for an indefinite matrix by the LU inverse of
 F_VV (W = F_VV^-1 F_Vb, update F_bb - F_Vb^T W), the same per-block algebra as the level
 elimination's, with its singularity test on every pivot block. The ordering, the fronts
 and where every entry of S lands are worked out once per structure (the adjustments keep
@@ -21,9 +21,6 @@ it over their iterations); factor_placed() only sums values into place and elimi
 """
 
 from __future__ import annotations
-
-import ctypes
-from functools import lru_cache
 
 import numpy as np
 
@@ -194,68 +191,6 @@ def dissect(ptr, idx, weight: np.ndarray, leaf: int):
     return post
 
 
-class _Blas:
-    """The BLAS/LAPACK routines the fronts are eliminated with, in place on their storage
-    (numpy's wheels bundle an ILP64 OpenBLAS: 64-bit integers, Fortran interface, as
-    linalg._Lapack). A front is stored C-ordered, its own variables' rows (nv, fs): to
-    Fortran the (fs, nv) matrix [M_VV; M_bV] with leading dimension fs, of which the lower
-    triangle (the C upper one) is read and written, so that the whole elimination of a
-    front is potrf, trsm and syrk on that storage with no copies."""
-
-    def __init__(self, potrf, trsm, syrk, pocon):
-        self._potrf, self._trsm, self._syrk, self._pocon = potrf, trsm, syrk, pocon
-
-    @staticmethod
-    def _i(v):
-        return ctypes.byref(ctypes.c_int64(int(v)))
-
-    @staticmethod
-    def _p(a: np.ndarray, off: int = 0):
-        return ctypes.c_void_p(a.ctypes.data + 8 * int(off))
-
-    def potrf(self, R: np.ndarray, nv: int) -> int:
-        info = ctypes.c_int64(0)
-        self._potrf(b"L", self._i(nv), self._p(R), self._i(R.shape[1]), ctypes.byref(info), 1)
-        return info.value
-
-    def trsm_front(self, R: np.ndarray, nv: int) -> None:
-        """M_bV <- M_bV L^-T (the C block R[:, nv:] <- L^-1 R[:, nv:])."""
-        fs = R.shape[1]
-        self._trsm(b"R", b"L", b"T", b"N", self._i(fs - nv), self._i(nv), ctypes.byref(ctypes.c_double(1.0)),
-                   self._p(R), self._i(fs), self._p(R, nv), self._i(fs), 1, 1, 1, 1)
-
-    def syrk_update(self, R: np.ndarray, nv: int, C: np.ndarray) -> None:
-        """C <- C - X^T X, X = R[:, nv:], C's upper triangle (C order)."""
-        fs, m = R.shape[1], C.shape[0]
-        self._syrk(b"L", b"N", self._i(m), self._i(nv), ctypes.byref(ctypes.c_double(-1.0)), self._p(R, nv),
-                   self._i(fs), ctypes.byref(ctypes.c_double(1.0)), self._p(C), self._i(m), 1, 1)
-
-    def solve(self, R: np.ndarray, nv: int, z: np.ndarray, transpose: bool) -> None:
-        """z <- L^-1 z (L^-T z with transpose) in place, L the factor in R; z (nv,) or (nv, k)."""
-        k = z.shape[1] if z.ndim == 2 else 1
-        if nv == 0 or k == 0:
-            return
-        self._trsm(b"R", b"L", b"N" if transpose else b"T", b"N", self._i(k), self._i(nv),
-                   ctypes.byref(ctypes.c_double(1.0)), self._p(R), self._i(R.shape[1]), self._p(z), self._i(k),
-                   1, 1, 1, 1)
-
-    def rcond(self, Ls: np.ndarray, anorm: float) -> float:
-        """As linalg._Lapack.rcond, for a C-contiguous factor in the C upper triangle."""
-        n = Ls.shape[0]
-        rc, info = ctypes.c_double(0.0), ctypes.c_int64(0)
-        work, iwork = np.empty(3 * n), np.empty(n, dtype=np.int64)
-        self._pocon(b"L", self._i(n), self._p(Ls), self._i(max(n, 1)), ctypes.byref(ctypes.c_double(anorm)),
-                    ctypes.byref(rc), self._p(work), self._p(iwork), ctypes.byref(info), 1)
-        return rc.value if info.value == 0 else float("nan")
-
-
-@lru_cache(maxsize=None)
-def _blas():
-    """_Blas on numpy's bundled OpenBLAS, or None (then the LU path, in numpy)."""
-    fns = linalg.openblas_routines("dpotrf", "dtrsm", "dsyrk", "dpocon")
-    return _Blas(*fns) if fns else None
-
-
 class Multifrontal:
     """S (symmetric, fixed pattern: the entries (rows, cols), both triangles, and every pair
     within a row of each clique array) factored by fronts in nested-dissection order.
@@ -337,7 +272,16 @@ class Multifrontal:
         self.off, self.total = off, int(off[-1])
         tn = tn_g[grp]
         self._tn, self._gpos, self._grp, self._sub, self._gsize = tn, gpos, grp, sub, gsize
-        self._row = off[tn] + (bmap[tn, grp] + sub) * self.fsize[tn]
+        # a front's rows are stored as two C-ordered blocks, [M_VV] (nv, nv) then [M_Vb]
+        # (nv, fs - nv): each a whole array to LAPACK (Fortran reads its transpose), so that
+        # potrf, trsm and syrk work on them in place. A variable's row starts in both blocks,
+        # the second one's less nv (a column at >= nv lands at _row_b + at). The inverse
+        # (selected_inverse) keeps whole (nv, fs) rows: _row.
+        own_row, nv_t = bmap[tn, grp] + sub, self.nv[tn]
+        self._nv_at = nv_t
+        self._row_v = off[tn] + own_row * nv_t
+        self._row_b = off[tn] + nv_t * nv_t + own_row * (self.fsize[tn] - nv_t) - nv_t
+        self._row = off[tn] + own_row * self.fsize[tn]
         # _col[v * n_front + t]: variable v's column in front t (-1: not in it), flat
         at = np.ascontiguousarray(bmap.T.astype(np.int32))[grp]
         self._col = np.where(at >= 0, at + sub[:, None].astype(np.int32), np.int32(-1)).reshape(-1)
@@ -351,18 +295,18 @@ class Multifrontal:
         whose column lies in a front below its row's (the mirror of one stored) is not read:
         it goes to the slot self.total."""
         at = self._col[cols * self.n_front + self._tn[rows]]
-        return np.where(at >= 0, self._row[rows] + at, self.total)
+        place = np.where(at < self._nv_at[rows], self._row_v[rows], self._row_b[rows]) + at
+        return np.where(at >= 0, place, self.total)
 
     def factor_placed(self, place, vals) -> None:
         """Raises LinAlgError for a singular pivot block (a singular matrix; for an
         indefinite one possibly also a leading block singular where the matrix is not)."""
-        blas = _blas() if self.definite else None
-        if blas is not None:
+        if self.definite:
             self._buf = buf = linalg.summed_into(self._buf, self.total + 1, place, vals)
             if self.definite < 0:
                 np.negative(buf, out=buf)
             try:
-                self._factor_cholesky(buf, blas)  # in place: R's fronts are views of buf
+                self._factor_cholesky(buf)  # in place: R's fronts are views of buf
                 return
             except linalg._NotDefinite:
                 self.R = None
@@ -370,9 +314,11 @@ class Multifrontal:
         self._factor_lu(self._buf)
 
     def _assemble(self, buf, t, upd):
-        """Front t's own rows (a view of buf) and its update block, the children's updates added."""
-        nv, fs = self.nv[t], self.fsize[t]
-        R = buf[self.off[t]:self.off[t] + nv * fs].reshape(nv, fs)
+        """Front t's own rows, the blocks V (nv, nv) and b (nv, fs - nv) (views of buf), and
+        its update block, the children's updates added. The upper triangle of V is read."""
+        nv, fs, o = self.nv[t], self.fsize[t], self.off[t]
+        V = buf[o:o + nv * nv].reshape(nv, nv)
+        b = buf[o + nv * nv:o + nv * fs].reshape(nv, fs - nv)
         C = np.zeros((fs - nv, fs - nv))
         for c in self.kids[t]:
             U = upd[c]
@@ -380,50 +326,52 @@ class Multifrontal:
             runs = self.runs[c]
             for i, (u0, u1, p0, p1) in enumerate(runs):
                 if p0 < nv:  # rows of the parent's own variables: its stored rows, any column
-                    for v0, v1, q0, q1 in runs[i:]:
-                        R[p0:p1, q0:q1] += U[u0:u1, v0:v1]
+                    for v0, v1, q0, q1 in runs[i:]:  # (a run ends where the own variables do)
+                        if q0 < nv:
+                            V[p0:p1, q0:q1] += U[u0:u1, v0:v1]
+                        else:
+                            b[p0:p1, q0 - nv:q1 - nv] += U[u0:u1, v0:v1]
                 else:
                     for v0, v1, q0, q1 in runs[i:]:
                         C[p0 - nv:p1 - nv, q0 - nv:q1 - nv] += U[u0:u1, v0:v1]
-        return R, C
+        return V, b, C
 
-    def _factor_cholesky(self, buf, blas) -> None:
+    def _factor_cholesky(self, buf) -> None:
         """Raises _NotDefinite for a pivot block that is not (numerically) definite,
         LinAlgError for a definite but singular one (linalg's test, cond_1 of the
-        equilibrated block by LAPACK's estimate)."""
+        equilibrated block by LAPACK's estimate). Each front in place: V^T's lower triangle
+        (V's upper) <- L, b <- X = L^-1 M_Vb, and the update C <- C - X^T X (its upper)."""
         upd = [None] * self.n_front
         self.R, self.Sinv, self.W = [None] * self.n_front, None, None
         for t in range(self.n_front):
-            R, C = self._assemble(buf, t, upd)
-            nv = self.nv[t]
-            s, anorm = linalg._equilibration(linalg.symmetric_from_lower(R[:, :nv].T))
-            if blas.potrf(R, nv) != 0:
+            V, b, C = self._assemble(buf, t, upd)
+            L = V.T
+            s, anorm = linalg._equilibration(linalg.symmetric_from_lower(L))
+            if linalg.cholesky_lower(L) != 0:
                 self.R = None
                 raise linalg._NotDefinite
-            if not blas.rcond(R[:, :nv] * s[None, :], anorm) * linalg.SINGULAR_CONDITION >= 1.0:
+            if not linalg.rcond(s[:, None] * L, anorm) * linalg.SINGULAR_CONDITION >= 1.0:
                 self.R = None
                 raise np.linalg.LinAlgError("singular pivot block")  # also a NaN estimate
             if len(C):
-                blas.trsm_front(R, nv)
-                blas.syrk_update(R, nv, C)
+                linalg.solve_lower(L, b)
+                linalg.syrk_lower(C.T, b)
                 upd[t] = C
-            self.R[t] = R
+            self.R[t] = (L, b)
 
     def _factor_lu(self, buf) -> None:
         upd = [None] * self.n_front
         self.R = None
         self.Sinv, self.W = [None] * self.n_front, [None] * self.n_front
         for t in range(self.n_front):
-            R, C = self._assemble(buf, t, upd)
-            nv = self.nv[t]
-            Si = linalg.symmetric_from_lower(R[:, :nv].T)
+            V, B, C = self._assemble(buf, t, upd)
+            Si = linalg.symmetric_from_lower(V.T)
             Sinv = np.linalg.inv(Si)
             if not np.all(np.isfinite(Sinv)) or linalg._scaled_condition(Si, Sinv) > linalg.SINGULAR_CONDITION:
                 self.Sinv = self.W = None
                 raise np.linalg.LinAlgError("singular pivot block")
             self.Sinv[t] = Sinv
             if len(C):
-                B = R[:, nv:]
                 W = Sinv @ B
                 C -= B.T @ W
                 self.W[t] = W
@@ -433,23 +381,23 @@ class Multifrontal:
         """S^-1 r for r (n,) or (n, k), after factor_placed()."""
         n_t = self.n_front
         if self.R is not None:
-            blas, sign = _blas(), float(self.definite)
+            sign = float(self.definite)
             w = sign * np.asarray(r, dtype=float)
             z = [None] * n_t
             for t in range(n_t):
-                R, nv = self.R[t], self.nv[t]
+                L, X = self.R[t]
                 zt = w[self.vars[t]]
-                blas.solve(R, nv, zt, transpose=False)
-                if R.shape[1] > nv:
-                    w[self.bvars[t]] -= R[:, nv:].T @ zt
+                linalg.solve_lower(L, zt)
+                if X.shape[1]:
+                    w[self.bvars[t]] -= X.T @ zt
                 z[t] = zt
             x = np.empty_like(w)
             for t in range(n_t - 1, -1, -1):
-                R, nv = self.R[t], self.nv[t]
+                L, X = self.R[t]
                 xt = z[t]
-                if R.shape[1] > nv:
-                    xt -= R[:, nv:] @ x[self.bvars[t]]
-                blas.solve(R, nv, xt, transpose=True)
+                if X.shape[1]:
+                    xt -= X @ x[self.bvars[t]]
+                linalg.solve_lower(L, xt, transpose=True)
                 x[self.vars[t]] = xt
             return x
         w = np.array(r, dtype=float)
@@ -476,7 +424,6 @@ class Multifrontal:
         (stored with the fronts above),
 
             G_Vb = -Z G_bb,   G_VV = M_VV^-1 + Z G_bb Z^T."""
-        lapack = linalg._lapack()
         G = np.empty(self.total + 1)
         chol = self.R is not None
         # each front's whole inverse, [[G_VV, G_Vb], [G_bV, G_bb]], kept until its children
@@ -485,10 +432,10 @@ class Multifrontal:
         for t in range(self.n_front - 1, -1, -1):
             nv, fs = self.nv[t], self.fsize[t]
             if chol:
-                L = np.ascontiguousarray(np.triu(self.R[t][:, :nv]).T)
-                Ainv = lapack.inverse(L)
-                Z = np.ascontiguousarray(self.R[t][:, nv:])
-                lapack.solve_lower(L, Z, transpose=True)  # L^-T (L^-1 M_Vb)
+                L, X = self.R[t]
+                Ainv = linalg.cholesky_inverse(L)
+                Z = X.copy()
+                linalg.solve_lower(L, Z, transpose=True)  # L^-T (L^-1 M_Vb)
             else:
                 Ainv, Z = self.Sinv[t], self.W[t]
             Gt = G[self.off[t]:self.off[t] + nv * fs].reshape(nv, fs)

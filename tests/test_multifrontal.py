@@ -7,11 +7,9 @@ which narrow blocks take), to 1e-9."""
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import numpy as np
 import pytest
+from threadpoolctl import threadpool_info, threadpool_limits
 
 from phototri.runtime import gauss_helmert as GH
 from phototri.runtime import linalg, multifrontal, pipeline, schur
@@ -226,17 +224,33 @@ def test_adjustments_agree_with_the_level_elimination(block, method, monkeypatch
     assert abs(a.sigma0 - b.sigma0) <= 1e-9 * b.sigma0
 
 
-def test_the_bundled_openblas_is_bound_and_its_thread_count_restored():
-    """linalg binds the OpenBLAS that numpy's wheel bundles (numpy.libs/*openblas*.so*): the
-    fronts' and levels' potrf, trsm and syrk, and single_threaded_blas. Not found, the
-    eliminations keep their numpy paths, silently slower."""
-    where = Path(np.__file__).resolve().parent.parent / "numpy.libs"
-    if not where.is_dir() or not any("openblas" in n for n in os.listdir(where)):
-        pytest.skip("a numpy without a bundled OpenBLAS")
-    assert linalg._bundled_openblas()
-    assert linalg._lapack() is not None and multifrontal._blas() is not None
-    get, _ = linalg._openblas()
-    before = get()
-    with linalg.single_threaded_blas():
-        assert get() == 1
-    assert get() == before
+def _blas_threads() -> list[int]:
+    return [d["num_threads"] for d in threadpool_info() if d["user_api"] == "blas"]
+
+
+def test_blas_runs_single_threaded_in_the_eliminations_and_the_count_is_restored(monkeypatch, tmp_path):
+    """single_threaded_blas limits every loaded BLAS (numpy's and scipy's OpenBLAS) to one
+    thread through threadpoolctl and restores the previous counts on exit, also when the
+    body raises; the eliminations' dense kernels run inside it."""
+    with threadpool_limits(limits=2, user_api="blas"):  # a known count to come back to
+        before = _blas_threads()
+        assert before and all(n == 2 for n in before)
+        with linalg.single_threaded_blas():
+            assert _blas_threads() == [1] * len(before)
+        assert _blas_threads() == before
+        with pytest.raises(RuntimeError):
+            with linalg.single_threaded_blas():
+                raise RuntimeError
+        assert _blas_threads() == before
+        seen = []
+        orig = linalg.cholesky_lower
+
+        def spy(A):
+            seen.append(_blas_threads())
+            return orig(A)
+        monkeypatch.setattr(linalg, "cholesky_lower", spy)
+        d = tmp_path / "b"
+        simulate(d, preset="paper-1", strips=2, models=3, seed=3)
+        pipeline.run(read_block(d), method="bundle", full_correlation=False)
+        assert seen and all(threads == [1] * len(before) for threads in seen)
+        assert _blas_threads() == before

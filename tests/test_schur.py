@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from phototri.runtime import developed, linalg, pipeline, schur
+from phototri.runtime import developed, pipeline, schur
 from phototri.runtime import gauss_helmert as GH
 from phototri.runtime.block import read_block
 from phototri.runtime.kernels import Kernels
@@ -276,19 +276,15 @@ def _check_against_dense(bt, A, level, rng):
 
 
 @pytest.mark.parametrize("sign", [1, -1])
-@pytest.mark.parametrize("with_lapack", [True, False])
-def test_block_tridiagonal_definite_by_cholesky_or_without_lapack_by_lu(sign, with_lapack, monkeypatch):
-    """A definite matrix (either sign) by block Cholesky; without the LAPACK routines
-    (their lookup finding nothing) by the LU path, with the same results."""
-    if not with_lapack:
-        monkeypatch.setattr(linalg, "_lapack", lambda: None)
-    else:
-        assert linalg._lapack() is not None  # numpy's bundled OpenBLAS has them
+@pytest.mark.parametrize("cholesky", [True, False])
+def test_block_tridiagonal_definite_by_cholesky_or_not_told_by_lu(sign, cholesky):
+    """A definite matrix (either sign) by block Cholesky; not told it is definite
+    (definite=0), by the LU path, with the same results."""
     A, r, c, sn, level = _banded_definite()
     A = sign * A
-    bt = BlockTridiagonal(level, sn, r, c, definite=sign)
+    bt = BlockTridiagonal(level, sn, r, c, definite=sign if cholesky else 0)
     bt.factor(A[r, c])
-    assert (bt.L is not None) == with_lapack and (bt.Sinv is None) == with_lapack
+    assert (bt.L is not None) == cholesky and (bt.Sinv is None) == cholesky
     _check_against_dense(bt, A, level, np.random.default_rng(2))
 
 
@@ -302,9 +298,9 @@ def test_a_level_found_not_definite_falls_back_to_lu(monkeypatch):
     tried = []
     orig = BlockTridiagonal._factor_cholesky
 
-    def spy(self, D, lapack):
+    def spy(self, D):
         try:
-            orig(self, D, lapack)
+            orig(self, D)
         finally:
             tried.append(len(self.L))  # levels factored before it gave up
     monkeypatch.setattr(BlockTridiagonal, "_factor_cholesky", spy)
