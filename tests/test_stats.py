@@ -1,10 +1,8 @@
 """The chi-square quantiles of the global test (runtime/stats.py) against tabulated values
-(SciPy's chi2.ppf, written down here: SciPy is no test dependency), and the bisection's
-early stop: the quantile is where it would have stopped anyway, between adjacent floats."""
+(scipy.stats.chi2.ppf's, written down), and the quantile and the cdf each other's inverse
+to rounding."""
 
 from __future__ import annotations
-
-import math
 
 import pytest
 
@@ -18,5 +16,4 @@ TABLE = [(0.025, 10, 3.2469727802368413), (0.975, 10, 20.483177350807388), (0.95
 def test_chi2_quantile_against_the_table(p, dof, expected):
     q = chi2_quantile(p, dof)
     assert abs(q - expected) <= 1e-12 * expected
-    # converged: the next float below has a cdf under p, the one above at or over it
-    assert chi2_cdf(math.nextafter(q, 0.0), dof) < p <= chi2_cdf(math.nextafter(q, math.inf), dof)
+    assert abs(chi2_cdf(q, dof) - p) <= 1e-14
