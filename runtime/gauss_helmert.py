@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import linalg
 from .linalg import KKT, selected_inverse_blocktridiagonal
 from .schur import NotCovered, PointSchur
 
@@ -123,8 +124,8 @@ class GaussHelmert:
 
     def __init__(self, batches: list[Batch], n_unknown: int, points=None):
         """points: the first column of every ground point's three unknowns (the clusters
-        the Schur route eliminates); without them, or for a structure it does not cover,
-        the sparse QR."""
+        the Schur route eliminates); without them, for a structure it does not cover, or
+        with the fast paths off (linalg.FAST_PATHS), the sparse QR."""
         self.n_unknown = n_unknown
         self.offsets = []
         row = 0
@@ -137,7 +138,7 @@ class GaussHelmert:
         self._shapes = [(b.n, b.k, b.A is not None) for b in batches]
         self._kkt = None
         self.schur = None
-        if points is not None and len(points):
+        if points is not None and len(points) and linalg.FAST_PATHS:
             try:
                 self.schur = PointSchur(batches, n_unknown, self.offsets, self.n_cond, points)
             except NotCovered:
@@ -215,7 +216,10 @@ class GaussHelmert:
         The blocks come from the solve's own point elimination (runtime/schur.py,
         PointSchur.cofactors), or where that does not apply from a selected inversion of the
         bordered matrix (_cofactors_schur below); both cost linear in the points. The full
-        Q_uu, when asked (small problems), from solving for the unknowns' columns."""
+        Q_uu, when asked (small problems), from solving for the unknowns' columns. With the
+        fast paths off (linalg.FAST_PATHS) every block by solving for its columns."""
+        if not linalg.FAST_PATHS:
+            return self.cofactors_by_columns(batches, unknown_groups, want_full, qvv_batches)
         blocks = None
         if self.schur is not None:
             try:

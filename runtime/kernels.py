@@ -11,7 +11,7 @@ Three routes to the same generated code, chosen once per Kernels object:
 * ``casadi``: ``casadi.external`` on the same library, mapped over the points with
   ``Function.map``; the Jacobian blocks from the external's ``jac_`` entry point.
 * ``numpy``: the generated numpy kernels, where no C compiler is available (with a
-  warning).
+  warning), or with the fast paths off (linalg.FAST_PATHS).
 
 Every call returns numpy arrays with a leading axis over the points:
 ``values(name, **args)`` the value outputs, ``jacobian(name, of, wrt, **args)`` the
@@ -28,13 +28,15 @@ from functools import lru_cache
 import numpy as np
 
 from ..generated.python import KERNELS
-from . import native
+from . import linalg, native
 
 
 class Kernels:
     def __init__(self, backend: str = "auto"):
         self.backend = backend
-        if backend in ("auto", "batch", "casadi"):
+        if backend == "auto" and not linalg.FAST_PATHS:
+            self.backend = "numpy"
+        elif backend in ("auto", "batch", "casadi"):
             try:
                 self.library = str(native.library_path())
                 self.backend = "casadi" if backend == "casadi" else "batch"

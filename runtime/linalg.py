@@ -23,6 +23,7 @@ needed, a chunk at a time.
 
 from __future__ import annotations
 
+import os
 from functools import lru_cache
 
 import casadi as ca
@@ -30,6 +31,25 @@ import numpy as np
 from scipy.linalg.blas import dsyrk, dtrsm
 from scipy.linalg.lapack import dpocon, dpotrf, dpotri
 from threadpoolctl import ThreadpoolController
+
+
+#: The optional fast paths, on unless PHOTOTRI_FAST_PATHS=0 is in the environment when this
+#: module is first imported (or this attribute is set to False, as tests/test_fast_paths_off.py
+#: does). Each replaces a general route by a faster one that gives the same solution to
+#: rounding; off, every adjustment takes the general routes, as a check on the fast ones
+#: (slow: the cofactors then cost quadratic in the block, so for small blocks):
+#:
+#: * the point elimination (schur.PointSchur: its levels or fronts, the null space, the
+#:   clusters' structured inverses) -> the sparse QR of the whole bordered system (KKT);
+#: * the cofactors from the point elimination or gauss_helmert._cofactors_schur -> a solve
+#:   for every column asked (GaussHelmert.cofactors_by_columns);
+#: * the Cholesky elimination of a matrix known to be definite (BlockTridiagonal,
+#:   multifrontal.Multifrontal: the starting values' reduced system) -> the LU path;
+#: * the generated C kernels (kernels.Kernels, backend "auto") -> the generated numpy kernels.
+#:
+#: The developed method's secant step is not among them: it is the block's own option
+#: (options.accelerate), and changes the path of the iteration, not how a step is solved.
+FAST_PATHS = os.environ.get("PHOTOTRI_FAST_PATHS", "1") != "0"
 
 
 class KKT:
@@ -334,7 +354,7 @@ class BlockTridiagonal:
         D = [buf[self.d_off[i]:self.d_off[i] + size[i] * size[i]].reshape(size[i], size[i])
              for i in range(self.n_lev)]
         self.Sinv = self.W = self.L = self.V = None
-        if self.definite:
+        if self.definite and FAST_PATHS:
             try:
                 self._factor_cholesky(D)
                 self.U = None  # selected_inverse() has W from V

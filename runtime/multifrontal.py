@@ -301,7 +301,7 @@ class Multifrontal:
     def factor_placed(self, place, vals) -> None:
         """Raises LinAlgError for a singular pivot block (a singular matrix; for an
         indefinite one possibly also a leading block singular where the matrix is not)."""
-        if self.definite:
+        if self.definite and linalg.FAST_PATHS:
             self._buf = buf = linalg.summed_into(self._buf, self.total + 1, place, vals)
             if self.definite < 0:
                 np.negative(buf, out=buf)
