@@ -4,7 +4,7 @@ round by round with the order alternating, so that a slow spell of this shared m
 falls on both.
 
     .venv/bin/python bench/ab.py --base a261b03 [--sizes 400,1600] [--methods developed,classical,bundle]
-                                 [--rounds 3] [--kernels-reps 5]
+                                 [--rounds 3] [--kernels-reps 5] [--kernels-n 1000000]
 
 Each side runs its own bench scripts on its own package: the base as a git worktree in
 build/ab/, put first on PYTHONPATH (the child prints which tree it imported). Prints per
@@ -64,8 +64,8 @@ def adjust_round(tree: Path, env: dict, sizes: str, methods: str, cache: str) ->
         return json.loads(out.read_text())["table"]
 
 
-def kernels_round(tree: Path, env: dict, reps: int) -> dict[str, float]:
-    r = subprocess.run([sys.executable, str(tree / "bench" / "kernels_py.py"), "--reps", str(reps)],
+def kernels_round(tree: Path, env: dict, reps: int, n: int) -> dict[str, float]:
+    r = subprocess.run([sys.executable, str(tree / "bench" / "kernels_py.py"), "--reps", str(reps), "--n", str(n)],
                        env=env, check=True, capture_output=True, text=True)
     rows = {}
     for line in r.stdout.splitlines():
@@ -82,6 +82,7 @@ def main():
     ap.add_argument("--methods", default="developed,classical,bundle")
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--kernels-reps", type=int, default=5, help="repetitions of bench/kernels_py.py per round (0: skip)")
+    ap.add_argument("--kernels-n", type=int, default=1_000_000, help="points of bench/kernels_py.py")
     ap.add_argument("--cache", default=os.path.join(tempfile.gettempdir(), "phototri-bench-blocks"))
     a = ap.parse_args()
     tree, pkg = base_tree(a.base)
@@ -96,7 +97,7 @@ def main():
             t, env = sides[name]
             runs[name].append(adjust_round(t, env, a.sizes, a.methods, a.cache))
             if a.kernels_reps:
-                kern[name].append(kernels_round(t, env, a.kernels_reps))
+                kern[name].append(kernels_round(t, env, a.kernels_reps, a.kernels_n))
             print(f"# round {k + 1} {name} done", flush=True)
     print(f"\n## bench/adjust.py, total seconds (median of {a.rounds} rounds)\n")
     print("| block | method | base | head | head / base |\n|---|---|---|---|---|")

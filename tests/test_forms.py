@@ -8,15 +8,14 @@ import numpy as np
 import pytest
 import sympy as sp
 from phototri import derive
+from scipy.spatial.transform import Rotation
 
 KERNELS = [k for m in derive.FAMILIES.values() for k in m.kernels() if k.forms]
 
 
 def _rotation(v):
-    """Rodrigues: the rotation by |v| about v (no SciPy at test time: it is a bench extra)."""
-    t = np.linalg.norm(v)
-    K = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]]) / t
-    return np.eye(3) + np.sin(t) * K + (1 - np.cos(t)) * K @ K
+    """The rotation by |v| about v."""
+    return Rotation.from_rotvec(v).as_matrix()
 
 
 def _point(kernel, rng):

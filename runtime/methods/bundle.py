@@ -186,12 +186,8 @@ def solve(prob: Problem) -> Adjusted:
         u = state["u"]
         bs = state["bs"] if state["first"] else batches(u)
         state["first"] = False
-        try:
-            du, Ks = gh.solve(bs)
-        except np.linalg.LinAlgError:
-            raise AdjustmentError("the normal equations are singular: the datum is not fixed") from None
+        du, Ks, omega = gh.step(bs)
         u = u + du
-        omega = gh.omega(bs, Ks)
         sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
         v_all = gh.corrections(bs[0], Ks[0])
         state.update(u=u, bs=bs, omega=omega, sigma0=sigma0, v=v_all)

@@ -102,15 +102,11 @@ def solve(prob: Problem) -> Adjusted:
         u = state["u"]
         bs = state["bs"] if state["first"] else batches(u)
         state["first"] = False
-        try:
-            du, Ks = gh.solve(bs)
-        except np.linalg.LinAlgError:
-            raise AdjustmentError("the normal equations are singular: the datum is not fixed") from None
+        du, Ks, omega = gh.step(bs)
         u = u + du
         (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), np.ones(len(models)), angles=u[mcols[:, 3:6]])
         v = np.concatenate([gh.corrections(b, K) for b, K in zip(bs, Ks[:len(models)])])
         resid = np.einsum("nij,nj->ni", M0[seg], v) / u[mcols[:, 6]][seg][:, None]  # model-coordinate residuals in m
-        omega = gh.omega(bs, Ks)
         sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
         state.update(u=u, bs=bs, omega=omega, sigma0=sigma0)
         M = tuple(float(x) for x in np.sqrt(np.mean(resid ** 2, axis=0)))

@@ -199,11 +199,7 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
         u = state["u"]
         batches = state["batches"] if state["first"] else linearise(groups, u)
         state["first"] = False
-        try:
-            du, Ks = gh.solve(batches)
-        except np.linalg.LinAlgError:
-            raise AdjustmentError("the normal equations are singular: the datum is not fixed (too little control, "
-                                  "or a part of the block not connected to it)") from None
+        du, Ks, omega = gh.step(batches)
         state["x"] = np.concatenate([u, (st.lam - st.obs).ravel()]) if secant is not None else None  # the secant's
         u = u + du
         alpha = batches[0].A
@@ -213,7 +209,6 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
         t = u[st.mcols[:, 6]]
         # the paper's M_x, M_y, M_z: the corrections of the space coordinates (alpha V) on the ground
         corr = np.einsum("nij,nj->ni", M0[st.seg], np.einsum("nij,nj->ni", alpha, v)) / t[st.seg][:, None]
-        omega = gh.omega(batches, Ks)
         M = tuple(float(x) for x in np.sqrt(np.mean(corr**2, axis=0)))
         state.update(u=u, v=v, batches=batches, omega=omega,
                      sigma0=float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan"))

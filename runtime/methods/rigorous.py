@@ -215,10 +215,7 @@ def solve(prob: Problem) -> Adjusted:
         state["first"] = False
         for m in models:
             rho[m.id] = orients[m.id].rho
-        try:
-            du, Ks = gh.solve(batches)
-        except np.linalg.LinAlgError:
-            raise AdjustmentError("the normal equations are singular: the datum is not fixed") from None
+        du, Ks, omega_gh = gh.step(batches)
         u = u + du
         for m, b, K in zip(models, batches, Ks):
             lam[m.id] = m.obs + gh.corrections(b, K)[0].reshape(-1, 4)
@@ -226,7 +223,7 @@ def solve(prob: Problem) -> Adjusted:
         # coplanarity misfit left at the adjusted measurements (the y-parallaxes, sum F^2/q,
         # with n - 5 redundancy per model) belongs to the same least squares: count both.
         omega_ro = sum(float(np.sum(orients[m.id].F**2 / orients[m.id].q)) for m in models)
-        omega = gh.omega(batches, Ks) + omega_ro
+        omega = omega_gh + omega_ro
         sigma0 = float(np.sqrt(omega / redundancy)) if redundancy else float("nan")
         state.update(u=u)
         v_all = np.vstack([lam[m.id] - m.obs for m in models])

@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import fast_paths
+from ..errors import AdjustmentError
 from .linalg import KKT, selected_inverse_blocktridiagonal
 from .schur import NotCovered, PointSchur
 
@@ -159,6 +160,16 @@ class GaussHelmert:
                 raise np.linalg.LinAlgError("singular")
         K = [x[r0:r0 + b.n * b.k].reshape(b.n, b.k) for b, r0 in zip(batches, self.offsets)]
         return x[self.n_cond:], K
+
+    def step(self, batches: list[Batch]) -> tuple[np.ndarray, list[np.ndarray], float]:
+        """One solve of an iteration: du, the correlates of every batch and omega =
+        v^T S^-1 v; a singular system stops the adjustment with the datum named."""
+        try:
+            du, Ks = self.solve(batches)
+        except np.linalg.LinAlgError:
+            raise AdjustmentError("the normal equations are singular: the datum is not fixed (too little control, "
+                                  "or a part of the block not connected to it)") from None
+        return du, Ks, self.omega(batches, Ks)
 
     @staticmethod
     def corrections(b: Batch, K: np.ndarray) -> np.ndarray | None:
