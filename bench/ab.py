@@ -25,6 +25,8 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+#: bench/adjust.py's stages shown: the whole run first
+STAGES = ("total", "relative_orientation", "starting_values", "solve", "accuracy", "assembly")
 
 
 def base_tree(rev: str) -> Path:
@@ -99,13 +101,16 @@ def main():
             if a.kernels_reps:
                 kern[name].append(kernels_round(t, env, a.kernels_reps, a.kernels_n))
             print(f"# round {k + 1} {name} done", flush=True)
-    print(f"\n## bench/adjust.py, total seconds (median of {a.rounds} rounds)\n")
-    print("| block | method | base | head | head / base |\n|---|---|---|---|---|")
+    print(f"\n## bench/adjust.py, seconds (median of {a.rounds} rounds): base / head (head / base)\n")
+    print("| block | method | " + " | ".join(STAGES) + " |\n|---|---|" + "---|" * len(STAGES))
     for key in runs["base"][0]:
-        b = statistics.median(r[key]["total"] for r in runs["base"])
-        h = statistics.median(r[key]["total"] for r in runs["head"])
+        cells = []
+        for stage in STAGES:
+            b = statistics.median(r[key][stage] for r in runs["base"])
+            h = statistics.median(r[key][stage] for r in runs["head"])
+            cells.append(f"{b:.3f} / {h:.3f} ({h / b:.2f})")
         n, m = key.split(" ", 1)
-        print(f"| {n} models | {m} | {b:.3f} | {h:.3f} | {h / b:.3f} |")
+        print(f"| {n} models | {m} | " + " | ".join(cells) + " |")
     if a.kernels_reps:
         print(f"\n## bench/kernels_py.py, seconds (median of {a.rounds} rounds of {a.kernels_reps})\n")
         print("| path | base | head | head / base |\n|---|---|---|---|")

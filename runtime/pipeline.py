@@ -3,8 +3,8 @@
 Common to every method: the models' measurements, their relative orientation (with the
 image corrections of [ground]), model formation (eqs 13-15) and starting values from
 the models. Then the chosen method adjusts (runtime/methods/registry.py: each method's
-solve takes a Problem and returns an Adjusted), and the block's check points and the mirrored-frame test are judged
-the same way for all.
+solve takes a Problem and returns an Adjusted), and the block's check points and the
+mirrored-frame test are judged the same way for all.
 """
 
 from __future__ import annotations
@@ -119,8 +119,9 @@ def run(block: Block, method: str = "developed", kernels: Kernels | None = None,
     timings: dict[str, float] = {}
     models, start, warnings = prepare(block, kernels, log, timings)
     t0 = time.perf_counter()
-    adj = chosen.solve(Problem(block, models, start, kernels, log, full_correlation, link_rotations,
-                               efficient_triangulation))
+    adj = chosen.solve(Problem(block=block, models=models, start=start, kernels=kernels, log=log,
+                               full_correlation=full_correlation, link_rotations=link_rotations,
+                               efficient_triangulation=efficient_triangulation))
     timings["adjustment"] = time.perf_counter() - t0
     warnings += adj.warnings
     if not adj.converged:
