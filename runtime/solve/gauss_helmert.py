@@ -30,7 +30,7 @@ from .schur import NotCovered, PointSchur
 def q_of(A: np.ndarray, S: np.ndarray) -> np.ndarray:
     """Q = A S A^T per group, (n, k, k)."""
     # (A S) A^T as two batched products: einsum of three operands sums the triple
-    # products in one loop, 1.5-5x slower (the bundle's 10^5 groups: 90 ms against 30)
+    # products in one loop, several times slower on many small groups
     return (A @ S) @ np.swapaxes(A, 1, 2)
 
 

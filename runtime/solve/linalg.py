@@ -164,7 +164,7 @@ def levels_of(rows, cols, supernode, n_sn):
 def unique_rows(a: np.ndarray):
     """np.unique(a, axis=0, return_inverse=True) for a 2-d integer or boolean array: the
     same rows in the same (lexicographic) order, by one lexsort (np.unique with an axis
-    sorts a structured view, 4x slower on the setup's small arrays)."""
+    sorts a structured view, slower on the setup's small arrays)."""
     order = np.lexsort(a.T[::-1])
     s = a[order]
     new = np.empty(len(s), dtype=bool)
@@ -224,8 +224,7 @@ SINGULAR_CONDITION = 1e15
 
 def _equilibration(S: np.ndarray):
     """s = R^-1/2, R the rows' largest magnitudes (S symmetric), and ||s S s||_1. The
-    column sums of |s S s| as s_j (s^T |S|)_j: one |S| and a product, no scaled copies
-    (8x faster on a level of 354)."""
+    column sums of |s S s| as s_j (s^T |S|)_j: one |S| and a product, no scaled copies."""
     A = np.abs(S)
     r = A.max(axis=1)
     s = 1.0 / np.sqrt(np.where(r > 0, r, 1.0))
@@ -235,9 +234,8 @@ def _equilibration(S: np.ndarray):
 def summed_into(buf: np.ndarray | None, n: int, place: np.ndarray, vals: np.ndarray) -> np.ndarray:
     """The n sums of vals by their places (flat, of one length), in buf when it is given
     (and of length n), else in a new array. Each iteration's factor() sums millions of
-    values (6e6 for the 1600-model bundle) into the same slots: np.add.at into a kept
-    buffer took 26 ms there where np.bincount, which makes a new 35 MB array each time,
-    took 39 ms (numpy 2.4, scratch) and in a fresh process more for its page faults."""
+    values into the same slots: np.add.at into a kept buffer, where np.bincount would make
+    a new array each time and, in a fresh process, pay its page faults."""
     if buf is None or len(buf) != n:
         buf = np.zeros(n)
     else:
@@ -535,6 +533,6 @@ def _thread_pools() -> ThreadpoolController:
 def single_threaded_blas():
     """A context manager: BLAS on one thread for the block eliminations, the previous
     counts restored on exit. Their dense blocks are a few hundred wide, where threads gain
-    little, and on a busy machine OpenBLAS's spinning threads made the 400-model
-    elimination ten times slower (2 s -> 25 s, measured)."""
+    little, and on a busy machine OpenBLAS's spinning threads slow the elimination by
+    an order of magnitude."""
     return _thread_pools().limit(limits=1, user_api="blas")

@@ -54,8 +54,8 @@ def _distinct(code: np.ndarray) -> np.ndarray:
 
 def _mix(x: np.ndarray) -> np.ndarray:
     """splitmix64 of each x: well-spread 64-bit weights, the same every run. (Not
-    numpy.random: numpy imports it on first use, 25 ms, more than a small block's whole
-    adjustment.)"""
+    numpy.random: numpy imports it on first use, which costs more than a small block's
+    whole adjustment.)"""
     z = x + np.uint64(0x9E3779B97F4A7C15)
     z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
     z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
