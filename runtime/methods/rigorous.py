@@ -42,6 +42,7 @@ import numpy as np
 from ..errors import AdjustmentError
 from ..models.relative_orientation import OrientationError
 from ..solve.gauss_helmert import Batch, GaussHelmert, correlation, wants_full
+from ..solve.groups import linearise
 from ..solve.iteration import Quantity, Step, iterate
 from .accuracy import cofactor_blocks
 from .developed import absolute_orientation, layout, unknowns_from_start
@@ -111,45 +112,51 @@ class Details:
     lam: dict[str, np.ndarray]   # per model: the adjusted image coordinates (n, 4) [mm]
 
 
-def solve(prob: Problem) -> Adjusted:
-    block, models, start, kernels = prob.block, prob.models, prob.start, prob.kernels
-    link_rotations, efficient_triangulation = prob.link_rotations, prob.efficient_triangulation
-    angles = block.options.angles
-    f = block.camera.f_mm
-    lay = layout(models, block.control(), angles)
-    u = unknowns_from_start(start, lay, models, angles, kernels)
-    lam = {m.id: m.obs.copy() for m in models}
-    rho = {m.id: np.concatenate([m.ro.byz, m.ro.angles_right]) for m in models}
-    q_fixed = {m.id: weights(m, f, angles, kernels) for m in models}
-    left_of = {m.left: m for m in models}
-    links = {m.id: left_of[m.right] for m in models if link_rotations and m.right in left_of}
-    S = {}
-    for m in models:
-        n = len(m.points)
-        S[m.id] = np.zeros((4 * n, 4 * n))
-        for i in range(n):
-            S[m.id][4 * i:4 * i + 4, 4 * i:4 * i + 4] = m.cov[i]
+class OrientedModels:
+    """The rigorous method's observation group: per model, the conditions of eq 19 for its
+    points and right projection centre, with the model coordinates functions of the image
+    coordinates both directly and through the model's relative orientation re-solved from
+    them (orient()), so that A holds both (the relative orientation in the stochastic
+    model); with link_rotations, the rotation of a photo shared by two models is one. It
+    holds the adjusted measurements lam at which it is linearised, and keeps each model's
+    orientation of the last linearisation (orients: F, q, rho)."""
 
-    def linearise(u, lam):
-        batches, orients = [], {}
+    def __init__(self, models, lay, f: float, angles: str, kernels, links: dict, efficient_triangulation: bool):
+        self.models, self.lay, self.f, self.angles, self.kernels = models, lay, f, angles, kernels
+        self.links, self.efficient_triangulation = links, efficient_triangulation
+        self.lam = {m.id: m.obs.copy() for m in models}
+        self.rho = {m.id: np.concatenate([m.ro.byz, m.ro.angles_right]) for m in models}
+        self.q_fixed = {m.id: weights(m, f, angles, kernels) for m in models}
+        self.S = {}
         for m in models:
             n = len(m.points)
-            o = orient(m, lam[m.id], f, angles, kernels, rho[m.id], m.ro.bx, q_fixed[m.id])
+            self.S[m.id] = np.zeros((4 * n, 4 * n))
+            for i in range(n):
+                self.S[m.id][4 * i:4 * i + 4, 4 * i:4 * i + 4] = m.cov[i]
+        self.orients = {}
+
+    def linearise(self, u: np.ndarray) -> list[Batch]:
+        batches, orients = [], {}
+        for m in self.models:
+            n = len(m.points)
+            o = orient(m, self.lam[m.id], self.f, self.angles, self.kernels, self.rho[m.id], m.ro.bx,
+                       self.q_fixed[m.id])
             orients[m.id] = o
+            self.rho[m.id] = o.rho  # the next linearisation's starting orientation
             r = o.rho
             base = np.array([m.ro.bx, r[0], r[1]])
-            obs = lam[m.id]
-            if efficient_triangulation:
+            obs = self.lam[m.id]
+            if self.efficient_triangulation:
                 q_now = np.einsum("ij,ijk,ik->i", o.a, m.cov, o.a)
                 corr = np.einsum("nij,nj->ni", m.cov, o.a) * (o.F / q_now)[:, None]   # S a^T F / q
                 obs_t = obs - corr
             else:
                 obs_t = obs
-            margs = dict(obs=obs_t, f=f, angles_left=np.zeros(3), angles_right=r[2:], base=base)
-            (T,), (J,) = kernels.evaluate(f"model_point_full_{angles}", (("T", ("obs", "angles_right", "base")),),
-                                          **margs)
+            margs = dict(obs=obs_t, f=self.f, angles_left=np.zeros(3), angles_right=r[2:], base=base)
+            (T,), (J,) = self.kernels.evaluate(f"model_point_full_{self.angles}",
+                                               (("T", ("obs", "angles_right", "base")),), **margs)
             J_obs, J_rho = J[:, :, :4], np.concatenate([J[:, :, 8:10], J[:, :, 4:7]], axis=2)  # by, bz, angles
-            if efficient_triangulation:
+            if self.efficient_triangulation:
                 SA = np.einsum("nij,nj->ni", m.cov, o.a) / q_now[:, None]         # S a^T / q  (n, 4)
                 P = np.eye(4)[None] - np.einsum("ni,nj->nij", SA, o.a)          # d lambda*/d lambda
                 J_rho = J_rho - np.einsum("nij,nj,nk->nik", J_obs, SA, o.b)
@@ -164,16 +171,16 @@ def solve(prob: Problem) -> Adjusted:
             dbase[1, 0] = dbase[2, 1] = 1.0
             rows_A.append(dbase @ drho)
             # absolute orientation of the model's points and right centre (eq 19)
-            mcols = lay.model_columns(m)
-            mc = lay.model_col[m.id]
-            T_ao, B_ao = absolute_orientation(m, lay, u, angles, kernels)
-            targets = [lay.point_col[p] for p in m.points] + [lay.photo_col[m.right]]
+            mcols = self.lay.model_columns(m)
+            mc = self.lay.model_col[m.id]
+            T_ao, B_ao = absolute_orientation(m, self.lay, u, self.angles, self.kernels)
+            targets = [self.lay.point_col[p] for p in m.points] + [self.lay.photo_col[m.right]]
             cols = list(mcols) + [c + k for c in targets for k in range(3)]
             W_rows = list(T) + [base]
             k_rows = 3 * (n + 1)
-            link = links.get(m.id)
+            link = self.links.get(m.id)
             if link is not None:
-                cols += [lay.model_col[link.id] + k for k in range(3)]
+                cols += [self.lay.model_col[link.id] + k for k in range(3)]
                 k_rows += 3
             B = np.zeros((k_rows, len(cols)))
             for i in range(n + 1):
@@ -182,39 +189,53 @@ def solve(prob: Problem) -> Adjusted:
             W = (np.array(W_rows) - T_ao).ravel()
             A = np.vstack(rows_A)
             if link is not None:
-                M0, dM0 = _rotation(angles, u[mc:mc + 3], kernels)
-                MR, dMR = _rotation(angles, r[2:], kernels)
+                M0, dM0 = _rotation(self.angles, u[mc:mc + 3], self.kernels)
+                MR, dMR = _rotation(self.angles, r[2:], self.kernels)
                 Mt = M0 @ MR
-                (a_t,) = kernels.values(f"angles_from_rotation_{angles}", M=Mt[None])
-                dA = kernels.jacobian(f"angles_from_rotation_{angles}", "angles", ("M",), M=Mt[None])[0]  # 3x9
+                (a_t,) = self.kernels.values(f"angles_from_rotation_{self.angles}", M=Mt[None])
+                dA = self.kernels.jacobian(f"angles_from_rotation_{self.angles}", "angles", ("M",),
+                                           M=Mt[None])[0]  # 3x9
                 d_a0 = np.stack([(dM0[k] @ MR).ravel() for k in range(3)], axis=1)          # 9x3
                 d_rho = np.zeros((9, 5))
                 d_rho[:, 2:] = np.stack([(M0 @ dMR[k]).ravel() for k in range(3)], axis=1)
-                lk = lay.model_col[link.id]
+                lk = self.lay.model_col[link.id]
                 diff = np.angle(np.exp(1j * (a_t[0] - u[lk:lk + 3])))
                 B[-3:, 3:6] = dA @ d_a0
                 B[-3:, -3:] = -np.eye(3)
                 A = np.vstack([A, dA @ d_rho @ drho])
                 W = np.concatenate([W, diff])
-            W = W + A @ (m.obs - lam[m.id]).ravel()
-            batches.append(Batch(np.array([cols]), B[None], W[None], A[None], S[m.id][None]))
-        batches += lay.control.linearise(u)
-        return batches, orients
+            W = W + A @ (m.obs - self.lam[m.id]).ravel()
+            batches.append(Batch(np.array([cols]), B[None], W[None], A[None], self.S[m.id][None]))
+        self.orients = orients
+        return batches
 
-    batches, orients = linearise(u, lam)
+
+def solve(prob: Problem) -> Adjusted:
+    block, models, start, kernels = prob.block, prob.models, prob.start, prob.kernels
+    link_rotations, efficient_triangulation = prob.link_rotations, prob.efficient_triangulation
+    angles = block.options.angles
+    f = block.camera.f_mm
+    lay = layout(models, block.control(), angles)
+    u = unknowns_from_start(start, lay, models, angles, kernels)
+    left_of = {m.left: m for m in models}
+    links = {m.id: left_of[m.right] for m in models if link_rotations and m.right in left_of}
+    cond = OrientedModels(models, lay, f, angles, kernels, links, efficient_triangulation)
+    groups = [cond, lay.control]
+    lam = cond.lam
+
+    batches = linearise(groups, u)
     gh = GaussHelmert(batches, lay.n_unknown)
     if gh.redundancy < 0:
         raise AdjustmentError("too little control for the datum")
     point_cols = np.array([c + k for c in lay.point_col.values() for k in range(3)])
     redundancy = gh.redundancy + sum(len(m.points) - 5 for m in models)
-    state = dict(u=u, batches=batches, orients=orients, first=True)
+    state = dict(u=u, batches=batches, first=True)
 
     def step() -> Step:
         u = state["u"]
-        batches, orients = (state["batches"], state["orients"]) if state["first"] else linearise(u, lam)
+        batches = state["batches"] if state["first"] else linearise(groups, u)
         state["first"] = False
-        for m in models:
-            rho[m.id] = orients[m.id].rho
+        orients = cond.orients
         du, Ks, omega_gh = gh.step(batches)
         u = u + du
         for m, b, K in zip(models, batches, Ks):
@@ -234,7 +255,8 @@ def solve(prob: Problem) -> Adjusted:
     out = iterate(step, u[point_cols], block.options.max_iterations, block.options.tolerance_m, prob.log)
     u = state["u"]
     # accuracy: the last linearisation at the solution
-    batches, orients = linearise(u, lam)
+    batches = linearise(groups, u)
+    orients = cond.orients
     omega_ro = sum(float(np.sum(orients[m.id].F**2 / orients[m.id].q)) for m in models)
     omega = gh.omega(batches, gh.solve(batches)[1]) + omega_ro
     sigma0 = float(np.sqrt(omega / redundancy)) if redundancy else float("nan")

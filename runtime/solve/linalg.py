@@ -193,7 +193,7 @@ def levels_of_cliques(cliques, rows, cols, supernode, n_sn, from_front: bool = F
     rows, cols = np.asarray(rows), np.asarray(cols)
     code = supernode[rows] * n_sn
     code += supernode[cols]
-    code.sort()  # sort and drop repeats: np.unique hashes, 5x slower here
+    code.sort()  # sort and drop repeats: np.unique hashes, slower here
     code = code[np.concatenate([[True], code[1:] != code[:-1]])] if len(code) else code
     a, b = code // n_sn, code % n_sn
     keep = a != b  # the edges between supernodes (dropped after the repeats: fewer to look at)
