@@ -22,7 +22,7 @@ import numpy as np
 from ...generated.python import ANGLE_NAMES
 from ..errors import AdjustmentError
 from ..solve.gauss_helmert import Batch, GaussHelmert, correlation, wants_full
-from ..solve.groups import ControlGroup, ParameterGroup, Parameters, linearise
+from ..solve.groups import ControlGroup, Linearisation, ParameterGroup, Parameters
 from ..solve.iteration import Quantity, Step, iterate
 from .interface import Method, Problem
 from .result import Adjusted, PhotoOrientation, Residual
@@ -172,20 +172,16 @@ def solve(prob: Problem) -> Adjusted:
     groups = [images, ControlGroup(block.control(), point_g)]
     stacked, cov_all = images.observations, images.cov
 
-    def batches(u):
-        return linearise(groups, u)
-
-    bs = batches(u)
-    gh = GaussHelmert(bs, n_unknown, points=list(point_col.values()))
+    lin = Linearisation(groups, u)
+    gh = GaussHelmert(lin.first, n_unknown, points=list(point_col.values()))
     if gh.redundancy < 0:
         raise AdjustmentError("too little control for the datum")
     point_cols = (np.fromiter(point_col.values(), np.int64, len(point_col))[:, None] + np.arange(3)).ravel()
-    state = dict(u=u, bs=bs, first=True)
+    state = dict(u=u)
 
     def step() -> Step:
         u = state["u"]
-        bs = state["bs"] if state["first"] else batches(u)
-        state["first"] = False
+        bs = lin.at(u)
         du, Ks, omega = gh.step(bs)
         u = u + du
         sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")

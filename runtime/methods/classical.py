@@ -18,7 +18,7 @@ from ...generated.python import ANGLE_NAMES
 from ..errors import AdjustmentError
 from ..models.formation import model_points
 from ..solve.gauss_helmert import Batch, GaussHelmert, correlation, wants_full
-from ..solve.groups import ControlGroup, Parameters, linearise
+from ..solve.groups import ControlGroup, Linearisation, Parameters
 from ..solve.iteration import Step, iterate
 from .exterior import exterior_from_models
 from .interface import Method, Problem
@@ -85,23 +85,19 @@ def solve(prob: Problem) -> Adjusted:
     groups = [coords, ControlGroup(block.control(), par["point"])]
     counts, mcols = coords.counts, coords.mcols
 
-    def batches(u):
-        return linearise(groups, u)
-
-    bs = batches(u)
+    lin = Linearisation(groups, u)
     # the projection centres, like the points, are three unknowns each that only their own
     # conditions (and the model's elements) involve: both are eliminated as clusters
-    gh = GaussHelmert(bs, n_unknown, points=list(point_col.values()) + list(photo_col.values()))
+    gh = GaussHelmert(lin.first, n_unknown, points=list(point_col.values()) + list(photo_col.values()))
     if gh.redundancy < 0:
         raise AdjustmentError("too little control for the datum")
     point_cols = np.array([c + k for c in point_col.values() for k in range(3)])
     seg = np.repeat(np.arange(len(models)), counts)
-    state = dict(u=u, bs=bs, first=True)
+    state = dict(u=u)
 
     def step() -> Step:
         u = state["u"]
-        bs = state["bs"] if state["first"] else batches(u)
-        state["first"] = False
+        bs = lin.at(u)
         du, Ks, omega = gh.step(bs)
         u = u + du
         (M0,), _ = kernels.evaluate_segments(f"rotation_{angles}", (), np.ones(len(models)), angles=u[mcols[:, 3:6]])

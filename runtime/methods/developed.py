@@ -40,7 +40,7 @@ from ..kernels.evaluate import Kernels
 from ..models.formation import StereoModel
 from ..models.start import Start
 from ..solve.gauss_helmert import Batch, GaussHelmert, corrections_of
-from ..solve.groups import ControlGroup, Parameters, linearise
+from ..solve.groups import ControlGroup, Linearisation, Parameters
 from ..solve.iteration import Iteration, Step, iterate
 from ..solve.secant import Secant
 from . import accuracy
@@ -184,8 +184,8 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
     u = unknowns_from_start(start, lay, models, angles, kernels)
     st = ModelConditions(models, lay, block.camera.f_mm, angles, kernels)
     groups = [st, lay.control]
-    batches = linearise(groups, u)
-    gh = GaussHelmert(batches, lay.n_unknown, points=list(lay.point_col.values()))
+    lin = Linearisation(groups, u)
+    gh = GaussHelmert(lin.first, lay.n_unknown, points=list(lay.point_col.values()))
     if gh.redundancy < 0:
         raise AdjustmentError(f"the adjustment has {gh.n_cond} conditions for {lay.n_unknown} unknowns: "
                               "too little control for the datum")
@@ -193,12 +193,11 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
     # options.accelerate: the iteration's fixed point by fewer steps (runtime/solve/secant.py);
     # the stopping rule is always the plain step's, and the last step is a plain one
     secant = Secant(point_unknowns) if block.options.accelerate else None
-    state = dict(u=u, batches=batches, first=True)
+    state = dict(u=u)
 
     def step() -> Step:
         u = state["u"]
-        batches = state["batches"] if state["first"] else linearise(groups, u)
-        state["first"] = False
+        batches = lin.at(u)
         du, Ks, omega = gh.step(batches)
         state["x"] = np.concatenate([u, (st.lam - st.obs).ravel()]) if secant is not None else None  # the secant's
         u = u + du

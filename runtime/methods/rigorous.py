@@ -42,7 +42,7 @@ import numpy as np
 from ..errors import AdjustmentError
 from ..models.relative_orientation import OrientationError
 from ..solve.gauss_helmert import Batch, GaussHelmert, correlation, wants_full
-from ..solve.groups import linearise
+from ..solve.groups import Linearisation, linearise
 from ..solve.iteration import Quantity, Step, iterate
 from .accuracy import cofactor_blocks
 from .developed import absolute_orientation, layout, unknowns_from_start
@@ -223,18 +223,17 @@ def solve(prob: Problem) -> Adjusted:
     groups = [cond, lay.control]
     lam = cond.lam
 
-    batches = linearise(groups, u)
-    gh = GaussHelmert(batches, lay.n_unknown)
+    lin = Linearisation(groups, u)
+    gh = GaussHelmert(lin.first, lay.n_unknown)
     if gh.redundancy < 0:
         raise AdjustmentError("too little control for the datum")
     point_cols = np.array([c + k for c in lay.point_col.values() for k in range(3)])
     redundancy = gh.redundancy + sum(len(m.points) - 5 for m in models)
-    state = dict(u=u, batches=batches, first=True)
+    state = dict(u=u)
 
     def step() -> Step:
         u = state["u"]
-        batches = state["batches"] if state["first"] else linearise(groups, u)
-        state["first"] = False
+        batches = lin.at(u)
         orients = cond.orients
         du, Ks, omega_gh = gh.step(batches)
         u = u + du

@@ -100,6 +100,21 @@ def linearise(groups: list[ObservationGroup], u: np.ndarray) -> list[Batch]:
     return [b for g in groups for b in g.linearise(u)]
 
 
+class Linearisation:
+    """An iteration's batches: first those at the starting values, which the engine is
+    built from (its structure), then each iteration's groups re-linearised at its u."""
+
+    def __init__(self, groups: list[ObservationGroup], u: np.ndarray):
+        self.groups = groups
+        self.first: list[Batch] | None = linearise(groups, u)
+
+    def at(self, u: np.ndarray) -> list[Batch]:
+        if self.first is not None:
+            batches, self.first = self.first, None
+            return batches
+        return linearise(self.groups, u)
+
+
 class ControlGroup:
     """The given coordinates of control points as measurements of their unknowns,
     u_c - (value + v) = 0 with v ~ (0, variance): sigma_xy for X and Y, sigma_z for Z, a
