@@ -56,10 +56,9 @@ import scipy.sparse.linalg as spla  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from adjust import block_dir  # noqa: E402  (the bench's own blocks)
-
 from phototri.runtime import pipeline  # noqa: E402
-from phototri.runtime.solve import gauss_helmert, linalg, schur  # noqa: E402
 from phototri.runtime.io.block import read_block  # noqa: E402
+from phototri.runtime.solve import gauss_helmert, linalg, schur  # noqa: E402
 
 CHUNK = 256  # columns per solve for the columns of S^-1
 
@@ -111,7 +110,7 @@ def triplets(ps) -> tuple[np.ndarray, np.ndarray, int]:
     if ps.nullspace is not None:
         ccs, extra, n = ps.nullspace.ccr, [], ps.nullspace.n_red
     else:
-        ccs, extra, n = [cl["cc"] for cl in ps.clusters], [(ps.cam_r, ps.cam_c)], ps.n_cam
+        ccs, extra, n = [cl.cc for cl in ps.clusters], [(ps.cam_r, ps.cam_c)], ps.n_cam
     rows = [np.broadcast_to(c[:, :, None], c.shape + c.shape[1:]).ravel() for c in ccs] + [r for r, _ in extra]
     cols = [np.broadcast_to(c[:, None, :], c.shape + c.shape[1:]).ravel() for c in ccs] + [c for _, c in extra]
     return np.concatenate(rows), np.concatenate(cols), n
@@ -405,7 +404,7 @@ def measure(cap: dict, reps: int, limit: float) -> tuple[list[dict], dict]:
 def selected_inversion(cap, fronts, ps, n, entries, reps, limit) -> dict:
     """The hand-made selected inverse and its entries on the clusters' pairs, against the
     columns of S^-1 from the fastest candidate that takes a matrix right-hand side."""
-    ccs = ps.nullspace.ccr if ps.nullspace is not None else [cl["cc"] for cl in ps.clusters]
+    ccs = ps.nullspace.ccr if ps.nullspace is not None else [cl.cc for cl in ps.clusters]
     diag_idx = np.arange(n)[:, None]
 
     def hand():

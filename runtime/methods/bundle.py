@@ -177,22 +177,20 @@ def solve(prob: Problem) -> Adjusted:
     if gh.redundancy < 0:
         raise AdjustmentError("too little control for the datum")
     point_cols = (np.fromiter(point_col.values(), np.int64, len(point_col))[:, None] + np.arange(3)).ravel()
-    state = dict(u=u)
+    bs = omega = sigma0 = v_all = None
 
     def step() -> Step:
-        u = state["u"]
+        nonlocal u, bs, omega, sigma0, v_all
         bs = lin.at(u)
         du, Ks, omega = gh.step(bs)
         u = u + du
         sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
         v_all = gh.corrections(bs[0], Ks[0])
-        state.update(u=u, bs=bs, omega=omega, sigma0=sigma0, v=v_all)
         rms = np.sqrt(np.add.reduce(v_all**2, axis=0) / len(v_all))  # np.mean's sum and division
         return Step(u[point_cols].reshape(-1, 3), float(np.abs(du[point_cols]).max()), sigma0,
                     quantities={"image_correction_rms_mm": Quantity("mm", ("x", "y"), tuple(float(x) for x in rms))})
 
     out = iterate(step, u[point_cols], block.options.max_iterations, block.options.tolerance_m, prob.log)
-    u, bs, omega, sigma0, v_all = (state[k] for k in ("u", "bs", "omega", "sigma0", "v"))
     want_full = wants_full(n_unknown, prob.full_correlation)
     blocks, full_q, qvv = gh.cofactors(bs, par.blocks(("point",)) | par.blocks(("photo",)), want_full, {0})
     s2 = sigma0**2 if np.isfinite(sigma0) else 1.0

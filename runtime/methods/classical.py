@@ -93,10 +93,10 @@ def solve(prob: Problem) -> Adjusted:
         raise AdjustmentError("too little control for the datum")
     point_cols = np.array([c + k for c in point_col.values() for k in range(3)])
     seg = np.repeat(np.arange(len(models)), counts)
-    state = dict(u=u)
+    bs = omega = sigma0 = None
 
     def step() -> Step:
-        u = state["u"]
+        nonlocal u, bs, omega, sigma0
         bs = lin.at(u)
         du, Ks, omega = gh.step(bs)
         u = u + du
@@ -104,12 +104,10 @@ def solve(prob: Problem) -> Adjusted:
         v = np.concatenate([gh.corrections(b, K) for b, K in zip(bs, Ks[:len(models)])])
         resid = np.einsum("nij,nj->ni", M0[seg], v) / u[mcols[:, 6]][seg][:, None]  # model-coordinate residuals in m
         sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
-        state.update(u=u, bs=bs, omega=omega, sigma0=sigma0)
         M = tuple(float(x) for x in np.sqrt(np.mean(resid ** 2, axis=0)))
         return Step(u[point_cols].reshape(-1, 3), float(np.abs(du[point_cols]).max()), sigma0, M)
 
     out = iterate(step, u[point_cols], block.options.max_iterations, block.options.tolerance_m, prob.log)
-    u, bs, omega, sigma0 = (state[k] for k in ("u", "bs", "omega", "sigma0"))
 
     groups = par.blocks(("point",)) | par.blocks(("photo",)) | par.blocks(("model",))
     want_full = wants_full(n_unknown, prob.full_correlation)

@@ -193,13 +193,13 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
     # options.accelerate: the iteration's fixed point by fewer steps (runtime/solve/secant.py);
     # the stopping rule is always the plain step's, and the last step is a plain one
     secant = Secant(point_unknowns) if block.options.accelerate else None
-    state = dict(u=u)
+    batches = omega = sigma0 = v = x = None
 
     def step() -> Step:
-        u = state["u"]
+        nonlocal u, batches, omega, sigma0, v, x
         batches = lin.at(u)
         du, Ks, omega = gh.step(batches)
-        state["x"] = np.concatenate([u, (st.lam - st.obs).ravel()]) if secant is not None else None  # the secant's
+        x = np.concatenate([u, (st.lam - st.obs).ravel()]) if secant is not None else None  # the secant's state
         u = u + du
         alpha = batches[0].A
         v = corrections_of(st.cov, alpha, Ks[0])
@@ -209,21 +209,19 @@ def adjust(block: Block, models: list[StereoModel], start: Start, kernels: Kerne
         # the paper's M_x, M_y, M_z: the corrections of the space coordinates (alpha V) on the ground
         corr = np.einsum("nij,nj->ni", M0[st.seg], np.einsum("nij,nj->ni", alpha, v)) / t[st.seg][:, None]
         M = tuple(float(x) for x in np.sqrt(np.mean(corr**2, axis=0)))
-        state.update(u=u, v=v, batches=batches, omega=omega,
-                     sigma0=float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan"))
-        return Step(u[point_unknowns].reshape(-1, 3), float(np.abs(du[point_unknowns]).max()), state["sigma0"], M)
+        sigma0 = float(np.sqrt(omega / gh.redundancy)) if gh.redundancy else float("nan")
+        return Step(u[point_unknowns].reshape(-1, 3), float(np.abs(du[point_unknowns]).max()), sigma0, M)
 
     def extrapolate() -> None:
+        nonlocal u
         if secant is None:
             return
-        nxt = secant.next(state["x"], np.concatenate([state["u"], state["v"].ravel()]))
-        n = len(state["u"])
-        state["u"], st.lam = nxt[:n], st.obs + nxt[n:].reshape(state["v"].shape)
+        nxt = secant.next(x, np.concatenate([u, v.ravel()]))
+        u, st.lam = nxt[:len(u)], st.obs + nxt[len(u):].reshape(v.shape)
         if log and secant.gamma is not None:
             log(f"  secant step, gamma {secant.gamma:.4f}")
 
     out = iterate(step, u[point_unknowns], block.options.max_iterations, block.options.tolerance_m, log, extrapolate)
-    u, batches, omega, sigma0 = (state[k] for k in ("u", "batches", "omega", "sigma0"))
     lam_d = {m.id: st.lam[st.first[j]:st.first[j + 1]].copy() for j, m in enumerate(models)}
     rows = {m.id: slice(int(st.first[j]), int(st.first[j + 1])) for j, m in enumerate(models)}
     return Solution(lay, u, lam_d, {m.id: lam_d[m.id] - m.obs for m in models}, gh, batches, rows,

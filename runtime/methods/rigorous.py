@@ -229,10 +229,8 @@ def solve(prob: Problem) -> Adjusted:
         raise AdjustmentError("too little control for the datum")
     point_cols = np.array([c + k for c in lay.point_col.values() for k in range(3)])
     redundancy = gh.redundancy + sum(len(m.points) - 5 for m in models)
-    state = dict(u=u)
-
     def step() -> Step:
-        u = state["u"]
+        nonlocal u
         batches = lin.at(u)
         orients = cond.orients
         du, Ks, omega_gh = gh.step(batches)
@@ -245,14 +243,12 @@ def solve(prob: Problem) -> Adjusted:
         omega_ro = sum(float(np.sum(orients[m.id].F**2 / orients[m.id].q)) for m in models)
         omega = omega_gh + omega_ro
         sigma0 = float(np.sqrt(omega / redundancy)) if redundancy else float("nan")
-        state.update(u=u)
         v_all = np.vstack([lam[m.id] - m.obs for m in models])
         rms = tuple(float(x) for x in np.sqrt(np.mean(v_all ** 2, axis=0)))
         return Step(u[point_cols].reshape(-1, 3), float(np.abs(du[point_cols]).max()), sigma0,
                     quantities={"image_correction_rms_mm": Quantity("mm", ("x", "y", "x'", "y'"), rms)})
 
     out = iterate(step, u[point_cols], block.options.max_iterations, block.options.tolerance_m, prob.log)
-    u = state["u"]
     # accuracy: the last linearisation at the solution
     batches = linearise(groups, u)
     orients = cond.orients

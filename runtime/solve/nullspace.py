@@ -35,6 +35,8 @@ well conditioned.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .linalg import unique_rows
@@ -46,6 +48,24 @@ from .linalg import unique_rows
 RANK_TOL = 1e-10
 
 
+@dataclass
+class Constraints:
+    """Camera condition groups of one family and one pattern of own columns (the columns
+    that only they involve), with the index arrays the null space is built from."""
+
+    fi: int               # the family (schur.Family)
+    gsel: np.ndarray      # the groups, in the family
+    k: int                # conditions per group
+    opos: np.ndarray      # positions of the own columns in a group's columns
+    xpos: np.ndarray      # positions of the others
+    rk: np.ndarray        # the groups' correlates in S
+    own: np.ndarray       # (m, |O|) camera variables of the own columns
+    x: np.ndarray         # (m, |X|) camera variables of the others
+    c: np.ndarray | None = None   # (m, |O| - k) the null space's new reduced variables
+    z: np.ndarray | None = None   # (m, w) J_O's columns: c, then the others' reduced variables
+    w: int = 0
+
+
 class NullSpace:
     """The elimination above for PointSchur's structure; None from of() when it does not
     apply (no camera groups, one with measurements, or one whose own columns are fewer
@@ -54,28 +74,28 @@ class NullSpace:
     @classmethod
     def of(cls, fams, cam_groups, cam_of_col: np.ndarray, n_u: int, clusters, count: np.ndarray):
         """count: per unknown column, in how many camera groups it stands (1: a group's own)."""
-        if not cam_groups or any(fams[fi]["has_a"] for fi, _, _ in cam_groups):
+        if not cam_groups or any(fams[fi].has_a for fi, _, _ in cam_groups):
             return None
         batches = []
         for fi, gc, rk in cam_groups:
-            cols = fams[fi]["cols"][gc]
+            cols = fams[fi].cols[gc]
             own = count[cols] == 1
-            k = fams[fi]["k"]
+            k = fams[fi].k
             pats, which = unique_rows(own)
             for p, pat in enumerate(pats):
                 sel = np.flatnonzero(which == p)
                 opos, xpos = np.flatnonzero(pat), np.flatnonzero(~pat)
                 if len(opos) < k:
                     return None
-                batches.append(dict(fi=fi, gsel=gc[sel], k=k, opos=opos, xpos=xpos, rk=rk[sel],
-                                    own=cam_of_col[cols[sel][:, opos]], x=cam_of_col[cols[sel][:, xpos]]))
+                batches.append(Constraints(fi=fi, gsel=gc[sel], k=k, opos=opos, xpos=xpos, rk=rk[sel],
+                                           own=cam_of_col[cols[sel][:, opos]], x=cam_of_col[cols[sel][:, xpos]]))
         return cls(batches, n_u, clusters)
 
     def __init__(self, batches, n_u: int, clusters):
         self.batches, self.n_u = batches, n_u
         is_own = np.zeros(n_u, dtype=bool)
         for b in batches:
-            is_own[b["own"]] = True
+            is_own[b.own] = True
         self.kept = np.flatnonzero(~is_own)
         red_of = np.full(n_u, -1, dtype=np.int64)
         red_of[self.kept] = np.arange(len(self.kept))
@@ -83,33 +103,33 @@ class NullSpace:
         # Jflat (per iteration): every batch's J_O (m, |O|, w) raveled, then 1 and 0
         j_off, at = [], 0
         for b in batches:
-            m, no, q = len(b["gsel"]), len(b["opos"]), len(b["opos"]) - b["k"]
-            b["c"] = n_red + np.arange(m * q).reshape(m, q)
+            m, no, q = len(b.gsel), len(b.opos), len(b.opos) - b.k
+            b.c = n_red + np.arange(m * q).reshape(m, q)
             n_red += m * q
-            b["z"] = np.concatenate([b["c"], red_of[b["x"]]], axis=1)  # (m, w): J_O's columns
-            b["w"] = b["z"].shape[1]
+            b.z = np.concatenate([b.c, red_of[b.x]], axis=1)  # (m, w): J_O's columns
+            b.w = b.z.shape[1]
             j_off.append(at)
-            at += m * no * b["w"]
+            at += m * no * b.w
         self.n_red, self.one, self.zero = n_red, at, at + 1
         # every camera unknown as a combination of at most W reduced variables (padded with
         # its first one at coefficient 0): for the inverse's entries the cofactors ask
-        W = max([1] + [b["w"] for b in batches])
+        W = max([1] + [b.w for b in batches])
         self.e_idx = np.repeat(np.maximum(red_of, 0)[:, None], W, axis=1)
         self.e_src = np.full((n_u, W), self.zero, dtype=np.int64)
         self.e_src[self.kept, 0] = self.one
         for b, off in zip(batches, j_off):
-            m, no, w = len(b["gsel"]), len(b["opos"]), b["w"]
-            self.e_idx[b["own"], :w] = b["z"][:, None, :]
-            self.e_idx[b["own"], w:] = b["z"][:, None, :1]
-            self.e_src[b["own"], :w] = off + (np.arange(m * no).reshape(m, no) * w)[:, :, None] + np.arange(w)
+            m, no, w = len(b.gsel), len(b.opos), b.w
+            self.e_idx[b.own, :w] = b.z[:, None, :]
+            self.e_idx[b.own, w:] = b.z[:, None, :1]
+            self.e_src[b.own, :w] = off + (np.arange(m * no).reshape(m, no) * w)[:, :, None] + np.arange(w)
         # per cluster: its reduced variables ccr (ns, L) and where the entries of its J
         # (ns, nn, L) come from in Jflat
         self.ccr, self.j_dst, self.j_src = [], [], []
         for cl in clusters:
-            ccr, dst = self._reduced(cl["cc"])
+            ccr, dst = self._reduced(cl.cc)
             self.ccr.append(ccr)
             self.j_dst.append(dst)
-            self.j_src.append(self.e_src[cl["cc"]].ravel())
+            self.j_src.append(self.e_src[cl.cc].ravel())
         self.J = self.R = self.Jc = self.jflat = None
 
     def _reduced(self, ix: np.ndarray):
@@ -137,8 +157,8 @@ class NullSpace:
         Raises LinAlgError for a group whose own columns are rank deficient."""
         self.J, self.R = [], []
         for b in self.batches:
-            B = fB[b["fi"]][b["gsel"]]
-            BO, BX, k = B[:, :, b["opos"]], B[:, :, b["xpos"]], b["k"]
+            B = fB[b.fi][b.gsel]
+            BO, BX, k = B[:, :, b.opos], B[:, :, b.xpos], b.k
             norm = np.linalg.norm(BO, axis=1)
             if not np.all(norm > 0):
                 raise np.linalg.LinAlgError("a constraint's own columns are zero")
@@ -168,7 +188,7 @@ class NullSpace:
         """S_uu x."""
         y = np.zeros(self.n_u)
         for cl, Tc in zip(clusters, T):
-            cc = cl["cc"]
+            cc = cl.cc
             y += np.bincount(cc.ravel(), weights=np.einsum("nij,nj->ni", Tc, x[cc]).ravel(), minlength=self.n_u)
         return y
 
@@ -179,23 +199,23 @@ class NullSpace:
         ru = rc[:nu]
         u0 = np.zeros(nu)
         for b, R in zip(self.batches, self.R):
-            u0[b["own"]] = np.einsum("mok,mk->mo", R, rc[b["rk"]])
+            u0[b.own] = np.einsum("mok,mk->mo", R, rc[b.rk])
         w = ru - self._s_uu(u0, clusters, T)
         rhs = np.zeros(self.n_red)
         rhs[:len(self.kept)] = w[self.kept]
         for b, J in zip(self.batches, self.J):
-            rhs += np.bincount(b["z"].ravel(), weights=np.einsum("mow,mo->mw", J, w[b["own"]]).ravel(),
+            rhs += np.bincount(b.z.ravel(), weights=np.einsum("mow,mo->mw", J, w[b.own]).ravel(),
                                minlength=self.n_red)
         z = fronts.solve(rhs)
         u = np.empty(nu)
         u[self.kept] = z[:len(self.kept)]
         for b, J in zip(self.batches, self.J):
-            u[b["own"]] = np.einsum("mow,mw->mo", J, z[b["z"]]) + u0[b["own"]]
+            u[b.own] = np.einsum("mow,mw->mo", J, z[b.z]) + u0[b.own]
         r2 = ru - self._s_uu(u, clusters, T)
         x = np.empty(len(rc))
         x[:nu] = u
         for b, R in zip(self.batches, self.R):
-            x[b["rk"]] = np.einsum("mok,mo->mk", R, r2[b["own"]])
+            x[b.rk] = np.einsum("mok,mo->mk", R, r2[b.own])
         return x
 
     # -- the accuracy estimate ------------------------------------------------------

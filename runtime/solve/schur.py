@@ -38,6 +38,8 @@ group) raises NotCovered, and the caller keeps the general sparse QR (runtime/so
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .linalg import BlockTridiagonal, levels_of_cliques, single_threaded_blas, unique_rows
@@ -62,6 +64,48 @@ NULL_SPACE_FROM = 600
 
 #: The cofactors take G's entries for this many of a cluster's (point, pair) at a time.
 COFACTOR_ENTRIES = 1 << 18
+
+
+@dataclass(frozen=True)
+class Family:
+    """Batches of one shape (k conditions, c unknown columns, with or without A) taken as
+    one: the methods build a batch per model or photo, the elimination works per family."""
+
+    k: int
+    has_a: bool
+    members: list[int]    # the batches' indices
+    n: np.ndarray         # each member's number of groups
+    start: np.ndarray     # each member's first group in the family (n's cumulative sums)
+    cols: np.ndarray      # (groups, c) unknown columns of every group, members in turn
+    rows: np.ndarray      # (groups, k) rows of the bordered system
+
+    @staticmethod
+    def of(batches, offsets, members: list[int]) -> "Family":
+        b0 = batches[members[0]]
+        n = np.array([batches[bi].n for bi in members])
+        return Family(b0.k, b0.A is not None, members, n, np.concatenate([[0], np.cumsum(n)]),
+                      np.concatenate([batches[bi].cols for bi in members]),
+                      np.concatenate([offsets[bi] + np.arange(batches[bi].n * b0.k).reshape(-1, b0.k)
+                                      for bi in members]))
+
+
+@dataclass(frozen=True)
+class Cluster:
+    """The points of one signature (the same families of condition groups, the same pattern
+    of own and camera columns), eliminated together: D (ns, sz, sz) per point, E its
+    coupling to the camera variables cc."""
+
+    pts: np.ndarray       # the points
+    parts: list           # (family, group of each point, offset in the cluster's correlates, k) per condition kind
+    nK: int               # correlates per point
+    sz: int               # nK + 3
+    ns: int               # points
+    nn: int               # camera variables per point
+    regular_q: bool       # every Q block of the kind k <= 3 with measurements: the structured inverse applies
+    cc: np.ndarray        # (ns, nn) camera variables of each point
+    fidx: np.ndarray      # (ns, sz) positions of D's entries in the filled values
+    d: tuple[int, int]    # the cluster's D in the values buffer
+    e: tuple[int, int]    # the cluster's E in the values buffer
 
 
 class NotCovered(Exception):
@@ -187,27 +231,16 @@ class PointSchur:
 
         # families: the batches of one shape (k, c, with or without A), taken as one
         # (the methods build a batch per model or photo; the elimination works per family)
-        fam_key: dict[tuple, int] = {}
-        fams = []
+        members: dict[tuple, list[int]] = {}
         for bi, b in enumerate(batches):
-            key = (b.k, b.cols.shape[1], None if b.A is None else b.A.shape[2])
-            if key not in fam_key:
-                fam_key[key] = len(fams)
-                fams.append({"k": b.k, "has_a": b.A is not None, "members": []})
-            fams[fam_key[key]]["members"].append(bi)
-        for f in fams:
-            f["n"] = np.array([batches[bi].n for bi in f["members"]])
-            f["start"] = np.concatenate([[0], np.cumsum(f["n"])])
-            f["cols"] = np.concatenate([batches[bi].cols for bi in f["members"]])
-            k = f["k"]
-            f["rows"] = np.concatenate([offsets[bi] + np.arange(batches[bi].n * k).reshape(-1, k)
-                                        for bi in f["members"]])
+            members.setdefault((b.k, b.cols.shape[1], None if b.A is None else b.A.shape[2]), []).append(bi)
+        fams = [Family.of(batches, offsets, bis) for bis in members.values()]
         self.fams = fams
 
         per_point, cam_groups, patterns = [], [], []
         kind_cols = {}  # (family, pattern): the group's columns on its point and the others
         for fi, f in enumerate(fams):
-            L = loc[f["cols"]]
+            L = loc[f.cols]
             pmax = L.max(axis=1)
             mask = L >= 0
             if np.any(mask & (L != pmax[:, None])):
@@ -233,10 +266,10 @@ class PointSchur:
         cam_full = [n_cond + cam_cols]
         self.cam_groups = []
         for fi, gc in cam_groups:
-            k = fams[fi]["k"]
+            k = fams[fi].k
             rk = n_cam + np.arange(len(gc) * k).reshape(len(gc), k)
             self.cam_groups.append((fi, gc, rk))
-            cam_full.append(fams[fi]["rows"][gc].ravel())
+            cam_full.append(fams[fi].rows[gc].ravel())
             n_cam += len(gc) * k
         self.n_cam = n_cam
         self.cam_full = np.concatenate(cam_full)  # index in the full vector of each camera variable
@@ -265,7 +298,7 @@ class PointSchur:
         for row in uniq.tolist():
             m = row[0]
             kinds_c.append(list(zip(row[1:1 + m], row[1 + m_max:1 + m_max + m])))
-        famk = [f["k"] for f in fams]
+        famk = [f.k for f in fams]
         nK_c = np.array([sum(famk[fi] for fi, _ in kinds) for kinds in kinds_c], dtype=np.int64)
         nn_c = np.array([sum(len(kind_cols[kd][1]) for kd in kinds) for kinds in kinds_c], dtype=np.int64)
         sz_c = nK_c + 3
@@ -275,11 +308,11 @@ class PointSchur:
         b_off, q_off, at = [], {}, 0
         for f in fams:
             b_off.append(at)
-            at += f["cols"].size * f["k"]
+            at += f.cols.size * f.k
         for fi, f in enumerate(fams):
-            if f["has_a"]:
+            if f.has_a:
                 q_off[fi] = at
-                at += len(f["rows"]) * f["k"] ** 2
+                at += len(f.rows) * f.k ** 2
 
         # Every group (entry) of every cluster at once, a kind (family, pattern) at a time:
         # where its B and Q entries land in its cluster's D (ns, sz, sz) and E (ns, sz, nn),
@@ -323,7 +356,7 @@ class PointSchur:
             if not len(sel):
                 continue
             g, sz, nn = eg[sel], esz[sel][:, None, None], enn[sel][:, None, None]
-            fcols = f["cols"][g]
+            fcols = f.cols[g]
             r = np.arange(k)
             rows = (off[sel][:, None] + r)[:, :, None]  # (n, k, 1) in D and E
             lc = (nK_c[ec[sel]][:, None] + fcols[:, own] - pstart[ep[sel]][:, None])[:, None, :]  # (n, 1, nl)
@@ -333,7 +366,7 @@ class PointSchur:
             src = b_row + own
             d_dst += [d0 + rows * sz + lc, d0 + lc * sz + rows]
             d_src += [src, src]
-            if f["has_a"]:
+            if f.has_a:
                 d_dst.append(d0 + rows * sz + rows.reshape(-1, 1, k))
                 d_src.append(q_off[fi] + gk[:, :, None] * k + r)
             e0 = (e_start[ec[sel]] + ei[sel] * esz[sel] * enn[sel] + ecol[sel])[:, None, None]
@@ -341,7 +374,7 @@ class PointSchur:
             e_src.append(b_row + other)
             cc_all[(cc_start[ec[sel]] + ei[sel] * enn[sel] + ecol[sel])[:, None] + np.arange(len(other))] = \
                 cam_of_col[fcols[:, other]]
-            fidx_all[(f_start[ec[sel]] + ei[sel] * esz[sel] + off[sel])[:, None] + r] = f["rows"][g]
+            fidx_all[(f_start[ec[sel]] + ei[sel] * esz[sel] + off[sel])[:, None] + r] = f.rows[g]
 
         self.d_dst, self.d_src, self.e_dst, self.e_src = _flat(d_dst), _flat(d_src), _flat(e_dst), _flat(e_src)
         self.cc_all = cc_all  # every cluster's cc (below), one after the other
@@ -355,8 +388,8 @@ class PointSchur:
             for j, (fi, _) in enumerate(kinds):
                 parts.append((fi, e[:, j, 2], o, famk[fi]))
                 o += famk[fi]
-            self.clusters.append(dict(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn,
-                                      regular_q=all(fams[fi]["has_a"] and famk[fi] <= 3 for fi, _ in kinds),
+            self.clusters.append(Cluster(pts=pts, parts=parts, nK=nK, sz=sz, ns=ns, nn=nn,
+                                      regular_q=all(fams[fi].has_a and famk[fi] <= 3 for fi, _ in kinds),
                                       cc=cc_all[cc_start[c]:cc_start[c + 1]].reshape(ns, nn),
                                       fidx=fidx_all[f_start[c]:f_start[c + 1]].reshape(ns, sz),
                                       d=(int(d_start[c]), int(d_start[c + 1])), e=(int(e_start[c]), int(e_start[c + 1]))))
@@ -365,13 +398,13 @@ class PointSchur:
         S_r, S_c = [], []
         for fi, gc, rk in self.cam_groups:
             f = fams[fi]
-            cc = cam_of_col[f["cols"][gc]]
-            k, c = f["k"], f["cols"].shape[1]
+            cc = cam_of_col[f.cols[gc]]
+            k, c = f.k, f.cols.shape[1]
             r = np.repeat(rk[:, :, None], c, axis=2)
             cl = np.repeat(cc[:, None, :], k, axis=1)
             S_r += [r.ravel(), cl.ravel()]
             S_c += [cl.ravel(), r.ravel()]
-            if f["has_a"]:
+            if f.has_a:
                 S_r.append(np.repeat(rk, k, axis=1).ravel())
                 S_c.append(np.tile(rk, (1, k)).ravel())
         none = [np.zeros(0, dtype=np.int64)]
@@ -380,7 +413,7 @@ class PointSchur:
         # per unknown column, in how many camera groups it stands (1: the group's own)
         count = np.zeros(nu, dtype=np.int64)
         for fi, gc, _ in self.cam_groups:
-            np.add.at(count, fams[fi]["cols"][gc].ravel(), 1)
+            np.add.at(count, fams[fi].cols[gc].ravel(), 1)
         # without camera groups (the bundle, the classical method) S is minus the reduced
         # normal matrix, negative definite: factored by Cholesky, of -S. The developed
         # method's projection-centre conditions make it indefinite; where their null space
@@ -395,11 +428,11 @@ class PointSchur:
             self.place = np.concatenate([self.fronts.places(c[:, :, None], c[:, None, :]).ravel() for c in ns_.ccr])
         else:
             sn, n_sn = self._supernodes(count)
-            cliques = [cl["cc"] for cl in self.clusters]
+            cliques = [cl.cc for cl in self.clusters]
             self.fronts = _eliminator(cliques, self.cam_r, self.cam_c, sn, n_sn, definite=0 if self.cam_groups else -1)
             # where each cluster's entries (T of _factor, (ns, nn, nn)) and the camera groups'
             # land in the fronts, in the order _factor writes their values
-            self.place = np.concatenate([self.fronts.places(cl["cc"][:, :, None], cl["cc"][:, None, :]).ravel()
+            self.place = np.concatenate([self.fronts.places(cl.cc[:, :, None], cl.cc[:, None, :]).ravel()
                                          for cl in self.clusters] + [self.fronts.places(self.cam_r, self.cam_c)])
         self.ready = False
 
@@ -411,7 +444,7 @@ class PointSchur:
         sn = np.full(self.n_cam, -1, dtype=np.int64)
         n_sn = 0
         for fi, gc, rk in self.cam_groups:
-            cols = self.fams[fi]["cols"][gc]
+            cols = self.fams[fi].cols[gc]
             for j in range(len(gc)):
                 sn[rk[j]] = n_sn
                 own = self.cam_of_col[cols[j][count[cols[j]] == 1]]
@@ -429,9 +462,9 @@ class PointSchur:
         LinAlgError when a cluster or a pivot block of S is singular."""
         fB, fQ = [], []
         for f in self.fams:
-            bs = [batches[bi] for bi in f["members"]]
+            bs = [batches[bi] for bi in f.members]
             fB.append(bs[0].B if len(bs) == 1 else np.concatenate([b.B for b in bs]))
-            if f["has_a"]:  # each batch's Q() is kept for omega() and the accuracy estimate
+            if f.has_a:  # each batch's Q() is kept for omega() and the accuracy estimate
                 fQ.append(bs[0].Q() if len(bs) == 1 else np.concatenate([b.Q() for b in bs]))
             else:
                 fQ.append(None)
@@ -445,11 +478,11 @@ class PointSchur:
         E_all = np.zeros(self.e_size)
         E_all[self.e_dst] = src[self.e_src]
         for cl in self.clusters:
-            ns, sz, nn = cl["ns"], cl["sz"], cl["nn"]
-            D = D_all[cl["d"][0]:cl["d"][1]].reshape(ns, sz, sz)
-            E = E_all[cl["e"][0]:cl["e"][1]].reshape(ns, sz, nn)
-            Dinv = _regular_inverse(D, cl["nK"], cl["parts"]) \
-                if cl["regular_q"] and ns >= STRUCTURED_FROM else None
+            ns, sz, nn = cl.ns, cl.sz, cl.nn
+            D = D_all[cl.d[0]:cl.d[1]].reshape(ns, sz, sz)
+            E = E_all[cl.e[0]:cl.e[1]].reshape(ns, sz, nn)
+            Dinv = _regular_inverse(D, cl.nK, cl.parts) \
+                if cl.regular_q and ns >= STRUCTURED_FROM else None
             if Dinv is None:
                 Dinv = np.linalg.inv(D)
             Y = Dinv @ E
@@ -486,7 +519,7 @@ class PointSchur:
         rc = rhs[self.cam_full]
         ys, yr = [], []
         for cl, Dinv, Y in zip(self.clusters, self.Dinv, self.Y):
-            rp = rhs[cl["fidx"]]
+            rp = rhs[cl.fidx]
             ys.append(np.einsum("nij,nj->ni", Dinv, rp))
             yr.append(np.einsum("nij,ni->nj", Y, rp).ravel())
         # r_c - E^T D^-1 r_p = r_c - Y^T r_p (D symmetric): one subtract.at over the clusters'
@@ -498,7 +531,7 @@ class PointSchur:
             xc = self.nullspace.solve(rc, self.fronts, self.clusters, self.T)
         x[self.cam_full] = xc
         for cl, Y, y in zip(self.clusters, self.Y, ys):
-            x[cl["fidx"]] = y - np.einsum("nij,nj->ni", Y, xc[cl["cc"]])
+            x[cl.fidx] = y - np.einsum("nij,nj->ni", Y, xc[cl.cc])
         return x
 
     # -- the accuracy estimate ------------------------------------------------------
@@ -538,27 +571,27 @@ class PointSchur:
                 return None
             for key, b in zip(keys, -got):
                 blocks[key] = b
-        fam_of = {bi: (fi, j) for fi, f in enumerate(self.fams) for j, bi in enumerate(f["members"])}
+        fam_of = {bi: (fi, j) for fi, f in enumerate(self.fams) for j, bi in enumerate(f.members)}
         qfams = {fam_of[i][0] for i in qvv_batches}
-        qkk = {fi: np.zeros((len(self.fams[fi]["rows"]), self.fams[fi]["k"], self.fams[fi]["k"])) for fi in qfams}
+        qkk = {fi: np.zeros((len(self.fams[fi].rows), self.fams[fi].k, self.fams[fi].k)) for fi in qfams}
         key_of_point = {p: key for key, p in point_of.items()}
         for c, (cl, Dinv, Y) in enumerate(zip(self.clusters, self.Dinv, self.Y)):
-            nK, nn = cl["nK"], cl["nn"]
+            nK, nn = cl.nK, cl.nn
             # a few hundred thousand of G's entries at a time: its index arrays are
             # temporaries of the same size, and the clusters' cc x cc millions
             step = max(1, COFACTOR_ENTRIES // max(nn * nn, 1))
-            for a in range(0, cl["ns"], step):
+            for a in range(0, cl.ns, step):
                 sl = slice(a, a + step)
-                Gc = G(cl["cc"][sl], cl["cc"][sl]) if self.nullspace is None else \
+                Gc = G(cl.cc[sl], cl.cc[sl]) if self.nullspace is None else \
                     self.nullspace.cluster_g(G_red, c, sl)
                 if Gc is None:
                     return None
                 X = Dinv[sl] + Y[sl] @ Gc @ np.swapaxes(Y[sl], 1, 2)
                 Xu = -X[:, nK:, nK:]
-                for p, x in zip(cl["pts"][sl].tolist(), Xu):
+                for p, x in zip(cl.pts[sl].tolist(), Xu):
                     if p in key_of_point:
                         blocks[key_of_point[p]] = x
-                for fi, g, off, k, *_ in cl["parts"]:
+                for fi, g, off, k, *_ in cl.parts:
                     if fi in qkk:
                         qkk[fi][g[sl]] = X[:, off:off + k, off:off + k]
         for fi, gc, rk in self.cam_groups:
@@ -570,7 +603,7 @@ class PointSchur:
         qvv = {}
         for i in qvv_batches:
             fi, j = fam_of[i]
-            st = self.fams[fi]["start"]
+            st = self.fams[fi].start
             b, q = batches[i], qkk[fi][st[j]:st[j + 1]]
             SA = np.einsum("nij,nkj->nik", b.S, b.A)
             qvv[i] = np.einsum("nik,nkl,nil->ni", SA, q, SA)
@@ -585,14 +618,14 @@ class PointSchur:
         for cl, Dinv, Y in zip(self.clusters, self.Dinv, self.Y):
             # T = -E^T D^-1 E = -(D Y)^T Y, E = D Y from what the solve keeps
             T = -np.swapaxes(np.linalg.solve(Dinv, Y), 1, 2) @ Y
-            np.add.at(Sd, (cl["cc"][:, :, None], cl["cc"][:, None, :]), T)
+            np.add.at(Sd, (cl.cc[:, :, None], cl.cc[:, None, :]), T)
         Gf = np.linalg.inv(Sd)
         ncu = len(self.cam_cols)
         # Q_uu = -(M^-1)_uu: camera -G, point-camera Y G, point-point -(D^-1 + Y G Y^T)
         Z = np.zeros((3 * n_pt, n_cam))
         dpp = np.zeros((n_pt, 3, 3))
         for cl, Dinv, Y in zip(self.clusters, self.Dinv, self.Y):
-            pts, nK, cc = cl["pts"], cl["nK"], cl["cc"]
+            pts, nK, cc = cl.pts, cl.nK, cl.cc
             r = 3 * pts[:, None, None] + np.arange(3)[None, :, None]
             Yp = Y[:, nK:, :]
             np.add.at(Z, (np.broadcast_to(r, Yp.shape), np.broadcast_to(cc[:, None, :], Yp.shape)), Yp)
