@@ -26,7 +26,7 @@ from .models.formation import StereoModel, build_models, model_points, orient_mo
 from .models.start import Start, starting_values
 from .quality import geometry, reliability
 from .quality.check_points import CheckPoints, check_points
-from .quality.stats import sigma0_test
+from .quality.stats import GlobalTest, sigma0_test
 
 METHODS = tuple(registry.METHODS)
 
@@ -39,7 +39,7 @@ class Result:
     start: Start
     adjusted: Adjusted
     check: CheckPoints
-    chi2: dict
+    chi2: GlobalTest
     flying_height: float
     warnings: list[str]
     timings: dict[str, float] = field(default_factory=dict)

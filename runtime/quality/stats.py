@@ -6,6 +6,7 @@ distribution objects, at several times the import cost: a `phototri adjust` pays
 from __future__ import annotations
 
 import math
+from dataclasses import asdict, dataclass
 
 from scipy.special import betainc, betaincinv, gammainc, gammaincc, gammaincinv
 
@@ -18,15 +19,32 @@ def chi2_quantile(p: float, dof: int) -> float:
     return 2.0 * float(gammaincinv(dof / 2.0, p))
 
 
-def sigma0_test(sigma0: float, redundancy: int, alpha: float = 0.05) -> dict:
+@dataclass(frozen=True)
+class GlobalTest:
+    """The global test of an adjustment; None throughout without redundancy."""
+
+    alpha: float
+    statistic: float | None = None   # redundancy * sigma0^2
+    lower: float | None = None       # the acceptance interval's bounds
+    upper: float | None = None
+    passed: bool | None = None
+    p_value: float | None = None
+
+    def to_json(self) -> dict:
+        out = asdict(self)
+        if self.statistic is None:
+            del out["p_value"]
+        return out
+
+
+def sigma0_test(sigma0: float, redundancy: int, alpha: float = 0.05) -> GlobalTest:
     """Two-sided global test of H0: sigma0 = 1, on redundancy * sigma0^2 ~ chi2(redundancy)."""
     if redundancy <= 0:
-        return {"alpha": alpha, "statistic": None, "lower": None, "upper": None, "passed": None}
+        return GlobalTest(alpha)
     stat = redundancy * sigma0**2
     lo, hi = chi2_quantile(alpha / 2, redundancy), chi2_quantile(1 - alpha / 2, redundancy)
     upper_tail = float(gammaincc(redundancy / 2.0, stat / 2.0))
-    return {"alpha": alpha, "statistic": stat, "lower": lo, "upper": hi, "passed": bool(lo <= stat <= hi),
-            "p_value": 2 * min(chi2_cdf(stat, redundancy), upper_tail)}
+    return GlobalTest(alpha, stat, lo, hi, bool(lo <= stat <= hi), 2 * min(chi2_cdf(stat, redundancy), upper_tail))
 
 
 def beta_cdf(x: float, a: float, b: float) -> float:

@@ -150,7 +150,7 @@ def report_json(res: Result) -> dict:
         "sigma0": adj.sigma0,
         "sigma0_note": adj.sigma0_note,
         "redundancy": adj.redundancy,
-        "chi2_test": res.chi2,
+        "chi2_test": res.chi2.to_json(),
         "check": {"n": chk.n, "m_x": chk.m_x, "m_y": chk.m_y, "m_z": chk.m_z,
                   "m_z_over_H": chk.m_z_over_H, "sigma_x": chk.sigma[0], "sigma_y": chk.sigma[1],
                   "sigma_z": chk.sigma[2], "flagged": chk.flagged},
