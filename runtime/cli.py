@@ -7,6 +7,7 @@ Exit status: 0 success, 2 bad input (one line per problem on stderr, nothing wri
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import sys
 from pathlib import Path
@@ -153,6 +154,10 @@ def main(argv=None) -> int:
     experiment.add_arguments(p)
     p.set_defaults(run=experiment.run)
     args = ap.parse_args(argv)
+    # Everything imported so far (numpy, scipy, CasADi, the runtime) lives as long as this
+    # process: out of the cyclic collector's reach, its full collection, which scipy's many
+    # objects bring into the first adjustment of a small block, no longer falls inside it.
+    gc.freeze()
     if args.debug:
         return args.run(args)
     try:
