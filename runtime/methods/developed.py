@@ -84,7 +84,7 @@ class Layout:
         return self.photos.cols(m.left) + self.models.cols(m.id)
 
 
-def layout(models: list[StereoModel], control: dict, angles: str = "aok") -> Layout:
+def layout(models: list[StereoModel], control: dict, angles: str) -> Layout:
     return Layout(models, control, ANGLE_NAMES[angles])
 
 

@@ -34,4 +34,4 @@ class Method:
     name: str        # as given to --method
     title: str       # one line, for the reports
     solve: Callable[[Problem], Adjusted]
-    iterated: bool = True   # False: a closed-form method, with a single record in its history
+    iterated: bool = True   # False: a closed-form method, its history empty
