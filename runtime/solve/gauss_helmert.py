@@ -24,7 +24,7 @@ import numpy as np
 from .. import fast_paths
 from ..errors import AdjustmentError
 from .linalg import KKT, selected_inverse_blocktridiagonal
-from .schur import NotCovered, PointSchur
+from .schur import NotCovered, PointSchur, full_cofactors
 
 
 def q_of(A: np.ndarray, S: np.ndarray) -> np.ndarray:
@@ -450,24 +450,7 @@ def _cofactors_schur(gh: GaussHelmert, batches: list[Batch], unknown_groups: dic
     if want_full:
         Sd = np.zeros((n_cam, n_cam))
         np.add.at(Sd, (S_r, S_c), S_v)
-        Gf = np.linalg.inv(Sd)
-        ncu = len(cam_cols)
-        # Q_uu = -(M^-1)_uu: camera -G, point-camera Y G, point-point -(D^-1 + Y G Y^T)
-        Z = np.zeros((3 * n_pt, n_cam))
-        dpp = np.zeros((n_pt, 3, 3))
-        for pts, Dinv, Y, cc, krow, nK in clusters:
-            r = 3 * pts[:, None, None] + np.arange(3)[None, :, None]
-            np.add.at(Z, (np.broadcast_to(r, Y[:, nK:, :].shape), np.broadcast_to(cc[:, None, :], Y[:, nK:, :].shape)),
-                      Y[:, nK:, :])
-            dpp[pts] = Dinv[:, nK:, nK:]
-        ZG = Z @ Gf
         pcols = np.concatenate([np.asarray(unknown_groups[k], dtype=np.int64) for k in point_keys])
-        full_q = np.zeros((nu, nu))
-        full_q[np.ix_(cam_cols, cam_cols)] = -Gf[:ncu, :ncu]
-        full_q[np.ix_(pcols, cam_cols)] = ZG[:, :ncu]
-        full_q[np.ix_(cam_cols, pcols)] = ZG[:, :ncu].T
-        Qpp = -(ZG @ Z.T)
-        for p in range(n_pt):
-            Qpp[3 * p:3 * p + 3, 3 * p:3 * p + 3] -= dpp[p]
-        full_q[np.ix_(pcols, pcols)] = Qpp
+        full_q = full_cofactors(np.linalg.inv(Sd), [(pts, Dinv, Y, cc, nK) for pts, Dinv, Y, cc, _, nK in clusters],
+                                n_pt, cam_cols, pcols, nu)
     return blocks, qvv, full_q

@@ -108,6 +108,31 @@ class Cluster:
     e: tuple[int, int]    # the cluster's E in the values buffer
 
 
+def full_cofactors(Gf: np.ndarray, clusters, n_pt: int, cam_cols: np.ndarray, pcols: np.ndarray,
+                   nu: int) -> np.ndarray:
+    """The full Q_uu = -(M^-1)_uu from the whole G = S^-1 (dense, small problems): camera
+    -G, point-camera Y G, point-point -(D^-1 + Y G Y^T). clusters: (points, D^-1, Y, camera
+    variables cc, nK) each; pcols: the points' unknown columns, three a point in turn."""
+    Z = np.zeros((3 * n_pt, Gf.shape[0]))
+    dpp = np.zeros((n_pt, 3, 3))
+    for pts, Dinv, Y, cc, nK in clusters:
+        r = 3 * pts[:, None, None] + np.arange(3)[None, :, None]
+        Yp = Y[:, nK:, :]
+        np.add.at(Z, (np.broadcast_to(r, Yp.shape), np.broadcast_to(cc[:, None, :], Yp.shape)), Yp)
+        dpp[pts] = Dinv[:, nK:, nK:]
+    ZG = Z @ Gf
+    ncu = len(cam_cols)
+    full_q = np.zeros((nu, nu))
+    full_q[np.ix_(cam_cols, cam_cols)] = -Gf[:ncu, :ncu]
+    full_q[np.ix_(pcols, cam_cols)] = ZG[:, :ncu]
+    full_q[np.ix_(cam_cols, pcols)] = ZG[:, :ncu].T
+    Qpp = -(ZG @ Z.T)
+    for p in range(n_pt):
+        Qpp[3 * p:3 * p + 3, 3 * p:3 * p + 3] -= dpp[p]
+    full_q[np.ix_(pcols, pcols)] = Qpp
+    return full_q
+
+
 class NotCovered(Exception):
     pass
 
@@ -619,29 +644,9 @@ class PointSchur:
             # T = -E^T D^-1 E = -(D Y)^T Y, E = D Y from what the solve keeps
             T = -np.swapaxes(np.linalg.solve(Dinv, Y), 1, 2) @ Y
             np.add.at(Sd, (cl.cc[:, :, None], cl.cc[:, None, :]), T)
-        Gf = np.linalg.inv(Sd)
-        ncu = len(self.cam_cols)
-        # Q_uu = -(M^-1)_uu: camera -G, point-camera Y G, point-point -(D^-1 + Y G Y^T)
-        Z = np.zeros((3 * n_pt, n_cam))
-        dpp = np.zeros((n_pt, 3, 3))
-        for cl, Dinv, Y in zip(self.clusters, self.Dinv, self.Y):
-            pts, nK, cc = cl.pts, cl.nK, cl.cc
-            r = 3 * pts[:, None, None] + np.arange(3)[None, :, None]
-            Yp = Y[:, nK:, :]
-            np.add.at(Z, (np.broadcast_to(r, Yp.shape), np.broadcast_to(cc[:, None, :], Yp.shape)), Yp)
-            dpp[pts] = Dinv[:, nK:, nK:]
-        ZG = Z @ Gf
-        pcols = (self.pstart[:, None] + np.arange(3)).ravel()
-        full_q = np.zeros((nu, nu))
-        cam = self.cam_cols
-        full_q[np.ix_(cam, cam)] = -Gf[:ncu, :ncu]
-        full_q[np.ix_(pcols, cam)] = ZG[:, :ncu]
-        full_q[np.ix_(cam, pcols)] = ZG[:, :ncu].T
-        Qpp = -(ZG @ Z.T)
-        for p in range(n_pt):
-            Qpp[3 * p:3 * p + 3, 3 * p:3 * p + 3] -= dpp[p]
-        full_q[np.ix_(pcols, pcols)] = Qpp
-        return full_q
+        return full_cofactors(np.linalg.inv(Sd), [(cl.pts, Dinv, Y, cl.cc, cl.nK)
+                                                  for cl, Dinv, Y in zip(self.clusters, self.Dinv, self.Y)],
+                              n_pt, self.cam_cols, (self.pstart[:, None] + np.arange(3)).ravel(), nu)
 
     def factor(self, batches) -> None:
         with single_threaded_blas():
