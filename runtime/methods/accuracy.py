@@ -38,7 +38,7 @@ def cofactor_blocks(lay, models: list[StereoModel]) -> dict[tuple[str, str], lis
     return blocks
 
 
-def estimate(sol, models: list[StereoModel], kernels, f: float, angle_names, full: bool | None = None):
+def estimate(sol, models: list[StereoModel], full: bool | None = None):
     lay = sol.layout
     s2 = sol.sigma0**2 if np.isfinite(sol.sigma0) else 1.0
     want_full = wants_full(lay.n_unknown, full)

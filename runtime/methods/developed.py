@@ -232,8 +232,7 @@ def solve(prob: Problem) -> Adjusted:
     """The paper's developed method and its accuracy estimate (runtime/methods/accuracy.py)."""
     block, models, kernels = prob.block, prob.models, prob.kernels
     sol = adjust(block, models, prob.start, kernels, log=prob.log)
-    acc = accuracy.estimate(sol, models, kernels, block.camera.f_mm, ANGLE_NAMES[block.options.angles],
-                            prob.full_correlation)
+    acc = accuracy.estimate(sol, models, prob.full_correlation)
     lay = sol.layout
     elements = {m.id: ModelElements(sol.u[lay.model_columns(m)].copy(), np.sqrt(np.diag(acc.model_cov[m.id])))
                 for m in models}
