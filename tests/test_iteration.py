@@ -53,7 +53,7 @@ def test_every_method_records_the_change_of_the_ground_coordinates_in_metres(pre
 
 
 @pytest.mark.parametrize("name", registry.METHODS)
-def test_report_json_history_names_its_units(prepared, name, tmp_path):
+def test_report_json_history_names_its_units(prepared, name):
     block, kernels, _, _ = prepared
     res = pipeline.run(block, method=name, kernels=kernels)
     hist = json.loads(output.files(res, figures=False)["report.json"])["history"]
