@@ -21,7 +21,7 @@ from phototri.runtime.io.block import read_block
 from phototri.runtime.kernels.evaluate import Kernels
 from phototri.runtime.sim.simulate import simulate
 from phototri.runtime.solve import gauss_helmert as GH
-from phototri.runtime.solve import linalg, multifrontal, schur
+from phototri.runtime.solve import linalg, multifrontal, normal, schur
 
 REL = 1e-9
 COFACTORS = 1e-8
@@ -35,13 +35,14 @@ def block(tmp_path_factory):
 
 
 #: The point elimination's own choices forced on this small block (the defaults keep them for
-#: larger ones): the null space, the clusters' structured inverses, and S by small fronts
-#: or by levels.
+#: larger ones, and take the normal equations of runtime/solve/normal.py for the bundle and
+#: the classical method here): the null space, the clusters' structured inverses, and S by
+#: small fronts or by levels.
 FORCED = {
     "default": {},
-    "fronts": {(schur, "NULL_SPACE_FROM"): 0, (schur, "STRUCTURED_FROM"): 1, (schur, "LEAF"): 0,
+    "fronts": {(normal, "DENSE_CAMERA_VARIABLES"): 0, (schur, "NULL_SPACE_FROM"): 0, (schur, "STRUCTURED_FROM"): 1, (schur, "LEAF"): 0,
                (schur, "WIDE_LEVEL"): 0.0, (multifrontal, "LEAF"): 30},
-    "levels": {(schur, "NULL_SPACE_FROM"): 0, (schur, "STRUCTURED_FROM"): 1, (schur, "LEAF"): -1,
+    "levels": {(normal, "DENSE_CAMERA_VARIABLES"): 0, (schur, "NULL_SPACE_FROM"): 0, (schur, "STRUCTURED_FROM"): 1, (schur, "LEAF"): -1,
                (schur, "WIDE_LEVEL"): np.inf},
 }
 
@@ -95,6 +96,8 @@ def test_the_general_routes_give_the_fast_paths_solution(block, method, forced, 
     assert seen["schur"] and all(ps is None for ps in seen["schur"])
     if method != "rigorous":
         assert on["schur"] and all(ps is not None for ps in on["schur"])
+    if forced == "default" and method in ("bundle", "classical"):
+        assert all(type(ps).__name__ == "NormalSchur" for ps in on["schur"])
     if forced != "default":
         kind = {"fronts": "Multifrontal", "levels": "BlockTridiagonal"}[forced]
         assert all(type(ps.fronts).__name__ == kind for ps in on["schur"])

@@ -13,7 +13,7 @@ from phototri.runtime import pipeline
 from phototri.runtime.io.block import read_block
 from phototri.runtime.sim.simulate import simulate
 from phototri.runtime.solve import gauss_helmert as GH
-from phototri.runtime.solve import linalg, multifrontal, schur
+from phototri.runtime.solve import linalg, multifrontal, normal, schur
 from phototri.runtime.solve.multifrontal import Multifrontal
 from threadpoolctl import threadpool_info, threadpool_limits
 
@@ -180,7 +180,10 @@ def block(tmp_path_factory):
 def test_adjustments_agree_with_the_level_elimination(block, method, monkeypatch):
     """The adjusted unknowns and their cofactors through the fronts (forced, and cut small,
     so that the 4-strip block has several fronts) against the level elimination (forced:
-    the developed method's S' is at most a leaf, one front), to 1e-9 relative."""
+    the developed method's S' is at most a leaf, one front), to 1e-9 relative. The point
+    elimination forced for the bundle and the classical method too (on a block this size
+    they take their normal equations, runtime/solve/normal.py)."""
+    monkeypatch.setattr(normal, "DENSE_CAMERA_VARIABLES", 0)
     chosen = []
     orig_ps = schur.PointSchur.__init__
 

@@ -14,8 +14,9 @@ from phototri.runtime.kernels.evaluate import Kernels
 from phototri.runtime.methods import developed
 from phototri.runtime.sim.simulate import simulate
 from phototri.runtime.solve import gauss_helmert as GH
-from phototri.runtime.solve import schur
+from phototri.runtime.solve import normal, schur
 from phototri.runtime.solve.linalg import BlockTridiagonal, levels_of, levels_of_cliques
+from phototri.runtime.solve.normal import NormalSchur
 from phototri.runtime.solve.schur import PointSchur
 
 
@@ -26,14 +27,20 @@ def block(tmp_path_factory):
     return read_block(d)
 
 
-@pytest.mark.parametrize("structured", [True, False])
+@pytest.mark.parametrize("route", ["normal", "structured", "lu"])
 @pytest.mark.parametrize("method", ["developed", "classical", "bundle"])
-def test_schur_solve_equals_the_dense_solve(block, method, structured, monkeypatch):
-    """Both routes against LU of the dense bordered matrix (small block), to round-off: the
+def test_schur_solve_equals_the_dense_solve(block, method, route, monkeypatch):
+    """Every route against LU of the dense bordered matrix (small block), to round-off: the
     classical system has condition 2.5e8, where the QR itself differs from the dense LU by
-    1e-8 of the largest component. With the clusters whose Q is regular inverted through
-    Q^-1 and N (schur._regular_inverse: taken for some clusters, and others, with fixed
-    control, by LU) and with every cluster by LU."""
+    1e-8 of the largest component. "normal": the observation equations of the bundle and
+    the classical method by their normal equations (runtime/solve/normal.py; the developed
+    method's projection-centre constraints are not covered there and take the point
+    elimination); the point elimination with the clusters whose Q is regular inverted
+    through Q^-1 and N (schur._regular_inverse: taken for some clusters, and others, with
+    fixed control, by LU) and with every cluster by LU."""
+    structured = route == "structured"
+    if route != "normal":
+        monkeypatch.setattr(normal, "DENSE_CAMERA_VARIABLES", 0)
     # this block's clusters are of a few points each: all that qualify take the inverse
     # through Q^-1 and N, or none does
     monkeypatch.setattr(schur, "STRUCTURED_FROM", 1 if structured else 10**9)
@@ -44,7 +51,9 @@ def test_schur_solve_equals_the_dense_solve(block, method, structured, monkeypat
     orig = GH.GaussHelmert.solve
 
     def both(self, batches):
-        assert self.schur is not None  # the route under test is taken
+        # the route under test is taken
+        expected = NormalSchur if route == "normal" and method != "developed" else PointSchur
+        assert type(self.schur) is expected
         du, K = orig(self, batches)
         self._set_kkt(batches)
         M = np.array(self.kkt.matrix.full())
@@ -59,7 +68,7 @@ def test_schur_solve_equals_the_dense_solve(block, method, structured, monkeypat
     assert len(seen) >= 2
     if structured:
         assert any(t is not None for t in taken) and any(t is None for t in taken)
-    else:
+    elif route == "lu" or method != "developed":
         assert not taken
     for fast, qr, dense in seen:
         scale = np.abs(dense).max()

@@ -8,8 +8,10 @@ with A_g (k x m) the partials w.r.t. the group's own m measurements (None: a gro
 without measurements, such as a projection centre or fixed control), S_g their
 covariance, B_g (k x c) the partials w.r.t. the c unknowns in ``cols``, W_g the
 misclosure. Minimising sum v_g^T S_g^-1 v_g (eq 6) gives the bordered system of eq 9
-with Q_g = A_g S_g A_g^T (eq 10), solved by eliminating the points (runtime/solve/schur.py)
-where the structure allows, else by sparse QR (runtime/solve/linalg.py); then v_g = S_g A_g^T K_g
+with Q_g = A_g S_g A_g^T (eq 10), solved by eliminating the points where the structure
+allows (observation equations on a block of few photos by their normal equations,
+runtime/solve/normal.py; any other structure in the bordered system, runtime/solve/schur.py),
+else by sparse QR (runtime/solve/linalg.py); then v_g = S_g A_g^T K_g
 and v^T S^-1 v = sum K_g^T Q_g K_g (no inverse of S needed, so a variance 0 is allowed).
 
 The methods (developed, classical, bundle) differ only in the batches they build.
@@ -24,6 +26,7 @@ import numpy as np
 from .. import fast_paths
 from ..errors import AdjustmentError
 from .linalg import KKT, selected_inverse_blocktridiagonal
+from .normal import NormalSchur
 from .schur import NotCovered, PointSchur, full_cofactors
 
 
@@ -106,10 +109,14 @@ class GaussHelmert:
         self._kkt = None
         self.schur = None
         if points is not None and len(points) and fast_paths.ENABLED:
-            try:
-                self.schur = PointSchur(batches, n_unknown, self.offsets, self.n_cond, points)
-            except NotCovered:
-                self.schur = None
+            # observation equations on a block of few photos by their normal equations and a
+            # dense reduced camera system, else the point elimination of the bordered system
+            for route in (NormalSchur, PointSchur):
+                try:
+                    self.schur = route(batches, n_unknown, self.offsets, self.n_cond, points)
+                    break
+                except NotCovered:
+                    self.schur = None
         self._factored = None  # the batches the Schur factorisation belongs to
 
     @property

@@ -147,7 +147,7 @@ STRUCTURED_FROM = 64
 REGULAR_DET = 1e-10
 
 
-def _small_inverse(A: np.ndarray) -> np.ndarray | None:
+def small_inverse(A: np.ndarray) -> np.ndarray | None:
     """Inverses of the definite (n, k, k) blocks A for k <= 3 by their adjugates, or None
     where one is not (clearly) definite: the caller then takes the general route."""
     k = A.shape[1]
@@ -185,12 +185,12 @@ def _regular_inverse(D: np.ndarray, nK: int, parts) -> np.ndarray | None:
     Bp = D[:, :nK, nK:]
     Qi = np.zeros((ns, nK, nK))
     for _, _, o, k, *_ in parts:
-        qi = _small_inverse(D[:, o:o + k, o:o + k])
+        qi = small_inverse(D[:, o:o + k, o:o + k])
         if qi is None:
             return None
         Qi[:, o:o + k, o:o + k] = qi
     QiB = Qi @ Bp
-    Ni = _small_inverse(np.swapaxes(Bp, 1, 2) @ QiB)
+    Ni = small_inverse(np.swapaxes(Bp, 1, 2) @ QiB)
     if Ni is None:
         return None
     X = QiB @ Ni

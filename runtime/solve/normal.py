@@ -1,0 +1,387 @@
+"""The bordered system of eq 9 for observation equations, solved by their normal equations
+with the points eliminated onto a dense reduced camera system: the bundle's and the
+classical method's structure, on blocks of up to a few dozen photos.
+
+Where every condition group either has a regular Q (an observation group, any A) or Q = 0
+and involves one point only (fixed control, a constraint C_g du + W_g = 0), the
+correlates of the observation groups come out of M = [[Q, B], [B^T, 0]] first,
+K_g = P_g (r_g - B_g du) with P_g = Q_g^-1, which leaves
+
+    [[-N, C^T], [C, 0]] [du; K_C] = [r_u - sum_g B_g^T P_g r_g; r_C],   N = sum_g B_g^T P_g B_g,
+
+and each point's unknowns (with its constraints' correlates) come out of that, its block
+D_p = [[-N_pp, C_p^T], [C_p, 0]] (-N_pp alone without constraints), H_p = -(D_p^-1)_uu
+(N_pp^-1 without constraints). The camera unknowns (every unknown that is not an
+eliminated point's) then solve the reduced camera system
+
+    N_red = N_cc - sum_p N_cp H_p N_pc,
+
+positive definite where the datum is fixed, dense and factored by Cholesky. Its sum is one
+product of two (3 n_points, n_camera) matrices, N_pc and Z = H N_pc stacked by point, in
+BLAS: the point elimination of runtime/solve/schur.py forms the same sum as one small
+(6 m x 6 m) block per point of m rays, which on a block this size costs several times more
+than the product (bench/pycolmap_uav.py times the bundle on the real UAV block with both).
+The cofactors follow from the same pieces: Q_cc = N_red^-1, Q_pc = -Z_p N_red^-1,
+Q_pp = H_p + Z_p N_red^-1 Z_p^T, and for an observation group Q_KK = P - P B Q_uu B^T P.
+
+Taken (GaussHelmert) where the camera unknowns are at most DENSE_CAMERA_VARIABLES and the
+stacked N_pc has at most DENSE_ENTRIES entries; beyond, the dense product costs more than
+the point elimination's sparse blocks, which then take the block. A structure this does not
+cover (a camera-only constraint, as the developed method's projection centres; a group
+involving two points; k > 3 groups) raises NotCovered, and the caller takes the point
+elimination. A Q block that turns out singular in an iteration raises LinAlgError (the
+caller's fallback, the sparse QR, decides); so does a reduced system whose equilibrated
+condition exceeds linalg.SINGULAR_CONDITION, the point elimination's own test.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import cho_factor, cho_solve
+from scipy.linalg.blas import dsyrk
+
+from .linalg import SINGULAR_CONDITION, rcond, single_threaded_blas, unique_rows
+from .schur import NotCovered, small_inverse
+
+#: The dense reduced camera system is used up to this many camera unknowns (six a photo)...
+DENSE_CAMERA_VARIABLES = 600
+#: ... and while the stacked N_pc (3 n_points x n_camera) has at most this many entries.
+DENSE_ENTRIES = 20_000_000
+
+
+def _runs(code: np.ndarray):
+    """The order that sorts code (stably; None where it is sorted already), the starts of its
+    runs of equal values in that order, and the first index of each run."""
+    order = np.argsort(code, kind="stable")
+    if np.all(order[1:] > order[:-1]):
+        order = None
+    s = code if order is None else code[order]
+    starts = np.flatnonzero(np.concatenate([[True], s[1:] != s[:-1]]))
+    return order, starts, (starts if order is None else order[starts])
+
+
+def _summed(x: np.ndarray, order, starts) -> np.ndarray:
+    """The sums of x's rows over each run (_runs)."""
+    return np.add.reduceat(x if order is None else x[order], starts, axis=0)
+
+
+class _Kind:
+    """The observation groups of one batch with one pattern of columns: which of the c
+    columns are camera unknowns (positions ic) and which a point's (positions ip, its local
+    coordinates local), and where their normal matrices' blocks are summed: N_cc by the
+    groups' sets of camera columns (the bundle's rows, photo by photo, are a few runs), N_pp
+    by point, N_pc entry by entry."""
+
+    def __init__(self, batch, groups, rows, cols, ic, ip, local, cam, point, n_cam):
+        self.batch, self.groups, self.rows, self.cols = batch, groups, rows, cols
+        self.ic, self.ip, self.local, self.cam, self.point = ic, ip, local, cam, point
+        nc, npc = len(ic), len(ip)
+        self.cc = None
+        if nc:
+            self.cc = _runs(unique_rows(cam)[1])
+            first = self.cc[2]
+            self.cc_slots = (cam[first][:, :, None] * n_cam + cam[first][:, None, :]).ravel()
+        self.pp = None
+        if npc:
+            self.pp = _runs(point)
+            self.pp_points = point[self.pp[2]]
+            self.pp_slots = (self.pp_points[:, None, None] * 9 + local[None, :, None] * 3 + local[None, None, :]).ravel()
+        if nc and npc:
+            self.pc_slots = ((point[:, None, None] * 3 + local[None, :, None]) * n_cam + cam[:, None, :]).ravel()
+
+
+class NormalSchur:
+    def __init__(self, batches, n_unknown: int, offsets: list[int], n_cond: int, point_start):
+        nu = n_unknown
+        pstart = np.asarray(point_start, dtype=np.int64)
+        if len(pstart) == 0:
+            raise NotCovered("no points")
+        loc = np.full(nu, -1, dtype=np.int64)
+        trip = pstart[:, None] + np.arange(3)
+        t = np.sort(trip.ravel())
+        if t[-1] >= nu or np.any(t[1:] == t[:-1]):
+            raise NotCovered("point columns overlap")
+        n_pt = len(pstart)
+        loc[trip] = np.arange(n_pt)[:, None]
+        cam_cols = np.flatnonzero(loc < 0)
+        n_cam = len(cam_cols)
+        if n_cam > DENSE_CAMERA_VARIABLES or 3 * n_pt * n_cam > DENSE_ENTRIES:
+            raise NotCovered("a reduced camera system too large to be dense")
+        cam_of = np.full(nu, -1, dtype=np.int64)
+        cam_of[cam_cols] = np.arange(n_cam)
+        lp = np.full(nu, -1, dtype=np.int64)
+        lp[trip] = np.arange(3)
+        self.nu, self.nc, self.n_pt, self.n_cam = nu, n_cond, n_pt, n_cam
+        self.pstart, self.cam_cols, self.loc, self.cam_of = pstart, cam_cols, loc, cam_of
+        self.kinds: list[_Kind] = []
+        self.constraints = []   # (batch, groups, their point) of the Q = 0 groups
+        covered = np.zeros(n_pt, dtype=bool)
+        for bi, b in enumerate(batches):
+            L = loc[b.cols]
+            pmax = L.max(axis=1)
+            if np.any((L >= 0) & (L != pmax[:, None])):
+                raise NotCovered("a condition group involves two points")
+            if b.k > 3:
+                raise NotCovered("groups of more than three conditions")
+            zero = np.ones(b.n, dtype=bool) if b.A is None else ~np.any(b.Q().reshape(b.n, -1), axis=1)
+            con = np.flatnonzero(zero)
+            if len(con):
+                if np.any(L[con] < 0):
+                    raise NotCovered("a constraint on camera unknowns")
+                self.constraints.append((bi, con, pmax[con]))
+                covered[pmax[con]] = True
+            obs = np.flatnonzero(~zero)
+            if not len(obs):
+                continue
+            covered[pmax[obs][pmax[obs] >= 0]] = True
+            # the groups by their pattern: camera or point column, and the point's coordinate
+            pattern = lp[b.cols[obs]]
+            pats, pid = unique_rows(pattern)
+            for j, pat in enumerate(pats):
+                g = obs[pid == j]
+                cols = b.cols[g]
+                ic, ip = np.flatnonzero(pat < 0), np.flatnonzero(pat >= 0)
+                rows = offsets[bi] + g[:, None] * b.k + np.arange(b.k)
+                self.kinds.append(_Kind(bi, g, rows, cols, ic, ip, pat[ip], cam_of[cols[:, ic]], pmax[g], n_cam))
+        if not covered.all():
+            raise NotCovered("a point in no condition")
+        # the points with constraints, by their number of constraint rows (one batched inverse each)
+        kc = np.zeros(n_pt, dtype=np.int64)
+        for bi, g, p in self.constraints:
+            np.add.at(kc, p, batches[bi].k)
+        self.free = np.flatnonzero(kc == 0)
+        self.bound = []   # (kc, points, per point and constraint row: (point, batch, group, row in group, system row))
+        if self.constraints:
+            R = np.concatenate([np.stack([p, np.full(len(g), bi), g, np.full(len(g), r), offsets[bi] + g * batches[bi].k + r],
+                                         axis=1)
+                                for bi, g, p in self.constraints for r in range(batches[bi].k)])
+            R = R[np.lexsort((R[:, 4], R[:, 0]))]
+            for n in np.unique(kc[kc > 0]):
+                pts = np.flatnonzero(kc == n)
+                self.bound.append((int(n), pts, R[np.isin(R[:, 0], pts)].reshape(len(pts), n, 5)))
+        self._q_of, self._p = None, None
+
+    # -- per iteration --------------------------------------------------------------
+
+    def _weights(self, batches) -> list[np.ndarray]:
+        """P = Q^-1 of every kind, kept while the batches' Q arrays are the same objects (the
+        bundle's image rows and control: one Q for every iteration); LinAlgError where a Q
+        block is not definite or a constraint's Q is no longer zero."""
+        qs = [batches[kd.batch].Q() for kd in self.kinds]
+        if self._q_of is not None and all(a is b for a, b in zip(qs, self._q_of)):
+            return self._p
+        Ps = []
+        for kd, Q in zip(self.kinds, qs):
+            P = small_inverse(Q[kd.groups])
+            if P is None:
+                raise np.linalg.LinAlgError("a singular covariance of the observations")
+            Ps.append(P)
+        for bi, g, _ in self.constraints:
+            b = batches[bi]
+            if b.A is not None and np.any(b.Q()[g]):
+                raise np.linalg.LinAlgError("a constraint became an observation")
+        self._q_of, self._p = qs, Ps
+        return Ps
+
+    def _factor(self, batches) -> None:
+        Ps = self._weights(batches)
+        n_pt, n_cam = self.n_pt, self.n_cam
+        Ncc = np.zeros(n_cam * n_cam)
+        Npc = np.zeros(n_pt * 3 * n_cam)
+        Npp = np.zeros((n_pt, 3, 3))
+        PBs = []
+        for kd, P in zip(self.kinds, Ps):
+            B = batches[kd.batch].B[kd.groups]
+            PB = P @ B
+            PBs.append(PB)
+            Bt = np.swapaxes(B, 1, 2)
+            if kd.cc is not None:
+                Bc, PBc = Bt[:, kd.ic], PB[:, :, kd.ic]
+                Ncc += np.bincount(kd.cc_slots, _summed(Bc @ PBc, *kd.cc[:2]).ravel(), minlength=n_cam * n_cam)
+            if kd.pp is not None:
+                Bp, PBp = Bt[:, kd.ip], PB[:, :, kd.ip]
+                Npp.reshape(-1)[:] += np.bincount(kd.pp_slots, _summed(Bp @ PBp, *kd.pp[:2]).ravel(), minlength=9 * n_pt)
+                if kd.cc is not None:
+                    Npc += np.bincount(kd.pc_slots, (Bp @ PBc).ravel(), minlength=len(Npc))
+        Ncc = Ncc.reshape(n_cam, n_cam)
+        Npc = Npc.reshape(n_pt, 3, n_cam)
+        H = np.empty((n_pt, 3, 3))
+        free = self.free
+        if len(free):
+            Hf = small_inverse(Npp[free])
+            if Hf is None:   # a point of nearly parallel rays: its inverse by LU
+                Hf = np.linalg.inv(Npp[free])
+            H[free] = Hf
+        self.Dinv = []
+        for n, pts, sel in self.bound:
+            D = np.zeros((len(pts), 3 + n, 3 + n))
+            D[:, :3, :3] = -Npp[pts]
+            for j in range(n):
+                for i, (bi, g, r) in enumerate(sel[:, j, 1:4].tolist()):
+                    b = batches[bi]
+                    np.add.at(D[i, 3 + j], b.cols[g] - self.pstart[pts[i]], b.B[g, r])
+                D[:, :3, 3 + j] = D[:, 3 + j, :3]
+            Di = np.linalg.inv(D)
+            if n == 3:   # C regular: the point is fixed, its block of the inverse exactly zero
+                Di[:, :3, :3] = 0.0
+            H[pts] = -Di[:, :3, :3]
+            self.Dinv.append(Di)
+        # N_red = N_cc - sum N_cp H N_pc: the free points' part as V^T V, V = L^T N_pc with
+        # H = L L^T (one symmetric rank update, half the product's flops), the others' directly
+        Nred = Ncc.copy(order="F")
+        rest = np.arange(n_pt)
+        if len(free):
+            try:
+                L = np.linalg.cholesky(H[free])
+                V = (np.swapaxes(L, 1, 2) @ Npc[free]).reshape(-1, n_cam)
+                Nred = dsyrk(-1.0, V.T, beta=1.0, c=Nred, trans=0, lower=0, overwrite_c=1)
+                Nred = np.triu(Nred) + np.triu(Nred, 1).T
+                rest = np.setdiff1d(rest, free)
+            except np.linalg.LinAlgError:
+                pass
+        if len(rest):
+            Nred -= Npc[rest].reshape(-1, n_cam).T @ (H[rest] @ Npc[rest]).reshape(-1, n_cam)
+            Nred = 0.5 * (Nred + Nred.T)
+        d = np.diagonal(Nred)
+        if not np.all(d > 0):
+            raise np.linalg.LinAlgError("the reduced camera system is not definite")
+        s = 1.0 / np.sqrt(d)
+        scaled = s[:, None] * Nred * s
+        try:
+            cho = cho_factor(scaled, lower=True, check_finite=False)
+        except np.linalg.LinAlgError:
+            raise np.linalg.LinAlgError("the reduced camera system is singular") from None
+        anorm = float(np.abs(scaled).sum(axis=0).max())
+        if not rcond(np.tril(cho[0]), anorm) * SINGULAR_CONDITION >= 1.0:
+            raise np.linalg.LinAlgError("the reduced camera system is singular")
+        self.Ps, self.PBs, self.H, self.Npc = Ps, PBs, H, Npc
+        self.cho, self.s = cho, s
+
+    def _red_solve(self, b: np.ndarray) -> np.ndarray:
+        """N_red^-1 b (b of one or more columns)."""
+        s = self.s if b.ndim == 1 else self.s[:, None]
+        return s * cho_solve(self.cho, s * b, check_finite=False)
+
+    def _solve(self, rhs: np.ndarray) -> np.ndarray:
+        """M^-1 rhs for a full-length rhs (conditions then unknowns)."""
+        nc, n_pt, n_cam = self.nc, self.n_pt, self.n_cam
+        ru = rhs[nc:].copy()
+        rs = []
+        for kd, PB in zip(self.kinds, self.PBs):
+            r = rhs[kd.rows]
+            rs.append(r)
+            ru -= np.bincount(kd.cols.ravel(), np.einsum("nkc,nk->nc", PB, r).ravel(), minlength=self.nu)
+        pc = self.pstart[:, None] + np.arange(3)
+        rp = ru[pc]
+        rC = [rhs[sel[:, :, 4]] for _, _, sel in self.bound]
+        free, H = self.free, self.H
+        y = np.empty((n_pt, 3))
+        y[free] = -np.einsum("nij,nj->ni", H[free], rp[free])
+        for (n, pts, _), Di, r in zip(self.bound, self.Dinv, rC):
+            y[pts] = np.einsum("nij,nj->ni", Di[:, :3], np.concatenate([rp[pts], r], axis=1))
+        Npc = self.Npc.reshape(-1, n_cam)
+        duc = -self._red_solve(ru[self.cam_cols] + Npc.T @ y.ravel())
+        t = rp + (Npc @ duc).reshape(n_pt, 3)
+        x = np.zeros_like(rhs)
+        du = np.empty(self.nu)
+        du[self.cam_cols] = duc
+        dup = np.empty((n_pt, 3))
+        dup[free] = -np.einsum("nij,nj->ni", H[free], t[free])
+        for (n, pts, sel), Di, r in zip(self.bound, self.Dinv, rC):
+            xp = np.einsum("nij,nj->ni", Di, np.concatenate([t[pts], r], axis=1))
+            dup[pts] = xp[:, :3]
+            x[sel[:, :, 4]] = xp[:, 3:]
+        du[pc] = dup
+        x[nc:] = du
+        for kd, r, P, PB in zip(self.kinds, rs, self.Ps, self.PBs):
+            x[kd.rows] = np.einsum("nij,nj->ni", P, r) - np.einsum("nkc,nc->nk", PB, du[kd.cols])
+        return x
+
+    # -- the accuracy estimate ------------------------------------------------------
+
+    def _q(self, a: np.ndarray, b: np.ndarray, Gi: np.ndarray, ZG: np.ndarray, Qpp: np.ndarray) -> np.ndarray:
+        """Q_uu[a, b] for index arrays a, b that broadcast, where a point's column pairs only
+        with the columns of the same point or the cameras'."""
+        la, lb = self.loc[a], self.loc[b]
+        ca, cb = np.maximum(self.cam_of[a], 0), np.maximum(self.cam_of[b], 0)
+        pa, pb = np.maximum(la, 0), np.maximum(lb, 0)
+        ia, ib = np.where(la >= 0, a - self.pstart[pa], 0), np.where(lb >= 0, b - self.pstart[pb], 0)
+        return np.where(la < 0, np.where(lb < 0, Gi[ca, cb], -ZG[pb, ib, ca]),
+                        np.where(lb < 0, -ZG[pa, ia, cb], Qpp[pa, ia, ib]))
+
+    def _cofactors(self, batches, unknown_groups: dict, qvv_batches: set[int], want_full: bool):
+        """(blocks, qvv, full Q_uu or None), as PointSchur.cofactors; None for a group of
+        unknowns that mixes two points."""
+        n_pt, n_cam = self.n_pt, self.n_cam
+        Gi = self._red_solve(np.eye(n_cam))
+        Gi = 0.5 * (Gi + Gi.T)
+        Z = self.H @ self.Npc
+        ZG = (Z.reshape(-1, n_cam) @ Gi).reshape(n_pt, 3, n_cam)
+        Qpp = self.H + np.einsum("pan,pbn->pab", ZG, Z)
+        blocks = {}
+        by_len: dict[int, list] = {}
+        for key, cols in unknown_groups.items():
+            by_len.setdefault(len(cols), []).append(key)
+        for n, keys in by_len.items():
+            C = np.array([unknown_groups[key] for key in keys], dtype=np.int64).reshape(len(keys), n)
+            L = self.loc[C]
+            cam = np.all(L < 0, axis=1)
+            pt = np.zeros(len(keys), dtype=bool)
+            if n == 3:
+                pt = (L[:, 0] >= 0) & np.all(C == self.pstart[np.maximum(L[:, 0], 0)][:, None] + np.arange(3), axis=1)
+            ci = self.cam_of[C[cam]]
+            for key, q in zip([keys[i] for i in np.flatnonzero(cam)], Gi[ci[:, :, None], ci[:, None, :]]):
+                blocks[key] = q
+            for key, q in zip([keys[i] for i in np.flatnonzero(pt)], Qpp[L[pt, 0]]):
+                blocks[key] = q
+            for i in np.flatnonzero(~cam & ~pt):
+                pts = L[i][L[i] >= 0]
+                if np.any(pts != pts[0]):
+                    return None
+                blocks[keys[i]] = self._q(C[i][:, None], C[i][None, :], Gi, ZG, Qpp)
+        qvv = {}
+        for i in qvv_batches:
+            b = batches[i]
+            out = np.zeros((b.n, b.S.shape[1]))   # a constraint's v is zero
+            for kd, P, PB in zip(self.kinds, self.Ps, self.PBs):
+                if kd.batch != i:
+                    continue
+                # B Q_uu B^T of each group from its camera and point blocks
+                Bc, Bp = b.B[kd.groups][:, :, kd.ic], b.B[kd.groups][:, :, kd.ip]
+                BQB = np.zeros((len(kd.groups), b.k, b.k))
+                if len(kd.ic):
+                    BQB += Bc @ Gi[kd.cam[:, :, None], kd.cam[:, None, :]] @ np.swapaxes(Bc, 1, 2)
+                if len(kd.ip):
+                    Qp = Qpp[kd.point][:, kd.local[:, None], kd.local[None, :]]
+                    BQB += Bp @ Qp @ np.swapaxes(Bp, 1, 2)
+                    if len(kd.ic):
+                        X = Bp @ -ZG[kd.point[:, None, None], kd.local[None, :, None], kd.cam[:, None, :]] \
+                            @ np.swapaxes(Bc, 1, 2)
+                        BQB += X + np.swapaxes(X, 1, 2)
+                Qkk = P - P @ BQB @ P
+                SA = b.S[kd.groups] @ np.swapaxes(b.A[kd.groups], 1, 2)
+                out[kd.groups] = np.einsum("nik,nkl,nil->ni", SA, Qkk, SA)
+            qvv[i] = out
+        full_q = None
+        if want_full:
+            every = np.arange(self.nu)
+            full_q = self._q(every[:, None], every[None, :], Gi, ZG, Qpp)
+            # two different points: Z_p N_red^-1 Z_q^T (_q holds a point's pairs with itself only)
+            pc = (self.pstart[:, None] + np.arange(3)).ravel()
+            Qp = ZG.reshape(-1, n_cam) @ Z.reshape(-1, n_cam).T
+            for p in range(n_pt):
+                Qp[3 * p:3 * p + 3, 3 * p:3 * p + 3] += self.H[p]
+            full_q[np.ix_(pc, pc)] = Qp
+        return blocks, qvv, full_q
+
+    def factor(self, batches) -> None:
+        with single_threaded_blas():
+            self._factor(batches)
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        with single_threaded_blas():
+            return self._solve(rhs)
+
+    def cofactors(self, batches, unknown_groups: dict, qvv_batches: set[int], want_full: bool):
+        with single_threaded_blas():
+            return self._cofactors(batches, unknown_groups, qvv_batches, want_full)
