@@ -284,13 +284,22 @@ def colmap_solve(pb: dict, threads: int = -1, tol: float = 1e-12) -> dict:
     so.max_num_iterations = 200
     so.num_threads = threads
     t_setup = time.perf_counter() - t0
-    ba = pycolmap.create_default_bundle_adjuster(opts, config, rec)
+    # the Ceres adjuster (what create_default_bundle_adjuster builds by default), whose problem
+    # the covariance estimate takes
+    ba = pycolmap.create_default_ceres_bundle_adjuster(opts, config, rec)
     summary = ba.solve()
     t_solve = time.perf_counter() - t0 - t_setup
     cpu = time.process_time() - c0
+    t1, c1 = time.perf_counter(), time.process_time()
+    co = pycolmap.BACovarianceOptions()
+    co.params = pycolmap.BACovarianceOptionsParams.POSES_AND_POINTS
+    cov = pycolmap.estimate_ba_covariance(co, rec, ba)
+    t_cov, cpu_cov = time.perf_counter() - t1, time.process_time() - c1
+    if cov is None:
+        raise SystemExit("pycolmap's covariance estimate failed")
     cs = summary.ceres_summary
     poses = [rec.image(i + 1).cam_from_world() for i in range(len(pb["photos"]))]
-    return {"setup": t_setup, "solve": t_solve, "cpu": cpu,
+    return {"setup": t_setup, "solve": t_solve, "cpu": cpu, "covariance": t_cov, "cpu_covariance": cpu_cov,
             "cost": float(cs.final_cost), "initial_cost": float(cs.initial_cost),
             "iterations": int(cs.num_successful_steps + cs.num_unsuccessful_steps),
             "converged": "CONVERGENCE" in str(cs.termination_type), "message": cs.message,
@@ -368,11 +377,14 @@ def main() -> None:
     agree = agreement(ph, co, pb, system)
     dof = ph["redundancy"]
     med = lambda rs, f: statistics.median(f(r) for r in rs)  # noqa: E731
+    # phototri from the starting values (its bundle stage less the placement, which computes
+    # the starting values pycolmap is handed) to the solution, and with the accuracy estimate;
+    # pycolmap's setup and solve, and with its covariance estimate
     t_ph = med(runs["phototri"], lambda r: r["adjustment"])
-    t_ph_na = med(runs["phototri"], lambda r: r["adjustment"] - r["accuracy"])
-    t_ph_solver = med(runs["phototri"], lambda r: r["adjustment"] - r["accuracy"] - r["placement"])
-    t_co = med(runs["pycolmap"], lambda r: r["setup"] + r["solve"])
-    t_co_solve = med(runs["pycolmap"], lambda r: r["solve"])
+    t_ph_acc = med(runs["phototri"], lambda r: r["adjustment"] - r["placement"])
+    t_ph_sol = med(runs["phototri"], lambda r: r["adjustment"] - r["placement"] - r["accuracy"])
+    t_co_sol = med(runs["pycolmap"], lambda r: r["setup"] + r["solve"])
+    t_co_acc = med(runs["pycolmap"], lambda r: r["setup"] + r["solve"] + r["covariance"])
 
     print(f"The UAV block imported from COLMAP (tests/colmap_uav.py; phototri import colmap), calibration fixed "
           f"({summary['camera']}), [ground] frame = \"grid\" (both adjust in UTM E, N, h), markers "
@@ -382,8 +394,8 @@ def main() -> None:
           f"centres lie within {summary['start_minus_imported_m']:.3f} m of the imported start "
           f"(start_orientations.csv). Ceres: tolerances {a.tol:g}, {co['linear_solver']}, {co['threads']} thread(s), "
           f"trivial loss. {a.reps} fresh processes per solver, interleaved; medians.\n")
-    each_p = ", ".join(f"{r['adjustment']:.3f}" for r in runs["phototri"])
-    each_c = ", ".join(f"{r['setup'] + r['solve']:.3f}" for r in runs["pycolmap"])
+    each_p = ", ".join(f"{r['adjustment'] - r['placement']:.3f}" for r in runs["phototri"])
+    each_c = ", ".join(f"{r['setup'] + r['solve'] + r['covariance']:.3f}" for r in runs["pycolmap"])
     print("| | phototri bundle | pycolmap bundle adjuster |")
     print("|---|---:|---:|")
     print(f"| converged, iterations | {ph['converged']}, {ph['iterations']} | {co['converged']}, {co['iterations']} |")
@@ -392,24 +404,29 @@ def main() -> None:
           f"{co['cost']:.4f} (px) |")
     print(f"| final cost in pycolmap's objective, 0.5 sum v^2 [px^2] (start {agree['start_cost']:.1f}) | "
           f"{agree['cost_phototri']:.4f} | {agree['cost_pycolmap']:.4f} |")
-    print(f"| adjustment, median [s] | {t_ph:.3f} (w/o accuracy {t_ph_na:.3f}; w/o accuracy and placement "
-          f"{t_ph_solver:.3f}) | {t_co:.3f} (setup {med(runs['pycolmap'], lambda r: r['setup']):.3f}, "
-          f"solve {t_co_solve:.3f}) |")
-    print(f"| CPU time of the adjustment, median [s] (every thread) | {med(runs['phototri'], lambda r: r['cpu']):.3f} | "
-          f"{med(runs['pycolmap'], lambda r: r['cpu']):.3f} |")
-    print(f"| each run [s] | {each_p} | {each_c} |")
+    print(f"| from the starting values to the solution, median [s] | {t_ph_sol:.3f} (set-up, iterations, results) | "
+          f"{t_co_sol:.3f} (setup {med(runs['pycolmap'], lambda r: r['setup']):.3f}, "
+          f"solve {med(runs['pycolmap'], lambda r: r['solve']):.3f}) |")
+    print(f"| the same with the accuracy estimate, median [s] | {t_ph_acc:.3f} (+ 6x6 of every photo, 3x3 of every "
+          f"point, q_vv of every observation) | {t_co_acc:.3f} (+ estimate_ba_covariance: 6x6 of every pose, 3x3 "
+          f"of every point conditional on the poses) |")
+    print(f"| the whole bundle stage with the placement of the starting values, median [s] | {t_ph:.3f} | |")
+    print(f"| CPU time from the starting values with the accuracy estimate, median [s] | "
+          f"{med(runs['phototri'], lambda r: r['cpu'] - r['placement']):.3f} | "
+          f"{med(runs['pycolmap'], lambda r: r['cpu'] + r['cpu_covariance']):.3f} |")
+    print(f"| each run with the accuracy estimate [s] | {each_p} | {each_c} |")
     parts = {k: med(runs["phototri"], lambda r, k=k: r[k]) for k in ("placement", "solve", "accuracy")}
     rest = med(runs["phototri"], lambda r: r["adjustment"] - r["placement"] - r["solve"] - r["accuracy"])
-    print(f"| phototri's adjustment by part, median [s] | placement {parts['placement']:.3f}, GaussHelmert.solve "
+    print(f"| phototri's bundle stage by part, median [s] | placement {parts['placement']:.3f}, GaussHelmert.solve "
           f"{parts['solve']:.3f}, accuracy {parts['accuracy']:.3f}, linearisation and the rest {rest:.3f} | |")
     mem = {(who, k): med(runs[who], lambda r, k=k: r[k]) for who in runs
            for k in ("rss_before_mb", "peak_mb", "process_peak_mb")}
     print("| memory, median [MB]: peak RSS during the adjustment (its growth over the RSS at its start); the "
           "process's peak | " + " | ".join(f"{mem[w, 'peak_mb']:.0f} (+{mem[w, 'peak_mb'] - mem[w, 'rss_before_mb']:.0f}); "
                                             f"{mem[w, 'process_peak_mb']:.0f}" for w in runs) + " |")
-    print(f"\nratio pycolmap / phototri (> 1: phototri faster; target >= 1.0): adjustment {t_co / t_ph:.2f}, "
-          f"without the accuracy estimate {t_co / t_ph_na:.2f}, without accuracy and placement {t_co / t_ph_solver:.2f}; "
-          f"CPU time of the adjustment {med(runs['pycolmap'], lambda r: r['cpu']) / med(runs['phototri'], lambda r: r['cpu']):.2f}")
+    print(f"\nratio pycolmap / phototri (> 1: phototri faster; target >= 1.0): to the solution {t_co_sol / t_ph_sol:.2f}, "
+          f"with the accuracy estimate {t_co_acc / t_ph_acc:.2f}; phototri's whole bundle stage against pycolmap with "
+          f"its covariance {t_co_acc / t_ph:.2f}")
     print(f"agreement (phototri - pycolmap, max abs): centres {agree['centres_m']:.2e} m, points "
           f"{agree['points_m']:.2e} m, angles {agree['angles_rad'] * 1e3:.2e} mrad (omega-phi-kappa of the camera frame)")
 

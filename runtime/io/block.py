@@ -121,7 +121,11 @@ class ImageObs:
 
 def covariances(observations) -> np.ndarray:
     """The a-priori covariance of each observation's (x, y), (n, 2, 2) [its unit squared]."""
-    s = np.array([(o.sx, o.sy, o.rho) for o in observations], dtype=float).reshape(-1, 3)
+    return covariances_of(np.array([(o.sx, o.sy, o.rho) for o in observations], dtype=float).reshape(-1, 3))
+
+
+def covariances_of(s: np.ndarray) -> np.ndarray:
+    """covariances() from the (n, 3) sigmas of x and y and their correlation."""
     C = np.zeros((len(s), 2, 2))
     C[:, 0, 0], C[:, 1, 1] = s[:, 0] ** 2, s[:, 1] ** 2
     C[:, 0, 1] = C[:, 1, 0] = s[:, 2] * s[:, 0] * s[:, 1]

@@ -20,11 +20,13 @@ photos at least, or of a control point on one, is used; the rest is listed with 
 
 from __future__ import annotations
 
+from operator import attrgetter
+
 import numpy as np
 
 from ...generated.python import ANGLE_NAMES
 from ..errors import AdjustmentError
-from ..io.block import covariances
+from ..io.block import covariances_of
 from ..models.intersection import Placement, place
 from ..solve.distances import DistanceGroup
 from ..solve.gauss_helmert import Batch, GaussHelmert, correlation, wants_full
@@ -32,7 +34,7 @@ from ..solve.groups import ControlGroup, Linearisation, ParameterGroup, Paramete
 from ..solve.iteration import Quantity, Step, iterate
 from . import calibration
 from .interface import Method, Problem
-from .result import Adjusted, Solved, PhotoOrientation, Residual
+from .result import Adjusted, PhotoOrientation, Residuals, Solved
 
 
 def coverage(block, models, start, kernels) -> Placement:
@@ -75,17 +77,19 @@ class ImageGroup:
 
     def __init__(self, observations, photos: ParameterGroup, points: ParameterGroup, angles: str,
                  interior: np.ndarray, kernels):
-        by_photo: dict[str, list] = {}
-        for o in observations:
-            by_photo.setdefault(o.photo, []).append(o)
-        order = sorted(by_photo)
-        self.observations = [o for ph in order for o in by_photo[ph]]
-        self.counts = np.array([len(by_photo[ph]) for ph in order], dtype=np.int64)
+        observations = list(observations)
+        names = [o.photo for o in observations]
+        order = sorted(set(names))
+        at = {ph: i for i, ph in enumerate(order)}
+        of_photo = np.fromiter(map(at.__getitem__, names), np.int64, len(names))
+        self.observations = [observations[i] for i in np.argsort(of_photo, kind="stable").tolist()]
+        self.counts = np.bincount(of_photo, minlength=len(order))
         self.point_cols = points.columns([o.point for o in self.observations])
         self.photo_cols = photos.columns(order)
         self.cols = np.concatenate([np.repeat(self.photo_cols, self.counts, axis=0), self.point_cols], axis=1)
-        self.xy = np.array([(o.x, o.y) for o in self.observations], dtype=float).reshape(-1, 2)
-        self.cov = covariances(self.observations)
+        read = np.array(list(map(attrgetter("x", "y", "sx", "sy", "rho"), self.observations)), dtype=float).reshape(-1, 5)
+        self.xy = read[:, :2].copy()
+        self.cov = covariances_of(read[:, 2:])
         self.eye = np.zeros((len(self.xy), 2, 2))
         self.eye[:, 0, 0] = self.eye[:, 1, 1] = 1.0
         self.kernel, self.interior, self.kernels = f"collinearity_{angles}", interior, kernels
@@ -190,7 +194,8 @@ def solve(prob: Problem) -> Adjusted:
         warnings += calibration.correlation_warnings(cams, blocks, photo_g, angles)
     for x in extras:
         x.finish(u, blocks, s2)
-    residuals = [Residual(o.photo, o.point, o.model or "", vi, si, ri) for o, vi, si, ri in zip(stacked, v, sigma_v, r)]
+    residuals = Residuals([o.photo for o in stacked], [o.point for o in stacked], [o.model or "" for o in stacked],
+                          v, sigma_v, r)
     photos = {}
     for ph, c in photo_col.items():
         q = s2 * blocks[("photo", ph)]

@@ -4,6 +4,7 @@ covariances a posteriori (sigma0^2 times the cofactors)."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -47,6 +48,33 @@ class Residual:
             return np.where(self.sigma_v > 1e-9, self.v / (self.scale * self.sigma_v), np.nan)
 
 
+class Residuals(Sequence):
+    """Adjusted.residuals of a method with many observations, from its arrays: the records
+    (one Residual each) are made when first read, once, so that the adjustment hands over
+    its arrays (n, 2) without making ten thousand small objects the reports may never ask for."""
+
+    def __init__(self, photos: list[str], points: list[str], models: list[str], v: np.ndarray,
+                 sigma_v: np.ndarray, r: np.ndarray):
+        self._args = (photos, points, models, v, sigma_v, r)
+        self._n = len(photos)
+        self._rows: list[Residual] | None = None
+
+    def _all(self) -> list[Residual]:
+        if self._rows is None:
+            photos, points, models, v, sigma_v, r = self._args
+            self._rows = list(map(Residual, photos, points, models, list(v), list(sigma_v), list(r)))
+        return self._rows
+
+    def __len__(self) -> int:
+        return self._n
+
+    def __getitem__(self, i):
+        return self._all()[i]
+
+    def __iter__(self):
+        return iter(self._all())
+
+
 @dataclass
 class Solved:
     """A method's system as last factored, for what propagates through it afterwards (external
@@ -68,7 +96,7 @@ class Adjusted:
     point_cov: dict[str, np.ndarray]
     photos: dict[str, PhotoOrientation]
     models: dict[str, ModelElements]
-    residuals: list[Residual]
+    residuals: Sequence[Residual]      # a list, or Residuals
     sigma0: float
     redundancy: int
     n_conditions: int

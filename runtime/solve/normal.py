@@ -88,6 +88,9 @@ class _Kind:
             self.pp_slots = (self.pp_points[:, None, None] * 9 + local[None, :, None] * 3 + local[None, None, :]).ravel()
         if nc and npc:
             self.pc_slots = ((point[:, None, None] * 3 + local[None, :, None]) * n_cam + cam[:, None, :]).ravel()
+        # the cofactors' gathers from N_red^-1 and from Z N_red^-1, flat (np.take: no broadcasting)
+        self.cc_take = cam[:, :, None] * n_cam + cam[:, None, :] if nc else None
+        self.pc_take = self.pc_slots.reshape(len(groups), npc, nc) if nc and npc else None
 
 
 class NormalSchur:
@@ -145,11 +148,17 @@ class NormalSchur:
                 self.kinds.append(_Kind(bi, g, rows, cols, ic, ip, pat[ip], cam_of[cols[:, ic]], pmax[g], n_cam))
         if not covered.all():
             raise NotCovered("a point in no condition")
+        # N_pc and V (below) are written, not summed, where no two groups share a (point,
+        # camera column) entry (a photo measuring a point once); the zeros between stay
+        pc = [kd.pc_slots for kd in self.kinds if kd.pc_take is not None]
+        every = np.sort(pc[0]) if len(pc) == 1 else None
+        self.pc_written = every is not None and not np.any(every[1:] == every[:-1])
+        self._npc = self._v = None
         # the points with constraints, by their number of constraint rows (one batched inverse each)
         kc = np.zeros(n_pt, dtype=np.int64)
         for bi, g, p in self.constraints:
             np.add.at(kc, p, batches[bi].k)
-        self.free = np.flatnonzero(kc == 0)
+        self.free, self.fixed = np.flatnonzero(kc == 0), np.flatnonzero(kc > 0)
         self.bound = []   # (kc, points, per point and constraint row: (point, batch, group, row in group, system row))
         if self.constraints:
             R = np.concatenate([np.stack([p, np.full(len(g), bi), g, np.full(len(g), r), offsets[bi] + g * batches[bi].k + r],
@@ -187,9 +196,14 @@ class NormalSchur:
         Ps = self._weights(batches)
         n_pt, n_cam = self.n_pt, self.n_cam
         Ncc = np.zeros(n_cam * n_cam)
-        Npc = np.zeros(n_pt * 3 * n_cam)
+        if self.pc_written:
+            if self._npc is None:
+                self._npc = np.zeros(n_pt * 3 * n_cam)
+            Npc = self._npc
+        else:
+            Npc = np.zeros(n_pt * 3 * n_cam)
         Npp = np.zeros((n_pt, 3, 3))
-        PBs = []
+        PBs, Xpc = [], None
         for kd, P in zip(self.kinds, Ps):
             B = batches[kd.batch].B[kd.groups]
             PB = P @ B
@@ -202,7 +216,12 @@ class NormalSchur:
                 Bp, PBp = Bt[:, kd.ip], PB[:, :, kd.ip]
                 Npp.reshape(-1)[:] += np.bincount(kd.pp_slots, _summed(Bp @ PBp, *kd.pp[:2]).ravel(), minlength=9 * n_pt)
                 if kd.cc is not None:
-                    Npc += np.bincount(kd.pc_slots, (Bp @ PBc).ravel(), minlength=len(Npc))
+                    X = Bp @ PBc
+                    if self.pc_written:
+                        Npc[kd.pc_slots] = X.ravel()
+                        Xpc = (kd, X)
+                    else:
+                        Npc += np.bincount(kd.pc_slots, X.ravel(), minlength=len(Npc))
         Ncc = Ncc.reshape(n_cam, n_cam)
         Npc = Npc.reshape(n_pt, 3, n_cam)
         H = np.empty((n_pt, 3, 3))
@@ -232,11 +251,12 @@ class NormalSchur:
         rest = np.arange(n_pt)
         if len(free):
             try:
-                L = np.linalg.cholesky(H[free])
-                V = (np.swapaxes(L, 1, 2) @ Npc[free]).reshape(-1, n_cam)
+                L = np.zeros((n_pt, 3, 3))   # zero for the points with constraints (below)
+                L[free] = np.linalg.cholesky(H[free])
+                V = self._rows_times(L, Npc, Xpc)
                 Nred = dsyrk(-1.0, V.T, beta=1.0, c=Nred, trans=0, lower=0, overwrite_c=1)
                 Nred = np.triu(Nred) + np.triu(Nred, 1).T
-                rest = np.setdiff1d(rest, free)
+                rest = self.fixed
             except np.linalg.LinAlgError:
                 pass
         if len(rest):
@@ -256,6 +276,19 @@ class NormalSchur:
             raise np.linalg.LinAlgError("the reduced camera system is singular")
         self.Ps, self.PBs, self.H, self.Npc = Ps, PBs, H, Npc
         self.cho, self.s = cho, s
+
+    def _rows_times(self, L: np.ndarray, Npc: np.ndarray, Xpc) -> np.ndarray:
+        """V = L^T N_pc (3 n_points, n_camera), L (n_points, 3, 3): from the groups' own N_pc
+        entries where they are written (3 x c per group, not the dense rows), else from the rows."""
+        n_cam = self.n_cam
+        if Xpc is None or len(Xpc[0].local) != 3:
+            return (np.swapaxes(L, 1, 2) @ Npc).reshape(-1, n_cam)
+        kd, X = Xpc
+        if self._v is None:
+            self._v = np.zeros(self.n_pt * 3 * n_cam)
+        Lt = np.swapaxes(L, 1, 2)[kd.point][:, :, kd.local]
+        self._v[kd.pc_slots] = (Lt @ X).ravel()
+        return self._v.reshape(-1, n_cam)
 
     def _red_solve(self, b: np.ndarray) -> np.ndarray:
         """N_red^-1 b (b of one or more columns)."""
@@ -350,14 +383,13 @@ class NormalSchur:
                 Bc, Bp = b.B[kd.groups][:, :, kd.ic], b.B[kd.groups][:, :, kd.ip]
                 BQB = np.zeros((len(kd.groups), b.k, b.k))
                 if len(kd.ic):
-                    BQB += Bc @ Gi[kd.cam[:, :, None], kd.cam[:, None, :]] @ np.swapaxes(Bc, 1, 2)
+                    BQB += Bc @ np.take(Gi, kd.cc_take) @ np.swapaxes(Bc, 1, 2)
                 if len(kd.ip):
                     Qp = Qpp[kd.point][:, kd.local[:, None], kd.local[None, :]]
                     BQB += Bp @ Qp @ np.swapaxes(Bp, 1, 2)
                     if len(kd.ic):
-                        X = Bp @ -ZG[kd.point[:, None, None], kd.local[None, :, None], kd.cam[:, None, :]] \
-                            @ np.swapaxes(Bc, 1, 2)
-                        BQB += X + np.swapaxes(X, 1, 2)
+                        X = Bp @ np.take(ZG, kd.pc_take) @ np.swapaxes(Bc, 1, 2)
+                        BQB -= X + np.swapaxes(X, 1, 2)
                 Qkk = P - P @ BQB @ P
                 SA = b.S[kd.groups] @ np.swapaxes(b.A[kd.groups], 1, 2)
                 out[kd.groups] = np.einsum("nik,nkl,nil->ni", SA, Qkk, SA)
