@@ -58,7 +58,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from adjust import block_dir  # noqa: E402  (the bench's own blocks)
 from phototri.runtime import pipeline  # noqa: E402
 from phototri.runtime.io.block import read_block  # noqa: E402
-from phototri.runtime.solve import gauss_helmert, linalg, schur  # noqa: E402
+from phototri.runtime.solve import gauss_helmert, linalg, normal, schur  # noqa: E402
+
+# the subject is the point elimination's S: the bundle's and the classical method's small
+# blocks, which the runtime hands to their normal equations (runtime/solve/normal.py), too
+normal.DENSE_CAMERA_VARIABLES = 0
 
 CHUNK = 256  # columns per solve for the columns of S^-1
 

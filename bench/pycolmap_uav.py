@@ -23,18 +23,24 @@ into the distorted image. The two objectives are the same to first order in the 
 (0.3 px here), not identically; the table gives the differences of the two solutions and
 each one's cost in pycolmap's objective (0.5 sum of squared pixel residuals).
 
-Every solver runs in a fresh process per repetition, the two interleaved: phototri's child
-reads the block and runs pipeline.run(method="bundle"); pycolmap's reads the problem from an
-.npz (numpy and pycolmap only), so that its peak memory is its own. Times: phototri's
-adjustment stage (bundle.solve: the placement of the starting values, the iterations, the
-accuracy estimate; not the import, the models or runtime/models/start.py), also without the
-accuracy estimate (GaussHelmert.cofactors; pycolmap computes none) and without the placement
-(bundle.coverage: pycolmap is handed its result); pycolmap's setup (building the
-Reconstruction and the config) and its solve. Medians of --reps; ratio = pycolmap / phototri
-(> 1: phototri faster). Memory: each child's peak RSS (VmHWM) during the adjustment (the
-peak reset at its start, clear_refs) and its growth over the RSS there; and the process's
-peak (phototri's includes reading the block, its models and start). A benchmark that prints
-a table; no test asserts a time.
+Every solver runs in a fresh process per repetition, interleaved: phototri's child reads
+the block and runs pipeline.run(method="bundle"); pycolmap's reads the problem from an .npz
+(numpy and pycolmap only), so that its peak memory is its own. Times, both from the same
+starting values: to the solution, phototri's adjustment stage (bundle.solve) less the
+placement of the starting values (bundle.coverage: pycolmap is handed its result) and less
+the accuracy estimate (GaussHelmert.cofactors), against pycolmap's setup (building the
+Reconstruction and the config) and solve; with the accuracy estimate, phototri's stage less
+the placement against pycolmap's setup, solve and estimate_ba_covariance (the poses' 6 x 6
+and the points' 3 x 3 conditional on the poses; phototri's: every photo's 6 x 6, every
+point's marginal 3 x 3 and q_vv of every observation). phototri's per-observation Residual
+records are made when the report first reads them (methods/result.py Residuals), outside
+both. A third child runs phototri with the point elimination of the bordered system forced
+(runtime/solve/schur.py) in place of the bundle's normal equations (runtime/solve/normal.py):
+the gain of the route the runtime takes, measured in the same run. Medians of --reps; ratio =
+pycolmap / phototri (> 1: phototri faster). Memory: each child's peak RSS (VmHWM) during the
+adjustment (the peak reset at its start, clear_refs) and its growth over the RSS there; and
+the process's peak (phototri's includes reading the block, its models and start). A benchmark
+that prints a table; no test asserts a time.
 """
 
 from __future__ import annotations
@@ -164,12 +170,18 @@ def write_problem(block_dir: Path, sparse: Path, out: Path) -> dict:
 
 # --- the children ---------------------------------------------------------------------------
 
-def child_phototri(block_dir: str, out: str) -> None:
+def child_phototri(block_dir: str, out: str, route: str = "default") -> None:
+    """route "point": the point elimination of the bordered system forced (runtime/solve/schur.py),
+    where the runtime takes the bundle's normal equations (runtime/solve/normal.py)."""
     from phototri.runtime import pipeline
     from phototri.runtime.io.block import read_block
     from phototri.runtime.kernels.evaluate import Kernels
     from phototri.runtime.methods import bundle, registry
     from phototri.runtime.solve import gauss_helmert as GH
+    from phototri.runtime.solve import normal
+
+    if route == "point":
+        normal.DENSE_CAMERA_VARIABLES = 0
 
     spent = {"accuracy": 0.0, "placement": 0.0, "solve": 0.0}
 
@@ -360,7 +372,9 @@ def main() -> None:
     a = ap.parse_args()
     if a.child:
         kind, *rest = a.child
-        return child_phototri(*rest) if kind == "phototri" else child_colmap(rest[0], rest[1], a.threads, a.tol)
+        if kind == "colmap":
+            return child_colmap(rest[0], rest[1], a.threads, a.tol)
+        return child_phototri(*rest, route="point" if kind == "phototri-point" else "default")
     from phototri.runtime.io.block import read_block
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -369,10 +383,11 @@ def main() -> None:
         summary = write_problem(block, sparse, tmp / "problem.npz")
         system = read_block(block).options.angles
         pb = dict(np.load(tmp / "problem.npz"))
-        runs = {"phototri": [], "pycolmap": []}
+        runs = {"phototri": [], "pycolmap": [], "phototri-point": []}
         for k in range(a.reps):
             runs["phototri"].append(run_child(["phototri", str(block)], tmp / f"phototri{k}.json"))
             runs["pycolmap"].append(run_child(["colmap", str(tmp / "problem.npz")], tmp / f"colmap{k}.json"))
+            runs["phototri-point"].append(run_child(["phototri-point", str(block)], tmp / f"point{k}.json"))
     ph, co = runs["phototri"][-1], runs["pycolmap"][-1]
     agree = agreement(ph, co, pb, system)
     dof = ph["redundancy"]
@@ -415,6 +430,10 @@ def main() -> None:
           f"{med(runs['phototri'], lambda r: r['cpu'] - r['placement']):.3f} | "
           f"{med(runs['pycolmap'], lambda r: r['cpu'] + r['cpu_covariance']):.3f} |")
     print(f"| each run with the accuracy estimate [s] | {each_p} | {each_c} |")
+    pt = runs["phototri-point"]
+    print(f"| phototri with the point elimination forced (runtime/solve/schur.py), median [s] | to the solution "
+          f"{med(pt, lambda r: r['adjustment'] - r['placement'] - r['accuracy']):.3f}, with the accuracy estimate "
+          f"{med(pt, lambda r: r['adjustment'] - r['placement']):.3f} | |")
     parts = {k: med(runs["phototri"], lambda r, k=k: r[k]) for k in ("placement", "solve", "accuracy")}
     rest = med(runs["phototri"], lambda r: r["adjustment"] - r["placement"] - r["solve"] - r["accuracy"])
     print(f"| phototri's bundle stage by part, median [s] | placement {parts['placement']:.3f}, GaussHelmert.solve "
@@ -423,10 +442,13 @@ def main() -> None:
            for k in ("rss_before_mb", "peak_mb", "process_peak_mb")}
     print("| memory, median [MB]: peak RSS during the adjustment (its growth over the RSS at its start); the "
           "process's peak | " + " | ".join(f"{mem[w, 'peak_mb']:.0f} (+{mem[w, 'peak_mb'] - mem[w, 'rss_before_mb']:.0f}); "
-                                            f"{mem[w, 'process_peak_mb']:.0f}" for w in runs) + " |")
+                                            f"{mem[w, 'process_peak_mb']:.0f}" for w in ("phototri", "pycolmap")) + " |")
     print(f"\nratio pycolmap / phototri (> 1: phototri faster; target >= 1.0): to the solution {t_co_sol / t_ph_sol:.2f}, "
           f"with the accuracy estimate {t_co_acc / t_ph_acc:.2f}; phototri's whole bundle stage against pycolmap with "
           f"its covariance {t_co_acc / t_ph:.2f}")
+    print(f"ratio point elimination / normal equations (phototri's two routes; > 1: the normal equations faster): to "
+          f"the solution {med(pt, lambda r: r['adjustment'] - r['placement'] - r['accuracy']) / t_ph_sol:.2f}, with the "
+          f"accuracy estimate {med(pt, lambda r: r['adjustment'] - r['placement']) / t_ph_acc:.2f}")
     print(f"agreement (phototri - pycolmap, max abs): centres {agree['centres_m']:.2e} m, points "
           f"{agree['points_m']:.2e} m, angles {agree['angles_rad'] * 1e3:.2e} mrad (omega-phi-kappa of the camera frame)")
 

@@ -25,7 +25,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from adjust import block_dir  # noqa: E402  (the bench's own blocks)
 from phototri.runtime import pipeline  # noqa: E402
 from phototri.runtime.io.block import read_block  # noqa: E402
-from phototri.runtime.solve import multifrontal, schur  # noqa: E402
+from phototri.runtime.solve import multifrontal, normal, schur  # noqa: E402
+
+# the subject is the point elimination's S: the bundle's small blocks, which the runtime hands
+# to its normal equations (runtime/solve/normal.py), too
+normal.DENSE_CAMERA_VARIABLES = 0
 
 
 def _level_flops(level: np.ndarray) -> float:

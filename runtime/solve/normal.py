@@ -38,7 +38,6 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve
-from scipy.linalg.blas import dsyrk
 
 from .linalg import SINGULAR_CONDITION, rcond, single_threaded_blas, unique_rows
 from .schur import NotCovered, small_inverse
@@ -47,6 +46,8 @@ from .schur import NotCovered, small_inverse
 DENSE_CAMERA_VARIABLES = 600
 #: ... and while the stacked N_pc (3 n_points x n_camera) has at most this many entries.
 DENSE_ENTRIES = 20_000_000
+#: Points per band of the rank update (NormalSchur.bands).
+BAND_POINTS = 128
 
 
 def _runs(code: np.ndarray):
@@ -78,7 +79,9 @@ class _Kind:
         nc, npc = len(ic), len(ip)
         self.cc = None
         if nc:
-            self.cc = _runs(unique_rows(cam)[1])
+            sets = unique_rows(cam)[1]
+            self.cc = _runs(sets)
+            self.cc_set = sets   # each group's set of camera columns (0 .. runs - 1, as cc's runs)
             first = self.cc[2]
             self.cc_slots = (cam[first][:, :, None] * n_cam + cam[first][:, None, :]).ravel()
         self.pp = None
@@ -89,7 +92,7 @@ class _Kind:
         if nc and npc:
             self.pc_slots = ((point[:, None, None] * 3 + local[None, :, None]) * n_cam + cam[:, None, :]).ravel()
         # the cofactors' gathers from N_red^-1 and from Z N_red^-1, flat (np.take: no broadcasting)
-        self.cc_take = cam[:, :, None] * n_cam + cam[:, None, :] if nc else None
+        self.cc_take = self.cc_slots.reshape(-1, nc, nc) if nc else None   # per set of camera columns
         self.pc_take = self.pc_slots.reshape(len(groups), npc, nc) if nc and npc else None
 
 
@@ -154,6 +157,25 @@ class NormalSchur:
         every = np.sort(pc[0]) if len(pc) == 1 else None
         self.pc_written = every is not None and not np.any(every[1:] == every[:-1])
         self._npc = self._v = None
+        # the rank update by bands of points taken in the order of their first camera column:
+        # a band's rows of V are nonzero only from its points' first to their last camera column
+        lo, hi = np.full(n_pt, n_cam, dtype=np.int64), np.zeros(n_pt, dtype=np.int64)
+        for kd in self.kinds:
+            if kd.pc_take is not None:
+                np.minimum.at(lo, kd.point, kd.cam.min(axis=1))
+                np.maximum.at(hi, kd.point, kd.cam.max(axis=1) + 1)
+        self.row_order = np.argsort(lo, kind="stable")
+        self.row_of = np.empty(n_pt, dtype=np.int64)
+        self.row_of[self.row_order] = np.arange(n_pt)
+        self.bands = []
+        for a in range(0, n_pt, BAND_POINTS):
+            pts = self.row_order[a:a + BAND_POINTS]
+            if lo[pts].min() < hi[pts].max():
+                self.bands.append((a, a + len(pts), int(lo[pts].min()), int(hi[pts].max())))
+        if self.pc_written:
+            kd = next(kd for kd in self.kinds if kd.pc_take is not None)
+            self.v_slots = ((self.row_of[kd.point][:, None, None] * 3 + kd.local[None, :, None]) * n_cam
+                            + kd.cam[:, None, :]).ravel()
         # the points with constraints, by their number of constraint rows (one batched inverse each)
         kc = np.zeros(n_pt, dtype=np.int64)
         for bi, g, p in self.constraints:
@@ -247,18 +269,20 @@ class NormalSchur:
             self.Dinv.append(Di)
         # N_red = N_cc - sum N_cp H N_pc: the free points' part as V^T V, V = L^T N_pc with
         # H = L L^T (one symmetric rank update, half the product's flops), the others' directly
-        Nred = Ncc.copy(order="F")
+        Nred = Ncc.copy()
         rest = np.arange(n_pt)
         if len(free):
             try:
                 L = np.zeros((n_pt, 3, 3))   # zero for the points with constraints (below)
                 L[free] = np.linalg.cholesky(H[free])
-                V = self._rows_times(L, Npc, Xpc)
-                Nred = dsyrk(-1.0, V.T, beta=1.0, c=Nred, trans=0, lower=0, overwrite_c=1)
-                Nred = np.triu(Nred) + np.triu(Nred, 1).T
-                rest = self.fixed
             except np.linalg.LinAlgError:
-                pass
+                L = None
+            if L is not None:
+                V = self._rows_times(L, Npc, Xpc)
+                for r0, r1, a, b in self.bands:
+                    Vb = np.ascontiguousarray(V[3 * r0:3 * r1, a:b])
+                    Nred[a:b, a:b] -= Vb.T @ Vb   # numpy's syrk: exactly symmetric
+                rest = self.fixed
         if len(rest):
             Nred -= Npc[rest].reshape(-1, n_cam).T @ (H[rest] @ Npc[rest]).reshape(-1, n_cam)
             Nred = 0.5 * (Nred + Nred.T)
@@ -278,16 +302,17 @@ class NormalSchur:
         self.cho, self.s = cho, s
 
     def _rows_times(self, L: np.ndarray, Npc: np.ndarray, Xpc) -> np.ndarray:
-        """V = L^T N_pc (3 n_points, n_camera), L (n_points, 3, 3): from the groups' own N_pc
-        entries where they are written (3 x c per group, not the dense rows), else from the rows."""
+        """V = L^T N_pc (3 n_points, n_camera) with its points in row_order, L (n_points, 3, 3):
+        from the groups' own N_pc entries where they are written (3 x c per group, not the
+        dense rows), else from the rows."""
         n_cam = self.n_cam
         if Xpc is None or len(Xpc[0].local) != 3:
-            return (np.swapaxes(L, 1, 2) @ Npc).reshape(-1, n_cam)
+            return (np.swapaxes(L, 1, 2) @ Npc)[self.row_order].reshape(-1, n_cam)
         kd, X = Xpc
         if self._v is None:
             self._v = np.zeros(self.n_pt * 3 * n_cam)
         Lt = np.swapaxes(L, 1, 2)[kd.point][:, :, kd.local]
-        self._v[kd.pc_slots] = (Lt @ X).ravel()
+        self._v[self.v_slots] = (Lt @ X).ravel()
         return self._v.reshape(-1, n_cam)
 
     def _red_solve(self, b: np.ndarray) -> np.ndarray:
@@ -342,15 +367,20 @@ class NormalSchur:
         return np.where(la < 0, np.where(lb < 0, Gi[ca, cb], -ZG[pb, ib, ca]),
                         np.where(lb < 0, -ZG[pa, ia, cb], Qpp[pa, ia, ib]))
 
+    def _point_cofactors(self, Gi: np.ndarray):
+        """Z N_red^-1 (n_points, 3, n_camera), Z = H N_pc, and Q_pp = H + Z N_red^-1 Z^T."""
+        n_pt, n_cam, H = self.n_pt, self.n_cam, self.H
+        Z = H @ self.Npc
+        ZG = (Z.reshape(-1, n_cam) @ Gi).reshape(n_pt, 3, n_cam)
+        return ZG, H + ZG @ np.swapaxes(Z, 1, 2)
+
     def _cofactors(self, batches, unknown_groups: dict, qvv_batches: set[int], want_full: bool):
         """(blocks, qvv, full Q_uu or None), as PointSchur.cofactors; None for a group of
         unknowns that mixes two points."""
         n_pt, n_cam = self.n_pt, self.n_cam
         Gi = self._red_solve(np.eye(n_cam))
         Gi = 0.5 * (Gi + Gi.T)
-        Z = self.H @ self.Npc
-        ZG = (Z.reshape(-1, n_cam) @ Gi).reshape(n_pt, 3, n_cam)
-        Qpp = self.H + np.einsum("pan,pbn->pab", ZG, Z)
+        ZG, Qpp = self._point_cofactors(Gi)
         blocks = {}
         by_len: dict[int, list] = {}
         for key, cols in unknown_groups.items():
@@ -383,7 +413,7 @@ class NormalSchur:
                 Bc, Bp = b.B[kd.groups][:, :, kd.ic], b.B[kd.groups][:, :, kd.ip]
                 BQB = np.zeros((len(kd.groups), b.k, b.k))
                 if len(kd.ic):
-                    BQB += Bc @ np.take(Gi, kd.cc_take) @ np.swapaxes(Bc, 1, 2)
+                    BQB += Bc @ np.take(Gi, kd.cc_take)[kd.cc_set] @ np.swapaxes(Bc, 1, 2)
                 if len(kd.ip):
                     Qp = Qpp[kd.point][:, kd.local[:, None], kd.local[None, :]]
                     BQB += Bp @ Qp @ np.swapaxes(Bp, 1, 2)
@@ -392,7 +422,7 @@ class NormalSchur:
                         BQB -= X + np.swapaxes(X, 1, 2)
                 Qkk = P - P @ BQB @ P
                 SA = b.S[kd.groups] @ np.swapaxes(b.A[kd.groups], 1, 2)
-                out[kd.groups] = np.einsum("nik,nkl,nil->ni", SA, Qkk, SA)
+                out[kd.groups] = np.sum((SA @ Qkk) * SA, axis=2)
             qvv[i] = out
         full_q = None
         if want_full:
@@ -400,7 +430,7 @@ class NormalSchur:
             full_q = self._q(every[:, None], every[None, :], Gi, ZG, Qpp)
             # two different points: Z_p N_red^-1 Z_q^T (_q holds a point's pairs with itself only)
             pc = (self.pstart[:, None] + np.arange(3)).ravel()
-            Qp = ZG.reshape(-1, n_cam) @ Z.reshape(-1, n_cam).T
+            Qp = ZG.reshape(-1, n_cam) @ (self.H @ self.Npc).reshape(-1, n_cam).T
             for p in range(n_pt):
                 Qp[3 * p:3 * p + 3, 3 * p:3 * p + 3] += self.H[p]
             full_q[np.ix_(pc, pc)] = Qp
