@@ -19,12 +19,15 @@ from phototri.runtime.solve.normal import NormalSchur
 from phototri.runtime.solve.schur import NotCovered
 
 
-@pytest.fixture(scope="module")
-def systems(tmp_path_factory):
+@pytest.fixture(scope="module", params=["per-model rows", "shared rows"])
+def systems(tmp_path_factory, request):
     """The bundle's last system (its GaussHelmert and batches) on a 2 x 3 block with GNSS, one
-    control point weighted and a distance; the developed method's."""
+    control point weighted and a distance; the developed method's. With image rows per model
+    (a photo measures a point once in each of its models: N_pc summed) and shared between the
+    models (once a photo: N_pc written, NormalSchur.pc_written)."""
     d = tmp_path_factory.mktemp("normal") / "blk"
-    simulate(d, preset="paper-1", strips=2, models=3, seed=7, gnss=GnssSim(drift_m=0.01))
+    simulate(d, preset="paper-1", strips=2, models=3, seed=7, gnss=GnssSim(drift_m=0.01),
+             shared_rows=request.param == "shared rows")
     lines = (d / "ground_points.csv").read_text().splitlines()
     head = lines[0].split(",")
     rows = [r.split(",") for r in lines[1:]]
@@ -35,7 +38,7 @@ def systems(tmp_path_factory):
     dist = float(np.linalg.norm([float(a[i]) - float(b[i]) for i in (1, 2, 3)]))
     (d / "distances.csv").write_text(f"point_a,point_b,distance_m,sigma_m\n{a[0]},{b[0]},{dist + 0.01:.4f},0.02\n")
     block = read_block(d)
-    got = {}
+    got = {"rows": request.param}
     orig, orig_init = GH.GaussHelmert.solve, GH.GaussHelmert.__init__
 
     def keep(self, batches):
@@ -65,6 +68,7 @@ def test_the_bundle_takes_the_route_with_every_kind_of_group(systems):
     gh, bs = systems["bundle"]
     ns = gh.schur
     assert type(ns) is NormalSchur
+    assert ns.pc_written == (systems["rows"] == "shared rows")
     assert ns.bound and len(ns.free) < ns.n_pt          # fixed control: constraints on points
     weighted = [kd for kd in ns.kinds if len(kd.ip) == 1]   # a control coordinate observed
     camera_only = [kd for kd in ns.kinds if not len(kd.ip)]  # GNSS centres, offsets, the distance
