@@ -71,6 +71,7 @@ bench: $(STAMP)
 	$(PY) bench/self_calibration.py --seeds 10 | tee build/bench/self_calibration.md
 	$(PY) bench/uav_block.py | tee build/bench/uav_block.md
 	$(PY) bench/pycolmap_uav.py --reps 11 | tee build/bench/pycolmap_uav.md
+	$(PY) bench/normal_route.py | tee build/bench/normal_route.md
 	$(PY) bench/gnss.py | tee build/bench/gnss.md
 
 # The embedding example on the generated C kernels.

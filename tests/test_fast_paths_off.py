@@ -35,11 +35,13 @@ def block(tmp_path_factory):
 
 
 #: The point elimination's own choices forced on this small block (the defaults keep them for
-#: larger ones, and take the normal equations of runtime/solve/normal.py for the bundle and
-#: the classical method here): the null space, the clusters' structured inverses, and S by
-#: small fronts or by levels.
+#: larger ones): the bundle's and the classical method's normal equations with a dense reduced
+#: camera system (runtime/solve/normal.py: on this block its work ratio takes the point
+#: elimination), the null space, the clusters' structured inverses, and S by small fronts or
+#: by levels.
 FORCED = {
     "default": {},
+    "normal": {(normal, "DENSE_WORK_RATIO"): np.inf},
     "fronts": {(normal, "DENSE_CAMERA_VARIABLES"): 0, (schur, "NULL_SPACE_FROM"): 0, (schur, "STRUCTURED_FROM"): 1, (schur, "LEAF"): 0,
                (schur, "WIDE_LEVEL"): 0.0, (multifrontal, "LEAF"): 30},
     "levels": {(normal, "DENSE_CAMERA_VARIABLES"): 0, (schur, "NULL_SPACE_FROM"): 0, (schur, "STRUCTURED_FROM"): 1, (schur, "LEAF"): -1,
@@ -80,6 +82,8 @@ def _close(a, b, what, rel=REL):
 def test_the_general_routes_give_the_fast_paths_solution(block, method, forced, monkeypatch):
     if forced != "default" and method == "rigorous":
         pytest.skip("the rigorous method has no point elimination")
+    if forced == "normal" and method not in ("bundle", "classical"):
+        pytest.skip("the normal equations take observation equations only")
     for (module, name), value in FORCED[forced].items():
         monkeypatch.setattr(module, name, value)
     seen = _routes(monkeypatch)
@@ -96,9 +100,9 @@ def test_the_general_routes_give_the_fast_paths_solution(block, method, forced, 
     assert seen["schur"] and all(ps is None for ps in seen["schur"])
     if method != "rigorous":
         assert on["schur"] and all(ps is not None for ps in on["schur"])
-    if forced == "default" and method in ("bundle", "classical"):
+    if forced == "normal":
         assert all(type(ps).__name__ == "NormalSchur" for ps in on["schur"])
-    if forced != "default":
+    elif forced != "default":
         kind = {"fronts": "Multifrontal", "levels": "BlockTridiagonal"}[forced]
         assert all(type(ps.fronts).__name__ == kind for ps in on["schur"])
         assert all((ps.nullspace is not None) == (method == "developed") for ps in on["schur"])

@@ -144,12 +144,22 @@ def test_without_datum_the_system_is_singular(systems):
 
 
 def test_what_it_does_not_cover(systems, monkeypatch):
-    """The developed method's projection-centre constraints (camera unknowns only) and a
-    reduced camera system beyond DENSE_CAMERA_VARIABLES go to the point elimination."""
+    """The developed method's projection-centre constraints (camera unknowns only), a reduced
+    camera system beyond DENSE_CAMERA_VARIABLES and one whose dense route would cost more than
+    DENSE_WORK_RATIO times the point elimination's blocks go to the point elimination."""
     gh, bs = systems["developed"]
     with pytest.raises(NotCovered, match="constraint on camera"):
         NormalSchur(bs, gh.n_unknown, gh.offsets, gh.n_cond, systems["developed points"])
     gh, bs = systems["bundle"]
+    args = (bs, gh.n_unknown, gh.offsets, gh.n_cond, gh.schur.pstart)
     monkeypatch.setattr(normal, "DENSE_CAMERA_VARIABLES", len(gh.schur.cam_cols) - 1)
     with pytest.raises(NotCovered, match="too large"):
-        NormalSchur(bs, gh.n_unknown, gh.offsets, gh.n_cond, gh.schur.pstart)
+        NormalSchur(*args)
+    monkeypatch.setattr(normal, "DENSE_CAMERA_VARIABLES", len(gh.schur.cam_cols))
+    NormalSchur(*args)
+    # the work ratio: this block's dense route is some times the point elimination's blocks
+    ratio = gh.schur.work_ratio
+    assert 1 < ratio < normal.DENSE_WORK_RATIO
+    monkeypatch.setattr(normal, "DENSE_WORK_RATIO", 0.99 * ratio)
+    with pytest.raises(NotCovered, match="sparse reduced camera system"):
+        NormalSchur(*args)

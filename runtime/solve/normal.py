@@ -16,17 +16,20 @@ eliminated point's) then solve the reduced camera system
 
     N_red = N_cc - sum_p N_cp H_p N_pc,
 
-positive definite where the datum is fixed, dense and factored by Cholesky. Its sum is one
-product of two (3 n_points, n_camera) matrices, N_pc and Z = H N_pc stacked by point, in
-BLAS: the point elimination of runtime/solve/schur.py forms the same sum as one small
-(6 m x 6 m) block per point of m rays, which on a block this size costs several times more
-than the product (bench/pycolmap_uav.py times the bundle on the real UAV block with both).
+positive definite where the datum is fixed, dense and factored by Cholesky. Its sum is a
+symmetric rank update V^T V in BLAS, V = L^T N_pc (H = L L^T) stacked by point, by bands of
+points in the order of their first camera column (a band's rows are zero outside its
+points' columns): the point elimination of runtime/solve/schur.py forms the same sum as one
+small (6 m x 6 m) block per point of m rays, which on a block of many points a photo costs
+more than the rank update (bench/pycolmap_uav.py times the bundle on the real UAV block by
+both routes).
 The cofactors follow from the same pieces: Q_cc = N_red^-1, Q_pc = -Z_p N_red^-1,
 Q_pp = H_p + Z_p N_red^-1 Z_p^T, and for an observation group Q_KK = P - P B Q_uu B^T P.
 
-Taken (GaussHelmert) where the camera unknowns are at most DENSE_CAMERA_VARIABLES and the
-stacked N_pc has at most DENSE_ENTRIES entries; beyond, the dense product costs more than
-the point elimination's sparse blocks, which then take the block. A structure this does not
+Taken (GaussHelmert) where its flops are at most DENSE_WORK_RATIO times those of the point
+elimination's blocks (many points a photo, as on a UAV block: a reduced camera system dense
+anyway), the camera unknowns at most DENSE_CAMERA_VARIABLES and the stacked N_pc at most
+DENSE_ENTRIES entries; else the point elimination takes the block. A structure this does not
 cover (a camera-only constraint, as the developed method's projection centres; a group
 involving two points; k > 3 groups) raises NotCovered, and the caller takes the point
 elimination. A Q block that turns out singular in an iteration raises LinAlgError (the
@@ -46,6 +49,12 @@ from .schur import NotCovered, small_inverse
 DENSE_CAMERA_VARIABLES = 600
 #: ... and while the stacked N_pc (3 n_points x n_camera) has at most this many entries.
 DENSE_ENTRIES = 20_000_000
+#: The dense route is taken while its flops (the rank update and the cofactors' products,
+#: 3 n_points n_camera^2, and N_red's inverse, n_camera^3) are at most this many times those of
+#: the point elimination's blocks (3 c^2 a point of c camera columns). bench/normal_route.py
+#: times both routes on the real UAV block (ratio 16: the dense route 1.8x faster) and on
+#: simulated strips and blocks (74: even; 252: the point elimination 3x faster).
+DENSE_WORK_RATIO = 40
 #: Points per band of the rank update (NormalSchur.bands).
 BAND_POINTS = 128
 
@@ -151,6 +160,16 @@ class NormalSchur:
                 self.kinds.append(_Kind(bi, g, rows, cols, ic, ip, pat[ip], cam_of[cols[:, ic]], pmax[g], n_cam))
         if not covered.all():
             raise NotCovered("a point in no condition")
+        # the dense route's flops against the point elimination's blocks (a point of c camera
+        # columns: a c x c block), BLAS against many small products: where the photos share
+        # few points the reduced camera system is mostly zeros, and the dense route loses
+        c = np.zeros(n_pt)
+        for kd in self.kinds:
+            if len(kd.ip):
+                np.add.at(c, kd.point, len(kd.ic))
+        self.work_ratio = (3 * n_pt * n_cam ** 2 + n_cam ** 3) / max(3 * float(c @ c), 1.0)
+        if self.work_ratio > DENSE_WORK_RATIO:
+            raise NotCovered("a sparse reduced camera system: the point elimination is cheaper")
         # N_pc and V (below) are written, not summed, where no two groups share a (point,
         # camera column) entry (a photo measuring a point once); the zeros between stay
         pc = [kd.pc_slots for kd in self.kinds if kd.pc_take is not None]
