@@ -227,7 +227,10 @@ def place(observations, f: float, x0: float, y0: float, centres: dict, rotations
             changed = True
         if not changed:
             break
-    on_photos = {p: {o.photo for o in obs if o.photo in centres} for p, obs in of_point.items()}
+    on_photos: dict[str, set] = {}   # each point's placed photos, in one pass
+    for o in observations:
+        if o.photo in centres:
+            on_photos.setdefault(o.point, set()).add(o.photo)
     for ph in sorted(set(of_photo) - set(centres)):
         n = sum(o.point in points for o in of_photo[ph])
         why = (f"the space resection failed on its {n} points with starting values" if ph in failed else
@@ -240,7 +243,7 @@ def place(observations, f: float, x0: float, y0: float, centres: dict, rotations
         if o.photo not in centres:
             continue
         p = o.point
-        if p in points and (len(on_photos[p]) >= 2 or p in control):
+        if p in points and (len(on_photos[p]) >= 2 or p in control):  # o's photo is placed: p in on_photos
             out.used.append(o)
             continue
         everywhere = {q.photo for q in of_point[p]}
