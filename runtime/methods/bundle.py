@@ -82,7 +82,9 @@ class ImageGroup:
         order = sorted(set(names))
         at = {ph: i for i, ph in enumerate(order)}
         of_photo = np.fromiter(map(at.__getitem__, names), np.int64, len(names))
-        self.observations = [observations[i] for i in np.argsort(of_photo, kind="stable").tolist()]
+        ordered = bool(np.all(of_photo[1:] >= of_photo[:-1]))   # image_points.csv photo by photo
+        self.observations = observations if ordered else \
+            [observations[i] for i in np.argsort(of_photo, kind="stable").tolist()]
         self.counts = np.bincount(of_photo, minlength=len(order))
         self.point_cols = points.columns([o.point for o in self.observations])
         self.photo_cols = photos.columns(order)

@@ -17,13 +17,10 @@ eliminated point's) then solve the reduced camera system
     N_red = N_cc - sum_p N_cp H_p N_pc,
 
 positive definite where the datum is fixed, dense and factored by Cholesky. Its sum is a
-symmetric rank update V^T V in BLAS, V = L^T N_pc (H = L L^T) stacked by point, by bands of
-points in the order of their first camera column (a band's rows are zero outside its
-points' columns): the point elimination of runtime/solve/schur.py forms the same sum as one
-small (6 m x 6 m) block per point of m rays, which on a block of many points a photo costs
-more than the rank update (bench/pycolmap_uav.py times the bundle on the real UAV block by
-both routes).
-The cofactors follow from the same pieces: Q_cc = N_red^-1, Q_pc = -Z_p N_red^-1,
+symmetric rank update V^T V in BLAS, V = L^T N_pc (H = L L^T) stacked by point: the point
+elimination of runtime/solve/schur.py forms the same sum as one small (6 m x 6 m) block per
+point of m rays, which on a block of many points a photo costs more than the rank update
+(bench/pycolmap_uav.py and bench/normal_route.py time the bundle by both routes). The cofactors follow from the same pieces: Q_cc = N_red^-1, Q_pc = -Z_p N_red^-1,
 Q_pp = H_p + Z_p N_red^-1 Z_p^T, and for an observation group Q_KK = P - P B Q_uu B^T P.
 
 Taken (GaussHelmert) where its flops are at most DENSE_WORK_RATIO times those of the point
@@ -55,8 +52,6 @@ DENSE_ENTRIES = 20_000_000
 #: times both routes on the real UAV block (ratio 16: the dense route 1.8x faster) and on
 #: simulated strips and blocks (74: even; 252: the point elimination 3x faster).
 DENSE_WORK_RATIO = 40
-#: Points per band of the rank update (NormalSchur.bands).
-BAND_POINTS = 128
 
 
 def _runs(code: np.ndarray):
@@ -68,6 +63,11 @@ def _runs(code: np.ndarray):
     s = code if order is None else code[order]
     starts = np.flatnonzero(np.concatenate([[True], s[1:] != s[:-1]]))
     return order, starts, (starts if order is None else order[starts])
+
+
+def _as_slice(ix: np.ndarray):
+    """ix as a slice where it is a run of consecutive positions, else itself."""
+    return slice(int(ix[0]), int(ix[-1]) + 1) if len(ix) and np.all(np.diff(ix) == 1) else ix
 
 
 def _summed(x: np.ndarray, order, starts) -> np.ndarray:
@@ -82,9 +82,13 @@ class _Kind:
     groups' sets of camera columns (the bundle's rows, photo by photo, are a few runs), N_pp
     by point, N_pc entry by entry."""
 
-    def __init__(self, batch, groups, rows, cols, ic, ip, local, cam, point, n_cam):
+    def __init__(self, batch, groups, rows, cols, ic, ip, local, cam, point, n_cam, n_batch):
         self.batch, self.groups, self.rows, self.cols = batch, groups, rows, cols
+        self.whole = len(groups) == n_batch   # every group of its batch, in order (groups are sorted)
         self.ic, self.ip, self.local, self.cam, self.point = ic, ip, local, cam, point
+        # the camera and point positions as slices where they are runs (the bundle's 6 then 3):
+        # views of B, not copies, in every iteration's products
+        self.sc, self.sp = _as_slice(ic), _as_slice(ip)
         nc, npc = len(ic), len(ip)
         self.cc = None
         if nc:
@@ -103,6 +107,19 @@ class _Kind:
         # the cofactors' gathers from N_red^-1 and from Z N_red^-1, flat (np.take: no broadcasting)
         self.cc_take = self.cc_slots.reshape(-1, nc, nc) if nc else None   # per set of camera columns
         self.pc_take = self.pc_slots.reshape(len(groups), npc, nc) if nc and npc else None
+
+
+    @staticmethod
+    def block(G: np.ndarray, rows, cols) -> np.ndarray:
+        """G[:, rows, cols] for slices or index arrays of positions."""
+        if isinstance(rows, slice) and isinstance(cols, slice):
+            return G[:, rows, cols]
+        r = np.arange(G.shape[1])[rows]
+        return G[:, r[:, None], np.arange(G.shape[2])[cols][None, :]]
+
+    def of(self, x: np.ndarray) -> np.ndarray:
+        """Its groups' rows of a batch's array (a view of the whole, else a copy)."""
+        return x if self.whole else x[self.groups]
 
 
 class NormalSchur:
@@ -157,7 +174,7 @@ class NormalSchur:
                 cols = b.cols[g]
                 ic, ip = np.flatnonzero(pat < 0), np.flatnonzero(pat >= 0)
                 rows = offsets[bi] + g[:, None] * b.k + np.arange(b.k)
-                self.kinds.append(_Kind(bi, g, rows, cols, ic, ip, pat[ip], cam_of[cols[:, ic]], pmax[g], n_cam))
+                self.kinds.append(_Kind(bi, g, rows, cols, ic, ip, pat[ip], cam_of[cols[:, ic]], pmax[g], n_cam, b.n))
         if not covered.all():
             raise NotCovered("a point in no condition")
         # the dense route's flops against the point elimination's blocks (a point of c camera
@@ -170,31 +187,12 @@ class NormalSchur:
         self.work_ratio = (3 * n_pt * n_cam ** 2 + n_cam ** 3) / max(3 * float(c @ c), 1.0)
         if self.work_ratio > DENSE_WORK_RATIO:
             raise NotCovered("a sparse reduced camera system: the point elimination is cheaper")
-        # N_pc and V (below) are written, not summed, where no two groups share a (point,
-        # camera column) entry (a photo measuring a point once); the zeros between stay
+        # N_pc is written, not summed, where no two groups share a (point, camera column)
+        # entry (a photo measuring a point once); the zeros between stay
         pc = [kd.pc_slots for kd in self.kinds if kd.pc_take is not None]
         every = np.sort(pc[0]) if len(pc) == 1 else None
         self.pc_written = every is not None and not np.any(every[1:] == every[:-1])
-        self._npc = self._v = None
-        # the rank update by bands of points taken in the order of their first camera column:
-        # a band's rows of V are nonzero only from its points' first to their last camera column
-        lo, hi = np.full(n_pt, n_cam, dtype=np.int64), np.zeros(n_pt, dtype=np.int64)
-        for kd in self.kinds:
-            if kd.pc_take is not None:
-                np.minimum.at(lo, kd.point, kd.cam.min(axis=1))
-                np.maximum.at(hi, kd.point, kd.cam.max(axis=1) + 1)
-        self.row_order = np.argsort(lo, kind="stable")
-        self.row_of = np.empty(n_pt, dtype=np.int64)
-        self.row_of[self.row_order] = np.arange(n_pt)
-        self.bands = []
-        for a in range(0, n_pt, BAND_POINTS):
-            pts = self.row_order[a:a + BAND_POINTS]
-            if lo[pts].min() < hi[pts].max():
-                self.bands.append((a, a + len(pts), int(lo[pts].min()), int(hi[pts].max())))
-        if self.pc_written:
-            kd = next(kd for kd in self.kinds if kd.pc_take is not None)
-            self.v_slots = ((self.row_of[kd.point][:, None, None] * 3 + kd.local[None, :, None]) * n_cam
-                            + kd.cam[:, None, :]).ravel()
+        self._npc = None
         # the points with constraints, by their number of constraint rows (one batched inverse each)
         kc = np.zeros(n_pt, dtype=np.int64)
         for bi, g, p in self.constraints:
@@ -222,7 +220,7 @@ class NormalSchur:
             return self._p
         Ps = []
         for kd, Q in zip(self.kinds, qs):
-            P = small_inverse(Q[kd.groups])
+            P = small_inverse(kd.of(Q))
             if P is None:
                 raise np.linalg.LinAlgError("a singular covariance of the observations")
             Ps.append(P)
@@ -244,25 +242,24 @@ class NormalSchur:
         else:
             Npc = np.zeros(n_pt * 3 * n_cam)
         Npp = np.zeros((n_pt, 3, 3))
-        PBs, Xpc = [], None
+        PBs = []
         for kd, P in zip(self.kinds, Ps):
-            B = batches[kd.batch].B[kd.groups]
+            B = kd.of(batches[kd.batch].B)
             PB = P @ B
             PBs.append(PB)
-            Bt = np.swapaxes(B, 1, 2)
+            G = np.swapaxes(B, 1, 2) @ PB   # each group's normal matrix B^T P B, one product
             if kd.cc is not None:
-                Bc, PBc = Bt[:, kd.ic], PB[:, :, kd.ic]
-                Ncc += np.bincount(kd.cc_slots, _summed(Bc @ PBc, *kd.cc[:2]).ravel(), minlength=n_cam * n_cam)
+                Ncc += np.bincount(kd.cc_slots, _summed(kd.block(G, kd.sc, kd.sc), *kd.cc[:2]).ravel(),
+                                   minlength=n_cam * n_cam)
             if kd.pp is not None:
-                Bp, PBp = Bt[:, kd.ip], PB[:, :, kd.ip]
-                Npp.reshape(-1)[:] += np.bincount(kd.pp_slots, _summed(Bp @ PBp, *kd.pp[:2]).ravel(), minlength=9 * n_pt)
+                Npp.reshape(-1)[:] += np.bincount(kd.pp_slots, _summed(kd.block(G, kd.sp, kd.sp), *kd.pp[:2]).ravel(),
+                                                  minlength=9 * n_pt)
                 if kd.cc is not None:
-                    X = Bp @ PBc
+                    X = kd.block(G, kd.sp, kd.sc).ravel()
                     if self.pc_written:
-                        Npc[kd.pc_slots] = X.ravel()
-                        Xpc = (kd, X)
+                        Npc[kd.pc_slots] = X
                     else:
-                        Npc += np.bincount(kd.pc_slots, X.ravel(), minlength=len(Npc))
+                        Npc += np.bincount(kd.pc_slots, X, minlength=len(Npc))
         Ncc = Ncc.reshape(n_cam, n_cam)
         Npc = Npc.reshape(n_pt, 3, n_cam)
         H = np.empty((n_pt, 3, 3))
@@ -297,10 +294,8 @@ class NormalSchur:
             except np.linalg.LinAlgError:
                 L = None
             if L is not None:
-                V = self._rows_times(L, Npc, Xpc)
-                for r0, r1, a, b in self.bands:
-                    Vb = np.ascontiguousarray(V[3 * r0:3 * r1, a:b])
-                    Nred[a:b, a:b] -= Vb.T @ Vb   # numpy's syrk: exactly symmetric
+                V = (np.swapaxes(L, 1, 2) @ Npc).reshape(-1, n_cam)
+                Nred -= V.T @ V   # numpy's syrk: exactly symmetric
                 rest = self.fixed
         if len(rest):
             Nred -= Npc[rest].reshape(-1, n_cam).T @ (H[rest] @ Npc[rest]).reshape(-1, n_cam)
@@ -319,20 +314,6 @@ class NormalSchur:
             raise np.linalg.LinAlgError("the reduced camera system is singular")
         self.Ps, self.PBs, self.H, self.Npc = Ps, PBs, H, Npc
         self.cho, self.s = cho, s
-
-    def _rows_times(self, L: np.ndarray, Npc: np.ndarray, Xpc) -> np.ndarray:
-        """V = L^T N_pc (3 n_points, n_camera) with its points in row_order, L (n_points, 3, 3):
-        from the groups' own N_pc entries where they are written (3 x c per group, not the
-        dense rows), else from the rows."""
-        n_cam = self.n_cam
-        if Xpc is None or len(Xpc[0].local) != 3:
-            return (np.swapaxes(L, 1, 2) @ Npc)[self.row_order].reshape(-1, n_cam)
-        kd, X = Xpc
-        if self._v is None:
-            self._v = np.zeros(self.n_pt * 3 * n_cam)
-        Lt = np.swapaxes(L, 1, 2)[kd.point][:, :, kd.local]
-        self._v[self.v_slots] = (Lt @ X).ravel()
-        return self._v.reshape(-1, n_cam)
 
     def _red_solve(self, b: np.ndarray) -> np.ndarray:
         """N_red^-1 b (b of one or more columns)."""
@@ -429,7 +410,8 @@ class NormalSchur:
                 if kd.batch != i:
                     continue
                 # B Q_uu B^T of each group from its camera and point blocks
-                Bc, Bp = b.B[kd.groups][:, :, kd.ic], b.B[kd.groups][:, :, kd.ip]
+                B = kd.of(b.B)
+                Bc, Bp = B[:, :, kd.sc], B[:, :, kd.sp]
                 BQB = np.zeros((len(kd.groups), b.k, b.k))
                 if len(kd.ic):
                     BQB += Bc @ np.take(Gi, kd.cc_take)[kd.cc_set] @ np.swapaxes(Bc, 1, 2)
@@ -440,7 +422,7 @@ class NormalSchur:
                         X = Bp @ np.take(ZG, kd.pc_take) @ np.swapaxes(Bc, 1, 2)
                         BQB -= X + np.swapaxes(X, 1, 2)
                 Qkk = P - P @ BQB @ P
-                SA = b.S[kd.groups] @ np.swapaxes(b.A[kd.groups], 1, 2)
+                SA = kd.of(b.S) @ np.swapaxes(kd.of(b.A), 1, 2)
                 out[kd.groups] = np.sum((SA @ Qkk) * SA, axis=2)
             qvv[i] = out
         full_q = None
