@@ -48,9 +48,9 @@ DENSE_CAMERA_VARIABLES = 600
 DENSE_ENTRIES = 20_000_000
 #: The dense route is taken while its flops (the rank update and the cofactors' products,
 #: 3 n_points n_camera^2, and N_red's inverse, n_camera^3) are at most this many times those of
-#: the point elimination's blocks (3 c^2 a point of c camera columns). bench/normal_route.py
-#: times both routes on the real UAV block (ratio 16: the dense route 1.8x faster) and on
-#: simulated strips and blocks (74: even; 252: the point elimination 3x faster).
+#: the point elimination's blocks (3 c^2 a point of c camera columns): bench/normal_route.py
+#: times both routes on the real UAV block and on simulated blocks on either side of the
+#: bound (docs/benchmarks.md, "The bundle's two routes").
 DENSE_WORK_RATIO = 40
 
 
