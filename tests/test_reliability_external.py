@@ -95,13 +95,12 @@ def check_dense(res, kernels):
     eng = ext.engine_of(res, kernels)
     Minv = dense_inverse(eng.gh, eng.batches)
     nc = eng.gh.n_cond
-    b, r0 = eng.batches[eng.batch], eng.gh.offsets[eng.batch]
     # internal: r = diag(S A^T Q_KK A S) / diag(S), MDB = delta0 sigma / sqrt(r)
     names = sorted(eng.point_cols)
     pcols = np.array([[eng.point_cols[p] + k for k in range(3)] for p in names])
     checked = 0
     for i, r in enumerate(res.adjusted.residuals):
-        g = eng.group[i]
+        g, b, r0 = eng.group[i], eng.batches[eng.batch[i]], eng.gh.offsets[eng.batch[i]]
         rows = r0 + g * b.k + np.arange(b.k)
         Qkk = Minv[np.ix_(rows, rows)]
         SA = b.S[g] @ b.A[g].T

@@ -205,14 +205,16 @@ def solve(prob: Problem) -> Adjusted:
                                       angles_sigma=np.sqrt(np.diag(q[3:, 3:])))
     corr = correlation(full_q)
     labels = par.labels()
+    # self-calibration: the measurements in the cameras' units over several batches, each residual's
+    # batch, row, d ideal / d measured and own redundancy numbers with them
+    solved = Solved(gh, bs, 0, dict(point_col), dict(photo_col), *images.rows(), G, r) if cams else \
+        Solved(gh, bs, 0, dict(point_col), dict(photo_col))
     return Adjusted(method="bundle", points={p: u[c:c + 3].copy() for p, c in point_col.items()},
                     point_cov={p: s2 * blocks[("point", p)] for p in point_col}, photos=photos, models={},
                     residuals=residuals, sigma0=sigma0, redundancy=gh.redundancy, n_conditions=gh.n_cond,
                     n_unknowns=n_unknown, history=out.history, converged=out.converged, omega=omega, correlation=corr,
                     labels=labels, warnings=warnings, point_cofactor={p: blocks[("point", p)] for p in point_col},
-                    calibration=estimates, details=cover,
-                    # self-calibration: the measurements in the cameras' units over several batches
-                    solved=None if cams else Solved(gh, bs, 0, dict(point_col), dict(photo_col)))
+                    calibration=estimates, details=cover, solved=solved)
 
 
 METHOD = Method("bundle", "bundle adjustment (collinearity)", solve, calibrates=True, extra=True)

@@ -185,6 +185,12 @@ class CalibratedImageGroup:
             out.append(Batch(p["cols"], -J, p["xy"] - pred, p["eye"], p["cov"], p["cov"]))
         return out
 
+    def rows(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per observation (self.observations' order): its batch among linearise()'s and its row there."""
+        n = [len(p["obs"]) for p in self.parts]
+        return (np.repeat(np.arange(len(n), dtype=np.int64), n),
+                np.concatenate([np.arange(k, dtype=np.int64) for k in n]) if n else np.zeros(0, np.int64))
+
     def ideal_factors(self, u: np.ndarray, F: float) -> np.ndarray:
         """Per observation, d ideal / d measured (F J_ray^-1) at u: the residuals in ideal mm."""
         out = []

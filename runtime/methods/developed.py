@@ -122,6 +122,9 @@ class Solution:
     cams: dict                        # self-calibration: the cameras' unknowns (calibration.CameraUnknowns)
     conditions: ModelConditions       # the point conditions as last linearised
     extras: list = field(default_factory=list)   # Problem.extra attached to the layout (runtime/methods/gnss.py)
+    # per model (n, 4): the cofactors of the corrections, in the measurements' units (solve() sets
+    # them from the accuracy estimate; external reliability of a self-calibration needs them)
+    qvv: dict = field(default_factory=dict)
 
 
 def unknowns_from_start(start: Start, lay: Layout, models, angles: str, kernels: Kernels) -> np.ndarray:
@@ -360,6 +363,7 @@ def solve(prob: Problem) -> Adjusted:
     for x in sol.extras:
         asked |= x.blocks()
     acc = accuracy.estimate(sol, models, prob.full_correlation, asked)
+    sol.qvv = acc.qvv
     elements = {m.id: ModelElements(sol.u[lay.model_columns(m)].copy(), np.sqrt(np.diag(acc.model_cov[m.id])))
                 for m in models}
     residuals = []
@@ -369,11 +373,15 @@ def solve(prob: Problem) -> Adjusted:
     for m in models:
         # a model's sigmas and redundancy numbers at once, not per residual
         v, q = sol.v[m.id], acc.qvv[m.id]
+        ll = np.diagonal(m.cov, axis1=1, axis2=2)
         if Gm is not None:   # measured units -> ideal mm, as every method reports them
             G = Gm[sol.point_rows[m.id]]
             v, q = np.einsum("nij,nj->ni", G, v), np.einsum("nij,nj->ni", G**2, q)
+            # the measurements' own redundancy numbers, in the ideal axes: q_ll by the same factor
+            # at the estimated calibration (m.cov is the idealisation's, at the given one)
+            ll = np.einsum("nij,nj->ni", G**2, np.diagonal(sol.batches[0].S[sol.point_rows[m.id]], axis1=1, axis2=2))
         sv = np.sqrt(np.maximum(q, 0))
-        r = np.clip(q / np.diagonal(m.cov, axis1=1, axis2=2), 0.0, 1.0)
+        r = np.clip(q / ll, 0.0, 1.0)
         for i, pt in enumerate(m.points):
             residuals.append(Residual(m.left, pt, m.id, v[i, 0:2], sv[i, 0:2], r[i, 0:2], scale))
             residuals.append(Residual(m.right, pt, m.id, v[i, 2:4], sv[i, 2:4], r[i, 2:4], scale))

@@ -79,14 +79,23 @@ class Residuals(Sequence):
 class Solved:
     """A method's system as last factored, for what propagates through it afterwards (external
     reliability, runtime/quality/external.py): its engine, the last linearisation, the batch of
-    the image observations (one row per residual, x and y its measurements) and the columns
-    of the points and the projection centres (in the frame the method adjusted in)."""
+    the image observations (one row per residual, x and y its measurements; with self-calibration
+    the batch and row of each residual below) and the columns of the points and the projection
+    centres (in the frame the method adjusted in)."""
 
     gh: object                    # runtime/solve/gauss_helmert.py GaussHelmert
     batches: list
     image_batch: int
     point_cols: dict[str, int]
     centre_cols: dict[str, int]
+    # self-calibration (runtime/methods/calibration.py): the measurements are the cameras' own (px
+    # or mm, as read), one image batch per camera part; per residual its batch and row there,
+    # d ideal / d measured (n, 2, 2: what turns a correction into the reported ideal mm) and the
+    # measurements' own redundancy numbers (n, 2). None: the residuals are image_batch's rows.
+    batch: np.ndarray | None = None
+    row: np.ndarray | None = None
+    factor: np.ndarray | None = None
+    redundancy: np.ndarray | None = None
 
 
 @dataclass(kw_only=True)
@@ -117,4 +126,4 @@ class Adjusted:
     # with a crs: the solution in the local frame it was adjusted in, before its turn into the
     # grid (runtime/io/local_frame.py LocalSolution); None otherwise
     local: object = None
-    solved: Solved | None = None       # the bundle's system, where its residuals are the image batch's rows
+    solved: Solved | None = None       # the bundle's system as last factored

@@ -93,7 +93,9 @@ def _photo_blocks(res) -> tuple[dict[str, np.ndarray], str, bool]:
         groups = {("photo", ph): list(range(c, c + 6)) for ph, c in eng.centre_cols.items()}
         blocks, _, _ = eng.gh.cofactors(eng.batches, groups, False, set())
         return {ph: s2 * blocks[("photo", ph)] for ph in eng.centre_cols}, "the bundle's cofactor blocks", True
-    if res.method == "developed" and eng is not None:
+    # a self-calibrating developed method re-solves M_R from the calibration: its photos' angles
+    # depend on the cameras' unknowns too, which this propagation leaves out; not given
+    if res.method == "developed" and eng is not None and not adj.details.cams:
         lay = adj.details.layout
         out = {}
         for ph in adj.photos:

@@ -8,13 +8,19 @@ own factorisation). Reported per image coordinate: the largest shift of any grou
 and the shift of the projection centre of the observation's photo [m]. The shifts are
 first order, at the adjusted solution.
 
-Where it is computed: the developed method without self-calibration (its Solution keeps
-the engine and the last linearisation) and the bundle without self-calibration (Adjusted.solved:
-its system as last factored, with every group it adjusted, GNSS and IMU included, in the
-frame it adjusted in: the ideal frame of a camera turned a quarter turn, the local frame of
-a block with a crs). Other methods have no corrections of the image coordinates (classical,
-polynomial) or keep no engine (rigorous, the self-calibrating bundle and developed method):
-the columns stay empty and report.json says why. Each solve costs in proportion to the size of
+Where it is computed: the developed method (its Solution keeps the engine and the last
+linearisation) and the bundle (Adjusted.solved: its system as last factored, with every group
+it adjusted, GNSS and IMU included, in the frame it adjusted in: the ideal frame of a camera
+turned a quarter turn, the local frame of a block with a crs). With self-calibration their
+measurements are the cameras' own (px or mm, as read; the bundle's in one batch per camera):
+the error is then MDB-sized in the measurement's unit, DELTA0 sigma_j / sqrt(r_j) with the
+measurement's own sigma and redundancy number, and the reported MDB is its length in the ideal
+image, |G e_j| MDB_j (G = d ideal / d measured at the solution, the factor of the reported
+residuals). The developed method holds its relative orientations exact (computed from the same
+measurements beforehand, or re-solved from them with a self-calibration): an error's effect
+through them is not in its engine, so its shifts are those of its own model. Other methods
+have no corrections of the image coordinates (classical, polynomial) or keep no engine: the
+columns stay empty and report.json says why. Each solve costs in proportion to the size of
 the bordered system, so at most EXTERNAL_BUDGET / size condition rows (at least
 EXTERNAL_MIN_ROWS) are solved for: the image points with the largest minimal detectable
 biases first (the weakest: the others hide smaller errors). A block of the paper's size is
@@ -55,17 +61,39 @@ class External:
 class _Engine:
     gh: GaussHelmert
     batches: list
-    batch: int
-    group: np.ndarray           # per residual: its condition group in batches[batch]
+    batch: np.ndarray           # per residual: the batch of its condition group
+    group: np.ndarray           # per residual: its condition group in that batch
     component: np.ndarray       # per residual (n, 2): its x, y among the group's measurements
     point_cols: dict[str, int]
     centre_cols: dict[str, int]
+    swap: bool = False          # the engine's x, y are the residual's y, x (a quarter-turned ideal frame)
+    # self-calibration: the measurements are the cameras' own (px or mm, as read). Per residual
+    # d ideal / d measured (n, 2, 2) and the measurements' own redundancy numbers (n, 2); None:
+    # the engine's measurements are the ideal image coordinates the residuals report
+    factor: np.ndarray | None = None
+    redundancy: np.ndarray | None = None
+
+    def mdb(self) -> tuple[np.ndarray, np.ndarray]:
+        """Self-calibration: the minimal detectable biases of the engine's measurements (n, 2, in
+        their own units), DELTA0 sigma_j / sqrt(r_j), and the same errors as reported (ideal mm):
+        their length in the ideal image, |G e_j| MDB_j (G = factor). Both in the measurements'
+        axes, which are the reported residuals' (the camera's own)."""
+        n = len(self.group)
+        own = np.full((n, 2), np.nan)
+        for b in np.unique(self.batch):
+            at = np.flatnonzero(self.batch == b)
+            var = np.take_along_axis(np.diagonal(self.batches[b].S[self.group[at]], axis1=1, axis2=2),
+                                     self.component[at], axis=1)
+            r = self.redundancy[at]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                own[at] = np.where(r >= MIN_REDUNDANCY, DELTA0 * np.sqrt(var / r), np.nan)
+        return own, np.linalg.norm(self.factor, axis=1) * own
 
 
 def _developed(res) -> _Engine | None:
     sol = res.adjusted.details
-    if not all(hasattr(sol, a) for a in ("gh", "batches", "point_rows", "layout")) or getattr(sol, "cams", None):
-        return None  # self-calibration: the engine's measurements are in the cameras' units, not ideal mm
+    if not all(hasattr(sol, a) for a in ("gh", "batches", "point_rows", "layout")):
+        return None
     group, comp, k = [], [], 0
     rs = res.adjusted.residuals
     for m in res.models:
@@ -80,8 +108,24 @@ def _developed(res) -> _Engine | None:
     if k != len(rs):
         return None
     lay = sol.layout
-    return _Engine(sol.gh, sol.batches, 0, np.array(group), np.array(comp), dict(lay.point_col),
-                   dict(lay.photo_col))
+    group, comp = np.array(group, dtype=np.int64), np.array(comp, dtype=np.int64)
+    eng = _Engine(sol.gh, sol.batches, np.zeros(len(group), dtype=np.int64), group, comp, dict(lay.point_col),
+                  dict(lay.photo_col), swap=res.block.turns % 2 == 1)
+    if getattr(sol, "cams", None):
+        # the conditions' measurements are the cameras' (developed.CalibratedModelConditions), G_lambda
+        # their d ideal / d measured at the last linearisation (block diagonal by side), sol.qvv the
+        # cofactors of their corrections
+        G, b0 = sol.conditions.G_lambda, sol.batches[0]
+        if G is None or not getattr(sol, "qvv", None):
+            return None
+        qvv = np.zeros((b0.n, 4))
+        for m in res.models:
+            qvv[sol.point_rows[m.id]] = sol.qvv[m.id]
+        S = np.diagonal(b0.S, axis1=1, axis2=2)
+        eng.factor = G[group[:, None, None], comp[:, :, None], comp[:, None, :]]
+        eng.redundancy = np.clip(np.take_along_axis(qvv[group] / S[group], comp, axis=1), 0.0, 1.0)
+        eng.swap = False   # the residuals are reported in the camera's own axes, as measured
+    return eng
 
 
 def local_frame(res) -> bool:
@@ -92,17 +136,23 @@ def local_frame(res) -> bool:
 
 
 def _bundle(res) -> _Engine | None:
-    """The bundle's own system as last factored (Adjusted.solved: the image batch's rows are
-    the residuals), with its GNSS, IMU, distance and control rows, in the frame it adjusted in
-    (ideal, local); None for self-calibration, whose measurements are the cameras' own."""
+    """The bundle's own system as last factored (Adjusted.solved: without self-calibration the
+    image batch's rows are the residuals; with it, each residual's batch and row are given), with
+    its GNSS, IMU, distance and control rows, in the frame it adjusted in (ideal, local)."""
     s = res.adjusted.solved
     if s is None:
         return None
     n = len(res.adjusted.residuals)
-    if s.batches[s.image_batch].n != n:
+    comp = np.tile(np.array([0, 1], dtype=np.int64), (n, 1))
+    if s.batch is None:
+        if s.batches[s.image_batch].n != n:
+            return None
+        return _Engine(s.gh, s.batches, np.full(n, s.image_batch, dtype=np.int64), np.arange(n), comp,
+                       s.point_cols, s.centre_cols, swap=res.block.turns % 2 == 1)
+    if len(s.batch) != n:
         return None
-    return _Engine(s.gh, s.batches, s.image_batch, np.arange(n), np.tile([0, 1], (n, 1)), s.point_cols,
-                   s.centre_cols)
+    return _Engine(s.gh, s.batches, np.asarray(s.batch, dtype=np.int64), np.asarray(s.row, dtype=np.int64), comp,
+                   s.point_cols, s.centre_cols, factor=s.factor, redundancy=s.redundancy)
 
 
 def engine_of(res, kernels) -> _Engine | None:
@@ -124,26 +174,31 @@ def external(res, kernels) -> External:
     if eng is None:
         if res.method in ("classical", "polynomial"):
             why = f"the {res.method} method has no corrections of the image coordinates"
-        elif res.method in ("developed", "bundle"):
-            why = f"not computed for this {res.method} adjustment (self-calibration)"
         else:
-            why = f"not computed: the {res.method} method keeps no engine to propagate an error through"
+            why = f"not computed: this {res.method} adjustment keeps no engine to propagate an error through"
         return External(m, point, who, centre, False, why)
-    # the engine's measurement order: a quarter-turned block reports x and y swapped (pipeline.camera_frame)
-    swap = res.block.turns % 2 == 1
-    m_eng = m[:, ::-1] if swap else m
+    if eng.factor is not None:
+        # self-calibration: the error is MDB-sized in the measurement's own unit; reported in ideal mm
+        m_eng, m = eng.mdb()
+    else:
+        # the engine's measurement order: a quarter-turned block reports x and y swapped (pipeline.camera_frame)
+        m_eng = m[:, ::-1] if eng.swap else m
     finite = np.isfinite(m_eng)
-    order = np.argsort(-np.where(finite, m_eng, -np.inf).max(axis=1), kind="stable")
+    # the weakest first, by the reported (ideal mm) MDB: comparable across cameras of other units
+    order = np.argsort(-np.where(np.isfinite(m), m, -np.inf).max(axis=1), kind="stable")
     chosen = [i for i in order if finite[i].any()]
-    k_rows = eng.batches[eng.batch].k
     size = eng.gh.n_cond + eng.gh.n_unknown
     limit = max(EXTERNAL_MIN_ROWS, EXTERNAL_BUDGET // size)
-    of_group: dict[int, list[int]] = {}   # the residuals of each group solved for, weakest group first
+    of_group: dict[tuple[int, int], list[int]] = {}   # the residuals of each group solved for, weakest first
+    rows = 0
     for i in chosen:
-        g = int(eng.group[i])
-        if g not in of_group and k_rows * (len(of_group) + 1) > limit:
-            break
-        of_group.setdefault(g, []).append(i)
+        key = (int(eng.batch[i]), int(eng.group[i]))
+        if key not in of_group:
+            k_rows = eng.batches[key[0]].k
+            if rows + k_rows > limit:
+                break
+            rows += k_rows
+        of_group.setdefault(key, []).append(i)
     done = sum(len(v) for v in of_group.values())
     limited = done < len(chosen)
     names = sorted(eng.point_cols)
@@ -151,28 +206,33 @@ def external(res, kernels) -> External:
     photos = sorted(eng.centre_cols)
     ccols = np.array([eng.centre_cols[p] + k for p in photos for k in range(3)], dtype=np.int64)
     photo_at = {p: i for i, p in enumerate(photos)}
-    A = eng.batches[eng.batch].A
-    groups = np.array(sorted(of_group), dtype=np.int64)
     np_ = len(pcols)
-    # a chunk of groups at a time: their columns of the inverse are (chunk, k, unknowns) and
-    # are reduced to the two largest shifts at once
-    for s in range(0, len(groups), GROUP_CHUNK):
-        part = groups[s:s + GROUP_CHUNK]
-        X = influence(eng.gh, eng.batches, eng.batch, part, np.concatenate([pcols, ccols]))
-        for g, Xg in zip(part.tolist(), X):
-            for i in of_group[g]:
-                for c in range(2):
-                    if not finite[i, c]:
-                        continue
-                    du = Xg.T @ A[g][:, eng.component[i, c]] * m_eng[i, c]
-                    d = np.linalg.norm(du[:np_].reshape(-1, 3), axis=1)
-                    out = c if not swap else 1 - c
-                    point[i, out] = float(d.max())
-                    who[i][out] = names[int(d.argmax())]
-                    ph = photo_at.get(rs[i].photo)
-                    if ph is not None:
-                        centre[i, out] = float(np.linalg.norm(du[np_ + 3 * ph:np_ + 3 * ph + 3]))
+    for bi in sorted({b for b, _ in of_group}):
+        A = eng.batches[bi].A
+        groups = np.array(sorted(g for b, g in of_group if b == bi), dtype=np.int64)
+        # a chunk of groups at a time: their columns of the inverse are (chunk, k, unknowns) and
+        # are reduced to the two largest shifts at once
+        for s in range(0, len(groups), GROUP_CHUNK):
+            part = groups[s:s + GROUP_CHUNK]
+            X = influence(eng.gh, eng.batches, bi, part, np.concatenate([pcols, ccols]))
+            for g, Xg in zip(part.tolist(), X):
+                for i in of_group[(bi, g)]:
+                    for c in range(2):
+                        if not finite[i, c]:
+                            continue
+                        du = Xg.T @ A[g][:, eng.component[i, c]] * m_eng[i, c]
+                        d = np.linalg.norm(du[:np_].reshape(-1, 3), axis=1)
+                        out = 1 - c if eng.swap else c
+                        point[i, out] = float(d.max())
+                        who[i][out] = names[int(d.argmax())]
+                        ph = photo_at.get(rs[i].photo)
+                        if ph is not None:
+                            centre[i, out] = float(np.linalg.norm(du[np_ + 3 * ph:np_ + 3 * ph + 3]))
     note = ("first-order effect of an error of the size of the MDB on the adjusted unknowns"
+            + ("; the MDB in the measurement's own unit (self-calibration), reported in ideal mm"
+               if eng.factor is not None else "")
+            + ("; the relative orientations held exact, as the method holds them (an error's effect through "
+               "them left out)" if res.method == "developed" else "")
             + (f"; computed for the {done} image rows with the largest MDBs only (a budget of "
                f"{EXTERNAL_BUDGET:.0e} solves x size of the system)" if limited else ""))
     return External(m, point, who, centre, True, note, eng)
