@@ -96,6 +96,9 @@ class Solved:
     row: np.ndarray | None = None
     factor: np.ndarray | None = None
     redundancy: np.ndarray | None = None
+    # per residual (n, 2): its x and y among its group's measurements; None: the group's first two
+    # (the rigorous method's group is a whole model, four per point)
+    component: np.ndarray | None = None
 
 
 @dataclass(kw_only=True)

@@ -31,6 +31,10 @@ Options:
   of eq 13's point on the left ray, which carries the whole y-parallax noise of that ray.
 With both, at zero noise, the cofactors of the ground points are the bundle's (each
 model's measurements counted as that model's own).
+
+The residuals are the whole corrections of the image coordinates, the Gauss-Helmert ones plus
+the relative orientation's own least-squares part (image_corrections), with their cofactors and
+redundancy numbers; without self-calibration (docs/reliability.md).
 """
 
 from __future__ import annotations
@@ -42,7 +46,7 @@ import numpy as np
 from ..errors import AdjustmentError
 from ..models.relative_orientation import fixed_weights, orient_with_derivative
 from ..solve.distances import DistanceGroup
-from ..solve.gauss_helmert import Batch, GaussHelmert, correlation, wants_full
+from ..solve.gauss_helmert import Batch, GaussHelmert, correlate_blocks, correlation, wants_full
 from ..solve.groups import Linearisation, linearise
 from ..solve.iteration import Quantity, Step, iterate
 from . import calibration
@@ -50,7 +54,7 @@ from .accuracy import cofactor_blocks
 from .developed import absolute_orientation, layout, poses, unknowns_from_start
 from .exterior import exterior_from_models
 from .interface import Method, Problem
-from .result import Adjusted, ModelElements, Residual
+from .result import Adjusted, ModelElements, Residual, Solved
 
 
 def _rotation(angles, a, kernels):
@@ -65,6 +69,40 @@ class Details:
 
     rho: dict[str, np.ndarray]   # per model: the re-solved relative orientation (by, bz, three angles)
     lam: dict[str, np.ndarray]   # per model: the adjusted image coordinates (n, 4) [mm]
+
+
+def image_corrections(model, orient, batch, Q_KK, v: np.ndarray):
+    """The corrections of a model's image coordinates, their cofactors and redundancy numbers
+    (docs/reliability.md, "The rigorous method"): e = v + v_ro, v the Gauss-Helmert correction
+    (its conditions see a point through its three model coordinates only) and v_ro,i = -S_i a_i^T
+    F_i / q_i the relative orientation's own least-squares correction (F_i the y-parallax left at
+    the adjusted measurements, q_i = a_i S_i a_i^T). To first order e = -R eps for measurement
+    errors eps, with
+
+        R = R_gh + E C (I - R_gh),   R_gh = S A^T Q_KK A,   C = dF/dlambda + dF/drho drho/dlambda,
+        E = blockdiag(S_i a_i^T / q_i),   Q_ee = R_gh S + E C (S - R_gh S) C^T E^T
+
+    (v and v_ro uncorrelated: R_gh S (I - R_gh)^T = 0). The redundancy number r_j = R_jj is the
+    share of an error in measurement j that shows in its own correction, so that the MDB
+    delta0 sigma_e,j / r_j is Baarda's for the w-test e_j / sigma_e,j. All blocks are the model's
+    own (E C is block diagonal by model). Returns e, diag(Q_ee), r, each (n, 4)."""
+    n = len(model.points)
+    S, A = batch.S[0], batch.A[0]
+    a, b, F = orient.a, orient.b, orient.F
+    Si = S.reshape(n, 4, n, 4)[np.arange(n), :, np.arange(n), :]          # (n, 4, 4) each point's own
+    Sa = np.einsum("nij,nj->ni", Si, a)                                     # S_i a_i^T
+    q = np.einsum("ni,ni->n", a, Sa)
+    v_ro = -Sa * (F / q)[:, None]
+    E = np.zeros((4 * n, n))
+    E[np.arange(4 * n), np.repeat(np.arange(n), 4)] = (Sa / q[:, None]).ravel()
+    C = b @ orient.drho.reshape(5, 4 * n)
+    C[np.repeat(np.arange(n), 4), np.arange(4 * n)] += a.ravel()
+    EC = E @ C
+    R_gh = S @ A.T @ Q_KK @ A
+    Qvv = R_gh @ S
+    R = R_gh + EC - EC @ R_gh
+    Qee = Qvv + EC @ (S - Qvv) @ EC.T
+    return v + v_ro, np.diag(Qee).reshape(n, 4), np.diag(R).reshape(n, 4)
 
 
 class OrientedModels:
@@ -255,17 +293,33 @@ def solve(prob: Problem) -> Adjusted:
     for x in extras:
         x.finish(u, blocks, s2)
     residuals = []
+    # without self-calibration the image coordinates' corrections with the relative orientation's
+    # own part, their cofactors and redundancy numbers (image_corrections); with it the
+    # Gauss-Helmert corrections alone, converted to ideal mm, without redundancy numbers
+    Q_KK = correlate_blocks(gh, batches, [(i, 0) for i in range(len(models))]) if ideal is None else None
+    comp, at = [], []
     for i, m in enumerate(models):
         v = (lam[m.id] - cond.meas[m.id])
-        q = qvv[i][0].reshape(-1, 4)
+        q, r = qvv[i][0].reshape(-1, 4), None
         if ideal is not None:   # measured units -> ideal mm, as every method reports them
             _, Gm, _ = ideal.ideal(lam[m.id], u, ideal.rows(m))
             v = np.einsum("nij,nj->ni", Gm, v)
             q = np.einsum("nij,nj->ni", Gm**2, q)
+        else:
+            v, q, r = image_corrections(m, orients[m.id], batches[i], Q_KK[i], v)
+            r = np.clip(r, 0.0, 1.0)
         for j, p in enumerate(m.points):
             for side, photo in ((0, m.left), (1, m.right)):
                 sl = slice(2 * side, 2 * side + 2)
-                residuals.append(Residual(photo, p, m.id, v[j, sl], np.sqrt(np.maximum(q[j, sl], 0))))
+                residuals.append(Residual(photo, p, m.id, v[j, sl], np.sqrt(np.maximum(q[j, sl], 0)),
+                                          None if r is None else r[j, sl]))
+                comp.append((4 * j + 2 * side, 4 * j + 2 * side + 1))
+                at.append(i)
+    # external reliability (runtime/quality/external.py): each model is a batch of one group over
+    # all its measurements; the residual's x and y are two of them
+    solved = None if ideal is not None else Solved(
+        gh, batches, 0, dict(lay.point_col), dict(lay.photo_col), batch=np.array(at, dtype=np.int64),
+        row=np.zeros(len(at), dtype=np.int64), component=np.array(comp, dtype=np.int64).reshape(-1, 2))
     corr = correlation(full_q)
 
     # exterior orientation: the models' rotations with their re-solved relative orientations
@@ -284,7 +338,7 @@ def solve(prob: Problem) -> Adjusted:
                     correlation=corr, labels=lay.parameters.labels(), details=details,
                     point_cofactor={p: blocks[("point", p)] for p in lay.point_col},
                     calibration=calibration.estimates(cams, u, blocks, s2),
-                    warnings=calibration.correlation_warnings(cams, blocks, lay.photos, angles))
+                    warnings=calibration.correlation_warnings(cams, blocks, lay.photos, angles), solved=solved)
 
 
 METHOD = Method("rigorous", "rigorous independent-model adjustment (relative orientation in the stochastic model)",

@@ -9,7 +9,10 @@ and the shift of the projection centre of the observation's photo [m]. The shift
 first order, at the adjusted solution.
 
 Where it is computed: the developed method (its Solution keeps the engine and the last
-linearisation) and the bundle (Adjusted.solved: its system as last factored, with every group
+linearisation), the rigorous method without self-calibration (Adjusted.solved: a batch per model,
+one group over all the model's measurements, whose A carries the path through the re-solved
+relative orientation; the MDB from its redundancy numbers, runtime/methods/rigorous.py
+image_corrections) and the bundle (Adjusted.solved: its system as last factored, with every group
 it adjusted, GNSS and IMU included, in the frame it adjusted in: the ideal frame of a camera
 turned a quarter turn, the local frame of a block with a crs). With self-calibration their
 measurements are the cameras' own (px or mm, as read; the bundle's in one batch per camera):
@@ -135,7 +138,7 @@ def local_frame(res) -> bool:
     return getattr(res.adjusted, "local", None) is not None
 
 
-def _bundle(res) -> _Engine | None:
+def _solved(res) -> _Engine | None:
     """The bundle's own system as last factored (Adjusted.solved: without self-calibration the
     image batch's rows are the residuals; with it, each residual's batch and row are given), with
     its GNSS, IMU, distance and control rows, in the frame it adjusted in (ideal, local)."""
@@ -143,7 +146,7 @@ def _bundle(res) -> _Engine | None:
     if s is None:
         return None
     n = len(res.adjusted.residuals)
-    comp = np.tile(np.array([0, 1], dtype=np.int64), (n, 1))
+    comp = np.tile(np.array([0, 1], dtype=np.int64), (n, 1)) if s.component is None else s.component
     if s.batch is None:
         if s.batches[s.image_batch].n != n:
             return None
@@ -151,6 +154,9 @@ def _bundle(res) -> _Engine | None:
                        s.point_cols, s.centre_cols, swap=res.block.turns % 2 == 1)
     if len(s.batch) != n:
         return None
+    if s.factor is None:   # the measurements are the ideal image coordinates the residuals report
+        return _Engine(s.gh, s.batches, np.asarray(s.batch, dtype=np.int64), np.asarray(s.row, dtype=np.int64),
+                       comp, s.point_cols, s.centre_cols, swap=res.block.turns % 2 == 1)
     return _Engine(s.gh, s.batches, np.asarray(s.batch, dtype=np.int64), np.asarray(s.row, dtype=np.int64), comp,
                    s.point_cols, s.centre_cols, factor=s.factor, redundancy=s.redundancy)
 
@@ -158,8 +164,8 @@ def _bundle(res) -> _Engine | None:
 def engine_of(res, kernels) -> _Engine | None:
     if res.method == "developed":
         return _developed(res)
-    if res.method == "bundle":
-        return _bundle(res)
+    if res.method in ("bundle", "rigorous"):
+        return _solved(res)
     return None
 
 
@@ -174,6 +180,9 @@ def external(res, kernels) -> External:
     if eng is None:
         if res.method in ("classical", "polynomial"):
             why = f"the {res.method} method has no corrections of the image coordinates"
+        elif res.method == "rigorous" and res.adjusted.calibration:
+            why = ("not computed for the self-calibrating rigorous method: its corrections' relative-orientation "
+                   "part in the cameras' units is not derived (no redundancy numbers)")
         else:
             why = f"not computed: this {res.method} adjustment keeps no engine to propagate an error through"
         return External(m, point, who, centre, False, why)

@@ -515,3 +515,22 @@ def cofactor_block(gh: GaussHelmert, batches: list[Batch], cols) -> np.ndarray:
     for s, X in inverse_columns(gh, batches, nc + cols):
         out[:, s:s + X.shape[1]] = -X[nc + cols]
     return 0.5 * (out + out.T)
+
+
+
+def correlate_blocks(gh: GaussHelmert, batches: list[Batch], keys, chunk: int = 2000) -> list[np.ndarray]:
+    """Q_KK of each condition group (batch, group) in keys: (M^-1)[its correlates, its correlates],
+    k x k jointly (the cofactors of the group's corrections are S A^T Q_KK A S, all of them, not
+    only their diagonal as cofactors() keeps), by solving for those rows only."""
+    rows = [gh.offsets[bi] + int(g) * batches[bi].k + np.arange(batches[bi].k) for bi, g in keys]
+    if not rows:
+        return []
+    flat = np.concatenate(rows)
+    owner = np.repeat(np.arange(len(rows)), [len(r) for r in rows])
+    start = np.concatenate([[0], np.cumsum([len(r) for r in rows])[:-1]])
+    out = [np.empty((len(r), len(r))) for r in rows]
+    for s, X in inverse_columns(gh, batches, flat, chunk):
+        for j in range(X.shape[1]):
+            key = owner[s + j]
+            out[key][:, s + j - start[key]] = X[rows[key], j]
+    return [0.5 * (q + q.T) for q in out]

@@ -1,0 +1,174 @@
+"""The rigorous method's corrections of the image coordinates, their redundancy numbers, MDB and
+external reliability (runtime/methods/rigorous.py image_corrections; docs/reliability.md).
+
+The correction is the Gauss-Helmert one plus the relative orientation's own (the y-parallax
+left at the adjusted measurements); its redundancy numbers and cofactors are checked against
+the estimator itself: every measurement perturbed in turn and the block re-adjusted gives the
+columns of R = -d corrections / d measurements, from which r = diag(R) and Q = R S R^T."""
+
+from __future__ import annotations
+
+import copy
+import csv
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from phototri.runtime import pipeline
+from phototri.runtime.io.block import read_block
+from phototri.runtime.kernels.evaluate import Kernels
+from phototri.runtime.methods import rigorous
+from phototri.runtime.methods.interface import Problem
+from phototri.runtime.models.camera import idealise
+from phototri.runtime.quality import external as ext
+from phototri.runtime.quality.reliability import DELTA0, mdb
+from phototri.runtime.sim.simulate import simulate
+
+from dense import dense_inverse
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    d = tmp_path_factory.mktemp("rig") / "block"
+    simulate(d, preset="paper-1", seed=3, models=2, distortion_mm=0.0, smear_mm=0.0)
+    return d
+
+
+def _corrections(adj) -> np.ndarray:
+    """The corrections in the measurements' order (model by model, per point x, y, x', y')."""
+    return np.concatenate([r.v for r in adj.residuals])
+
+
+@pytest.mark.parametrize("link", [False, True])
+def test_with_the_efficient_triangulation_the_redundancy_numbers_sum_to_the_redundancy(tiny, link):
+    """There the model point does not see the y-parallax direction S a^T, so R is a projection:
+    trace R = the Gauss-Helmert redundancy + sum (n - 5) of the relative orientations, and
+    e^T S^-1 e is the adjustment's omega (v and v_ro orthogonal); to the second order of the
+    y-parallaxes left."""
+    res = pipeline.run(read_block(tiny), "rigorous", efficient_triangulation=True, link_rotations=link)
+    adj = res.adjusted
+    r = np.concatenate([x.r for x in adj.residuals])
+    assert r.sum() == pytest.approx(adj.redundancy, rel=1e-4)
+    e = _corrections(adj)
+    assert float(e @ e) / res.block.camera.sigma_mm ** 2 == pytest.approx(adj.omega, rel=1e-5)
+    # the Gauss-Helmert part alone misses the relative orientations' n - 5 each
+    assert adj.redundancy - sum(len(m.points) - 5 for m in res.models) < 0.8 * adj.redundancy
+
+
+@pytest.mark.parametrize("efficient", [False, True])
+def test_redundancy_numbers_and_cofactors_are_those_of_the_estimator(tiny, efficient):
+    kernels = Kernels()
+    block = idealise(read_block(tiny), kernels)
+    block = replace(block, options=replace(block.options, tolerance_m=1e-9, max_iterations=50))
+    models, start, _ = pipeline.prepare(block, kernels)
+
+    def adjust(ms):
+        return rigorous.solve(Problem(block=block, models=ms, start=start, kernels=kernels,
+                                      efficient_triangulation=efficient))
+
+    adj = adjust(models)
+    e0 = _corrections(adj)
+    N = len(e0)
+    h = 1e-4   # mm, 1/50 of the image sigma
+    R = np.empty((N, N))
+    j = 0
+    for mi, m in enumerate(models):
+        for k in range(m.obs.size):
+            ms = copy.deepcopy(models)
+            ms[mi].obs.reshape(-1)[k] += h
+            R[:, j] = -(_corrections(adjust(ms)) - e0) / h
+            j += 1
+    S = np.zeros((N, N))
+    o = 0
+    for m in models:
+        for c in m.cov:
+            S[o:o + 4, o:o + 4] = c
+            o += 4
+    r = np.concatenate([x.r for x in adj.residuals])
+    sv = np.concatenate([x.sigma_v for x in adj.residuals])
+    np.testing.assert_allclose(r, np.clip(np.diag(R), 0, 1), atol=2e-3)
+    np.testing.assert_allclose(sv, np.sqrt(np.diag(R @ S @ R.T)), rtol=5e-3, atol=1e-5)
+    # the Gauss-Helmert corrections alone would have other numbers: the y-parallax share is missing
+    s = adj.solved
+    Minv = dense_inverse(s.gh, s.batches)
+    r_gh = []
+    for i in range(len(models)):
+        b, rows = s.batches[i], s.gh.offsets[i] + np.arange(s.batches[i].k)
+        r_gh.append(np.diag(b.S[0] @ b.A[0].T @ Minv[np.ix_(rows, rows)] @ b.A[0]))
+    assert np.abs(np.concatenate(r_gh) - np.diag(R)).max() > 0.2
+
+
+def test_mdb_and_external_reliability_match_the_dense_inverse(tiny):
+    kernels = Kernels()
+    res = pipeline.run(read_block(tiny), "rigorous", kernels=kernels)
+    got = ext.external(res, kernels)
+    assert got.available, got.note
+    eng = ext.engine_of(res, kernels)
+    Minv = dense_inverse(eng.gh, eng.batches)
+    nc = eng.gh.n_cond
+    names = sorted(eng.point_cols)
+    pcols = np.array([[eng.point_cols[p] + k for k in range(3)] for p in names])
+    checked = 0
+    for i, r in enumerate(res.adjusted.residuals):
+        b, r0 = eng.batches[eng.batch[i]], eng.gh.offsets[eng.batch[i]]
+        rows = r0 + np.arange(b.k)
+        want = mdb(r)
+        for c in range(2):
+            if not np.isfinite(want[c]):
+                assert not np.isfinite(got.point_m[i, c])
+                continue
+            assert got.mdb_mm[i, c] == pytest.approx(DELTA0 * r.sigma_v[c] / r.r[c], rel=1e-12)
+            du = -Minv[nc:, rows] @ b.A[0][:, eng.component[i, c]] * want[c]
+            shift = np.linalg.norm(du[pcols], axis=1)
+            assert got.point_m[i, c] == pytest.approx(shift.max(), rel=1e-6)
+            assert got.point_id[i][c] == names[int(shift.argmax())]
+            assert got.centre_m[i, c] == pytest.approx(np.linalg.norm(du[eng.centre_cols[r.photo] + np.arange(3)]),
+                                                       rel=1e-6)
+            checked += 1
+    assert checked > 40
+
+
+@pytest.mark.parametrize("c", [0, 1])
+def test_an_error_of_the_mdb_moves_the_block_as_predicted(tiny, tmp_path, c):
+    """A twentieth of the MDB added to the weakest x (and y) coordinate and the block re-adjusted,
+    relative orientations and all: the rigorous engine carries the error's path through them,
+    so the shifts are the predicted ones to first order (a twentieth: at the whole MDB the centre,
+    which moves a tenth of the point, is 15 % off by the second order; 1 % in the limit)."""
+    kernels = Kernels()
+    tight = tmp_path / "a"
+    _copy(tiny, tight, lambda rows: None)
+    res = pipeline.run(read_block(tight), "rigorous", kernels=kernels)
+    got = ext.external(res, kernels)
+    i = int(np.nanargmax(np.where(np.isfinite(got.point_m[:, c]), got.point_m[:, c], -1)))
+    r = res.adjusted.residuals[i]
+    share = 0.05
+
+    def err(rows):
+        hit = 0
+        for row in rows:
+            if (row["photo_id"], row["point_id"], row["model_id"]) == (r.photo, r.point, r.model):
+                row["xy"[c] + "_mm"] = repr(float(row["xy"[c] + "_mm"]) + share * float(got.mdb_mm[i, c]))
+                hit += 1
+        assert hit == 1
+
+    _copy(tiny, tmp_path / "b", err)
+    moved = pipeline.run(read_block(tmp_path / "b"), "rigorous", kernels=kernels)
+    shift = max(np.linalg.norm(moved.points[p] - res.points[p]) for p in res.points)
+    assert shift / share == pytest.approx(got.point_m[i, c], rel=0.03)
+    dc = np.linalg.norm(moved.photos[r.photo].centre - res.photos[r.photo].centre)
+    assert dc / share == pytest.approx(got.centre_m[i, c], rel=0.03)
+
+
+def _copy(src, dst, edit):
+    """The block with its rows edited, iterated to 1e-8 m (the shifts compared are a few cm)."""
+    dst.mkdir()
+    for f in src.iterdir():
+        (dst / f.name).write_bytes(f.read_bytes())
+    toml = (dst / "block.toml").read_text()
+    (dst / "block.toml").write_text(toml.replace("[options]\n", "[options]\ntolerance_m = 1e-8\nmax_iterations = 50\n"))
+    rows = list(csv.DictReader(open(src / "image_points.csv")))
+    edit(rows)
+    with open(dst / "image_points.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
