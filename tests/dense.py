@@ -4,6 +4,7 @@ engine's sparse cofactors against the plain inverse."""
 from __future__ import annotations
 
 import numpy as np
+from phototri.runtime.quality.external import engine_of
 
 
 def dense_inverse(gh, batches):
@@ -20,3 +21,18 @@ def dense_inverse(gh, batches):
                 M[rows, nc + c] += b.B[g][:, j]
                 M[nc + c, rows] += b.B[g][:, j]
     return np.linalg.inv(M)
+
+
+def dense_engine(res, kernels):
+    """For a result's external reliability: its engine, the dense inverse of the engine's bordered
+    matrix, the point names in order with their unknowns' columns (n, 3), and per residual the
+    rows of its condition group in that matrix (a function of the residual's index)."""
+    eng = engine_of(res, kernels)
+    names = sorted(eng.point_cols)
+    pcols = np.array([[eng.point_cols[p] + k for k in range(3)] for p in names])
+
+    def rows(i):
+        b = eng.batches[eng.batch[i]]
+        return eng.gh.offsets[eng.batch[i]] + eng.group[i] * b.k + np.arange(b.k)
+
+    return eng, dense_inverse(eng.gh, eng.batches), names, pcols, rows

@@ -19,7 +19,7 @@ from phototri.runtime.quality.reliability import ALPHA0, BETA0, DELTA0
 from phototri.runtime.sim.simulate import simulate
 from scipy.stats import norm
 
-from dense import dense_inverse
+from dense import dense_engine
 
 
 @pytest.fixture(scope="module")
@@ -92,16 +92,12 @@ def test_a_block_in_a_map_projection(strip, tmp_path):
 def check_dense(res, kernels):
     got = ext.external(res, kernels)
     assert got.available
-    eng = ext.engine_of(res, kernels)
-    Minv = dense_inverse(eng.gh, eng.batches)
+    eng, Minv, names, pcols, rows_of = dense_engine(res, kernels)
     nc = eng.gh.n_cond
     # internal: r = diag(S A^T Q_KK A S) / diag(S), MDB = delta0 sigma / sqrt(r)
-    names = sorted(eng.point_cols)
-    pcols = np.array([[eng.point_cols[p] + k for k in range(3)] for p in names])
     checked = 0
     for i, r in enumerate(res.adjusted.residuals):
-        g, b, r0 = eng.group[i], eng.batches[eng.batch[i]], eng.gh.offsets[eng.batch[i]]
-        rows = r0 + g * b.k + np.arange(b.k)
+        g, b, rows = eng.group[i], eng.batches[eng.batch[i]], rows_of(i)
         Qkk = Minv[np.ix_(rows, rows)]
         SA = b.S[g] @ b.A[g].T
         qvv = np.diag(SA @ Qkk @ SA.T)

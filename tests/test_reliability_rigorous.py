@@ -24,7 +24,7 @@ from phototri.runtime.quality import external as ext
 from phototri.runtime.quality.reliability import DELTA0, mdb
 from phototri.runtime.sim.simulate import simulate
 
-from dense import dense_inverse
+from dense import dense_engine, dense_inverse
 
 
 @pytest.fixture(scope="module")
@@ -103,15 +103,11 @@ def test_mdb_and_external_reliability_match_the_dense_inverse(tiny):
     res = pipeline.run(read_block(tiny), "rigorous", kernels=kernels)
     got = ext.external(res, kernels)
     assert got.available, got.note
-    eng = ext.engine_of(res, kernels)
-    Minv = dense_inverse(eng.gh, eng.batches)
+    eng, Minv, names, pcols, rows_of = dense_engine(res, kernels)
     nc = eng.gh.n_cond
-    names = sorted(eng.point_cols)
-    pcols = np.array([[eng.point_cols[p] + k for k in range(3)] for p in names])
     checked = 0
     for i, r in enumerate(res.adjusted.residuals):
-        b, r0 = eng.batches[eng.batch[i]], eng.gh.offsets[eng.batch[i]]
-        rows = r0 + np.arange(b.k)
+        b, rows = eng.batches[eng.batch[i]], rows_of(i)
         want = mdb(r)
         for c in range(2):
             if not np.isfinite(want[c]):

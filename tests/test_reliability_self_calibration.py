@@ -18,7 +18,7 @@ from phototri.runtime.quality.reliability import DELTA0, MIN_REDUNDANCY, mdb
 from phototri.runtime.sim.digital import PRESETS, simulate_digital
 from phototri.runtime.sim.simulate import simulate
 
-from dense import dense_inverse
+from dense import dense_engine
 
 PIXEL_MM = PRESETS["digital"].pixel_mm
 
@@ -41,17 +41,13 @@ def film(tmp_path_factory):
 def _dense(res, kernels):
     """Per residual and coordinate: the MDB in the measurement's unit and the shifts it causes,
     from the dense inverse; the same shifts with the MDB taken in ideal mm (no unit conversion)."""
-    eng = ext.engine_of(res, kernels)
-    assert eng is not None and eng.factor is not None
-    Minv = dense_inverse(eng.gh, eng.batches)
+    eng, Minv, names, pcols, rows_of = dense_engine(res, kernels)
+    assert eng.factor is not None
     nc = eng.gh.n_cond
-    names = sorted(eng.point_cols)
-    pcols = np.array([[eng.point_cols[p] + k for k in range(3)] for p in names])
     n = len(res.adjusted.residuals)
     own, point, centre, unconverted = (np.full((n, 2), np.nan) for _ in range(4))
     for i, r in enumerate(res.adjusted.residuals):
-        g, b, r0 = eng.group[i], eng.batches[eng.batch[i]], eng.gh.offsets[eng.batch[i]]
-        rows = r0 + g * b.k + np.arange(b.k)
+        g, b, rows = eng.group[i], eng.batches[eng.batch[i]], rows_of(i)
         SA = b.S[g] @ b.A[g].T
         qvv = np.diag(SA @ Minv[np.ix_(rows, rows)] @ SA.T)
         for c in range(2):
