@@ -5,12 +5,18 @@ from __future__ import annotations
 
 import csv
 import json
+from dataclasses import replace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 from phototri.runtime import cli, pipeline
 from phototri.runtime.io.block import read_block
 from phototri.runtime.kernels.evaluate import Kernels
+from phototri.runtime.methods import polynomial
+from phototri.runtime.methods.interface import Problem
+from phototri.runtime.models.camera import idealise
+from phototri.runtime.models.formation import orient_models
 from phototri.runtime.quality import covariances, external
 from phototri.runtime.sim.simulate import simulate
 
@@ -57,18 +63,23 @@ def test_bundle_photos_and_points_match_the_dense_inverse(strip):
                                    atol=1e-5 * np.abs(want).max())
 
 
-def test_developed_photo_block_propagates_the_model_angles(strip):
+@pytest.mark.parametrize("method", ["developed", "classical"])
+def test_independent_model_photo_block_propagates_the_model_angles(strip, method):
+    """The photo's centre and its first model's angles are unknowns; a right photo's angles are
+    those of M0 M_R with the relative orientation held exact, so the 6x6 is the dense inverse's
+    block propagated by the angles' derivative (central differences here)."""
     d, axes = strip
     kernels = Kernels()
-    res = pipeline.run(read_block(d), method="developed", kernels=kernels)
+    res = pipeline.run(read_block(d), method=method, kernels=kernels)
     out = _json(res)
-    sol = res.adjusted.details
-    lay = sol.layout
-    Minv = dense_inverse(sol.gh, sol.batches)
-    nc = sol.gh.n_cond
-    s2 = res.adjusted.sigma0 ** 2
+    adj = res.adjusted
+    Minv = dense_inverse(adj.details.gh, adj.details.batches)
+    nc = adj.details.gh.n_cond
+    s2 = adj.sigma0 ** 2
     perm = SWAP if axes == "north-east-up" else list(range(6))
     angles = res.block.options.angles
+    at = {lab: i for i, lab in enumerate(adj.labels)}
+    names = out["photo_order"][3:]
 
     def photo_angles(a, M_R):
         (M0,) = kernels.values(f"rotation_{angles}", angles=np.asarray(a)[None])
@@ -76,13 +87,14 @@ def test_developed_photo_block_propagates_the_model_angles(strip):
         return x[0]
 
     rights = 0
-    for ph in res.adjusted.photos:
+    for ph in adj.photos:
         m = next(m for m in res.models if ph in (m.left, m.right))
-        cols = np.array(lay.photos.cols(ph) + lay.models.cols(m.id)[:3])
+        cols = np.array([at[f"photo {ph} {c}"] for c in ("X_S", "Y_S", "Z_S")]
+                        + [at[f"model {m.id} {c}"] for c in names])
         Q = -Minv[np.ix_(nc + cols, nc + cols)]
         J = np.eye(6)
         if ph == m.right:  # central differences of the photo's angles in the model's
-            a = sol.u[cols[3:]]
+            a = adj.models[m.id].values[3:6]
             for k in range(3):
                 h = np.zeros(3)
                 h[k] = 1e-6
@@ -91,12 +103,16 @@ def test_developed_photo_block_propagates_the_model_angles(strip):
         want = s2 * J @ Q @ J.T
         np.testing.assert_allclose(np.array(out["photos"][ph]["cov"]), want[np.ix_(perm, perm)], rtol=1e-5,
                                    atol=1e-14)
-    assert rights >= 1
-    for p, c in lay.point_col.items():
-        cols = nc + c + np.arange(3)
-        want = -s2 * Minv[np.ix_(cols, cols)]
-        np.testing.assert_allclose(np.array(out["points"][p]), want[np.ix_(perm[:3], perm[:3])], rtol=1e-6,
-                                   atol=1e-14)
+        # the centre's block is the method's own
+        np.testing.assert_allclose(np.array(out["photos"][ph]["cov"])[:3, :3], out["photos"][ph]["centre_cov"],
+                                   rtol=1e-6, atol=1e-14)
+    assert rights >= 1 and method in out["photo_source"]
+    if method == "developed":
+        for p, c in adj.details.layout.point_col.items():
+            cols = nc + c + np.arange(3)
+            want = -s2 * Minv[np.ix_(cols, cols)]
+            np.testing.assert_allclose(np.array(out["points"][p]), want[np.ix_(perm[:3], perm[:3])], rtol=1e-6,
+                                       atol=1e-14)
 
 
 def test_the_file_is_written_and_a_calibrated_camera_has_its_block(tmp_path):
@@ -114,3 +130,40 @@ def test_the_file_is_written_and_a_calibrated_camera_has_its_block(tmp_path):
     for ph in out["photos"].values():
         np.testing.assert_allclose(np.array(ph["cov"])[:3, :3], ph["centre_cov"], rtol=1e-7, atol=1e-15)
         assert np.all(np.linalg.eigvalsh(np.array(ph["cov"])) > 0)
+
+
+def test_polynomial_photo_block_is_the_spread_of_the_method_over_noisy_measurements(tmp_path):
+    """The polynomial method has no stochastic model: its photos' 6x6 propagate the image
+    coordinates' covariances through the whole method by differences. Against a Monte Carlo of
+    the method itself (relative orientation, similarities and polynomials redone for 300 noisy
+    copies of a two-model strip's measurements; fixed seed): the sigmas within 15 %, the
+    correlations within 0.15 (with the relative orientation held in the differences the sigmas
+    come out at half the spread)."""
+    d = tmp_path / "b"
+    simulate(d, preset="paper-1", seed=3, models=2, distortion_mm=0.0, smear_mm=0.0)
+    kernels = Kernels()
+    block = idealise(read_block(d), kernels)
+    models, start, _ = pipeline.prepare(block, kernels)
+    adj = polynomial.solve(Problem(block=block, models=models, start=start, kernels=kernels))
+    res = SimpleNamespace(method="polynomial", adjusted=adj, models=models, block=block)
+    blocks, source = covariances.photo_blocks(res)
+    assert sorted(blocks) == sorted(adj.photos) and "a priori" in source
+    rng = np.random.default_rng(7)
+    L = [np.linalg.cholesky(m.cov) for m in models]
+    draws = {ph: [] for ph in adj.photos}
+    for _ in range(300):
+        noisy = [replace(m, obs=m.obs + np.einsum("nij,nj->ni", c, rng.standard_normal(m.obs.shape)))
+                 for m, c in zip(models, L)]
+        orient_models(noisy, block, kernels)
+        for ph, o in polynomial.solve(Problem(block=block, models=noisy, start=start, kernels=kernels)).photos.items():
+            draws[ph].append(np.concatenate([o.centre, o.angles]))
+    for ph, q in blocks.items():
+        x = np.array(draws[ph])
+        x[:, 3:] = np.angle(np.exp(1j * (x[:, 3:] - x[0, 3:])))
+        emp = np.cov(x.T)
+        s, se = np.sqrt(np.diag(q)), np.sqrt(np.diag(emp))
+        np.testing.assert_allclose(s, se, rtol=0.15)
+        assert np.abs(q / np.outer(s, s) - emp / np.outer(se, se)).max() < 0.15
+    out = json.loads(json.dumps(covariances.covariances_json(res), allow_nan=False))
+    for ph, p in out["photos"].items():
+        np.testing.assert_allclose(np.array(p["cov"])[:3, :3], p["centre_cov"], rtol=1e-12)

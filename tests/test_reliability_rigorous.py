@@ -11,15 +11,18 @@ from __future__ import annotations
 import copy
 import csv
 from dataclasses import replace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 from phototri.runtime import pipeline
 from phototri.runtime.io.block import read_block
+from phototri.generated.python import ANGLE_NAMES
 from phototri.runtime.kernels.evaluate import Kernels
 from phototri.runtime.methods import rigorous
 from phototri.runtime.methods.interface import Problem
 from phototri.runtime.models.camera import idealise
+from phototri.runtime.quality import covariances
 from phototri.runtime.quality import external as ext
 from phototri.runtime.quality.reliability import DELTA0, mdb
 from phototri.runtime.sim.simulate import simulate
@@ -55,8 +58,16 @@ def test_with_the_efficient_triangulation_the_redundancy_numbers_sum_to_the_redu
     assert adj.redundancy - sum(len(m.points) - 5 for m in res.models) < 0.8 * adj.redundancy
 
 
-@pytest.mark.parametrize("efficient", [False, True])
-def test_redundancy_numbers_and_cofactors_are_those_of_the_estimator(tiny, efficient):
+_FD: dict = {}
+
+
+def perturbed(tiny, efficient: bool):
+    """The rigorous estimator differentiated by perturbing every image measurement in turn (h =
+    1e-4 mm, 1/50 of its sigma; iterated to 1e-9 m): the result at the measurements, the
+    derivatives of the corrections (-R, N x N) and of every photo's centre and angles (6 x N), the
+    measurements' covariance S, and a Result-like view for runtime/quality. Computed once a setting."""
+    if efficient in _FD:
+        return _FD[efficient]
     kernels = Kernels()
     block = idealise(read_block(tiny), kernels)
     block = replace(block, options=replace(block.options, tolerance_m=1e-9, max_iterations=50))
@@ -66,17 +77,24 @@ def test_redundancy_numbers_and_cofactors_are_those_of_the_estimator(tiny, effic
         return rigorous.solve(Problem(block=block, models=ms, start=start, kernels=kernels,
                                       efficient_triangulation=efficient))
 
+    def photos(adj):
+        return {ph: np.concatenate([o.centre, o.angles]) for ph, o in adj.photos.items()}
+
     adj = adjust(models)
-    e0 = _corrections(adj)
+    e0, p0 = _corrections(adj), photos(adj)
     N = len(e0)
-    h = 1e-4   # mm, 1/50 of the image sigma
+    h = 1e-4
     R = np.empty((N, N))
+    dP = {ph: np.empty((6, N)) for ph in p0}
     j = 0
     for mi, m in enumerate(models):
         for k in range(m.obs.size):
             ms = copy.deepcopy(models)
             ms[mi].obs.reshape(-1)[k] += h
-            R[:, j] = -(_corrections(adjust(ms)) - e0) / h
+            moved = adjust(ms)
+            R[:, j] = -(_corrections(moved) - e0) / h
+            for ph, x in photos(moved).items():
+                dP[ph][:, j] = (x - p0[ph]) / h
             j += 1
     S = np.zeros((N, N))
     o = 0
@@ -84,6 +102,15 @@ def test_redundancy_numbers_and_cofactors_are_those_of_the_estimator(tiny, effic
         for c in m.cov:
             S[o:o + 4, o:o + 4] = c
             o += 4
+    res = SimpleNamespace(method="rigorous", adjusted=adj, models=models, block=block)
+    _FD[efficient] = (res, R, dP, S)
+    return _FD[efficient]
+
+
+@pytest.mark.parametrize("efficient", [False, True])
+def test_redundancy_numbers_and_cofactors_are_those_of_the_estimator(tiny, efficient):
+    res, R, _, S = perturbed(tiny, efficient)
+    adj = res.adjusted
     r = np.concatenate([x.r for x in adj.residuals])
     sv = np.concatenate([x.sigma_v for x in adj.residuals])
     np.testing.assert_allclose(r, np.clip(np.diag(R), 0, 1), atol=2e-3)
@@ -92,10 +119,43 @@ def test_redundancy_numbers_and_cofactors_are_those_of_the_estimator(tiny, effic
     s = adj.solved
     Minv = dense_inverse(s.gh, s.batches)
     r_gh = []
-    for i in range(len(models)):
+    for i in range(len(res.models)):
         b, rows = s.batches[i], s.gh.offsets[i] + np.arange(s.batches[i].k)
         r_gh.append(np.diag(b.S[0] @ b.A[0].T @ Minv[np.ix_(rows, rows)] @ b.A[0]))
     assert np.abs(np.concatenate(r_gh) - np.diag(R)).max() > 0.2
+
+
+@pytest.mark.parametrize("efficient", [False, True])
+def test_the_photos_6x6_is_the_propagation_through_the_estimator(tiny, efficient):
+    """covariances.json's photos: the centre and its first model's angles are unknowns, a right
+    photo's angles those of M0 M_R(rho) with rho re-solved from the adjusted measurements; their
+    6x6 is J S J^T of the estimator's own derivatives (the control is fixed), times sigma0^2: to
+    0.5 % here (the relative orientations' weights, computed from the measurements once, are
+    held fixed in the method's derivative, and the differences are first order)."""
+    res, _, dP, S = perturbed(tiny, efficient)
+    blocks, source = covariances.photo_blocks(res)
+    assert sorted(blocks) == sorted(dP) and "rigorous" in source
+    s2 = res.adjusted.sigma0 ** 2
+    rights = 0
+    for ph, q in blocks.items():
+        want = s2 * dP[ph] @ S @ dP[ph].T
+        scale = np.sqrt(np.outer(np.diag(want), np.diag(want)))
+        assert np.abs(q - want).max() / scale.max() < 1e-2
+        np.testing.assert_allclose(np.sqrt(np.diag(q)), np.sqrt(np.diag(want)), rtol=1e-2)
+        rights += all(m.left != ph for m in res.models)
+    assert rights >= 1
+    # the relative orientation's part matters: the last photo's angles with M_R held fixed (the
+    # model's angles' cofactors alone) would have other sigmas
+    adj, m = res.adjusted, res.models[-1]
+    at = {lab: i for i, lab in enumerate(adj.labels)}
+    cols = np.array([at[f"model {m.id} {c}"] for c in ANGLE_NAMES[res.block.options.angles]])
+    Minv = dense_inverse(adj.solved.gh, adj.solved.batches)
+    nc = adj.solved.gh.n_cond
+    J, _ = covariances.product_angles_jacobians(res.block.options.angles, adj.models[m.id].values[3:6],
+                                                adj.details.rho[m.id][2:])
+    held = -s2 * J @ Minv[np.ix_(nc + cols, nc + cols)] @ J.T
+    ratio = np.sqrt(np.diag(held) / np.diag(blocks[m.right])[3:])
+    assert np.abs(ratio - 1).max() > 0.05
 
 
 def test_mdb_and_external_reliability_match_the_dense_inverse(tiny):

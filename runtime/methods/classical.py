@@ -12,6 +12,8 @@ T_obs + v - t M0^T (P_G - P_H) = 0: the same Gauss-Helmert engine with A = I.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ...generated.python import ANGLE_NAMES
@@ -56,6 +58,15 @@ class ModelCoordinates:
         W = self.obs - T_ao
         return [Batch(self.cols[a:b], -B[a:b], W[a:b], self.eye[a:b], self.S[a:b])
                 for a, b in zip(self.first[:-1], self.first[1:])]
+
+
+@dataclass(frozen=True)
+class Details:
+    """The classical method's system as last factored (covariances.json propagates its photos'
+    exterior orientation through it)."""
+
+    gh: GaussHelmert
+    batches: list
 
 
 SIGMA0_NOTE = "a-posteriori sigma of a model coordinate divided by sigma_mm (model units: about mm at photo scale)"
@@ -129,7 +140,8 @@ def solve(prob: Problem) -> Adjusted:
                     point_cov={p: cov[("point", p)] for p in point_col}, photos=photos, models=elements, residuals=[],
                     sigma0=sigma0, redundancy=gh.redundancy, n_conditions=gh.n_cond, n_unknowns=n_unknown,
                     history=out.history, converged=out.converged, omega=omega, correlation=corr, labels=labels,
-                    sigma0_note=SIGMA0_NOTE, point_cofactor={p: blocks[("point", p)] for p in point_col})
+                    sigma0_note=SIGMA0_NOTE, point_cofactor={p: blocks[("point", p)] for p in point_col},
+                    details=Details(gh, bs))
 
 
 METHOD = Method("classical", "classical independent-model adjustment (model coordinates as measurements)", solve)

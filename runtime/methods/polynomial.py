@@ -20,9 +20,12 @@ RMS of the control residuals after the polynomial, in metres.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ..models.formation import model_points
+from ..models.relative_orientation import orient
 from ..models.start import Similarity, StartError, fit_similarity
 from .exterior import exterior_from_models
 from .interface import Method, Problem
@@ -83,8 +86,80 @@ def _select(J: np.ndarray, x: np.ndarray, groups, tol: float = 0.1) -> list[int]
     return chosen
 
 
+class Details:
+    """What covariances.json asks of the polynomial method: its photos' exterior orientation
+    propagated from the measurements (photo_covariances), computed when first asked."""
+
+    def __init__(self, block, models, kernels):
+        self.block, self.models, self.kernels = block, models, kernels
+        self.cov: dict[str, np.ndarray] | None = None
+
+    def photo_covariances(self) -> dict[str, np.ndarray] | None:
+        """Per photo the 6x6 a-priori covariance of (X_S, Y_S, Z_S, angles), internal frame: the image
+        coordinates' covariances (and the weighted control's sigmas) through the whole method, the
+        relative orientation re-solved, the model formation, the similarities and the polynomials,
+        by forward differences of the method itself (one run per coordinate, h = 1e-3 of its sigma;
+        it is closed form and has no stochastic model of its own). None beyond PROPAGATION_LIMIT."""
+        if self.cov is None:
+            self.cov = propagate(self.block, self.models, self.kernels)
+        return self.cov or None
+
+
+#: The propagation runs the method once per image and weighted control coordinate: up to this many.
+PROPAGATION_LIMIT = 2000
+STEP = 1e-3   # of a coordinate's sigma
+
+
+def _exterior(block, models, kernels) -> dict[str, np.ndarray]:
+    return {ph: np.concatenate([o.centre, o.angles]) for ph, o in _solve(block, models, kernels).photos.items()}
+
+
+def propagate(block, models, kernels) -> dict[str, np.ndarray]:
+    """Photo_covariances' propagation ({} beyond PROPAGATION_LIMIT)."""
+    f, angles = block.camera.f_mm, block.options.angles
+    weighted = [(p, k, g.sigma_xy if k < 2 else g.sigma_z) for p, g in block.control().items() for k in range(3)
+                if g.xyz[k] is not None and (g.sigma_xy if k < 2 else g.sigma_z) > 0]
+    if sum(m.obs.size for m in models) + len(weighted) > PROPAGATION_LIMIT:
+        return {}
+    base = _exterior(block, models, kernels)
+    cov = {ph: np.zeros((6, 6)) for ph in base}
+
+    def column(moved, h):
+        d = {ph: (x - base[ph]) / h for ph, x in moved.items()}
+        for x in d.values():
+            x[3:] = np.angle(np.exp(1j * x[3:] * h)) / h   # an angle's change, not its wrap
+        return d
+
+    for j, m in enumerate(models):
+        sig = np.sqrt(np.diagonal(m.cov, axis1=1, axis2=2))
+        for i in range(len(m.points)):
+            J = {ph: np.zeros((6, 4)) for ph in base}
+            for c in range(4):
+                obs = m.obs.copy()
+                h = STEP * sig[i, c]
+                obs[i, c] += h
+                moved = replace(m, obs=obs, ro=orient(m.id, obs, m.cov, f, angles, kernels))
+                for ph, x in column(_exterior(block, models[:j] + [moved] + models[j + 1:], kernels), h).items():
+                    J[ph][:, c] = x
+            for ph in base:
+                cov[ph] += J[ph] @ m.cov[i] @ J[ph].T
+    for p, k, sigma in weighted:
+        g = block.ground[p]
+        xyz = list(g.xyz)
+        xyz[k] += STEP * sigma
+        moved = replace(block, ground=block.ground | {p: replace(g, xyz=tuple(xyz))})
+        for ph, x in column(_exterior(moved, models, kernels), STEP * sigma).items():
+            cov[ph] += sigma ** 2 * np.outer(x, x)
+    return cov
+
+
 def solve(prob: Problem) -> Adjusted:
-    block, models, kernels = prob.block, prob.models, prob.kernels
+    adj = _solve(prob.block, prob.models, prob.kernels)
+    adj.details = Details(prob.block, prob.models, prob.kernels)
+    return adj
+
+
+def _solve(block, models, kernels) -> Adjusted:
     f = block.camera.f_mm
     angles = block.options.angles
     coords = {}

@@ -39,7 +39,7 @@ redundancy numbers; without self-calibration (docs/reliability.md).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -69,6 +69,9 @@ class Details:
 
     rho: dict[str, np.ndarray]   # per model: the re-solved relative orientation (by, bz, three angles)
     lam: dict[str, np.ndarray]   # per model: the adjusted image coordinates (n, 4) [mm]
+    # per model (5, n, 4): d rho / d lambda at the solution, what the right photo's attitude
+    # M0 M_R(rho) owes the measurements (runtime/quality/covariances.py)
+    drho: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 def image_corrections(model, orient, batch, Q_KK, v: np.ndarray):
@@ -330,7 +333,7 @@ def solve(prob: Problem) -> Adjusted:
                                   {p: cov[("photo", p)] for p in lay.photo_col}, kernels, right)
     elements = {m.id: ModelElements(u[lay.model_columns(m)].copy(), np.sqrt(np.diag(cov[("model", m.id)])))
                 for m in models}
-    details = Details({m.id: orients[m.id].rho for m in models}, lam)
+    details = Details({m.id: orients[m.id].rho for m in models}, lam, {m.id: orients[m.id].drho for m in models})
     return Adjusted(method="rigorous", points={p: u[c:c + 3].copy() for p, c in lay.point_col.items()},
                     point_cov={p: cov[("point", p)] for p in lay.point_col}, photos=photos, models=elements,
                     residuals=residuals, sigma0=sigma0, redundancy=redundancy, n_conditions=gh.n_cond,

@@ -7,16 +7,22 @@ Where each comes from:
 - points: the adjustment's own 3x3 blocks (Adjusted.point_cov).
 - photos, bundle: the 6x6 cofactor block of (X_S, Y_S, Z_S, angles), from the engine rebuilt
   at the solution (runtime/quality/external.py) by the adjustment's own selected inversion
-  (GaussHelmert.cofactors); developed: the photo's centre and its first model's angles are
-  unknowns, the photo's angles those of M0 (left photo) or M0 M_R (right photo, M_R of the
-  relative orientation held fixed), so the 6x6 of (centre, model angles), from solving for
-  those six columns only (gauss_helmert.cofactor_block), is propagated through the angles'
-  Jacobian (the generated rotation kernels); any other method, or without an engine: the 6x6
-  from the full correlation matrix when the adjustment formed it (small problems or
-  --correlation), else only the centre's 3x3 (the file says which).
+  (GaussHelmert.cofactors). The independent-model methods estimate the photo's centre and its
+  first model's angles a0 (unknowns), the photo's angles are those of M0 (left photo) or M0 M_R
+  (right photo): the 6x6 of (centre, a0), from solving for those six columns only, propagated
+  through the angles' Jacobian (the generated rotation kernels). The developed (without
+  self-calibration) and classical methods hold M_R exact, as they do in the adjustment; the
+  rigorous method (without self-calibration) re-solves M_R(rho) from the adjusted measurements,
+  so its right photos take rho's cofactors and its covariance with the unknowns too
+  (_rigorous_right). The polynomial method has no stochastic model: it propagates the image
+  coordinates' a-priori covariances through itself by differences (methods/polynomial.py
+  Details.photo_covariances), a priori. Any other method, or without an engine: the 6x6 from
+  the full correlation matrix when the adjustment formed it (small problems or --correlation),
+  else only the centre's 3x3 (the file says which).
 - cameras: from the full correlation matrix and the parameters' sigmas (small problems or
   --correlation); otherwise only the sigmas.
-Every covariance is sigma0^2 times the cofactors, as everywhere in phototri.
+Every covariance is sigma0^2 times the cofactors, as everywhere in phototri, but the polynomial
+method's photos (a priori: its sigma0 is an RMS in metres).
 """
 
 from __future__ import annotations
@@ -32,7 +38,7 @@ from ...generated.python.rotation import (
 )
 from ..io.block import cov_to_input_axes, natural_key
 from ..kernels.evaluate import Kernels
-from ..solve.gauss_helmert import cofactor_block
+from ..solve.gauss_helmert import correlate_blocks, inverse_columns
 from . import external
 
 ROT = {"aok": (rotation_aok, angles_from_rotation_aok_jacobians),
@@ -50,6 +56,82 @@ def right_angles_jacobian(angles_system: str, a0: np.ndarray, M_R: np.ndarray) -
     dM = np.einsum("ikc,kj->ijc", dM0.reshape(3, 3, 3), M_R).reshape(9, 3)
     (dA,) = afr_j(M0 @ M_R)                                      # (3, 9)
     return dA @ dM
+
+
+def product_angles_jacobians(angles_system: str, a0: np.ndarray, a_r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """d angles(M0(a0) M_R(a_r)) / d a0 and / d a_r (3x3 each), by the generated Jacobians."""
+    rot, afr_j = ROT[angles_system]
+    M0, dM0 = rot(np.asarray(a0, float))
+    MR, dMR = rot(np.asarray(a_r, float))
+    dM_a0 = np.einsum("ikc,kj->ijc", dM0.reshape(3, 3, 3), MR).reshape(9, 3)
+    dM_ar = np.einsum("ik,kjc->ijc", M0, dMR.reshape(3, 3, 3)).reshape(9, 3)
+    (dA,) = afr_j(M0 @ MR)
+    return dA @ dM_a0, dA @ dM_ar
+
+
+def _first_model(res, ph):
+    """The index and model whose estimate is the photo's attitude (runtime/methods/exterior.py: the
+    first model it is in)."""
+    return next((j, m) for j, m in enumerate(res.models) if ph in (m.left, m.right))
+
+
+def _model_photo_blocks(res, gh, batches, right) -> dict[str, np.ndarray]:
+    """An independent-model method's 6x6 per photo: the cofactors of its centre and its first model's
+    angles a0 (unknowns, adj.labels), propagated to the photo's angles, M0(a0) for the model's left
+    photo and M0 M_R for its right one. right(j, m, Q, X): the 6x6 of a right photo of model j from
+    their cofactors Q and the bordered inverse's columns X of those six unknowns (M^-1[:, n_cond + cols])."""
+    adj = res.adjusted
+    names = ANGLE_NAMES[res.block.options.angles]
+    at = {lab: i for i, lab in enumerate(adj.labels)}
+    nc, out = gh.n_cond, {}
+    for ph in adj.photos:
+        j, m = _first_model(res, ph)
+        cols = np.array([at[f"photo {ph} {c}"] for c in ("X_S", "Y_S", "Z_S")]
+                        + [at[f"model {m.id} {c}"] for c in names], dtype=np.int64)
+        X = np.concatenate([x for _, x in inverse_columns(gh, batches, nc + cols)], axis=1)
+        Q = -X[nc + cols]
+        out[ph] = Q if ph == m.left else right(j, m, Q, X)
+    return {ph: 0.5 * (q + q.T) for ph, q in out.items()}
+
+
+def _held_right(res):
+    """A right photo's 6x6 with M_R held as the method holds it (the relative orientation exact)."""
+    def right(j, m, Q, X):
+        J = np.eye(6)
+        J[3:, 3:] = right_angles_jacobian(res.block.options.angles, res.adjusted.models[m.id].values[3:6],
+                                          m.ro.M_right)
+        return J @ Q @ J.T
+    return right
+
+
+def _rigorous_right(res):
+    """A right photo's 6x6 in the rigorous method: M_R(rho) with rho = rho(lambda_hat) re-solved from
+    the adjusted measurements, so the angles move with rho too. To first order d rho = D (I - R_gh)
+    eps (D = d rho / d lambda, R_gh = S A^T Q_KK A of the model's group), du = X A eps with
+    X = -(M^-1)[u, K] (the model's correlates); since X A S R_gh^T = 0,
+
+        Q(u, rho) = X A S D^T,   Q(rho) = D (S - R_gh S) D^T,
+
+    and the photo's angles take d/d a0 and d/d rho's angles of angles(M0 M_R)."""
+    adj, s = res.adjusted, res.adjusted.solved
+
+    def right(j, m, Q_uu, X):
+        b = s.batches[j]
+        rows = s.gh.offsets[j] + np.arange(b.k)
+        (Q_KK,) = correlate_blocks(s.gh, s.batches, [(j, 0)])
+        A, S = b.A[0], b.S[0]
+        D = adj.details.drho[m.id].reshape(5, -1)[2:]          # the right photo's angles in rho
+        Xu = -X[rows].T                                          # -(M^-1)[cols, K]: (6, k)
+        SD = S @ D.T
+        Q_ur = Xu @ A @ SD
+        Q_rr = D @ SD - D @ S @ A.T @ Q_KK @ A @ SD
+        Q = np.block([[Q_uu, Q_ur], [Q_ur.T, Q_rr]])
+        J = np.zeros((6, 9))
+        J[:3, :3] = np.eye(3)
+        J[3:, 3:6], J[3:, 6:] = product_angles_jacobians(res.block.options.angles, adj.models[m.id].values[3:6],
+                                                         adj.details.rho[m.id][2:])
+        return J @ Q @ J.T
+    return right
 
 
 def _from_correlation(adj, labels: list[str]):
@@ -96,18 +178,27 @@ def _photo_blocks(res) -> tuple[dict[str, np.ndarray], str, bool]:
     # a self-calibrating developed method re-solves M_R from the calibration: its photos' angles
     # depend on the cameras' unknowns too, which this propagation leaves out; not given
     if res.method == "developed" and eng is not None and not adj.details.cams:
-        lay = adj.details.layout
-        out = {}
-        for ph in adj.photos:
-            m = next(m for m in res.models if ph in (m.left, m.right))
-            cols = lay.photos.cols(ph) + lay.models.cols(m.id)[:3]
-            q = cofactor_block(eng.gh, eng.batches, cols)
-            J = np.eye(6)
-            if ph != m.left:
-                J[3:, 3:] = right_angles_jacobian(res.block.options.angles, adj.details.u[cols[3:]], m.ro.M_right)
-            out[ph] = s2 * J @ q @ J.T
-        return out, ("the developed method's cofactors of the photo's centre and its first model's angles, "
+        q = _model_photo_blocks(res, eng.gh, eng.batches, _held_right(res))
+        return {ph: s2 * b for ph, b in q.items()}, ("the developed method's cofactors of the photo's centre and its first model's angles, "
                      "propagated to the photo's angles"), True
+    if res.method == "classical":
+        q = _model_photo_blocks(res, adj.details.gh, adj.details.batches, _held_right(res))
+        return ({ph: s2 * b for ph, b in q.items()},
+                "the classical method's cofactors of the photo's centre and its first model's angles, propagated to "
+                "the photo's angles with the relative orientation held exact (error-free)", True)
+    if res.method == "rigorous" and adj.solved is not None:
+        q = _model_photo_blocks(res, adj.solved.gh, adj.solved.batches, _rigorous_right(res))
+        return ({ph: s2 * b for ph, b in q.items()},
+                "the rigorous method's cofactors of the photo's centre and its first model's angles, propagated to "
+                "the photo's angles with its relative orientation's own cofactors (M_R re-solved from the adjusted "
+                "measurements)", True)
+    if res.method == "polynomial" and hasattr(adj.details, "photo_covariances"):
+        q = adj.details.photo_covariances()
+        if q:
+            return (q, "the polynomial method's own propagation of the image coordinates' a-priori covariances (and "
+                       "the weighted control's) through relative orientation, model formation, similarities and "
+                       "polynomials, by differences of the method; a priori, not scaled by sigma0", True)
+        return {}, "the polynomial method's propagation is not computed for a block of this size (centres only)", False
     names = ANGLE_NAMES[res.block.options.angles]
     out = {}
     for ph, o in adj.photos.items():
@@ -148,8 +239,11 @@ def covariances_json(res) -> dict:
     ph_out = {}
     for ph in sorted(adj.photos, key=natural_key):
         q = photos.get(ph)
-        ph_out[ph] = {"cov": None if q is None else q[np.ix_(swap, swap)].tolist(),
-                      "centre_cov": cov_to_input_axes(axes, adj.photos[ph].centre_cov).tolist()}
+        centre = adj.photos[ph].centre_cov
+        if q is not None and not np.all(np.isfinite(centre)):   # a method without its own (polynomial)
+            centre = q[:3, :3]
+        centre = cov_to_input_axes(axes, centre)
+        ph_out[ph] = {"cov": None if q is None else q[np.ix_(swap, swap)].tolist(), "centre_cov": centre.tolist()}
     return {"format": "phototri covariances 1",
             "sigma0": adj.sigma0, "a_posteriori": "sigma0^2 times the cofactors",
             "axes": axes, "angles": b.options.angles_name,
