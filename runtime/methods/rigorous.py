@@ -290,7 +290,9 @@ def solve(prob: Problem) -> Adjusted:
     for x in extras:
         groups |= x.blocks()
     want_full = wants_full(lay.n_unknown, prob.full_correlation)
-    blocks, full_q, qvv = gh.cofactors(batches, groups, want_full, set(range(len(models))))
+    # the corrections' cofactors: Q_vv's diagonal for a self-calibration, else from each model's
+    # whole Q_KK below (image_corrections), which needs the same solves
+    blocks, full_q, qvv = gh.cofactors(batches, groups, want_full, set(range(len(models))) if ideal else set())
     s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
     cov = {k: s2 * b for k, b in blocks.items()}
     for x in extras:
@@ -303,8 +305,9 @@ def solve(prob: Problem) -> Adjusted:
     comp, at = [], []
     for i, m in enumerate(models):
         v = (lam[m.id] - cond.meas[m.id])
-        q, r = qvv[i][0].reshape(-1, 4), None
+        r = None
         if ideal is not None:   # measured units -> ideal mm, as every method reports them
+            q = qvv[i][0].reshape(-1, 4)
             _, Gm, _ = ideal.ideal(lam[m.id], u, ideal.rows(m))
             v = np.einsum("nij,nj->ni", Gm, v)
             q = np.einsum("nij,nj->ni", Gm**2, q)

@@ -139,9 +139,10 @@ def local_frame(res) -> bool:
 
 
 def _solved(res) -> _Engine | None:
-    """The bundle's own system as last factored (Adjusted.solved: without self-calibration the
-    image batch's rows are the residuals; with it, each residual's batch and row are given), with
-    its GNSS, IMU, distance and control rows, in the frame it adjusted in (ideal, local)."""
+    """The bundle's or the rigorous method's system as last factored (Adjusted.solved: the bundle's
+    image batch's rows are the residuals, or with self-calibration each residual's batch and row are
+    given, as the rigorous method's model and component), with its GNSS, IMU, distance and control
+    rows, in the frame it adjusted in (ideal, local)."""
     s = res.adjusted.solved
     if s is None:
         return None
