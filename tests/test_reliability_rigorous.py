@@ -228,3 +228,60 @@ def _copy(src, dst, edit):
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
+
+
+@pytest.fixture(scope="module")
+def tiny_k1(tmp_path_factory):
+    d = tmp_path_factory.mktemp("rig-k1") / "block"
+    simulate(d, preset="paper-1", seed=3, models=2, estimate=["k1"], distortion_mm=0.01, smear_mm=0.0)
+    return d
+
+
+def test_the_self_calibrating_rigorous_method_has_them_too(tiny_k1):
+    """With k1 estimated the measurements are the camera's own and the relative orientation takes
+    their ideal coordinates at the estimated calibration, which the errors move as well: the sum
+    of r is still the redundancy (efficient triangulation), r is the estimator's own (a measurement
+    of each kind perturbed in turn, the block re-adjusted), and the external reliability is the
+    dense inverse's with the MDB in the measurement's unit."""
+    kernels = Kernels()
+    res = pipeline.run(read_block(tiny_k1), "rigorous", kernels=kernels, efficient_triangulation=True)
+    assert res.adjusted.calibration
+    assert sum(float(np.sum(x.r)) for x in res.adjusted.residuals) == pytest.approx(res.adjusted.redundancy,
+                                                                                   rel=1e-4)
+    block = idealise(read_block(tiny_k1), kernels)
+    block = replace(block, options=replace(block.options, tolerance_m=1e-9, max_iterations=50))
+    models, start, _ = pipeline.prepare(block, kernels)
+
+    def adjust(b):
+        return rigorous.solve(Problem(block=b, models=models, start=start, kernels=kernels))
+
+    adj = adjust(block)
+    e0, r = _corrections(adj), np.concatenate([x.r for x in adj.residuals])
+    coords = [(line, c) for m in models for li, ri in m.rows for line in (li, ri) for c in range(2)]
+    measured = list(block.measured)
+    at = {o.line: i for i, o in enumerate(measured)}
+    h = 1e-4
+    for j in (0, 1, 2, 3, 10, 11, 30, 31):
+        line, c = coords[j]
+        i = at[line]
+        o = measured[i]
+        moved = list(measured)
+        moved[i] = replace(o, x=o.x + h) if c == 0 else replace(o, y=o.y + h)
+        e1 = _corrections(adjust(replace(block, measured=moved)))
+        assert r[j] == pytest.approx(-(e1[j] - e0[j]) / h, abs=2e-3), j
+
+    got = ext.external(res, kernels)
+    assert got.available, got.note
+    eng, Minv, names, pcols, rows_of = dense_engine(res, kernels)
+    assert eng.factor is not None
+    own, reported = eng.mdb()
+    ok = np.isfinite(own)
+    assert ok.sum() > 40 and np.array_equal(ok, np.isfinite(got.point_m))
+    np.testing.assert_allclose(got.mdb_mm[ok], reported[ok], rtol=1e-12)
+    np.testing.assert_allclose(got.mdb_mm[ok], np.array([mdb(x) for x in res.adjusted.residuals])[ok], rtol=1e-4)
+    nc = eng.gh.n_cond
+    for i in np.flatnonzero(ok.any(axis=1)):
+        b = eng.batches[eng.batch[i]]
+        for c in np.flatnonzero(ok[i]):
+            du = -Minv[nc:, rows_of(i)] @ b.A[0][:, eng.component[i, c]] * own[i, c]
+            assert got.point_m[i, c] == pytest.approx(np.linalg.norm(du[pcols], axis=1).max(), rel=1e-6)

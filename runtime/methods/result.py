@@ -99,6 +99,9 @@ class Solved:
     # per residual (n, 2): its x and y among its group's measurements; None: the group's first two
     # (the rigorous method's group is a whole model, four per point)
     component: np.ndarray | None = None
+    # per residual (n, 2), self-calibration: the sigmas of the measurements' own corrections where
+    # they are not sqrt(r) sigma (the rigorous method's); None: they are
+    sigma: np.ndarray | None = None
 
 
 @dataclass(kw_only=True)

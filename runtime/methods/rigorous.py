@@ -34,7 +34,7 @@ model's measurements counted as that model's own).
 
 The residuals are the whole corrections of the image coordinates, the Gauss-Helmert ones plus
 the relative orientation's own least-squares part (image_corrections), with their cofactors and
-redundancy numbers; without self-calibration (docs/reliability.md).
+redundancy numbers (docs/reliability.md).
 """
 
 from __future__ import annotations
@@ -46,7 +46,7 @@ import numpy as np
 from ..errors import AdjustmentError
 from ..models.relative_orientation import fixed_weights, orient_with_derivative
 from ..solve.distances import DistanceGroup
-from ..solve.gauss_helmert import Batch, GaussHelmert, correlate_blocks, correlation, wants_full
+from ..solve.gauss_helmert import Batch, GaussHelmert, correlate_blocks, correlation, inverse_columns, wants_full
 from ..solve.groups import Linearisation, linearise
 from ..solve.iteration import Quantity, Step, iterate
 from . import calibration
@@ -74,7 +74,7 @@ class Details:
     drho: dict[str, np.ndarray] = field(default_factory=dict)
 
 
-def image_corrections(model, orient, batch, Q_KK, v: np.ndarray):
+def image_corrections(model, orient, batch, Q_KK, v: np.ndarray, cal=None):
     """The corrections of a model's image coordinates, their cofactors and redundancy numbers
     (docs/reliability.md, "The rigorous method"): e = v + v_ro, v the Gauss-Helmert correction
     (its conditions see a point through its three model coordinates only) and v_ro,i = -S_i a_i^T
@@ -88,23 +88,47 @@ def image_corrections(model, orient, batch, Q_KK, v: np.ndarray):
     (v and v_ro uncorrelated: R_gh S (I - R_gh)^T = 0). The redundancy number r_j = R_jj is the
     share of an error in measurement j that shows in its own correction, so that the MDB
     delta0 sigma_e,j / r_j is Baarda's for the w-test e_j / sigma_e,j. All blocks are the model's
-    own (E C is block diagonal by model). Returns e, diag(Q_ee), r, each (n, 4)."""
+    own (E C is block diagonal by model).
+
+    cal, with self-calibration: (G, Gc, Xc, Q_cc), d ideal / d measured per point (n, 4, 4), d ideal
+    / d the cameras' unknowns (n, 4, nc), Xc = -(M^-1)[those unknowns, the model's correlates]
+    (nc, k) and their cofactors (nc, nc). The measurements are the cameras' own, the relative
+    orientation takes their ideal coordinates at the estimated calibration c, so a = a_ideal G and
+    the ideal coordinates move by G d lambda_hat + Gc dc, dc = Xc A eps: C (I - R_gh) above becomes
+    C_ideal (G (I - R_gh) + Gc Xc A), and Q_ee's second term takes the ideal coordinates'
+    cofactors G (S - R_gh S) G^T + G S A^T Xc^T Gc^T + Gc Xc A S G^T + Gc Q_cc Gc^T (v is
+    uncorrelated with c as with the unknowns). Returns e, diag(Q_ee), r, each (n, 4), in the
+    measurements' units."""
     n = len(model.points)
     S, A = batch.S[0], batch.A[0]
-    a, b, F = orient.a, orient.b, orient.F
+    a_i, b, F = orient.a, orient.b, orient.F
+    pts = np.repeat(np.arange(n), 4)
+    C = b @ orient.drho.reshape(5, 4 * n)                                  # dF / d ideal
+    C[pts, np.arange(4 * n)] += a_i.ravel()
     Si = S.reshape(n, 4, n, 4)[np.arange(n), :, np.arange(n), :]          # (n, 4, 4) each point's own
+    a = a_i if cal is None else np.einsum("ni,nij->nj", a_i, cal[0])     # dF / d measured
     Sa = np.einsum("nij,nj->ni", Si, a)                                     # S_i a_i^T
     q = np.einsum("ni,ni->n", a, Sa)
     v_ro = -Sa * (F / q)[:, None]
     E = np.zeros((4 * n, n))
-    E[np.arange(4 * n), np.repeat(np.arange(n), 4)] = (Sa / q[:, None]).ravel()
-    C = b @ orient.drho.reshape(5, 4 * n)
-    C[np.repeat(np.arange(n), 4), np.arange(4 * n)] += a.ravel()
-    EC = E @ C
+    E[np.arange(4 * n), pts] = (Sa / q[:, None]).ravel()
     R_gh = S @ A.T @ Q_KK @ A
     Qvv = R_gh @ S
-    R = R_gh + EC - EC @ R_gh
-    Qee = Qvv + EC @ (S - Qvv) @ EC.T
+    if cal is None:
+        T = C - C @ R_gh
+        Q_ideal = S - Qvv
+    else:
+        G, Gc, Xc, Q_cc = cal
+        Gb = np.zeros((4 * n, 4 * n))
+        for i in range(n):
+            Gb[4 * i:4 * i + 4, 4 * i:4 * i + 4] = G[i]
+        Gcb = Gc.reshape(4 * n, -1)
+        T = C @ (Gb - Gb @ R_gh + Gcb @ Xc @ A)
+        cross = Gb @ S @ A.T @ Xc.T @ Gcb.T
+        Q_ideal = Gb @ (S - Qvv) @ Gb.T + cross + cross.T + Gcb @ Q_cc @ Gcb.T
+    R = R_gh + E @ T
+    EC = E @ C
+    Qee = Qvv + EC @ Q_ideal @ EC.T
     return v + v_ro, np.diag(Qee).reshape(n, 4), np.diag(R).reshape(n, 4)
 
 
@@ -290,42 +314,60 @@ def solve(prob: Problem) -> Adjusted:
     for x in extras:
         groups |= x.blocks()
     want_full = wants_full(lay.n_unknown, prob.full_correlation)
-    # the corrections' cofactors: Q_vv's diagonal for a self-calibration, else from each model's
-    # whole Q_KK below (image_corrections), which needs the same solves
-    blocks, full_q, qvv = gh.cofactors(batches, groups, want_full, set(range(len(models))) if ideal else set())
+    # the corrections' cofactors from each model's whole Q_KK below (image_corrections), not here
+    blocks, full_q, _ = gh.cofactors(batches, groups, want_full, set())
     s2 = sigma0**2 if np.isfinite(sigma0) else 1.0
     cov = {k: s2 * b for k, b in blocks.items()}
     for x in extras:
         x.finish(u, blocks, s2)
     residuals = []
-    # without self-calibration the image coordinates' corrections with the relative orientation's
-    # own part, their cofactors and redundancy numbers (image_corrections); with it the
-    # Gauss-Helmert corrections alone, converted to ideal mm, without redundancy numbers
-    Q_KK = correlate_blocks(gh, batches, [(i, 0) for i in range(len(models))]) if ideal is None else None
-    comp, at = [], []
+    # the image coordinates' corrections with the relative orientation's own part, their cofactors
+    # and redundancy numbers (image_corrections); each model's whole Q_KK, and with self-calibration
+    # the cameras' unknowns' columns of the bordered inverse
+    Q_KK = correlate_blocks(gh, batches, [(i, 0) for i in range(len(models))])
+    if ideal is not None:
+        ccols = gh.n_cond + ideal.cols
+        Xcal = np.concatenate([x for _, x in inverse_columns(gh, batches, ccols)], axis=1)   # M^-1[:, c]
+        Q_cc = -Xcal[ccols]
+    comp, at, factor, r_own, s_own = [], [], [], [], []
     for i, m in enumerate(models):
         v = (lam[m.id] - cond.meas[m.id])
-        r = None
-        if ideal is not None:   # measured units -> ideal mm, as every method reports them
-            q = qvv[i][0].reshape(-1, 4)
-            _, Gm, _ = ideal.ideal(lam[m.id], u, ideal.rows(m))
+        cal = None
+        if ideal is not None:
+            _, Gm, Gc = ideal.ideal(lam[m.id], u, ideal.rows(m))
+            rows = gh.offsets[i] + np.arange(batches[i].k)
+            cal = (Gm, Gc, -Xcal[rows].T, Q_cc)
+        v, q, r = image_corrections(m, orients[m.id], batches[i], Q_KK[i], v, cal)
+        r = np.clip(r, 0.0, 1.0)
+        if ideal is not None:   # measured units -> ideal mm (and the ideal axes), as every method reports them
+            s_ll = np.diagonal(cond.meas_cov[m.id], axis1=1, axis2=2)
+            r_own.append(r)
+            s_own.append(np.sqrt(np.maximum(q, 0)))
+            factor.append(Gm)
             v = np.einsum("nij,nj->ni", Gm, v)
+            r = np.einsum("nij,nj->ni", Gm**2, r * s_ll) / np.einsum("nij,nj->ni", Gm**2, s_ll)
             q = np.einsum("nij,nj->ni", Gm**2, q)
-        else:
-            v, q, r = image_corrections(m, orients[m.id], batches[i], Q_KK[i], v)
-            r = np.clip(r, 0.0, 1.0)
         for j, p in enumerate(m.points):
             for side, photo in ((0, m.left), (1, m.right)):
                 sl = slice(2 * side, 2 * side + 2)
-                residuals.append(Residual(photo, p, m.id, v[j, sl], np.sqrt(np.maximum(q[j, sl], 0)),
-                                          None if r is None else r[j, sl]))
+                residuals.append(Residual(photo, p, m.id, v[j, sl], np.sqrt(np.maximum(q[j, sl], 0)), r[j, sl]))
                 comp.append((4 * j + 2 * side, 4 * j + 2 * side + 1))
                 at.append(i)
     # external reliability (runtime/quality/external.py): each model is a batch of one group over
-    # all its measurements; the residual's x and y are two of them
-    solved = None if ideal is not None else Solved(
-        gh, batches, 0, dict(lay.point_col), dict(lay.photo_col), batch=np.array(at, dtype=np.int64),
-        row=np.zeros(len(at), dtype=np.int64), component=np.array(comp, dtype=np.int64).reshape(-1, 2))
+    # all its measurements; the residual's x and y are two of them; with self-calibration in the
+    # cameras' units, with the factor to ideal mm and the measurements' own r and sigma_e
+    comp = np.array(comp, dtype=np.int64).reshape(-1, 2)
+    cal_rows = {}
+    if ideal is not None:
+        G_all, r_all, s_all = (np.concatenate(x) for x in (factor, r_own, s_own))
+        first = np.concatenate([[0], np.cumsum([len(m.points) for m in models])[:-1]])
+        point = first[np.array(at, dtype=np.int64)] + comp[:, 0] // 4
+        side = comp[:, :1] % 4 + np.arange(2)
+        cal_rows = dict(factor=G_all[point[:, None, None], side[:, :, None], side[:, None, :]],
+                        redundancy=np.take_along_axis(r_all[point], side, axis=1),
+                        sigma=np.take_along_axis(s_all[point], side, axis=1))
+    solved = Solved(gh, batches, 0, dict(lay.point_col), dict(lay.photo_col), batch=np.array(at, dtype=np.int64),
+                    row=np.zeros(len(at), dtype=np.int64), component=comp, **cal_rows)
     corr = correlation(full_q)
 
     # exterior orientation: the models' rotations with their re-solved relative orientations

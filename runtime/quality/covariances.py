@@ -84,14 +84,23 @@ def _model_photo_blocks(res, gh, batches, right) -> dict[str, np.ndarray]:
     names = ANGLE_NAMES[res.block.options.angles]
     at = {lab: i for i, lab in enumerate(adj.labels)}
     nc, out = gh.n_cond, {}
-    for ph in adj.photos:
-        j, m = _first_model(res, ph)
-        cols = np.array([at[f"photo {ph} {c}"] for c in ("X_S", "Y_S", "Z_S")]
-                        + [at[f"model {m.id} {c}"] for c in names], dtype=np.int64)
-        X = np.concatenate([x for _, x in inverse_columns(gh, batches, nc + cols)], axis=1)
-        Q = -X[nc + cols]
-        out[ph] = Q if ph == m.left else right(j, m, Q, X)
+    photos = list(adj.photos)
+    # the sparse QR factors once per solve of many columns: several photos at a time there; the
+    # point elimination solves column by column, so one photo's six keep the columns small
+    per = PHOTOS_PER_SOLVE if gh.schur is None else 1
+    for s in range(0, len(photos), per):
+        part = [(ph, *_first_model(res, ph)) for ph in photos[s:s + per]]
+        cols = [np.array([at[f"photo {ph} {c}"] for c in ("X_S", "Y_S", "Z_S")]
+                         + [at[f"model {m.id} {c}"] for c in names], dtype=np.int64) for ph, _, m in part]
+        X = np.concatenate([x for _, x in inverse_columns(gh, batches, nc + np.concatenate(cols), 6 * per)], axis=1)
+        for k, ((ph, j, m), c) in enumerate(zip(part, cols)):
+            Xk = X[:, 6 * k:6 * k + 6]
+            Q = -Xk[nc + c]
+            out[ph] = Q if ph == m.left else right(j, m, Q, Xk)
     return {ph: 0.5 * (q + q.T) for ph, q in out.items()}
+
+
+PHOTOS_PER_SOLVE = 40
 
 
 def _held_right(res):
@@ -186,7 +195,8 @@ def _photo_blocks(res) -> tuple[dict[str, np.ndarray], str, bool]:
         return ({ph: s2 * b for ph, b in q.items()},
                 "the classical method's cofactors of the photo's centre and its first model's angles, propagated to "
                 "the photo's angles with the relative orientation held exact (error-free)", True)
-    if res.method == "rigorous" and adj.solved is not None:
+    # a self-calibrating rigorous method's M_R moves with the calibration too, which this leaves out: not given
+    if res.method == "rigorous" and adj.solved is not None and not adj.calibration:
         q = _model_photo_blocks(res, adj.solved.gh, adj.solved.batches, _rigorous_right(res))
         return ({ph: s2 * b for ph, b in q.items()},
                 "the rigorous method's cofactors of the photo's centre and its first model's angles, propagated to "

@@ -9,7 +9,7 @@ and the shift of the projection centre of the observation's photo [m]. The shift
 first order, at the adjusted solution.
 
 Where it is computed: the developed method (its Solution keeps the engine and the last
-linearisation), the rigorous method without self-calibration (Adjusted.solved: a batch per model,
+linearisation), the rigorous method (Adjusted.solved: a batch per model,
 one group over all the model's measurements, whose A carries the path through the re-solved
 relative orientation; the MDB from its redundancy numbers, runtime/methods/rigorous.py
 image_corrections) and the bundle (Adjusted.solved: its system as last factored, with every group
@@ -75,10 +75,12 @@ class _Engine:
     # the engine's measurements are the ideal image coordinates the residuals report
     factor: np.ndarray | None = None
     redundancy: np.ndarray | None = None
+    sigma: np.ndarray | None = None   # the corrections' own sigmas where they are not sqrt(r) sigma_j
 
     def mdb(self) -> tuple[np.ndarray, np.ndarray]:
         """Self-calibration: the minimal detectable biases of the engine's measurements (n, 2, in
-        their own units), DELTA0 sigma_j / sqrt(r_j), and the same errors as reported (ideal mm):
+        their own units), DELTA0 sigma_j / sqrt(r_j) (DELTA0 sigma_e,j / r_j where the corrections'
+        sigmas are given, the rigorous method's), and the same errors as reported (ideal mm):
         their length in the ideal image, |G e_j| MDB_j (G = factor). Both in the measurements'
         axes, which are the reported residuals' (the camera's own)."""
         n = len(self.group)
@@ -89,7 +91,8 @@ class _Engine:
                                      self.component[at], axis=1)
             r = self.redundancy[at]
             with np.errstate(divide="ignore", invalid="ignore"):
-                own[at] = np.where(r >= MIN_REDUNDANCY, DELTA0 * np.sqrt(var / r), np.nan)
+                m = DELTA0 * np.sqrt(var / r) if self.sigma is None else DELTA0 * self.sigma[at] / r
+                own[at] = np.where(r >= MIN_REDUNDANCY, m, np.nan)
         return own, np.linalg.norm(self.factor, axis=1) * own
 
 
@@ -159,7 +162,7 @@ def _solved(res) -> _Engine | None:
         return _Engine(s.gh, s.batches, np.asarray(s.batch, dtype=np.int64), np.asarray(s.row, dtype=np.int64),
                        comp, s.point_cols, s.centre_cols, swap=res.block.turns % 2 == 1)
     return _Engine(s.gh, s.batches, np.asarray(s.batch, dtype=np.int64), np.asarray(s.row, dtype=np.int64), comp,
-                   s.point_cols, s.centre_cols, factor=s.factor, redundancy=s.redundancy)
+                   s.point_cols, s.centre_cols, factor=s.factor, redundancy=s.redundancy, sigma=s.sigma)
 
 
 def engine_of(res, kernels) -> _Engine | None:
@@ -181,9 +184,6 @@ def external(res, kernels) -> External:
     if eng is None:
         if res.method in ("classical", "polynomial"):
             why = f"the {res.method} method has no corrections of the image coordinates"
-        elif res.method == "rigorous" and res.adjusted.calibration:
-            why = ("not computed for the self-calibrating rigorous method: its corrections' relative-orientation "
-                   "part in the cameras' units is not derived (no redundancy numbers)")
         else:
             why = f"not computed: this {res.method} adjustment keeps no engine to propagate an error through"
         return External(m, point, who, centre, False, why)
