@@ -87,7 +87,7 @@ def _model_photo_blocks(res, gh, batches, right) -> dict[str, np.ndarray]:
     photos = list(adj.photos)
     # the sparse QR factors once per solve of many columns: several photos at a time there; the
     # point elimination solves column by column, so one photo's six keep the columns small
-    per = PHOTOS_PER_SOLVE if gh.schur is None else 1
+    per = max(1, min(PHOTOS_PER_SOLVE, external.COLUMN_ENTRIES // (6 * (nc + gh.n_unknown)))) if gh.schur is None else 1
     for s in range(0, len(photos), per):
         part = [(ph, *_first_model(res, ph)) for ph in photos[s:s + per]]
         cols = [np.array([at[f"photo {ph} {c}"] for c in ("X_S", "Y_S", "Z_S")]

@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..kernels.evaluate import Kernels
-from ..solve.gauss_helmert import GaussHelmert, influence
+from ..solve.gauss_helmert import GaussHelmert, influence, inverse_columns
 from .reliability import ALPHA0, BETA0, DELTA0, MAX_LISTED, MIN_REDUNDANCY, mdb
 
 #: Solves x size of the bordered system spent on external reliability (one solve per condition row):
@@ -224,7 +224,7 @@ def external(res, kernels) -> External:
         # are reduced to the two largest shifts at once
         for s in range(0, len(groups), GROUP_CHUNK):
             part = groups[s:s + GROUP_CHUNK]
-            X = influence(eng.gh, eng.batches, bi, part, np.concatenate([pcols, ccols]))
+            X = _influence(eng, bi, part, np.concatenate([pcols, ccols]))
             for g, Xg in zip(part.tolist(), X):
                 for i in of_group[(bi, g)]:
                     for c in range(2):
@@ -246,6 +246,24 @@ def external(res, kernels) -> External:
             + (f"; computed for the {done} image rows with the largest MDBs only (a budget of "
                f"{EXTERNAL_BUDGET:.0e} solves x size of the system)" if limited else ""))
     return External(m, point, who, centre, True, note, eng)
+
+
+#: Entries of the bordered inverse's columns held at once where the sparse QR solves them (it
+#: factors once per solve of many columns): 160 MB.
+COLUMN_ENTRIES = 20_000_000
+
+
+def _influence(eng: _Engine, batch: int, groups: np.ndarray, cols: np.ndarray) -> np.ndarray:
+    """gauss_helmert.influence; on the sparse QR (no point elimination, the rigorous method) as many
+    columns a solve as COLUMN_ENTRIES allows, not influence's few."""
+    gh = eng.gh
+    if gh.schur is not None:
+        return influence(gh, eng.batches, batch, groups, cols)
+    b, nc = eng.batches[batch], gh.n_cond
+    rows = (gh.offsets[batch] + groups[:, None] * b.k + np.arange(b.k)).ravel()
+    chunk = max(32, COLUMN_ENTRIES // (nc + gh.n_unknown))
+    out = np.concatenate([-X[nc + cols].T for _, X in inverse_columns(gh, eng.batches, rows, chunk)])
+    return out.reshape(len(groups), b.k, len(cols))
 
 
 def of(res) -> External:

@@ -518,13 +518,15 @@ def cofactor_block(gh: GaussHelmert, batches: list[Batch], cols) -> np.ndarray:
 
 
 
-def correlate_blocks(gh: GaussHelmert, batches: list[Batch], keys, chunk: int = 2000) -> list[np.ndarray]:
+def correlate_blocks(gh: GaussHelmert, batches: list[Batch], keys, entries: int = 20_000_000) -> list[np.ndarray]:
     """Q_KK of each condition group (batch, group) in keys: (M^-1)[its correlates, its correlates],
     k x k jointly (the cofactors of the group's corrections are S A^T Q_KK A S, all of them, not
-    only their diagonal as cofactors() keeps), by solving for those rows only."""
+    only their diagonal as cofactors() keeps), by solving for those rows only, as many a solve as
+    ``entries`` of the inverse's columns allow (the sparse QR factors once a solve)."""
     rows = [gh.offsets[bi] + int(g) * batches[bi].k + np.arange(batches[bi].k) for bi, g in keys]
     if not rows:
         return []
+    chunk = max(32, entries // (gh.n_cond + gh.n_unknown))
     flat = np.concatenate(rows)
     owner = np.repeat(np.arange(len(rows)), [len(r) for r in rows])
     start = np.concatenate([[0], np.cumsum([len(r) for r in rows])[:-1]])
