@@ -19,6 +19,7 @@ from phototri.runtime.sim.digital import PRESETS, simulate_digital
 from phototri.runtime.sim.simulate import simulate
 
 from dense import dense_engine
+from test_cameras import pixel_block
 
 PIXEL_MM = PRESETS["digital"].pixel_mm
 
@@ -126,3 +127,21 @@ def test_an_error_of_the_mdb_moves_the_self_calibrated_block_as_predicted(method
     if method == "bundle":
         dc = np.linalg.norm(moved.photos[r.photo].centre - res.photos[r.photo].centre)
         assert dc == pytest.approx(got.centre_m[i, c], rel=0.05)
+
+
+def test_redundancy_numbers_of_a_turned_self_calibrating_camera_are_the_reported_axes(tmp_path):
+    """The self-calibrating bundle reports its residuals in the ideal frame and
+    pipeline.camera_frame turns them, with their redundancy numbers, into the camera's axes; so
+    the redundancy numbers must be the ideal coordinates' too, as the fixed calibration's are.
+    On cameras mounted a quarter turn, with one weak parameter (k2) estimated, they stay within
+    a few hundredths of the fixed calibration's, where those measured in the camera's own axes
+    (x and y swapped) are tenths apart."""
+    d = pixel_block(tmp_path / "b", quarter_turns=1)
+    fixed = pipeline.run(read_block(d), method="bundle").adjusted.residuals
+    t = (d / "block.toml").read_text().replace("sigma_px = 0.5\n", 'sigma_px = 0.5\nestimate = ["k2"]\n', 1)
+    (d / "block.toml").write_text(t)
+    calibrated = pipeline.run(read_block(d), method="bundle").adjusted.residuals
+    a = np.array([r.r for r in fixed])
+    b = np.array([r.r for r in calibrated])
+    assert np.abs(a[:, 0] - a[:, 1]).max() > 0.2        # x and y differ: a swap would show
+    assert np.median(np.abs(b - a)) < 0.02 and np.abs(b - a).max() < 0.1

@@ -184,14 +184,17 @@ def solve(prob: Problem) -> Adjusted:
     v = v_all  # the corrections of the last iteration's bs and Ks: the adjusted ones
     q_v = np.concatenate([qvv[i] for i in sorted(image_batches)])
     sigma_v = np.sqrt(np.maximum(q_v, 0))
-    r = np.clip(q_v / np.diagonal(cov_all, axis1=1, axis2=2), 0.0, 1.0)
+    q_l = np.diagonal(cov_all, axis1=1, axis2=2)
+    r = r_measured = np.clip(q_v / q_l, 0.0, 1.0)
     estimates, warnings = [], warnings + []
     if cams:
         # residuals reported in the ideal image coordinates (mm at the reference focal length) like
-        # every other method's; the redundancy numbers are the measurements' own
+        # every other method's, and so are the redundancy numbers (pipeline.camera_frame turns
+        # them with the residuals); the measurements' own stay with the engine (Solved)
         G = images.ideal_factors(u, cam.f_mm)
         v = np.einsum("nij,nj->ni", G, v)
         sigma_v = np.sqrt(np.einsum("nij,nj->ni", G**2, sigma_v**2))
+        r = np.clip(np.einsum("nij,nj->ni", G**2, q_v) / np.einsum("nij,nj->ni", G**2, q_l), 0.0, 1.0)
         estimates = calibration.estimates(cams, u, blocks, s2)
         warnings += calibration.correlation_warnings(cams, blocks, photo_g, angles)
     for x in extras:
@@ -207,7 +210,7 @@ def solve(prob: Problem) -> Adjusted:
     labels = par.labels()
     # self-calibration: the measurements in the cameras' units over several batches, each residual's
     # batch, row, d ideal / d measured and own redundancy numbers with them
-    solved = Solved(gh, bs, 0, dict(point_col), dict(photo_col), *images.rows(), G, r) if cams else \
+    solved = Solved(gh, bs, 0, dict(point_col), dict(photo_col), *images.rows(), G, r_measured) if cams else \
         Solved(gh, bs, 0, dict(point_col), dict(photo_col))
     return Adjusted(method="bundle", points={p: u[c:c + 3].copy() for p, c in point_col.items()},
                     point_cov={p: s2 * blocks[("point", p)] for p in point_col}, photos=photos, models={},
