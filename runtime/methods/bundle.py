@@ -86,12 +86,14 @@ class ImageGroup:
         self.observations = observations if ordered else \
             [observations[i] for i in np.argsort(of_photo, kind="stable").tolist()]
         self.counts = np.bincount(of_photo, minlength=len(order))
-        self.point_cols = points.columns([o.point for o in self.observations])
+        obs = self.observations
+        first = np.fromiter(map(points.col.__getitem__, map(attrgetter("point"), obs)), np.int64, len(obs))
+        self.point_cols = first[:, None] + np.arange(3)
         self.photo_cols = photos.columns(order)
         self.cols = np.concatenate([np.repeat(self.photo_cols, self.counts, axis=0), self.point_cols], axis=1)
-        read = np.array(list(map(attrgetter("x", "y", "sx", "sy", "rho"), self.observations)), dtype=float).reshape(-1, 5)
-        self.xy = read[:, :2].copy()
-        self.cov = covariances_of(read[:, 2:])
+        # a list of floats a field: numpy reads them faster than one tuple an observation
+        self.xy = np.array([[o.x for o in obs], [o.y for o in obs]], dtype=float).T.copy()
+        self.cov = covariances_of(np.array([[o.sx for o in obs], [o.sy for o in obs], [o.rho for o in obs]], dtype=float).T)
         self.eye = np.zeros((len(self.xy), 2, 2))
         self.eye[:, 0, 0] = self.eye[:, 1, 1] = 1.0
         self.kernel, self.interior, self.kernels = f"collinearity_{angles}", interior, kernels

@@ -99,9 +99,8 @@ class _Kind:
             self.cc_slots = (cam[first][:, :, None] * n_cam + cam[first][:, None, :]).ravel()
         self.pp = None
         if npc:
-            self.pp = _runs(point)
-            self.pp_points = point[self.pp[2]]
-            self.pp_slots = (self.pp_points[:, None, None] * 9 + local[None, :, None] * 3 + local[None, None, :]).ravel()
+            # N_pp entry by entry (the groups are in photo order, a point's scattered)
+            self.pp = (point[:, None, None] * 9 + local[None, :, None] * 3 + local[None, None, :]).ravel()
         if nc and npc:
             self.pc_slots = ((point[:, None, None] * 3 + local[None, :, None]) * n_cam + cam[:, None, :]).ravel()
         # the cofactors' gathers from N_red^-1 and from Z N_red^-1, flat (np.take: no broadcasting)
@@ -183,15 +182,14 @@ class NormalSchur:
         c = np.zeros(n_pt)
         for kd in self.kinds:
             if len(kd.ip):
-                np.add.at(c, kd.point, len(kd.ic))
+                c += len(kd.ic) * np.bincount(kd.point, minlength=n_pt)
         self.work_ratio = (3 * n_pt * n_cam ** 2 + n_cam ** 3) / max(3 * float(c @ c), 1.0)
         if self.work_ratio > DENSE_WORK_RATIO:
             raise NotCovered("a sparse reduced camera system: the point elimination is cheaper")
         # N_pc is written, not summed, where no two groups share a (point, camera column)
         # entry (a photo measuring a point once); the zeros between stay
         pc = [kd.pc_slots for kd in self.kinds if kd.pc_take is not None]
-        every = np.sort(pc[0]) if len(pc) == 1 else None
-        self.pc_written = every is not None and not np.any(every[1:] == every[:-1])
+        self.pc_written = len(pc) == 1 and np.bincount(pc[0], minlength=n_pt * 3 * n_cam).max() <= 1
         self._npc = None
         # the points with constraints, by their number of constraint rows (one batched inverse each)
         kc = np.zeros(n_pt, dtype=np.int64)
@@ -252,8 +250,7 @@ class NormalSchur:
                 Ncc += np.bincount(kd.cc_slots, _summed(kd.block(G, kd.sc, kd.sc), *kd.cc[:2]).ravel(),
                                    minlength=n_cam * n_cam)
             if kd.pp is not None:
-                Npp.reshape(-1)[:] += np.bincount(kd.pp_slots, _summed(kd.block(G, kd.sp, kd.sp), *kd.pp[:2]).ravel(),
-                                                  minlength=9 * n_pt)
+                Npp.reshape(-1)[:] += np.bincount(kd.pp, kd.block(G, kd.sp, kd.sp).ravel(), minlength=9 * n_pt)
                 if kd.cc is not None:
                     X = kd.block(G, kd.sp, kd.sc).ravel()
                     if self.pc_written:
