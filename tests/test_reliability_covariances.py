@@ -167,3 +167,68 @@ def test_polynomial_photo_block_is_the_spread_of_the_method_over_noisy_measureme
     out = json.loads(json.dumps(covariances.covariances_json(res), allow_nan=False))
     for ph, p in out["photos"].items():
         np.testing.assert_allclose(np.array(p["cov"])[:3, :3], p["centre_cov"], rtol=1e-12)
+
+
+def test_self_calibrating_developed_photo_block_moves_with_the_calibration(tmp_path):
+    """The self-calibrating developed method re-solves each relative orientation from the
+    measurements at the estimated calibration c: a right photo's angles are those of
+    M0(a0) M_R(rho(c)). Its 6x6 is the dense inverse's joint block of the centre, a0 and c
+    propagated by the angles' derivatives in a0 and c (central differences, rho re-solved at
+    c +- h); leaving c out (the held relative orientation's 6x6) would miss it."""
+    d = tmp_path / "sc"
+    simulate(d, preset="paper-1", seed=4, estimate=["k1"], distortion_mm=0.01)
+    kernels = Kernels()
+    res = pipeline.run(read_block(d), method="developed", kernels=kernels)
+    out = _json(res)
+    adj = res.adjusted
+    sol = adj.details
+    assert sol.cams and "re-solved at the estimated calibration" in out["photo_source"]
+    Minv = dense_inverse(sol.gh, sol.batches)
+    nc = sol.gh.n_cond
+    s2 = adj.sigma0 ** 2
+    angles = res.block.options.angles
+    at = {lab: i for i, lab in enumerate(adj.labels)}
+    names = out["photo_order"][3:]
+    cond = sol.conditions
+    ccols = np.asarray(cond.ideal.cols)
+    u = np.asarray(sol.u)
+
+    def photo_angles(a, rho_angles):
+        (M0,) = kernels.values(f"rotation_{angles}", angles=np.asarray(a)[None])
+        (MR,) = kernels.values(f"rotation_{angles}", angles=np.asarray(rho_angles)[None])
+        (x,) = kernels.values(f"angles_from_rotation_{angles}", M=(M0[0] @ MR[0])[None])
+        return x[0]
+
+    def rho_at(uc):
+        cond.orientations(uc)
+        return cond.rho.copy()
+
+    rho0 = rho_at(u)
+    moved = 0
+    for j, m in enumerate(res.models):
+        ph = m.right
+        if next(mm for mm in res.models if ph in (mm.left, mm.right)) is not m:
+            continue   # the photo's attitude comes from its first model
+        cols = np.concatenate([[at[f"photo {ph} {c}"] for c in ("X_S", "Y_S", "Z_S")],
+                               [at[f"model {m.id} {c}"] for c in names], ccols]).astype(np.int64)
+        Q = -Minv[np.ix_(nc + cols, nc + cols)]
+        J = np.zeros((6, len(cols)))
+        J[:3, :3] = np.eye(3)
+        a = adj.models[m.id].values[3:6]
+        for k in range(3):
+            h = np.zeros(3)
+            h[k] = 1e-6
+            J[3:, 3 + k] = (photo_angles(a + h, rho0[j, 2:]) - photo_angles(a - h, rho0[j, 2:])) / 2e-6
+        for k, c in enumerate(ccols):
+            step = 1e-4 * max(abs(u[c]), 1e-9)
+            up, dn = u.copy(), u.copy()
+            up[c] += step
+            dn[c] -= step
+            J[3:, 6 + k] = (photo_angles(a, rho_at(up)[j, 2:]) - photo_angles(a, rho_at(dn)[j, 2:])) / (2 * step)
+        want = s2 * J @ Q @ J.T
+        got = np.array(out["photos"][ph]["cov"])
+        np.testing.assert_allclose(got, want, rtol=2e-4, atol=1e-16)
+        held = s2 * J[:, :6] @ Q[:6, :6] @ J[:, :6].T
+        moved += np.abs(np.diag(got)[3:] / np.diag(held)[3:] - 1).max() > 1e-3
+    rho_at(u)
+    assert moved >= 1

@@ -10,9 +10,10 @@ Where each comes from:
   (GaussHelmert.cofactors). The independent-model methods estimate the photo's centre and its
   first model's angles a0 (unknowns), the photo's angles are those of M0 (left photo) or M0 M_R
   (right photo): the 6x6 of (centre, a0), from solving for those six columns only, propagated
-  through the angles' Jacobian (the generated rotation kernels). The developed (without
-  self-calibration) and classical methods hold M_R exact, as they do in the adjustment; the
-  rigorous method (without self-calibration) re-solves M_R(rho) from the adjusted measurements,
+  through the angles' Jacobian (the generated rotation kernels). The developed and classical
+  methods hold M_R exact against the measurements, as they do in the adjustment (the
+  self-calibrating developed method re-solves it at the calibration: its right photos take the
+  cameras' unknowns' cofactors through d rho / d c, _calibrated_right); the rigorous method (without self-calibration) re-solves M_R(rho) from the adjusted measurements,
   so its right photos take rho's cofactors and its covariance with the unknowns too
   (_rigorous_right). The polynomial method has no stochastic model: it propagates the image
   coordinates' a-priori covariances through itself by differences (methods/polynomial.py
@@ -38,7 +39,7 @@ from ...generated.python.rotation import (
 )
 from ..io.block import cov_to_input_axes, natural_key
 from ..kernels.evaluate import Kernels
-from ..solve.gauss_helmert import correlate_blocks, inverse_columns
+from ..solve.gauss_helmert import cofactor_block, correlate_blocks, inverse_columns
 from . import external
 
 ROT = {"aok": (rotation_aok, angles_from_rotation_aok_jacobians),
@@ -143,6 +144,33 @@ def _rigorous_right(res):
     return right
 
 
+def _calibrated_right(res):
+    """A right photo's 6x6 in the self-calibrating developed method: M_R(rho) with rho = rho(c)
+    re-solved from the measurements at the calibration c (held exact against the measurements'
+    errors, as the method holds it), so the angles move with the cameras' unknowns c:
+    d a_R = J_a0 d a0 + J_rho (d rho / d c) dc, from the joint cofactors of the centre, a0 and c
+    (Q_uc = -(M^-1)[c, cols] from the same columns, Q_cc the cameras' own block)."""
+    adj = res.adjusted
+    cond = adj.details.conditions
+    ccols = np.asarray(cond.ideal.cols, dtype=np.int64)
+    drho_dc = cond.orientations(np.asarray(adj.details.u))   # at the solution, (M, 5, nc)
+    eng = external.of(res).engine
+    Q_cc = cofactor_block(eng.gh, eng.batches, ccols)
+    nc = eng.gh.n_cond
+
+    def right(j, m, Q, X):
+        Q_uc = -X[nc + ccols].T                                   # (6, n_c)
+        full = np.block([[Q, Q_uc], [Q_uc.T, Q_cc]])
+        J_a0, J_rho = product_angles_jacobians(res.block.options.angles, adj.models[m.id].values[3:6],
+                                               cond.rho[j][2:])
+        J = np.zeros((6, 6 + len(ccols)))
+        J[:3, :3] = np.eye(3)
+        J[3:, 3:6] = J_a0
+        J[3:, 6:] = J_rho @ drho_dc[j][2:]
+        return J @ full @ J.T
+    return right
+
+
 def _from_correlation(adj, labels: list[str]):
     """The covariance of the unknowns with these labels from the full correlation matrix and
     sigmas taken from it and ``sigmas`` (None when the matrix or a label is missing)."""
@@ -184,12 +212,14 @@ def _photo_blocks(res) -> tuple[dict[str, np.ndarray], str, bool]:
         groups = {("photo", ph): list(range(c, c + 6)) for ph, c in eng.centre_cols.items()}
         blocks, _, _ = eng.gh.cofactors(eng.batches, groups, False, set())
         return {ph: s2 * blocks[("photo", ph)] for ph in eng.centre_cols}, "the bundle's cofactor blocks", True
-    # a self-calibrating developed method re-solves M_R from the calibration: its photos' angles
-    # depend on the cameras' unknowns too, which this propagation leaves out; not given
-    if res.method == "developed" and eng is not None and not adj.details.cams:
-        q = _model_photo_blocks(res, eng.gh, eng.batches, _held_right(res))
+    if res.method == "developed" and eng is not None:
+        # a self-calibrating developed method re-solves M_R from the calibration: its right photos'
+        # angles move with the cameras' unknowns too
+        cams = bool(adj.details.cams)
+        q = _model_photo_blocks(res, eng.gh, eng.batches, _calibrated_right(res) if cams else _held_right(res))
         return {ph: s2 * b for ph, b in q.items()}, ("the developed method's cofactors of the photo's centre and its first model's angles, "
-                     "propagated to the photo's angles"), True
+                     "propagated to the photo's angles" + (" with M_R re-solved at the estimated calibration (its "
+                                                            "cofactors with the cameras' unknowns)" if cams else "")), True
     if res.method == "classical":
         q = _model_photo_blocks(res, adj.details.gh, adj.details.batches, _held_right(res))
         return ({ph: s2 * b for ph, b in q.items()},
