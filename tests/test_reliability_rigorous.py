@@ -285,3 +285,58 @@ def test_the_self_calibrating_rigorous_method_has_them_too(tiny_k1):
         for c in np.flatnonzero(ok[i]):
             du = -Minv[nc:, rows_of(i)] @ b.A[0][:, eng.component[i, c]] * own[i, c]
             assert got.point_m[i, c] == pytest.approx(np.linalg.norm(du[pcols], axis=1).max(), rel=1e-6)
+
+
+def test_the_self_calibrating_photos_6x6_is_the_propagation_through_the_estimator(tiny_k1):
+    """With k1 estimated a right photo's M_R(rho) takes the ideal coordinates at the estimated
+    calibration: covariances.json's 6x6 is J S J^T of the estimator's own derivatives (every
+    measurement perturbed in turn, the block re-adjusted, calibration and all), times sigma0^2,
+    to 1 % as without self-calibration; the calibration's share shows (leaving it out, the
+    right photos' angle sigmas differ)."""
+    kernels = Kernels()
+    block = idealise(read_block(tiny_k1), kernels)
+    block = replace(block, options=replace(block.options, tolerance_m=1e-9, max_iterations=50))
+    models, start, _ = pipeline.prepare(block, kernels)
+
+    def adjust(b):
+        return rigorous.solve(Problem(block=b, models=models, start=start, kernels=kernels))
+
+    def photos(adj):
+        return {ph: np.concatenate([o.centre, o.angles]) for ph, o in adj.photos.items()}
+
+    adj = adjust(block)
+    p0 = photos(adj)
+    measured = list(block.measured)
+    at = {o.line: i for i, o in enumerate(measured)}
+    lines = [line for m in models for li, ri in m.rows for line in (li, ri)]
+    h = 1e-4
+    dP = {ph: [] for ph in p0}
+    sig = []
+    for line in dict.fromkeys(lines):   # each measured row once (a row may serve two models)
+        o = measured[at[line]]
+        for c in range(2):
+            moved = list(measured)
+            moved[at[line]] = replace(o, x=o.x + h) if c == 0 else replace(o, y=o.y + h)
+            for ph, x in photos(adjust(replace(block, measured=moved))).items():
+                dP[ph].append((x - p0[ph]) / h)
+        sig.append(np.array([[o.sx ** 2, o.rho * o.sx * o.sy], [o.rho * o.sx * o.sy, o.sy ** 2]]))
+    S = np.zeros((2 * len(sig), 2 * len(sig)))
+    for i, c in enumerate(sig):
+        S[2 * i:2 * i + 2, 2 * i:2 * i + 2] = c
+    res = SimpleNamespace(method="rigorous", adjusted=adj, models=models, block=block)
+    blocks, source = covariances.photo_blocks(res)
+    assert sorted(blocks) == sorted(dP) and "at the estimated calibration" in source
+    s2 = adj.sigma0 ** 2
+    for ph, q in blocks.items():
+        J = np.array(dP[ph]).T
+        want = s2 * J @ S @ J.T
+        scale = np.sqrt(np.outer(np.diag(want), np.diag(want)))
+        assert np.abs(q - want).max() / scale.max() < 1e-2, ph
+        np.testing.assert_allclose(np.sqrt(np.diag(q)), np.sqrt(np.diag(want)), rtol=1e-2)
+    # without the calibration's share (the cameras' unknowns' cofactors set to zero) the right
+    # photos' angle sigmas would differ
+    right = [m.right for m in models if all(mm.left != m.right for mm in models)]
+    without = replace(adj, details=replace(adj.details, ideal=None))
+    plain, _ = covariances.photo_blocks(SimpleNamespace(method="rigorous", adjusted=without, models=models, block=block))
+    gap = max(np.abs(np.sqrt(np.diag(plain[ph])[3:] / np.diag(blocks[ph])[3:]) - 1).max() for ph in right)
+    assert gap > 0.02   # twice the tolerance above

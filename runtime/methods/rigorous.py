@@ -72,6 +72,10 @@ class Details:
     # per model (5, n, 4): d rho / d lambda at the solution, what the right photo's attitude
     # M0 M_R(rho) owes the measurements (runtime/quality/covariances.py)
     drho: dict[str, np.ndarray] = field(default_factory=dict)
+    # with self-calibration: the measurements' ideal coordinates (calibration.IdealCoordinates; drho
+    # is then d rho / d ideal) and the solution u, where the calibration's unknowns are
+    ideal: object = None
+    u: np.ndarray | None = None
 
 
 def image_corrections(model, orient, batch, Q_KK, v: np.ndarray, cal=None):
@@ -378,7 +382,8 @@ def solve(prob: Problem) -> Adjusted:
                                   {p: cov[("photo", p)] for p in lay.photo_col}, kernels, right)
     elements = {m.id: ModelElements(u[lay.model_columns(m)].copy(), np.sqrt(np.diag(cov[("model", m.id)])))
                 for m in models}
-    details = Details({m.id: orients[m.id].rho for m in models}, lam, {m.id: orients[m.id].drho for m in models})
+    details = Details({m.id: orients[m.id].rho for m in models}, lam, {m.id: orients[m.id].drho for m in models},
+                      ideal, u.copy() if ideal is not None else None)
     return Adjusted(method="rigorous", points={p: u[c:c + 3].copy() for p, c in lay.point_col.items()},
                     point_cov={p: cov[("point", p)] for p in lay.point_col}, photos=photos, models=elements,
                     residuals=residuals, sigma0=sigma0, redundancy=redundancy, n_conditions=gh.n_cond,

@@ -122,24 +122,49 @@ def _rigorous_right(res):
 
         Q(u, rho) = X A S D^T,   Q(rho) = D (S - R_gh S) D^T,
 
-    and the photo's angles take d/d a0 and d/d rho's angles of angles(M0 M_R)."""
+    and the photo's angles take d/d a0 and d/d rho's angles of angles(M0 M_R). With
+    self-calibration rho takes the ideal coordinates at the calibration c, d ideal = G d lambda_hat
+    + G_c dc (D = d rho / d ideal), dc = X_c A eps (X_c = -(M^-1)[c, K]; c uncorrelated with v):
+
+        Q(u, ideal) = X A S G^T + Q(u, c) G_c^T,
+        Q(ideal) = G (S - R_gh S) G^T + G S A^T X_c^T G_c^T + (its transpose) + G_c Q_cc G_c^T."""
     adj, s = res.adjusted, res.adjusted.solved
+    det = adj.details
+    cal = getattr(det, "ideal", None) is not None
+    if cal:
+        ccols = s.gh.n_cond + np.asarray(det.ideal.cols, dtype=np.int64)
+        Xcal = np.concatenate([x for _, x in inverse_columns(s.gh, s.batches, ccols)], axis=1)   # M^-1[:, c]
+        Q_cc = -Xcal[ccols]
 
     def right(j, m, Q_uu, X):
         b = s.batches[j]
         rows = s.gh.offsets[j] + np.arange(b.k)
         (Q_KK,) = correlate_blocks(s.gh, s.batches, [(j, 0)])
         A, S = b.A[0], b.S[0]
-        D = adj.details.drho[m.id].reshape(5, -1)[2:]          # the right photo's angles in rho
+        D = det.drho[m.id].reshape(5, -1)[2:]                  # the right photo's angles in rho
         Xu = -X[rows].T                                          # -(M^-1)[cols, K]: (6, k)
-        SD = S @ D.T
-        Q_ur = Xu @ A @ SD
-        Q_rr = D @ SD - D @ S @ A.T @ Q_KK @ A @ SD
+        if not cal:
+            SD = S @ D.T
+            Q_ur = Xu @ A @ SD
+            Q_rr = D @ SD - D @ S @ A.T @ Q_KK @ A @ SD
+        else:
+            _, Gm, Gc = det.ideal.ideal(det.lam[m.id], det.u, det.ideal.rows(m))
+            n = len(Gm)
+            G = np.zeros((4 * n, 4 * n))
+            for i in range(n):
+                G[4 * i:4 * i + 4, 4 * i:4 * i + 4] = Gm[i]
+            Gc = Gc.reshape(4 * n, -1)
+            Xc = -Xcal[rows].T                                   # -(M^-1)[c, K]: (n_c, k)
+            Q_uc = -X[ccols].T                                   # (6, n_c)
+            SAX = S @ A.T @ Xc.T @ Gc.T
+            Q_ui = Xu @ A @ S @ G.T + Q_uc @ Gc.T
+            Q_ii = G @ (S - S @ A.T @ Q_KK @ A @ S) @ G.T + G @ SAX + SAX.T @ G.T + Gc @ Q_cc @ Gc.T
+            Q_ur, Q_rr = Q_ui @ D.T, D @ Q_ii @ D.T
         Q = np.block([[Q_uu, Q_ur], [Q_ur.T, Q_rr]])
         J = np.zeros((6, 9))
         J[:3, :3] = np.eye(3)
         J[3:, 3:6], J[3:, 6:] = product_angles_jacobians(res.block.options.angles, adj.models[m.id].values[3:6],
-                                                         adj.details.rho[m.id][2:])
+                                                         det.rho[m.id][2:])
         return J @ Q @ J.T
     return right
 
@@ -225,13 +250,12 @@ def _photo_blocks(res) -> tuple[dict[str, np.ndarray], str, bool]:
         return ({ph: s2 * b for ph, b in q.items()},
                 "the classical method's cofactors of the photo's centre and its first model's angles, propagated to "
                 "the photo's angles with the relative orientation held exact (error-free)", True)
-    # a self-calibrating rigorous method's M_R moves with the calibration too, which this leaves out: not given
-    if res.method == "rigorous" and adj.solved is not None and not adj.calibration:
+    if res.method == "rigorous" and adj.solved is not None:
         q = _model_photo_blocks(res, adj.solved.gh, adj.solved.batches, _rigorous_right(res))
         return ({ph: s2 * b for ph, b in q.items()},
                 "the rigorous method's cofactors of the photo's centre and its first model's angles, propagated to "
                 "the photo's angles with its relative orientation's own cofactors (M_R re-solved from the adjusted "
-                "measurements)", True)
+                "measurements" + (" at the estimated calibration" if adj.calibration else "") + ")", True)
     if res.method == "polynomial" and hasattr(adj.details, "photo_covariances"):
         q = adj.details.photo_covariances()
         if q:
