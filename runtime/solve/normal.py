@@ -39,8 +39,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve
 
-from .linalg import SINGULAR_CONDITION, rcond, single_threaded_blas, unique_rows
-from .schur import NotCovered, small_inverse
+from .linalg import SINGULAR_CONDITION, rcond, unique_rows
+from .schur import Elimination, NotCovered, groups_by_kind, point_columns, small_inverse
 
 #: The dense reduced camera system is used up to this many camera unknowns (six a photo)...
 DENSE_CAMERA_VARIABLES = 600
@@ -121,19 +121,12 @@ class _Kind:
         return x if self.whole else x[self.groups]
 
 
-class NormalSchur:
+class NormalSchur(Elimination):
     def __init__(self, batches, n_unknown: int, offsets: list[int], n_cond: int, point_start):
         nu = n_unknown
-        pstart = np.asarray(point_start, dtype=np.int64)
-        if len(pstart) == 0:
-            raise NotCovered("no points")
-        loc = np.full(nu, -1, dtype=np.int64)
-        trip = pstart[:, None] + np.arange(3)
-        t = np.sort(trip.ravel())
-        if t[-1] >= nu or np.any(t[1:] == t[:-1]):
-            raise NotCovered("point columns overlap")
+        pstart, loc = point_columns(point_start, nu)
         n_pt = len(pstart)
-        loc[trip] = np.arange(n_pt)[:, None]
+        trip = pstart[:, None] + np.arange(3)
         cam_cols = np.flatnonzero(loc < 0)
         n_cam = len(cam_cols)
         if n_cam > DENSE_CAMERA_VARIABLES or 3 * n_pt * n_cam > DENSE_ENTRIES:
@@ -379,16 +372,7 @@ class NormalSchur:
         Gi = 0.5 * (Gi + Gi.T)
         ZG, Qpp = self._point_cofactors(Gi)
         blocks = {}
-        by_len: dict[int, list] = {}
-        for key, cols in unknown_groups.items():
-            by_len.setdefault(len(cols), []).append(key)
-        for n, keys in by_len.items():
-            C = np.array([unknown_groups[key] for key in keys], dtype=np.int64).reshape(len(keys), n)
-            L = self.loc[C]
-            cam = np.all(L < 0, axis=1)
-            pt = np.zeros(len(keys), dtype=bool)
-            if n == 3:
-                pt = (L[:, 0] >= 0) & np.all(C == self.pstart[np.maximum(L[:, 0], 0)][:, None] + np.arange(3), axis=1)
+        for keys, C, L, cam, pt in groups_by_kind(unknown_groups, self.loc, self.pstart):
             ci = self.cam_of[C[cam]]
             for key, q in zip([keys[i] for i in np.flatnonzero(cam)], Gi[ci[:, :, None], ci[:, None, :]]):
                 blocks[key] = q
@@ -433,15 +417,3 @@ class NormalSchur:
                 Qp[3 * p:3 * p + 3, 3 * p:3 * p + 3] += self.H[p]
             full_q[np.ix_(pc, pc)] = Qp
         return blocks, qvv, full_q
-
-    def factor(self, batches) -> None:
-        with single_threaded_blas():
-            self._factor(batches)
-
-    def solve(self, rhs: np.ndarray) -> np.ndarray:
-        with single_threaded_blas():
-            return self._solve(rhs)
-
-    def cofactors(self, batches, unknown_groups: dict, qvv_batches: set[int], want_full: bool):
-        with single_threaded_blas():
-            return self._cofactors(batches, unknown_groups, qvv_batches, want_full)

@@ -233,19 +233,64 @@ def _flat(xs) -> np.ndarray:
     return np.concatenate([x.ravel() for x in xs])
 
 
-class PointSchur:
+def point_columns(point_start, n_unknown: int) -> tuple[np.ndarray, np.ndarray]:
+    """The points' first columns and each unknown column's point (-1: not a point's), or
+    NotCovered for no points or overlapping ones."""
+    pstart = np.asarray(point_start, dtype=np.int64)
+    if len(pstart) == 0:
+        raise NotCovered("no points")
+    loc = np.full(n_unknown, -1, dtype=np.int64)
+    trip = pstart[:, None] + np.arange(3)
+    t = np.sort(trip.ravel())
+    if t[-1] >= n_unknown or np.any(t[1:] == t[:-1]):
+        raise NotCovered("point columns overlap")
+    loc[trip] = np.arange(len(pstart))[:, None]
+    return pstart, loc
+
+
+def groups_by_kind(unknown_groups: dict, loc: np.ndarray, pstart: np.ndarray):
+    """The groups of unknowns asked for, those of one length at a time (a few numpy calls for
+    all, not for each): (keys, their columns C (n, length), the point of each column L, which
+    groups are camera unknowns only, which are exactly a point's three unknowns in order)."""
+    by_len: dict[int, list] = {}
+    for key, cols in unknown_groups.items():
+        by_len.setdefault(len(cols), []).append(key)
+    for n, keys in by_len.items():
+        C = np.array([unknown_groups[key] for key in keys], dtype=np.int64).reshape(len(keys), n)
+        L = loc[C]
+        cam = np.all(L < 0, axis=1)
+        pt = np.zeros(len(keys), dtype=bool)
+        if n == 3:
+            p = L[:, 0]
+            pt = (p >= 0) & np.all(L == p[:, None], axis=1) \
+                & np.all(C == pstart[np.maximum(p, 0)][:, None] + np.arange(3), axis=1)
+        yield keys, C, L, cam, pt
+
+
+class Elimination:
+    """What GaussHelmert asks of an elimination of the points (PointSchur here, NormalSchur in
+    runtime/solve/normal.py): factor() at a linearisation's values, solve() for a full-length
+    right-hand side, cofactors() from the last factorisation, each on one BLAS thread
+    (linalg.single_threaded_blas: the blocks are small, and threads would spin between them)."""
+
+    def factor(self, batches) -> None:
+        with single_threaded_blas():
+            self._factor(batches)
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        with single_threaded_blas():
+            return self._solve(rhs)
+
+    def cofactors(self, batches, unknown_groups: dict, qvv_batches: set[int], want_full: bool):
+        with single_threaded_blas():
+            return self._cofactors(batches, unknown_groups, qvv_batches, want_full)
+
+
+class PointSchur(Elimination):
     def __init__(self, batches, n_unknown: int, offsets: list[int], n_cond: int, point_start):
         nu = n_unknown
         self.nu, self.nc = nu, n_cond
-        pstart = np.asarray(point_start, dtype=np.int64)
-        if len(pstart) == 0:
-            raise NotCovered("no points")
-        loc = np.full(nu, -1, dtype=np.int64)
-        trip = pstart[:, None] + np.arange(3)
-        t = np.sort(trip.ravel())
-        if t[-1] >= nu or np.any(t[1:] == t[:-1]):
-            raise NotCovered("point columns overlap")
-        loc[trip] = np.arange(len(pstart))[:, None]
+        pstart, loc = point_columns(point_start, nu)
         n_pt = len(pstart)
         self.loc, self.pstart, self.n_pt = loc, pstart, n_pt
         cam_cols = np.flatnonzero(loc < 0)
@@ -567,21 +612,10 @@ class PointSchur:
         that share no front of S (then the caller solves for the columns)."""
         # each group a point's three unknowns in order, or camera unknowns only; the groups
         # of one length at once, not a few numpy calls per group
-        by_len: dict[int, list] = {}
-        for key, cols in unknown_groups.items():
-            by_len.setdefault(len(cols), []).append(key)
         point_of = {}
         cam_sets = []  # (keys, their camera indices (n, length)): one call of G per length
-        for n, keys in by_len.items():
-            C = np.array([unknown_groups[key] for key in keys], dtype=np.int64).reshape(len(keys), n)
-            L = self.loc[C]
-            cam = np.all(L < 0, axis=1)
-            pt = np.zeros(len(keys), dtype=bool)
-            if n == 3:
-                p = L[:, 0]
-                pt = (p >= 0) & np.all(L == p[:, None], axis=1) \
-                    & np.all(C == self.pstart[np.maximum(p, 0)][:, None] + np.arange(3), axis=1)
-                point_of.update(zip([keys[i] for i in np.flatnonzero(pt)], p[pt].tolist()))
+        for keys, C, L, cam, pt in groups_by_kind(unknown_groups, self.loc, self.pstart):
+            point_of.update(zip([keys[i] for i in np.flatnonzero(pt)], L[pt, 0].tolist()))
             if not np.all(cam | pt):
                 return None
             if cam.any():
@@ -647,15 +681,3 @@ class PointSchur:
         return full_cofactors(np.linalg.inv(Sd), [(cl.pts, Dinv, Y, cl.cc, cl.nK)
                                                   for cl, Dinv, Y in zip(self.clusters, self.Dinv, self.Y)],
                               n_pt, self.cam_cols, (self.pstart[:, None] + np.arange(3)).ravel(), nu)
-
-    def factor(self, batches) -> None:
-        with single_threaded_blas():
-            self._factor(batches)
-
-    def solve(self, rhs: np.ndarray) -> np.ndarray:
-        with single_threaded_blas():
-            return self._solve(rhs)
-
-    def cofactors(self, batches, unknown_groups: dict, qvv_batches: set[int], want_full: bool):
-        with single_threaded_blas():
-            return self._cofactors(batches, unknown_groups, qvv_batches, want_full)
