@@ -20,8 +20,9 @@ positive definite where the datum is fixed, dense and factored by Cholesky. Its 
 symmetric rank update V^T V in BLAS, V = L^T N_pc (H = L L^T) stacked by point: the point
 elimination of runtime/solve/schur.py forms the same sum as one small (6 m x 6 m) block per
 point of m rays, which on a block of many points a photo costs more than the rank update
-(bench/pycolmap_uav.py and bench/normal_route.py time the bundle by both routes). The cofactors follow from the same pieces: Q_cc = N_red^-1, Q_pc = -Z_p N_red^-1,
-Q_pp = H_p + Z_p N_red^-1 Z_p^T, and for an observation group Q_KK = P - P B Q_uu B^T P.
+(bench/pycolmap_uav.py and bench/normal_route.py time the bundle by both routes). The
+cofactors follow from the same pieces: Q_cc = N_red^-1, Q_pc = -Z_p N_red^-1, Q_pp = H_p +
+Z_p N_red^-1 Z_p^T, and for an observation group Q_KK = P - P B Q_uu B^T P.
 
 Taken (GaussHelmert) where its flops are at most DENSE_WORK_RATIO times those of the point
 elimination's blocks (many points a photo, as on a UAV block: a reduced camera system dense
@@ -106,7 +107,6 @@ class _Kind:
         # the cofactors' gathers from N_red^-1 and from Z N_red^-1, flat (np.take: no broadcasting)
         self.cc_take = self.cc_slots.reshape(-1, nc, nc) if nc else None   # per set of camera columns
         self.pc_take = self.pc_slots.reshape(len(groups), npc, nc) if nc and npc else None
-
 
     @staticmethod
     def block(G: np.ndarray, rows, cols) -> np.ndarray:
