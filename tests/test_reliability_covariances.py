@@ -203,6 +203,7 @@ def test_self_calibrating_developed_photo_block_moves_with_the_calibration(tmp_p
         cond.orientations(uc)
         return cond.rho.copy()
 
+    kept = cond.rho.copy()
     rho0 = rho_at(u)
     moved = 0
     for j, m in enumerate(res.models):
@@ -230,5 +231,5 @@ def test_self_calibrating_developed_photo_block_moves_with_the_calibration(tmp_p
         np.testing.assert_allclose(got, want, rtol=2e-4, atol=1e-16)
         held = s2 * J[:, :6] @ Q[:6, :6] @ J[:, :6].T
         moved += np.abs(np.diag(got)[3:] / np.diag(held)[3:] - 1).max() > 1e-3
-    rho_at(u)
+    cond.rho[:] = kept
     assert moved >= 1

@@ -235,6 +235,7 @@ class CalibratedModelConditions(ModelConditions):
         self.centre_batch_cols = np.concatenate(
             [self.centre_batch_cols, np.broadcast_to(ideal.cols, (len(models), nc))], axis=1)
         self.G_lambda = None   # d ideal / d lambda at the last linearisation (reported residuals)
+        self.drho_dc = None    # d rho / d c there, (M, 5, nc)
 
     def orientations(self, u: np.ndarray) -> np.ndarray:
         """Every model's rho at the calibration in u and drho/dc, (M, 5, nc)."""
@@ -249,7 +250,8 @@ class CalibratedModelConditions(ModelConditions):
         return drho_dc
 
     def linearise(self, u: np.ndarray) -> list[Batch]:
-        drho_dc = self.orientations(u)
+        # kept with rho: the right photos' attitudes owe the calibration this (runtime/quality/covariances.py)
+        self.drho_dc = drho_dc = self.orientations(u)
         ideal, Gm, Gc = self.ideal.ideal(self.lam, u)
         self.G_lambda = Gm
         self.base = np.column_stack([self.base[:, 0], self.rho[:, :2]])

@@ -42,6 +42,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.linalg import block_diag
 
 from ..errors import AdjustmentError
 from ..models.relative_orientation import fixed_weights, orient_with_derivative
@@ -76,6 +77,21 @@ class Details:
     # is then d rho / d ideal) and the solution u, where the calibration's unknowns are
     ideal: object = None
     u: np.ndarray | None = None
+
+
+def ideal_cofactors(S: np.ndarray, A: np.ndarray, Q_KK: np.ndarray, cal=None):
+    """The cofactors of the coordinates a model's relative orientation takes at the solution:
+    the adjusted measurements, S - R_gh S (R_gh = S A^T Q_KK A); with self-calibration (cal as
+    image_corrections' own) their ideal coordinates at the estimated calibration, G (S - R_gh S)
+    G^T + G S A^T Xc^T Gc^T + (its transpose) + Gc Q_cc Gc^T. Returns (G, Gc, Q): G block
+    diagonal (4 n, 4 n) and Gc (4 n, nc), None without self-calibration."""
+    Q = S - S @ A.T @ Q_KK @ A @ S
+    if cal is None:
+        return None, None, Q
+    G, Gc, Xc, Q_cc = cal
+    Gb, Gcb = block_diag(*G), Gc.reshape(len(S), -1)
+    cross = Gb @ S @ A.T @ Xc.T @ Gcb.T
+    return Gb, Gcb, Gb @ Q @ Gb.T + cross + cross.T + Gcb @ Q_cc @ Gcb.T
 
 
 def image_corrections(model, orient, batch, Q_KK, v: np.ndarray, cal=None):
@@ -118,18 +134,8 @@ def image_corrections(model, orient, batch, Q_KK, v: np.ndarray, cal=None):
     E[np.arange(4 * n), pts] = (Sa / q[:, None]).ravel()
     R_gh = S @ A.T @ Q_KK @ A
     Qvv = R_gh @ S
-    if cal is None:
-        T = C - C @ R_gh
-        Q_ideal = S - Qvv
-    else:
-        G, Gc, Xc, Q_cc = cal
-        Gb = np.zeros((4 * n, 4 * n))
-        for i in range(n):
-            Gb[4 * i:4 * i + 4, 4 * i:4 * i + 4] = G[i]
-        Gcb = Gc.reshape(4 * n, -1)
-        T = C @ (Gb - Gb @ R_gh + Gcb @ Xc @ A)
-        cross = Gb @ S @ A.T @ Xc.T @ Gcb.T
-        Q_ideal = Gb @ (S - Qvv) @ Gb.T + cross + cross.T + Gcb @ Q_cc @ Gcb.T
+    Gb, Gcb, Q_ideal = ideal_cofactors(S, A, Q_KK, cal)
+    T = C - C @ R_gh if cal is None else C @ (Gb - Gb @ R_gh + Gcb @ cal[2] @ A)
     R = R_gh + E @ T
     EC = E @ C
     Qee = Qvv + EC @ Q_ideal @ EC.T

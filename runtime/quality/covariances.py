@@ -39,6 +39,7 @@ from ...generated.python.rotation import (
 )
 from ..io.block import cov_to_input_axes, natural_key
 from ..kernels.evaluate import Kernels
+from ..methods import rigorous
 from ..solve.gauss_helmert import cofactor_block, correlate_blocks, inverse_columns
 from . import external
 
@@ -143,23 +144,13 @@ def _rigorous_right(res):
         A, S = b.A[0], b.S[0]
         D = det.drho[m.id].reshape(5, -1)[2:]                  # the right photo's angles in rho
         Xu = -X[rows].T                                          # -(M^-1)[cols, K]: (6, k)
-        if not cal:
-            SD = S @ D.T
-            Q_ur = Xu @ A @ SD
-            Q_rr = D @ SD - D @ S @ A.T @ Q_KK @ A @ SD
-        else:
+        c = None
+        if cal:
             _, Gm, Gc = det.ideal.ideal(det.lam[m.id], det.u, det.ideal.rows(m))
-            n = len(Gm)
-            G = np.zeros((4 * n, 4 * n))
-            for i in range(n):
-                G[4 * i:4 * i + 4, 4 * i:4 * i + 4] = Gm[i]
-            Gc = Gc.reshape(4 * n, -1)
-            Xc = -Xcal[rows].T                                   # -(M^-1)[c, K]: (n_c, k)
-            Q_uc = -X[ccols].T                                   # (6, n_c)
-            SAX = S @ A.T @ Xc.T @ Gc.T
-            Q_ui = Xu @ A @ S @ G.T + Q_uc @ Gc.T
-            Q_ii = G @ (S - S @ A.T @ Q_KK @ A @ S) @ G.T + G @ SAX + SAX.T @ G.T + Gc @ Q_cc @ Gc.T
-            Q_ur, Q_rr = Q_ui @ D.T, D @ Q_ii @ D.T
+            c = (Gm, Gc, -Xcal[rows].T, Q_cc)                      # Xc = -(M^-1)[c, K]: (n_c, k)
+        G, Gcb, Q_ideal = rigorous.ideal_cofactors(S, A, Q_KK, c)
+        Q_ui = Xu @ A @ S if G is None else Xu @ A @ S @ G.T - X[ccols].T @ Gcb.T
+        Q_ur, Q_rr = Q_ui @ D.T, D @ Q_ideal @ D.T
         Q = np.block([[Q_uu, Q_ur], [Q_ur.T, Q_rr]])
         J = np.zeros((6, 9))
         J[:3, :3] = np.eye(3)
@@ -174,11 +165,12 @@ def _calibrated_right(res):
     re-solved from the measurements at the calibration c (held exact against the measurements'
     errors, as the method holds it), so the angles move with the cameras' unknowns c:
     d a_R = J_a0 d a0 + J_rho (d rho / d c) dc, from the joint cofactors of the centre, a0 and c
-    (Q_uc = -(M^-1)[c, cols] from the same columns, Q_cc the cameras' own block)."""
+    (Q_uc = -(M^-1)[c, cols] from the same columns, Q_cc the cameras' own block), rho and
+    d rho / d c as the last linearisation left them, where the cofactors are."""
     adj = res.adjusted
     cond = adj.details.conditions
     ccols = np.asarray(cond.ideal.cols, dtype=np.int64)
-    drho_dc = cond.orientations(np.asarray(adj.details.u))   # at the solution, (M, 5, nc)
+    drho_dc = cond.drho_dc   # (M, 5, nc)
     eng = external.of(res).engine
     Q_cc = cofactor_block(eng.gh, eng.batches, ccols)
     nc = eng.gh.n_cond
