@@ -1,10 +1,13 @@
 """The normal-equation route of the bordered system (runtime/solve/normal.py) against dense
 linear algebra of the whole bordered matrix, on the bundle's own systems: with fixed
 control (constraints), weighted control, GNSS-observed centres with per-strip offsets and
-a distance (camera-only observation groups); what it does not cover; a system without
+a distance (camera-only observation groups), and the self-calibrating bundle's (camera
+columns by index arrays); what it does not cover; a system without
 datum found singular; and the weights recomputed when the covariances change."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,6 +20,8 @@ from phototri.runtime.solve import normal
 from phototri.runtime.solve.gauss_helmert import Batch
 from phototri.runtime.solve.normal import NormalSchur
 from phototri.runtime.solve.schur import NotCovered
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module", params=["per-model rows", "shared rows"])
@@ -37,8 +42,25 @@ def systems(tmp_path_factory, request):
     a, b = [r for r in rows if r[head.index("role")] == "check"][:2]
     dist = float(np.linalg.norm([float(a[i]) - float(b[i]) for i in (1, 2, 3)]))
     (d / "distances.csv").write_text(f"point_a,point_b,distance_m,sigma_m\n{a[0]},{b[0]},{dist + 0.01:.4f},0.02\n")
-    block = read_block(d)
     got = {"rows": request.param}
+    got.update(_record(read_block(d), ("bundle", "developed")))
+    return got
+
+
+@pytest.fixture(scope="module")
+def calibrating():
+    """The self-calibrating bundle's last system on examples/paper-1-self-calibration: its
+    image groups' camera columns (the photo's and its camera's calibration) are no run of
+    positions, so that the route takes them by index arrays, not slices."""
+    got = _record(read_block(ROOT / "examples" / "paper-1-self-calibration"), ("bundle",))
+    kinds = got["bundle"][0].schur.kinds
+    assert any(isinstance(kd.sc, np.ndarray) for kd in kinds)
+    return got
+
+
+def _record(block, methods) -> dict:
+    """Each method's last GaussHelmert and batches, and the points it eliminates."""
+    got = {}
     orig, orig_init = GH.GaussHelmert.solve, GH.GaussHelmert.__init__
 
     def keep(self, batches):
@@ -53,7 +75,7 @@ def systems(tmp_path_factory, request):
     mp = pytest.MonkeyPatch()
     mp.setattr(GH.GaussHelmert, "solve", keep)
     mp.setattr(GH.GaussHelmert, "__init__", init)
-    for method in ("bundle", "developed"):
+    for method in methods:
         pipeline.run(block, method=method)
     mp.undo()
     return got
@@ -75,8 +97,12 @@ def test_the_bundle_takes_the_route_with_every_kind_of_group(systems):
     assert weighted and camera_only
 
 
-def test_solve_is_the_bordered_matrix_inverse_applied(systems):
-    gh, bs = systems["bundle"]
+def test_solve_is_the_bordered_matrix_inverse_applied(systems, calibrating):
+    _check_solve(*systems["bundle"])
+    _check_solve(*calibrating["bundle"])
+
+
+def _check_solve(gh, bs):
     gh.schur.factor(bs)
     M = _dense(gh, bs)
     rng = np.random.default_rng(2)
@@ -86,10 +112,29 @@ def test_solve_is_the_bordered_matrix_inverse_applied(systems):
         assert np.abs(gh.schur.solve(rhs) - ref).max() <= 1e-8 * np.abs(ref).max()
 
 
-def test_cofactors_are_the_dense_inverse(systems):
+def test_in_bands_of_few_points(systems, monkeypatch):
+    """The rank update and the points' cofactors band by band (normal._bands), here bands
+    of three points, each over the camera columns its points reach: the same solve and
+    cofactors as the dense inverse, where the bands do reach fewer than all columns."""
+    gh, bs = systems["bundle"]
+    monkeypatch.setattr(normal, "BAND_POINTS", 3)
+    ns = NormalSchur(bs, gh.n_unknown, gh.offsets, gh.n_cond, gh.schur.pstart)
+    assert len(ns.bands) >= ns.n_pt // 3
+    assert sorted(np.concatenate([pts for pts, _, _ in ns.bands])) == list(range(ns.n_pt))
+    assert min(b - a for _, a, b in ns.bands) < ns.n_cam
+    monkeypatch.setattr(gh, "schur", ns)
+    _check_solve(gh, bs)
+    _check_cofactors(gh, bs)
+
+
+def test_cofactors_are_the_dense_inverse(systems, calibrating):
     """Photo, point and mixed blocks, q_vv of every observation batch and the full Q_uu
     against -M^-1 and S A^T (M^-1)_KK A S of the dense bordered matrix."""
-    gh, bs = systems["bundle"]
+    _check_cofactors(*systems["bundle"])
+    _check_cofactors(*calibrating["bundle"])
+
+
+def _check_cofactors(gh, bs):
     ns = gh.schur
     ns.factor(bs)
     Minv = np.linalg.inv(_dense(gh, bs))

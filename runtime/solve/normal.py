@@ -53,6 +53,8 @@ DENSE_ENTRIES = 20_000_000
 #: times both routes on the real UAV block and on simulated blocks on either side of the
 #: bound (docs/benchmarks.md, "The bundle's two routes").
 DENSE_WORK_RATIO = 40
+#: The rank update and the points' cofactors go band by band of this many points (_bands).
+BAND_POINTS = 128
 
 
 def _runs(code: np.ndarray):
@@ -71,9 +73,29 @@ def _as_slice(ix: np.ndarray):
     return slice(int(ix[0]), int(ix[-1]) + 1) if len(ix) and np.all(np.diff(ix) == 1) else ix
 
 
-def _summed(x: np.ndarray, order, starts) -> np.ndarray:
-    """The sums of x's rows over each run (_runs)."""
-    return np.add.reduceat(x if order is None else x[order], starts, axis=0)
+def _bands(kinds, n_pt: int, n_cam: int):
+    """The points in bands of up to BAND_POINTS, ordered by the first and last camera column
+    their N_pc rows reach, each band with the run of camera columns (a, b) that holds all its
+    points' nonzeros: V^T V and Z N_red^-1 band by band over those columns only. On a block of
+    strips a point's rays reach a few neighbouring photos, and a band a fraction of the camera
+    columns (bench/normal_route.py); where every point reaches every photo, one band of all."""
+    lo, hi = np.full(n_pt, n_cam, dtype=np.int64), np.zeros(n_pt, dtype=np.int64)
+    for kd in kinds:
+        np.minimum.at(lo, kd.point, kd.cam.min(axis=1))
+        np.maximum.at(hi, kd.point, kd.cam.max(axis=1) + 1)
+    lo = np.minimum(lo, hi)   # a point without camera columns: an empty run
+    order = np.lexsort((hi, lo))
+    bands = [(pts, int(lo[pts].min()), int(hi[pts].max()))
+             for pts in np.array_split(order, max(1, -(-n_pt // BAND_POINTS)))]
+    return [(pts, a, b) for pts, a, b in bands if a < b]
+
+
+def _put(Q: np.ndarray, rows, cols, X: np.ndarray) -> None:
+    """Q[rows, cols] = X for slices or index arrays of positions (_Kind.block's inverse)."""
+    if isinstance(rows, slice) and isinstance(cols, slice):
+        Q[rows, cols] = X
+    else:
+        Q[np.arange(Q.shape[0])[rows][:, None], np.arange(Q.shape[1])[cols][None, :]] = X
 
 
 class _Kind:
@@ -107,14 +129,20 @@ class _Kind:
         # the cofactors' gathers from N_red^-1 and from Z N_red^-1, flat (np.take: no broadcasting)
         self.cc_take = self.cc_slots.reshape(-1, nc, nc) if nc else None   # per set of camera columns
         self.pc_take = self.pc_slots.reshape(len(groups), npc, nc) if nc and npc else None
+        # the same slots in the order of the normal matrices' blocks as _factor forms them,
+        # column by column with the groups last (block())
+        self.cc_sum = self.cc_take.transpose(1, 2, 0).ravel() if nc else None
+        self.pp_sum = self.pp.reshape(-1, npc, npc).transpose(1, 2, 0).ravel() if npc else None
+        self.pc_put = self.pc_take.transpose(1, 2, 0).ravel() if nc and npc else None
 
     @staticmethod
     def block(G: np.ndarray, rows, cols) -> np.ndarray:
-        """G[:, rows, cols] for slices or index arrays of positions."""
+        """G[rows, cols] of normal matrices laid out (c, c, groups), for slices or index
+        arrays of positions."""
         if isinstance(rows, slice) and isinstance(cols, slice):
-            return G[:, rows, cols]
-        r = np.arange(G.shape[1])[rows]
-        return G[:, r[:, None], np.arange(G.shape[2])[cols][None, :]]
+            return G[rows, cols]
+        r = np.arange(G.shape[0])[rows]
+        return G[r[:, None], np.arange(G.shape[1])[cols][None, :]]
 
     def of(self, x: np.ndarray) -> np.ndarray:
         """Its groups' rows of a batch's array (a view of the whole, else a copy)."""
@@ -184,6 +212,7 @@ class NormalSchur(Elimination):
         pc = [kd.pc_slots for kd in self.kinds if kd.pc_take is not None]
         self.pc_written = len(pc) == 1 and np.bincount(pc[0], minlength=n_pt * 3 * n_cam).max() <= 1
         self._npc = None
+        self.bands = _bands([kd for kd in self.kinds if kd.pc_take is not None], n_pt, n_cam)
         # the points with constraints, by their number of constraint rows (one batched inverse each)
         kc = np.zeros(n_pt, dtype=np.int64)
         for bi, g, p in self.constraints:
@@ -215,6 +244,8 @@ class NormalSchur(Elimination):
             if P is None:
                 raise np.linalg.LinAlgError("a singular covariance of the observations")
             Ps.append(P)
+        # P laid out (k, k, groups) for _factor's products
+        self._p_by_entry = [np.ascontiguousarray(P.transpose(1, 2, 0)) for P in Ps]
         for bi, g, _ in self.constraints:
             b = batches[bi]
             if b.A is not None and np.any(b.Q()[g]):
@@ -233,23 +264,28 @@ class NormalSchur(Elimination):
         else:
             Npc = np.zeros(n_pt * 3 * n_cam)
         Npp = np.zeros((n_pt, 3, 3))
-        PBs = []
-        for kd, P in zip(self.kinds, Ps):
+        Bs = []
+        for kd, P in zip(self.kinds, self._p_by_entry):
             B = kd.of(batches[kd.batch].B)
-            PB = P @ B
-            PBs.append(PB)
-            G = np.swapaxes(B, 1, 2) @ PB   # each group's normal matrix B^T P B, one product
+            Bs.append(B)
+            # each group's normal matrix B^T P B entry by entry over all groups at once, laid
+            # out (c, c, groups): numpy's stacked products of many tiny matrices cost several
+            # times as much (bench/normal_route.py)
+            Bt = np.ascontiguousarray(B.transpose(1, 2, 0))
+            G = np.einsum("kin,kjn->ijn", Bt, np.einsum("kln,lcn->kcn", P, Bt))
             if kd.cc is not None:
-                Ncc += np.bincount(kd.cc_slots, _summed(kd.block(G, kd.sc, kd.sc), *kd.cc[:2]).ravel(),
+                order, starts, _ = kd.cc
+                C = kd.block(G, kd.sc, kd.sc)
+                Ncc += np.bincount(kd.cc_sum, np.add.reduceat(C if order is None else C[:, :, order], starts, axis=2).ravel(),
                                    minlength=n_cam * n_cam)
             if kd.pp is not None:
-                Npp.reshape(-1)[:] += np.bincount(kd.pp, kd.block(G, kd.sp, kd.sp).ravel(), minlength=9 * n_pt)
+                Npp.reshape(-1)[:] += np.bincount(kd.pp_sum, kd.block(G, kd.sp, kd.sp).ravel(), minlength=9 * n_pt)
                 if kd.cc is not None:
                     X = kd.block(G, kd.sp, kd.sc).ravel()
                     if self.pc_written:
-                        Npc[kd.pc_slots] = X
+                        Npc[kd.pc_put] = X
                     else:
-                        Npc += np.bincount(kd.pc_slots, X, minlength=len(Npc))
+                        Npc += np.bincount(kd.pc_put, X, minlength=len(Npc))
         Ncc = Ncc.reshape(n_cam, n_cam)
         Npc = Npc.reshape(n_pt, 3, n_cam)
         H = np.empty((n_pt, 3, 3))
@@ -284,8 +320,10 @@ class NormalSchur(Elimination):
             except np.linalg.LinAlgError:
                 L = None
             if L is not None:
-                V = (np.swapaxes(L, 1, 2) @ Npc).reshape(-1, n_cam)
-                Nred -= V.T @ V   # numpy's syrk: exactly symmetric
+                Lt = np.swapaxes(L, 1, 2)
+                for pts, a, b in self.bands:
+                    V = (Lt[pts] @ Npc[pts, :, a:b]).reshape(-1, b - a)
+                    Nred[a:b, a:b] -= V.T @ V   # numpy's syrk: exactly symmetric
                 rest = self.fixed
         if len(rest):
             Nred -= Npc[rest].reshape(-1, n_cam).T @ (H[rest] @ Npc[rest]).reshape(-1, n_cam)
@@ -302,7 +340,7 @@ class NormalSchur(Elimination):
         anorm = float(np.abs(scaled).sum(axis=0).max())
         if not rcond(np.tril(cho[0]), anorm) * SINGULAR_CONDITION >= 1.0:
             raise np.linalg.LinAlgError("the reduced camera system is singular")
-        self.Ps, self.PBs, self.H, self.Npc = Ps, PBs, H, Npc
+        self.Ps, self.Bs, self.H, self.Npc = Ps, Bs, H, Npc
         self.cho, self.s = cho, s
 
     def _red_solve(self, b: np.ndarray) -> np.ndarray:
@@ -315,10 +353,11 @@ class NormalSchur(Elimination):
         nc, n_pt, n_cam = self.nc, self.n_pt, self.n_cam
         ru = rhs[nc:].copy()
         rs = []
-        for kd, PB in zip(self.kinds, self.PBs):
+        for kd, P, B in zip(self.kinds, self.Ps, self.Bs):
             r = rhs[kd.rows]
             rs.append(r)
-            ru -= np.bincount(kd.cols.ravel(), np.einsum("nkc,nk->nc", PB, r).ravel(), minlength=self.nu)
+            ru -= np.bincount(kd.cols.ravel(), np.einsum("nkc,nk->nc", B, np.einsum("nij,nj->ni", P, r)).ravel(),
+                              minlength=self.nu)
         pc = self.pstart[:, None] + np.arange(3)
         rp = ru[pc]
         rC = [rhs[sel[:, :, 4]] for _, _, sel in self.bound]
@@ -341,8 +380,8 @@ class NormalSchur(Elimination):
             x[sel[:, :, 4]] = xp[:, 3:]
         du[pc] = dup
         x[nc:] = du
-        for kd, r, P, PB in zip(self.kinds, rs, self.Ps, self.PBs):
-            x[kd.rows] = np.einsum("nij,nj->ni", P, r) - np.einsum("nkc,nc->nk", PB, du[kd.cols])
+        for kd, r, P, B in zip(self.kinds, rs, self.Ps, self.Bs):
+            x[kd.rows] = np.einsum("nij,nj->ni", P, r - np.einsum("nkc,nc->nk", B, du[kd.cols]))
         return x
 
     # -- the accuracy estimate ------------------------------------------------------
@@ -359,10 +398,13 @@ class NormalSchur(Elimination):
 
     def _point_cofactors(self, Gi: np.ndarray):
         """Z N_red^-1 (n_points, 3, n_camera), Z = H N_pc, and Q_pp = H + Z N_red^-1 Z^T."""
-        n_pt, n_cam, H = self.n_pt, self.n_cam, self.H
-        Z = H @ self.Npc
-        ZG = (Z.reshape(-1, n_cam) @ Gi).reshape(n_pt, 3, n_cam)
-        return ZG, H + ZG @ np.swapaxes(Z, 1, 2)
+        n_pt, n_cam, H, Npc = self.n_pt, self.n_cam, self.H, self.Npc
+        ZG, Qpp = np.zeros((n_pt, 3, n_cam)), H.copy()
+        for pts, a, b in self.bands:
+            Z = H[pts] @ Npc[pts, :, a:b]
+            ZG[pts] = (Z.reshape(-1, b - a) @ Gi[a:b]).reshape(len(pts), 3, n_cam)
+            Qpp[pts] += np.einsum("pic,pjc->pij", ZG[pts, :, a:b], Z)
+        return ZG, Qpp
 
     def _cofactors(self, batches, unknown_groups: dict, qvv_batches: set[int], want_full: bool):
         """(blocks, qvv, full Q_uu or None), as PointSchur.cofactors; None for a group of
@@ -387,24 +429,27 @@ class NormalSchur(Elimination):
         for i in qvv_batches:
             b = batches[i]
             out = np.zeros((b.n, b.S.shape[1]))   # a constraint's v is zero
-            for kd, P, PB in zip(self.kinds, self.Ps, self.PBs):
+            for kd, P in zip(self.kinds, self._p_by_entry):
                 if kd.batch != i:
                     continue
-                # B Q_uu B^T of each group from its camera and point blocks
-                B = kd.of(b.B)
-                Bc, Bp = B[:, :, kd.sc], B[:, :, kd.sp]
-                BQB = np.zeros((len(kd.groups), b.k, b.k))
+                # each group's Q_uu over its columns from its camera and point blocks, and
+                # B Q_uu B^T, laid out (rows, columns, groups) as in _factor
+                Bt = np.ascontiguousarray(kd.of(b.B).transpose(1, 2, 0))
+                c = Bt.shape[1]
+                Q = np.empty((c, c, len(kd.groups)))
                 if len(kd.ic):
-                    BQB += Bc @ np.take(Gi, kd.cc_take)[kd.cc_set] @ np.swapaxes(Bc, 1, 2)
+                    _put(Q, kd.sc, kd.sc, np.take(Gi, kd.cc_take)[kd.cc_set].transpose(1, 2, 0))
                 if len(kd.ip):
-                    Qp = Qpp[kd.point][:, kd.local[:, None], kd.local[None, :]]
-                    BQB += Bp @ Qp @ np.swapaxes(Bp, 1, 2)
+                    _put(Q, kd.sp, kd.sp, Qpp[kd.point][:, kd.local[:, None], kd.local[None, :]].transpose(1, 2, 0))
                     if len(kd.ic):
-                        X = Bp @ np.take(ZG, kd.pc_take) @ np.swapaxes(Bc, 1, 2)
-                        BQB -= X + np.swapaxes(X, 1, 2)
-                Qkk = P - P @ BQB @ P
+                        X = np.take(ZG, kd.pc_take).transpose(1, 2, 0)
+                        _put(Q, kd.sp, kd.sc, -X)
+                        _put(Q, kd.sc, kd.sp, -X.transpose(1, 0, 2))
+                BQB = np.einsum("kjn,ljn->kln", np.einsum("kin,ijn->kjn", Bt, Q), Bt)
+                PBQBP = np.einsum("kjn,jln->kln", np.einsum("kin,ijn->kjn", P, BQB), P)
+                Qkk = (P - PBQBP).transpose(2, 0, 1)
                 SA = kd.of(b.S) @ np.swapaxes(kd.of(b.A), 1, 2)
-                out[kd.groups] = np.sum((SA @ Qkk) * SA, axis=2)
+                out[kd.groups] = np.einsum("nij,njk,nik->ni", SA, Qkk, SA)
             qvv[i] = out
         full_q = None
         if want_full:
