@@ -1,17 +1,20 @@
 """result.Residuals, the bundle's residual records made when first read: the records equal
-the arrays they come from, are made once (what pipeline.camera_frame turns in place
+the arrays and the observations (a model of None: the empty name) they come from, are made once (what pipeline.camera_frame turns in place
 stays turned), and the length needs no records."""
 
 from __future__ import annotations
 
 import numpy as np
+from phototri.runtime.io.block import ImageObs
 from phototri.runtime.methods.result import Residual, Residuals
 
 
 def test_records_are_made_once_from_the_arrays():
     rng = np.random.default_rng(0)
     v, s, r = rng.normal(size=(3, 2)), rng.uniform(size=(3, 2)), rng.uniform(size=(3, 2))
-    rs = Residuals(["a", "a", "b"], ["1", "2", "1"], ["", "m1", ""], v, s, r)
+    obs = [ImageObs(ph, pt, 0.0, 0.0, 1.0, 1.0, 0.0, m, i) for i, (ph, pt, m) in
+           enumerate([("a", "1", None), ("a", "2", "m1"), ("b", "1", None)])]
+    rs = Residuals(obs, v, s, r)
     assert len(rs) == 3 and rs._rows is None
     assert [(x.photo, x.point, x.model) for x in rs] == [("a", "1", ""), ("a", "2", "m1"), ("b", "1", "")]
     for i, x in enumerate(rs):

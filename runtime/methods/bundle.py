@@ -201,8 +201,7 @@ def solve(prob: Problem) -> Adjusted:
         warnings += calibration.correlation_warnings(cams, blocks, photo_g, angles)
     for x in extras:
         x.finish(u, blocks, s2)
-    residuals = Residuals([o.photo for o in stacked], [o.point for o in stacked], [o.model or "" for o in stacked],
-                          v, sigma_v, r)
+    residuals = Residuals(stacked, v, sigma_v, r)
     photos = {}
     for ph, c in photo_col.items():
         q = s2 * blocks[("photo", ph)]

@@ -49,20 +49,21 @@ class Residual:
 
 
 class Residuals(Sequence):
-    """Adjusted.residuals of a method with many observations, from its arrays: the records
+    """Adjusted.residuals of a method with many observations, from its arrays and its image
+    observations (each with photo, point and model; one row of the arrays each): the records
     (one Residual each) are made when first read, once, so that the adjustment hands over
     its arrays (n, 2) without making ten thousand small objects the reports may never ask for."""
 
-    def __init__(self, photos: list[str], points: list[str], models: list[str], v: np.ndarray,
-                 sigma_v: np.ndarray, r: np.ndarray):
-        self._args = (photos, points, models, v, sigma_v, r)
-        self._n = len(photos)
+    def __init__(self, observations: Sequence, v: np.ndarray, sigma_v: np.ndarray, r: np.ndarray):
+        self._args = (observations, v, sigma_v, r)
+        self._n = len(observations)
         self._rows: list[Residual] | None = None
 
     def _all(self) -> list[Residual]:
         if self._rows is None:
-            photos, points, models, v, sigma_v, r = self._args
-            self._rows = list(map(Residual, photos, points, models, list(v), list(sigma_v), list(r)))
+            obs, v, sigma_v, r = self._args
+            self._rows = list(map(Residual, [o.photo for o in obs], [o.point for o in obs],
+                                  [o.model or "" for o in obs], list(v), list(sigma_v), list(r)))
         return self._rows
 
     def __len__(self) -> int:

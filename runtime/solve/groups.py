@@ -84,8 +84,8 @@ class Parameters:
     def blocks(self, kinds=None) -> dict[tuple[str, str], list[int]]:
         """The columns of every member of the given kinds (all by default), keyed (kind, key):
         the cofactor blocks an accuracy estimate asks for."""
-        return {(g.kind, k): g.cols(k) for g in self.groups.values() if kinds is None or g.kind in kinds
-                for k in g.keys}
+        return {(g.kind, k): list(range(c, c + len(g.components))) for g in self.groups.values()
+                if kinds is None or g.kind in kinds for k, c in g.col.items()}
 
 
 class ObservationGroup(Protocol):
