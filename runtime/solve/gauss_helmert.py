@@ -85,8 +85,9 @@ def correlation(full_q: np.ndarray | None) -> np.ndarray | None:
 
 def corrections_of(S: np.ndarray, A: np.ndarray, K: np.ndarray) -> np.ndarray:
     """v = S A^T K per group, (n, m), for S (n, m, m), A (n, k, m), K (n, k)."""
-    # S^T (A^T K) by batched products, as Batch.Q() (einsum of three operands is slower)
-    return (np.swapaxes(S, 1, 2) @ (np.swapaxes(A, 1, 2) @ K[:, :, None]))[:, :, 0]
+    # S^T (A^T K) by two einsums: numpy's stacked products of tiny matrices, and an einsum of
+    # three operands, are slower
+    return np.einsum("nji,nj->ni", S, np.einsum("nji,nj->ni", A, K))
 
 
 class GaussHelmert:

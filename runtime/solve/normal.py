@@ -134,6 +134,7 @@ class _Kind:
         self.cc_sum = self.cc_take.transpose(1, 2, 0).ravel() if nc else None
         self.pp_sum = self.pp.reshape(-1, npc, npc).transpose(1, 2, 0).ravel() if npc else None
         self.pc_put = self.pc_take.transpose(1, 2, 0).ravel() if nc and npc else None
+        self.cc_put = self.cc_take[self.cc_set].transpose(1, 2, 0).ravel() if nc else None   # each group's
 
     @staticmethod
     def block(G: np.ndarray, rows, cols) -> np.ndarray:
@@ -396,14 +397,21 @@ class NormalSchur(Elimination):
         return np.where(la < 0, np.where(lb < 0, Gi[ca, cb], -ZG[pb, ib, ca]),
                         np.where(lb < 0, -ZG[pa, ia, cb], Qpp[pa, ia, ib]))
 
-    def _point_cofactors(self, Gi: np.ndarray):
-        """Z N_red^-1 (n_points, 3, n_camera), Z = H N_pc, and Q_pp = H + Z N_red^-1 Z^T."""
+    def _point_cofactors(self, Gi: np.ndarray, full: bool):
+        """Z N_red^-1 (n_points, 3, n_camera), Z = H N_pc, and Q_pp = H + Z N_red^-1 Z^T. Not
+        full: Z N_red^-1 over each band's own camera columns only and zero beyond them, which
+        is all that Q_pp and q_vv read (a point's N_pc and Z lie in its band's columns)."""
         n_pt, n_cam, H, Npc = self.n_pt, self.n_cam, self.H, self.Npc
         ZG, Qpp = np.zeros((n_pt, 3, n_cam)), H.copy()
         for pts, a, b in self.bands:
             Z = H[pts] @ Npc[pts, :, a:b]
-            ZG[pts] = (Z.reshape(-1, b - a) @ Gi[a:b]).reshape(len(pts), 3, n_cam)
-            Qpp[pts] += np.einsum("pic,pjc->pij", ZG[pts, :, a:b], Z)
+            if full:
+                ZG[pts] = (Z.reshape(-1, b - a) @ Gi[a:b]).reshape(len(pts), 3, n_cam)
+                inner = ZG[pts, :, a:b]
+            else:
+                inner = (Z.reshape(-1, b - a) @ Gi[a:b, a:b]).reshape(len(pts), 3, b - a)
+                ZG[pts, :, a:b] = inner
+            Qpp[pts] += np.einsum("pic,pjc->pij", inner, Z)
         return ZG, Qpp
 
     def _cofactors(self, batches, unknown_groups: dict, qvv_batches: set[int], want_full: bool):
@@ -412,9 +420,12 @@ class NormalSchur(Elimination):
         n_pt, n_cam = self.n_pt, self.n_cam
         Gi = self._red_solve(np.eye(n_cam))
         Gi = 0.5 * (Gi + Gi.T)
-        ZG, Qpp = self._point_cofactors(Gi)
+        asked = list(groups_by_kind(unknown_groups, self.loc, self.pstart))
+        # a group of a point's and camera unknowns, and the full Q_uu, read Z N_red^-1 anywhere
+        mixed = any(np.any(~cam & ~pt) for _, _, _, cam, pt in asked)
+        ZG, Qpp = self._point_cofactors(Gi, want_full or mixed)
         blocks = {}
-        for keys, C, L, cam, pt in groups_by_kind(unknown_groups, self.loc, self.pstart):
+        for keys, C, L, cam, pt in asked:
             ci = self.cam_of[C[cam]]
             for key, q in zip([keys[i] for i in np.flatnonzero(cam)], Gi[ci[:, :, None], ci[:, None, :]]):
                 blocks[key] = q
@@ -437,12 +448,13 @@ class NormalSchur(Elimination):
                 Bt = np.ascontiguousarray(kd.of(b.B).transpose(1, 2, 0))
                 c = Bt.shape[1]
                 Q = np.empty((c, c, len(kd.groups)))
-                if len(kd.ic):
-                    _put(Q, kd.sc, kd.sc, np.take(Gi, kd.cc_take)[kd.cc_set].transpose(1, 2, 0))
-                if len(kd.ip):
-                    _put(Q, kd.sp, kd.sp, Qpp[kd.point][:, kd.local[:, None], kd.local[None, :]].transpose(1, 2, 0))
-                    if len(kd.ic):
-                        X = np.take(ZG, kd.pc_take).transpose(1, 2, 0)
+                nc, npc, n = len(kd.ic), len(kd.ip), len(kd.groups)
+                if nc:
+                    _put(Q, kd.sc, kd.sc, np.take(Gi, kd.cc_put).reshape(nc, nc, n))
+                if npc:
+                    _put(Q, kd.sp, kd.sp, np.take(Qpp, kd.pp_sum).reshape(npc, npc, n))
+                    if nc:
+                        X = np.take(ZG, kd.pc_put).reshape(npc, nc, n)
                         _put(Q, kd.sp, kd.sc, -X)
                         _put(Q, kd.sc, kd.sp, -X.transpose(1, 0, 2))
                 BQB = np.einsum("kjn,ljn->kln", np.einsum("kin,ijn->kjn", Bt, Q), Bt)
