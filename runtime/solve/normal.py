@@ -113,28 +113,23 @@ class _Kind:
         # views of B, not copies, in every iteration's products
         self.sc, self.sp = _as_slice(ic), _as_slice(ip)
         nc, npc = len(ic), len(ip)
-        self.cc = None
+        # flat positions in N_cc (n_cam x n_cam), N_pp (n_points x 3 x 3) and N_pc (n_points x 3
+        # x n_cam), laid out as _factor forms the groups' normal matrices, (rows, columns,
+        # groups): where their blocks are summed, and where the cofactors gather Q_uu's
+        self.cc = self.cc_sum = self.pp_sum = self.pc_put = None
         if nc:
+            # N_cc by the groups' sets of camera columns (the bundle's rows, photo by photo, are
+            # a few runs of one set each): summed over each run first
             sets = unique_rows(cam)[1]
             self.cc = _runs(sets)
-            self.cc_set = sets   # each group's set of camera columns (0 .. runs - 1, as cc's runs)
-            first = self.cc[2]
-            self.cc_slots = (cam[first][:, :, None] * n_cam + cam[first][:, None, :]).ravel()
-        self.pp = None
+            self.cc_set = sets   # each group's set (0 .. runs - 1, as cc's runs)
+            c = cam[self.cc[2]].T
+            self.cc_sum = (c[:, None, :] * n_cam + c[None, :, :]).ravel()
         if npc:
             # N_pp entry by entry (the groups are in photo order, a point's scattered)
-            self.pp = (point[:, None, None] * 9 + local[None, :, None] * 3 + local[None, None, :]).ravel()
+            self.pp_sum = (point[None, None, :] * 9 + local[:, None, None] * 3 + local[None, :, None]).ravel()
         if nc and npc:
-            self.pc_slots = ((point[:, None, None] * 3 + local[None, :, None]) * n_cam + cam[:, None, :]).ravel()
-        # the cofactors' gathers from N_red^-1 and from Z N_red^-1, flat (np.take: no broadcasting)
-        self.cc_take = self.cc_slots.reshape(-1, nc, nc) if nc else None   # per set of camera columns
-        self.pc_take = self.pc_slots.reshape(len(groups), npc, nc) if nc and npc else None
-        # the same slots in the order of the normal matrices' blocks as _factor forms them,
-        # column by column with the groups last (block())
-        self.cc_sum = self.cc_take.transpose(1, 2, 0).ravel() if nc else None
-        self.pp_sum = self.pp.reshape(-1, npc, npc).transpose(1, 2, 0).ravel() if npc else None
-        self.pc_put = self.pc_take.transpose(1, 2, 0).ravel() if nc and npc else None
-        self.cc_put = self.cc_take[self.cc_set].transpose(1, 2, 0).ravel() if nc else None   # each group's
+            self.pc_put = ((point[None, None, :] * 3 + local[:, None, None]) * n_cam + cam.T[None, :, :]).ravel()
 
     @staticmethod
     def block(G: np.ndarray, rows, cols) -> np.ndarray:
@@ -210,10 +205,10 @@ class NormalSchur(Elimination):
             raise NotCovered("a sparse reduced camera system: the point elimination is cheaper")
         # N_pc is written, not summed, where no two groups share a (point, camera column)
         # entry (a photo measuring a point once); the zeros between stay
-        pc = [kd.pc_slots for kd in self.kinds if kd.pc_take is not None]
+        pc = [kd.pc_put for kd in self.kinds if kd.pc_put is not None]
         self.pc_written = len(pc) == 1 and np.bincount(pc[0], minlength=n_pt * 3 * n_cam).max() <= 1
         self._npc = None
-        self.bands = _bands([kd for kd in self.kinds if kd.pc_take is not None], n_pt, n_cam)
+        self.bands = _bands([kd for kd in self.kinds if kd.pc_put is not None], n_pt, n_cam)
         # the points with constraints, by their number of constraint rows (one batched inverse each)
         kc = np.zeros(n_pt, dtype=np.int64)
         for bi, g, p in self.constraints:
@@ -279,7 +274,7 @@ class NormalSchur(Elimination):
                 C = kd.block(G, kd.sc, kd.sc)
                 Ncc += np.bincount(kd.cc_sum, np.add.reduceat(C if order is None else C[:, :, order], starts, axis=2).ravel(),
                                    minlength=n_cam * n_cam)
-            if kd.pp is not None:
+            if kd.pp_sum is not None:
                 Npp.reshape(-1)[:] += np.bincount(kd.pp_sum, kd.block(G, kd.sp, kd.sp).ravel(), minlength=9 * n_pt)
                 if kd.cc is not None:
                     X = kd.block(G, kd.sp, kd.sc).ravel()
@@ -450,7 +445,7 @@ class NormalSchur(Elimination):
                 Q = np.empty((c, c, len(kd.groups)))
                 nc, npc, n = len(kd.ic), len(kd.ip), len(kd.groups)
                 if nc:
-                    _put(Q, kd.sc, kd.sc, np.take(Gi, kd.cc_put).reshape(nc, nc, n))
+                    _put(Q, kd.sc, kd.sc, np.take(Gi, kd.cc_sum).reshape(nc, nc, -1)[:, :, kd.cc_set])
                 if npc:
                     _put(Q, kd.sp, kd.sp, np.take(Qpp, kd.pp_sum).reshape(npc, npc, n))
                     if nc:
