@@ -149,6 +149,15 @@ def _check_cofactors(gh, bs):
         ref = Quu[np.ix_(cols, cols)]
         assert np.abs(blocks[key] - ref).max() <= 1e-8 * np.abs(ref).max(), key
     assert np.abs(full_q - Quu).max() <= 1e-8 * np.abs(Quu).max()
+    # without the full Q_uu and the mixed group: Z N_red^-1 over the bands' columns only
+    alone = {k: v for k, v in groups.items() if k != "mixed"}
+    blocks, qvv_alone, full_q = ns.cofactors(bs, alone, qvv_batches, False)
+    assert full_q is None
+    for key, cols in alone.items():
+        ref = Quu[np.ix_(cols, cols)]
+        assert np.abs(blocks[key] - ref).max() <= 1e-8 * np.abs(ref).max(), key
+    for i in qvv_batches:
+        assert np.abs(qvv_alone[i] - qvv[i]).max() <= 1e-10 * max(np.abs(qvv[i]).max(), 1e-300), i
     for i in qvv_batches:
         b, r0 = bs[i], gh.offsets[i]
         K = Minv[r0:r0 + b.n * b.k, r0:r0 + b.n * b.k]
