@@ -17,12 +17,14 @@ eliminated point's) then solve the reduced camera system
     N_red = N_cc - sum_p N_cp H_p N_pc,
 
 positive definite where the datum is fixed, dense and factored by Cholesky. Its sum is a
-symmetric rank update V^T V in BLAS, V = L^T N_pc (H = L L^T) stacked by point: the point
-elimination of runtime/solve/schur.py forms the same sum as one small (6 m x 6 m) block per
-point of m rays, which on a block of many points a photo costs more than the rank update
-(bench/pycolmap_uav.py and bench/normal_route.py time the bundle by both routes). The
-cofactors follow from the same pieces: Q_cc = N_red^-1, Q_pc = -Z_p N_red^-1, Q_pp = H_p +
-Z_p N_red^-1 Z_p^T, and for an observation group Q_KK = P - P B Q_uu B^T P.
+symmetric rank update V^T V in BLAS, V = L^T N_pc (H = L L^T) stacked by point, band by band
+of points over the camera columns the band reaches (_bands): the point elimination of
+runtime/solve/schur.py forms the same sum as one small (6 m x 6 m) block per point of m rays,
+which on a block of many points a photo costs more than the rank update (bench/pycolmap_uav.py
+and bench/normal_route.py time the bundle by both routes). The cofactors follow from the same
+pieces: Q_cc = N_red^-1, Q_pc = -Z_p N_red^-1, Q_pp = H_p + Z_p N_red^-1 Z_p^T, and for an
+observation group Q_KK = P - P B Q_uu B^T P. The groups' small products (B^T P B, B Q_uu B^T)
+are einsums over arrays laid out (rows, columns, groups), all groups of a kind at once.
 
 Taken (GaussHelmert) where its flops are at most DENSE_WORK_RATIO times those of the point
 elimination's blocks (many points a photo, as on a UAV block: a reduced camera system dense
