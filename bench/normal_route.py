@@ -31,7 +31,7 @@ from phototri.runtime.solve import gauss_helmert as GH
 from phototri.runtime.solve import normal
 
 ROOT = Path(__file__).resolve().parents[1]
-SIMULATED = [(1, 4), (3, 8), (4, 12), (8, 12)]   # strips x models, paper-1 preset
+SIMULATED = [(1, 4), (3, 8), (4, 8), (2, 16), (3, 12), (4, 12), (8, 12)]   # strips x models, paper-1 preset
 
 
 def work_ratio(block, kernels) -> tuple[float, int, int, str]:
