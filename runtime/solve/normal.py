@@ -268,14 +268,14 @@ class NormalSchur(Elimination):
             Bs.append(B)
             # each group's normal matrix B^T P B entry by entry over all groups at once, laid
             # out (c, c, groups): numpy's stacked products of many tiny matrices cost several
-            # times as much (bench/normal_route.py)
+            # times as much
             Bt = np.ascontiguousarray(B.transpose(1, 2, 0))
             G = np.einsum("kin,kjn->ijn", Bt, np.einsum("kln,lcn->kcn", P, Bt))
             if kd.cc is not None:
                 order, starts, _ = kd.cc
                 C = kd.block(G, kd.sc, kd.sc)
-                Ncc += np.bincount(kd.cc_sum, np.add.reduceat(C if order is None else C[:, :, order], starts, axis=2).ravel(),
-                                   minlength=n_cam * n_cam)
+                runs = np.add.reduceat(C if order is None else C[:, :, order], starts, axis=2)
+                Ncc += np.bincount(kd.cc_sum, runs.ravel(), minlength=n_cam * n_cam)
             if kd.pp_sum is not None:
                 Npp.reshape(-1)[:] += np.bincount(kd.pp_sum, kd.block(G, kd.sp, kd.sp).ravel(), minlength=9 * n_pt)
                 if kd.cc is not None:
