@@ -110,7 +110,7 @@ class _Kind:
     def __init__(self, batch, groups, rows, cols, ic, ip, local, cam, point, n_cam, n_batch):
         self.batch, self.groups, self.rows, self.cols = batch, groups, rows, cols
         self.whole = len(groups) == n_batch   # every group of its batch, in order (groups are sorted)
-        self.ic, self.ip, self.local, self.cam, self.point = ic, ip, local, cam, point
+        self.ic, self.ip, self.cam, self.point = ic, ip, cam, point
         # the camera and point positions as slices where they are runs (the bundle's 6 then 3):
         # views of B, not copies, in every iteration's products
         self.sc, self.sp = _as_slice(ic), _as_slice(ip)
